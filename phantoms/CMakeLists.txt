@@ -1,0 +1,1 @@
+# bifurc::phantoms — procedural vessel trees as CGAL surfaces plus ground truth (issue 3).

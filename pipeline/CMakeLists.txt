@@ -1,0 +1,13 @@
+# bifurc::pipeline — the BIFURC detection method (paper section METHODS) and the shared
+# foundations every other target uses: errors, strict YAML configs, poses, recorded sweeps.
+add_library(bifurc_pipeline
+  check.cc
+  yaml_archive.cc
+  pose.cc
+  recorded_sweep.cc
+)
+add_library(bifurc::pipeline ALIAS bifurc_pipeline)
+target_include_directories(bifurc_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bifurc_pipeline
+  PUBLIC Eigen3::Eigen yaml-cpp opencv_core
+  PRIVATE opencv_imgproc opencv_imgcodecs)

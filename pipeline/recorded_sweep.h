@@ -1,0 +1,81 @@
+#pragma once
+/// @file
+/// The recorded-sweep interchange format (docs/recorded-sweep-format.md): a folder with
+/// `sweep.yaml` (image geometry, calibration X_PI, pose/image time offset) and `frames.csv`
+/// (one row per frame: image time, probe pose X_WP in the robot base frame W, mask and image
+/// paths). Real robot recordings and the simulator both produce it; `bifurc detect` reads it.
+
+#include <Eigen/Geometry>
+#include <array>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+namespace bifurc {
+
+/// The probe-to-image calibration as written in sweep.yaml.
+struct CalibrationConfig {
+  std::array<double, 3> translation_mm{0, 0, 0};
+  std::array<double, 4> rotation_wxyz{1, 0, 0, 0};
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("translation_mm", &translation_mm, "origin of image frame I in probe frame P (mm)");
+    a->Visit("rotation_wxyz", &rotation_wxyz, "rotation of I in P as a quaternion w, x, y, z");
+  }
+  void Validate() const;
+  /// X_PI in metres.
+  Eigen::Isometry3d ToPose() const;
+  static CalibrationConfig FromPose(const Eigen::Isometry3d& X_PI);
+};
+
+/// sweep.yaml.
+struct SweepHeader {
+  int image_width_px = 256;
+  int image_height_px = 256;
+  std::array<double, 2> pixel_spacing_mm{0.15, 0.195};  ///< lateral, axial
+  CalibrationConfig X_PI;
+  double pose_time_offset_s = 0;  ///< added to image times to get pose times
+  std::string frames = "frames.csv";
+
+  template <typename Archive>
+  void Serialize(Archive* a);
+  void Validate() const;
+};
+
+/// One row of frames.csv.
+struct SweepFrame {
+  int frame = 0;
+  double time_s = 0;                                    ///< pose sample time (= image time)
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();  ///< probe pose in W, metres
+  std::string mask;   ///< path relative to the sweep folder
+  std::string image;  ///< path relative to the sweep folder, may be empty
+};
+
+/// A recorded sweep: the header, the frame rows, and the folder they were read from.
+struct RecordedSweep {
+  std::string dir;
+  SweepHeader header;
+  std::vector<SweepFrame> frames;
+};
+
+/// Reads sweep.yaml and frames.csv (not the PNGs). Validates every field and row: missing
+/// file, bad number, NaN, non-monotonic time, non-unit-convertible quaternion are
+/// `InputError`s naming the file, the row/key and the value.
+RecordedSweep ReadSweep(const std::string& dir);
+
+/// Loads frame `i`'s mask as CV_16UC1 label image (0 background). 8- or 16-bit single-channel
+/// PNGs are accepted; a missing/unreadable file or a size mismatch is an `InputError`.
+cv::Mat LoadSweepMask(const RecordedSweep& sweep, size_t i);
+
+/// Loads every mask (in frame order).
+std::vector<cv::Mat> LoadSweepMasks(const RecordedSweep& sweep);
+
+/// Writes sweep.yaml and frames.csv into `dir` (created if needed). Masks and images are the
+/// caller's to write at the paths the frames name.
+void WriteSweep(const std::string& dir, const RecordedSweep& sweep);
+
+/// Writes `rows` as a frames.csv-format file (also used for true_poses.csv by the simulator).
+void WriteFramesCsv(const std::string& path, const std::vector<SweepFrame>& rows);
+
+}  // namespace bifurc

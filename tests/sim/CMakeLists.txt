@@ -1,0 +1,6 @@
+# tests for sim/ (mirrors sim/robot and sim/ultrasound in subfolders)
+foreach(area robot ultrasound)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

@@ -1,0 +1,16 @@
+# bifurc::scenario — the scenario file aggregating every module's config section.
+add_library(bifurc_scenario scenario.cc)
+add_library(bifurc::scenario ALIAS bifurc_scenario)
+target_include_directories(bifurc_scenario PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bifurc_scenario PUBLIC bifurc::pipeline)
+
+# The `bifurc` CLI: one file per subcommand.
+add_executable(bifurc
+  bifurc_main.cc
+  cli_common.cc
+  cmd_detect.cc
+  cmd_tubes.cc
+  cmd_keys.cc
+)
+target_link_libraries(bifurc PRIVATE bifurc::scenario bifurc::pipeline bifurc::sim CLI11::CLI11
+  nlohmann_json::nlohmann_json)

@@ -1,0 +1,42 @@
+#pragma once
+/// @file
+/// The scenario file: one YAML document that describes a whole simulated experiment. Each
+/// module owns its section's config struct; this aggregate lists them, so that strict loading
+/// rejects unknown top-level keys. Key reference: docs/scenario-keys.md (`bifurc keys`).
+///
+/// Resolution order (CONVENTIONS.md): struct defaults, then the file, then `--set` overrides.
+/// Every run writes the resolved scenario next to its outputs (`scenario.resolved.yaml`).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pipeline/pipeline_config.h"
+#include "pipeline/yaml_archive.h"
+
+namespace bifurc {
+
+struct Scenario {
+  /// The one seed every random draw of the scenario derives from.
+  uint64_t seed = 1;
+  PipelineConfig pipeline;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("seed", &seed, "seed of every random draw in the scenario", Range::AtLeast(0));
+    a->Visit("pipeline", &pipeline, "BIFURC pipeline parameters");
+  }
+};
+
+/// Loads a scenario file with `--set` overrides (KEY=VALUE, dotted keys). Every error is an
+/// InputError naming file:line:col, the dotted key and the value.
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides);
+
+/// Parses scenario text (tests); `name` is used in messages.
+Scenario ParseScenario(const std::string& text, const std::string& name,
+                       const std::vector<std::string>& overrides);
+
+/// The resolved scenario as YAML text (loadable again).
+std::string ScenarioToYaml(const Scenario& scenario);
+
+}  // namespace bifurc

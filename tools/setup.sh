@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Shared setup for tools/demo.sh and tools/test.sh: installs the Debian 12 packages the project
+# needs when they are missing, then configures and builds into build/ (CLI: build/bin/bifurc).
+# Idempotent: with nothing changed, a second run takes seconds.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake pkg-config ccache git
+  libeigen3-dev libopencv-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
+  libmujoco-dev libosmesa6-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libtbb-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+jobs=$(nproc 2>/dev/null || echo 2)
+if [ ! -f build/CMakeCache.txt ]; then
+  mkdir -p build
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo > build/configure.log 2>&1 || {
+    cat build/configure.log; rm -f build/CMakeCache.txt; echo "setup: configure failed"; exit 1; }
+fi
+echo "setup: building into build/ (log: build/build.log)"
+if ! cmake --build build -j "$jobs" > build/build.log 2>&1; then
+  grep -E -B2 -A6 'error|Error' build/build.log | head -80
+  echo "setup: build failed (full log: build/build.log)"
+  exit 1
+fi
+test -x build/bin/bifurc || { echo "setup: build/bin/bifurc is missing"; exit 1; }
