@@ -1,1 +1,18 @@
 # bifurc::phantoms — procedural vessel trees as CGAL surfaces plus ground truth (issue 3).
+# CGAL is PRIVATE and confined to mesher.cc and phantom.cc; the public headers are Eigen-only.
+find_package(CGAL REQUIRED)
+
+add_library(bifurc_phantoms
+  phantom_config.cc
+  vessel_tree.cc
+  triangle_mesh.cc
+  femoral_scene.cc
+  ground_truth.cc
+  mesher.cc
+  phantom.cc
+)
+add_library(bifurc::phantoms ALIAS bifurc_phantoms)
+target_include_directories(bifurc_phantoms PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bifurc_phantoms
+  PUBLIC bifurc::pipeline opencv_core
+  PRIVATE CGAL::CGAL)

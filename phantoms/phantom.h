@@ -1,0 +1,146 @@
+#pragma once
+/// @file
+/// A meshed phantom: the read-only model every simulator and score queries. Built once from a
+/// PhantomScene (phantoms/scene.h): each vessel tree's implicit function (vessel_tree.h) is
+/// meshed by CGAL into one closed, oriented (outward normals) triangle surface, and AABB trees
+/// and inside tests are built over the meshes. Tissue layers, bone and plaques stay analytic
+/// (planes and spheres). CGAL is private to the implementation.
+///
+/// Frame L and units: docs/frames.md; every length in metres. Immutable after Build; all
+/// queries are const and thread-safe.
+///
+/// The label mask and the ray queries use the same triangle surfaces, so a scanline cast with
+/// CastRay enters and leaves a lumen exactly where LabelMask switches labels.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "phantoms/phantom_config.h"
+#include "phantoms/scene.h"
+#include "phantoms/triangle_mesh.h"
+
+namespace bifurc {
+
+/// What kind of thing a structure id names.
+enum class StructureKind { kVessel, kLayer, kBone, kPlaque };
+BIFURC_ENUM_NAMES(StructureKind, {StructureKind::kVessel, "vessel"},
+                  {StructureKind::kLayer, "layer"}, {StructureKind::kBone, "bone"},
+                  {StructureKind::kPlaque, "plaque"});
+
+/// One structure of the phantom, by id (docs/phantoms.md).
+struct StructureInfo {
+  int id = 0;
+  std::string name;
+  StructureKind kind = StructureKind::kVessel;
+  std::string material;
+  int tree = -1;                           ///< vessel tree index for vessels, else -1
+  VesselKind vessel_kind = VesselKind::kArtery;  ///< meaningful for vessels only
+};
+
+/// One surface crossing of a ray.
+struct RayHit {
+  double distance_m = 0;                               ///< along the unit direction, > 0
+  Eigen::Vector3d point_L = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal_L = Eigen::Vector3d::Zero();  ///< unit outward normal of the structure
+  int structure_id = 0;  ///< vessel id (of the hit face), layer id, bone or plaque id
+  int tree = -1;         ///< vessel tree index, -1 for layers, bone, plaques
+  bool entering = false; ///< true if the ray passes from outside the structure to inside
+};
+
+/// Which surfaces a ray query reports.
+enum RayTargets : unsigned {
+  kRayVessels = 1u,
+  kRayLayers = 2u,
+  kRayBones = 4u,
+  kRayPlaques = 8u,
+  kRayAll = 15u,
+};
+
+/// A closed cross-section curve of one vessel tree with a plane.
+struct CrossSectionCurve {
+  int tree = -1;          ///< vessel tree index
+  int vessel_id = 0;      ///< vessel nearest to the curve's centroid
+  std::vector<Eigen::Vector3d> points_L;  ///< closed polyline (first point not repeated), m
+  double area_m2 = 0;     ///< enclosed area in the plane
+};
+
+/// Result of CGAL's checks on one tree mesh.
+struct MeshCheck {
+  bool closed = false;              ///< no border edges
+  bool manifold = false;            ///< no non-manifold vertices
+  bool self_intersecting = true;    ///< CGAL::Polygon_mesh_processing::does_self_intersect
+  bool outward = false;             ///< normals point out of the bounded volume
+  int components = 0;               ///< connected components
+  double volume_m3 = 0;
+};
+
+/// The meshed, queryable phantom.
+class Phantom {
+ public:
+  /// Meshes every tree with `mesh` resolution (deterministic: the same scene and settings give
+  /// the same mesh bytes) and builds the query structures.
+  /// @throws std::logic_error if CGAL produces an empty or open mesh (a bug or an impossible
+  /// resolution).
+  static Phantom Build(const PhantomScene& scene, const MeshConfig& mesh);
+
+  Phantom(Phantom&&) noexcept;
+  Phantom& operator=(Phantom&&) noexcept;
+  ~Phantom();
+
+  const PhantomScene& scene() const;
+  /// Every structure (vessels, layers, bones, plaques), ordered by id.
+  const std::vector<StructureInfo>& structures() const;
+  /// The structure with `id`; throws std::logic_error if there is none.
+  const StructureInfo& structure(int id) const;
+  /// Triangle surface of tree `i` (outward oriented), metres in L.
+  const TriangleMesh& tree_mesh(int i) const;
+  /// Per face of tree_mesh(i): the id of the vessel that face belongs to.
+  const std::vector<int>& face_vessel_ids(int i) const;
+  int num_trees() const;
+  /// Axis-aligned bounds of every vessel mesh (m, frame L).
+  Eigen::AlignedBox3d vessel_bounds() const;
+
+  /// Every surface crossing along origin_L + s * dir_L for 0 < s <= max_distance_m, sorted by
+  /// distance, duplicates (a ray through a shared mesh edge or vertex) removed. `dir_L` need not
+  /// be unit; distances are in metres along its normalised direction.
+  std::vector<RayHit> CastRay(const Eigen::Vector3d& origin_L, const Eigen::Vector3d& dir_L,
+                              double max_distance_m, unsigned targets = kRayAll) const;
+
+  /// True if p_L is inside any vessel lumen (CGAL Side_of_triangle_mesh on the meshes).
+  bool Inside(const Eigen::Vector3d& p_L) const;
+  /// Vessel id at p_L (the nearest vessel of the tree containing it), 0 outside every lumen.
+  int LabelAt(const Eigen::Vector3d& p_L) const;
+  /// Material at p_L: lumen, else plaque, else bone, else the tissue layer (above the skin:
+  /// "air").
+  const std::string& MaterialAt(const Eigen::Vector3d& p_L) const;
+  /// Signed distance (m) from p_L to the nearest vessel mesh surface: < 0 inside a lumen.
+  double SignedDistance(const Eigen::Vector3d& p_L) const;
+
+  /// Cross-section curves of every tree with the plane through point_L with normal normal_L
+  /// (CGAL Polygon_mesh_slicer); open polylines (a plane through a mesh end) are dropped.
+  std::vector<CrossSectionCurve> CrossSection(const Eigen::Vector3d& point_L,
+                                              const Eigen::Vector3d& normal_L) const;
+
+  /// Exact per-vessel label mask of an image plane. Image frame I: x_I along u (lateral, to the
+  /// right in the image), y_I along v (axial, down in the image), z_I = x_I x y_I; pixel (u, v)
+  /// is the point (u * spacing_lateral_m, v * spacing_axial_m, 0) of I, i.e. the origin of I is
+  /// the centre of the top-left pixel. Returns CV_16UC1, height_px rows by width_px columns,
+  /// holding the vessel id whose lumen contains each pixel centre (0 background). Computed by
+  /// casting one ray per column down y_I against the same meshes as CastRay.
+  /// @pre width_px, height_px > 0, spacings > 0 (checked).
+  cv::Mat LabelMask(const Eigen::Isometry3d& X_LI, int width_px, int height_px,
+                    double spacing_lateral_m, double spacing_axial_m) const;
+
+  /// CGAL's checks of tree mesh i (closed, manifold, self-intersections, orientation, volume).
+  MeshCheck CheckTreeMesh(int i) const;
+
+ private:
+  struct Impl;
+  explicit Phantom(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace bifurc

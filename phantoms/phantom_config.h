@@ -1,0 +1,286 @@
+#pragma once
+/// @file
+/// Configuration of a procedural femoral phantom (issue 3): the anatomical parameters as
+/// distributions, the surrounding tissue, meshing resolution and ground-truth settings. Data
+/// only; the presets and checks live in phantom_config.cc, the sampling in femoral_scene.h.
+///
+/// Units: every length is in millimetres and every angle in degrees, as the field names say;
+/// they are converted to SI once, when a scene is built. Frame L is described in docs/frames.md.
+///
+/// Presets: `phantom.preset` (human | pig | phantom) selects the starting values of every other
+/// field. When a YAML section is read, the preset key is read first and every other field is
+/// reset to that preset's values before the section's own keys apply, so
+/// `--set phantom.preset=pig` gives the whole pig anatomy and any further key overrides one
+/// value of it. Presets are drawn from ../shared/facts/anatomy.md; rows marked *assumed* there
+/// are assumptions here too (see docs/phantoms.md).
+
+#include <array>
+#include <string>
+#include <type_traits>
+
+#include "pipeline/yaml_archive.h"
+
+namespace bifurc {
+
+/// A scalar anatomical parameter drawn per seed: a normal distribution N(mean, sd^2) truncated
+/// to [min, max] (redrawn until inside). sd = 0 fixes the value at `mean`.
+struct Distribution {
+  double mean = 0;
+  double sd = 0;
+  double min = 0;
+  double max = 0;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("mean", &mean, "mean value (units of the parameter)");
+    a->Visit("sd", &sd, "standard deviation before truncation; 0 fixes the value", Range::AtLeast(0));
+    a->Visit("min", &min, "lower bound of every draw");
+    a->Visit("max", &max, "upper bound of every draw");
+  }
+  /// Throws ValidationError unless min <= mean <= max.
+  void Validate() const;
+  /// A fixed value (sd 0, min = mean = max).
+  static Distribution Fixed(double v) { return {v, 0, v, v}; }
+};
+
+/// The arterial tree: common femoral artery (CFA) dividing into the superficial femoral (SFA)
+/// and profunda femoris (PFA) arteries.
+struct ArteryConfig {
+  Distribution cfa_diameter_mm{6.5, 1.3, 4.5, 9.5};     ///< CFA lumen width (along x_L)
+  Distribution aspect_ratio{1.0, 0.02, 0.9, 1.0};       ///< lumen height / width (1 = round)
+  Distribution cfa_depth_mm{20, 6, 10, 38};             ///< CFA centreline depth below skin at y_L = 0
+  Distribution cfa_slope_deg{2, 3, -6, 10};             ///< CFA descent, > 0 deeper distally
+  Distribution cfa_length_mm{40, 12, 20, 70};           ///< y_L = 0 to the bifurcation along the CFA
+  Distribution sfa_diameter_ratio{0.85, 0.05, 0.7, 0.95};  ///< SFA width / CFA width
+  Distribution pfa_diameter_ratio{0.75, 0.07, 0.55, 0.9};  ///< PFA width / CFA width
+  Distribution sfa_angle_deg{6, 3, 0, 15};              ///< SFA deviation from the CFA axis
+  Distribution pfa_angle_deg{26, 7, 12, 45};            ///< PFA deviation from the CFA axis
+  Distribution sfa_azimuth_deg{180, 20, 130, 230};      ///< SFA deviation direction (see below)
+  Distribution pfa_azimuth_deg{40, 20, 0, 90};          ///< PFA deviation direction (see below)
+  Distribution pfa_length_mm{60, 10, 30, 90};           ///< PFA centreline length from the junction
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("cfa_diameter_mm", &cfa_diameter_mm, "CFA lumen width along x_L (mm)");
+    a->Visit("aspect_ratio", &aspect_ratio, "arterial lumen height / width (1 = round)");
+    a->Visit("cfa_depth_mm", &cfa_depth_mm, "CFA centreline depth below the skin at y_L = 0 (mm)");
+    a->Visit("cfa_slope_deg", &cfa_slope_deg, "CFA descent angle, > 0 deeper distally (deg)");
+    a->Visit("cfa_length_mm", &cfa_length_mm, "y_L = 0 (inguinal ligament) to the bifurcation (mm)");
+    a->Visit("sfa_diameter_ratio", &sfa_diameter_ratio, "SFA width / CFA width (<= 1)");
+    a->Visit("pfa_diameter_ratio", &pfa_diameter_ratio, "PFA width / CFA width (<= 1)");
+    a->Visit("sfa_angle_deg", &sfa_angle_deg, "SFA deviation from the CFA axis (deg)");
+    a->Visit("pfa_angle_deg", &pfa_angle_deg, "PFA deviation from the CFA axis (deg)");
+    a->Visit("sfa_azimuth_deg", &sfa_azimuth_deg,
+             "direction of the SFA deviation around the CFA axis: 0 deep, 90 lateral, 180 "
+             "anterior, 270 medial (deg)");
+    a->Visit("pfa_azimuth_deg", &pfa_azimuth_deg,
+             "direction of the PFA deviation around the CFA axis: 0 deep, 90 lateral (deg)");
+    a->Visit("pfa_length_mm", &pfa_length_mm, "PFA centreline length from the junction (mm)");
+  }
+  void Validate() const;
+};
+
+/// The venous tree: common femoral vein (CFV) medial to the CFA, continuing distally as the
+/// femoral vein (FV), joined by the great saphenous vein (GSV) at the saphenofemoral junction.
+struct VeinConfig {
+  bool enabled = true;
+  Distribution cfv_width_mm{12, 2.5, 8, 18};           ///< CFV lumen width (along x_L)
+  Distribution aspect_ratio{0.65, 0.1, 0.4, 1.0};      ///< venous lumen height / width
+  Distribution medial_offset_mm{10.5, 1.5, 6, 16};     ///< CFV centre medial of the CFA centre
+  Distribution depth_offset_mm{2, 1.5, -2, 6};         ///< CFV centre deeper than the CFA centre
+  Distribution fv_width_ratio{0.85, 0.05, 0.7, 1.0};   ///< FV width / CFV width
+  Distribution gsv_width_ratio{0.4, 0.08, 0.25, 0.6};  ///< GSV width / CFV width
+  Distribution sfj_offset_mm{0, 8, -20, 20};           ///< SFJ y_L minus arterial bifurcation y_L
+  Distribution gsv_angle_deg{35, 8, 20, 55};           ///< GSV deviation from the CFV axis
+  Distribution gsv_azimuth_deg{225, 15, 190, 260};     ///< 180 anterior, 270 medial (deg)
+  Distribution gsv_depth_mm{7, 2, 4, 12};              ///< subcutaneous GSV centreline depth
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("enabled", &enabled, "include the venous tree");
+    a->Visit("cfv_width_mm", &cfv_width_mm, "CFV lumen width along x_L (mm)");
+    a->Visit("aspect_ratio", &aspect_ratio, "venous lumen height / width (veins are flattened)");
+    a->Visit("medial_offset_mm", &medial_offset_mm, "CFV centre medial of the CFA centre (mm)");
+    a->Visit("depth_offset_mm", &depth_offset_mm, "CFV centre deeper than the CFA centre (mm)");
+    a->Visit("fv_width_ratio", &fv_width_ratio, "femoral vein width / CFV width (<= 1)");
+    a->Visit("gsv_width_ratio", &gsv_width_ratio, "GSV width / CFV width (<= 1)");
+    a->Visit("sfj_offset_mm", &sfj_offset_mm,
+             "saphenofemoral junction y_L minus the arterial bifurcation y_L (mm)");
+    a->Visit("gsv_angle_deg", &gsv_angle_deg, "GSV deviation from the CFV axis (deg)");
+    a->Visit("gsv_azimuth_deg", &gsv_azimuth_deg,
+             "direction of the GSV deviation: 180 anterior, 270 medial (deg)");
+    a->Visit("gsv_depth_mm", &gsv_depth_mm, "depth at which the GSV levels off (mm)");
+  }
+  void Validate() const;
+};
+
+/// Femoral head (bone) beneath the vessels, a sphere.
+struct BoneConfig {
+  bool enabled = true;
+  Distribution head_diameter_mm{46, 3, 38, 54};
+  Distribution above_bifurcation_mm{15, 8, 0, 35};  ///< bifurcation y_L minus head centre y_L
+  Distribution gap_below_artery_mm{12, 4, 4, 25};   ///< CFA centre depth to the head's top
+  std::string material = "bone";
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("enabled", &enabled, "include the femoral head");
+    a->Visit("head_diameter_mm", &head_diameter_mm, "femoral head diameter (mm)");
+    a->Visit("above_bifurcation_mm", &above_bifurcation_mm,
+             "how far the head centre lies cranial of the arterial bifurcation (mm)");
+    a->Visit("gap_below_artery_mm", &gap_below_artery_mm,
+             "from the CFA centreline down to the top of the head at its centre (mm)");
+    a->Visit("material", &material, "material name for the ultrasound synthesizer");
+  }
+  void Validate() const;
+};
+
+/// Optional calcified plaque: a sphere on the outside of an arterial lumen wall (touching it,
+/// not cutting into the lumen).
+struct PlaqueConfig {
+  bool enabled = false;
+  Distribution diameter_mm{2, 0.5, 1, 4};
+  Distribution position_mm{-30, 8, -50, -5};   ///< along the CFA from the bifurcation (< 0 cranial)
+  Distribution azimuth_deg{180, 60, 0, 360};   ///< around the CFA: 0 deep, 90 lateral, 180 anterior
+  std::string material = "calcified_plaque";
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("enabled", &enabled, "include one calcified plaque on the CFA wall");
+    a->Visit("diameter_mm", &diameter_mm, "plaque sphere diameter (mm)");
+    a->Visit("position_mm", &position_mm,
+             "centre along the CFA measured from the bifurcation, < 0 cranial (mm)");
+    a->Visit("azimuth_deg", &azimuth_deg, "around the CFA: 0 deep, 90 lateral, 180 anterior (deg)");
+    a->Visit("material", &material, "material name for the ultrasound synthesizer");
+  }
+  void Validate() const;
+};
+
+/// Flat tissue layers below the skin plane z_L = 0; muscle fills everything deeper.
+struct TissueConfig {
+  Distribution skin_thickness_mm{2, 0.3, 1.2, 3};
+  Distribution fat_thickness_mm{8, 4, 2, 25};
+  std::string skin_material = "skin";
+  std::string fat_material = "fat";
+  std::string muscle_material = "muscle";
+  std::string artery_material = "blood";
+  std::string vein_material = "blood";
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("skin_thickness_mm", &skin_thickness_mm, "skin layer thickness (mm)");
+    a->Visit("fat_thickness_mm", &fat_thickness_mm, "subcutaneous fat thickness (mm)");
+    a->Visit("skin_material", &skin_material, "material name of the skin layer");
+    a->Visit("fat_material", &fat_material, "material name of the fat layer");
+    a->Visit("muscle_material", &muscle_material, "material name below the fat");
+    a->Visit("artery_material", &artery_material, "material name of arterial lumens");
+    a->Visit("vein_material", &vein_material, "material name of venous lumens");
+  }
+  void Validate() const;
+};
+
+/// Extent of the scene, regularity and the feasibility rules.
+struct GeometryConfig {
+  double cranial_extent_mm = 60;   ///< vessels start at y_L = -cranial_extent_mm
+  double distal_extent_mm = 110;   ///< vessels end at y_L = +distal_extent_mm (PFA earlier)
+  Distribution tortuosity_mm{0.5, 0.3, 0, 1.5};  ///< amplitude of a smooth centreline wobble
+  double tortuosity_wavelength_mm = 45;
+  double junction_blend_mm = 1.0;  ///< smooth-minimum radius at junctions (0 = sharp union)
+  double min_vessel_gap_mm = 0.5;  ///< least wall-to-wall distance between the trees
+  double min_depth_mm = 1.0;       ///< least depth of any lumen wall below the skin layer
+  double imaging_depth_mm = 50;    ///< the bifurcation and insertion range must lie above this
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("cranial_extent_mm", &cranial_extent_mm, "vessels start at y_L = -this (mm)",
+             Range::Positive());
+    a->Visit("distal_extent_mm", &distal_extent_mm, "vessels end at y_L = +this (mm)",
+             Range::Positive());
+    a->Visit("tortuosity_mm", &tortuosity_mm, "amplitude of a smooth centreline wobble (mm)");
+    a->Visit("tortuosity_wavelength_mm", &tortuosity_wavelength_mm,
+             "wavelength of the wobble along y_L (mm)", Range::Above(5));
+    a->Visit("junction_blend_mm", &junction_blend_mm,
+             "smooth-minimum radius that rounds the crotch of each junction (mm)",
+             Range::Closed(0, 5));
+    a->Visit("min_vessel_gap_mm", &min_vessel_gap_mm,
+             "least wall-to-wall distance allowed between the arterial and venous trees (mm)",
+             Range::AtLeast(0));
+    a->Visit("min_depth_mm", &min_depth_mm,
+             "least depth of any lumen wall below the skin layer (mm)", Range::AtLeast(0));
+    a->Visit("imaging_depth_mm", &imaging_depth_mm,
+             "the arterial bifurcation and insertion range must lie above this depth (mm)",
+             Range::Positive());
+  }
+  void Validate() const;
+};
+
+/// Surface meshing resolution (CGAL Surface_mesher criteria).
+struct MeshConfig {
+  double facet_distance_mm = 0.03;  ///< max distance of facet circumcentres to the surface
+  double facet_size_mm = 1.0;       ///< max radius of surface Delaunay balls
+  double facet_angle_deg = 25;      ///< min facet angle
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("facet_distance_mm", &facet_distance_mm,
+             "surface approximation bound; 0.03 keeps imaged diameters within 0.1 mm (mm)",
+             Range::Closed(0.001, 1));
+    a->Visit("facet_size_mm", &facet_size_mm, "largest facet radius (mm)", Range::Closed(0.05, 10));
+    a->Visit("facet_angle_deg", &facet_angle_deg, "smallest facet angle (deg)",
+             Range::Closed(1, 30));
+  }
+};
+
+/// Which anatomy a preset describes.
+enum class PhantomPreset { kHuman, kPig, kPhantom };
+BIFURC_ENUM_NAMES(PhantomPreset, {PhantomPreset::kHuman, "human"}, {PhantomPreset::kPig, "pig"},
+                  {PhantomPreset::kPhantom, "phantom"});
+
+struct PhantomConfig;
+/// The full configuration of a preset (every field set).
+PhantomConfig PresetPhantomConfig(PhantomPreset preset);
+
+/// The `phantom` section of a scenario.
+struct PhantomConfig {
+  PhantomPreset preset = PhantomPreset::kHuman;
+  ArteryConfig artery;
+  VeinConfig vein;
+  TissueConfig tissue;
+  BoneConfig bone;
+  PlaqueConfig plaque;
+  GeometryConfig geometry;
+  MeshConfig mesh;
+  /// Insertion range along the parent artery, cranial of the bifurcation (paper: >= 2 cm).
+  std::array<double, 2> insertion_range_mm{20, 50};
+  double insertion_step_mm = 1.0;  ///< spacing of the insertion-range samples
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("preset", &preset, "human | pig | phantom: starting values of every other key");
+    // Reading a section starts from the named preset (see the file comment).
+    if constexpr (std::is_same_v<Archive, YamlReader>) ResetToPreset();
+    a->Visit("artery", &artery, "arterial tree");
+    a->Visit("vein", &vein, "venous tree");
+    a->Visit("tissue", &tissue, "tissue layers and lumen materials");
+    a->Visit("bone", &bone, "femoral head");
+    a->Visit("plaque", &plaque, "optional calcified plaque");
+    a->Visit("geometry", &geometry, "scene extent and feasibility rules");
+    a->Visit("mesh", &mesh, "surface meshing resolution");
+    a->Visit("insertion_range_mm", &insertion_range_mm,
+             "needle-site range cranial of the bifurcation along the parent artery (mm)",
+             Range::AtLeast(0));
+    a->Visit("insertion_step_mm", &insertion_step_mm, "sample spacing of the insertion range (mm)",
+             Range::Above(0.01));
+  }
+  /// Cross-field checks (ranges inside hard limits, branches not wider than parents, the
+  /// insertion range inside the parent artery). Throws ValidationError.
+  void Validate() const;
+
+ private:
+  void ResetToPreset() {
+    const PhantomPreset p = preset;
+    *this = PresetPhantomConfig(p);
+  }
+};
+
+}  // namespace bifurc

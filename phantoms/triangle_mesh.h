@@ -1,0 +1,28 @@
+#pragma once
+/// @file
+/// A plain indexed triangle mesh (metres) and its binary STL / PLY writers.
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+namespace bifurc {
+
+/// Indexed triangles; faces are counter-clockwise seen from outside (outward normals).
+struct TriangleMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<int, 3>> faces;
+};
+
+/// Enclosed volume (m^3) by the divergence theorem; positive for an outward-oriented closed mesh.
+double MeshVolume(const TriangleMesh& mesh);
+
+/// Binary STL bytes (little-endian float32), coordinates scaled by `scale` (1000: millimetres,
+/// what 3D Slicer and MeshLab expect).
+std::string BinaryStl(const TriangleMesh& mesh, const std::string& header, double scale);
+
+/// Binary little-endian PLY bytes (float vertices, int32 vertex indices), scaled by `scale`.
+std::string BinaryPly(const TriangleMesh& mesh, const std::string& comment, double scale);
+
+}  // namespace bifurc
