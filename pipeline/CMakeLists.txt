@@ -5,9 +5,22 @@ add_library(bifurc_pipeline
   yaml_archive.cc
   pose.cc
   recorded_sweep.cc
+  pipeline_config.cc
+  circle.cc
+  erosion.cc
+  detection.cc
+  lifting.cc
+  hungarian.cc
+  dbscan.cc
+  tracking.cc
+  line_fit.cc
+  merging.cc
+  bifurcation.cc
+  pipeline.cc
+  result_io.cc
 )
 add_library(bifurc::pipeline ALIAS bifurc_pipeline)
 target_include_directories(bifurc_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bifurc_pipeline
   PUBLIC Eigen3::Eigen yaml-cpp opencv_core
-  PRIVATE opencv_imgproc opencv_imgcodecs)
+  PRIVATE opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)

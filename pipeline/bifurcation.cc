@@ -1,0 +1,121 @@
+#include "pipeline/bifurcation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace bifurc {
+
+namespace {
+int Find(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+std::optional<InsertionPoint> FindInsertion(const MergedTrack& m, const Bifurcation& b,
+                                            const PipelineConfig& cfg) {
+  std::optional<InsertionPoint> best;
+  double best_err = 0;
+  for (const TrackPoint& p : m.points) {
+    if (p.interpolated) continue;
+    if (p.source_track != b.source_track_a && p.source_track != b.source_track_b) continue;
+    const bool cranial = cfg.cranial == CranialDirection::kEarlier ? p.time_s < b.time_s
+                                                                   : p.time_s > b.time_s;
+    if (!cranial) continue;
+    const double d_mm = (p.p_W - b.position_W).norm() * 1e3;
+    const double err = std::abs(d_mm - cfg.insertion_offset_mm);
+    if (!best || err < best_err) {
+      best = InsertionPoint{p, d_mm};
+      best_err = err;
+    }
+  }
+  return best;
+}
+}  // namespace
+
+BifurcationResult FindBifurcations(const std::vector<MergedTrack>& merged,
+                                   const PipelineConfig& config) {
+  BifurcationResult r;
+  const double dbd_m = config.delta_bd_mm * 1e-3;
+  for (const MergedTrack& m : merged) {
+    if (m.source_tracks.size() < 2) continue;
+    // Qualifying pairs; points are time-sorted, so scan a window of delta_t.
+    const size_t first_pair = r.pairs.size();
+    const auto& pts = m.points;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      for (size_t j = i + 1; j < pts.size() && pts[j].time_s - pts[i].time_s < config.delta_t_s;
+           ++j) {
+        if (pts[i].source_track == pts[j].source_track) continue;
+        const double d = (pts[i].p_W - pts[j].p_W).norm();
+        if (d >= dbd_m) continue;
+        BifurcationPair p;
+        p.merged_track = m.id;
+        p.a = pts[i];
+        p.b = pts[j];
+        p.distance_mm = d * 1e3;
+        p.midpoint_W = 0.5 * (pts[i].p_W + pts[j].p_W);
+        r.pairs.push_back(p);
+      }
+    }
+    // Group this track's pairs by midpoint proximity (single linkage).
+    const size_t n = r.pairs.size() - first_pair;
+    std::vector<int> parent(n);
+    std::iota(parent.begin(), parent.end(), 0);
+    const double group_m = config.bifurcation_group_mm * 1e-3;
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = i + 1; j < n; ++j)
+        if ((r.pairs[first_pair + i].midpoint_W - r.pairs[first_pair + j].midpoint_W).norm() <
+            group_m)
+          parent[Find(parent, i)] = Find(parent, j);
+    std::vector<int> group_of_root(n, -1);
+    std::vector<std::vector<size_t>> groups;
+    for (size_t i = 0; i < n; ++i) {  // pairs are in time order of their first point
+      const int root = Find(parent, i);
+      if (group_of_root[root] < 0) {
+        group_of_root[root] = static_cast<int>(groups.size());
+        groups.emplace_back();
+      }
+      groups[group_of_root[root]].push_back(first_pair + i);
+    }
+    for (const auto& g : groups) {
+      const size_t earliest = *std::min_element(g.begin(), g.end(), [&](size_t x, size_t y) {
+        const double tx = r.pairs[x].a.time_s + r.pairs[x].b.time_s;
+        const double ty = r.pairs[y].a.time_s + r.pairs[y].b.time_s;
+        return tx < ty;
+      });
+      const BifurcationPair& e = r.pairs[earliest];
+      Bifurcation b;
+      b.merged_track = m.id;
+      b.time_s = 0.5 * (e.a.time_s + e.b.time_s);
+      b.source_track_a = e.a.source_track;
+      b.source_track_b = e.b.source_track;
+      b.pair_count = static_cast<int>(g.size());
+      if (config.bifurcation_point == BifurcationPoint::kEarliestPair) {
+        b.position_W = e.midpoint_W;
+      } else {
+        for (size_t k : g) b.position_W += r.pairs[k].midpoint_W;
+        b.position_W /= static_cast<double>(g.size());
+      }
+      const int index = static_cast<int>(r.bifurcations.size());
+      for (size_t k : g) r.pairs[k].group = index;
+      b.insertion = FindInsertion(m, b, config);
+      r.bifurcations.push_back(b);
+    }
+  }
+  std::vector<size_t> order(r.bifurcations.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) {
+    return r.bifurcations[x].time_s < r.bifurcations[y].time_s;
+  });
+  std::vector<Bifurcation> sorted;
+  std::vector<int> new_index(order.size());
+  for (size_t k = 0; k < order.size(); ++k) {
+    new_index[order[k]] = static_cast<int>(k);
+    sorted.push_back(r.bifurcations[order[k]]);
+  }
+  for (auto& p : r.pairs) p.group = new_index[p.group];
+  r.bifurcations = std::move(sorted);
+  return r;
+}
+
+}  // namespace bifurc

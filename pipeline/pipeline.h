@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// The whole BIFURC method after segmentation, as one call over value types:
+/// masks -> erosion and detection -> lifting -> tracking -> denoising -> line fits and gap
+/// interpolation -> merging -> bifurcations and insertion points. Each stage is timed.
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "pipeline/bifurcation.h"
+#include "pipeline/detection.h"
+#include "pipeline/lifting.h"
+#include "pipeline/merging.h"
+#include "pipeline/pipeline_config.h"
+#include "pipeline/recorded_sweep.h"
+#include "pipeline/tracking.h"
+
+namespace bifurc {
+
+/// Wall-clock milliseconds of each stage.
+struct StageTimings {
+  double detection_ms = 0;  ///< erosion + MEC detection of every frame
+  double lifting_ms = 0;
+  double tracking_ms = 0;
+  double denoising_ms = 0;
+  double line_fit_ms = 0;   ///< gap interpolation (lines are fitted in merging)
+  double merging_ms = 0;
+  double bifurcation_ms = 0;  ///< including insertion points
+  double total_ms = 0;
+};
+
+/// Everything the pipeline computed, for results and for the intermediates a researcher
+/// inspects (detections.csv, tracks.csv, merges.csv, bifurcations.csv).
+struct PipelineResult {
+  std::vector<FrameDetections> detections;          ///< per frame
+  std::vector<std::vector<LiftedPoint>> lifted;     ///< per frame
+  int frames_pose_clamped = 0;
+  std::vector<Track> raw_tracks;                    ///< straight from tracking
+  TrackingStats tracking;
+  std::vector<Track> tracks;                        ///< kept, denoised, gaps interpolated
+  MergeResult merging;
+  BifurcationResult bifurcations;
+  StageTimings timings;
+};
+
+/// Runs the pipeline on a sweep whose masks are already loaded (masks[i] for frames[i]).
+/// Masks must match the sweep's image size (checked).
+PipelineResult RunPipeline(const RecordedSweep& sweep, const std::vector<cv::Mat>& masks,
+                           const PipelineConfig& config);
+
+}  // namespace bifurc

@@ -1,0 +1,219 @@
+#include "pipeline/recorded_sweep.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "pipeline/check.h"
+#include "pipeline/pose.h"
+#include "pipeline/yaml_archive.h"
+
+namespace bifurc {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr const char* kFramesHeader = "frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image";
+
+std::vector<std::string> SplitCsvLine(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+std::string FormatDouble(double v, int precision) {
+  std::ostringstream os;
+  os << std::setprecision(precision) << v;
+  return os.str();
+}
+}  // namespace
+
+void CalibrationConfig::Validate() const {
+  double n2 = 0;
+  for (double c : rotation_wxyz) n2 += c * c;
+  if (std::abs(std::sqrt(n2) - 1.0) > 1e-3)
+    throw ValidationError("rotation_wxyz", "must be a unit quaternion (norm within 1e-3 of 1)",
+                          FormatDouble(std::sqrt(n2), 6) + " = norm");
+}
+
+Eigen::Isometry3d CalibrationConfig::ToPose() const {
+  const Eigen::Quaterniond q(rotation_wxyz[0], rotation_wxyz[1], rotation_wxyz[2],
+                             rotation_wxyz[3]);
+  return MakePose(Eigen::Vector3d(translation_mm[0], translation_mm[1], translation_mm[2]) * 1e-3,
+                  q);
+}
+
+CalibrationConfig CalibrationConfig::FromPose(const Eigen::Isometry3d& X_PI) {
+  CalibrationConfig c;
+  const Eigen::Vector3d p = X_PI.translation() * 1e3;
+  const Eigen::Quaterniond q = CanonicalQuaternion(X_PI);
+  c.translation_mm = {p.x(), p.y(), p.z()};
+  c.rotation_wxyz = {q.w(), q.x(), q.y(), q.z()};
+  return c;
+}
+
+template <typename Archive>
+void SweepHeader::Serialize(Archive* a) {
+  a->Visit("image_width_px", &image_width_px, "mask/image width", Range::Closed(1, 16384));
+  a->Visit("image_height_px", &image_height_px, "mask/image height", Range::Closed(1, 16384));
+  a->Visit("pixel_spacing_mm", &pixel_spacing_mm, "[lateral, axial] pixel size",
+           Range::Positive());
+  a->Visit("X_PI", &X_PI, "image plane I in probe frame P");
+  a->Visit("pose_time_offset_s", &pose_time_offset_s, "added to image times to get pose times",
+           Range::Closed(-10, 10));
+  a->Visit("frames", &frames, "frames table, relative to the sweep folder");
+}
+template void SweepHeader::Serialize(YamlReader*);
+template void SweepHeader::Serialize(YamlWriter*);
+template void SweepHeader::Serialize(KeyDocWriter*);
+
+void SweepHeader::Validate() const {
+  if (frames.empty()) throw ValidationError("frames", "must name the frames table", "''");
+}
+
+RecordedSweep ReadSweep(const std::string& dir) {
+  RecordedSweep sweep;
+  sweep.dir = dir;
+  const std::string yaml_path = (fs::path(dir) / "sweep.yaml").string();
+  if (!fs::is_directory(dir)) throw InputError(dir + ": not a directory (expected a recorded sweep)");
+  if (!fs::exists(yaml_path)) throw InputError(yaml_path + ": missing (a recorded sweep needs sweep.yaml)");
+  YamlSource source{yaml_path, {}, {}};
+  ReadConfig(ParseYamlFile(yaml_path), "", &source, &sweep.header);
+
+  // frames.csv: strict header, one row per frame, monotonic times, finite poses.
+  const std::string csv_path = (fs::path(dir) / sweep.header.frames).string();
+  std::ifstream in(csv_path);
+  if (!in) throw InputError(csv_path + ": cannot open (named by " + yaml_path + ": frames)");
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(csv_path + ": empty file (expected header)");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != kFramesHeader)
+    throw InputError(csv_path + ":1: header must be '" + std::string(kFramesHeader) + "' (got '" +
+                     line + "')");
+  const std::vector<std::string> names = SplitCsvLine(kFramesHeader);
+  int row = 1;
+  while (std::getline(in, line)) {
+    ++row;
+    if (line.empty() || line == "\r") continue;
+    const auto cells = SplitCsvLine(line);
+    const std::string where = csv_path + ":" + std::to_string(row);
+    if (cells.size() != names.size())
+      throw InputError(where + ": expected " + std::to_string(names.size()) + " columns (got " +
+                       std::to_string(cells.size()) + ")");
+    double v[9];
+    for (int c = 0; c < 9; ++c) {
+      size_t used = 0;
+      bool ok = !cells[c].empty();
+      try {
+        if (ok) v[c] = std::stod(cells[c], &used);
+      } catch (const std::exception&) {
+        ok = false;
+      }
+      if (!ok || used != cells[c].size())
+        throw InputError(where + ": " + names[c] + ": not a number (got '" + cells[c] + "')");
+      if (!std::isfinite(v[c]))
+        throw InputError(where + ": " + names[c] + ": must be finite (got '" + cells[c] + "')");
+    }
+    SweepFrame f;
+    if (v[0] != std::floor(v[0]) || v[0] < 0)
+      throw InputError(where + ": frame: must be a non-negative integer (got '" + cells[0] + "')");
+    f.frame = static_cast<int>(v[0]);
+    f.time_s = v[1];
+    const Eigen::Quaterniond q(v[5], v[6], v[7], v[8]);
+    if (std::abs(q.norm() - 1.0) > 1e-3)
+      throw InputError(where + ": qw,qx,qy,qz: must be a unit quaternion (got norm " +
+                       FormatDouble(q.norm(), 6) + ")");
+    f.X_WP = MakePose(Eigen::Vector3d(v[2], v[3], v[4]) * 1e-3, q);
+    f.mask = cells[9];
+    f.image = cells[10];
+    if (f.mask.empty()) throw InputError(where + ": mask: empty (every frame needs a mask)");
+    if (!sweep.frames.empty()) {
+      const SweepFrame& prev = sweep.frames.back();
+      if (!(f.time_s > prev.time_s))
+        throw InputError(where + ": time_s: must increase (got " + cells[1] + " after " +
+                         FormatDouble(prev.time_s, 12) + ")");
+      if (f.frame <= prev.frame)
+        throw InputError(where + ": frame: must increase (got " + cells[0] + " after " +
+                         std::to_string(prev.frame) + ")");
+    }
+    sweep.frames.push_back(f);
+  }
+  if (sweep.frames.empty()) throw InputError(csv_path + ": no frames");
+  return sweep;
+}
+
+cv::Mat LoadSweepMask(const RecordedSweep& sweep, size_t i) {
+  BIFURC_CHECK(i < sweep.frames.size());
+  const SweepFrame& f = sweep.frames[i];
+  const std::string path = (fs::path(sweep.dir) / f.mask).string();
+  const std::string where = path + " (frame " + std::to_string(f.frame) + ")";
+  if (!fs::exists(path)) throw InputError(where + ": mask file missing");
+  cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
+  if (m.empty()) throw InputError(where + ": mask unreadable (not a PNG image?)");
+  if (m.channels() != 1)
+    throw InputError(where + ": mask must be single-channel (got " + std::to_string(m.channels()) +
+                     " channels)");
+  if (m.cols != sweep.header.image_width_px || m.rows != sweep.header.image_height_px)
+    throw InputError(where + ": mask size " + std::to_string(m.cols) + "x" +
+                     std::to_string(m.rows) + " does not match sweep.yaml image_width_px x " +
+                     "image_height_px " + std::to_string(sweep.header.image_width_px) + "x" +
+                     std::to_string(sweep.header.image_height_px));
+  if (m.depth() == CV_8U) {
+    m.convertTo(m, CV_16U);
+  } else if (m.depth() != CV_16U) {
+    throw InputError(where + ": mask must be 8 or 16 bit");
+  }
+  return m;
+}
+
+std::vector<cv::Mat> LoadSweepMasks(const RecordedSweep& sweep) {
+  std::vector<cv::Mat> masks;
+  masks.reserve(sweep.frames.size());
+  for (size_t i = 0; i < sweep.frames.size(); ++i) masks.push_back(LoadSweepMask(sweep, i));
+  return masks;
+}
+
+void WriteFramesCsv(const std::string& path, const std::vector<SweepFrame>& rows) {
+  std::ostringstream os;
+  os << kFramesHeader << "\n";
+  for (const SweepFrame& f : rows) {
+    const Eigen::Vector3d p = f.X_WP.translation() * 1e3;
+    const Eigen::Quaterniond q = CanonicalQuaternion(f.X_WP);
+    os << f.frame << "," << FormatDouble(f.time_s, 12) << "," << FormatDouble(p.x(), 12) << ","
+       << FormatDouble(p.y(), 12) << "," << FormatDouble(p.z(), 12) << ","
+       << FormatDouble(q.w(), 15) << "," << FormatDouble(q.x(), 15) << ","
+       << FormatDouble(q.y(), 15) << "," << FormatDouble(q.z(), 15) << "," << f.mask << ","
+       << f.image << "\n";
+  }
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError(path + ": cannot write");
+  out << os.str();
+  if (!out) throw InputError(path + ": write failed");
+}
+
+void WriteSweep(const std::string& dir, const RecordedSweep& sweep) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir + ": cannot create directory: " + ec.message());
+  WriteFramesCsv((fs::path(dir) / sweep.header.frames).string(), sweep.frames);
+  const std::string yaml_path = (fs::path(dir) / "sweep.yaml").string();
+  std::ofstream out(yaml_path, std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError(yaml_path + ": cannot write");
+  out << "# BIFURC recorded sweep (docs/recorded-sweep-format.md)\n"
+      << EmitYaml(YamlWriter::Write(sweep.header)) << "\n";
+  if (!out) throw InputError(yaml_path + ": write failed");
+}
+
+}  // namespace bifurc

@@ -1,0 +1,31 @@
+#pragma once
+/// @file
+/// Writes a pipeline run to a folder: result.json (bifurcations with position_mm in W and
+/// time_s, insertion points, counts, per-stage timings), config.resolved.yaml, and the
+/// intermediates detections.csv, tracks.csv, merges.csv, bifurcations.csv. result.json is
+/// written last and atomically: a folder without it is not a result.
+/// Column meanings: docs/outputs.md.
+
+#include <string>
+
+#include "pipeline/pipeline.h"
+
+namespace bifurc {
+
+/// Extra facts about the run for result.json (input folder, load time, tool version).
+struct RunInfo {
+  std::string sweep_dir;
+  double load_ms = 0;
+  std::string version = "0.1.0";
+};
+
+/// Writes every output file into `dir` (which must exist).
+void WritePipelineOutputs(const std::string& dir, const RecordedSweep& sweep,
+                          const PipelineConfig& config, const PipelineResult& result,
+                          const RunInfo& info);
+
+/// The result.json text alone (tests, and the scenario runner later).
+std::string PipelineResultJson(const RecordedSweep& sweep, const PipelineConfig& config,
+                               const PipelineResult& result, const RunInfo& info);
+
+}  // namespace bifurc
