@@ -2,7 +2,7 @@
 add_library(bifurc_scenario scenario.cc)
 add_library(bifurc::scenario ALIAS bifurc_scenario)
 target_include_directories(bifurc_scenario PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bifurc_scenario PUBLIC bifurc::pipeline)
+target_link_libraries(bifurc_scenario PUBLIC bifurc::pipeline bifurc::sim)
 
 # The `bifurc` CLI: one file per subcommand.
 add_executable(bifurc

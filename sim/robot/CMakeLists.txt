@@ -1,0 +1,24 @@
+# The MuJoCo UR3e scan (docs/robot.md), part of bifurc::sim. MuJoCo stays private: the public
+# headers here are plain structs and Eigen.
+include(${PROJECT_SOURCE_DIR}/sim/robot/mujoco_target.cmake)
+target_sources(bifurc_sim PRIVATE
+  robot_config.cc
+  ur3e_kinematics.cc
+  scan_scene.cc
+  scan_simulator.cc
+  internal/mujoco_support.cc
+)
+target_link_libraries(bifurc_sim PRIVATE mujoco::mujoco)
+
+# bifurc::sim_render — headless OSMesa rendering of a simulated scan. Only the CLI (and its own
+# test) link it: never EGL or GLFW in the same binary (docs/robot.md, MuJoCo 2.2.2 GL loader).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scan_renderer.cc)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+add_library(bifurc_sim_render scan_renderer.cc)
+add_library(bifurc::sim_render ALIAS bifurc_sim_render)
+target_include_directories(bifurc_sim_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bifurc_sim_render
+  PUBLIC bifurc::sim opencv_core
+  PRIVATE mujoco::mujoco PkgConfig::OSMESA opencv_imgproc)
+endif()

@@ -1,0 +1,245 @@
+#pragma once
+/// @file
+/// Configuration of the simulated robotic scan (docs/robot.md): the UR3e, its probe, the leg on
+/// the table (`robot` section), the sweep and its faults (`scan` section) and the headless
+/// rendering (`render` section). Data only; validation is in robot_config.cc, the behaviour in
+/// scan_scene.cc (the MJCF), scan_simulator.cc (the controller) and scan_renderer.cc (OSMesa).
+///
+/// Units: config fields carry their unit in the name (mm, deg, s, Hz, kg, N); the code converts
+/// them to SI once, when it builds the scene.
+
+#include <array>
+#include <string>
+
+#include "pipeline/yaml_archive.h"
+
+namespace bifurc {
+
+/// The linear ultrasound probe held by the flange (a point-of-care linear transducer).
+struct ProbeBodyConfig {
+  double length_mm = 150;     ///< flange plane to the transducer face along the flange z axis
+  double aperture_mm = 40;    ///< width of the transducer face (lateral, x_I)
+  double thickness_mm = 12;   ///< size of the face along the elevation (z_I, the sweep direction)
+  double lens_radius_mm = 4;  ///< the face is a half-cylinder (capsule) of this radius
+  double mass_kg = 0.25;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("length_mm", &length_mm, "flange to transducer face along the tool axis (mm)",
+             Range::Positive());
+    a->Visit("aperture_mm", &aperture_mm, "transducer face width, lateral (mm)", Range::Positive());
+    a->Visit("thickness_mm", &thickness_mm, "transducer face size along the elevation (mm)",
+             Range::Positive());
+    a->Visit("lens_radius_mm", &lens_radius_mm, "radius of the cylindrical face lens (mm)",
+             Range::Positive());
+    a->Visit("mass_kg", &mass_kg, "probe and holder mass (kg)", Range::Positive());
+  }
+  void Validate() const;
+};
+
+/// The leg (a box whose top face is the skin plane z_L = 0) and the table below it.
+struct LegConfig {
+  /// Origin of the phantom frame L in the robot base frame W (mm).
+  std::array<double, 3> origin_in_base_mm{-380, 0, 0};
+  /// Orientation of L in W as roll, pitch, yaw (deg): R_WL = Rz(yaw) Ry(pitch) Rx(roll).
+  std::array<double, 3> rpy_deg{0, 0, -90};
+  /// Box size: width along x_L, length along y_L, thickness along z_L (mm).
+  std::array<double, 3> size_mm{160, 400, 140};
+  /// Centre of the box's top face in L (x_L, y_L; mm). The top face is at z_L = 0.
+  std::array<double, 2> top_centre_in_L_mm{20, 100};
+  /// Skin contact softness: MuJoCo solref (time constant s, damping ratio).
+  std::array<double, 2> solref{0.02, 1.0};
+  /// Skin contact impedance: MuJoCo solimp (dmin, dmax, width m, midpoint, power).
+  std::array<double, 5> solimp{0.5, 0.95, 0.01, 0.5, 2};
+  double friction = 0.1;  ///< sliding friction on gel-covered skin
+  double table_thickness_mm = 40;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("origin_in_base_mm", &origin_in_base_mm, "origin of phantom frame L in W (mm)");
+    a->Visit("rpy_deg", &rpy_deg, "orientation of L in W, roll pitch yaw (deg), Rz*Ry*Rx");
+    a->Visit("size_mm", &size_mm, "leg box width (x_L), length (y_L), thickness (z_L) (mm)",
+             Range::Positive());
+    a->Visit("top_centre_in_L_mm", &top_centre_in_L_mm,
+             "centre of the leg's top face (the skin, z_L = 0) in L, x and y (mm)");
+    a->Visit("solref", &solref, "skin contact MuJoCo solref: time constant (s), damping ratio",
+             Range::Positive());
+    a->Visit("solimp", &solimp, "skin contact MuJoCo solimp: dmin dmax width(m) midpoint power");
+    a->Visit("friction", &friction, "sliding friction coefficient probe-skin", Range::AtLeast(0));
+    a->Visit("table_thickness_mm", &table_thickness_mm, "table slab below the leg (mm)",
+             Range::Positive());
+  }
+  void Validate() const;
+};
+
+/// The UR3e, its servo loop and the simulation settings.
+struct RobotConfig {
+  /// Joint angles the robot starts from (deg): pan, lift, elbow, wrist 1, 2, 3.
+  std::array<double, 6> home_joints_deg{0, -90, 90, -90, -90, 0};
+  int physics_rate_hz = 600;       ///< MuJoCo time step = 1 / physics_rate_hz
+  double ik_damping = 0.01;        ///< damped least squares lambda (m or rad)
+  double ik_gain_per_s = 30;       ///< task-space error feedback gain of the differential IK
+  double max_tracking_error_mm = 5;  ///< larger tracking error during the sweep is an error
+  ProbeBodyConfig probe;
+  LegConfig leg;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("home_joints_deg", &home_joints_deg, "start joint angles (deg)",
+             Range::Closed(-360, 360));
+    a->Visit("physics_rate_hz", &physics_rate_hz, "physics steps per second (multiple of frame rate)",
+             Range::Closed(100, 10000));
+    a->Visit("ik_damping", &ik_damping, "damped-least-squares lambda", Range::Positive());
+    a->Visit("ik_gain_per_s", &ik_gain_per_s, "differential IK error gain (1/s)",
+             Range::Positive());
+    a->Visit("max_tracking_error_mm", &max_tracking_error_mm,
+             "probe tracking error that aborts the sweep (mm)", Range::Positive());
+    a->Visit("probe", &probe, "the probe on the flange");
+    a->Visit("leg", &leg, "the leg and table; places phantom frame L");
+  }
+};
+
+/// How the subject moves during the sweep (the robot does not know about it).
+enum class SubjectMotion {
+  kNone,
+  kDrift,     ///< constant velocity drift_mm_s along direction_in_L
+  kPeriodic,  ///< amplitude_mm * sin(2 pi t / period_s) along direction_in_L
+};
+BIFURC_ENUM_NAMES(SubjectMotion, {SubjectMotion::kNone, "none"}, {SubjectMotion::kDrift, "drift"},
+                  {SubjectMotion::kPeriodic, "periodic"});
+
+/// Realism and faults of the recording. Every fault is off by default. Each one acts on exactly
+/// one thing (docs/robot.md#faults); each draws from its own random stream derived from the
+/// scenario seed, so turning one on does not change another's draws.
+struct ScanFaultsConfig {
+  /// Error of the true probe-to-image calibration against the assumed X_PI written to
+  /// sweep.yaml: X_PI_true = X_PI_assumed * X_err, X_err = (translation, rotation vector), in I.
+  std::array<double, 3> calibration_translation_mm{0, 0, 0};
+  std::array<double, 3> calibration_rotation_deg{0, 0, 0};  ///< rotation vector (deg), in I
+  double pose_delay_ms = 0;       ///< pose sample time - image time (constant part)
+  double pose_jitter_ms = 0;      ///< std. dev. of the per-frame random part of that lag
+  double encoder_noise_deg = 0;   ///< std. dev. of per-joint noise on reported joint angles
+  SubjectMotion subject_motion = SubjectMotion::kNone;
+  std::array<double, 3> motion_direction_in_L{0, 0, 1};  ///< normalised when applied
+  double drift_mm_s = 0;
+  double amplitude_mm = 0;
+  double period_s = 4;
+  double drop_probability = 0;  ///< chance that a frame is lost (absent from the recording)
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("calibration_translation_mm", &calibration_translation_mm,
+             "true X_PI = assumed X_PI * error; error translation in I (mm)");
+    a->Visit("calibration_rotation_deg", &calibration_rotation_deg,
+             "error rotation vector in I (deg)");
+    a->Visit("pose_delay_ms", &pose_delay_ms, "pose time minus image time, constant (ms)");
+    a->Visit("pose_jitter_ms", &pose_jitter_ms, "std. dev. of per-frame pose time jitter (ms)",
+             Range::AtLeast(0));
+    a->Visit("encoder_noise_deg", &encoder_noise_deg, "std. dev. of joint angle noise (deg)",
+             Range::AtLeast(0));
+    a->Visit("subject_motion", &subject_motion, "none | drift | periodic");
+    a->Visit("motion_direction_in_L", &motion_direction_in_L, "direction of subject motion in L");
+    a->Visit("drift_mm_s", &drift_mm_s, "drift speed (mm/s)");
+    a->Visit("amplitude_mm", &amplitude_mm, "periodic motion amplitude (mm)", Range::AtLeast(0));
+    a->Visit("period_s", &period_s, "periodic motion period (s)", Range::Positive());
+    a->Visit("drop_probability", &drop_probability, "probability that a frame is dropped",
+             Range::RightOpen(0, 1));
+  }
+  void Validate() const;
+};
+
+/// The image grid the recorded sweep declares (sweep.yaml).
+struct ScanImageConfig {
+  int width_px = 256;
+  int height_px = 256;
+  double width_mm = 38;  ///< lateral extent of the image (the aperture imaged)
+  double depth_mm = 50;  ///< axial extent
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("width_px", &width_px, "image columns", Range::AtLeast(2));
+    a->Visit("height_px", &height_px, "image rows", Range::AtLeast(2));
+    a->Visit("width_mm", &width_mm, "lateral field of view (mm)", Range::Positive());
+    a->Visit("depth_mm", &depth_mm, "imaging depth (mm)", Range::Positive());
+  }
+  double lateral_spacing_mm() const { return width_mm / width_px; }
+  double axial_spacing_mm() const { return depth_mm / height_px; }
+};
+
+/// The sweep (paper section "Experiments": transverse, proximal to distal, 0.05 m/s, 30 fps).
+struct ScanConfig {
+  std::array<double, 3> start_in_L_mm{0, 0, 0};    ///< transducer-face centre at the first frame
+  std::array<double, 3> direction_in_L{0, 1, 0};   ///< sweep direction, in the skin plane
+  double length_mm = 120;
+  double speed_mm_s = 50;
+  double frame_rate_hz = 30;
+  double contact_depth_mm = 3;    ///< commanded face depth below the skin plane
+  double tilt_deg = 0;            ///< probe tilt about its lateral axis (+ leans the face forward)
+  double approach_height_mm = 40; ///< above the start (skin plane) before descending
+  double approach_time_s = 1.0;   ///< joint-space move from home to above the start
+  double descend_speed_mm_s = 25;
+  double settle_time_s = 0.2;     ///< dwell in contact before the sweep
+  double ramp_time_s = 0.1;       ///< acceleration to sweep speed, ends at the start point
+  double lift_height_mm = 40;
+  ScanImageConfig image;
+  ScanFaultsConfig faults;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("start_in_L_mm", &start_in_L_mm, "face centre at the first frame, in L (mm)");
+    a->Visit("direction_in_L", &direction_in_L, "sweep direction in L (normalised)");
+    a->Visit("length_mm", &length_mm, "recorded sweep length (mm)", Range::Positive());
+    a->Visit("speed_mm_s", &speed_mm_s, "sweep speed (mm/s)", Range::Positive());
+    a->Visit("frame_rate_hz", &frame_rate_hz, "image frame rate (Hz)", Range::Positive());
+    a->Visit("contact_depth_mm", &contact_depth_mm, "commanded face depth below skin (mm)",
+             Range::Closed(0, 20));
+    a->Visit("tilt_deg", &tilt_deg, "probe tilt about its lateral axis (deg)",
+             Range::Closed(-30, 30));
+    a->Visit("approach_height_mm", &approach_height_mm, "height above start before descent (mm)",
+             Range::Positive());
+    a->Visit("approach_time_s", &approach_time_s, "home to above-start move duration (s)",
+             Range::Positive());
+    a->Visit("descend_speed_mm_s", &descend_speed_mm_s, "descent speed (mm/s)", Range::Positive());
+    a->Visit("settle_time_s", &settle_time_s, "dwell in contact before sweeping (s)",
+             Range::AtLeast(0));
+    a->Visit("ramp_time_s", &ramp_time_s, "acceleration time to sweep speed (s)",
+             Range::Positive());
+    a->Visit("lift_height_mm", &lift_height_mm, "lift-off height after the sweep (mm)",
+             Range::Positive());
+    a->Visit("image", &image, "image grid declared in sweep.yaml");
+    a->Visit("faults", &faults, "faults and realism of the recording");
+  }
+  void Validate() const;
+};
+
+/// Headless rendering (bifurc render): an orbit camera looking at a point given in L.
+struct RenderConfig {
+  int width_px = 640;
+  int height_px = 480;
+  std::array<double, 3> lookat_in_L_mm{0, 40, 80};
+  double distance_mm = 1100;
+  double azimuth_deg = 135;   ///< MuJoCo free-camera azimuth, in W
+  double elevation_deg = -25;
+  double fovy_deg = 45;
+  double leg_alpha = 0.35;    ///< leg opacity (vessels show through when < 1)
+  double frame_rate_hz = 30;  ///< rendered frames per simulated second
+  bool video = true;          ///< also write scan.mp4
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("width_px", &width_px, "image width (px)", Range::Closed(16, 4096));
+    a->Visit("height_px", &height_px, "image height (px)", Range::Closed(16, 4096));
+    a->Visit("lookat_in_L_mm", &lookat_in_L_mm, "camera target in L (mm)");
+    a->Visit("distance_mm", &distance_mm, "camera distance from the target (mm)",
+             Range::Positive());
+    a->Visit("azimuth_deg", &azimuth_deg, "camera azimuth (deg)");
+    a->Visit("elevation_deg", &elevation_deg, "camera elevation (deg)", Range::Closed(-90, 90));
+    a->Visit("fovy_deg", &fovy_deg, "vertical field of view (deg)", Range::Open(0, 180));
+    a->Visit("leg_alpha", &leg_alpha, "leg opacity", Range::Closed(0, 1));
+    a->Visit("frame_rate_hz", &frame_rate_hz, "rendered frames per simulated second",
+             Range::Positive());
+    a->Visit("video", &video, "write scan.mp4 besides the PNG frames");
+  }
+};
+
+}  // namespace bifurc

@@ -1,0 +1,475 @@
+#include "sim/robot/scan_simulator.h"
+
+#include <Eigen/Dense>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <random>
+#include <sstream>
+
+#include "pipeline/check.h"
+#include "pipeline/pose.h"
+#include "sim/robot/internal/mujoco_support.h"
+
+namespace bifurc {
+
+namespace {
+
+using mujoco_support::DataPtr;
+using mujoco_support::ModelPtr;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180;
+
+Eigen::Vector3d V3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+std::string Mm(const Eigen::Vector3d& p_m) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(1) << "(" << p_m.x() * 1e3 << ", " << p_m.y() * 1e3
+     << ", " << p_m.z() * 1e3 << ") mm";
+  return os.str();
+}
+
+// Quintic smoothstep on [0, 1] (zero velocity and acceleration at both ends) and its derivative.
+double Smooth(double s) { return s * s * s * (10 + s * (-15 + 6 * s)); }
+double SmoothRate(double s) { return 30 * s * s * (1 - s) * (1 - s); }
+
+// Independent random stream `stream` of a scenario seed.
+std::mt19937_64 Stream(uint64_t seed, uint32_t stream) {
+  std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32), stream};
+  return std::mt19937_64(seq);
+}
+enum : uint32_t { kJitterStream = 11, kEncoderStream = 12, kDropStream = 13 };
+
+// Site pose in W from MuJoCo's site_xpos / site_xmat (row-major).
+Eigen::Isometry3d SitePose(const mjData* d, int site) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(d->site_xpos + 3 * site);
+  X.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
+  return X;
+}
+
+// Rotation vector of R_des * R^T (world frame), the orientation error to correct.
+Eigen::Vector3d RotationError(const Eigen::Matrix3d& R_des, const Eigen::Matrix3d& R) {
+  const Eigen::AngleAxisd aa(R_des * R.transpose());
+  return aa.angle() * aa.axis();
+}
+
+// The 6 x nv Jacobian of a site (translation rows, then rotation), world frame.
+Eigen::Matrix<double, 6, 6> SiteJacobian(const mjModel* m, const mjData* d, int site) {
+  Eigen::Matrix<double, 3, 6, Eigen::RowMajor> jp, jr;
+  mj_jacSite(m, d, jp.data(), jr.data(), site);
+  Eigen::Matrix<double, 6, 6> J;
+  J << jp, jr;
+  return J;
+}
+
+// Damped least squares: dq = J^T (J J^T + lambda^2 I)^-1 e.
+Vector6d Dls(const Matrix6d& J, const Vector6d& e, double lambda) {
+  const Matrix6d A = J * J.transpose() + lambda * lambda * Matrix6d::Identity();
+  return J.transpose() * A.ldlt().solve(e);
+}
+
+// The desired face-site motion: a time-parametrised sequence of phases.
+struct Target {
+  bool joint_space = false;
+  JointVector q{};                    // joint-space phases
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // Cartesian phases: face position
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();  // and velocity
+  bool sweeping = false;              // in the ramps or the constant-speed part
+};
+
+struct Plan {
+  JointVector q_home{}, q_above{};
+  Eigen::Matrix3d R_WS;               // constant face orientation of the Cartesian phases
+  Eigen::Vector3d p_above, p_contact, dir_W, up_W;
+  double speed = 0, accel = 0, ramp_dist = 0, length = 0, descend_speed = 0;
+  double lift = 0;
+  // Phase end times (s).
+  double t_approach = 0, t_hold = 0, t_descend = 0, t_settle = 0, t_ramp_up = 0, t_sweep = 0,
+         t_ramp_down = 0, t_lift = 0;
+
+  Target At(double t) const {
+    Target x;
+    if (t <= t_approach) {
+      const double s = Smooth(std::clamp(t / t_approach, 0.0, 1.0));
+      x.joint_space = true;
+      for (int i = 0; i < 6; ++i) x.q[i] = q_home[i] + s * (q_above[i] - q_home[i]);
+      return x;
+    }
+    if (t <= t_hold) {
+      x.p_W = p_above;
+    } else if (t <= t_descend) {
+      const double T = t_descend - t_hold, s = (t - t_hold) / T;
+      x.p_W = p_above + Smooth(s) * (p_contact - p_above);
+      x.v_W = SmoothRate(s) / T * (p_contact - p_above);
+    } else if (t <= t_settle) {
+      x.p_W = p_contact;
+    } else if (t <= t_ramp_up) {
+      const double tau = t - t_settle;
+      x.p_W = p_contact + dir_W * (0.5 * accel * tau * tau);
+      x.v_W = dir_W * (accel * tau);
+      x.sweeping = true;
+    } else if (t <= t_sweep) {
+      x.p_W = p_contact + dir_W * (ramp_dist + speed * (t - t_ramp_up));
+      x.v_W = dir_W * speed;
+      x.sweeping = true;
+    } else if (t <= t_ramp_down) {
+      const double tau = t - t_sweep;
+      x.p_W = p_contact + dir_W * (ramp_dist + length + speed * tau - 0.5 * accel * tau * tau);
+      x.v_W = dir_W * (speed - accel * tau);
+      x.sweeping = true;
+    } else {
+      const Eigen::Vector3d p_end = p_contact + dir_W * (2 * ramp_dist + length);
+      const double T = t_lift - t_ramp_down, s = std::min(1.0, (t - t_ramp_down) / T);
+      x.p_W = p_end + Smooth(s) * lift * up_W;
+      x.v_W = Eigen::Vector3d(SmoothRate(s) / T * lift * up_W);
+    }
+    return x;
+  }
+};
+
+// Kinematic IK for a face pose from q (in place); returns the residual (m, rad).
+std::pair<double, double> SolveIk(const mjModel* m, mjData* d, int site,
+                                  const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
+                                  JointVector* q) {
+  double ep = 0, er = 0;
+  for (int it = 0; it < 300; ++it) {
+    for (int i = 0; i < 6; ++i) d->qpos[i] = (*q)[i];
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    const Eigen::Isometry3d X = SitePose(d, site);
+    Vector6d e;
+    e << p - X.translation(), RotationError(R, X.linear());
+    ep = e.head<3>().norm();
+    er = e.tail<3>().norm();
+    if (ep < 1e-7 && er < 1e-7) break;
+    const Vector6d dq = Dls(SiteJacobian(m, d, site), e, 1e-3);
+    for (int i = 0; i < 6; ++i)
+      (*q)[i] = std::clamp((*q)[i] + dq[i], m->jnt_range[2 * i], m->jnt_range[2 * i + 1]);
+  }
+  return {ep, er};
+}
+
+// Sum of normal forces of the contacts between two geoms, and whether any exists.
+std::pair<bool, double> ContactBetween(const mjModel* m, const mjData* d, int g1, int g2) {
+  bool any = false;
+  double f = 0;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    if (!((c.geom1 == g1 && c.geom2 == g2) || (c.geom1 == g2 && c.geom2 == g1))) continue;
+    if (c.dist > 0) continue;
+    any = true;
+    mjtNum f6[6];
+    mj_contactForce(m, d, i, f6);
+    f += f6[0];
+  }
+  return {any, f};
+}
+
+// Interpolated joint angles at time t from the per-step history (time i * dt).
+JointVector JointsAt(const std::vector<JointVector>& history, double dt, double t) {
+  const double x = t / dt;
+  const long i = static_cast<long>(std::floor(x));
+  if (i < 0 || i + 1 >= static_cast<long>(history.size()))
+    throw InputError("scan.faults: pose sample time " + std::to_string(t) +
+                     " s is outside the simulated run (check pose_delay_ms and pose_jitter_ms)");
+  const double s = x - i;
+  JointVector q;
+  for (int j = 0; j < 6; ++j) q[j] = (1 - s) * history[i][j] + s * history[i + 1][j];
+  return q;
+}
+
+}  // namespace
+
+ScanResult SimulateScan(const RobotConfig& robot, const ScanConfig& scan, uint64_t seed,
+                        const ScanOptions& options) {
+  const ScanFaultsConfig& faults = scan.faults;
+  ScanResult result;
+
+  // Rates: whole physics steps per image frame.
+  const double dt = 1.0 / robot.physics_rate_hz;
+  const double spf_real = robot.physics_rate_hz / scan.frame_rate_hz;
+  const long steps_per_frame = std::lround(spf_real);
+  if (std::abs(spf_real - steps_per_frame) > 1e-9 || steps_per_frame < 1)
+    throw InputError("robot.physics_rate_hz: must be a multiple of scan.frame_rate_hz (got " +
+                     std::to_string(robot.physics_rate_hz) + " and " +
+                     std::to_string(scan.frame_rate_hz) + ")");
+
+  // Scene.
+  result.mjcf = BuildScanSceneMjcf(robot, options.scene);
+  ModelPtr model = mujoco_support::LoadModelFromString(result.mjcf);
+  const mjModel* m = model.get();
+  DataPtr data = mujoco_support::MakeData(m);
+  mjData* d = data.get();
+  DataPtr scratch = mujoco_support::MakeData(m);
+  const int face_site = mujoco_support::RequireId(m, mjOBJ_SITE, scene_names::kFaceSite);
+  const int flange_site = mujoco_support::RequireId(m, mjOBJ_SITE, scene_names::kFlangeSite);
+  const int lens_geom = mujoco_support::RequireId(m, mjOBJ_GEOM, scene_names::kLensGeom);
+  const int leg_geom = mujoco_support::RequireId(m, mjOBJ_GEOM, scene_names::kLegGeom);
+  const int leg_body = mujoco_support::RequireId(m, mjOBJ_BODY, scene_names::kLegBody);
+  const int leg_mocap = m->body_mocapid[leg_body];
+  BIFURC_CHECK(m->nq == 6 && m->nv == 6 && m->nu == 6 && leg_mocap >= 0);
+
+  // Frames: L nominal, the face orientation (x_S lateral, y_S into the skin, z_S along the
+  // sweep), tilted about x_S.
+  const Eigen::Isometry3d X_WL = LegPoseInBase(robot.leg);
+  result.X_WL_nominal = X_WL;
+  const Eigen::Vector3d dir_L = V3(scan.direction_in_L).normalized();
+  Eigen::Matrix3d R_LS;
+  R_LS.col(2) = dir_L;
+  R_LS.col(1) = -Eigen::Vector3d::UnitZ();
+  R_LS.col(0) = R_LS.col(1).cross(R_LS.col(2));
+  R_LS = R_LS * Eigen::AngleAxisd(scan.tilt_deg * kDeg, Eigen::Vector3d::UnitX());
+
+  // The plan (all in W, through the nominal leg pose: the robot does not see subject motion).
+  Plan plan;
+  for (int i = 0; i < 6; ++i) plan.q_home[i] = robot.home_joints_deg[i] * kDeg;
+  plan.R_WS = X_WL.linear() * R_LS;
+  plan.dir_W = X_WL.linear() * dir_L;
+  plan.up_W = X_WL.linear() * Eigen::Vector3d::UnitZ();
+  plan.speed = scan.speed_mm_s * 1e-3;
+  plan.length = scan.length_mm * 1e-3;
+  plan.lift = (scan.lift_height_mm + scan.contact_depth_mm) * 1e-3;
+  const double ramp_time = std::ceil(scan.ramp_time_s / dt - 1e-9) * dt;
+  plan.accel = plan.speed / ramp_time;
+  plan.ramp_dist = 0.5 * plan.speed * ramp_time;
+  const Eigen::Vector3d p_start_W = X_WL * V3(scan.start_in_L_mm) * 1e-3;  // on the skin plane
+  const Eigen::Vector3d p_start_contact = p_start_W - plan.up_W * scan.contact_depth_mm * 1e-3;
+  plan.p_contact = p_start_contact - plan.dir_W * plan.ramp_dist;
+  plan.p_above = plan.p_contact + plan.up_W * (scan.approach_height_mm + scan.contact_depth_mm) * 1e-3;
+  const double descend = (scan.approach_height_mm + scan.contact_depth_mm) * 1e-3;
+  const double descend_v = scan.descend_speed_mm_s * 1e-3;
+  plan.t_approach = scan.approach_time_s;
+  plan.t_hold = plan.t_approach + 0.2;
+  plan.t_descend = plan.t_hold + 1.875 * descend / descend_v;  // quintic peak speed = descend_v
+  // The constant-speed part starts on a whole step, so that every image is on a step.
+  const double t_ramp_up_raw = plan.t_descend + scan.settle_time_s + ramp_time;
+  const long sweep_start_step = static_cast<long>(std::ceil(t_ramp_up_raw / dt - 1e-9));
+  plan.t_ramp_up = sweep_start_step * dt;
+  plan.t_settle = plan.t_ramp_up - ramp_time;
+  const int n_frames =
+      static_cast<int>(std::floor(scan.length_mm / scan.speed_mm_s * scan.frame_rate_hz + 1e-9)) + 1;
+  plan.length = (n_frames - 1) / scan.frame_rate_hz * plan.speed;  // the imaged length
+  plan.t_sweep = plan.t_ramp_up + plan.length / plan.speed;
+  plan.t_ramp_down = plan.t_sweep + ramp_time;
+  plan.t_lift = plan.t_ramp_down + 1.875 * plan.lift / descend_v;
+  const double t_end = plan.t_lift + 0.1;
+
+  // Reachability: IK through the waypoints (from home), each within 0.5 mm and 0.5 deg.
+  {
+    JointVector q = plan.q_home;
+    auto reach = [&](const Eigen::Vector3d& p, const char* what) {
+      const auto [ep, er] = SolveIk(m, scratch.get(), face_site, p, plan.R_WS, &q);
+      if (ep > 0.5e-3 || er > 0.5 * kDeg) {
+        std::ostringstream os;
+        os << std::setprecision(3) << "scan: the UR3e cannot reach the " << what
+           << " pose: face centre at p_W = " << Mm(p) << ", p_L = " << Mm(X_WL.inverse() * p)
+           << " (IK residual " << ep * 1e3 << " mm, " << er / kDeg
+           << " deg); move robot.leg.origin_in_base_mm or scan.start_in_L_mm";
+        throw InputError(os.str());
+      }
+    };
+    reach(plan.p_above, "approach (above the start)");
+    plan.q_above = q;
+    reach(plan.p_contact, "contact (start of the lead-in)");
+    const double total = 2 * plan.ramp_dist + plan.length;
+    for (double s = 0.005; s < total; s += 0.005) reach(plan.p_contact + plan.dir_W * s, "sweep");
+    reach(plan.p_contact + plan.dir_W * total, "sweep end");
+    reach(plan.p_contact + plan.dir_W * total + plan.up_W * plan.lift, "lift-off");
+  }
+
+  // Calibration: the assumed X_PI (sweep.yaml) and the true one.
+  const Eigen::Isometry3d X_PI_assumed = NominalImageInProbe(robot.probe, scan.image);
+  Eigen::Isometry3d X_err = Eigen::Isometry3d::Identity();
+  X_err.translation() = V3(faults.calibration_translation_mm) * 1e-3;
+  const Eigen::Vector3d rotvec = V3(faults.calibration_rotation_deg) * kDeg;
+  if (rotvec.norm() > 0) X_err.linear() = Eigen::AngleAxisd(rotvec.norm(), rotvec.normalized()).toRotationMatrix();
+  result.X_PI_true = X_PI_assumed * X_err;
+  result.header.image_width_px = scan.image.width_px;
+  result.header.image_height_px = scan.image.height_px;
+  result.header.pixel_spacing_mm = {scan.image.lateral_spacing_mm(), scan.image.axial_spacing_mm()};
+  result.header.X_PI = CalibrationConfig::FromPose(X_PI_assumed);
+  result.header.pose_time_offset_s = 0;
+
+  // Subject motion: displacement of the leg in L, zero at the first image.
+  const double t_first_image = plan.t_ramp_up;
+  Eigen::Vector3d motion_dir = Eigen::Vector3d::Zero();
+  if (faults.subject_motion != SubjectMotion::kNone)
+    motion_dir = V3(faults.motion_direction_in_L).normalized();
+  auto leg_pose_at = [&](double t) {
+    double s = 0;
+    if (faults.subject_motion == SubjectMotion::kDrift) s = faults.drift_mm_s * (t - t_first_image);
+    if (faults.subject_motion == SubjectMotion::kPeriodic)
+      s = faults.amplitude_mm * std::sin(2 * kPi * (t - t_first_image) / faults.period_s);
+    return Eigen::Isometry3d(X_WL * Eigen::Translation3d(motion_dir * s * 1e-3));
+  };
+  auto set_leg = [&](double t) {
+    const Eigen::Isometry3d X = leg_pose_at(t);
+    const Eigen::Quaterniond q(X.linear());
+    for (int i = 0; i < 3; ++i) d->mocap_pos[3 * leg_mocap + i] = X.translation()[i];
+    d->mocap_quat[4 * leg_mocap + 0] = q.w();
+    d->mocap_quat[4 * leg_mocap + 1] = q.x();
+    d->mocap_quat[4 * leg_mocap + 2] = q.y();
+    d->mocap_quat[4 * leg_mocap + 3] = q.z();
+  };
+
+  // Initial state: at home, at rest.
+  for (int i = 0; i < 6; ++i) d->qpos[i] = plan.q_home[i];
+  set_leg(0);
+  mj_forward(m, d);
+  JointVector q_cmd = plan.q_home;
+
+  const long total_steps = static_cast<long>(std::ceil(t_end / dt));
+  std::vector<JointVector> history;  // joint angles after step i, at time i * dt
+  history.reserve(total_steps + 1);
+  history.push_back(plan.q_home);
+  const long state_every =
+      options.state_rate_hz > 0 ? std::max(1L, std::lround(robot.physics_rate_hz / options.state_rate_hz)) : 0;
+  if (state_every) result.states.push_back({0.0, plan.q_home, leg_pose_at(0)});
+  result.frames.resize(n_frames);
+  const double gain = robot.ik_gain_per_s;
+  double force_sum = 0;
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  for (long step = 1; step <= total_steps; ++step) {
+    const double t_next = step * dt;
+    // Positions, velocities and bias forces of the current state.
+    mj_step1(m, d);
+    const Target target = plan.At(t_next);
+    if (target.joint_space) {
+      q_cmd = target.q;
+    } else {
+      // Differential IK: q_cmd integrates J^+ (v_des + K e), e the actual face-pose error.
+      const Eigen::Isometry3d X = SitePose(d, face_site);
+      Vector6d xdot;
+      xdot << target.v_W + gain * (target.p_W - X.translation()),
+          gain * RotationError(plan.R_WS, X.linear());
+      const Vector6d dq = Dls(SiteJacobian(m, d, face_site), xdot * dt, robot.ik_damping);
+      for (int i = 0; i < 6; ++i)
+        q_cmd[i] = std::clamp(q_cmd[i] + dq[i], m->jnt_range[2 * i], m->jnt_range[2 * i + 1]);
+    }
+    // Servo targets and the controller's gravity (and Coriolis) compensation.
+    for (int i = 0; i < 6; ++i) {
+      d->ctrl[i] = q_cmd[i];
+      d->qfrc_applied[i] = d->qfrc_bias[i];
+    }
+    set_leg(t_next);
+    mj_step2(m, d);
+    mujoco_support::CheckWarnings(d);
+
+    JointVector q;
+    for (int i = 0; i < 6; ++i) q[i] = d->qpos[i];
+    history.push_back(q);
+    if (state_every && step % state_every == 0) result.states.push_back({t_next, q, leg_pose_at(t_next)});
+
+    // Tracking and contact while sweeping (needs the kinematics of the new state).
+    if (!target.sweeping) continue;
+    mj_fwdPosition(m, d);
+    const Eigen::Isometry3d X_WS = SitePose(d, face_site);
+    const double e_p = (target.p_W - X_WS.translation()).norm();
+    const double e_r = RotationError(plan.R_WS, X_WS.linear()).norm();
+    result.stats.max_tracking_error_mm = std::max(result.stats.max_tracking_error_mm, e_p * 1e3);
+    result.stats.max_orientation_error_deg = std::max(result.stats.max_orientation_error_deg, e_r / kDeg);
+    const Eigen::Isometry3d X_WL_now = leg_pose_at(t_next);
+    if (e_p * 1e3 > robot.max_tracking_error_mm) {
+      std::ostringstream os;
+      os << std::setprecision(4) << "scan: probe tracking error " << e_p * 1e3 << " mm at t = "
+         << t_next << " s exceeds robot.max_tracking_error_mm: target face centre p_W = "
+         << Mm(target.p_W) << ", actual " << Mm(X_WS.translation());
+      throw InputError(os.str());
+    }
+    const auto [in_contact, force] = ContactBetween(m, d, lens_geom, leg_geom);
+    const long frame_steps = step - sweep_start_step;
+    const bool imaging = frame_steps >= 0 && frame_steps % steps_per_frame == 0 &&
+                         frame_steps / steps_per_frame < n_frames;
+    if (!in_contact && step >= sweep_start_step && t_next <= plan.t_sweep + 1e-9) {
+      std::ostringstream os;
+      os << std::setprecision(4) << "scan: the probe left skin contact at t = " << t_next
+         << " s: face centre at p_W = " << Mm(X_WS.translation())
+         << ", p_L = " << Mm(X_WL_now.inverse() * X_WS.translation())
+         << " (check scan.contact_depth_mm, scan.direction_in_L and robot.leg.size_mm)";
+      throw InputError(os.str());
+    }
+    if (!imaging) continue;
+    // An image frame: the true image-plane pose (MuJoCo's flange and the true calibration).
+    const int k = static_cast<int>(frame_steps / steps_per_frame);
+    ScanFrame& f = result.frames[k];
+    f.frame = k;
+    f.image_time_s = t_next;
+    f.X_WI_true = SitePose(d, flange_site) * result.X_PI_true;
+    f.X_WL_true = X_WL_now;
+    f.contact_force_n = force;
+    f.face_depth_mm = -(X_WL_now.inverse() * X_WS.translation()).z() * 1e3;
+    force_sum += force;
+  }
+  result.stats.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.stats.simulated_time_s = total_steps * dt;
+  result.stats.physics_steps = total_steps;
+  result.stats.mean_contact_force_n = force_sum / n_frames;
+  result.stats.warnings = mujoco_support::TakeWarnings();
+
+  // Reported poses: each fault from its own stream, drawn for every frame in order.
+  std::mt19937_64 jitter_rng = Stream(seed, kJitterStream);
+  std::mt19937_64 encoder_rng = Stream(seed, kEncoderStream);
+  std::mt19937_64 drop_rng = Stream(seed, kDropStream);
+  std::normal_distribution<double> unit_normal(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  for (ScanFrame& f : result.frames) {
+    const double jitter = unit_normal(jitter_rng);
+    JointVector noise;
+    for (double& n : noise) n = unit_normal(encoder_rng);
+    f.dropped = uniform(drop_rng) < faults.drop_probability;
+    f.pose_time_s = f.image_time_s + (faults.pose_delay_ms + faults.pose_jitter_ms * jitter) * 1e-3;
+    f.q_true_rad = JointsAt(history, dt, f.pose_time_s);
+    for (int i = 0; i < 6; ++i) f.q_measured_rad[i] = f.q_true_rad[i] + faults.encoder_noise_deg * kDeg * noise[i];
+    f.X_WP_reported = Ur3eForwardKinematics(f.q_measured_rad);
+  }
+  return result;
+}
+
+RecordedSweep ToRecordedSweep(const ScanResult& result, const std::string& dir) {
+  RecordedSweep sweep;
+  sweep.dir = dir;
+  sweep.header = result.header;
+  for (const ScanFrame& f : result.frames) {
+    if (f.dropped) continue;
+    SweepFrame row;
+    row.frame = f.frame;
+    row.time_s = f.image_time_s;
+    row.X_WP = f.X_WP_reported;
+    sweep.frames.push_back(row);
+  }
+  return sweep;
+}
+
+std::vector<SweepFrame> TrueImagePoseRows(const ScanResult& result) {
+  std::vector<SweepFrame> rows;
+  for (const ScanFrame& f : result.frames) {
+    if (f.dropped) continue;
+    SweepFrame row;
+    row.frame = f.frame;
+    row.time_s = f.image_time_s;
+    row.X_WP = f.X_WI_true;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::vector<SweepFrame> LegPoseRows(const ScanResult& result) {
+  std::vector<SweepFrame> rows;
+  for (const ScanFrame& f : result.frames) {
+    if (f.dropped) continue;
+    SweepFrame row;
+    row.frame = f.frame;
+    row.time_s = f.image_time_s;
+    row.X_WP = f.X_WL_true;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace bifurc
