@@ -1,0 +1,10 @@
+# The B-mode synthesizer (issue 5): sources of bifurc::sim.
+target_sources(bifurc_sim PRIVATE
+  acoustic_scene.cc
+  analytic_scene.cc
+  bmode_simulator.cc
+  ultrasound_config.cc
+)
+# The inner loops (hashing, convolutions) are written to auto-vectorise; -O2 does not try.
+set_source_files_properties(bmode_simulator.cc PROPERTIES COMPILE_OPTIONS "-O3")
+target_link_libraries(bifurc_sim PUBLIC opencv_core Eigen3::Eigen PRIVATE opencv_imgproc)

@@ -1,0 +1,438 @@
+#include "sim/ultrasound/bmode_simulator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <opencv2/imgproc.hpp>
+
+#include "pipeline/check.h"
+
+namespace bifurc {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// splitmix64 finaliser: a well-mixed 64-bit hash of a 64-bit key.
+inline uint64_t Mix64(uint64_t z) {
+  z ^= z >> 30;
+  z *= 0xbf58476d1ce4e5b9ULL;
+  z ^= z >> 27;
+  z *= 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return z;
+}
+
+// Sum of the four bytes of x: Irwin-Hall(4), mean 510, variance 4 (256^2 - 1) / 12.
+inline int ByteSum(uint32_t x) {
+  const uint32_t pairs = (x & 0x00ff00ffu) + ((x >> 8) & 0x00ff00ffu);
+  return static_cast<int>((pairs & 0xffffu) + (pairs >> 16));
+}
+
+// Scale so that each component has variance 1/2 (E|a|^2 = 1).
+constexpr float kByteSumScale = 0.0047842f;  // sqrt(0.5 / 21845)
+
+// A near-Gaussian circular complex number from a hash (components: centred byte sums).
+inline void ComplexFromHash(uint64_t h, float* re, float* im) {
+  *re = static_cast<float>(ByteSum(static_cast<uint32_t>(h)) - 510) * kByteSumScale;
+  *im = static_cast<float>(ByteSum(static_cast<uint32_t>(h >> 32)) - 510) * kByteSumScale;
+}
+
+// Packs a lattice node into a 64-bit key (21 bits x, 21 bits z, 22 bits y; wraps beyond +-100 m).
+inline uint64_t NodeKey(int64_t ix, int64_t iy, int64_t iz) {
+  return (static_cast<uint64_t>(ix) & 0x1fffffULL) | ((static_cast<uint64_t>(iz) & 0x1fffffULL) << 21) |
+         ((static_cast<uint64_t>(iy) & 0x3fffffULL) << 42);
+}
+
+// log2 for x > 0 via the exponent and the atanh series of the mantissa (|error| < 2e-5).
+inline float FastLog2(float x) {
+  uint32_t bits;
+  std::memcpy(&bits, &x, 4);
+  const float e = static_cast<float>(static_cast<int>(bits >> 23) - 127);
+  bits = (bits & 0x007fffffu) | 0x3f800000u;
+  float m;
+  std::memcpy(&m, &bits, 4);
+  const float s = (m - 1.0f) / (m + 1.0f);
+  const float s2 = s * s;
+  const float ln = 2.0f * s * (1.0f + s2 * (1.0f / 3 + s2 * (1.0f / 5 + s2 * (1.0f / 7 + s2 * (1.0f / 9)))));
+  return e + ln * 1.4426950408889634f;
+}
+
+constexpr int kWeightBins = 64;  // quantisation of the node fraction along y_L
+
+}  // namespace
+
+const char* BModeTimings::Name(int stage) {
+  static const char* kNames[] = {"ray_cast", "attenuation", "speckle", "psf_axial", "psf_lateral",
+                                 "envelope", "compression", "resample", "mask"};
+  return stage >= 0 && stage < kNumStages ? kNames[stage] : "?";
+}
+
+BModeSimulator::BModeSimulator(const ProbeConfig& probe, const UltrasoundConfig& config,
+                               uint64_t seed)
+    : probe_(probe), config_(config), geo_(MakeProbeGeometry(probe)), seed_(seed) {
+  const auto& ph = config_.physics;
+  two_k_ = 4 * M_PI / geo_.wavelength_m;
+  node_c_ = config_.speckle_cell_mm * 1e-3;
+  const double sigma_e = geo_.elevation_fwhm_m * kFwhmToSigma;
+  // Elevation columns: nodes 1.2 sigma apart along y_L sample the Gaussian slice profile
+  // finely enough that the summed energy and the plane-to-plane correlation have < 1 % ripple.
+  node_dy_ = ph.elevation ? 1.2 * sigma_e : node_c_;
+
+  // Axial kernel: Gaussian envelope (sigma from the axial FWHM) times the carrier at 2 k z,
+  // unit energy.
+  const double sa = geo_.axial_fwhm_m * kFwhmToSigma;
+  ha_ = std::max(1, static_cast<int>(std::ceil(3.5 * sa / geo_.sample_spacing_m)));
+  double energy = 0;
+  std::vector<double> g(2 * ha_ + 1);
+  for (int d = -ha_; d <= ha_; ++d) {
+    const double z = d * geo_.sample_spacing_m;
+    g[d + ha_] = std::exp(-z * z / (2 * sa * sa));
+    energy += g[d + ha_] * g[d + ha_];
+  }
+  axial_re_.resize(g.size());
+  axial_im_.resize(g.size());
+  for (int d = -ha_; d <= ha_; ++d) {
+    const double z = d * geo_.sample_spacing_m;
+    const double v = g[d + ha_] / std::sqrt(energy);
+    axial_re_[d + ha_] = static_cast<float>(v * std::cos(two_k_ * z));
+    axial_im_[d + ha_] = static_cast<float>(v * std::sin(two_k_ * z));
+  }
+  const double axial_peak = 1 / std::sqrt(energy);
+  // Lateral kernel: Gaussian from the F-number, unit energy.
+  const double sl = geo_.lateral_fwhm_m * kFwhmToSigma;
+  hl_ = std::max(1, static_cast<int>(std::ceil(3.5 * sl / geo_.line_spacing_m)));
+  lateral_.resize(2 * hl_ + 1);
+  double le = 0, lsum = 0;
+  for (int d = -hl_; d <= hl_; ++d) {
+    const double x = d * geo_.line_spacing_m;
+    const double v = std::exp(-x * x / (2 * sl * sl));
+    lateral_[d + hl_] = static_cast<float>(v);
+    le += v * v;
+  }
+  for (auto& v : lateral_) {
+    v = static_cast<float>(v / std::sqrt(le));
+    lsum += v;
+  }
+  // Deterministic reflectors are deposited so that a flat interface (summed across lines)
+  // peaks at r * interface_amp and a point target at amplitude * interface_amp.
+  interface_amp_ = std::pow(10.0, config_.interface_gain_db / 20) / (axial_peak * lsum);
+  point_amp_ = std::pow(10.0, config_.interface_gain_db / 20) / (axial_peak * lateral_[hl_]);
+
+  // Tissue tables.
+  const double f_mhz = probe_.center_frequency_mhz;
+  const double step_cm = geo_.sample_spacing_m * 100;
+  for (int t = 0; t < kNumTissues; ++t) {
+    const TissueProperties& p = Properties(static_cast<Tissue>(t));
+    scatter_amp_[t] = ph.speckle ? static_cast<float>(std::pow(10.0, p.scatter_db / 20)) : 0.f;
+    step_atten_[t] =
+        ph.attenuation ? static_cast<float>(std::pow(10.0, -2 * p.attenuation_db_cm_mhz * f_mhz * step_cm / 20))
+                       : 1.f;
+    impedance_[t] = p.impedance_mrayl;
+    shadows_[t] = p.shadows;
+  }
+  noise_rms_ = ph.noise ? std::pow(10.0, config_.noise_db / 20) : 0;
+  tgc_.resize(geo_.num_samples);
+  for (int j = 0; j < geo_.num_samples; ++j) {
+    const double depth_cm = std::max(0.0, geo_.SampleY(j)) * 100;
+    const double db = config_.gain_db + (ph.tgc ? config_.tgc_db_per_cm * depth_cm : 0.0);
+    tgc_[j] = static_cast<float>(std::pow(10.0, db / 20));
+  }
+}
+
+const TissueProperties& BModeSimulator::Properties(Tissue t) const {
+  const MaterialsConfig& m = config_.materials;
+  switch (t) {
+    case Tissue::kGel: return m.gel;
+    case Tissue::kWater: return m.water;
+    case Tissue::kAir: return m.air;
+    case Tissue::kSkin: return m.skin;
+    case Tissue::kFat: return m.fat;
+    case Tissue::kMuscle: return m.muscle;
+    case Tissue::kVesselWall: return m.vessel_wall;
+    case Tissue::kBlood: return m.blood;
+    case Tissue::kBone: return m.bone;
+    case Tissue::kPlaque: return m.plaque;
+  }
+  BIFURC_CHECK_MSG(false, "unknown tissue " << static_cast<int>(t));
+}
+
+std::complex<float> BModeSimulator::ScattererAt(int64_t ix, int64_t iy, int64_t iz) const {
+  float re, im;
+  ComplexFromHash(Mix64(NodeKey(ix, iy, iz) ^ Mix64(seed_ * 2 + 1)), &re, &im);
+  return {re, im};
+}
+
+void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d& o,
+                               const Eigen::Vector3d& d, int line, BModeWorkspace* ws) const {
+  const auto& ph = config_.physics;
+  const int ns = geo_.num_samples;
+  const double dz = geo_.sample_spacing_m;
+  float* att = ws->att.data() + static_cast<size_t>(line) * ns;
+  uint8_t* tissue = ws->tissue.data() + static_cast<size_t>(line) * ns;
+  float* re = ws->re.data() + static_cast<size_t>(line) * ns;
+  float* im = ws->im.data() + static_cast<size_t>(line) * ns;
+  const std::vector<Interface>& hits = ws->hits;
+  const double lobe = config_.specular_lobe_deg * M_PI / 180;
+  const double kd = config_.diffuse_fraction;
+
+  int m = static_cast<int>(scene.TissueAt(o));
+  double a = 1, t_trans = 1;
+  size_t h = 0;
+  for (int j = 0; j < ns; ++j) {
+    const double t = (j + 0.5) * dz;
+    // Interfaces crossed before this sample: echo, then transmission loss.
+    while (h < hits.size() && hits[h].distance_m <= t) {
+      const Interface& hit = hits[h++];
+      const int before = static_cast<int>(hit.before), after = static_cast<int>(hit.after);
+      const double z1 = impedance_[before], z2 = impedance_[after];
+      const double r = (z2 - z1) / (z2 + z1);
+      if (ph.interface_echoes && t_trans > 0) {
+        const double c = std::min(1.0, std::abs(hit.normal_L.dot(d)));
+        const double theta = std::acos(c);
+        const double angle = (1 - kd) * std::exp(-theta * theta / (2 * lobe * lobe)) + kd * c;
+        const double amp = r * angle * interface_amp_ * a * t_trans;
+        const int j0 = std::clamp(static_cast<int>(std::lround(hit.distance_m / dz - 0.5)), 0, ns - 1);
+        const double phase = two_k_ * ((j0 + 0.5) * dz - hit.distance_m);
+        re[j0] += static_cast<float>(amp * std::cos(phase));
+        im[j0] += static_cast<float>(amp * std::sin(phase));
+      }
+      if (ph.transmission_loss) {
+        t_trans *= 1 - r * r;
+        if (shadows_[after]) t_trans = 0;
+      }
+      m = after;
+    }
+    a *= step_atten_[m];
+    att[j] = static_cast<float>(a * t_trans);
+    tissue[j] = static_cast<uint8_t>(m);
+  }
+}
+
+void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d& d, int line,
+                                 const std::vector<std::array<float, 4>>& wtable,
+                                 BModeWorkspace* ws) const {
+  const int ns = geo_.num_samples;
+  const double dz = geo_.sample_spacing_m;
+  const float* att = ws->att.data() + static_cast<size_t>(line) * ns;
+  const uint8_t* tissue = ws->tissue.data() + static_cast<size_t>(line) * ns;
+  float* re = ws->re.data() + static_cast<size_t>(line) * ns;
+  float* im = ws->im.data() + static_cast<size_t>(line) * ns;
+  const uint64_t salt = Mix64(seed_ * 2 + 1);
+  const bool columns = config_.physics.elevation;
+  // Lattice coordinates of sample j: g = (o + (j + 0.5) dz d) / spacing.
+  const double gx0 = (o.x() + 0.5 * dz * d.x()) / node_c_, gdx = dz * d.x() / node_c_;
+  const double gz0 = (o.z() + 0.5 * dz * d.z()) / node_c_, gdz = dz * d.z() / node_c_;
+  const double gy0 = (o.y() + 0.5 * dz * d.y()) / node_dy_, gdy = dz * d.y() / node_dy_;
+  for (int j = 0; j < ns; ++j) {
+    const float w = att[j] * scatter_amp_[tissue[j]];
+    if (w == 0.f) continue;
+    const int64_t ix = static_cast<int64_t>(std::floor(gx0 + j * gdx + 0.5));
+    const int64_t iz = static_cast<int64_t>(std::floor(gz0 + j * gdz + 0.5));
+    const double gy = gy0 + j * gdy;
+    float sr = 0, si = 0;
+    if (columns) {
+      // Four nodes of the y_L column around the sample, weighted by the slice profile.
+      const double fl = std::floor(gy);
+      const int64_t iy0 = static_cast<int64_t>(fl);
+      const int q = std::min(kWeightBins - 1, static_cast<int>((gy - fl) * kWeightBins));
+      const std::array<float, 4>& wk = wtable[q];
+      for (int k = 0; k < 4; ++k) {
+        float ar, ai;
+        ComplexFromHash(Mix64(NodeKey(ix, iy0 - 1 + k, iz) ^ salt), &ar, &ai);
+        sr += wk[k] * ar;
+        si += wk[k] * ai;
+      }
+    } else {
+      const int64_t iy = static_cast<int64_t>(std::floor(gy + 0.5));
+      ComplexFromHash(Mix64(NodeKey(ix, iy, iz) ^ salt), &sr, &si);
+    }
+    re[j] += w * sr;
+    im[j] += w * si;
+  }
+}
+
+void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d& X_LI,
+                            uint64_t frame_index, const RenderOptions& options,
+                            BModeWorkspace* ws, BModeFrame* out) const {
+  const int nl = geo_.num_lines, ns = geo_.num_samples;
+  const size_t n = static_cast<size_t>(nl) * ns;
+  auto& sec = ws->timings.seconds;
+  ws->re.assign(n, 0.f);
+  ws->im.assign(n, 0.f);
+  ws->tmp_re.resize(n);
+  ws->tmp_im.resize(n);
+  ws->att.resize(n);
+  ws->tissue.resize(n);
+  ws->power.resize(n);
+
+  const Eigen::Matrix3d R = X_LI.linear();
+  const Eigen::Vector3d d = R.col(1);     // scanline direction (y_I, into the tissue)
+  const Eigen::Vector3d elev = R.col(2);  // elevation direction (z_I)
+  const double top = -0.5 * geo_.pixel_y_m;  // the probe face: top edge of the first row
+  const double max_dist = ns * geo_.sample_spacing_m;
+
+  // Slice-profile weights of the four column nodes for each quantised fraction along y_L,
+  // normalised to unit energy: w_k = exp(-e_k^2 / 2 sigma^2), e_k = (k - 1 - frac) dy n_y.
+  std::vector<std::array<float, 4>> wtable(kWeightBins);
+  const double sigma_e = geo_.elevation_fwhm_m * kFwhmToSigma;
+  for (int q = 0; q < kWeightBins; ++q) {
+    const double frac = (q + 0.5) / kWeightBins;
+    double e2 = 0;
+    std::array<double, 4> w;
+    for (int k = 0; k < 4; ++k) {
+      const double e = (k - 1 - frac) * node_dy_ * elev.y();
+      w[k] = std::exp(-e * e / (2 * sigma_e * sigma_e));
+      e2 += w[k] * w[k];
+    }
+    for (int k = 0; k < 4; ++k) wtable[q][k] = static_cast<float>(w[k] / std::sqrt(e2));
+  }
+
+  // Per scanline: ray cast, march (attenuation, transmission, interface echoes), speckle.
+  for (int i = 0; i < nl; ++i) {
+    const Eigen::Vector3d o = X_LI * Eigen::Vector3d(geo_.LineX(i), top, 0);
+    auto t0 = Clock::now();
+    scene.CastRay(o, d, max_dist, &ws->hits);
+    auto t1 = Clock::now();
+    sec[BModeTimings::kRayCast] += std::chrono::duration<double>(t1 - t0).count();
+    MarchLine(scene, o, d, i, ws);
+    auto t2 = Clock::now();
+    sec[BModeTimings::kAttenuation] += std::chrono::duration<double>(t2 - t1).count();
+    if (config_.physics.speckle) SpeckleLine(o, d, i, wtable, ws);
+    sec[BModeTimings::kSpeckle] += Since(t2);
+  }
+
+  // Point targets: deposited at the nearest native sample, weighted by the slice profile and
+  // the two-way loss on their scanline.
+  auto t0 = Clock::now();
+  const Eigen::Isometry3d X_IL = X_LI.inverse();
+  for (const PointTarget& pt : scene.PointTargets()) {
+    const Eigen::Vector3d p_I = X_IL * pt.p_L;
+    const double fi = (p_I.x() + 0.5 * geo_.pixel_x_m) / geo_.line_spacing_m - 0.5;
+    const double dist = p_I.y() - top;
+    const int i = static_cast<int>(std::lround(fi));
+    const int j = static_cast<int>(std::lround(dist / geo_.sample_spacing_m - 0.5));
+    if (i < 0 || i >= nl || j < 0 || j >= ns) continue;
+    const double e = p_I.z();
+    const double w = std::exp(-e * e / (2 * sigma_e * sigma_e));
+    const double amp = pt.amplitude * point_amp_ * w * ws->att[static_cast<size_t>(i) * ns + j];
+    const double phase = two_k_ * ((j + 0.5) * geo_.sample_spacing_m - dist);
+    ws->re[static_cast<size_t>(i) * ns + j] += static_cast<float>(amp * std::cos(phase));
+    ws->im[static_cast<size_t>(i) * ns + j] += static_cast<float>(amp * std::sin(phase));
+  }
+  sec[BModeTimings::kAttenuation] += Since(t0);
+
+  // Axial PSF: complex convolution along each scanline (re, im -> tmp).
+  t0 = Clock::now();
+  std::fill(ws->tmp_re.begin(), ws->tmp_re.end(), 0.f);
+  std::fill(ws->tmp_im.begin(), ws->tmp_im.end(), 0.f);
+  for (int i = 0; i < nl; ++i) {
+    const float* __restrict ir = ws->re.data() + static_cast<size_t>(i) * ns;
+    const float* __restrict ii = ws->im.data() + static_cast<size_t>(i) * ns;
+    float* __restrict orr = ws->tmp_re.data() + static_cast<size_t>(i) * ns;
+    float* __restrict oi = ws->tmp_im.data() + static_cast<size_t>(i) * ns;
+    for (int k = -ha_; k <= ha_; ++k) {
+      const float hr = axial_re_[k + ha_], hi = axial_im_[k + ha_];
+      const int j0 = std::max(0, k), j1 = std::min(ns, ns + k);
+      for (int j = j0; j < j1; ++j) {
+        orr[j] += hr * ir[j - k] - hi * ii[j - k];
+        oi[j] += hr * ii[j - k] + hi * ir[j - k];
+      }
+    }
+  }
+  sec[BModeTimings::kPsfAxial] += Since(t0);
+
+  // Lateral PSF: real Gaussian across scanlines (tmp -> re, im).
+  t0 = Clock::now();
+  for (int i = 0; i < nl; ++i) {
+    float* __restrict orr = ws->re.data() + static_cast<size_t>(i) * ns;
+    float* __restrict oi = ws->im.data() + static_cast<size_t>(i) * ns;
+    std::fill(orr, orr + ns, 0.f);
+    std::fill(oi, oi + ns, 0.f);
+    for (int k = -hl_; k <= hl_; ++k) {
+      const int src = i - k;
+      if (src < 0 || src >= nl) continue;
+      const float hk = lateral_[k + hl_];
+      const float* __restrict ir = ws->tmp_re.data() + static_cast<size_t>(src) * ns;
+      const float* __restrict ii = ws->tmp_im.data() + static_cast<size_t>(src) * ns;
+      for (int j = 0; j < ns; ++j) {
+        orr[j] += hk * ir[j];
+        oi[j] += hk * ii[j];
+      }
+    }
+  }
+  sec[BModeTimings::kPsfLateral] += Since(t0);
+
+  // Receiver noise (keyed by seed, frame, sample), TGC, envelope power.
+  t0 = Clock::now();
+  const uint64_t noise_salt = Mix64(Mix64(seed_ * 2 + 2) ^ frame_index);
+  const float nrms = static_cast<float>(noise_rms_);
+  for (int i = 0; i < nl; ++i) {
+    const size_t base = static_cast<size_t>(i) * ns;
+    const float* __restrict sr = ws->re.data() + base;
+    const float* __restrict si = ws->im.data() + base;
+    float* __restrict p = ws->power.data() + base;
+    for (int j = 0; j < ns; ++j) {
+      float nr = 0, ni = 0;
+      if (nrms > 0) {
+        ComplexFromHash(Mix64((base + j) ^ noise_salt), &nr, &ni);
+        nr *= nrms;
+        ni *= nrms;
+      }
+      const float g = tgc_[j];
+      const float a = (sr[j] + nr) * g, b = (si[j] + ni) * g;
+      p[j] = a * a + b * b;
+    }
+  }
+  sec[BModeTimings::kEnvelope] += Since(t0);
+
+  // Log compression: 10 log10(power) mapped from [max - range, max] to [0, 255].
+  t0 = Clock::now();
+  ws->db.create(ns, nl, CV_32FC1);
+  out->bmode_native.create(ns, nl, CV_8UC1);
+  const float lo = static_cast<float>(config_.display_max_db - config_.dynamic_range_db);
+  const float scale = static_cast<float>(255.0 / config_.dynamic_range_db);
+  constexpr float kTenLog10Of2 = 3.0102999566398120f;
+  for (int i = 0; i < nl; ++i) {
+    const float* p = ws->power.data() + static_cast<size_t>(i) * ns;
+    for (int j = 0; j < ns; ++j) {
+      const float db = kTenLog10Of2 * FastLog2(std::max(p[j], 1e-30f));
+      ws->db.at<float>(j, i) = db;
+      const float gray = std::clamp((db - lo) * scale, 0.f, 255.f);
+      out->bmode_native.at<uint8_t>(j, i) = static_cast<uint8_t>(gray + 0.5f);
+    }
+  }
+  sec[BModeTimings::kCompression] += Since(t0);
+
+  // Resample to the output grid (area average in dB; both grids edge to edge).
+  t0 = Clock::now();
+  cv::Mat db_out;
+  cv::resize(ws->db, db_out, cv::Size(geo_.out_width, geo_.out_height), 0, 0, cv::INTER_AREA);
+  db_out.convertTo(out->bmode, CV_8UC1, scale, -lo * scale);
+  sec[BModeTimings::kResample] += Since(t0);
+
+  if (options.envelope) {
+    out->envelope.create(ns, nl, CV_32FC1);
+    for (int i = 0; i < nl; ++i)
+      for (int j = 0; j < ns; ++j)
+        out->envelope.at<float>(j, i) = std::sqrt(ws->power[static_cast<size_t>(i) * ns + j]);
+  } else {
+    out->envelope.release();
+  }
+
+  t0 = Clock::now();
+  if (options.mask) {
+    out->mask = scene.LabelMask(X_LI, geo_.out_width, geo_.out_height, geo_.pixel_x_m, geo_.pixel_y_m);
+  } else {
+    out->mask.release();
+  }
+  sec[BModeTimings::kMask] += Since(t0);
+  ++ws->timings.frames;
+}
+
+}  // namespace bifurc

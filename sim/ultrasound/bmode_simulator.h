@@ -1,0 +1,119 @@
+#pragma once
+/// @file
+/// Ray-based B-mode synthesizer for a linear array (issue 5; model and checks in
+/// docs/ultrasound.md). For an image-plane pose X_LI it casts one ray per scanline through an
+/// AcousticScene, builds the complex reflectivity of every native sample (speckle from
+/// scatterers fixed in L summed across the slice thickness, interface echoes, point targets,
+/// weighted by two-way attenuation and transmission), convolves it with the separable
+/// pulse-echo PSF (axial Gaussian-modulated carrier at f0, lateral Gaussian from the F-number),
+/// adds receiver noise, applies TGC, detects the envelope, log-compresses it and resamples the
+/// 8-bit image to the output grid. The label mask comes from the scene on the output grid.
+///
+/// Read-only model (BModeSimulator) and mutable state (BModeWorkspace) are separate: one
+/// simulator can render on several threads, one workspace per thread.
+
+#include <Eigen/Geometry>
+#include <array>
+#include <complex>
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "sim/ultrasound/acoustic_scene.h"
+#include "sim/ultrasound/ultrasound_config.h"
+
+namespace bifurc {
+
+/// One simulated frame.
+struct BModeFrame {
+  cv::Mat bmode;         ///< CV_8UC1, out_height x out_width (the segmentation grid)
+  cv::Mat bmode_native;  ///< CV_8UC1, samples_per_line x num_scanlines
+  cv::Mat envelope;      ///< CV_32FC1 native, linear envelope after TGC (only if requested)
+  cv::Mat mask;          ///< CV_16UC1 on the output grid, the scene's labels (only if requested)
+};
+
+/// What Render produces besides the 8-bit images.
+struct RenderOptions {
+  bool envelope = false;  ///< fill BModeFrame::envelope
+  bool mask = true;       ///< fill BModeFrame::mask
+};
+
+/// Wall-clock seconds spent in each stage, accumulated over Render calls.
+struct BModeTimings {
+  enum Stage {
+    kRayCast,      ///< scene ray casts (materials along each scanline)
+    kAttenuation,  ///< march: attenuation, transmission, interface echo deposits
+    kSpeckle,      ///< scatterer field summed across elevation
+    kPsfAxial,     ///< axial convolution
+    kPsfLateral,   ///< lateral convolution
+    kEnvelope,     ///< noise, TGC, envelope
+    kCompression,  ///< log compression to 8 bits (native)
+    kResample,     ///< native -> output grid
+    kMask,         ///< label mask
+    kNumStages
+  };
+  std::array<double, kNumStages> seconds{};
+  int frames = 0;
+  static const char* Name(int stage);
+};
+
+/// Scratch buffers of one rendering thread.
+struct BModeWorkspace {
+  std::vector<float> re, im, tmp_re, tmp_im;  ///< lines x samples, line-major
+  std::vector<float> power;                   ///< |s|^2 after TGC, lines x samples
+  std::vector<float> att;                     ///< two-way amplitude loss, lines x samples
+  std::vector<uint8_t> tissue;                ///< tissue of each sample, lines x samples
+  cv::Mat db;                                 ///< native log image (dB), samples x lines
+  std::vector<Interface> hits;
+  BModeTimings timings;
+};
+
+/// The synthesizer for one probe, tissue table and seed (immutable after construction).
+class BModeSimulator {
+ public:
+  /// Throws InputError for configurations it cannot render (none beyond Validate today).
+  BModeSimulator(const ProbeConfig& probe, const UltrasoundConfig& config, uint64_t seed);
+
+  /// Renders the image plane X_LI (pose of image frame I in L; I as in ultrasound_config.h).
+  /// `frame_index` keys the receiver noise (same seed, pose and index: same bytes).
+  void Render(const AcousticScene& scene, const Eigen::Isometry3d& X_LI, uint64_t frame_index,
+              const RenderOptions& options, BModeWorkspace* workspace, BModeFrame* out) const;
+
+  const ProbeGeometry& geometry() const { return geo_; }
+  const UltrasoundConfig& config() const { return config_; }
+  /// The parameters of one tissue.
+  const TissueProperties& Properties(Tissue t) const;
+
+  /// The complex speckle scatterer amplitude of lattice node (ix, iy, iz): a deterministic
+  /// function of the seed and the node, E|a|^2 = 1 (exposed for tests).
+  std::complex<float> ScattererAt(int64_t ix, int64_t iy, int64_t iz) const;
+
+  /// Spacing (m) of the scatterer lattice along y_L (elevation columns) and in x_L, z_L.
+  double elevation_node_spacing_m() const { return node_dy_; }
+  double inplane_node_spacing_m() const { return node_c_; }
+
+ private:
+  void MarchLine(const AcousticScene& scene, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                 int line, BModeWorkspace* ws) const;
+  void SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d& d, int line,
+                   const std::vector<std::array<float, 4>>& wtable, BModeWorkspace* ws) const;
+
+  ProbeConfig probe_;
+  UltrasoundConfig config_;
+  ProbeGeometry geo_;
+  uint64_t seed_;
+  double node_c_ = 0, node_dy_ = 0;
+  double two_k_ = 0;                          ///< 2 * wavenumber (rad/m)
+  std::vector<float> axial_re_, axial_im_;    ///< axial kernel, taps -ha..ha
+  std::vector<float> lateral_;                ///< lateral kernel, taps -hl..hl
+  int ha_ = 0, hl_ = 0;
+  std::array<float, kNumTissues> scatter_amp_{};  ///< speckle amplitude per tissue
+  std::array<float, kNumTissues> step_atten_{};   ///< two-way amplitude factor per sample
+  std::array<double, kNumTissues> impedance_{};
+  std::array<bool, kNumTissues> shadows_{};
+  double interface_amp_ = 1, point_amp_ = 1, noise_rms_ = 0;
+  std::vector<float> tgc_;  ///< per-sample amplitude gain (TGC and overall gain)
+};
+
+}  // namespace bifurc

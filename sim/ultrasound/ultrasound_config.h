@@ -1,0 +1,219 @@
+#pragma once
+/// @file
+/// Configuration of the B-mode synthesizer (issue 5): the scenario's `probe` section (the linear
+/// array and the image grid) and `ultrasound` section (tissue parameters, physics switches,
+/// display). Data only; derived quantities are in ProbeGeometry (ultrasound_config.cc), the
+/// model in bmode_simulator.h. Units are in the field names and converted to SI once, in
+/// MakeProbeGeometry. Tissue defaults are from ../shared/facts/ultrasound.md; see
+/// docs/ultrasound.md for the model.
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "pipeline/yaml_archive.h"
+
+namespace bifurc {
+
+/// The linear array and its image grid (scenario section `probe`).
+///
+/// Resolution model (pulse-echo, amplitude FWHM): axial = pulse_cycles * lambda / 2, lateral =
+/// lambda * f_number, elevation (slice thickness) = lambda * elevation_focus / element_height,
+/// with lambda = speed_of_sound / centre frequency. Defaults give 0.308 / 0.462 / 1.54 mm.
+struct ProbeConfig {
+  int num_scanlines = 256;           ///< scanlines across the aperture (native image columns)
+  int samples_per_line = 512;        ///< samples along each scanline (native image rows)
+  double aperture_width_mm = 38.4;   ///< width covered by the scanlines
+  double depth_mm = 50;              ///< imaging depth
+  double center_frequency_mhz = 5;   ///< transmit centre frequency f0
+  double f_number = 1.5;             ///< lateral F-number (lateral FWHM = lambda * F#)
+  double pulse_cycles = 2;           ///< cycles of the pulse (axial FWHM = cycles * lambda / 2)
+  double element_height_mm = 4;      ///< element height (elevation aperture)
+  double elevation_focus_mm = 20;    ///< depth of the elevation lens focus
+  double speed_of_sound_m_s = 1540;  ///< speed the scanner assumes (sets lambda and depth axis)
+  int image_width_px = 256;          ///< output (segmentation) grid width
+  int image_height_px = 256;         ///< output (segmentation) grid height
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("num_scanlines", &num_scanlines, "scanlines across the aperture (native columns)",
+             Range::AtLeast(8));
+    a->Visit("samples_per_line", &samples_per_line, "samples per scanline (native rows)",
+             Range::AtLeast(16));
+    a->Visit("aperture_width_mm", &aperture_width_mm, "width covered by the scanlines (mm)",
+             Range::Positive());
+    a->Visit("depth_mm", &depth_mm, "imaging depth (mm)", Range::Positive());
+    a->Visit("center_frequency_mhz", &center_frequency_mhz, "transmit centre frequency (MHz)",
+             Range::Positive());
+    a->Visit("f_number", &f_number, "lateral F-number; lateral FWHM = wavelength * F#",
+             Range::Positive());
+    a->Visit("pulse_cycles", &pulse_cycles, "pulse length in cycles; axial FWHM = cycles * wavelength / 2",
+             Range::Positive());
+    a->Visit("element_height_mm", &element_height_mm, "element height (elevation aperture, mm)",
+             Range::Positive());
+    a->Visit("elevation_focus_mm", &elevation_focus_mm,
+             "elevation lens focus (mm); slice thickness = wavelength * focus / element height",
+             Range::Positive());
+    a->Visit("speed_of_sound_m_s", &speed_of_sound_m_s, "speed of sound the scanner assumes (m/s)",
+             Range::Positive());
+    a->Visit("image_width_px", &image_width_px, "output image width (segmentation grid)",
+             Range::AtLeast(1));
+    a->Visit("image_height_px", &image_height_px, "output image height (segmentation grid)",
+             Range::AtLeast(1));
+  }
+  /// Throws ValidationError when the native grid is coarser than the output grid.
+  void Validate() const;
+};
+
+/// Acoustic parameters of one tissue.
+struct TissueProperties {
+  double speed_of_sound_m_s = 1540;     ///< c (documentation and impedance sanity only)
+  double attenuation_db_cm_mhz = 0.5;   ///< a: loss a * f * d dB each way
+  double impedance_mrayl = 1.63;        ///< Z, for interface reflection R = ((Z2-Z1)/(Z2+Z1))^2
+  double scatter_db = 0;                ///< backscatter amplitude relative to muscle speckle
+  bool shadows = false;                 ///< blocks the beam fully after its first interface
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("speed_of_sound_m_s", &speed_of_sound_m_s, "speed of sound (m/s)", Range::Positive());
+    a->Visit("attenuation_db_cm_mhz", &attenuation_db_cm_mhz, "attenuation (dB/cm/MHz, one way)",
+             Range::AtLeast(0));
+    a->Visit("impedance_mrayl", &impedance_mrayl, "acoustic impedance (MRayl)", Range::Positive());
+    a->Visit("scatter_db", &scatter_db, "speckle amplitude relative to muscle (dB)");
+    a->Visit("shadows", &shadows,
+             "total shadow after entering (air: nothing returns from inside or behind)");
+  }
+};
+
+/// Parameters of every tissue the scenes name (ultrasound.materials).
+struct MaterialsConfig {
+  TissueProperties gel{1480, 0.002, 1.48, -80, false};
+  TissueProperties water{1480, 0.002, 1.48, -80, false};
+  TissueProperties air{343, 40, 0.0004, -80, true};
+  TissueProperties skin{1690, 0.35, 1.99, 3, false};
+  TissueProperties fat{1455, 0.7, 1.38, -6, false};
+  TissueProperties muscle{1580, 1.09, 1.69, 0, false};
+  TissueProperties vessel_wall{1580, 1.3, 1.99, 6, false};
+  TissueProperties blood{1570, 0.18, 1.61, -40, false};
+  TissueProperties bone{3500, 10, 7.0, 0, false};
+  TissueProperties plaque{2000, 5, 4.0, 6, false};
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("gel", &gel, "coupling gel");
+    a->Visit("water", &water, "water (wire phantoms)");
+    a->Visit("air", &air, "air (lost contact)");
+    a->Visit("skin", &skin, "skin");
+    a->Visit("fat", &fat, "subcutaneous fat");
+    a->Visit("muscle", &muscle, "muscle");
+    a->Visit("vessel_wall", &vessel_wall, "vessel wall");
+    a->Visit("blood", &blood, "blood");
+    a->Visit("bone", &bone, "cortical bone");
+    a->Visit("plaque", &plaque, "calcified plaque");
+  }
+};
+
+/// Each physics term can be switched off (for tests and for study).
+struct PhysicsSwitches {
+  bool attenuation = true;        ///< two-way frequency-dependent attenuation
+  bool tgc = true;                ///< time-gain compensation
+  bool interface_echoes = true;   ///< specular/diffuse echoes at impedance steps
+  bool transmission_loss = true;  ///< (1 - R) at each interface, total shadow in `shadows` tissue
+  bool speckle = true;            ///< scatterers fixed in L
+  bool elevation = true;          ///< slice thickness: speckle summed across elevation
+  bool noise = true;              ///< receiver noise (sets the noise floor)
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("attenuation", &attenuation, "two-way attenuation a * f * 2d");
+    a->Visit("tgc", &tgc, "time-gain compensation");
+    a->Visit("interface_echoes", &interface_echoes, "echoes at impedance steps");
+    a->Visit("transmission_loss", &transmission_loss, "transmission loss and shadows");
+    a->Visit("speckle", &speckle, "speckle from scatterers fixed in frame L");
+    a->Visit("elevation", &elevation, "slice thickness (speckle summed across elevation)");
+    a->Visit("noise", &noise, "receiver noise");
+  }
+};
+
+/// A straight constant-speed sweep for `bifurc export` (until the robot simulation provides
+/// poses): the probe centre moves from `start_mm` along y_L, the image plane transverse (x_I =
+/// x_L, y_I = -z_L, z_I = y_L), the probe face on the skin.
+struct StraightSweepConfig {
+  std::array<double, 2> start_mm{0, -20};  ///< probe centre (x_L, y_L) at the first frame
+  double length_mm = 60;                   ///< travel along +y_L
+  double speed_mm_s = 10;                  ///< probe speed
+  double frame_rate_hz = 30;               ///< image rate
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("start_mm", &start_mm, "probe centre (x_L, y_L) at the first frame (mm)");
+    a->Visit("length_mm", &length_mm, "travel along +y_L (mm)", Range::Positive());
+    a->Visit("speed_mm_s", &speed_mm_s, "probe speed (mm/s)", Range::Positive());
+    a->Visit("frame_rate_hz", &frame_rate_hz, "image rate (Hz)", Range::Positive());
+  }
+};
+
+/// The synthesizer (scenario section `ultrasound`).
+struct UltrasoundConfig {
+  PhysicsSwitches physics;
+  MaterialsConfig materials;
+  double tgc_db_per_cm = 10;          ///< TGC gain slope (compensates 2 * a * f of ~1 dB/cm/MHz)
+  double gain_db = 0;                 ///< overall gain
+  double display_max_db = 10;         ///< envelope level (dB re muscle speckle rms) shown white
+  double dynamic_range_db = 60;       ///< display range below display_max_db
+  double interface_gain_db = 30;      ///< specular echo of R = 1 relative to muscle speckle rms
+  double specular_lobe_deg = 30;      ///< Gaussian specular lobe width (PLUS uses 30 deg)
+  double diffuse_fraction = 0.05;     ///< Lambertian part of interface echoes
+  double noise_db = -70;              ///< receiver noise rms before TGC (dB re muscle speckle)
+  double speckle_cell_mm = 0.1;       ///< in-plane scatterer lattice spacing in L
+  StraightSweepConfig sweep;          ///< poses for `bifurc export` (straight sweep)
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("physics", &physics, "switches of each physics term");
+    a->Visit("materials", &materials, "tissue parameters");
+    a->Visit("tgc_db_per_cm", &tgc_db_per_cm, "TGC gain slope (dB/cm of depth)",
+             Range::AtLeast(0));
+    a->Visit("gain_db", &gain_db, "overall gain (dB)");
+    a->Visit("display_max_db", &display_max_db, "envelope level shown white (dB re muscle speckle)");
+    a->Visit("dynamic_range_db", &dynamic_range_db, "log-compression dynamic range (dB)",
+             Range::Positive());
+    a->Visit("interface_gain_db", &interface_gain_db,
+             "specular echo amplitude of a perfect reflector (dB re muscle speckle)");
+    a->Visit("specular_lobe_deg", &specular_lobe_deg, "specular lobe sigma (deg)",
+             Range::LeftOpen(0, 180));
+    a->Visit("diffuse_fraction", &diffuse_fraction, "Lambertian part of interface echoes",
+             Range::Closed(0, 1));
+    a->Visit("noise_db", &noise_db, "receiver noise rms before TGC (dB re muscle speckle)");
+    a->Visit("speckle_cell_mm", &speckle_cell_mm, "in-plane scatterer lattice spacing (mm)",
+             Range::Positive());
+    a->Visit("sweep", &sweep, "straight sweep used by `bifurc export`");
+  }
+};
+
+/// ProbeConfig in SI units plus the derived grid and resolution (metres).
+///
+/// Grids (image frame I, origin at the centre of the top-left *output* pixel): output pixel
+/// (u, v) is at (u * pixel_x_m, v * pixel_y_m). Native sample (i, j) (scanline i, sample j) is
+/// at ((i + 0.5) * line_spacing_m - pixel_x_m / 2, (j + 0.5) * sample_spacing_m - pixel_y_m / 2):
+/// the native and output grids cover the same area edge to edge (the convention of
+/// cv::resize), so area resampling maps one onto the other exactly.
+struct ProbeGeometry {
+  int num_lines = 0, num_samples = 0, out_width = 0, out_height = 0;
+  double line_spacing_m = 0, sample_spacing_m = 0;  ///< native grid
+  double pixel_x_m = 0, pixel_y_m = 0;              ///< output grid
+  double f0_hz = 0, c_m_s = 0, wavelength_m = 0;
+  double axial_fwhm_m = 0, lateral_fwhm_m = 0, elevation_fwhm_m = 0;
+  /// x_I of native scanline i (m).
+  double LineX(int i) const { return (i + 0.5) * line_spacing_m - 0.5 * pixel_x_m; }
+  /// y_I (depth below the probe face) of native sample j (m).
+  double SampleY(int j) const { return (j + 0.5) * sample_spacing_m - 0.5 * pixel_y_m; }
+};
+
+/// Converts a probe config to SI and derives the grids and resolutions.
+ProbeGeometry MakeProbeGeometry(const ProbeConfig& probe);
+
+/// FWHM -> Gaussian sigma.
+constexpr double kFwhmToSigma = 0.42466090014400953;  // 1 / (2 sqrt(2 ln 2))
+
+}  // namespace bifurc
