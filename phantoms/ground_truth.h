@@ -4,7 +4,7 @@
 /// and the needle-insertion range along the parent artery (the paper: the site must lie at
 /// least 2 cm above the bifurcation). Frame L, metres.
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <string>
 #include <vector>

@@ -7,7 +7,7 @@
 /// Structure ids form one id space (docs/phantoms.md): vessels 1..99 (their label-mask ids),
 /// tissue layers 101.. (skin 101, fat 102, muscle 103), bone 201, plaques 301...
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <limits>
 #include <string>
 #include <vector>

@@ -2,7 +2,7 @@
 /// @file
 /// A plain indexed triangle mesh (metres) and its binary STL / PLY writers.
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <string>
 #include <vector>

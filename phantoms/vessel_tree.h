@@ -15,7 +15,7 @@
 /// ellipse. A vessel is the minimum over its segments; a tree is the polynomial smooth minimum
 /// (radius `blend_m`) over its vessels, which rounds the crotch of each junction.
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 

@@ -1,0 +1,200 @@
+#include "phantoms/ground_truth.h"
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <queue>
+
+#include "phantoms/vessel_tree.h"
+#include "pipeline/check.h"
+
+namespace bifurc {
+namespace {
+
+const Vessel& FindVessel(const VesselTree& tree, int id) {
+  for (const Vessel& v : tree.vessels)
+    if (v.id == id) return v;
+  BIFURC_CHECK_MSG(false, "tree '" << tree.name << "' has no vessel " << id);
+}
+
+// The lumen of a tree cut by a plane, sampled lazily on a grid and flood-filled.
+class PlaneSlice {
+ public:
+  PlaneSlice(const TreeField& field, const Eigen::Vector3d& origin, const Eigen::Vector3d& e1,
+             const Eigen::Vector3d& e2, double h)
+      : field_(field), origin_(origin), e1_(e1), e2_(e2), h_(h) {}
+
+  Eigen::Vector3d Point(int i, int j) const { return origin_ + (i * h_) * e1_ + (j * h_) * e2_; }
+  std::pair<int, int> Cell(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d q = p - origin_;
+    return {static_cast<int>(std::lround(q.dot(e1_) / h_)),
+            static_cast<int>(std::lround(q.dot(e2_) / h_))};
+  }
+  bool Inside(int i, int j) {
+    const auto key = std::make_pair(i, j);
+    auto it = memo_.find(key);
+    if (it != memo_.end()) return it->second;
+    const bool in = field_(Point(i, j)) < 0;
+    memo_[key] = in;
+    return in;
+  }
+  // The inside cells 4-connected to `start` (empty if start is outside); bounded for safety.
+  std::vector<std::pair<int, int>> Component(std::pair<int, int> start, size_t limit = 4000000) {
+    std::vector<std::pair<int, int>> out;
+    if (!Inside(start.first, start.second)) return out;
+    std::map<std::pair<int, int>, bool> seen;
+    std::queue<std::pair<int, int>> q;
+    q.push(start);
+    seen[start] = true;
+    while (!q.empty() && out.size() < limit) {
+      const auto c = q.front();
+      q.pop();
+      out.push_back(c);
+      const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
+      for (int k = 0; k < 4; ++k) {
+        const std::pair<int, int> n{c.first + di[k], c.second + dj[k]};
+        if (seen.count(n)) continue;
+        seen[n] = true;
+        if (Inside(n.first, n.second)) q.push(n);
+      }
+    }
+    return out;
+  }
+
+ private:
+  const TreeField& field_;
+  Eigen::Vector3d origin_, e1_, e2_;
+  double h_;
+  std::map<std::pair<int, int>, bool> memo_;
+};
+
+}  // namespace
+
+Eigen::Vector3d FindCarina(const VesselTree& tree, const Junction& junction, double resolution_m,
+                           double* offset_m) {
+  const TreeField field(tree);
+  const Vessel& parent = FindVessel(tree, junction.parent_id);
+  const Vessel& b0 = FindVessel(tree, junction.branch_ids[0]);
+  const Vessel& b1 = FindVessel(tree, junction.branch_ids[1]);
+  const Eigen::Vector3d J = parent.nodes.back().p_L;
+  const Eigen::Vector3d t =
+      (parent.nodes.back().p_L - parent.nodes[parent.nodes.size() - 2].p_L).normalized();
+  const Eigen::Vector3d e1 = t.unitOrthogonal();
+  const Eigen::Vector3d e2 = t.cross(e1);
+  const double r = std::max(parent.nodes.back().semi_width_m, parent.nodes.back().semi_height_m);
+
+  // Where branch b's centreline crosses the plane at offset s (walking its polyline).
+  auto centre_at = [&](const Vessel& b, double s, Eigen::Vector3d* p) {
+    for (size_t i = 0; i + 1 < b.nodes.size(); ++i) {
+      const double sa = (b.nodes[i].p_L - J).dot(t), sb = (b.nodes[i + 1].p_L - J).dot(t);
+      if ((sa - s) * (sb - s) <= 0 && sa != sb) {
+        *p = b.nodes[i].p_L + (s - sa) / (sb - sa) * (b.nodes[i + 1].p_L - b.nodes[i].p_L);
+        return true;
+      }
+    }
+    return false;
+  };
+  // Separated at offset s: the branch centres lie in different lumen components.
+  auto separated = [&](double s, std::vector<std::pair<int, int>>* ca,
+                       std::vector<std::pair<int, int>>* cb, PlaneSlice** slice_out) {
+    Eigen::Vector3d pa, pb;
+    BIFURC_CHECK_MSG(centre_at(b0, s, &pa) && centre_at(b1, s, &pb),
+                     "carina search: a branch of '" << junction.name << "' ends before the "
+                                                    << "branches separate");
+    auto* slice = new PlaneSlice(field, J + s * t, e1, e2, resolution_m);
+    *ca = slice->Component(slice->Cell(pa));
+    const auto cell_b = slice->Cell(pb);
+    bool apart = !ca->empty();
+    for (const auto& c : *ca)
+      if (c == cell_b) apart = false;
+    if (apart && cb) *cb = slice->Component(cell_b);
+    if (slice_out) *slice_out = slice; else delete slice;
+    return apart;
+  };
+
+  // Bracket the split, then bisect.
+  std::vector<std::pair<int, int>> ca, cb;
+  double lo = 0, hi = r;
+  while (!separated(hi, &ca, nullptr, nullptr)) {
+    lo = hi;
+    hi *= 1.5;
+    BIFURC_CHECK_MSG(hi < 20 * r, "branches of '" << junction.name << "' never separate");
+  }
+  while (hi - lo > 0.25 * resolution_m) {
+    const double mid = 0.5 * (lo + hi);
+    (separated(mid, &ca, nullptr, nullptr) ? hi : lo) = mid;
+  }
+  PlaneSlice* slice = nullptr;
+  BIFURC_CHECK(separated(hi, &ca, &cb, &slice));
+  // The carina: midway between the closest cells of the two lumens just after the split.
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d carina = J + hi * t;
+  for (const auto& a : ca) {
+    for (const auto& b : cb) {
+      const double d2 = double(a.first - b.first) * (a.first - b.first) +
+                        double(a.second - b.second) * (a.second - b.second);
+      if (d2 < best) {
+        best = d2;
+        carina = 0.5 * (slice->Point(a.first, a.second) + slice->Point(b.first, b.second));
+      }
+    }
+  }
+  delete slice;
+  if (offset_m) *offset_m = hi;
+  return carina;
+}
+
+GroundTruth ComputeGroundTruth(const PhantomScene& scene, const std::array<double, 2>& range_m,
+                               double step_m) {
+  BIFURC_CHECK(step_m > 0 && range_m[0] < range_m[1]);
+  GroundTruth gt;
+  gt.insertion_range_m = range_m;
+  for (const VesselTree& tree : scene.trees) {
+    for (const Junction& j : tree.junctions) {
+      BifurcationTruth b;
+      b.name = j.name;
+      b.tree = tree.name;
+      b.parent = FindVessel(tree, j.parent_id).name;
+      b.branches = {FindVessel(tree, j.branch_ids[0]).name, FindVessel(tree, j.branch_ids[1]).name};
+      b.junction_L = FindVessel(tree, j.parent_id).nodes.back().p_L;
+      b.carina_L = FindCarina(tree, j, 0.05e-3, &b.carina_offset_m);
+      gt.bifurcations.push_back(b);
+    }
+  }
+  BIFURC_CHECK_MSG(!scene.trees.empty() && !scene.trees[0].junctions.empty(),
+                   "ground truth needs a target junction in the first tree");
+  const Vessel& parent = FindVessel(scene.trees[0], scene.trees[0].junctions[0].parent_id);
+  gt.insertion_vessel = parent.name;
+  // Walk the parent centreline from the junction toward its start.
+  const int n = static_cast<int>(std::floor((range_m[1] - range_m[0]) / step_m + 1e-9));
+  for (int k = 0; k <= n; ++k) {
+    const double want = range_m[0] + k * step_m;
+    double walked = 0;
+    bool found = false;
+    for (int i = static_cast<int>(parent.nodes.size()) - 1; i > 0 && !found; --i) {
+      const CentrelineNode& a = parent.nodes[i];
+      const CentrelineNode& b = parent.nodes[i - 1];
+      const double len = (b.p_L - a.p_L).norm();
+      if (walked + len >= want) {
+        const double f = (want - walked) / len;
+        InsertionSample s;
+        s.cranial_distance_m = want;
+        s.p_L = a.p_L + f * (b.p_L - a.p_L);
+        s.semi_width_m = a.semi_width_m + f * (b.semi_width_m - a.semi_width_m);
+        s.semi_height_m = a.semi_height_m + f * (b.semi_height_m - a.semi_height_m);
+        s.radius_m = std::sqrt(s.semi_width_m * s.semi_height_m);
+        gt.insertion_samples.push_back(s);
+        found = true;
+      }
+      walked += len;
+    }
+    if (!found)
+      throw InputError("phantom.insertion_range_mm: the far end (" +
+                       std::to_string(range_m[1] * 1e3) + " mm) lies beyond the cranial end of "
+                       "the " + parent.name + " centreline (" + std::to_string(walked * 1e3) +
+                       " mm from the bifurcation)");
+  }
+  return gt;
+}
+
+}  // namespace bifurc

@@ -1,0 +1,461 @@
+/// @file
+/// Phantom: meshing through internal/mesher.h, and CGAL AABB-tree queries (rays, inside,
+/// distance, slicing). CGAL stays in this file and mesher.cc.
+
+#include "phantoms/phantom.h"
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_slicer.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "phantoms/internal/mesher.h"
+#include "phantoms/vessel_tree.h"
+#include "pipeline/check.h"
+
+namespace bifurc {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point3 = K::Point_3;
+using SurfaceMesh = CGAL::Surface_mesh<Point3>;
+using Primitive = CGAL::AABB_face_graph_triangle_primitive<SurfaceMesh>;
+using AabbTraits = CGAL::AABB_traits<K, Primitive>;
+using AabbTree = CGAL::AABB_tree<AabbTraits>;
+using SideOf = CGAL::Side_of_triangle_mesh<SurfaceMesh, K>;
+using Slicer = CGAL::Polygon_mesh_slicer<SurfaceMesh, K>;
+
+Point3 ToCgal(const Eigen::Vector3d& p) { return Point3(p.x(), p.y(), p.z()); }
+Eigen::Vector3d ToEigen(const Point3& p) { return {p.x(), p.y(), p.z()}; }
+
+const std::string kAir = "air";
+
+// Per-face data for exact-enough ray-triangle intersection (Moller-Trumbore).
+struct Tri {
+  Eigen::Vector3d a, e1, e2, n;
+};
+
+}  // namespace
+
+struct Phantom::Impl {
+  struct TreeData {
+    TriangleMesh mesh;
+    std::vector<int> face_vessel;
+    std::vector<Tri> tris;
+    SurfaceMesh sm;
+    std::unique_ptr<AabbTree> aabb;
+    std::unique_ptr<SideOf> side;
+    std::unique_ptr<TreeField> field;
+  };
+  PhantomScene scene;
+  std::vector<std::unique_ptr<TreeData>> trees;
+  std::vector<StructureInfo> structures;
+  Eigen::AlignedBox3d bounds;
+
+  void AddVesselHits(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_t,
+                     std::vector<RayHit>* hits) const;
+  void AddAnalyticHits(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_t,
+                       unsigned targets, std::vector<RayHit>* hits) const;
+  int TreeContaining(const Eigen::Vector3d& p) const;
+};
+
+namespace {
+
+// Points on the lumen surface, spaced along each vessel, by bisection of the tree field along
+// radial lines: they seed the mesher so that no part of a long thin tree is missed.
+std::vector<Eigen::Vector3d> SurfaceSeeds(const VesselTree& tree, const TreeField& field,
+                                          double spacing_m) {
+  std::vector<Eigen::Vector3d> seeds;
+  for (const Vessel& v : tree.vessels) {
+    for (size_t i = 0; i + 1 < v.nodes.size(); ++i) {
+      const CentrelineNode& a = v.nodes[i];
+      const CentrelineNode& b = v.nodes[i + 1];
+      const Eigen::Vector3d seg = b.p_L - a.p_L;
+      const Eigen::Vector3d t = seg.normalized();
+      const Eigen::Vector3d w = t.cross(Eigen::Vector3d::UnitZ()).normalized();
+      const Eigen::Vector3d h = w.cross(t);
+      const int n = std::max(1, static_cast<int>(std::ceil(seg.norm() / spacing_m)));
+      for (int k = 0; k < n; ++k) {
+        const double s = (k + 0.5) / n;
+        const Eigen::Vector3d c = a.p_L + s * seg;
+        const double r = 3 * std::max({a.semi_width_m, a.semi_height_m, b.semi_width_m,
+                                       b.semi_height_m});
+        if (field(c) >= 0) continue;
+        for (int j = 0; j < 3; ++j) {
+          const double ang = 2 * M_PI * (j + 0.37 * (k % 3)) / 3.0;
+          const Eigen::Vector3d dir = std::cos(ang) * w + std::sin(ang) * h;
+          double lo = 0, hi = r;
+          if (field(c + hi * dir) <= 0) continue;
+          for (int it = 0; it < 60; ++it) {
+            const double mid = 0.5 * (lo + hi);
+            (field(c + mid * dir) < 0 ? lo : hi) = mid;
+          }
+          seeds.push_back(c + 0.5 * (lo + hi) * dir);
+        }
+      }
+    }
+  }
+  return seeds;
+}
+
+}  // namespace
+
+Phantom Phantom::Build(const PhantomScene& scene, const MeshConfig& mesh) {
+  auto impl = std::make_unique<Impl>();
+  impl->scene = scene;
+  impl->bounds.setEmpty();
+  const double deg = M_PI / 180;
+  for (int ti = 0; ti < static_cast<int>(scene.trees.size()); ++ti) {
+    const VesselTree& tree = scene.trees[ti];
+    auto td = std::make_unique<Impl::TreeData>();
+    td->field = std::make_unique<TreeField>(tree);
+    const TreeField& field = *td->field;
+
+    // Mesh the implicit function inside a ball around the tree.
+    const Vessel& root = tree.vessels.front();
+    const Eigen::Vector3d centre = root.nodes[root.nodes.size() / 2].p_L;
+    const Eigen::Vector3d lo = field.box_min(), hi = field.box_max();
+    double radius = 0;
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d corner((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
+                                   (c & 4) ? hi.z() : lo.z());
+      radius = std::max(radius, (corner - centre).norm());
+    }
+    radius += 0.005 + tree.blend_m;
+    const double size_m = mesh.facet_size_mm * 1e-3;
+    const auto seeds = SurfaceSeeds(tree, field, std::max(4 * size_m, 0.004));
+    td->mesh = internal::MeshImplicit(
+        [&field](const Eigen::Vector3d& p) { return field(p); }, centre, radius, seeds,
+        mesh.facet_angle_deg, size_m, mesh.facet_distance_mm * 1e-3);
+    (void)deg;
+
+    // Per-face vessel id, triangle data, CGAL structures.
+    for (const auto& v : td->mesh.vertices) td->sm.add_vertex(ToCgal(v));
+    for (const auto& f : td->mesh.faces) {
+      const Eigen::Vector3d& a = td->mesh.vertices[f[0]];
+      const Eigen::Vector3d& b = td->mesh.vertices[f[1]];
+      const Eigen::Vector3d& c = td->mesh.vertices[f[2]];
+      td->face_vessel.push_back(field.NearestVesselId((a + b + c) / 3.0));
+      Tri tri{a, b - a, c - a, (b - a).cross(c - a).normalized()};
+      td->tris.push_back(tri);
+      const auto fi = td->sm.add_face(SurfaceMesh::Vertex_index(f[0]),
+                                      SurfaceMesh::Vertex_index(f[1]),
+                                      SurfaceMesh::Vertex_index(f[2]));
+      BIFURC_CHECK(fi != SurfaceMesh::null_face());
+      BIFURC_CHECK(static_cast<size_t>(fi.idx()) + 1 == td->tris.size());
+    }
+    for (const auto& v : td->mesh.vertices) impl->bounds.extend(v);
+    td->aabb = std::make_unique<AabbTree>(faces(td->sm).first, faces(td->sm).second, td->sm);
+    td->aabb->build();
+    td->aabb->accelerate_distance_queries();
+    td->side = std::make_unique<SideOf>(td->sm);
+    (void)(*td->side)(ToCgal(centre));  // builds its tree now, not on the first query
+
+    for (const Vessel& v : tree.vessels)
+      impl->structures.push_back({v.id, v.name, StructureKind::kVessel, v.material, ti, v.kind});
+    impl->trees.push_back(std::move(td));
+  }
+  for (const TissueLayer& l : scene.layers)
+    impl->structures.push_back({l.id, l.name, StructureKind::kLayer, l.material, -1, {}});
+  for (const SphereStructure& b : scene.bones)
+    impl->structures.push_back({b.id, b.name, StructureKind::kBone, b.material, -1, {}});
+  for (const SphereStructure& p : scene.plaques)
+    impl->structures.push_back({p.id, p.name, StructureKind::kPlaque, p.material, -1, {}});
+  std::sort(impl->structures.begin(), impl->structures.end(),
+            [](const StructureInfo& a, const StructureInfo& b) { return a.id < b.id; });
+  for (size_t i = 1; i < impl->structures.size(); ++i)
+    BIFURC_CHECK_MSG(impl->structures[i].id != impl->structures[i - 1].id,
+                     "duplicate structure id " << impl->structures[i].id);
+  return Phantom(std::move(impl));
+}
+
+Phantom::Phantom(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Phantom::Phantom(Phantom&&) noexcept = default;
+Phantom& Phantom::operator=(Phantom&&) noexcept = default;
+Phantom::~Phantom() = default;
+
+const PhantomScene& Phantom::scene() const { return impl_->scene; }
+const std::vector<StructureInfo>& Phantom::structures() const { return impl_->structures; }
+const StructureInfo& Phantom::structure(int id) const {
+  for (const auto& s : impl_->structures)
+    if (s.id == id) return s;
+  BIFURC_CHECK_MSG(false, "no structure with id " << id);
+}
+const TriangleMesh& Phantom::tree_mesh(int i) const { return impl_->trees.at(i)->mesh; }
+const std::vector<int>& Phantom::face_vessel_ids(int i) const {
+  return impl_->trees.at(i)->face_vessel;
+}
+int Phantom::num_trees() const { return static_cast<int>(impl_->trees.size()); }
+Eigen::AlignedBox3d Phantom::vessel_bounds() const { return impl_->bounds; }
+
+void Phantom::Impl::AddVesselHits(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                  double max_t, std::vector<RayHit>* hits) const {
+  std::vector<SurfaceMesh::Face_index> faces_hit;
+  for (int ti = 0; ti < static_cast<int>(trees.size()); ++ti) {
+    const TreeData& td = *trees[ti];
+    faces_hit.clear();
+    if (std::isfinite(max_t)) {
+      td.aabb->all_intersected_primitives(K::Segment_3(ToCgal(o), ToCgal(o + max_t * d)),
+                                          std::back_inserter(faces_hit));
+    } else {
+      td.aabb->all_intersected_primitives(K::Ray_3(ToCgal(o), K::Vector_3(d.x(), d.y(), d.z())),
+                                          std::back_inserter(faces_hit));
+    }
+    const size_t first = hits->size();
+    for (const auto f : faces_hit) {
+      // Moller-Trumbore with a small inclusive tolerance (edge hits are deduplicated below).
+      const Tri& tri = td.tris[f.idx()];
+      const Eigen::Vector3d pv = d.cross(tri.e2);
+      const double det = tri.e1.dot(pv);
+      if (std::abs(det) < 1e-30) continue;
+      const double inv = 1.0 / det;
+      const Eigen::Vector3d tv = o - tri.a;
+      const double u = tv.dot(pv) * inv;
+      const Eigen::Vector3d qv = tv.cross(tri.e1);
+      const double v = d.dot(qv) * inv;
+      const double eps = 1e-9;
+      if (u < -eps || v < -eps || u + v > 1 + eps) continue;
+      const double t = tri.e2.dot(qv) * inv;
+      if (t <= 0 || t > max_t) continue;
+      RayHit h;
+      h.distance_m = t;
+      h.point_L = o + t * d;
+      h.normal_L = tri.n;
+      h.structure_id = td.face_vessel[f.idx()];
+      h.tree = ti;
+      h.entering = d.dot(tri.n) < 0;
+      hits->push_back(h);
+    }
+    // Sort this tree's hits and drop duplicates (same crossing found on adjacent faces).
+    std::sort(hits->begin() + first, hits->end(),
+              [](const RayHit& a, const RayHit& b) { return a.distance_m < b.distance_m; });
+    size_t out = first;
+    for (size_t i = first; i < hits->size(); ++i) {
+      if (out > first) {
+        const RayHit& prev = (*hits)[out - 1];
+        if ((*hits)[i].distance_m - prev.distance_m < 1e-9 &&
+            (*hits)[i].entering == prev.entering)
+          continue;
+      }
+      (*hits)[out++] = (*hits)[i];
+    }
+    hits->resize(out);
+  }
+}
+
+void Phantom::Impl::AddAnalyticHits(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                    double max_t, unsigned targets,
+                                    std::vector<RayHit>* hits) const {
+  // Layer interfaces z_L = -top_depth: reported as the deeper layer's top (normal +z_L).
+  if ((targets & kRayLayers) && std::abs(d.z()) > 0) {
+    for (const TissueLayer& l : scene.layers) {
+      const double t = (-l.top_depth_m - o.z()) / d.z();
+      if (t <= 0 || t > max_t) continue;
+      RayHit h;
+      h.distance_m = t;
+      h.point_L = o + t * d;
+      h.normal_L = Eigen::Vector3d::UnitZ();
+      h.structure_id = l.id;
+      h.entering = d.z() < 0;
+      hits->push_back(h);
+    }
+  }
+  // Spheres: bone, plaques.
+  auto spheres = [&](const std::vector<SphereStructure>& list) {
+    for (const SphereStructure& s : list) {
+      const Eigen::Vector3d oc = o - s.centre_L;
+      const double b = oc.dot(d);
+      const double c = oc.squaredNorm() - s.radius_m * s.radius_m;
+      const double disc = b * b - c;
+      if (disc <= 0) continue;
+      const double sq = std::sqrt(disc);
+      for (const double t : {-b - sq, -b + sq}) {
+        if (t <= 0 || t > max_t) continue;
+        RayHit h;
+        h.distance_m = t;
+        h.point_L = o + t * d;
+        h.normal_L = (h.point_L - s.centre_L) / s.radius_m;
+        h.structure_id = s.id;
+        h.entering = d.dot(h.normal_L) < 0;
+        hits->push_back(h);
+      }
+    }
+  };
+  if (targets & kRayBones) spheres(scene.bones);
+  if (targets & kRayPlaques) spheres(scene.plaques);
+}
+
+std::vector<RayHit> Phantom::CastRay(const Eigen::Vector3d& origin_L, const Eigen::Vector3d& dir_L,
+                                     double max_distance_m, unsigned targets) const {
+  BIFURC_CHECK_MSG(dir_L.norm() > 0, "ray direction must be non-zero");
+  const Eigen::Vector3d d = dir_L.normalized();
+  std::vector<RayHit> hits;
+  if (targets & kRayVessels) impl_->AddVesselHits(origin_L, d, max_distance_m, &hits);
+  impl_->AddAnalyticHits(origin_L, d, max_distance_m, targets, &hits);
+  std::stable_sort(hits.begin(), hits.end(), [](const RayHit& a, const RayHit& b) {
+    return a.distance_m < b.distance_m;
+  });
+  return hits;
+}
+
+int Phantom::Impl::TreeContaining(const Eigen::Vector3d& p) const {
+  for (int ti = 0; ti < static_cast<int>(trees.size()); ++ti) {
+    if (!bounds.contains(p)) return -1;
+    if ((*trees[ti]->side)(ToCgal(p)) == CGAL::ON_BOUNDED_SIDE) return ti;
+  }
+  return -1;
+}
+
+bool Phantom::Inside(const Eigen::Vector3d& p_L) const { return impl_->TreeContaining(p_L) >= 0; }
+
+int Phantom::LabelAt(const Eigen::Vector3d& p_L) const {
+  const int ti = impl_->TreeContaining(p_L);
+  return ti < 0 ? 0 : impl_->trees[ti]->field->NearestVesselId(p_L);
+}
+
+const std::string& Phantom::MaterialAt(const Eigen::Vector3d& p_L) const {
+  const int label = LabelAt(p_L);
+  if (label > 0) return structure(label).material;
+  for (const SphereStructure& s : impl_->scene.plaques)
+    if ((p_L - s.centre_L).norm() < s.radius_m) return s.material;
+  for (const SphereStructure& s : impl_->scene.bones)
+    if ((p_L - s.centre_L).norm() < s.radius_m) return s.material;
+  const double depth = -p_L.z();
+  for (const TissueLayer& l : impl_->scene.layers)
+    if (depth >= l.top_depth_m && depth < l.bottom_depth_m) return l.material;
+  return kAir;
+}
+
+double Phantom::SignedDistance(const Eigen::Vector3d& p_L) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& td : impl_->trees) {
+    const double d = std::sqrt(td->aabb->squared_distance(ToCgal(p_L)));
+    const bool inside = (*td->side)(ToCgal(p_L)) == CGAL::ON_BOUNDED_SIDE;
+    best = std::min(best, inside ? -d : d);
+  }
+  return best;
+}
+
+std::vector<CrossSectionCurve> Phantom::CrossSection(const Eigen::Vector3d& point_L,
+                                                     const Eigen::Vector3d& normal_L) const {
+  BIFURC_CHECK_MSG(normal_L.norm() > 0, "plane normal must be non-zero");
+  const Eigen::Vector3d n = normal_L.normalized();
+  // In-plane basis for areas.
+  Eigen::Vector3d e1 = n.unitOrthogonal();
+  Eigen::Vector3d e2 = n.cross(e1);
+  std::vector<CrossSectionCurve> out;
+  for (int ti = 0; ti < static_cast<int>(impl_->trees.size()); ++ti) {
+    const auto& td = *impl_->trees[ti];
+    Slicer slicer(td.sm);
+    std::vector<std::vector<Point3>> polylines;
+    slicer(K::Plane_3(ToCgal(point_L), K::Vector_3(n.x(), n.y(), n.z())),
+           std::back_inserter(polylines));
+    for (const auto& pl : polylines) {
+      if (pl.size() < 4 || !(pl.front() == pl.back())) continue;
+      CrossSectionCurve c;
+      c.tree = ti;
+      Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+      for (size_t i = 0; i + 1 < pl.size(); ++i) {
+        c.points_L.push_back(ToEigen(pl[i]));
+        centroid += c.points_L.back();
+      }
+      centroid /= static_cast<double>(c.points_L.size());
+      double twice_area = 0;
+      for (size_t i = 0; i < c.points_L.size(); ++i) {
+        const Eigen::Vector3d a = c.points_L[i] - point_L;
+        const Eigen::Vector3d b = c.points_L[(i + 1) % c.points_L.size()] - point_L;
+        twice_area += a.dot(e1) * b.dot(e2) - a.dot(e2) * b.dot(e1);
+      }
+      c.area_m2 = 0.5 * std::abs(twice_area);
+      c.vessel_id = td.field->NearestVesselId(centroid);
+      out.push_back(std::move(c));
+    }
+  }
+  return out;
+}
+
+cv::Mat Phantom::LabelMask(const Eigen::Isometry3d& X_LI, int width_px, int height_px,
+                           double spacing_lateral_m, double spacing_axial_m) const {
+  BIFURC_CHECK_MSG(width_px > 0 && height_px > 0, "mask size " << width_px << "x" << height_px);
+  BIFURC_CHECK_MSG(spacing_lateral_m > 0 && spacing_axial_m > 0, "mask spacing must be > 0");
+  cv::Mat mask(height_px, width_px, CV_16UC1, cv::Scalar(0));
+  const Eigen::Vector3d d = X_LI.linear().col(1).normalized();
+  const int num_trees = static_cast<int>(impl_->trees.size());
+  std::vector<RayHit> hits;
+  std::vector<int> depth(num_trees), entry_label(num_trees);
+  for (int u = 0; u < width_px; ++u) {
+    const Eigen::Vector3d o = X_LI * Eigen::Vector3d(u * spacing_lateral_m, 0, 0);
+    // One scanline down y_I; the whole ray, so that a column starting inside a lumen is known.
+    hits.clear();
+    impl_->AddVesselHits(o, d, std::numeric_limits<double>::infinity(), &hits);
+    if (hits.empty()) continue;
+    std::stable_sort(hits.begin(), hits.end(), [](const RayHit& a, const RayHit& b) {
+      return a.distance_m < b.distance_m;
+    });
+    // Initial state per tree: inside if that tree's first crossing leaves it.
+    std::fill(depth.begin(), depth.end(), 0);
+    std::fill(entry_label.begin(), entry_label.end(), 0);
+    std::vector<bool> seen(num_trees, false);
+    for (const RayHit& h : hits) {
+      if (seen[h.tree]) continue;
+      seen[h.tree] = true;
+      if (!h.entering) {
+        depth[h.tree] = 1;
+        entry_label[h.tree] = h.structure_id;
+      }
+    }
+    // Walk the intervals between crossings and fill the pixels they cover.
+    double t_prev = 0;
+    for (size_t k = 0; k <= hits.size(); ++k) {
+      const double t_next =
+          k < hits.size() ? hits[k].distance_m : std::numeric_limits<double>::infinity();
+      int tree_in = -1;
+      for (int ti = 0; ti < num_trees; ++ti)
+        if (depth[ti] > 0) {
+          tree_in = ti;
+          break;
+        }
+      if (tree_in >= 0) {
+        const int v0 = std::max(0, static_cast<int>(std::ceil(t_prev / spacing_axial_m)));
+        const double v_end = t_next / spacing_axial_m;
+        int v1 = std::isfinite(v_end) ? static_cast<int>(std::ceil(v_end)) - 1 : height_px - 1;
+        if (std::isfinite(v_end) && v1 >= 0 && v1 * spacing_axial_m >= t_next) --v1;
+        v1 = std::min(v1, height_px - 1);
+        const auto& td = *impl_->trees[tree_in];
+        const int exit_label = k < hits.size() && hits[k].tree == tree_in ? hits[k].structure_id : 0;
+        const bool single = impl_->scene.trees[tree_in].vessels.size() == 1 ||
+                            (entry_label[tree_in] != 0 && entry_label[tree_in] == exit_label);
+        for (int v = v0; v <= v1; ++v) {
+          const uint16_t label =
+              single ? static_cast<uint16_t>(entry_label[tree_in] != 0
+                                                 ? entry_label[tree_in]
+                                                 : impl_->scene.trees[tree_in].vessels[0].id)
+                     : static_cast<uint16_t>(
+                           td.field->NearestVesselId(o + (v * spacing_axial_m) * d));
+          mask.at<uint16_t>(v, u) = label;
+        }
+      }
+      if (k == hits.size()) break;
+      const RayHit& h = hits[k];
+      if (h.entering) {
+        if (depth[h.tree]++ == 0) entry_label[h.tree] = h.structure_id;
+      } else {
+        depth[h.tree] = std::max(0, depth[h.tree] - 1);
+      }
+      t_prev = t_next;
+      if (t_prev > height_px * spacing_axial_m) break;
+    }
+  }
+  return mask;
+}
+
+MeshCheck Phantom::CheckTreeMesh(int i) const { return internal::CheckMesh(tree_mesh(i)); }
+
+}  // namespace bifurc

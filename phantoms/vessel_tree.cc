@@ -1,0 +1,109 @@
+#include "phantoms/vessel_tree.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "pipeline/check.h"
+
+namespace bifurc {
+
+double SmoothMin(double a, double b, double k) {
+  if (k <= 0) return std::min(a, b);
+  const double h = std::max(k - std::abs(a - b), 0.0) / k;
+  return std::min(a, b) - h * h * k * 0.25;
+}
+
+TreeField::TreeField(const VesselTree& tree) : tree_(tree) {
+  const double inf = std::numeric_limits<double>::infinity();
+  box_min_ = Eigen::Vector3d::Constant(inf);
+  box_max_ = Eigen::Vector3d::Constant(-inf);
+  BIFURC_CHECK_MSG(!tree.vessels.empty(), "tree '" << tree.name << "' has no vessels");
+  for (const Vessel& v : tree.vessels) {
+    BIFURC_CHECK_MSG(v.nodes.size() >= 2, "vessel '" << v.name << "' needs >= 2 nodes");
+    std::vector<Segment> segs;
+    for (size_t i = 0; i + 1 < v.nodes.size(); ++i) {
+      const CentrelineNode& a = v.nodes[i];
+      const CentrelineNode& b = v.nodes[i + 1];
+      BIFURC_CHECK_MSG(a.semi_width_m > 0 && a.semi_height_m > 0 && b.semi_width_m > 0 &&
+                           b.semi_height_m > 0,
+                       "vessel '" << v.name << "' has a non-positive semi-axis");
+      Segment s;
+      s.p0 = a.p_L;
+      const Eigen::Vector3d d = b.p_L - a.p_L;
+      s.length = d.norm();
+      BIFURC_CHECK_MSG(s.length > 1e-9, "vessel '" << v.name << "' has a zero-length segment");
+      s.t = d / s.length;
+      const Eigen::Vector3d w = s.t.cross(Eigen::Vector3d::UnitZ());
+      BIFURC_CHECK_MSG(w.norm() > 1e-6, "vessel '" << v.name << "' has a vertical segment");
+      s.w = w.normalized();
+      s.h = s.w.cross(s.t);
+      s.aw0 = a.semi_width_m;
+      s.aw1 = b.semi_width_m;
+      s.ah0 = a.semi_height_m;
+      s.ah1 = b.semi_height_m;
+      s.mid = 0.5 * (a.p_L + b.p_L);
+      s.max_axis = std::max({s.aw0, s.aw1, s.ah0, s.ah1});
+      s.min_scale = std::min(std::sqrt(s.aw0 * s.ah0), std::sqrt(s.aw1 * s.ah1));
+      s.bound_radius = 0.5 * s.length;
+      segs.push_back(s);
+      for (const CentrelineNode* n : {&a, &b}) {
+        const double r = std::max(n->semi_width_m, n->semi_height_m);
+        box_min_ = box_min_.cwiseMin(n->p_L - Eigen::Vector3d::Constant(r));
+        box_max_ = box_max_.cwiseMax(n->p_L + Eigen::Vector3d::Constant(r));
+      }
+    }
+    segments_.push_back(std::move(segs));
+  }
+}
+
+double TreeField::SegmentValue(const Segment& s, const Eigen::Vector3d& p) const {
+  // Closest centreline point (clamped), offsets along w, h and beyond the end.
+  const Eigen::Vector3d q = p - s.p0;
+  const double along = q.dot(s.t);
+  const double tc = std::clamp(along, 0.0, s.length);
+  const double f = tc / s.length;
+  const double aw = s.aw0 + f * (s.aw1 - s.aw0);
+  const double ah = s.ah0 + f * (s.ah1 - s.ah0);
+  const double g = std::sqrt(aw * ah);
+  const double u = q.dot(s.w) / aw;
+  const double v = q.dot(s.h) / ah;
+  const double e = (along - tc) / g;
+  return (std::sqrt(u * u + v * v + e * e) - 1.0) * g;
+}
+
+double TreeField::VesselValue(int vessel_index, const Eigen::Vector3d& p) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Segment& s : segments_[vessel_index]) {
+    // Lower bound: rho >= |d| / max_axis and |d| >= |p - mid| - length / 2.
+    const double dmin = (p - s.mid).norm() - s.bound_radius;
+    if (dmin > 0) {
+      const double lb = (dmin / s.max_axis - 1.0) * s.min_scale;
+      if (lb >= best) continue;
+    }
+    best = std::min(best, SegmentValue(s, p));
+  }
+  return best;
+}
+
+double TreeField::operator()(const Eigen::Vector3d& p) const {
+  double value = VesselValue(0, p);
+  for (int i = 1; i < static_cast<int>(segments_.size()); ++i)
+    value = SmoothMin(value, VesselValue(i, p), tree_.blend_m);
+  return value;
+}
+
+int TreeField::NearestVesselId(const Eigen::Vector3d& p) const {
+  int best_id = tree_.vessels.front().id;
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < static_cast<int>(segments_.size()); ++i) {
+    const double v = VesselValue(i, p);
+    if (v < best) {
+      best = v;
+      best_id = tree_.vessels[i].id;
+    }
+  }
+  return best_id;
+}
+
+}  // namespace bifurc
