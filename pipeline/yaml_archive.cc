@@ -104,8 +104,8 @@ void YamlReader::Fail(const std::string& path, const YAML::Node& node, const std
                       const std::string& got) const {
   std::string g = got;
   std::replace(g.begin(), g.end(), '\n', ' ');
-  throw InputError(source_->LocationOf(path, node) + ": " + path + ": " + what + " (got " + g +
-                   ")");
+  throw InputError(source_->LocationOf(path, node) + ": " + (path.empty() ? "document" : path) +
+                   ": " + what + " (got " + g + ")");
 }
 
 void YamlReader::RejectUnknownKeys() const {
@@ -131,6 +131,10 @@ void YamlReader::FailValidation(const ValidationError& e) const {
 double YamlReader::ReadNumber(const YAML::Node& n, const std::string& path, bool integer) const {
   if (!n.IsScalar()) Fail(path, n, integer ? "must be an integer" : "must be a number", Describe(n));
   const std::string& s = n.Scalar();
+  static const char* kNonFinite[] = {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF", "-.inf",
+                                     "-.Inf", "-.INF", "+.inf", "+.Inf", "+.INF"};
+  for (const char* nf : kNonFinite)
+    if (s == nf) Fail(path, n, "must be finite", Describe(n));
   size_t used = 0;
   double v = 0;
   try {

@@ -1,0 +1,147 @@
+#include "pipeline/erosion.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+namespace bifurc {
+namespace {
+
+// Direct pixel computation of one step: count set pixels in the 3x3 neighbourhood, with
+// pixels outside the image counting as background.
+cv::Mat DirectStep(const cv::Mat& bin, int keep_from) {
+  cv::Mat out = cv::Mat::zeros(bin.size(), CV_8U);
+  for (int y = 0; y < bin.rows; ++y)
+    for (int x = 0; x < bin.cols; ++x) {
+      int n = 0;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int yy = y + dy, xx = x + dx;
+          if (yy >= 0 && yy < bin.rows && xx >= 0 && xx < bin.cols && bin.at<uint8_t>(yy, xx)) ++n;
+        }
+      out.at<uint8_t>(y, x) = n >= keep_from ? 255 : 0;
+    }
+  return out;
+}
+
+cv::Mat RandomBlobs(std::mt19937_64& rng, int w, int h) {
+  cv::Mat m = cv::Mat::zeros(h, w, CV_8U);
+  std::uniform_int_distribution<int> x(0, w - 1), y(0, h - 1), r(1, 12);
+  for (int k = 0; k < 6; ++k) cv::circle(m, {x(rng), y(rng)}, r(rng), 255, -1);
+  return m;
+}
+
+int Differences(const cv::Mat& a, const cv::Mat& b) { return cv::countNonZero(a != b); }
+
+TEST(Erosion, StepsMatchDirectPixelComputation) {
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    const cv::Mat m = RandomBlobs(rng, 64, 48);
+    EXPECT_EQ(Differences(ErodeOnce(m, ErosionRule::kErode), DirectStep(m, 9)), 0);
+    EXPECT_EQ(Differences(ErodeOnce(m, ErosionRule::kBoxThreshold), DirectStep(m, 5)), 0);
+  }
+}
+
+// Union of eroded segments, painted into a frame.
+cv::Mat Paint(const std::vector<ErodedSegment>& segs, cv::Size size) {
+  cv::Mat out = cv::Mat::zeros(size, CV_8U);
+  for (const auto& s : segs)
+    for (int y = 0; y < s.roi.height; ++y)
+      for (int x = 0; x < s.roi.width; ++x) {
+        const int fx = s.roi.x + x, fy = s.roi.y + y;
+        if (s.pixels.at<uint8_t>(y, x) && fx >= 0 && fy >= 0 && fx < size.width && fy < size.height)
+          out.at<uint8_t>(fy, fx) = 255;
+      }
+  return out;
+}
+
+TEST(Erosion, DistanceTransformLevelsEqualRepeatedSteps) {
+  // A single disc: per-segment erosion must equal k direct steps where k is the reported count.
+  cv::Mat m = cv::Mat::zeros(80, 80, CV_8U);
+  cv::circle(m, {40, 40}, 20, 255, -1);
+  PipelineConfig cfg;
+  cfg.delta_s_px = 6;
+  const auto segs = ErodeSegments(m, cfg);
+  ASSERT_EQ(segs.size(), 1u);
+  cv::Mat ref = m.clone();
+  for (int k = 0; k < segs[0].iterations; ++k) ref = DirectStep(ref, 9);
+  EXPECT_EQ(Differences(Paint(segs, m.size()), ref), 0);
+  EXPECT_LT(segs[0].mec.radius_px, 6);
+  EXPECT_TRUE(segs[0].converged);
+  // One step fewer would still have been at or above delta_s.
+  cv::Mat before = m.clone();
+  for (int k = 0; k + 1 < segs[0].iterations; ++k) before = DirectStep(before, 9);
+  std::vector<cv::Point> pts;
+  cv::findNonZero(before, pts);
+  EXPECT_GE(MinEnclosingCircle(pts).radius_px, 6);
+}
+
+TEST(Erosion, SeparatesTouchingDiscs) {
+  cv::Mat m = cv::Mat::zeros(60, 100, CV_8U);
+  cv::circle(m, {35, 30}, 14, 255, -1);
+  cv::circle(m, {60, 30}, 14, 255, -1);  // overlapping: one segment
+  PipelineConfig cfg;
+  cfg.delta_s_px = 6;
+  const auto segs = ErodeSegments(m, cfg);
+  ASSERT_EQ(segs.size(), 2u);
+  EXPECT_NEAR(std::min(segs[0].mec.u_px, segs[1].mec.u_px), 35, 1.5);
+  EXPECT_NEAR(std::max(segs[0].mec.u_px, segs[1].mec.u_px), 60, 1.5);
+}
+
+TEST(Erosion, GlobalStopErasesTheSmallBranchPerSegmentKeepsIt) {
+  // facts/bifurc-method.md: a radius-12 profunda vanishes while a radius-20 artery shrinks
+  // below delta_s = 6 under the global rule; per-segment stopping keeps both.
+  cv::Mat m = cv::Mat::zeros(100, 160, CV_8U);
+  cv::circle(m, {40, 50}, 20, 255, -1);
+  cv::circle(m, {120, 50}, 12, 255, -1);
+  PipelineConfig cfg;
+  cfg.delta_s_px = 6;
+  cfg.erosion_stop = ErosionStop::kPerSegment;
+  EXPECT_EQ(ErodeSegments(m, cfg).size(), 2u);
+  cfg.erosion_stop = ErosionStop::kGlobal;
+  const auto g = ErodeSegments(m, cfg);
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_NEAR(g[0].mec.u_px, 40, 1);
+}
+
+TEST(Erosion, BoxThresholdReachesAFixedPointAboveDeltaS) {
+  // The paper's formula is a majority filter: a radius-16 disc stops changing after one pass.
+  cv::Mat m = cv::Mat::zeros(60, 60, CV_8U);
+  cv::circle(m, {30, 30}, 16, 255, -1);
+  PipelineConfig cfg;
+  cfg.erosion_rule = ErosionRule::kBoxThreshold;
+  cfg.delta_s_px = 6;
+  const auto segs = ErodeSegments(m, cfg);
+  ASSERT_EQ(segs.size(), 1u);
+  EXPECT_FALSE(segs[0].converged);
+  EXPECT_LE(segs[0].iterations, 2);
+  EXPECT_GT(segs[0].mec.radius_px, 15);
+}
+
+TEST(Erosion, IterationCapTerminates) {
+  cv::Mat m = cv::Mat::zeros(80, 80, CV_8U);
+  cv::circle(m, {40, 40}, 30, 255, -1);
+  PipelineConfig cfg;
+  cfg.delta_s_px = 2;
+  cfg.max_erosion_iterations = 3;
+  for (auto stop : {ErosionStop::kPerSegment, ErosionStop::kGlobal}) {
+    cfg.erosion_stop = stop;
+    const auto segs = ErodeSegments(m, cfg);
+    ASSERT_EQ(segs.size(), 1u);
+    EXPECT_EQ(segs[0].iterations, 3);
+    EXPECT_FALSE(segs[0].converged);
+  }
+}
+
+TEST(Erosion, ImageBorderCountsAsBackground) {
+  cv::Mat m = cv::Mat::zeros(20, 20, CV_8U);
+  m(cv::Rect(0, 0, 10, 10)).setTo(255);  // a square in the corner
+  const cv::Mat e = ErodeOnce(m, ErosionRule::kErode);
+  EXPECT_EQ(e.at<uint8_t>(0, 0), 0);
+  EXPECT_EQ(e.at<uint8_t>(1, 1), 255);
+  EXPECT_EQ(cv::countNonZero(e), 8 * 8);
+}
+
+}  // namespace
+}  // namespace bifurc
