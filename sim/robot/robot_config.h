@@ -48,10 +48,13 @@ struct LegConfig {
   /// Centre of the box's top face in L (x_L, y_L; mm). The top face is at z_L = 0.
   std::array<double, 2> top_centre_in_L_mm{20, 100};
   /// Skin contact softness: MuJoCo solref (time constant s, damping ratio).
-  std::array<double, 2> solref{0.02, 1.0};
+  std::array<double, 2> solref{0.2, 1.0};
   /// Skin contact impedance: MuJoCo solimp (dmin, dmax, width m, midpoint, power).
-  std::array<double, 5> solimp{0.5, 0.95, 0.01, 0.5, 2};
-  double friction = 0.1;  ///< sliding friction on gel-covered skin
+  std::array<double, 5> solimp{0.5, 0.95, 0.01, 0.5, 2};  // about 5 N at 3 mm
+  /// Sliding friction probe-skin. 0 (default): gel-lubricated, frictionless contact (condim 1).
+  /// > 0 uses MuJoCo's soft pyramidal friction (condim 3), which in this setup makes the contact
+  /// force vary strongly (docs/robot.md).
+  double friction = 0;
   double table_thickness_mm = 40;
 
   template <typename Archive>
@@ -178,8 +181,8 @@ struct ScanConfig {
   double approach_height_mm = 40; ///< above the start (skin plane) before descending
   double approach_time_s = 1.0;   ///< joint-space move from home to above the start
   double descend_speed_mm_s = 25;
-  double settle_time_s = 0.2;     ///< dwell in contact before the sweep
-  double ramp_time_s = 0.1;       ///< acceleration to sweep speed, ends at the start point
+  double settle_time_s = 0.5;     ///< dwell in contact before the sweep
+  double ramp_time_s = 0.3;       ///< smooth acceleration to sweep speed, ends at the start
   double lift_height_mm = 40;
   ScanImageConfig image;
   ScanFaultsConfig faults;

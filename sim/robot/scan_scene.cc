@@ -79,10 +79,11 @@ std::string BuildScanSceneMjcf(const RobotConfig& robot, const SceneOptions& opt
   const double shoulder_offset = 0.120, elbow_offset = 0.093;
   const double wrist1_offset = d4 - shoulder_offset + elbow_offset;
 
-  // Servo and drive parameters per joint: position gain (N m/rad), damping (N m s/rad),
-  // reflected rotor inertia (kg m^2).
+  // Servo and drive parameters per joint: PD servo position gain (N m/rad) and velocity gain
+  // (N m s/rad), joint friction-like damping (N m s/rad), reflected rotor inertia (kg m^2).
   const double kp[6] = {2000, 2000, 1000, 300, 300, 300};
-  const double damping[6] = {50, 50, 25, 5, 5, 5};
+  const double kv[6] = {50, 50, 25, 5, 5, 5};
+  const double damping[6] = {1, 1, 0.5, 0.1, 0.1, 0.1};
   const double armature[6] = {0.1, 0.1, 0.05, 0.02, 0.02, 0.02};
 
   const ProbeBodyConfig& p = robot.probe;
@@ -94,6 +95,8 @@ std::string BuildScanSceneMjcf(const RobotConfig& robot, const SceneOptions& opt
                leg_h = leg.size_mm[2] * 1e-3;
   const double cx = leg.top_centre_in_L_mm[0] * 1e-3, cy = leg.top_centre_in_L_mm[1] * 1e-3;
   const double table_t = leg.table_thickness_mm * 1e-3;
+  // Frictionless (gel) contact when friction is 0: normal force only.
+  const int condim = leg.friction > 0 ? 3 : 1;
   const Eigen::Vector3d p_WL = X_WL.translation();
   const Eigen::Quaterniond q_WL(X_WL.linear());
   // Table top (under the leg) height in W, for the pedestal under the robot.
@@ -149,7 +152,7 @@ std::string BuildScanSceneMjcf(const RobotConfig& robot, const SceneOptions& opt
   x << "    <body name=\"" << scene_names::kLegBody << "\" mocap=\"true\" pos=\"" << Vec(p_WL)
     << "\" quat=\"" << Quat(q_WL) << "\">\n"
     << "      <geom name=\"" << scene_names::kLegGeom << "\" type=\"box\" group=\"2\" "
-    << "contype=\"0\" conaffinity=\"1\" condim=\"3\" rgba=\"0.87 0.68 0.58 "
+    << "contype=\"0\" conaffinity=\"1\" condim=\"" << condim << "\" rgba=\"0.87 0.68 0.58 "
     << Num(options.leg_alpha) << "\" pos=\"" << Vec({cx, cy, -leg_h / 2}) << "\" size=\""
     << Vec({leg_w / 2, leg_l / 2, leg_h / 2}) << "\" friction=\"" << Num(leg.friction)
     << " 0.005 0.0001\" solref=\"" << Vec({leg.solref[0], leg.solref[1]}) << "\" solimp=\""
@@ -229,7 +232,8 @@ std::string BuildScanSceneMjcf(const RobotConfig& robot, const SceneOptions& opt
     << Quat(FaceRotationInFlange()) << "\" size=\"0.005\"/>\n";
 
   // The probe, in F: a holder, the housing and the cylindrical lens whose lowest line is the
-  // transducer face; the face-centre site S (axes x_F, z_F, -y_F).
+  // transducer face; the face-centre site S (axes x_F, z_F, -y_F). MuJoCo combines the friction
+  // of two geoms by their maximum: the lens carries the skin's value too.
   const double holder = 0.03;
   const double housing_len = L - r_lens - holder;
   x << "                  <body name=\"probe\" quat=\"" << Quat(FaceRotationInFlange()) << "\">\n"
@@ -244,7 +248,9 @@ std::string BuildScanSceneMjcf(const RobotConfig& robot, const SceneOptions& opt
     << "\" size=\"" << Vec({A / 2 * 0.9, T / 2, housing_len / 2})
     << "\" rgba=\"0.92 0.92 0.9 1\"/>\n"
     << "                    <geom name=\"" << scene_names::kLensGeom
-    << "\" type=\"capsule\" contype=\"1\" conaffinity=\"0\" condim=\"3\" fromto=\""
+    << "\" type=\"capsule\" contype=\"1\" conaffinity=\"0\" condim=\"" << condim
+    << "\" friction=\""
+    << Num(leg.friction) << " 0.005 0.0001\" fromto=\""
     << Vec({-(A / 2 - r_lens), 0, L - r_lens}) << " " << Vec({A / 2 - r_lens, 0, L - r_lens})
     << "\" size=\"" << Num(r_lens) << "\" rgba=\"0.3 0.5 0.8 1\"/>\n"
     << "                    <site name=\"" << scene_names::kFaceSite << "\" pos=\""
@@ -254,13 +260,18 @@ std::string BuildScanSceneMjcf(const RobotConfig& robot, const SceneOptions& opt
     << "          </body>\n        </body>\n      </body>\n    </body>\n"
     << "  </worldbody>\n";
 
-  // Position servos with the UR3e's torque limits.
+  // PD servos: position actuators (ctrl 0-5: target angle) with the UR3e's torque limits and
+  // velocity actuators (ctrl 6-11: target joint velocity, the controller's feedforward).
   x << "  <actuator>\n";
   for (int i = 0; i < 6; ++i)
     x << "    <position name=\"" << scene_names::kJoints[i] << "_servo\" joint=\""
       << scene_names::kJoints[i] << "\" kp=\"" << Num(kp[i])
       << "\" ctrllimited=\"true\" ctrlrange=\"" << Num(-joints[i].limit_rad) << " "
       << Num(joints[i].limit_rad) << "\" forcelimited=\"true\" forcerange=\""
+      << Num(-joints[i].max_torque_nm) << " " << Num(joints[i].max_torque_nm) << "\"/>\n";
+  for (int i = 0; i < 6; ++i)
+    x << "    <velocity name=\"" << scene_names::kJoints[i] << "_damper\" joint=\""
+      << scene_names::kJoints[i] << "\" kv=\"" << Num(kv[i]) << "\" forcelimited=\"true\" forcerange=\""
       << Num(-joints[i].max_torque_nm) << " " << Num(joints[i].max_torque_nm) << "\"/>\n";
   x << "  </actuator>\n</mujoco>\n";
   return x.str();

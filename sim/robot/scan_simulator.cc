@@ -25,7 +25,9 @@ constexpr double kDeg = kPi / 180;
 
 Eigen::Vector3d V3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
-std::string Mm(const Eigen::Vector3d& p_m) {
+std::string Mm(const Eigen::Vector3d& p_in_m) {
+  // Values that round to zero print as 0.0, not -0.0.
+  const Eigen::Vector3d p_m = p_in_m.unaryExpr([](double v) { return std::abs(v) < 5e-5 ? 0.0 : v; });
   std::ostringstream os;
   os << std::fixed << std::setprecision(1) << "(" << p_m.x() * 1e3 << ", " << p_m.y() * 1e3
      << ", " << p_m.z() * 1e3 << ") mm";
@@ -35,6 +37,8 @@ std::string Mm(const Eigen::Vector3d& p_m) {
 // Quintic smoothstep on [0, 1] (zero velocity and acceleration at both ends) and its derivative.
 double Smooth(double s) { return s * s * s * (10 + s * (-15 + 6 * s)); }
 double SmoothRate(double s) { return 30 * s * s * (1 - s) * (1 - s); }
+// Integral of Smooth from 0 to s (Smooth as a velocity profile: the distance covered).
+double SmoothIntegral(double s) { return s * s * s * s * (2.5 + s * (-3 + s)); }
 
 // Independent random stream `stream` of a scenario seed.
 std::mt19937_64 Stream(uint64_t seed, uint32_t stream) {
@@ -85,7 +89,7 @@ struct Plan {
   JointVector q_home{}, q_above{};
   Eigen::Matrix3d R_WS;               // constant face orientation of the Cartesian phases
   Eigen::Vector3d p_above, p_contact, dir_W, up_W;
-  double speed = 0, accel = 0, ramp_dist = 0, length = 0, descend_speed = 0;
+  double speed = 0, ramp_dist = 0, length = 0, descend_speed = 0;
   double lift = 0;
   // Phase end times (s).
   double t_approach = 0, t_hold = 0, t_descend = 0, t_settle = 0, t_ramp_up = 0, t_sweep = 0,
@@ -108,18 +112,19 @@ struct Plan {
     } else if (t <= t_settle) {
       x.p_W = p_contact;
     } else if (t <= t_ramp_up) {
-      const double tau = t - t_settle;
-      x.p_W = p_contact + dir_W * (0.5 * accel * tau * tau);
-      x.v_W = dir_W * (accel * tau);
+      // Smooth acceleration: v = speed * Smooth(tau / T), covering ramp_dist = speed T / 2.
+      const double T = t_ramp_up - t_settle, s = (t - t_settle) / T;
+      x.p_W = p_contact + dir_W * (speed * T * SmoothIntegral(s));
+      x.v_W = dir_W * (speed * Smooth(s));
       x.sweeping = true;
     } else if (t <= t_sweep) {
       x.p_W = p_contact + dir_W * (ramp_dist + speed * (t - t_ramp_up));
       x.v_W = dir_W * speed;
       x.sweeping = true;
     } else if (t <= t_ramp_down) {
-      const double tau = t - t_sweep;
-      x.p_W = p_contact + dir_W * (ramp_dist + length + speed * tau - 0.5 * accel * tau * tau);
-      x.v_W = dir_W * (speed - accel * tau);
+      const double T = t_ramp_down - t_sweep, s = (t - t_sweep) / T;
+      x.p_W = p_contact + dir_W * (ramp_dist + length + speed * T * (s - SmoothIntegral(s)));
+      x.v_W = dir_W * (speed * (1 - Smooth(s)));
       x.sweeping = true;
     } else {
       const Eigen::Vector3d p_end = p_contact + dir_W * (2 * ramp_dist + length);
@@ -211,7 +216,7 @@ ScanResult SimulateScan(const RobotConfig& robot, const ScanConfig& scan, uint64
   const int leg_geom = mujoco_support::RequireId(m, mjOBJ_GEOM, scene_names::kLegGeom);
   const int leg_body = mujoco_support::RequireId(m, mjOBJ_BODY, scene_names::kLegBody);
   const int leg_mocap = m->body_mocapid[leg_body];
-  BIFURC_CHECK(m->nq == 6 && m->nv == 6 && m->nu == 6 && leg_mocap >= 0);
+  BIFURC_CHECK(m->nq == 6 && m->nv == 6 && m->nu == 12 && leg_mocap >= 0);
 
   // Frames: L nominal, the face orientation (x_S lateral, y_S into the skin, z_S along the
   // sweep), tilted about x_S.
@@ -234,9 +239,8 @@ ScanResult SimulateScan(const RobotConfig& robot, const ScanConfig& scan, uint64
   plan.length = scan.length_mm * 1e-3;
   plan.lift = (scan.lift_height_mm + scan.contact_depth_mm) * 1e-3;
   const double ramp_time = std::ceil(scan.ramp_time_s / dt - 1e-9) * dt;
-  plan.accel = plan.speed / ramp_time;
   plan.ramp_dist = 0.5 * plan.speed * ramp_time;
-  const Eigen::Vector3d p_start_W = X_WL * V3(scan.start_in_L_mm) * 1e-3;  // on the skin plane
+  const Eigen::Vector3d p_start_W = X_WL * Eigen::Vector3d(V3(scan.start_in_L_mm) * 1e-3);  // on the skin plane
   const Eigen::Vector3d p_start_contact = p_start_W - plan.up_W * scan.contact_depth_mm * 1e-3;
   plan.p_contact = p_start_contact - plan.dir_W * plan.ramp_dist;
   plan.p_above = plan.p_contact + plan.up_W * (scan.approach_height_mm + scan.contact_depth_mm) * 1e-3;
@@ -339,7 +343,9 @@ ScanResult SimulateScan(const RobotConfig& robot, const ScanConfig& scan, uint64
     // Positions, velocities and bias forces of the current state.
     mj_step1(m, d);
     const Target target = plan.At(t_next);
+    JointVector qd_cmd{};
     if (target.joint_space) {
+      for (int i = 0; i < 6; ++i) qd_cmd[i] = (target.q[i] - q_cmd[i]) / dt;
       q_cmd = target.q;
     } else {
       // Differential IK: q_cmd integrates J^+ (v_des + K e), e the actual face-pose error.
@@ -348,12 +354,16 @@ ScanResult SimulateScan(const RobotConfig& robot, const ScanConfig& scan, uint64
       xdot << target.v_W + gain * (target.p_W - X.translation()),
           gain * RotationError(plan.R_WS, X.linear());
       const Vector6d dq = Dls(SiteJacobian(m, d, face_site), xdot * dt, robot.ik_damping);
-      for (int i = 0; i < 6; ++i)
-        q_cmd[i] = std::clamp(q_cmd[i] + dq[i], m->jnt_range[2 * i], m->jnt_range[2 * i + 1]);
+      for (int i = 0; i < 6; ++i) {
+        const double q_new = std::clamp(q_cmd[i] + dq[i], m->jnt_range[2 * i], m->jnt_range[2 * i + 1]);
+        qd_cmd[i] = (q_new - q_cmd[i]) / dt;
+        q_cmd[i] = q_new;
+      }
     }
-    // Servo targets and the controller's gravity (and Coriolis) compensation.
+    // PD servo targets (angle, velocity) and the controller's gravity and Coriolis compensation.
     for (int i = 0; i < 6; ++i) {
       d->ctrl[i] = q_cmd[i];
+      d->ctrl[6 + i] = qd_cmd[i];
       d->qfrc_applied[i] = d->qfrc_bias[i];
     }
     set_leg(t_next);

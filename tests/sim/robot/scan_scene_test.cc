@@ -50,11 +50,13 @@ TEST(ScanSceneTest, FlangeMatchesDhForwardKinematics) {
 TEST(ScanSceneTest, JointsLimitsAndServos) {
   auto model = mujoco_support::LoadModelFromString(BuildScanSceneMjcf(RobotConfig{}));
   ASSERT_EQ(model->nq, 6);
-  ASSERT_EQ(model->nu, 6);
+  ASSERT_EQ(model->nu, 12);  // position servos, then velocity (feedforward) servos
   for (int i = 0; i < 6; ++i) {
     EXPECT_EQ(mj_name2id(model.get(), mjOBJ_JOINT, scene_names::kJoints[i]), i);
     EXPECT_NEAR(model->jnt_range[2 * i + 1], Ur3eJoints()[i].limit_rad, 1e-9);
     EXPECT_NEAR(model->actuator_forcerange[2 * i + 1], Ur3eJoints()[i].max_torque_nm, 1e-9);
+    EXPECT_EQ(model->actuator_trnid[2 * i], i);
+    EXPECT_EQ(model->actuator_trnid[2 * (6 + i)], i);
   }
   // Total moving mass: the six links plus the probe.
   double mass = 0;

@@ -234,6 +234,8 @@ TEST_F(ScanSimulatorTest, SameSeedSameResult) {
   }
 }
 
+// L 900 mm from the base; the approach pose is 15 mm above the lead-in start, 7.5 mm (half the
+// 0.3 s smooth ramp at 50 mm/s) before the start along y_L = +x_W (yaw -90 deg).
 TEST(ScanSimulatorErrorsTest, UnreachableTargetNamesThePose) {
   RobotConfig robot;
   robot.leg.origin_in_base_mm = {-900, 0, 0};
@@ -243,7 +245,7 @@ TEST(ScanSimulatorErrorsTest, UnreachableTargetNamesThePose) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()).rfind(
                   "scan: the UR3e cannot reach the approach (above the start) pose: face centre "
-                  "at p_W = (-900.0, 2.5, 15.0) mm, p_L = (0.0, -2.5, 15.0) mm (IK residual ",
+                  "at p_W = (-907.5, 0.0, 15.0) mm, p_L = (0.0, -7.5, 15.0) mm (IK residual ",
                   0),
               0u)
         << e.what();
