@@ -1,1 +1,4 @@
-# Benchmarks (Google Benchmark). Run: build/bin/bifurc_bench_pipeline
+# Benchmarks (Google Benchmark), run by hand; numbers go into notes, never into tests.
+#   build/bin/bifurc_bench_pipeline   stages after segmentation, 120-frame 256x256 sweeps
+add_executable(bifurc_bench_pipeline pipeline_bench.cc)
+target_link_libraries(bifurc_bench_pipeline PRIVATE bifurc::pipeline bifurc::sim benchmark::benchmark)
