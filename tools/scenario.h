@@ -14,6 +14,7 @@
 #include "pipeline/pipeline_config.h"
 #include "pipeline/yaml_archive.h"
 #include "sim/robot/robot_config.h"
+#include "sim/ultrasound/ultrasound_config.h"
 
 namespace bifurc {
 
@@ -24,6 +25,8 @@ struct Scenario {
   RobotConfig robot;    ///< the UR3e, probe, leg and table (sim/robot)
   ScanConfig scan;      ///< the simulated sweep and its faults (sim/robot)
   RenderConfig render;  ///< bifurc render (sim/robot)
+  ProbeConfig probe;            ///< the linear array and image grid (sim/ultrasound)
+  UltrasoundConfig ultrasound;  ///< the B-mode synthesizer (sim/ultrasound)
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -32,6 +35,8 @@ struct Scenario {
     a->Visit("robot", &robot, "simulated UR3e, probe, leg and table");
     a->Visit("scan", &scan, "simulated robotic sweep and its faults");
     a->Visit("render", &render, "headless rendering of the simulated scan");
+    a->Visit("probe", &probe, "linear ultrasound probe and image grid");
+    a->Visit("ultrasound", &ultrasound, "B-mode ultrasound synthesizer");
   }
 };
 

@@ -3,6 +3,7 @@ target_sources(bifurc_sim PRIVATE
   acoustic_scene.cc
   analytic_scene.cc
   bmode_simulator.cc
+  probe_pose.cc
   ultrasound_config.cc
 )
 # The inner loops (hashing, convolutions) are written to auto-vectorise; -O2 does not try.

@@ -40,7 +40,7 @@ AnalyticScene& AnalyticScene::AddCylinder(const Eigen::Vector3d& p0, const Eigen
 
 AnalyticScene& AnalyticScene::AddVessel(const Eigen::Vector3d& p0, const Eigen::Vector3d& axis,
                                         double lumen_r, double wall, int label) {
-  AddCylinder(p0, axis, lumen_r + wall, Tissue::kVesselWall, label);
+  AddCylinder(p0, axis, lumen_r + wall, Tissue::kVesselWall, 0);
   return AddCylinder(p0, axis, lumen_r, Tissue::kBlood, label);
 }
 

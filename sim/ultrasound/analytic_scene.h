@@ -41,8 +41,8 @@ class AnalyticScene : public AcousticScene {
   /// Infinite cylinder around the axis through p0_L along axis_L.
   AnalyticScene& AddCylinder(const Eigen::Vector3d& p0_L, const Eigen::Vector3d& axis_L,
                              double radius_m, Tissue tissue, int label = 0);
-  /// A vessel: a wall cylinder of radius r + wall and a blood cylinder of radius r, both
-  /// labelled `label`.
+  /// A vessel: a wall cylinder of radius r + wall (unlabelled, like the phantom's masks) and
+  /// a blood lumen of radius r labelled `label`.
   AnalyticScene& AddVessel(const Eigen::Vector3d& p0_L, const Eigen::Vector3d& axis_L,
                            double lumen_radius_m, double wall_m, int label);
   AnalyticScene& AddSphere(const Eigen::Vector3d& c_L, double radius_m, Tissue tissue,

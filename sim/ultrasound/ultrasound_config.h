@@ -23,7 +23,7 @@ namespace bifurc {
 struct ProbeConfig {
   int num_scanlines = 256;           ///< scanlines across the aperture (native image columns)
   int samples_per_line = 512;        ///< samples along each scanline (native image rows)
-  double aperture_width_mm = 38.4;   ///< width covered by the scanlines
+  double aperture_width_mm = 38;     ///< width covered by the scanlines
   double depth_mm = 50;              ///< imaging depth
   double center_frequency_mhz = 5;   ///< transmit centre frequency f0
   double f_number = 1.5;             ///< lateral F-number (lateral FWHM = lambda * F#)
@@ -135,24 +135,6 @@ struct PhysicsSwitches {
   }
 };
 
-/// A straight constant-speed sweep for `bifurc export` (until the robot simulation provides
-/// poses): the probe centre moves from `start_mm` along y_L, the image plane transverse (x_I =
-/// x_L, y_I = -z_L, z_I = y_L), the probe face on the skin.
-struct StraightSweepConfig {
-  std::array<double, 2> start_mm{0, -20};  ///< probe centre (x_L, y_L) at the first frame
-  double length_mm = 60;                   ///< travel along +y_L
-  double speed_mm_s = 10;                  ///< probe speed
-  double frame_rate_hz = 30;               ///< image rate
-
-  template <typename Archive>
-  void Serialize(Archive* a) {
-    a->Visit("start_mm", &start_mm, "probe centre (x_L, y_L) at the first frame (mm)");
-    a->Visit("length_mm", &length_mm, "travel along +y_L (mm)", Range::Positive());
-    a->Visit("speed_mm_s", &speed_mm_s, "probe speed (mm/s)", Range::Positive());
-    a->Visit("frame_rate_hz", &frame_rate_hz, "image rate (Hz)", Range::Positive());
-  }
-};
-
 /// The synthesizer (scenario section `ultrasound`).
 struct UltrasoundConfig {
   PhysicsSwitches physics;
@@ -166,7 +148,7 @@ struct UltrasoundConfig {
   double diffuse_fraction = 0.05;     ///< Lambertian part of interface echoes
   double noise_db = -70;              ///< receiver noise rms before TGC (dB re muscle speckle)
   double speckle_cell_mm = 0.1;       ///< in-plane scatterer lattice spacing in L
-  StraightSweepConfig sweep;          ///< poses for `bifurc export` (straight sweep)
+  double vessel_wall_mm = 0.6;        ///< wall added outside phantom lumens (phantom_scene.h)
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -187,7 +169,8 @@ struct UltrasoundConfig {
     a->Visit("noise_db", &noise_db, "receiver noise rms before TGC (dB re muscle speckle)");
     a->Visit("speckle_cell_mm", &speckle_cell_mm, "in-plane scatterer lattice spacing (mm)",
              Range::Positive());
-    a->Visit("sweep", &sweep, "straight sweep used by `bifurc export`");
+    a->Visit("vessel_wall_mm", &vessel_wall_mm,
+             "vessel wall thickness added outside each phantom lumen (mm)", Range::AtLeast(0));
   }
 };
 
