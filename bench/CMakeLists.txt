@@ -2,3 +2,6 @@
 #   build/bin/bifurc_bench_pipeline   stages after segmentation, 120-frame 256x256 sweeps
 add_executable(bifurc_bench_pipeline pipeline_bench.cc)
 target_link_libraries(bifurc_bench_pipeline PRIVATE bifurc::pipeline bifurc::sim benchmark::benchmark)
+#   build/bin/bifurc_bench_ultrasound B-mode synthesizer, 256 x 512, fps and per-stage cost
+add_executable(bifurc_bench_ultrasound ultrasound_bench.cc)
+target_link_libraries(bifurc_bench_ultrasound PRIVATE bifurc::sim benchmark::benchmark)

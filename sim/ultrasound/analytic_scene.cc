@@ -86,9 +86,8 @@ bool SolveQuadratic(double a, double b, double c, double* t0, double* t1) {
 }
 }  // namespace
 
-void AnalyticScene::CastRay(const Eigen::Vector3d& o, const Eigen::Vector3d& dir, double max_dist,
-                            std::vector<Interface>* out) const {
-  out->clear();
+void AnalyticScene::Crossings(const Eigen::Vector3d& o, const Eigen::Vector3d& dir,
+                              std::vector<std::pair<double, Eigen::Vector3d>>* out) const {
   std::vector<Hit> hits;
   // Surface crossings of every primitive, in closed form.
   for (const auto& pr : primitives_) {
@@ -125,15 +124,49 @@ void AnalyticScene::CastRay(const Eigen::Vector3d& o, const Eigen::Vector3d& dir
     }
   }
   std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.t < b.t; });
+  out->clear();
+  for (const Hit& h : hits) out->emplace_back(h.t, h.n);
+}
+
+void AnalyticScene::CastRay(const Eigen::Vector3d& o, const Eigen::Vector3d& dir, double max_dist,
+                            std::vector<Interface>* out) const {
+  out->clear();
+  std::vector<std::pair<double, Eigen::Vector3d>> crossings;
+  Crossings(o, dir, &crossings);
   // Keep the crossings where the nested tissue actually changes.
   constexpr double kEps = 1e-9;
-  for (const Hit& h : hits) {
-    if (h.t <= 0 || h.t > max_dist) continue;
-    const Tissue before = TissueAt(o + (h.t - kEps) * dir);
-    const Tissue after = TissueAt(o + (h.t + kEps) * dir);
+  for (const auto& [t, n] : crossings) {
+    if (t <= 0 || t > max_dist) continue;
+    const Tissue before = TissueAt(o + (t - kEps) * dir);
+    const Tissue after = TissueAt(o + (t + kEps) * dir);
     if (before == after) continue;
-    out->push_back({h.t, h.n, before, after});
+    out->push_back({t, n, before, after});
   }
+}
+
+cv::Mat AnalyticScene::LabelMask(const Eigen::Isometry3d& X_LI, int width, int height, double sx,
+                                 double sy) const {
+  BIFURC_CHECK(width > 0 && height > 0 && sx > 0 && sy > 0);
+  cv::Mat mask(height, width, CV_16UC1);
+  const Eigen::Vector3d dir = X_LI.linear().col(1);
+  std::vector<std::pair<double, Eigen::Vector3d>> crossings;
+  // One ray per column: labels are constant between surface crossings.
+  for (int u = 0; u < width; ++u) {
+    const Eigen::Vector3d o = X_LI * Eigen::Vector3d(u * sx, 0, 0);
+    Crossings(o, dir, &crossings);
+    size_t c = 0;
+    int label = -1;
+    for (int v = 0; v < height; ++v) {
+      const double t = v * sy;
+      while (c < crossings.size() && crossings[c].first <= t) {
+        ++c;
+        label = -1;
+      }
+      if (label < 0) label = LabelAt(o + t * dir);
+      mask.at<uint16_t>(v, u) = static_cast<uint16_t>(label);
+    }
+  }
+  return mask;
 }
 
 }  // namespace bifurc

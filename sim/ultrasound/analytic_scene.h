@@ -53,9 +53,16 @@ class AnalyticScene : public AcousticScene {
                std::vector<Interface>* out) const override;
   Tissue TissueAt(const Eigen::Vector3d& p_L) const override;
   int LabelAt(const Eigen::Vector3d& p_L) const override;
+  /// One ray per column (labels are constant between surface crossings).
+  cv::Mat LabelMask(const Eigen::Isometry3d& X_LI, int width, int height, double spacing_x_m,
+                    double spacing_y_m) const override;
   const std::vector<PointTarget>& PointTargets() const override { return points_; }
 
  private:
+  // Every primitive surface crossing along the ray (any sign of t), sorted, with normals.
+  void Crossings(const Eigen::Vector3d& o, const Eigen::Vector3d& dir,
+                 std::vector<std::pair<double, Eigen::Vector3d>>* out) const;
+
   Tissue background_;
   std::vector<AnalyticPrimitive> primitives_;
   std::vector<PointTarget> points_;

@@ -43,11 +43,23 @@ inline void ComplexFromHash(uint64_t h, float* re, float* im) {
   *im = static_cast<float>(ByteSum(static_cast<uint32_t>(h >> 32)) - 510) * kByteSumScale;
 }
 
-// Packs a lattice node into a 64-bit key (21 bits x, 21 bits z, 22 bits y; wraps beyond +-100 m).
-inline uint64_t NodeKey(int64_t ix, int64_t iy, int64_t iz) {
-  return (static_cast<uint64_t>(ix) & 0x1fffffULL) | ((static_cast<uint64_t>(iz) & 0x1fffffULL) << 21) |
-         ((static_cast<uint64_t>(iy) & 0x3fffffULL) << 42);
+// lowbias32 (Chris Wellons' integer hash constants): a fast, well-mixed 32-bit hash.
+inline uint32_t Mix32(uint32_t x) {
+  x ^= x >> 16;
+  x *= 0x7feb352dU;
+  x ^= x >> 15;
+  x *= 0x846ca68bU;
+  x ^= x >> 16;
+  return x;
 }
+
+// floor(x) for |x| < 2^30 through truncation of a shifted positive value (no libm call).
+inline int32_t FastFloor(double x) {
+  constexpr double kShift = 1073741824.0;  // 2^30
+  return static_cast<int32_t>(static_cast<int64_t>(x + kShift) - static_cast<int64_t>(kShift));
+}
+
+constexpr uint32_t kColumnStride = 0x9e3779b1U;  // odd: iy * stride permutes the table
 
 // log2 for x > 0 via the exponent and the atanh series of the mantissa (|error| < 2e-5).
 inline float FastLog2(float x) {
@@ -87,7 +99,7 @@ BModeSimulator::BModeSimulator(const ProbeConfig& probe, const UltrasoundConfig&
   // Axial kernel: Gaussian envelope (sigma from the axial FWHM) times the carrier at 2 k z,
   // unit energy.
   const double sa = geo_.axial_fwhm_m * kFwhmToSigma;
-  ha_ = std::max(1, static_cast<int>(std::ceil(3.5 * sa / geo_.sample_spacing_m)));
+  ha_ = std::max(1, static_cast<int>(std::lround(3 * sa / geo_.sample_spacing_m)));
   double energy = 0;
   std::vector<double> g(2 * ha_ + 1);
   for (int d = -ha_; d <= ha_; ++d) {
@@ -106,7 +118,7 @@ BModeSimulator::BModeSimulator(const ProbeConfig& probe, const UltrasoundConfig&
   const double axial_peak = 1 / std::sqrt(energy);
   // Lateral kernel: Gaussian from the F-number, unit energy.
   const double sl = geo_.lateral_fwhm_m * kFwhmToSigma;
-  hl_ = std::max(1, static_cast<int>(std::ceil(3.5 * sl / geo_.line_spacing_m)));
+  hl_ = std::max(1, static_cast<int>(std::lround(3 * sl / geo_.line_spacing_m)));
   lateral_.resize(2 * hl_ + 1);
   double le = 0, lsum = 0;
   for (int d = -hl_; d <= hl_; ++d) {
@@ -136,6 +148,13 @@ BModeSimulator::BModeSimulator(const ProbeConfig& probe, const UltrasoundConfig&
     impedance_[t] = p.impedance_mrayl;
     shadows_[t] = p.shadows;
   }
+  // Scatterer table: kTableSize circular complex values with E|a|^2 = 1, from the seed.
+  table_re_.resize(kTableSize);
+  table_im_.resize(kTableSize);
+  const uint64_t tsalt = Mix64(seed_ * 2 + 1);
+  for (uint32_t k = 0; k < kTableSize; ++k) ComplexFromHash(Mix64(k ^ tsalt), &table_re_[k], &table_im_[k]);
+  seed32_ = static_cast<uint32_t>(Mix64(seed_ * 2 + 3));
+
   noise_rms_ = ph.noise ? std::pow(10.0, config_.noise_db / 20) : 0;
   tgc_.resize(geo_.num_samples);
   for (int j = 0; j < geo_.num_samples; ++j) {
@@ -162,10 +181,13 @@ const TissueProperties& BModeSimulator::Properties(Tissue t) const {
   BIFURC_CHECK_MSG(false, "unknown tissue " << static_cast<int>(t));
 }
 
-std::complex<float> BModeSimulator::ScattererAt(int64_t ix, int64_t iy, int64_t iz) const {
-  float re, im;
-  ComplexFromHash(Mix64(NodeKey(ix, iy, iz) ^ Mix64(seed_ * 2 + 1)), &re, &im);
-  return {re, im};
+uint32_t BModeSimulator::ColumnHash(int32_t ix, int32_t iz) const {
+  return Mix32(static_cast<uint32_t>(ix) * 0x8da6b343U ^ static_cast<uint32_t>(iz) * 0xd8163841U ^ seed32_);
+}
+
+std::complex<float> BModeSimulator::ScattererAt(int32_t ix, int32_t iy, int32_t iz) const {
+  const uint32_t k = (ColumnHash(ix, iz) + static_cast<uint32_t>(iy) * kColumnStride) & (kTableSize - 1);
+  return {table_re_[k], table_im_[k]};
 }
 
 void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d& o,
@@ -223,34 +245,35 @@ void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d
   const uint8_t* tissue = ws->tissue.data() + static_cast<size_t>(line) * ns;
   float* re = ws->re.data() + static_cast<size_t>(line) * ns;
   float* im = ws->im.data() + static_cast<size_t>(line) * ns;
-  const uint64_t salt = Mix64(seed_ * 2 + 1);
+  const float* tre = table_re_.data();
+  const float* tim = table_im_.data();
+  constexpr uint32_t kMask = kTableSize - 1;
   const bool columns = config_.physics.elevation;
-  // Lattice coordinates of sample j: g = (o + (j + 0.5) dz d) / spacing.
-  const double gx0 = (o.x() + 0.5 * dz * d.x()) / node_c_, gdx = dz * d.x() / node_c_;
-  const double gz0 = (o.z() + 0.5 * dz * d.z()) / node_c_, gdz = dz * d.z() / node_c_;
-  const double gy0 = (o.y() + 0.5 * dz * d.y()) / node_dy_, gdy = dz * d.y() / node_dy_;
+  // Lattice coordinates of sample j: g = (o + (j + 0.5) dz d) / spacing (+ 0.5: nearest node).
+  const double gx0 = (o.x() + 0.5 * dz * d.x()) / node_c_ + 0.5, gdx = dz * d.x() / node_c_;
+  const double gz0 = (o.z() + 0.5 * dz * d.z()) / node_c_ + 0.5, gdz = dz * d.z() / node_c_;
+  const double gy0 = (o.y() + 0.5 * dz * d.y()) / node_dy_ + (columns ? 0.0 : 0.5),
+               gdy = dz * d.y() / node_dy_;
   for (int j = 0; j < ns; ++j) {
     const float w = att[j] * scatter_amp_[tissue[j]];
     if (w == 0.f) continue;
-    const int64_t ix = static_cast<int64_t>(std::floor(gx0 + j * gdx + 0.5));
-    const int64_t iz = static_cast<int64_t>(std::floor(gz0 + j * gdz + 0.5));
+    const uint32_t h = ColumnHash(FastFloor(gx0 + j * gdx), FastFloor(gz0 + j * gdz));
     const double gy = gy0 + j * gdy;
-    float sr = 0, si = 0;
+    const int32_t iy0 = FastFloor(gy);
+    float sr, si;
     if (columns) {
       // Four nodes of the y_L column around the sample, weighted by the slice profile.
-      const double fl = std::floor(gy);
-      const int64_t iy0 = static_cast<int64_t>(fl);
-      const int q = std::min(kWeightBins - 1, static_cast<int>((gy - fl) * kWeightBins));
+      const int q = std::min(kWeightBins - 1, static_cast<int>((gy - iy0) * kWeightBins));
       const std::array<float, 4>& wk = wtable[q];
-      for (int k = 0; k < 4; ++k) {
-        float ar, ai;
-        ComplexFromHash(Mix64(NodeKey(ix, iy0 - 1 + k, iz) ^ salt), &ar, &ai);
-        sr += wk[k] * ar;
-        si += wk[k] * ai;
-      }
+      const uint32_t k0 = h + static_cast<uint32_t>(iy0 - 1) * kColumnStride;
+      const uint32_t k1 = (k0 + kColumnStride) & kMask, k2 = (k0 + 2 * kColumnStride) & kMask,
+                     k3 = (k0 + 3 * kColumnStride) & kMask;
+      sr = wk[0] * tre[k0 & kMask] + wk[1] * tre[k1] + wk[2] * tre[k2] + wk[3] * tre[k3];
+      si = wk[0] * tim[k0 & kMask] + wk[1] * tim[k1] + wk[2] * tim[k2] + wk[3] * tim[k3];
     } else {
-      const int64_t iy = static_cast<int64_t>(std::floor(gy + 0.5));
-      ComplexFromHash(Mix64(NodeKey(ix, iy, iz) ^ salt), &sr, &si);
+      const uint32_t k = (h + static_cast<uint32_t>(iy0) * kColumnStride) & kMask;
+      sr = tre[k];
+      si = tim[k];
     }
     re[j] += w * sr;
     im[j] += w * si;
@@ -393,20 +416,17 @@ void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d&
 
   // Log compression: 10 log10(power) mapped from [max - range, max] to [0, 255].
   t0 = Clock::now();
-  ws->db.create(ns, nl, CV_32FC1);
-  out->bmode_native.create(ns, nl, CV_8UC1);
+  ws->db_lines.create(nl, ns, CV_32FC1);
   const float lo = static_cast<float>(config_.display_max_db - config_.dynamic_range_db);
   const float scale = static_cast<float>(255.0 / config_.dynamic_range_db);
   constexpr float kTenLog10Of2 = 3.0102999566398120f;
   for (int i = 0; i < nl; ++i) {
-    const float* p = ws->power.data() + static_cast<size_t>(i) * ns;
-    for (int j = 0; j < ns; ++j) {
-      const float db = kTenLog10Of2 * FastLog2(std::max(p[j], 1e-30f));
-      ws->db.at<float>(j, i) = db;
-      const float gray = std::clamp((db - lo) * scale, 0.f, 255.f);
-      out->bmode_native.at<uint8_t>(j, i) = static_cast<uint8_t>(gray + 0.5f);
-    }
+    const float* __restrict p = ws->power.data() + static_cast<size_t>(i) * ns;
+    float* __restrict db = ws->db_lines.ptr<float>(i);
+    for (int j = 0; j < ns; ++j) db[j] = kTenLog10Of2 * FastLog2(std::max(p[j], 1e-30f));
   }
+  cv::transpose(ws->db_lines, ws->db);
+  ws->db.convertTo(out->bmode_native, CV_8UC1, scale, -lo * scale);
   sec[BModeTimings::kCompression] += Since(t0);
 
   // Resample to the output grid (area average in dB; both grids edge to edge).

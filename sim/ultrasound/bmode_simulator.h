@@ -64,6 +64,7 @@ struct BModeWorkspace {
   std::vector<float> power;                   ///< |s|^2 after TGC, lines x samples
   std::vector<float> att;                     ///< two-way amplitude loss, lines x samples
   std::vector<uint8_t> tissue;                ///< tissue of each sample, lines x samples
+  cv::Mat db_lines;                           ///< native log image (dB), lines x samples
   cv::Mat db;                                 ///< native log image (dB), samples x lines
   std::vector<Interface> hits;
   BModeTimings timings;
@@ -86,8 +87,10 @@ class BModeSimulator {
   const TissueProperties& Properties(Tissue t) const;
 
   /// The complex speckle scatterer amplitude of lattice node (ix, iy, iz): a deterministic
-  /// function of the seed and the node, E|a|^2 = 1 (exposed for tests).
-  std::complex<float> ScattererAt(int64_t ix, int64_t iy, int64_t iz) const;
+  /// function of the seed and the node, E|a|^2 = 1. Node (ix, iy, iz) sits at (ix c, iy dy,
+  /// iz c) in L (c = inplane_node_spacing_m, dy = elevation_node_spacing_m); its value is entry
+  /// (H(ix, iz) + iy * stride) mod 2^15 of a seeded table of circular complex values.
+  std::complex<float> ScattererAt(int32_t ix, int32_t iy, int32_t iz) const;
 
   /// Spacing (m) of the scatterer lattice along y_L (elevation columns) and in x_L, z_L.
   double elevation_node_spacing_m() const { return node_dy_; }
@@ -99,6 +102,9 @@ class BModeSimulator {
   void SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d& d, int line,
                    const std::vector<std::array<float, 4>>& wtable, BModeWorkspace* ws) const;
 
+  uint32_t ColumnHash(int32_t ix, int32_t iz) const;
+
+  static constexpr uint32_t kTableSize = 1u << 15;
   ProbeConfig probe_;
   UltrasoundConfig config_;
   ProbeGeometry geo_;
@@ -113,6 +119,8 @@ class BModeSimulator {
   std::array<double, kNumTissues> impedance_{};
   std::array<bool, kNumTissues> shadows_{};
   double interface_amp_ = 1, point_amp_ = 1, noise_rms_ = 0;
+  std::vector<float> table_re_, table_im_;  ///< scatterer table (kTableSize entries)
+  uint32_t seed32_ = 0;
   std::vector<float> tgc_;  ///< per-sample amplitude gain (TGC and overall gain)
 };
 

@@ -24,7 +24,9 @@ TEST(AnalyticScene, CylinderCrossingsMatchClosedForm) {
   for (int k = 0; k < 5; ++k) {
     EXPECT_NEAR(hits[k].distance_m, expect[k], 1e-12) << k;
     EXPECT_EQ(hits[k].after, after[k]) << k;
-    if (k > 0) EXPECT_EQ(hits[k].before, after[k - 1]) << k;
+    if (k > 0) {
+      EXPECT_EQ(hits[k].before, after[k - 1]) << k;
+    }
   }
   // The normal at the lumen entry is radial: (x, 0, lumen) / r up to sign.
   EXPECT_NEAR(std::abs(hits[2].normal_L.dot(Eigen::Vector3d(x, 0, lumen) / 0.004)), 1, 1e-9);

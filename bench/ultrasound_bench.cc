@@ -1,0 +1,72 @@
+// B-mode synthesizer benchmark (issue 5): 256 scanlines x 512 samples, one core, an analytic
+// femoral-like scene (skin, fat, muscle, artery, vein, femoral head). Reports frames per second,
+// the time of each pipeline stage, and the cost of each physics term (the frame time with the
+// term switched off, to subtract from the all-on time).
+//   build/bin/bifurc_bench_ultrasound
+
+#include <benchmark/benchmark.h>
+
+#include "sim/ultrasound/analytic_scene.h"
+#include "sim/ultrasound/bmode_simulator.h"
+#include "sim/ultrasound/probe_pose.h"
+
+namespace bifurc {
+namespace {
+
+AnalyticScene FemoralLikeScene() {
+  AnalyticScene s(Tissue::kGel);
+  s.AddLayerBelow(0, Tissue::kSkin).AddLayerBelow(0.0015, Tissue::kFat).AddLayerBelow(0.008, Tissue::kMuscle);
+  s.AddVessel({0.002, 0, -0.02}, Eigen::Vector3d(0.05, 1, -0.1), 0.004, 0.0006, 1);  // artery
+  s.AddVessel({-0.009, 0, -0.022}, Eigen::Vector3d(0, 1, -0.1), 0.005, 0.0004, 4);  // vein
+  s.AddSphere({0.004, 0.0, -0.045}, 0.012, Tissue::kBone);                          // femoral head
+  return s;
+}
+
+void Run(benchmark::State& state, const UltrasoundConfig& cfg) {
+  ProbeConfig probe;  // 256 x 512, 38 x 50 mm
+  const BModeSimulator sim(probe, cfg, 1);
+  const AnalyticScene scene = FemoralLikeScene();
+  BModeWorkspace ws;
+  BModeFrame frame;
+  const Eigen::Isometry3d X_LI =
+      TransverseProbePose({0, 0, 0}, Eigen::Vector3d::UnitY()) * ImageInProbe(sim.geometry());
+  uint64_t k = 0;
+  for (auto _ : state) {
+    sim.Render(scene, X_LI, k++, RenderOptions{}, &ws, &frame);
+    benchmark::DoNotOptimize(frame.bmode.data);
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  for (int s = 0; s < BModeTimings::kNumStages; ++s)
+    state.counters[std::string("ms_") + BModeTimings::Name(s)] = 1e3 * ws.timings.seconds[s] / ws.timings.frames;
+}
+
+void BM_AllPhysics(benchmark::State& state) { Run(state, UltrasoundConfig{}); }
+BENCHMARK(BM_AllPhysics)->Unit(benchmark::kMillisecond);
+
+// Frame time with one term off; its cost is BM_AllPhysics minus this.
+void BM_Without(benchmark::State& state) {
+  UltrasoundConfig cfg;
+  auto& p = cfg.physics;
+  bool* terms[] = {&p.attenuation, &p.tgc, &p.interface_echoes, &p.transmission_loss,
+                   &p.speckle, &p.elevation, &p.noise};
+  static const char* names[] = {"attenuation", "tgc", "interface_echoes", "transmission_loss",
+                                "speckle", "elevation", "noise"};
+  *terms[state.range(0)] = false;
+  state.SetLabel(std::string("without ") + names[state.range(0)]);
+  Run(state, cfg);
+}
+BENCHMARK(BM_Without)->DenseRange(0, 6)->Unit(benchmark::kMillisecond);
+
+// Everything off: geometry, PSF, envelope, compression and resampling only.
+void BM_NoPhysics(benchmark::State& state) {
+  UltrasoundConfig cfg;
+  auto& p = cfg.physics;
+  p.attenuation = p.tgc = p.interface_echoes = p.transmission_loss = p.speckle = p.elevation = p.noise = false;
+  Run(state, cfg);
+}
+BENCHMARK(BM_NoPhysics)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace bifurc
+
+BENCHMARK_MAIN();
