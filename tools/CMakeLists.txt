@@ -2,7 +2,7 @@
 add_library(bifurc_scenario scenario.cc)
 add_library(bifurc::scenario ALIAS bifurc_scenario)
 target_include_directories(bifurc_scenario PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bifurc_scenario PUBLIC bifurc::pipeline bifurc::sim)
+target_link_libraries(bifurc_scenario PUBLIC bifurc::pipeline bifurc::sim bifurc::phantoms)
 
 # The `bifurc` CLI: one file per subcommand.
 add_executable(bifurc
@@ -11,6 +11,11 @@ add_executable(bifurc
   cmd_detect.cc
   cmd_tubes.cc
   cmd_keys.cc
+  cmd_export.cc
+  cmd_phantom.cc
+  cmd_scan.cc
+  cmd_render.cc
+  scan_common.cc
 )
-target_link_libraries(bifurc PRIVATE bifurc::scenario bifurc::pipeline bifurc::sim CLI11::CLI11
-  nlohmann_json::nlohmann_json)
+target_link_libraries(bifurc PRIVATE bifurc::ultrasound_phantom bifurc::scenario bifurc::phantoms bifurc::pipeline bifurc::sim CLI11::CLI11
+  nlohmann_json::nlohmann_json bifurc::sim_render opencv_videoio opencv_imgcodecs)

@@ -18,6 +18,10 @@ int main(int argc, char** argv) {
   bifurc::cli::AddDetectCommand(&app);
   bifurc::cli::AddTubesCommand(&app);
   bifurc::cli::AddKeysCommand(&app);
+  bifurc::cli::AddExportCommand(&app);
+  bifurc::cli::AddPhantomCommand(&app);
+  bifurc::cli::AddScanCommand(&app);
+  bifurc::cli::AddRenderCommand(&app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

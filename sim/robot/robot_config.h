@@ -151,20 +151,15 @@ struct ScanFaultsConfig {
   void Validate() const;
 };
 
-/// The image grid the recorded sweep declares (sweep.yaml).
+/// The image grid the recorded sweep declares (sweep.yaml). Not a scenario section of its own:
+/// the CLI fills it from the ultrasound probe's grid (`probe.image_width_px`, ...), so that the
+/// synthesizer and the recorded poses agree.
 struct ScanImageConfig {
   int width_px = 256;
   int height_px = 256;
   double width_mm = 38;  ///< lateral extent of the image (the aperture imaged)
   double depth_mm = 50;  ///< axial extent
 
-  template <typename Archive>
-  void Serialize(Archive* a) {
-    a->Visit("width_px", &width_px, "image columns", Range::AtLeast(2));
-    a->Visit("height_px", &height_px, "image rows", Range::AtLeast(2));
-    a->Visit("width_mm", &width_mm, "lateral field of view (mm)", Range::Positive());
-    a->Visit("depth_mm", &depth_mm, "imaging depth (mm)", Range::Positive());
-  }
   double lateral_spacing_mm() const { return width_mm / width_px; }
   double axial_spacing_mm() const { return depth_mm / height_px; }
 };
@@ -184,7 +179,6 @@ struct ScanConfig {
   double settle_time_s = 0.5;     ///< dwell in contact before the sweep
   double ramp_time_s = 0.3;       ///< smooth acceleration to sweep speed, ends at the start
   double lift_height_mm = 40;
-  ScanImageConfig image;
   ScanFaultsConfig faults;
 
   template <typename Archive>
@@ -209,7 +203,6 @@ struct ScanConfig {
              Range::Positive());
     a->Visit("lift_height_mm", &lift_height_mm, "lift-off height after the sweep (mm)",
              Range::Positive());
-    a->Visit("image", &image, "image grid declared in sweep.yaml");
     a->Visit("faults", &faults, "faults and realism of the recording");
   }
   void Validate() const;

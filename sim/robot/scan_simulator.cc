@@ -286,15 +286,15 @@ ScanResult SimulateScan(const RobotConfig& robot, const ScanConfig& scan, uint64
   }
 
   // Calibration: the assumed X_PI (sweep.yaml) and the true one.
-  const Eigen::Isometry3d X_PI_assumed = NominalImageInProbe(robot.probe, scan.image);
+  const Eigen::Isometry3d X_PI_assumed = NominalImageInProbe(robot.probe, options.image);
   Eigen::Isometry3d X_err = Eigen::Isometry3d::Identity();
   X_err.translation() = V3(faults.calibration_translation_mm) * 1e-3;
   const Eigen::Vector3d rotvec = V3(faults.calibration_rotation_deg) * kDeg;
   if (rotvec.norm() > 0) X_err.linear() = Eigen::AngleAxisd(rotvec.norm(), rotvec.normalized()).toRotationMatrix();
   result.X_PI_true = X_PI_assumed * X_err;
-  result.header.image_width_px = scan.image.width_px;
-  result.header.image_height_px = scan.image.height_px;
-  result.header.pixel_spacing_mm = {scan.image.lateral_spacing_mm(), scan.image.axial_spacing_mm()};
+  result.header.image_width_px = options.image.width_px;
+  result.header.image_height_px = options.image.height_px;
+  result.header.pixel_spacing_mm = {options.image.lateral_spacing_mm(), options.image.axial_spacing_mm()};
   result.header.X_PI = CalibrationConfig::FromPose(X_PI_assumed);
   result.header.pose_time_offset_s = 0;
 

@@ -70,6 +70,7 @@ struct ScanResult {
 struct ScanOptions {
   double state_rate_hz = 0;  ///< record ScanResult::states at this rate over the whole run (0: no)
   SceneOptions scene;        ///< visual extras (ignored by the dynamics)
+  ScanImageConfig image;     ///< the image grid written to sweep.yaml (and used for X_PI)
 };
 
 /// Simulates the scan. Randomness (faults) derives from `seed` only.

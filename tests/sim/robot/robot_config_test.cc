@@ -44,18 +44,19 @@ render: {width_px: 320, video: false}
 
 TEST(RobotConfigTest, ValidationErrorsNameKeyAndValue) {
   EXPECT_EQ(ErrorOf("scan:\n  direction_in_L: [0, 1, 0.5]\n"),
-            "test.yaml:2:3: scan.direction_in_L: must lie in the skin plane (z component 0) "
+            "test.yaml:2:19: scan.direction_in_L: must lie in the skin plane (z component 0) "
             "(got 0.5)");
   EXPECT_EQ(ErrorOf("scan:\n  speed_mm_s: -5\n"),
             "test.yaml:2:15: scan.speed_mm_s: must be > 0 (got -5)");
   EXPECT_EQ(ErrorOf("scan:\n  faults: {subject_motion: sideways}\n"),
-            "test.yaml:2:29: scan.faults.subject_motion: must be one of none | drift | periodic "
+            "test.yaml:2:28: scan.faults.subject_motion: must be one of none | drift | periodic "
             "(got sideways)");
   EXPECT_EQ(ErrorOf("robot:\n  probe: {lens_radius_mm: 7}\n"),
             "test.yaml:2:27: robot.probe.lens_radius_mm: must be less than half of thickness_mm "
             "(got 7)");
   EXPECT_EQ(ErrorOf("robot:\n  leg: {sise_mm: [1, 2, 3]}\n"),
-            "test.yaml:2:10: robot.leg.sise_mm: unknown key (got [1, 2, 3])");
+            "test.yaml:2:9: robot.leg.sise_mm: unknown key (known keys here: origin_in_base_mm, "
+            "rpy_deg, size_mm, top_centre_in_L_mm, solref, solimp, friction, table_thickness_mm)");
 }
 
 }  // namespace

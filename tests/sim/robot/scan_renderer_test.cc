@@ -1,0 +1,69 @@
+#include "sim/robot/scan_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "sim/robot/scan_scene.h"
+#include "sim/robot/ur3e_kinematics.h"
+
+namespace bifurc {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Done-means: a rendered frame differs from the empty-scene render where the arm is. "Where the
+// arm is" comes from the DH chain (closed-form joint positions of the home pose) projected by
+// the pinhole camera, not from the renderer.
+TEST(ScanRendererTest, ArmAppearsWhereDhKinematicsPutsIt) {
+  const int w = 320, h = 240;
+  RobotConfig robot;
+  SceneOptions scene;
+  scene.leg_alpha = 0.35;
+  scene.offscreen_width_px = w;
+  scene.offscreen_height_px = h;
+  ScanRenderer renderer(BuildScanSceneMjcf(robot, scene), w, h);
+  const Eigen::Isometry3d X_WL = LegPoseInBase(robot.leg);
+  const RenderCamera camera = CameraFromConfig(RenderConfig{}, X_WL);
+
+  ScanStateSample state;
+  const double r = kPi / 2;
+  state.q_rad = {0, -r, r, -r, -r, 0};
+  state.X_WL = X_WL;
+  const cv::Mat with_arm = renderer.Render(state, camera, true);
+  const cv::Mat empty = renderer.Render(state, camera, false);
+  ASSERT_EQ(with_arm.size(), cv::Size(w, h));
+  ASSERT_EQ(with_arm.type(), CV_8UC3);
+  EXPECT_GT(cv::mean(empty)[0] + cv::mean(empty)[1] + cv::mean(empty)[2], 30.0);  // not black
+
+  cv::Mat diff;
+  cv::absdiff(with_arm, empty, diff);
+  cv::Mat changed;
+  cv::cvtColor(diff, changed, cv::COLOR_BGR2GRAY);
+  changed = changed > 12;
+  const double changed_fraction = cv::countNonZero(changed) / double(w * h);
+  EXPECT_GT(changed_fraction, 0.002);
+  EXPECT_LT(changed_fraction, 0.5);
+
+  // Points on the arm at home [0, -90, 90, -90, -90, 0] deg: shoulder (0, 0, d1), elbow raised
+  // by -a2 (upper arm vertical), the flange (DH FK) and the probe middle.
+  const auto& j = Ur3eJoints();
+  const Eigen::Isometry3d X_WF = Ur3eForwardKinematics(state.q_rad);
+  const std::vector<Eigen::Vector3d> points = {
+      {0, -0.06, j[0].dh.d_m},
+      {0, -0.06, j[0].dh.d_m - j[1].dh.a_m},
+      X_WF.translation(),
+      X_WF * Eigen::Vector3d(0, 0, 0.075)};
+  for (const Eigen::Vector3d& p : points) {
+    const Eigen::Vector2d px = ProjectToPixel(camera, w, h, p);
+    ASSERT_TRUE(px.x() >= 4 && px.x() < w - 4 && px.y() >= 4 && px.y() < h - 4)
+        << "point " << p.transpose() << " projects outside: " << px.transpose();
+    const cv::Rect window(int(px.x()) - 3, int(px.y()) - 3, 7, 7);
+    EXPECT_GT(cv::countNonZero(changed(window)), 0)
+        << "no change near the arm point " << p.transpose() << " at pixel " << px.transpose();
+  }
+}
+
+}  // namespace
+}  // namespace bifurc

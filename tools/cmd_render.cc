@@ -1,0 +1,104 @@
+/// @file
+/// `bifurc render SCENARIO.yaml [--set KEY=VALUE]... --out DIR`: simulates the scenario's scan
+/// and renders it headless through OSMesa from the `render` camera: frames/frame_NNNNN.png at
+/// render.frame_rate_hz of simulated time and scan.mp4 (OpenCV VideoWriter, mp4v), then
+/// result.json with the render rate. The leg is drawn translucent (render.leg_alpha).
+
+#include <chrono>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+#include <sstream>
+
+#include "pipeline/check.h"
+#include "sim/robot/scan_renderer.h"
+#include "sim/robot/scan_simulator.h"
+#include "tools/cli_common.h"
+#include "tools/commands.h"
+#include "tools/scan_common.h"
+#include "tools/scenario.h"
+
+namespace bifurc::cli {
+
+namespace {
+struct RenderOptionsCli {
+  std::string scenario;
+  std::vector<std::string> sets;
+  std::string out;
+};
+
+void RunRender(const RenderOptionsCli& o) {
+  const Scenario scenario = LoadScenario(o.scenario, o.sets);
+  const RenderConfig& rc = scenario.render;
+  ScanOptions options;
+  options.image = ImageGridOf(scenario);
+  options.state_rate_hz = rc.frame_rate_hz;
+  options.scene.leg_alpha = rc.leg_alpha;
+  options.scene.offscreen_width_px = rc.width_px;
+  options.scene.offscreen_height_px = rc.height_px;
+  const ScanResult r = SimulateScan(scenario.robot, scenario.scan, scenario.seed, options);
+
+  PrepareOutputDir(o.out);
+  const std::filesystem::path dir(o.out);
+  std::filesystem::create_directories(dir / "frames");
+  ScanRenderer renderer(r.mjcf, rc.width_px, rc.height_px);
+  const RenderCamera camera = CameraFromConfig(rc, r.X_WL_nominal);
+
+  // The video writer: MP4 through OpenCV's FFmpeg backend, if present.
+  cv::VideoWriter video;
+  std::string video_note = "disabled (render.video: false)";
+  if (rc.video) {
+    const std::string path = (dir / "scan.mp4").string();
+    video.open(path, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), rc.frame_rate_hz,
+               cv::Size(rc.width_px, rc.height_px));
+    video_note = video.isOpened() ? "scan.mp4"
+                                  : "not written: OpenCV's FFmpeg VideoWriter backend is missing or "
+                                    "cannot encode mp4v; PNG frames only";
+    if (!video.isOpened()) std::cerr << "bifurc render: warning: MP4 " << video_note << "\n";
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  for (size_t i = 0; i < r.states.size(); ++i) {
+    const cv::Mat frame = renderer.Render(r.states[i], camera);
+    std::ostringstream name;
+    name << "frame_" << std::setw(5) << std::setfill('0') << i << ".png";
+    if (!cv::imwrite((dir / "frames" / name.str()).string(), frame))
+      throw InputError("render: cannot write " + (dir / "frames" / name.str()).string());
+    if (video.isOpened()) video.write(frame);
+  }
+  video.release();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  nlohmann::json result = ScanStatsJson(r);
+  result["render"] = {{"frames", r.states.size()},
+                      {"width_px", rc.width_px},
+                      {"height_px", rc.height_px},
+                      {"wall_time_s", wall},
+                      {"frames_per_s", r.states.size() / std::max(1e-9, wall)},
+                      {"video", video_note},
+                      {"vessels", "not drawn (no phantom meshes in the scene)"}};
+  WriteFileAtomic((dir / "scenario.resolved.yaml").string(), ScenarioToYaml(scenario));
+  WriteFileAtomic((dir / "result.json").string(), result.dump(2) + "\n");
+  std::cout << "bifurc render: " << r.states.size() << " frames " << rc.width_px << "x"
+            << rc.height_px << " in " << std::setprecision(3) << wall << " s ("
+            << r.states.size() / std::max(1e-9, wall) << " frames/s), video " << video_note
+            << " -> " << o.out << "\n";
+}
+}  // namespace
+
+void AddRenderCommand(CLI::App* app) {
+  auto o = std::make_shared<RenderOptionsCli>();
+  CLI::App* cmd = app->add_subcommand(
+      "render",
+      "Simulate the scenario's scan and render it headless (OSMesa): PNG frames and scan.mp4\n"
+      "from the `render` camera (640x480 default), then result.json with the render rate.");
+  cmd->add_option("scenario", o->scenario, "scenario YAML file")->required();
+  cmd->add_option("--set", o->sets, "override one key: section.KEY=VALUE (repeatable)");
+  cmd->add_option("--out", o->out, "output folder")->required();
+  cmd->callback([o]() { RunRender(*o); });
+}
+
+}  // namespace bifurc::cli
