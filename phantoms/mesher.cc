@@ -17,7 +17,9 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/make_surface_mesh.h>
 
+#include <algorithm>
 #include <map>
+#include <tuple>
 #include <set>
 
 #include "pipeline/check.h"
@@ -76,6 +78,33 @@ TriangleMesh FromSurfaceMesh(const SurfaceMesh& sm, double scale) {
   return out;
 }
 
+// The same surface always in the same bytes: CGAL's output order follows memory addresses
+// (maps keyed by handles), so vertices are sorted by coordinates, each face is rotated to
+// start at its smallest index, and faces are sorted.
+TriangleMesh Canonical(const TriangleMesh& in) {
+  std::vector<int> order(in.vertices.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  auto less = [&](int a, int b) {
+    const Eigen::Vector3d& p = in.vertices[a];
+    const Eigen::Vector3d& q = in.vertices[b];
+    return std::tie(p.x(), p.y(), p.z()) < std::tie(q.x(), q.y(), q.z());
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<int> new_index(order.size());
+  TriangleMesh out;
+  for (size_t i = 0; i < order.size(); ++i) {
+    new_index[order[i]] = static_cast<int>(i);
+    out.vertices.push_back(in.vertices[order[i]]);
+  }
+  for (const auto& f : in.faces) {
+    std::array<int, 3> g{new_index[f[0]], new_index[f[1]], new_index[f[2]]};
+    while (g[0] > g[1] || g[0] > g[2]) g = {g[1], g[2], g[0]};
+    out.faces.push_back(g);
+  }
+  std::sort(out.faces.begin(), out.faces.end());
+  return out;
+}
+
 // Edge-based topology checks on the plain mesh: every directed edge once, its reverse once
 // (closed and consistently oriented), and each vertex's faces form one fan (vertex-manifold).
 void TopologyChecks(const TriangleMesh& mesh, bool* closed, bool* manifold) {
@@ -123,9 +152,9 @@ TriangleMesh MeshImplicit(const std::function<double(const Eigen::Vector3d&)>& f
   const Eigen::Vector3d c_mm = centre * 1e3;
   const double r_mm = radius_m * 1e3;
   MmFunction fun{&f};
-  // Relative bisection precision 1e-7 of the ball radius: ~0.01 um for a 100 mm ball.
+  // Relative bisection precision 1e-5 of the ball radius: ~1 um for a 100 mm ball.
   CGAL::Implicit_surface_3<GT, MmFunction> surface(
-      fun, Sphere3(Point3(c_mm.x(), c_mm.y(), c_mm.z()), r_mm * r_mm), 1e-7);
+      fun, Sphere3(Point3(c_mm.x(), c_mm.y(), c_mm.z()), r_mm * r_mm), 1e-5);
   CGAL::Surface_mesh_default_criteria_3<Tr> criteria(facet_angle_deg, facet_size_m * 1e3,
                                                      facet_distance_m * 1e3);
   Tr tr;
@@ -138,7 +167,7 @@ TriangleMesh MeshImplicit(const std::function<double(const Eigen::Vector3d&)>& f
   BIFURC_CHECK_MSG(sm.number_of_faces() > 0, "CGAL produced an empty mesh");
   BIFURC_CHECK_MSG(CGAL::is_closed(sm), "CGAL produced an open mesh");
   if (!PMP::is_outward_oriented(sm)) PMP::reverse_face_orientations(sm);
-  return FromSurfaceMesh(sm, 1e-3);
+  return Canonical(FromSurfaceMesh(sm, 1e-3));
 }
 
 MeshCheck CheckMesh(const TriangleMesh& mesh) {

@@ -216,14 +216,14 @@ struct GeometryConfig {
 
 /// Surface meshing resolution (CGAL Surface_mesher criteria).
 struct MeshConfig {
-  double facet_distance_mm = 0.03;  ///< max distance of facet circumcentres to the surface
-  double facet_size_mm = 1.0;       ///< max radius of surface Delaunay balls
+  double facet_distance_mm = 0.05;  ///< max distance of facet circumcentres to the surface
+  double facet_size_mm = 1.5;       ///< max radius of surface Delaunay balls
   double facet_angle_deg = 25;      ///< min facet angle
 
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit("facet_distance_mm", &facet_distance_mm,
-             "surface approximation bound; 0.03 keeps imaged diameters within 0.1 mm (mm)",
+             "surface approximation bound; 0.05 keeps imaged diameters within 0.1 mm (mm)",
              Range::Closed(0.001, 1));
     a->Visit("facet_size_mm", &facet_size_mm, "largest facet radius (mm)", Range::Closed(0.05, 10));
     a->Visit("facet_angle_deg", &facet_angle_deg, "smallest facet angle (deg)",

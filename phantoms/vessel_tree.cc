@@ -55,6 +55,51 @@ TreeField::TreeField(const VesselTree& tree) : tree_(tree) {
     }
     segments_.push_back(std::move(segs));
   }
+  // Bin the segments along y_L: a segment is a candidate for every bin that its y extent,
+  // grown by the cutoff, overlaps.
+  double max_axis = 0, min_scale = std::numeric_limits<double>::infinity();
+  for (const auto& segs : segments_)
+    for (const Segment& s : segs) {
+      max_axis = std::max(max_axis, s.max_axis);
+      min_scale = std::min(min_scale, s.min_scale);
+    }
+  cutoff_m_ = 3 * max_axis + tree.blend_m + 0.002;
+  // Outside the cutoff rho >= 3, so every vessel value is >= 2 * min_scale > 0.
+  far_value_ = 2 * min_scale;
+  bin_y0_ = box_min_.y() - cutoff_m_;
+  const int num_bins =
+      static_cast<int>(std::ceil((box_max_.y() + cutoff_m_ - bin_y0_) / bin_size_)) + 1;
+  bins_.assign(num_bins, std::vector<std::vector<int>>(segments_.size()));
+  for (size_t vi = 0; vi < segments_.size(); ++vi) {
+    for (size_t si = 0; si < segments_[vi].size(); ++si) {
+      const Segment& s = segments_[vi][si];
+      const double y_a = s.p0.y(), y_b = s.p0.y() + s.length * s.t.y();
+      const int b0 = BinOf(std::min(y_a, y_b) - cutoff_m_);
+      const int b1 = BinOf(std::max(y_a, y_b) + cutoff_m_);
+      for (int b = b0; b <= b1; ++b) bins_[b][vi].push_back(static_cast<int>(si));
+    }
+  }
+}
+
+int TreeField::BinOf(double y) const {
+  const int b = static_cast<int>(std::floor((y - bin_y0_) / bin_size_));
+  return std::clamp(b, 0, static_cast<int>(bins_.size()) - 1);
+}
+
+double TreeField::BinnedVesselValue(int bin, int vessel_index, const Eigen::Vector3d& p) const {
+  const auto& candidates = bins_[bin][vessel_index];
+  if (candidates.empty()) return far_value_;
+  double best = std::numeric_limits<double>::infinity();
+  for (int si : candidates) {
+    const Segment& s = segments_[vessel_index][si];
+    const double dmin = (p - s.mid).norm() - s.bound_radius;
+    if (dmin > 0) {
+      const double lb = (dmin / s.max_axis - 1.0) * s.min_scale;
+      if (lb >= best) continue;
+    }
+    best = std::min(best, SegmentValue(s, p));
+  }
+  return best;
 }
 
 double TreeField::SegmentValue(const Segment& s, const Eigen::Vector3d& p) const {
@@ -87,9 +132,13 @@ double TreeField::VesselValue(int vessel_index, const Eigen::Vector3d& p) const 
 }
 
 double TreeField::operator()(const Eigen::Vector3d& p) const {
-  double value = VesselValue(0, p);
+  // Outside the binned y range nothing is within the cutoff.
+  const double yb = (p.y() - bin_y0_) / bin_size_;
+  if (yb < 0 || yb >= static_cast<double>(bins_.size())) return far_value_;
+  const int bin = static_cast<int>(yb);
+  double value = BinnedVesselValue(bin, 0, p);
   for (int i = 1; i < static_cast<int>(segments_.size()); ++i)
-    value = SmoothMin(value, VesselValue(i, p), tree_.blend_m);
+    value = SmoothMin(value, BinnedVesselValue(bin, i, p), tree_.blend_m);
   return value;
 }
 

@@ -94,10 +94,17 @@ class TreeField {
     double length, aw0, aw1, ah0, ah1, bound_radius, min_scale, max_axis;
   };
   double SegmentValue(const Segment& s, const Eigen::Vector3d& p) const;
+  // Minimum over the candidate segments of vessel i in the y bin of p (+far if none).
+  double BinnedVesselValue(int bin, int vessel_index, const Eigen::Vector3d& p) const;
+  int BinOf(double y) const;
 
   VesselTree tree_;
   std::vector<std::vector<Segment>> segments_;  // per vessel
   Eigen::Vector3d box_min_, box_max_;
+  // Acceleration: bins along y_L; per bin and vessel the segments that can be within
+  // cutoff_m_ of a point of the bin. Farther points get the positive value far_value_.
+  double bin_y0_ = 0, bin_size_ = 0.002, cutoff_m_ = 0, far_value_ = 0;
+  std::vector<std::vector<std::vector<int>>> bins_;  // [bin][vessel] -> segment indices
 };
 
 }  // namespace bifurc

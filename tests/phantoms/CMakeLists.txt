@@ -1,1 +1,8 @@
-# tests for phantoms/
+# tests for phantoms/ (one per header, plus the per-preset watertightness sweep)
+bifurc_add_test(phantom_config_test phantom_config_test.cc bifurc::phantoms)
+bifurc_add_test(vessel_tree_test vessel_tree_test.cc bifurc::phantoms)
+bifurc_add_test(triangle_mesh_test triangle_mesh_test.cc bifurc::phantoms)
+bifurc_add_test(femoral_scene_test femoral_scene_test.cc bifurc::phantoms)
+bifurc_add_test(ground_truth_test ground_truth_test.cc bifurc::phantoms)
+bifurc_add_test(phantom_test phantom_test.cc bifurc::phantoms)
+bifurc_add_test(phantom_presets_test phantom_presets_test.cc bifurc::phantoms)

@@ -1,0 +1,77 @@
+// Tests of phantoms/ground_truth.h: the carina of a symmetric Y against the closed form
+// (r + k/4) / sin(theta), and the insertion range of a straight parent.
+#include "phantoms/ground_truth.h"
+
+#include <gtest/gtest.h>
+
+namespace bifurc {
+namespace {
+
+// Parent along +y to J = (0, 0, -20 mm); branches at +-theta in the x-y plane, all radius r.
+VesselTree SymmetricY(double theta_deg, double r, double blend) {
+  VesselTree t;
+  t.name = "y";
+  t.blend_m = blend;
+  const Eigen::Vector3d J(0, 0, -0.02);
+  const double th = theta_deg * M_PI / 180;
+  Vessel p{1, "P", VesselKind::kArtery, "blood", 0, {}};
+  for (int i = 0; i <= 6; ++i) p.nodes.push_back({J + Eigen::Vector3d(0, -0.06 + 0.01 * i, 0), r, r});
+  Vessel a{2, "A", VesselKind::kArtery, "blood", 1, {}};
+  Vessel b{3, "B", VesselKind::kArtery, "blood", 1, {}};
+  a.nodes = {{J, r, r}, {J + 0.05 * Eigen::Vector3d(std::sin(th), std::cos(th), 0), r, r}};
+  b.nodes = {{J, r, r}, {J + 0.05 * Eigen::Vector3d(-std::sin(th), std::cos(th), 0), r, r}};
+  t.vessels = {p, a, b};
+  t.junctions.push_back({"y_junction", 1, {2, 3}});
+  return t;
+}
+
+TEST(GroundTruth, CarinaOfSymmetricYIsWhereGeometrySays) {
+  for (double theta : {20.0, 30.0, 45.0}) {
+    for (double k : {0.0, 0.001}) {
+      const double r = 0.003;
+      const VesselTree t = SymmetricY(theta, r, k);
+      double offset = 0;
+      const Eigen::Vector3d c = FindCarina(t, t.junctions[0], 0.05e-3, &offset);
+      const double expected = (r + k / 4) / std::sin(theta * M_PI / 180);
+      EXPECT_NEAR(offset, expected, 0.1e-3) << theta << " " << k;
+      EXPECT_NEAR(c.x(), 0, 0.1e-3);
+      EXPECT_NEAR(c.y(), expected, 0.1e-3);
+      EXPECT_NEAR(c.z(), -0.02, 0.1e-3);
+    }
+  }
+}
+
+TEST(GroundTruth, InsertionRangeAlongAStraightParent) {
+  PhantomScene s;
+  s.trees.push_back(SymmetricY(30, 0.003, 0.001));
+  const GroundTruth gt = ComputeGroundTruth(s, {0.02, 0.05}, 0.001);
+  ASSERT_EQ(gt.insertion_samples.size(), 31u);
+  EXPECT_EQ(gt.insertion_vessel, "P");
+  for (const InsertionSample& x : gt.insertion_samples) {
+    EXPECT_NEAR(x.p_L.y(), -x.cranial_distance_m, 1e-12);
+    EXPECT_NEAR(x.p_L.z(), -0.02, 1e-12);
+    EXPECT_DOUBLE_EQ(x.radius_m, 0.003);
+  }
+  EXPECT_DOUBLE_EQ(gt.insertion_samples.front().cranial_distance_m, 0.02);
+  EXPECT_NEAR(gt.insertion_samples.back().cranial_distance_m, 0.05, 1e-12);
+  ASSERT_EQ(gt.bifurcations.size(), 1u);
+  EXPECT_EQ(gt.bifurcations[0].parent, "P");
+  EXPECT_EQ(gt.bifurcations[0].branches[1], "B");
+  EXPECT_NEAR(gt.bifurcations[0].junction_L.z(), -0.02, 1e-15);
+}
+
+TEST(GroundTruth, RangeBeyondTheParentIsAnInputError) {
+  PhantomScene s;
+  s.trees.push_back(SymmetricY(30, 0.003, 0.001));
+  try {
+    ComputeGroundTruth(s, {0.02, 0.07}, 0.001);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "phantom.insertion_range_mm: the far end (70.000000 mm) lies beyond the cranial end "
+              "of the P centreline (60.000000 mm from the bifurcation)");
+  }
+}
+
+}  // namespace
+}  // namespace bifurc
