@@ -47,6 +47,8 @@ PipelineConfig ResolveConfig(const DetectOptions& o) {
 
 void RunDetect(const DetectOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
+  // First, so that a failed run never leaves an older result.json that looks like its own.
+  PrepareOutputDir(o.out);
   const PipelineConfig config = ResolveConfig(o);
   const RecordedSweep sweep = ReadSweep(o.sweep_dir);
   const std::vector<cv::Mat> masks = LoadSweepMasks(sweep);
@@ -54,7 +56,6 @@ void RunDetect(const DetectOptions& o) {
   info.sweep_dir = o.sweep_dir;
   info.load_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  PrepareOutputDir(o.out);
   const PipelineResult result = RunPipeline(sweep, masks, config);
   WritePipelineOutputs(o.out, sweep, config, result, info);
   if (o.quiet) return;

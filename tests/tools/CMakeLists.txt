@@ -1,1 +1,4 @@
-# tests for tools/
+# tests for tools/: the scenario loader and the bifurc CLI as a user runs it
+bifurc_add_test(cli_test cli_test.cc bifurc::pipeline bifurc::sim)
+target_compile_definitions(cli_test PRIVATE BIFURC_CLI="$<TARGET_FILE:bifurc>")
+add_dependencies(cli_test bifurc)

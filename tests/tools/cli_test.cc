@@ -1,0 +1,131 @@
+// The bifurc CLI as a user runs it: exit codes, one-line errors, no result on failure.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "sim/analytic_tubes.h"
+
+namespace bifurc {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+CliRun Cli(const std::string& args) {
+  const fs::path err_file = fs::temp_directory_path() / ("bifurc_cli_err_" + std::to_string(::getpid()));
+  const std::string cmd = std::string(BIFURC_CLI) + " " + args + " 2>" + err_file.string() + " </dev/null";
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof(buf), p)) > 0) r.out.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream e(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(e), {});
+  fs::remove(err_file);
+  return r;
+}
+
+int Lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() / ("bifurc_cli_" + std::to_string(::getpid()) + "_" +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    sweep_ = (root_ / "sweep").string();
+    out_ = (root_ / "out").string();
+    AnalyticSweepSpec spec;
+    spec.frames = 60;
+    WriteAnalyticSweep(sweep_, MakeAnalyticSweep(MakeY(YSpec{}), spec));
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  fs::path root_;
+  std::string sweep_, out_;
+};
+
+TEST_F(CliTest, DetectWritesEveryOutputAndASummary) {
+  const CliRun r = Cli("detect " + sweep_ + " --out " + out_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("1 bifurcation(s)"), std::string::npos) << r.out;
+  for (const char* f : {"result.json", "config.resolved.yaml", "detections.csv", "tracks.csv",
+                        "merges.csv", "bifurcations.csv"})
+    EXPECT_TRUE(fs::exists(fs::path(out_) / f)) << f;
+  // The resolved configuration reproduces the run: feeding it back gives the same result.
+  const std::string again = (root_ / "again").string();
+  const CliRun r2 = Cli("detect " + sweep_ + " --config " + out_ + "/config.resolved.yaml --out " + again);
+  ASSERT_EQ(r2.code, 0) << r2.err;
+  std::ifstream a(fs::path(out_) / "bifurcations.csv"), b(fs::path(again) / "bifurcations.csv");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(a), {}), std::string(std::istreambuf_iterator<char>(b), {}));
+}
+
+TEST_F(CliTest, BadInputIsOneLineExitTwoAndNoResult) {
+  // A previous successful run's result must not survive a failed run.
+  ASSERT_EQ(Cli("detect " + sweep_ + " --out " + out_).code, 0);
+  fs::remove(fs::path(sweep_) / "masks/0010.png");
+  const CliRun r = Cli("detect " + sweep_ + " --out " + out_);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "bifurc: " + sweep_ + "/masks/0010.png (frame 10): mask file missing\n");
+  EXPECT_FALSE(fs::exists(fs::path(out_) / "result.json"));
+}
+
+TEST_F(CliTest, BadOptionsNameKeyAndValue) {
+  struct Case {
+    std::string args, err;
+  } cases[] = {
+      {"detect " + sweep_ + " --out " + out_ + " --set pipeline.delta_bd_mm=-1",
+       "bifurc: --set pipeline.delta_bd_mm=-1: pipeline.delta_bd_mm: must be > 0 (got -1)\n"},
+      {"detect " + sweep_ + " --out " + out_ + " --set pipeline.delta_q=1",
+       "bifurc: --set pipeline.delta_q=1: pipeline.delta_q: unknown key"},
+      {"detect " + sweep_ + " --out " + out_ + " --set pipeline.erosion_rule=shrink",
+       "bifurc: --set pipeline.erosion_rule=shrink: pipeline.erosion_rule: must be one of erode | "
+       "box_threshold (got shrink)\n"},
+      {"detect " + root_.string() + "/none --out " + out_,
+       "bifurc: " + root_.string() + "/none: not a directory (expected a recorded sweep)\n"},
+      {"detect " + sweep_ + " --out " + out_ + " --config " + root_.string() + "/missing.yaml",
+       "bifurc: " + root_.string() + "/missing.yaml: cannot open file\n"},
+      {"detect " + sweep_ + " --out " + out_ + " --preset cows", "bifurc: --preset: cows not in"},
+      {"detect " + sweep_, "bifurc: --out is required"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = Cli(c.args);
+    EXPECT_EQ(r.code, 2) << c.args;
+    EXPECT_EQ(Lines(r.err), 1) << r.err;
+    EXPECT_EQ(r.err.substr(0, c.err.size()), c.err) << c.args;
+    EXPECT_FALSE(fs::exists(fs::path(out_) / "result.json"));
+  }
+}
+
+TEST_F(CliTest, ConfigFileKeysAreStrict) {
+  const std::string cfg = (root_ / "c.yaml").string();
+  std::ofstream(cfg) << "pipeline:\n  preset: phantom\n  delta_sd_mm: ten\n";
+  const CliRun r = Cli("detect " + sweep_ + " --out " + out_ + " --config " + cfg);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "bifurc: " + cfg + ":3:16: pipeline.delta_sd_mm: must be a number (got 'ten')\n");
+  std::ofstream(cfg) << "pipline:\n  preset: phantom\n";
+  const CliRun r2 = Cli("detect " + sweep_ + " --out " + out_ + " --config " + cfg);
+  EXPECT_EQ(r2.code, 2);
+  EXPECT_EQ(r2.err, "bifurc: " + cfg + ":1:1: pipline: unknown key (a --config file holds only a 'pipeline' section)\n");
+}
+
+TEST_F(CliTest, HelpExplainsEveryOption) {
+  const CliRun r = Cli("detect --help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* opt : {"--preset", "--config", "--set", "--out", "sweep_dir"})
+    EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+  const CliRun top = Cli("--help");
+  EXPECT_EQ(top.code, 0);
+  EXPECT_NE(top.out.find("detect"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace bifurc
