@@ -9,3 +9,7 @@ target_link_libraries(bifurc_bench_ultrasound PRIVATE bifurc::sim benchmark::ben
 # The simulated robotic scan: 4 s sweep vs real time, OSMesa render rate.
 add_executable(bifurc_bench_sim sim_bench.cc)
 target_link_libraries(bifurc_bench_sim PRIVATE bifurc::sim bifurc::sim_render benchmark::benchmark)
+
+#   build/bin/bifurc_bench_phantoms   default phantom build (CGAL surfaces + queries), 256x256 label mask
+add_executable(bifurc_bench_phantoms phantoms_bench.cc)
+target_link_libraries(bifurc_bench_phantoms PRIVATE bifurc::phantoms benchmark::benchmark)

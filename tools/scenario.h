@@ -13,6 +13,7 @@
 
 #include "pipeline/pipeline_config.h"
 #include "pipeline/yaml_archive.h"
+#include "phantoms/phantom_config.h"
 #include "sim/robot/robot_config.h"
 #include "sim/ultrasound/ultrasound_config.h"
 
@@ -22,6 +23,7 @@ struct Scenario {
   /// The one seed every random draw of the scenario derives from.
   uint64_t seed = 1;
   PipelineConfig pipeline;
+  PhantomConfig phantom;
   RobotConfig robot;    ///< the UR3e, probe, leg and table (sim/robot)
   ScanConfig scan;      ///< the simulated sweep and its faults (sim/robot)
   RenderConfig render;  ///< bifurc render (sim/robot)
@@ -32,6 +34,7 @@ struct Scenario {
   void Serialize(Archive* a) {
     a->Visit("seed", &seed, "seed of every random draw in the scenario", Range::AtLeast(0));
     a->Visit("pipeline", &pipeline, "BIFURC pipeline parameters");
+    a->Visit("phantom", &phantom, "procedural anatomy: vessel trees, tissue, ground truth");
     a->Visit("robot", &robot, "simulated UR3e, probe, leg and table");
     a->Visit("scan", &scan, "simulated robotic sweep and its faults");
     a->Visit("render", &render, "headless rendering of the simulated scan");

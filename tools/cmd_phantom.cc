@@ -1,0 +1,130 @@
+/// @file
+/// `bifurc phantom SCENARIO.yaml [--set KEY=VALUE]... --out DIR`: draws the scenario's femoral
+/// anatomy (phantom section, seed), meshes every vessel tree and writes, into DIR:
+/// `<tree>.stl` and `<tree>.ply` (binary, millimetres in frame L, for 3D Slicer / MeshLab),
+/// `ground_truth.json` (junctions, carinas, insertion range, structure ids; millimetres),
+/// `phantom_parameters.yaml` (the drawn values), `scenario.resolved.yaml`, and last
+/// `result.json` (the completion marker).
+
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "phantoms/femoral_scene.h"
+#include "phantoms/ground_truth.h"
+#include "phantoms/phantom.h"
+#include "pipeline/check.h"
+#include "tools/cli_common.h"
+#include "tools/commands.h"
+#include "tools/scenario.h"
+
+namespace bifurc::cli {
+
+namespace {
+struct PhantomOptions {
+  std::string scenario;
+  std::vector<std::string> overrides;
+  std::string out;
+};
+
+nlohmann::json Mm(const Eigen::Vector3d& p) { return {p.x() * 1e3, p.y() * 1e3, p.z() * 1e3}; }
+
+void RunPhantom(const PhantomOptions& o) {
+  const Scenario s = LoadScenario(o.scenario, o.overrides);
+  const DrawnScene drawn = MakeFemoralScene(s.phantom, s.seed);
+  const Phantom phantom = Phantom::Build(drawn.scene, s.phantom.mesh);
+  const GroundTruth gt =
+      ComputeGroundTruth(drawn.scene,
+                         {s.phantom.insertion_range_mm[0] * 1e-3,
+                          s.phantom.insertion_range_mm[1] * 1e-3},
+                         s.phantom.insertion_step_mm * 1e-3);
+  PrepareOutputDir(o.out);
+  const std::filesystem::path dir(o.out);
+
+  nlohmann::json truth;
+  truth["frame"] = "L (docs/frames.md); millimetres";
+  truth["seed"] = s.seed;
+  truth["preset"] = EnumName(s.phantom.preset);
+  truth["draw_attempts"] = drawn.attempts;
+  truth["scan_y_range_mm"] = {drawn.scene.scan_y_min_m * 1e3, drawn.scene.scan_y_max_m * 1e3};
+  for (const BifurcationTruth& b : gt.bifurcations) {
+    truth["bifurcations"].push_back({{"name", b.name},
+                                     {"tree", b.tree},
+                                     {"parent", b.parent},
+                                     {"branches", {b.branches[0], b.branches[1]}},
+                                     {"junction_mm", Mm(b.junction_L)},
+                                     {"carina_mm", Mm(b.carina_L)},
+                                     {"carina_offset_mm", b.carina_offset_m * 1e3}});
+  }
+  nlohmann::json ins;
+  ins["vessel"] = gt.insertion_vessel;
+  ins["range_mm"] = {gt.insertion_range_m[0] * 1e3, gt.insertion_range_m[1] * 1e3};
+  for (const InsertionSample& x : gt.insertion_samples)
+    ins["samples"].push_back({{"cranial_distance_mm", x.cranial_distance_m * 1e3},
+                              {"point_mm", Mm(x.p_L)},
+                              {"radius_mm", x.radius_m * 1e3},
+                              {"semi_width_mm", x.semi_width_m * 1e3},
+                              {"semi_height_mm", x.semi_height_m * 1e3}});
+  truth["insertion"] = ins;
+  for (const StructureInfo& st : phantom.structures()) {
+    nlohmann::json j{{"id", st.id}, {"name", st.name}, {"kind", EnumName(st.kind)},
+                     {"material", st.material}};
+    if (st.kind == StructureKind::kVessel) {
+      j["tree"] = drawn.scene.trees[st.tree].name;
+      j["vessel_kind"] = EnumName(st.vessel_kind);
+    }
+    truth["structures"].push_back(j);
+  }
+  for (const TissueLayer& l : drawn.scene.layers)
+    truth["layers"].push_back({{"id", l.id}, {"name", l.name}, {"top_depth_mm", l.top_depth_m * 1e3},
+                               {"bottom_depth_mm", std::isfinite(l.bottom_depth_m)
+                                                       ? nlohmann::json(l.bottom_depth_m * 1e3)
+                                                       : nlohmann::json(nullptr)}});
+  for (const auto* list : {&drawn.scene.bones, &drawn.scene.plaques})
+    for (const SphereStructure& b : *list)
+      truth["spheres"].push_back({{"id", b.id}, {"name", b.name}, {"centre_mm", Mm(b.centre_L)},
+                                  {"radius_mm", b.radius_m * 1e3}});
+
+  // Meshes, in millimetres.
+  for (int i = 0; i < phantom.num_trees(); ++i) {
+    const std::string name = drawn.scene.trees[i].name;
+    const TriangleMesh& mesh = phantom.tree_mesh(i);
+    const std::string header = "bifurc phantom " + name + " (mm, frame L)";
+    WriteFileAtomic((dir / (name + ".stl")).string(), BinaryStl(mesh, header, 1e3));
+    WriteFileAtomic((dir / (name + ".ply")).string(), BinaryPly(mesh, header, 1e3));
+    const MeshCheck c = phantom.CheckTreeMesh(i);
+    truth["meshes"].push_back({{"tree", name},
+                               {"stl", name + ".stl"},
+                               {"ply", name + ".ply"},
+                               {"vertices", mesh.vertices.size()},
+                               {"faces", mesh.faces.size()},
+                               {"closed", c.closed},
+                               {"manifold", c.manifold},
+                               {"self_intersecting", c.self_intersecting},
+                               {"components", c.components},
+                               {"volume_mm3", c.volume_m3 * 1e9}});
+  }
+  WriteFileAtomic((dir / "ground_truth.json").string(), truth.dump(2) + "\n");
+  WriteFileAtomic((dir / "phantom_parameters.yaml").string(),
+                  EmitYaml(YamlWriter::Write(drawn.parameters)) + "\n");
+  WriteFileAtomic((dir / "scenario.resolved.yaml").string(), ScenarioToYaml(s));
+  WriteFileAtomic((dir / "result.json").string(),
+                  nlohmann::json{{"command", "phantom"}, {"ok", true}}.dump(2) + "\n");
+  std::cout << "bifurc phantom: wrote " << phantom.num_trees() << " vessel trees and "
+            << "ground_truth.json to " << o.out << "\n";
+}
+}  // namespace
+
+void AddPhantomCommand(CLI::App* app) {
+  auto o = std::make_shared<PhantomOptions>();
+  CLI::App* cmd = app->add_subcommand(
+      "phantom",
+      "Draw the scenario's femoral anatomy and write each vessel tree as binary STL and PLY\n"
+      "(mm, frame L) plus ground_truth.json (junctions, carinas, insertion range).");
+  cmd->add_option("scenario", o->scenario, "scenario YAML file")->required();
+  cmd->add_option("--set", o->overrides, "override a dotted key: --set phantom.preset=pig");
+  cmd->add_option("--out", o->out, "output folder")->required();
+  cmd->callback([o]() { RunPhantom(*o); });
+}
+
+}  // namespace bifurc::cli
