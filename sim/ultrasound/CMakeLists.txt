@@ -9,3 +9,9 @@ target_sources(bifurc_sim PRIVATE
 # The inner loops (hashing, convolutions) are written to auto-vectorise; -O2 does not try.
 set_source_files_properties(bmode_simulator.cc PROPERTIES COMPILE_OPTIONS "-O3")
 target_link_libraries(bifurc_sim PUBLIC opencv_core Eigen3::Eigen PRIVATE opencv_imgproc)
+
+# The phantom adapter is a separate target so that bifurc::sim does not depend on the CGAL
+# phantoms library; the CLI links it.
+add_library(bifurc_ultrasound_phantom phantom_scene.cc)
+add_library(bifurc::ultrasound_phantom ALIAS bifurc_ultrasound_phantom)
+target_link_libraries(bifurc_ultrasound_phantom PUBLIC bifurc::sim bifurc::phantoms)

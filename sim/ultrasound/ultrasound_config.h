@@ -146,7 +146,7 @@ struct UltrasoundConfig {
   double interface_gain_db = 30;      ///< specular echo of R = 1 relative to muscle speckle rms
   double specular_lobe_deg = 30;      ///< Gaussian specular lobe width (PLUS uses 30 deg)
   double diffuse_fraction = 0.05;     ///< Lambertian part of interface echoes
-  double noise_db = -70;              ///< receiver noise rms before TGC (dB re muscle speckle)
+  double noise_db = -90;              ///< receiver noise rms before TGC (dB re muscle speckle)
   double speckle_cell_mm = 0.1;       ///< in-plane scatterer lattice spacing in L
   double vessel_wall_mm = 0.6;        ///< wall added outside phantom lumens (phantom_scene.h)
 

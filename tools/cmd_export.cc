@@ -1,0 +1,185 @@
+/// @file
+/// `bifurc export SCENARIO.yaml [--set KEY=VALUE]... [--save-envelope] --out DIR`: simulates a
+/// whole scan of the scenario's phantom with the B-mode synthesizer (issue 5) and writes it as
+/// a recorded sweep (docs/recorded-sweep-format.md) with images and exact masks, plus the
+/// ground truth: a labelled data set.
+///
+/// Poses: a straight constant-speed transverse sweep (until the robot simulation's poses are
+/// wired in): the face centre moves from scan.start_in_L_mm along scan.direction_in_L
+/// (projected into the skin plane) for scan.length_mm at scan.speed_mm_s, one image every
+/// 1 / scan.frame_rate_hz, the face on the skin (z_L = 0). The robot base frame W of the
+/// recorded sweep is L itself. The image grid is the `probe` section's.
+///
+/// DIR receives sweep.yaml, frames.csv, images/NNNNN.png (8-bit B-mode on the output grid),
+/// masks/NNNNN.png (16-bit labels, the phantom's vessel ids), with --save-envelope
+/// envelope/NNNNN.tiff (32-bit float linear envelope on the native grid, samples x
+/// scanlines), true_poses.csv (true image-plane poses X_LI), ground_truth.json,
+/// scenario.resolved.yaml and, last, result.json.
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "phantoms/femoral_scene.h"
+#include "phantoms/ground_truth.h"
+#include "phantoms/phantom.h"
+#include "pipeline/check.h"
+#include "pipeline/recorded_sweep.h"
+#include "sim/ultrasound/bmode_simulator.h"
+#include "sim/ultrasound/phantom_scene.h"
+#include "sim/ultrasound/probe_pose.h"
+#include "tools/cli_common.h"
+#include "tools/commands.h"
+#include "tools/scenario.h"
+
+namespace bifurc::cli {
+
+namespace {
+struct ExportOptions {
+  std::string scenario;
+  std::vector<std::string> overrides;
+  bool save_envelope = false;
+  std::string out;
+};
+
+nlohmann::json Mm(const Eigen::Vector3d& p) { return {p.x() * 1e3, p.y() * 1e3, p.z() * 1e3}; }
+
+std::string FrameName(int k, const char* ext) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%05d.%s", k, ext);
+  return buf;
+}
+
+void RunExport(const ExportOptions& o) {
+  const Scenario s = LoadScenario(o.scenario, o.overrides);
+  const DrawnScene drawn = MakeFemoralScene(s.phantom, s.seed);
+  const Phantom phantom = Phantom::Build(drawn.scene, s.phantom.mesh);
+  const GroundTruth gt = ComputeGroundTruth(
+      drawn.scene, {s.phantom.insertion_range_mm[0] * 1e-3, s.phantom.insertion_range_mm[1] * 1e-3},
+      s.phantom.insertion_step_mm * 1e-3);
+  const PhantomAcousticScene scene(phantom, s.ultrasound.vessel_wall_mm * 1e-3);
+  const BModeSimulator sim(s.probe, s.ultrasound, s.seed);
+  const ProbeGeometry& g = sim.geometry();
+
+  PrepareOutputDir(o.out);
+  const std::filesystem::path dir(o.out);
+  std::filesystem::create_directories(dir / "images");
+  std::filesystem::create_directories(dir / "masks");
+  if (o.save_envelope) std::filesystem::create_directories(dir / "envelope");
+
+  // The straight sweep.
+  const Eigen::Vector3d start(s.scan.start_in_L_mm[0] * 1e-3, s.scan.start_in_L_mm[1] * 1e-3, 0);
+  const Eigen::Vector3d dir_raw(s.scan.direction_in_L[0], s.scan.direction_in_L[1], s.scan.direction_in_L[2]);
+  const Eigen::Vector3d step_dir = Eigen::Vector3d(dir_raw.x(), dir_raw.y(), 0).normalized();
+  const Eigen::Isometry3d X_PI = ImageInProbe(g);
+  const double duration_s = s.scan.length_mm / s.scan.speed_mm_s;
+  const int n_frames = static_cast<int>(std::floor(duration_s * s.scan.frame_rate_hz + 1e-9)) + 1;
+
+  RecordedSweep sweep;
+  sweep.dir = o.out;
+  sweep.header.image_width_px = g.out_width;
+  sweep.header.image_height_px = g.out_height;
+  sweep.header.pixel_spacing_mm = {g.pixel_x_m * 1e3, g.pixel_y_m * 1e3};
+  sweep.header.X_PI = CalibrationConfig::FromPose(X_PI);
+  sweep.header.pose_time_offset_s = 0;
+  std::vector<SweepFrame> true_rows;
+
+  BModeWorkspace ws;
+  BModeFrame frame;
+  RenderOptions options;
+  options.envelope = o.save_envelope;
+  options.mask = true;
+  const std::vector<int> png16 = {cv::IMWRITE_PNG_COMPRESSION, 3};
+  for (int k = 0; k < n_frames; ++k) {
+    const double t = k / s.scan.frame_rate_hz;
+    const Eigen::Isometry3d X_LP =
+        TransverseProbePose(start + (s.scan.speed_mm_s * 1e-3 * t) * step_dir, dir_raw);
+    const Eigen::Isometry3d X_LI = X_LP * X_PI;
+    sim.Render(scene, X_LI, static_cast<uint64_t>(k), options, &ws, &frame);
+    SweepFrame row;
+    row.frame = k;
+    row.time_s = t;
+    row.X_WP = X_LP;
+    row.image = "images/" + FrameName(k, "png");
+    row.mask = "masks/" + FrameName(k, "png");
+    if (!cv::imwrite((dir / row.image).string(), frame.bmode))
+      throw InputError("cannot write " + (dir / row.image).string());
+    if (!cv::imwrite((dir / row.mask).string(), frame.mask, png16))
+      throw InputError("cannot write " + (dir / row.mask).string());
+    if (o.save_envelope) {
+      const std::string env = (dir / "envelope" / FrameName(k, "tiff")).string();
+      if (!cv::imwrite(env, frame.envelope)) throw InputError("cannot write " + env);
+    }
+    sweep.frames.push_back(row);
+    SweepFrame truth = row;
+    truth.X_WP = X_LI;
+    true_rows.push_back(truth);
+  }
+  WriteSweep(o.out, sweep);
+  WriteFramesCsv((dir / "true_poses.csv").string(), true_rows);
+
+  nlohmann::json truth;
+  truth["frame"] = "L (docs/frames.md); millimetres; the sweep's robot base frame W is L";
+  truth["seed"] = s.seed;
+  truth["frames"] = n_frames;
+  truth["true_poses"] = "true_poses.csv: image-plane poses X_LI (columns of frames.csv)";
+  for (const BifurcationTruth& b : gt.bifurcations)
+    truth["bifurcations"].push_back({{"name", b.name},
+                                     {"tree", b.tree},
+                                     {"parent", b.parent},
+                                     {"branches", {b.branches[0], b.branches[1]}},
+                                     {"junction_mm", Mm(b.junction_L)},
+                                     {"carina_mm", Mm(b.carina_L)}});
+  nlohmann::json ins;
+  ins["vessel"] = gt.insertion_vessel;
+  ins["range_mm"] = {gt.insertion_range_m[0] * 1e3, gt.insertion_range_m[1] * 1e3};
+  for (const InsertionSample& x : gt.insertion_samples)
+    ins["samples"].push_back({{"cranial_distance_mm", x.cranial_distance_m * 1e3},
+                              {"point_mm", Mm(x.p_L)},
+                              {"radius_mm", x.radius_m * 1e3}});
+  truth["insertion"] = ins;
+  for (const StructureInfo& st : phantom.structures())
+    truth["labels"].push_back({{"id", st.id}, {"name", st.name}, {"material", st.material},
+                               {"in_masks", st.kind == StructureKind::kVessel}});
+  nlohmann::json grid;
+  grid["output_px"] = {g.out_width, g.out_height};
+  grid["output_spacing_mm"] = {g.pixel_x_m * 1e3, g.pixel_y_m * 1e3};
+  grid["native_lines_samples"] = {g.num_lines, g.num_samples};
+  grid["native_spacing_mm"] = {g.line_spacing_m * 1e3, g.sample_spacing_m * 1e3};
+  grid["resolution_fwhm_mm"] = {{"axial", g.axial_fwhm_m * 1e3},
+                                {"lateral", g.lateral_fwhm_m * 1e3},
+                                {"elevation", g.elevation_fwhm_m * 1e3}};
+  truth["image_grid"] = grid;
+  WriteFileAtomic((dir / "ground_truth.json").string(), truth.dump(2) + "\n");
+  WriteFileAtomic((dir / "scenario.resolved.yaml").string(), ScenarioToYaml(s));
+  const auto& tm = ws.timings;
+  nlohmann::json timing;
+  for (int st = 0; st < BModeTimings::kNumStages; ++st)
+    timing[BModeTimings::Name(st)] = 1e3 * tm.seconds[st] / std::max(1, tm.frames);
+  WriteFileAtomic((dir / "result.json").string(),
+                  nlohmann::json{{"command", "export"}, {"ok", true}, {"frames", n_frames},
+                                 {"ms_per_frame_by_stage", timing}}
+                          .dump(2) +
+                      "\n");
+  std::cout << "bifurc export: wrote " << n_frames << " frames to " << o.out << "\n";
+}
+}  // namespace
+
+void AddExportCommand(CLI::App* app) {
+  auto o = std::make_shared<ExportOptions>();
+  CLI::App* cmd = app->add_subcommand(
+      "export",
+      "Simulate B-mode images and exact label masks of a straight transverse sweep over the\n"
+      "scenario's phantom and write them as a recorded sweep plus ground truth.");
+  cmd->add_option("scenario", o->scenario, "scenario YAML file")->required();
+  cmd->add_option("--set", o->overrides, "override a dotted key: --set ultrasound.dynamic_range_db=50");
+  cmd->add_flag("--save-envelope", o->save_envelope,
+                "also write the linear envelope (32-bit float TIFF, native grid) of every frame");
+  cmd->add_option("--out", o->out, "output folder")->required();
+  cmd->callback([o]() { RunExport(*o); });
+}
+
+}  // namespace bifurc::cli
