@@ -19,7 +19,6 @@ int main(int argc, char** argv) {
   bifurc::cli::AddTubesCommand(&app);
   bifurc::cli::AddKeysCommand(&app);
   bifurc::cli::AddExportCommand(&app);
-  bifurc::cli::AddExportCommand(&app);
   bifurc::cli::AddPhantomCommand(&app);
   bifurc::cli::AddScanCommand(&app);
   bifurc::cli::AddRenderCommand(&app);

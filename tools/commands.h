@@ -11,7 +11,6 @@ void AddDetectCommand(CLI::App* app);  ///< bifurc detect SWEEP_DIR --out DIR
 void AddTubesCommand(CLI::App* app);   ///< bifurc tubes --scene y --out DIR (analytic sweeps)
 void AddKeysCommand(CLI::App* app);    ///< bifurc keys: the scenario key reference
 void AddExportCommand(CLI::App* app);  ///< bifurc export SCENARIO --out DIR (B-mode sweep + masks)
-void AddExportCommand(CLI::App* app);  ///< bifurc export SCENARIO --out DIR (B-mode sweep + masks)
 void AddPhantomCommand(CLI::App* app); ///< bifurc phantom SCENARIO --out DIR (meshes, ground truth)
 void AddScanCommand(CLI::App* app);    ///< bifurc scan SCENARIO --out DIR (MuJoCo UR3e sweep)
 void AddRenderCommand(CLI::App* app);  ///< bifurc render SCENARIO --out DIR (OSMesa frames, MP4)
