@@ -186,7 +186,8 @@ TEST(Phantom, ImagedDiameterIsRightToATenthOfAMillimetre) {
 
 // Mesh bytes are NOT compared here: CGAL's Surface_mesher breaks exact ties in facet quality
 // by memory address, so two builds in one process can differ (known problem, docs/phantoms.md).
-// Scene determinism is tested in femoral_scene_test; CLI runs are deterministic in practice.
+// Scene determinism is tested in femoral_scene_test. Two CLI runs of scenarios/default.yaml
+// gave identical arterial STL bytes but different venous meshes (open problem).
 
 }  // namespace
 }  // namespace bifurc
