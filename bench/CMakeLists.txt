@@ -4,7 +4,7 @@ add_executable(bifurc_bench_pipeline pipeline_bench.cc)
 target_link_libraries(bifurc_bench_pipeline PRIVATE bifurc::pipeline bifurc::sim benchmark::benchmark)
 #   build/bin/bifurc_bench_ultrasound B-mode synthesizer, 256 x 512, fps and per-stage cost
 add_executable(bifurc_bench_ultrasound ultrasound_bench.cc)
-target_link_libraries(bifurc_bench_ultrasound PRIVATE bifurc::sim benchmark::benchmark)
+target_link_libraries(bifurc_bench_ultrasound PRIVATE bifurc::ultrasound_phantom benchmark::benchmark)
 
 # The simulated robotic scan: 4 s sweep vs real time, OSMesa render rate.
 add_executable(bifurc_bench_sim sim_bench.cc)

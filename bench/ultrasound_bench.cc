@@ -6,8 +6,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include "phantoms/femoral_scene.h"
 #include "sim/ultrasound/analytic_scene.h"
 #include "sim/ultrasound/bmode_simulator.h"
+#include "sim/ultrasound/phantom_scene.h"
 #include "sim/ultrasound/probe_pose.h"
 
 namespace bifurc {
@@ -22,14 +24,13 @@ AnalyticScene FemoralLikeScene() {
   return s;
 }
 
-void Run(benchmark::State& state, const UltrasoundConfig& cfg) {
+void RunScene(benchmark::State& state, const UltrasoundConfig& cfg, const AcousticScene& scene, double y_m) {
   ProbeConfig probe;  // 256 x 512, 38 x 50 mm
   const BModeSimulator sim(probe, cfg, 1);
-  const AnalyticScene scene = FemoralLikeScene();
   BModeWorkspace ws;
   BModeFrame frame;
   const Eigen::Isometry3d X_LI =
-      TransverseProbePose({0, 0, 0}, Eigen::Vector3d::UnitY()) * ImageInProbe(sim.geometry());
+      TransverseProbePose({0, y_m, 0}, Eigen::Vector3d::UnitY()) * ImageInProbe(sim.geometry());
   uint64_t k = 0;
   for (auto _ : state) {
     sim.Render(scene, X_LI, k++, RenderOptions{}, &ws, &frame);
@@ -38,6 +39,10 @@ void Run(benchmark::State& state, const UltrasoundConfig& cfg) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   for (int s = 0; s < BModeTimings::kNumStages; ++s)
     state.counters[std::string("ms_") + BModeTimings::Name(s)] = 1e3 * ws.timings.seconds[s] / ws.timings.frames;
+}
+
+void Run(benchmark::State& state, const UltrasoundConfig& cfg) {
+  RunScene(state, cfg, FemoralLikeScene(), 0);
 }
 
 void BM_AllPhysics(benchmark::State& state) { Run(state, UltrasoundConfig{}); }
@@ -65,6 +70,15 @@ void BM_NoPhysics(benchmark::State& state) {
   Run(state, cfg);
 }
 BENCHMARK(BM_NoPhysics)->Unit(benchmark::kMillisecond);
+
+// The meshed CGAL femoral phantom (default config, seed 3) through the adapter, mid scan.
+void BM_PhantomAllPhysics(benchmark::State& state) {
+  const DrawnScene drawn = MakeFemoralScene(PhantomConfig{}, 3);
+  const Phantom phantom = Phantom::Build(drawn.scene, PhantomConfig{}.mesh);
+  const PhantomAcousticScene scene(phantom, 0.6e-3);
+  RunScene(state, UltrasoundConfig{}, scene, 0.5 * (drawn.scene.scan_y_min_m + drawn.scene.scan_y_max_m));
+}
+BENCHMARK(BM_PhantomAllPhysics)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace bifurc
