@@ -1,5 +1,6 @@
 #include "pipeline/erosion.h"
 
+#include <cstring>
 #include <opencv2/imgproc.hpp>
 
 #include "pipeline/check.h"
@@ -134,6 +135,247 @@ void ErodeGlobal(const cv::Mat& padded, const PipelineConfig& cfg,
   }
 }
 
+
+// ---------------------------------------------------------------------------------------------
+// Fast exact path for erosion_rule = erode with per-segment stopping (the presets' reading).
+//
+// Level j of a segment is S_j = {chessboard distance > j}. Within a range of levels where a
+// piece stays one connected component, its MEC radius is non-increasing in j (S_{j+1} is a
+// subset of S_j), so the first level below delta_s is found by binary search; the levels where
+// the piece splits or vanishes come from one bottom-up union-find pass over its pixels in
+// decreasing distance order. The result equals the level-by-level recursion (tested).
+class FastPerSegment {
+ public:
+  struct Run {
+    int y, x0, x1;  // pixels [x0, x1) of row y
+  };
+
+  FastPerSegment(const std::vector<Run>& runs, const cv::Rect& box, const PipelineConfig& cfg,
+                 std::vector<ErodedSegment>* out)
+      : cfg_(cfg), out_(out), w_(box.width + 2), h_(box.height + 2),
+        origin_(box.x - 1, box.y - 1) {
+    // Local grid with one pixel of background border; chessboard distance by two passes.
+    dist_.assign(static_cast<size_t>(w_) * h_, 0);
+    const uint16_t kFar = 0xFFFF;
+    std::vector<int> pixels;
+    for (const Run& r : runs)
+      for (int x = r.x0; x < r.x1; ++x) {
+        const int i = (r.y - box.y + 1) * w_ + (x - box.x + 1);
+        dist_[i] = kFar;
+        pixels.push_back(i);
+      }
+    for (int y = 1; y < h_ - 1; ++y)
+      for (int x = 1; x < w_ - 1; ++x) {
+        uint16_t& d = dist_[y * w_ + x];
+        if (!d) continue;
+        const int up = (y - 1) * w_ + x;
+        d = std::min<int>(d, 1 + std::min({dist_[up - 1], dist_[up], dist_[up + 1], dist_[y * w_ + x - 1]}));
+      }
+    for (int y = h_ - 2; y >= 1; --y)
+      for (int x = w_ - 2; x >= 1; --x) {
+        uint16_t& d = dist_[y * w_ + x];
+        if (!d) continue;
+        const int dn = (y + 1) * w_ + x;
+        d = std::min<int>(d, 1 + std::min({dist_[dn - 1], dist_[dn], dist_[dn + 1], dist_[y * w_ + x + 1]}));
+      }
+    parent_.assign(dist_.size(), -1);
+    mark_.assign(dist_.size(), 0);
+    Process(std::move(pixels), 0);
+  }
+
+ private:
+  int Find(int i) {
+    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
+    return i;
+  }
+
+  // Row extremes of the piece for every level: lo_[y * levels_ + j] is the leftmost x of row y
+  // with dist > j (suffix minima over distance), hi_ the rightmost.
+  void BuildRowExtremes(const std::vector<int>& pixels) {
+    levels_ = 1;
+    for (int i : pixels) levels_ = std::max<int>(levels_, dist_[i]);
+    lo_.assign(static_cast<size_t>(h_) * levels_, w_);
+    hi_.assign(static_cast<size_t>(h_) * levels_, -1);
+    for (int i : pixels) {
+      const int y = i / w_, x = i - y * w_, j = dist_[i] - 1;
+      lo_[y * levels_ + j] = std::min(lo_[y * levels_ + j], x);
+      hi_[y * levels_ + j] = std::max(hi_[y * levels_ + j], x);
+    }
+    for (int y = 0; y < h_; ++y)
+      for (int j = levels_ - 2; j >= 0; --j) {
+        lo_[y * levels_ + j] = std::min(lo_[y * levels_ + j], lo_[y * levels_ + j + 1]);
+        hi_[y * levels_ + j] = std::max(hi_[y * levels_ + j], hi_[y * levels_ + j + 1]);
+      }
+  }
+
+  // MEC of the piece's pixels above `level`, from the row extremes (the hull's support).
+  Circle MecAbove(int level) {
+    points_.clear();
+    if (level < levels_) {
+      for (int y = 0; y < h_; ++y) {
+        const int lo = lo_[y * levels_ + level], hi = hi_[y * levels_ + level];
+        if (hi < 0) continue;
+        points_.emplace_back(origin_.x + lo, origin_.y + y);
+        if (hi != lo) points_.emplace_back(origin_.x + hi, origin_.y + y);
+      }
+    }
+    BIFURC_CHECK(!points_.empty());
+    return MinEnclosingCircle(points_);
+  }
+
+  // Number of components of {dist > j} within `pixels` for every j >= level (index j - level).
+  std::vector<int> ComponentCounts(const std::vector<int>& pixels, int level) {
+    int dmax = level;
+    for (int i : pixels) dmax = std::max<int>(dmax, dist_[i]);
+    std::vector<std::vector<int>> by_dist(dmax + 1);
+    for (int i : pixels) by_dist[dist_[i]].push_back(i);
+    std::vector<int> counts(dmax - level + 1, 0);
+    int comps = 0;
+    for (int d = dmax; d > level; --d) {
+      for (int i : by_dist[d]) {
+        parent_[i] = i;
+        ++comps;
+        static const int kDy[] = {-1, -1, -1, 0, 0, 1, 1, 1}, kDx[] = {-1, 0, 1, -1, 1, -1, 0, 1};
+        for (int k = 0; k < 8; ++k) {
+          const int j = i + kDy[k] * w_ + kDx[k];
+          if (parent_[j] < 0) continue;
+          const int a = Find(i), b = Find(j);
+          if (a != b) parent_[a] = b, --comps;
+        }
+      }
+      counts[d - 1 - level] = comps;  // components of {dist >= d} = S_{d-1}
+    }
+    for (int i : pixels) parent_[i] = -1;
+    return counts;
+  }
+
+  void Emit(const std::vector<int>& pixels, int level, const Circle& mec, bool converged) {
+    ErodedSegment s;
+    s.pixels = cv::Mat::zeros(h_, w_, CV_8U);
+    for (int i : pixels)
+      if (dist_[i] > level) s.pixels.data[i] = 255;
+    s.roi = cv::Rect(origin_, cv::Size(w_, h_));
+    s.mec = mec;
+    s.iterations = level;
+    s.converged = converged;
+    out_->push_back(std::move(s));
+  }
+
+  // `pixels`: one connected component of S_level.
+  void Process(std::vector<int> pixels, int level) {
+    const std::vector<int> counts = ComponentCounts(pixels, level);
+    // Last level of the range where the piece is still one component, capped.
+    int last = level;
+    while (last + 1 - level < static_cast<int>(counts.size()) && counts[last + 1 - level] == 1) ++last;
+    const int hi = std::min(last, std::max(level, cfg_.max_erosion_iterations));
+    BuildRowExtremes(pixels);
+    Circle c = MecAbove(level);
+    if (c.radius_px < cfg_.delta_s_px) return Emit(pixels, level, c, true);
+    const Circle c_hi = hi > level ? MecAbove(hi) : c;
+    if (c_hi.radius_px < cfg_.delta_s_px) {
+      // Smallest j in (level, hi] with radius < delta_s.
+      int lo = level, up = hi;
+      Circle best = c_hi;
+      while (up - lo > 1) {
+        const int mid = (lo + up) / 2;
+        const Circle m = MecAbove(mid);
+        if (m.radius_px < cfg_.delta_s_px) up = mid, best = m;
+        else lo = mid;
+      }
+      return Emit(pixels, up, best, true);
+    }
+    if (hi >= cfg_.max_erosion_iterations) return Emit(pixels, hi, c_hi, false);
+    // The piece splits (or vanishes) at level last + 1: recurse into its components there.
+    const int next = last + 1;
+    for (int i : pixels) mark_[i] = dist_[i] > next ? 1 : 0;
+    for (int seed : pixels) {
+      if (!mark_[seed]) continue;
+      std::vector<int> child{seed};
+      mark_[seed] = 0;
+      for (size_t q = 0; q < child.size(); ++q) {
+        const int i = child[q];
+        static const int kDy[] = {-1, -1, -1, 0, 0, 1, 1, 1}, kDx[] = {-1, 0, 1, -1, 1, -1, 0, 1};
+        for (int k = 0; k < 8; ++k) {
+          const int j = i + kDy[k] * w_ + kDx[k];
+          if (mark_[j]) mark_[j] = 0, child.push_back(j);
+        }
+      }
+      Process(std::move(child), next);
+    }
+  }
+
+  const PipelineConfig& cfg_;
+  std::vector<ErodedSegment>* out_;
+  int w_, h_;
+  cv::Point origin_;
+  std::vector<uint16_t> dist_;
+  std::vector<int> parent_;
+  std::vector<uint8_t> mark_;
+  int levels_ = 1;
+  std::vector<int> lo_, hi_;
+  std::vector<cv::Point> points_;
+};
+
+// 8-connected components of a binary image as row runs (much cheaper than a labelled image
+// for sparse vessel masks), each with its bounding box.
+void RunComponents(const cv::Mat& binary, std::vector<std::vector<FastPerSegment::Run>>* comps,
+                   std::vector<cv::Rect>* boxes) {
+  using Run = FastPerSegment::Run;
+  std::vector<Run> runs;
+  std::vector<int> row_start(binary.rows + 1, 0);
+  for (int y = 0; y < binary.rows; ++y) {
+    row_start[y] = static_cast<int>(runs.size());
+    const uint8_t* p = binary.ptr<uint8_t>(y);
+    int x = 0;
+    while (x < binary.cols) {
+      // Skip background eight bytes at a time.
+      while (x + 8 <= binary.cols) {
+        uint64_t word;
+        std::memcpy(&word, p + x, 8);
+        if (word) break;
+        x += 8;
+      }
+      while (x < binary.cols && !p[x]) ++x;
+      if (x >= binary.cols) break;
+      const int x0 = x;
+      while (x < binary.cols && p[x]) ++x;
+      runs.push_back({y, x0, x});
+    }
+  }
+  row_start[binary.rows] = static_cast<int>(runs.size());
+  std::vector<int> parent(runs.size());
+  for (size_t i = 0; i < runs.size(); ++i) parent[i] = static_cast<int>(i);
+  auto find = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (int y = 1; y < binary.rows; ++y) {
+    int b = row_start[y - 1];
+    for (int a = row_start[y]; a < row_start[y + 1]; ++a) {
+      // Runs of the previous row touching run a (8-connected: overlap after widening by one).
+      while (b < row_start[y] && runs[b].x1 < runs[a].x0) ++b;
+      for (int c = b; c < row_start[y] && runs[c].x0 <= runs[a].x1; ++c) {
+        const int ra = find(a), rc = find(c);
+        if (ra != rc) parent[ra] = rc;
+      }
+    }
+  }
+  std::vector<int> comp_of(runs.size(), -1);
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const int r = find(static_cast<int>(i));
+    if (comp_of[r] < 0) {
+      comp_of[r] = static_cast<int>(comps->size());
+      comps->emplace_back();
+      boxes->push_back(cv::Rect(runs[i].x0, runs[i].y, 0, 0));
+    }
+    const int c = comp_of[r];
+    (*comps)[c].push_back(runs[i]);
+    cv::Rect& box = (*boxes)[c];
+    const int x0 = std::min(box.x, runs[i].x0), x1 = std::max(box.x + box.width, runs[i].x1);
+    const int y0 = std::min(box.y, runs[i].y), y1 = std::max(box.y + box.height, runs[i].y + 1);
+    box = cv::Rect(x0, y0, x1 - x0, y1 - y0);
+  }
+}
 }  // namespace
 
 cv::Mat ErodeOnce(const cv::Mat& binary, ErosionRule rule) {
@@ -153,9 +395,18 @@ cv::Mat ErodeOnce(const cv::Mat& binary, ErosionRule rule) {
 }
 
 std::vector<ErodedSegment> ErodeSegments(const cv::Mat& binary, const PipelineConfig& config,
-                                         int* segments_before) {
+                                         int* segments_before, bool reference) {
   BIFURC_CHECK(binary.type() == CV_8UC1);
   std::vector<ErodedSegment> out;
+  if (!reference && config.erosion_rule == ErosionRule::kErode &&
+      config.erosion_stop == ErosionStop::kPerSegment) {
+    std::vector<std::vector<FastPerSegment::Run>> comps;
+    std::vector<cv::Rect> boxes;
+    RunComponents(binary, &comps, &boxes);
+    if (segments_before) *segments_before = static_cast<int>(comps.size());
+    for (size_t c = 0; c < comps.size(); ++c) FastPerSegment(comps[c], boxes[c], config, &out);
+    return out;
+  }
   cv::Mat padded;
   cv::copyMakeBorder(binary, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
   cv::threshold(padded, padded, 0, 255, cv::THRESH_BINARY);

@@ -134,6 +134,36 @@ TEST(Erosion, IterationCapTerminates) {
   }
 }
 
+// The fast per-segment algorithm must give exactly what the level-by-level recursion gives.
+TEST(Erosion, FastPerSegmentEqualsReferenceRecursion) {
+  std::mt19937_64 rng(9);
+  std::uniform_int_distribution<int> x(0, 127), y(0, 95), r(1, 22), ax(2, 25);
+  for (int trial = 0; trial < 60; ++trial) {
+    cv::Mat m = cv::Mat::zeros(96, 128, CV_8U);
+    for (int k = 0; k < 4; ++k) {
+      if (k % 2) cv::circle(m, {x(rng), y(rng)}, r(rng), 255, -1);
+      else cv::ellipse(m, {x(rng), y(rng)}, {ax(rng), ax(rng)}, 17.0 * k, 0, 360, 255, -1);
+    }
+    PipelineConfig cfg;
+    cfg.delta_s_px = 3 + trial % 7;
+    cfg.max_erosion_iterations = trial % 5 == 0 ? 4 : 64;
+    int n_fast = 0, n_ref = 0;
+    auto fast = ErodeSegments(m, cfg, &n_fast, false);
+    auto ref = ErodeSegments(m, cfg, &n_ref, true);
+    EXPECT_EQ(n_fast, n_ref);
+    ASSERT_EQ(fast.size(), ref.size()) << "trial " << trial;
+    auto key = [](const ErodedSegment& s) { return std::make_pair(s.mec.u_px, s.mec.v_px); };
+    std::sort(fast.begin(), fast.end(), [&](auto& a, auto& b) { return key(a) < key(b); });
+    std::sort(ref.begin(), ref.end(), [&](auto& a, auto& b) { return key(a) < key(b); });
+    EXPECT_EQ(Differences(Paint(fast, m.size()), Paint(ref, m.size())), 0) << "trial " << trial;
+    for (size_t i = 0; i < fast.size(); ++i) {
+      EXPECT_EQ(fast[i].iterations, ref[i].iterations) << "trial " << trial;
+      EXPECT_EQ(fast[i].converged, ref[i].converged);
+      EXPECT_NEAR(fast[i].mec.radius_px, ref[i].mec.radius_px, 1e-6);
+    }
+  }
+}
+
 TEST(Erosion, ImageBorderCountsAsBackground) {
   cv::Mat m = cv::Mat::zeros(20, 20, CV_8U);
   m(cv::Rect(0, 0, 10, 10)).setTo(255);  // a square in the corner
