@@ -77,6 +77,35 @@ inline float FastLog2(float x) {
 
 constexpr int kWeightBins = 64;  // quantisation of the node fraction along y_L
 
+// The hot loops are compiled twice, for AVX2 and for the baseline, and picked at run time.
+// They vectorise over samples and never reorder a sum, and -std=c++17 disables FMA
+// contraction, so both versions give bit-identical results.
+#define BIFURC_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+
+// out[j] += h * in[j - k] for complex h and in, j in [j0, j1).
+BIFURC_SIMD_CLONES void AxialTap(float hr, float hi, const float* __restrict ir, const float* __restrict ii,
+                                 float* __restrict orr, float* __restrict oi, int j0, int j1, int k) {
+  for (int j = j0; j < j1; ++j) {
+    orr[j] += hr * ir[j - k] - hi * ii[j - k];
+    oi[j] += hr * ii[j - k] + hi * ir[j - k];
+  }
+}
+
+// out[j] += h * in[j] for real h and complex in.
+BIFURC_SIMD_CLONES void LateralTap(float h, const float* __restrict ir, const float* __restrict ii,
+                                   float* __restrict orr, float* __restrict oi, int n) {
+  for (int j = 0; j < n; ++j) {
+    orr[j] += h * ir[j];
+    oi[j] += h * ii[j];
+  }
+}
+
+// db[j] = 10 log10(max(p[j], 1e-30)).
+BIFURC_SIMD_CLONES void PowerToDb(const float* __restrict p, float* __restrict db, int n) {
+  constexpr float kTenLog10Of2 = 3.0102999566398120f;
+  for (int j = 0; j < n; ++j) db[j] = kTenLog10Of2 * FastLog2(std::max(p[j], 1e-30f));
+}
+
 }  // namespace
 
 const char* BModeTimings::Name(int stage) {
@@ -359,14 +388,8 @@ void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d&
     const float* __restrict ii = ws->im.data() + static_cast<size_t>(i) * ns;
     float* __restrict orr = ws->tmp_re.data() + static_cast<size_t>(i) * ns;
     float* __restrict oi = ws->tmp_im.data() + static_cast<size_t>(i) * ns;
-    for (int k = -ha_; k <= ha_; ++k) {
-      const float hr = axial_re_[k + ha_], hi = axial_im_[k + ha_];
-      const int j0 = std::max(0, k), j1 = std::min(ns, ns + k);
-      for (int j = j0; j < j1; ++j) {
-        orr[j] += hr * ir[j - k] - hi * ii[j - k];
-        oi[j] += hr * ii[j - k] + hi * ir[j - k];
-      }
-    }
+    for (int k = -ha_; k <= ha_; ++k)
+      AxialTap(axial_re_[k + ha_], axial_im_[k + ha_], ir, ii, orr, oi, std::max(0, k), std::min(ns, ns + k), k);
   }
   sec[BModeTimings::kPsfAxial] += Since(t0);
 
@@ -380,13 +403,8 @@ void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d&
     for (int k = -hl_; k <= hl_; ++k) {
       const int src = i - k;
       if (src < 0 || src >= nl) continue;
-      const float hk = lateral_[k + hl_];
-      const float* __restrict ir = ws->tmp_re.data() + static_cast<size_t>(src) * ns;
-      const float* __restrict ii = ws->tmp_im.data() + static_cast<size_t>(src) * ns;
-      for (int j = 0; j < ns; ++j) {
-        orr[j] += hk * ir[j];
-        oi[j] += hk * ii[j];
-      }
+      LateralTap(lateral_[k + hl_], ws->tmp_re.data() + static_cast<size_t>(src) * ns,
+                 ws->tmp_im.data() + static_cast<size_t>(src) * ns, orr, oi, ns);
     }
   }
   sec[BModeTimings::kPsfLateral] += Since(t0);
@@ -419,12 +437,8 @@ void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d&
   ws->db_lines.create(nl, ns, CV_32FC1);
   const float lo = static_cast<float>(config_.display_max_db - config_.dynamic_range_db);
   const float scale = static_cast<float>(255.0 / config_.dynamic_range_db);
-  constexpr float kTenLog10Of2 = 3.0102999566398120f;
-  for (int i = 0; i < nl; ++i) {
-    const float* __restrict p = ws->power.data() + static_cast<size_t>(i) * ns;
-    float* __restrict db = ws->db_lines.ptr<float>(i);
-    for (int j = 0; j < ns; ++j) db[j] = kTenLog10Of2 * FastLog2(std::max(p[j], 1e-30f));
-  }
+  for (int i = 0; i < nl; ++i)
+    PowerToDb(ws->power.data() + static_cast<size_t>(i) * ns, ws->db_lines.ptr<float>(i), ns);
   cv::transpose(ws->db_lines, ws->db);
   ws->db.convertTo(out->bmode_native, CV_8UC1, scale, -lo * scale);
   sec[BModeTimings::kCompression] += Since(t0);
