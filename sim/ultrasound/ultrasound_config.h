@@ -94,7 +94,7 @@ struct MaterialsConfig {
   TissueProperties fat{1455, 0.7, 1.38, -6, false};
   TissueProperties muscle{1580, 1.09, 1.69, 0, false};
   TissueProperties vessel_wall{1580, 1.3, 1.99, 6, false};
-  TissueProperties blood{1570, 0.18, 1.61, -40, false};
+  TissueProperties blood{1570, 0.18, 1.61, -50, false};
   TissueProperties bone{3500, 10, 7.0, 0, false};
   TissueProperties plaque{2000, 5, 4.0, 6, false};
 
