@@ -4,16 +4,21 @@
 /// a recorded sweep (docs/recorded-sweep-format.md) with images and exact masks, plus the
 /// ground truth: a labelled data set.
 ///
-/// Poses: a straight constant-speed transverse sweep (until the robot simulation's poses are
-/// wired in): the face centre moves from scan.start_in_L_mm along scan.direction_in_L
-/// (projected into the skin plane) for scan.length_mm at scan.speed_mm_s, one image every
-/// 1 / scan.frame_rate_hz, the face on the skin (z_L = 0). The robot base frame W of the
-/// recorded sweep is L itself. The image grid is the `probe` section's.
+/// Poses, one of:
+///  - default: a straight constant-speed transverse sweep: the face centre moves from
+///    scan.start_in_L_mm along scan.direction_in_L (projected into the skin plane) for
+///    scan.length_mm at scan.speed_mm_s, one image every 1 / scan.frame_rate_hz, the face on
+///    the skin (z_L = 0). The robot base frame W of the recorded sweep is L itself.
+///  - `--robot`: the MuJoCo UR3e scan of the `robot` and `scan` sections (sim/robot, as
+///    `bifurc scan`): each kept frame is rendered at its true image pose in L,
+///    X_LI = X_WL_true^-1 X_WI_true; frames.csv holds the reported X_WP (with the scenario's
+///    faults), true_poses.csv the true X_WI, leg_poses.csv the true X_WL.
+/// The image grid is the `probe` section's.
 ///
 /// DIR receives sweep.yaml, frames.csv, images/NNNNN.png (8-bit B-mode on the output grid),
 /// masks/NNNNN.png (16-bit labels, the phantom's vessel ids), with --save-envelope
 /// envelope/NNNNN.tiff (32-bit float linear envelope on the native grid, samples x
-/// scanlines), true_poses.csv (true image-plane poses X_LI), ground_truth.json,
+/// scanlines), true_poses.csv (true image-plane poses X_WI), ground_truth.json,
 /// scenario.resolved.yaml and, last, result.json.
 
 #include <cmath>
@@ -30,9 +35,11 @@
 #include "pipeline/recorded_sweep.h"
 #include "sim/ultrasound/bmode_simulator.h"
 #include "sim/ultrasound/phantom_scene.h"
+#include "sim/robot/scan_simulator.h"
 #include "sim/ultrasound/probe_pose.h"
 #include "tools/cli_common.h"
 #include "tools/commands.h"
+#include "tools/scan_common.h"
 #include "tools/scenario.h"
 
 namespace bifurc::cli {
@@ -42,6 +49,7 @@ struct ExportOptions {
   std::string scenario;
   std::vector<std::string> overrides;
   bool save_envelope = false;
+  bool robot = false;
   std::string out;
 };
 
@@ -70,21 +78,47 @@ void RunExport(const ExportOptions& o) {
   std::filesystem::create_directories(dir / "masks");
   if (o.save_envelope) std::filesystem::create_directories(dir / "envelope");
 
-  // The straight sweep.
-  const Eigen::Vector3d start(s.scan.start_in_L_mm[0] * 1e-3, s.scan.start_in_L_mm[1] * 1e-3, 0);
-  const Eigen::Vector3d dir_raw(s.scan.direction_in_L[0], s.scan.direction_in_L[1], s.scan.direction_in_L[2]);
-  const Eigen::Vector3d step_dir = Eigen::Vector3d(dir_raw.x(), dir_raw.y(), 0).normalized();
-  const Eigen::Isometry3d X_PI = ImageInProbe(g);
-  const double duration_s = s.scan.length_mm / s.scan.speed_mm_s;
-  const int n_frames = static_cast<int>(std::floor(duration_s * s.scan.frame_rate_hz + 1e-9)) + 1;
-
+  // Poses: (frame index, time, reported X_WP, true X_LI, true X_WI).
+  struct Pose {
+    int frame;
+    double time_s;
+    Eigen::Isometry3d X_WP, X_LI, X_WI;
+  };
+  std::vector<Pose> poses;
   RecordedSweep sweep;
   sweep.dir = o.out;
-  sweep.header.image_width_px = g.out_width;
-  sweep.header.image_height_px = g.out_height;
-  sweep.header.pixel_spacing_mm = {g.pixel_x_m * 1e3, g.pixel_y_m * 1e3};
-  sweep.header.X_PI = CalibrationConfig::FromPose(X_PI);
-  sweep.header.pose_time_offset_s = 0;
+  std::vector<SweepFrame> leg_rows;
+  if (o.robot) {
+    ScanOptions scan_options;
+    scan_options.image = ImageGridOf(s);
+    const ScanResult r = SimulateScan(s.robot, s.scan, s.seed, scan_options);
+    sweep = ToRecordedSweep(r, o.out);
+    leg_rows = LegPoseRows(r);
+    for (const ScanFrame& f : r.frames)
+      if (!f.dropped)
+        poses.push_back({f.frame, f.image_time_s, f.X_WP_reported, f.X_WL_true.inverse() * f.X_WI_true, f.X_WI_true});
+  } else {
+    // The straight sweep, W = L.
+    const Eigen::Vector3d start(s.scan.start_in_L_mm[0] * 1e-3, s.scan.start_in_L_mm[1] * 1e-3, 0);
+    const Eigen::Vector3d dir_raw(s.scan.direction_in_L[0], s.scan.direction_in_L[1], s.scan.direction_in_L[2]);
+    const Eigen::Vector3d step_dir = Eigen::Vector3d(dir_raw.x(), dir_raw.y(), 0).normalized();
+    const Eigen::Isometry3d X_PI = ImageInProbe(g);
+    const double duration_s = s.scan.length_mm / s.scan.speed_mm_s;
+    const int n = static_cast<int>(std::floor(duration_s * s.scan.frame_rate_hz + 1e-9)) + 1;
+    for (int k = 0; k < n; ++k) {
+      const double t = k / s.scan.frame_rate_hz;
+      const Eigen::Isometry3d X_LP = TransverseProbePose(start + (s.scan.speed_mm_s * 1e-3 * t) * step_dir, dir_raw);
+      poses.push_back({k, t, X_LP, X_LP * X_PI, X_LP * X_PI});
+    }
+    sweep.header.image_width_px = g.out_width;
+    sweep.header.image_height_px = g.out_height;
+    sweep.header.pixel_spacing_mm = {g.pixel_x_m * 1e3, g.pixel_y_m * 1e3};
+    sweep.header.X_PI = CalibrationConfig::FromPose(X_PI);
+    sweep.header.pose_time_offset_s = 0;
+    for (const Pose& p : poses) sweep.frames.push_back({p.frame, p.time_s, p.X_WP, "", ""});
+  }
+  BIFURC_CHECK(sweep.frames.size() == poses.size());
+  const int n_frames = static_cast<int>(poses.size());
   std::vector<SweepFrame> true_rows;
 
   BModeWorkspace ws;
@@ -94,38 +128,34 @@ void RunExport(const ExportOptions& o) {
   options.mask = true;
   const std::vector<int> png16 = {cv::IMWRITE_PNG_COMPRESSION, 3};
   for (int k = 0; k < n_frames; ++k) {
-    const double t = k / s.scan.frame_rate_hz;
-    const Eigen::Isometry3d X_LP =
-        TransverseProbePose(start + (s.scan.speed_mm_s * 1e-3 * t) * step_dir, dir_raw);
-    const Eigen::Isometry3d X_LI = X_LP * X_PI;
-    sim.Render(scene, X_LI, static_cast<uint64_t>(k), options, &ws, &frame);
-    SweepFrame row;
-    row.frame = k;
-    row.time_s = t;
-    row.X_WP = X_LP;
-    row.image = "images/" + FrameName(k, "png");
-    row.mask = "masks/" + FrameName(k, "png");
+    const Pose& p = poses[k];
+    sim.Render(scene, p.X_LI, static_cast<uint64_t>(p.frame), options, &ws, &frame);
+    SweepFrame& row = sweep.frames[k];
+    row.image = "images/" + FrameName(p.frame, "png");
+    row.mask = "masks/" + FrameName(p.frame, "png");
     if (!cv::imwrite((dir / row.image).string(), frame.bmode))
       throw InputError("cannot write " + (dir / row.image).string());
     if (!cv::imwrite((dir / row.mask).string(), frame.mask, png16))
       throw InputError("cannot write " + (dir / row.mask).string());
     if (o.save_envelope) {
-      const std::string env = (dir / "envelope" / FrameName(k, "tiff")).string();
+      const std::string env = (dir / "envelope" / FrameName(p.frame, "tiff")).string();
       if (!cv::imwrite(env, frame.envelope)) throw InputError("cannot write " + env);
     }
-    sweep.frames.push_back(row);
     SweepFrame truth = row;
-    truth.X_WP = X_LI;
+    truth.X_WP = p.X_WI;
     true_rows.push_back(truth);
   }
   WriteSweep(o.out, sweep);
   WriteFramesCsv((dir / "true_poses.csv").string(), true_rows);
+  if (o.robot) WriteFramesCsv((dir / "leg_poses.csv").string(), leg_rows);
 
   nlohmann::json truth;
-  truth["frame"] = "L (docs/frames.md); millimetres; the sweep's robot base frame W is L";
+  truth["frame"] = o.robot ? "L (docs/frames.md); millimetres; W is the robot base (leg_poses.csv: X_WL)"
+                           : "L (docs/frames.md); millimetres; the sweep's robot base frame W is L";
+  truth["poses"] = o.robot ? "robot simulation (sim/robot)" : "straight transverse sweep";
   truth["seed"] = s.seed;
   truth["frames"] = n_frames;
-  truth["true_poses"] = "true_poses.csv: image-plane poses X_LI (columns of frames.csv)";
+  truth["true_poses"] = "true_poses.csv: true image-plane poses X_WI (columns of frames.csv)";
   for (const BifurcationTruth& b : gt.bifurcations)
     truth["bifurcations"].push_back({{"name", b.name},
                                      {"tree", b.tree},
@@ -178,6 +208,8 @@ void AddExportCommand(CLI::App* app) {
   cmd->add_option("--set", o->overrides, "override a dotted key: --set ultrasound.dynamic_range_db=50");
   cmd->add_flag("--save-envelope", o->save_envelope,
                 "also write the linear envelope (32-bit float TIFF, native grid) of every frame");
+  cmd->add_flag("--robot", o->robot,
+                "take the poses from the MuJoCo UR3e scan (robot, scan sections) instead of a straight sweep");
   cmd->add_option("--out", o->out, "output folder")->required();
   cmd->callback([o]() { RunExport(*o); });
 }
