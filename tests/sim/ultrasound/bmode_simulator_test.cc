@@ -341,6 +341,33 @@ TEST(BModeSimulator, WallsBrightWhereNormalFacesTheBeamFaintAtTheSides) {
   EXPECT_LT(20 * std::log10(grazing / anterior), -15.0);
 }
 
+TEST(BModeSimulator, LostContactIsATotalShadow) {
+  // The probe 2 mm above the skin in air: one bright line at the air/muscle boundary at most,
+  // and from 4 mm down only receiver noise (mean noise_rms sqrt(pi) / 2 times the TGC gain,
+  // tolerance 10 %).
+  ProbeConfig probe;
+  UltrasoundConfig cfg;
+  AnalyticScene scene(Tissue::kAir);
+  scene.AddLayerBelow(0, Tissue::kMuscle);
+  BModeSimulator sim(probe, cfg, 2);
+  BModeWorkspace ws;
+  BModeFrame f;
+  RenderOptions opt;
+  opt.envelope = true;
+  Eigen::Isometry3d X_LI = TransverseImage(sim.geometry(), 0, 0);
+  X_LI.translation().z() += 2e-3;
+  sim.Render(scene, X_LI, 0, opt, &ws, &f);
+  const ProbeGeometry& g = sim.geometry();
+  double ratio = 0;
+  int n = 0;
+  for (int j = SampleAt(g, 4e-3); j < g.num_samples; ++j, ++n) {
+    const double gain_db = cfg.gain_db + cfg.tgc_db_per_cm * g.SampleY(j) * 100;
+    const double noise_mean = std::pow(10.0, (cfg.noise_db + gain_db) / 20) * std::sqrt(M_PI) / 2;
+    ratio += cv::mean(f.envelope.row(j))[0] / noise_mean;
+  }
+  EXPECT_NEAR(ratio / n, 1.0, 0.1);
+}
+
 TEST(BModeSimulator, SameSeedAndPoseGiveTheSameBytes) {
   ProbeConfig probe;
   UltrasoundConfig cfg;
