@@ -18,7 +18,8 @@
 /// DIR receives sweep.yaml, frames.csv, images/NNNNN.png (8-bit B-mode on the output grid),
 /// masks/NNNNN.png (16-bit labels, the phantom's vessel ids), with --save-envelope
 /// envelope/NNNNN.tiff (32-bit float linear envelope on the native grid, samples x
-/// scanlines), true_poses.csv (true image-plane poses X_WI), ground_truth.json,
+/// scanlines), with --save-native native/NNNNN.png (8-bit B-mode on the native grid),
+/// true_poses.csv (true image-plane poses X_WI), ground_truth.json,
 /// scenario.resolved.yaml and, last, result.json.
 
 #include <cmath>
@@ -50,6 +51,7 @@ struct ExportOptions {
   std::vector<std::string> overrides;
   bool save_envelope = false;
   bool robot = false;
+  bool save_native = false;
   std::string out;
 };
 
@@ -77,6 +79,7 @@ void RunExport(const ExportOptions& o) {
   std::filesystem::create_directories(dir / "images");
   std::filesystem::create_directories(dir / "masks");
   if (o.save_envelope) std::filesystem::create_directories(dir / "envelope");
+  if (o.save_native) std::filesystem::create_directories(dir / "native");
 
   // Poses: (frame index, time, reported X_WP, true X_LI, true X_WI).
   struct Pose {
@@ -140,6 +143,10 @@ void RunExport(const ExportOptions& o) {
     if (o.save_envelope) {
       const std::string env = (dir / "envelope" / FrameName(p.frame, "tiff")).string();
       if (!cv::imwrite(env, frame.envelope)) throw InputError("cannot write " + env);
+    }
+    if (o.save_native) {
+      const std::string nat = (dir / "native" / FrameName(p.frame, "png")).string();
+      if (!cv::imwrite(nat, frame.bmode_native)) throw InputError("cannot write " + nat);
     }
     SweepFrame truth = row;
     truth.X_WP = p.X_WI;
@@ -208,6 +215,8 @@ void AddExportCommand(CLI::App* app) {
   cmd->add_option("--set", o->overrides, "override a dotted key: --set ultrasound.dynamic_range_db=50");
   cmd->add_flag("--save-envelope", o->save_envelope,
                 "also write the linear envelope (32-bit float TIFF, native grid) of every frame");
+  cmd->add_flag("--save-native", o->save_native,
+                "also write the 8-bit B-mode image on the native grid (samples x scanlines)");
   cmd->add_flag("--robot", o->robot,
                 "take the poses from the MuJoCo UR3e scan (robot, scan sections) instead of a straight sweep");
   cmd->add_option("--out", o->out, "output folder")->required();

@@ -341,6 +341,39 @@ TEST(BModeSimulator, WallsBrightWhereNormalFacesTheBeamFaintAtTheSides) {
   EXPECT_LT(20 * std::log10(grazing / anterior), -15.0);
 }
 
+TEST(BModeSimulator, SpeckleIsFixedInTheTissue) {
+  // Scatterers live in L: with scanlines on the 0.1 mm scatterer lattice, moving the probe
+  // laterally by m lattice cells shifts the speckle by exactly m scanlines (correlation of the
+  // overlapping columns > 0.999), while a new seed gives an unrelated pattern (|corr| < 0.05).
+  ProbeConfig probe;
+  probe.aperture_width_mm = 25.6;  // 256 lines, 0.1 mm apart
+  UltrasoundConfig cfg = AllPhysicsOff();
+  cfg.physics.speckle = cfg.physics.elevation = true;
+  const AnalyticScene scene(Tissue::kMuscle);
+  auto render = [&](double x, uint64_t seed) {
+    BModeSimulator sim(probe, cfg, seed);
+    BModeWorkspace ws;
+    BModeFrame f;
+    RenderOptions opt;
+    opt.envelope = true;
+    opt.mask = false;
+    sim.Render(scene, TransverseImage(sim.geometry(), x, 0.3e-3), 0, opt, &ws, &f);
+    return f.envelope;
+  };
+  auto corr = [](const cv::Mat& a, const cv::Mat& b) {
+    double ma, sa, mb, sb;
+    MeanStd(a, &ma, &sa);
+    MeanStd(b, &mb, &sb);
+    return cv::mean((a - ma).mul(b - mb))[0] / (sa * sb);
+  };
+  const int m = 20;
+  const double x0 = 0.025e-3;  // a quarter cell off the lattice nodes
+  const cv::Mat a = render(x0, 9), b = render(x0 + m * 0.1e-3, 9), c = render(x0, 10);
+  const cv::Range rows(20, a.rows - 20), cols(20, a.cols - 20 - m), shifted(20 + m, a.cols - 20);
+  EXPECT_GT(corr(a(rows, shifted), b(rows, cols)), 0.999);
+  EXPECT_LT(std::abs(corr(a(rows, cols), c(rows, cols))), 0.05);
+}
+
 TEST(BModeSimulator, LostContactIsATotalShadow) {
   // The probe 2 mm above the skin in air: one bright line at the air/muscle boundary at most,
   // and from 4 mm down only receiver noise (mean noise_rms sqrt(pi) / 2 times the TGC gain,
