@@ -374,6 +374,24 @@ TEST(BModeSimulator, SpeckleIsFixedInTheTissue) {
   EXPECT_LT(std::abs(corr(a(rows, cols), c(rows, cols))), 0.05);
 }
 
+TEST(BModeSimulator, ScatterersAreCircularUnitPowerAndSeeded) {
+  // Over 200k lattice nodes: E[re^2] = E[im^2] = 1/2, E[re im] = 0, E[re] = 0 (tolerance 0.01);
+  // the same node is the same number for the same seed and another for another seed.
+  const BModeSimulator a(ProbeConfig{}, UltrasoundConfig{}, 5), b(ProbeConfig{}, UltrasoundConfig{}, 6);
+  double rr = 0, ii = 0, ri = 0, r = 0;
+  const int n = 200000;
+  for (int k = 0; k < n; ++k) {
+    const std::complex<float> v = a.ScattererAt(k % 97 - 40, k / 9700 - 10, (k / 97) % 100);
+    rr += v.real() * v.real(), ii += v.imag() * v.imag(), ri += v.real() * v.imag(), r += v.real();
+  }
+  EXPECT_NEAR(rr / n, 0.5, 0.01);
+  EXPECT_NEAR(ii / n, 0.5, 0.01);
+  EXPECT_NEAR(ri / n, 0.0, 0.01);
+  EXPECT_NEAR(r / n, 0.0, 0.01);
+  EXPECT_EQ(a.ScattererAt(3, -7, 11), BModeSimulator(ProbeConfig{}, UltrasoundConfig{}, 5).ScattererAt(3, -7, 11));
+  EXPECT_NE(a.ScattererAt(3, -7, 11), b.ScattererAt(3, -7, 11));
+}
+
 TEST(BModeSimulator, LostContactIsATotalShadow) {
   // The probe 2 mm above the skin in air: one bright line at the air/muscle boundary at most,
   // and from 4 mm down only receiver noise (mean noise_rms sqrt(pi) / 2 times the TGC gain,
