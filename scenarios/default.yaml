@@ -1,7 +1,8 @@
 # Default scenario: a human right-leg femoral scene (frame L: docs/frames.md).
-# Every phantom key and its default: docs/phantoms.md. The pipeline section is added by the
-# pipeline issue.
+# Every key, its type, default and range: docs/scenario-keys.md (or `bifurc keys`).
 seed: 1
 phantom:
   preset: human
   insertion_range_mm: [20, 50]
+pipeline:
+  preset: pigs          # paper Table "hyper-parameters"; readings in docs/pipeline.md

@@ -2,3 +2,4 @@
 bifurc_add_test(cli_test cli_test.cc bifurc::pipeline bifurc::sim)
 target_compile_definitions(cli_test PRIVATE BIFURC_CLI="$<TARGET_FILE:bifurc>")
 add_dependencies(cli_test bifurc)
+bifurc_add_test(scenario_test scenario_test.cc bifurc::scenario)
