@@ -179,6 +179,7 @@ class FastPerSegment {
         d = std::min<int>(d, 1 + std::min({dist_[dn - 1], dist_[dn], dist_[dn + 1], dist_[y * w_ + x + 1]}));
       }
     parent_.assign(dist_.size(), -1);
+    size_.assign(dist_.size(), 0);
     mark_.assign(dist_.size(), 0);
     Process(std::move(pixels), 0);
   }
@@ -233,14 +234,22 @@ class FastPerSegment {
     int comps = 0;
     for (int d = dmax; d > level; --d) {
       for (int i : by_dist[d]) {
+        // Join the new pixel to its already-active neighbours (union by size).
         parent_[i] = i;
+        size_[i] = 1;
         ++comps;
+        int root = i;
         static const int kDy[] = {-1, -1, -1, 0, 0, 1, 1, 1}, kDx[] = {-1, 0, 1, -1, 1, -1, 0, 1};
         for (int k = 0; k < 8; ++k) {
           const int j = i + kDy[k] * w_ + kDx[k];
           if (parent_[j] < 0) continue;
-          const int a = Find(i), b = Find(j);
-          if (a != b) parent_[a] = b, --comps;
+          int rj = Find(j);
+          if (rj == root) continue;
+          if (size_[rj] < size_[root]) std::swap(rj, root);
+          parent_[root] = rj;
+          size_[rj] += size_[root];
+          root = rj;
+          --comps;
         }
       }
       counts[d - 1 - level] = comps;  // components of {dist >= d} = S_{d-1}
@@ -309,7 +318,7 @@ class FastPerSegment {
   int w_, h_;
   cv::Point origin_;
   std::vector<uint16_t> dist_;
-  std::vector<int> parent_;
+  std::vector<int> parent_, size_;
   std::vector<uint8_t> mark_;
   int levels_ = 1;
   std::vector<int> lo_, hi_;
