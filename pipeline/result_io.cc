@@ -169,6 +169,7 @@ std::string PipelineResultJson(const RecordedSweep& sweep, const PipelineConfig&
                      {"denoising", t.denoising_ms},   {"interpolation", t.line_fit_ms},
                      {"merging", t.merging_ms},       {"bifurcation", t.bifurcation_ms},
                      {"pipeline_total", t.total_ms}};
+  if (!info.score_json.empty()) j["score"] = json::parse(info.score_json);
   return j.dump(2) + "\n";
 }
 

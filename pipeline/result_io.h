@@ -17,6 +17,7 @@ struct RunInfo {
   std::string sweep_dir;
   double load_ms = 0;
   std::string version = "0.1.0";
+  std::string score_json;  ///< optional JSON object stored as result.json "score" (detect --truth)
 };
 
 /// Writes every output file into `dir` (which must exist).

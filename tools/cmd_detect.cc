@@ -3,7 +3,11 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "pipeline/check.h"
 
 #include "pipeline/pipeline.h"
 #include "pipeline/recorded_sweep.h"
@@ -20,8 +24,86 @@ struct DetectOptions {
   std::string config_file;
   std::vector<std::string> sets;
   std::string out;
+  std::string truth;
+  double match_mm = 20;
   bool quiet = false;
 };
+
+// A ground-truth bifurcation (carina and centreline junction), in the sweep's frame W.
+struct TruthBifurcation {
+  std::string name;
+  Eigen::Vector3d carina_m, junction_m;
+};
+
+std::vector<TruthBifurcation> ReadTruth(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open file");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw InputError(path + ": invalid JSON: " + e.what());
+  }
+  if (!j.contains("bifurcations") || !j["bifurcations"].is_array())
+    throw InputError(path + ": bifurcations: missing (expected a list of {carina_mm, junction_mm})");
+  std::vector<TruthBifurcation> out;
+  for (size_t i = 0; i < j["bifurcations"].size(); ++i) {
+    const auto& b = j["bifurcations"][i];
+    auto point = [&](const char* key) {
+      const std::string where = path + ": bifurcations[" + std::to_string(i) + "]." + key;
+      if (!b.contains(key) || !b[key].is_array() || b[key].size() != 3)
+        throw InputError(where + ": must be a list of 3 numbers (mm)");
+      Eigen::Vector3d p;
+      for (int k = 0; k < 3; ++k) {
+        if (!b[key][k].is_number()) throw InputError(where + ": must be a list of 3 numbers (mm)");
+        p[k] = b[key][k].get<double>() * 1e-3;
+      }
+      return p;
+    };
+    out.push_back({b.value("name", "bifurcation " + std::to_string(i)), point("carina_mm"),
+                   point("junction_mm")});
+  }
+  return out;
+}
+
+// Compares detections with the truth: each detection's nearest truth carina; a detection
+// farther than match_mm from every carina is a false positive; a truth no detection matched is
+// missed.
+nlohmann::json Score(const std::vector<Bifurcation>& found, const std::vector<TruthBifurcation>& truth,
+                     double match_mm) {
+  nlohmann::json s;
+  s["match_mm"] = match_mm;
+  nlohmann::json dets = nlohmann::json::array();
+  std::vector<bool> matched(truth.size(), false);
+  int false_positives = 0;
+  for (size_t i = 0; i < found.size(); ++i) {
+    nlohmann::json d;
+    d["index"] = i;
+    int best = -1;
+    double best_mm = 0;
+    for (size_t t = 0; t < truth.size(); ++t) {
+      const double e = (found[i].position_W - truth[t].carina_m).norm() * 1e3;
+      if (best < 0 || e < best_mm) best = static_cast<int>(t), best_mm = e;
+    }
+    if (best >= 0 && best_mm <= match_mm) {
+      matched[best] = true;
+      d["truth"] = truth[best].name;
+      d["error_to_carina_mm"] = best_mm;
+      d["error_to_junction_mm"] = (found[i].position_W - truth[best].junction_m).norm() * 1e3;
+    } else {
+      d["truth"] = nullptr;
+      ++false_positives;
+    }
+    dets.push_back(d);
+  }
+  nlohmann::json missed = nlohmann::json::array();
+  for (size_t t = 0; t < truth.size(); ++t)
+    if (!matched[t]) missed.push_back(truth[t].name);
+  s["detections"] = dets;
+  s["false_positives"] = false_positives;
+  s["missed"] = missed;
+  return s;
+}
 
 // Defaults, then --preset, then the config file's `pipeline:` section (and its own preset
 // key), then --set pipeline.KEY=VALUE.
@@ -52,11 +134,18 @@ void RunDetect(const DetectOptions& o) {
   const PipelineConfig config = ResolveConfig(o);
   const RecordedSweep sweep = ReadSweep(o.sweep_dir);
   const std::vector<cv::Mat> masks = LoadSweepMasks(sweep);
+  const std::vector<TruthBifurcation> truth =
+      o.truth.empty() ? std::vector<TruthBifurcation>{} : ReadTruth(o.truth);
   RunInfo info;
   info.sweep_dir = o.sweep_dir;
   info.load_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const PipelineResult result = RunPipeline(sweep, masks, config);
+  nlohmann::json score;
+  if (!o.truth.empty()) {
+    score = Score(result.bifurcations.bifurcations, truth, o.match_mm);
+    info.score_json = score.dump();
+  }
   WritePipelineOutputs(o.out, sweep, config, result, info);
   if (o.quiet) return;
 
@@ -76,6 +165,22 @@ void RunDetect(const DetectOptions& o) {
     } else {
       std::cout << "; no cranial track point for an insertion point";
     }
+    std::cout << "\n";
+    if (!o.truth.empty()) {
+      const auto& d = score["detections"][i];
+      if (d["truth"].is_null()) {
+        std::cout << "    false positive: no true carina within " << o.match_mm << " mm\n";
+      } else {
+        std::cout << "    vs " << d["truth"].get<std::string>() << ": "
+                  << d["error_to_carina_mm"].get<double>() << " mm from the carina, "
+                  << d["error_to_junction_mm"].get<double>() << " mm from the junction\n";
+      }
+    }
+  }
+  if (!o.truth.empty()) {
+    std::cout << "  false positives: " << score["false_positives"].get<int>() << ", missed:";
+    if (score["missed"].empty()) std::cout << " none";
+    for (const auto& m : score["missed"]) std::cout << " " << m.get<std::string>();
     std::cout << "\n";
   }
   std::cout << "  report: " << (std::filesystem::path(o.out) / "result.json").string() << "\n";
@@ -98,6 +203,12 @@ void AddDetectCommand(CLI::App* app) {
                   "YAML file with a 'pipeline:' section (keys: bifurc keys pipeline)");
   cmd->add_option("--set", o->sets, "override one key: pipeline.KEY=VALUE (repeatable)");
   cmd->add_option("--out", o->out, "output folder (created)")->required();
+  cmd->add_option("--truth", o->truth,
+                  "ground_truth.json (bifurcations[].carina_mm, junction_mm in the sweep's frame W)"
+                  " to score against: adds 'score' to result.json");
+  cmd->add_option("--match-mm", o->match_mm,
+                  "a detection within this distance of a true carina matches it")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
   cmd->callback([o]() { RunDetect(*o); });
 }

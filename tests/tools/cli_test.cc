@@ -68,6 +68,23 @@ TEST_F(CliTest, DetectWritesEveryOutputAndASummary) {
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(a), {}), std::string(std::istreambuf_iterator<char>(b), {}));
 }
 
+TEST_F(CliTest, TruthScoresDetectionsAgainstCarinaAndJunction) {
+  const std::string truth = (root_ / "truth.json").string();
+  const YGeometry g = YGroundTruth(YSpec{});
+  std::ofstream(truth) << "{\"bifurcations\": [{\"name\": \"Y\", \"carina_mm\": [" << g.carina_W.x() * 1e3
+                       << ", " << g.carina_W.y() * 1e3 << ", " << g.carina_W.z() * 1e3
+                       << "], \"junction_mm\": [0, 60, -20]}, {\"name\": \"far\", \"carina_mm\": [0, "
+                          "500, -20], \"junction_mm\": [0, 500, -20]}]}";
+  const CliRun r = Cli("detect " + sweep_ + " --out " + out_ + " --truth " + truth);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("vs Y: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("false positives: 0, missed: far"), std::string::npos) << r.out;
+  std::ofstream(truth) << "{\"bifurcations\": [{\"carina_mm\": [1, 2]}]}";
+  const CliRun bad = Cli("detect " + sweep_ + " --out " + out_ + " --truth " + truth);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.err, "bifurc: " + truth + ": bifurcations[0].carina_mm: must be a list of 3 numbers (mm)\n");
+}
+
 TEST_F(CliTest, BadInputIsOneLineExitTwoAndNoResult) {
   // A previous successful run's result must not survive a failed run.
   ASSERT_EQ(Cli("detect " + sweep_ + " --out " + out_).code, 0);
