@@ -195,11 +195,17 @@ std::string EmitYaml(const YAML::Node& node) {
 }
 
 std::string KeyDocsMarkdown(const std::vector<KeyDoc>& rows) {
+  // Pipes inside a cell would end it.
+  auto cell = [](std::string s) {
+    std::string out;
+    for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
+    return out;
+  };
   std::ostringstream os;
   os << "| key | type | default | allowed | meaning |\n|---|---|---|---|---|\n";
   for (const auto& r : rows) {
-    os << "| `" << r.key << "` | " << r.type << " | `" << r.default_value << "` | " << r.allowed
-       << " | " << r.doc << " |\n";
+    os << "| `" << r.key << "` | " << cell(r.type) << " | `" << cell(r.default_value) << "` | "
+       << cell(r.allowed) << " | " << cell(r.doc) << " |\n";
   }
   return os.str();
 }

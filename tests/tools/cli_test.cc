@@ -134,6 +134,18 @@ TEST_F(CliTest, ConfigFileKeysAreStrict) {
   EXPECT_EQ(r2.err, "bifurc: " + cfg + ":1:1: pipline: unknown key (a --config file holds only a 'pipeline' section)\n");
 }
 
+TEST(CliDocs, ScenarioKeyReferenceIsCurrent) {
+  // docs/scenario-keys.md must hold exactly what `bifurc keys` prints (regenerate it with
+  // tools/update-docs.sh after changing a config struct).
+  const CliRun r = Cli("keys");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in("docs/scenario-keys.md");
+  const std::string doc(std::istreambuf_iterator<char>(in), {});
+  const auto table = doc.find("| key |");
+  ASSERT_NE(table, std::string::npos);
+  EXPECT_EQ(doc.substr(table), r.out) << "docs/scenario-keys.md is stale: run tools/update-docs.sh";
+}
+
 TEST_F(CliTest, HelpExplainsEveryOption) {
   const CliRun r = Cli("detect --help");
   EXPECT_EQ(r.code, 0);
