@@ -13,6 +13,8 @@
 #include <opencv2/videoio.hpp>
 #include <sstream>
 
+#include "phantoms/femoral_scene.h"
+#include "phantoms/phantom.h"
 #include "pipeline/check.h"
 #include "sim/robot/scan_renderer.h"
 #include "sim/robot/scan_simulator.h"
@@ -39,6 +41,23 @@ void RunRender(const RenderOptionsCli& o) {
   options.scene.leg_alpha = rc.leg_alpha;
   options.scene.offscreen_width_px = rc.width_px;
   options.scene.offscreen_height_px = rc.height_px;
+  // The phantom's vessel trees, visual only, inside the translucent leg (both in frame L).
+  int vessel_trees = 0;
+  if (rc.vessels) {
+    const DrawnScene drawn = MakeFemoralScene(scenario.phantom, scenario.seed);
+    const Phantom phantom = Phantom::Build(drawn.scene, scenario.phantom.mesh);
+    for (int i = 0; i < phantom.num_trees(); ++i) {
+      LegVisualMesh m;
+      m.name = "vessel_tree_" + std::to_string(i);
+      m.vertices_L_m = phantom.tree_mesh(i).vertices;
+      m.faces = phantom.tree_mesh(i).faces;
+      const bool artery =
+          phantom.structure(phantom.face_vessel_ids(i).front()).vessel_kind == VesselKind::kArtery;
+      m.rgba = artery ? std::array<double, 4>{0.85, 0.1, 0.1, 1} : std::array<double, 4>{0.15, 0.3, 0.9, 1};
+      options.scene.leg_meshes.push_back(std::move(m));
+    }
+    vessel_trees = phantom.num_trees();
+  }
   const ScanResult r = SimulateScan(scenario.robot, scenario.scan, scenario.seed, options);
 
   PrepareOutputDir(o.out);
@@ -79,7 +98,7 @@ void RunRender(const RenderOptionsCli& o) {
                       {"wall_time_s", wall},
                       {"frames_per_s", r.states.size() / std::max(1e-9, wall)},
                       {"video", video_note},
-                      {"vessels", "not drawn (no phantom meshes in the scene)"}};
+                      {"vessel_trees_drawn", vessel_trees}};
   WriteFileAtomic((dir / "scenario.resolved.yaml").string(), ScenarioToYaml(scenario));
   WriteFileAtomic((dir / "result.json").string(), result.dump(2) + "\n");
   std::cout << "bifurc render: " << r.states.size() << " frames " << rc.width_px << "x"

@@ -220,6 +220,7 @@ struct RenderConfig {
   double leg_alpha = 0.35;    ///< leg opacity (vessels show through when < 1)
   double frame_rate_hz = 30;  ///< rendered frames per simulated second
   bool video = true;          ///< also write scan.mp4
+  bool vessels = true;        ///< draw the phantom's vessel trees inside the leg
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -235,6 +236,7 @@ struct RenderConfig {
     a->Visit("frame_rate_hz", &frame_rate_hz, "rendered frames per simulated second",
              Range::Positive());
     a->Visit("video", &video, "write scan.mp4 besides the PNG frames");
+    a->Visit("vessels", &vessels, "draw the phantom's vessel trees (arteries red, veins blue)");
   }
 };
 
