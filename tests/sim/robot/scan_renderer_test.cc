@@ -65,5 +65,53 @@ TEST(ScanRendererTest, ArmAppearsWhereDhKinematicsPutsIt) {
   }
 }
 
+// A vessel mesh inside the translucent leg shows through it: rendering the same scene with and
+// without a leg mesh differs where the mesh's centreline projects (pinhole camera, X_WL).
+TEST(ScanRendererTest, VesselMeshShowsThroughTheTranslucentLeg) {
+  const int w = 320, h = 240;
+  RobotConfig robot;
+  // A square tube (8 x 8 mm cross-section, 80 mm long along y_L) 15 mm below the skin.
+  LegVisualMesh tube;
+  tube.name = "test_vessel";
+  const double a = 0.004, z = -0.015;
+  for (double y : {0.0, 0.08})
+    for (auto [dx, dz] : {std::pair{-a, -a}, {a, -a}, {a, a}, {-a, a}})
+      tube.vertices_L_m.emplace_back(dx, y, z + dz);
+  tube.faces = {{0, 1, 2}, {0, 2, 3}, {4, 6, 5}, {4, 7, 6}, {0, 4, 5}, {0, 5, 1},
+                {1, 5, 6}, {1, 6, 2}, {2, 6, 7}, {2, 7, 3}, {3, 7, 4}, {3, 4, 0}};
+  tube.rgba = {0.85, 0.1, 0.1, 1};
+  auto render = [&](bool with_vessel) {
+    SceneOptions scene;
+    scene.leg_alpha = 0.35;
+    scene.offscreen_width_px = w;
+    scene.offscreen_height_px = h;
+    if (with_vessel) scene.leg_meshes.push_back(tube);
+    ScanRenderer renderer(BuildScanSceneMjcf(robot, scene), w, h);
+    const Eigen::Isometry3d X_WL = LegPoseInBase(robot.leg);
+    ScanStateSample state;
+    state.q_rad = {0, -kPi / 2, kPi / 2, -kPi / 2, -kPi / 2, 0};
+    state.X_WL = X_WL;
+    return renderer.Render(state, CameraFromConfig(RenderConfig{}, X_WL), false);
+  };
+  const cv::Mat with = render(true), without = render(false);
+  cv::Mat diff, changed;
+  cv::absdiff(with, without, diff);
+  cv::cvtColor(diff, changed, cv::COLOR_BGR2GRAY);
+  // Offscreen rendering is deterministic, so any difference above a few grey levels is the
+  // vessel; through a 35 % opaque leg in this dim scene it is faint (about 11 levels).
+  changed = changed > 5;
+  const Eigen::Isometry3d X_WL = LegPoseInBase(robot.leg);
+  const RenderCamera camera = CameraFromConfig(RenderConfig{}, X_WL);
+  for (double y : {0.02, 0.04, 0.06}) {
+    const Eigen::Vector2d px = ProjectToPixel(camera, w, h, X_WL * Eigen::Vector3d(0, y, z));
+    ASSERT_TRUE(px.x() >= 4 && px.x() < w - 4 && px.y() >= 4 && px.y() < h - 4) << px.transpose();
+    const cv::Rect window(int(px.x()) - 2, int(px.y()) - 2, 5, 5);
+    EXPECT_GT(cv::countNonZero(changed(window)), 0)
+        << "vessel not visible at y_L = " << y << " pixel " << px.transpose();
+  }
+  // Far from the vessel (the table corner region is unchanged).
+  EXPECT_LT(cv::countNonZero(changed) / double(w * h), 0.1);
+}
+
 }  // namespace
 }  // namespace bifurc
