@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "pipeline/recorded_sweep.h"
 #include "sim/analytic_tubes.h"
 
 namespace bifurc {
@@ -132,6 +133,58 @@ TEST_F(CliTest, ConfigFileKeysAreStrict) {
   const CliRun r2 = Cli("detect " + sweep_ + " --out " + out_ + " --config " + cfg);
   EXPECT_EQ(r2.code, 2);
   EXPECT_EQ(r2.err, "bifurc: " + cfg + ":1:1: pipline: unknown key (a --config file holds only a 'pipeline' section)\n");
+}
+
+// bifurc export writes a recorded sweep that bifurc detect reads: images and 16-bit masks on
+// the header's grid, bytes identical for the same seed, and bad values rejected up front.
+TEST(CliExport, WritesARecordedSweepThatDetectReads) {
+  const fs::path root = fs::temp_directory_path() / ("bifurc_cli_export_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  const std::string a = (root / "a").string(), b = (root / "b").string();
+  const std::string args = "export scenarios/default.yaml --set scan.length_mm=5 --out ";
+  const CliRun r = Cli(args + a);
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(Cli(args + b).code, 0);
+  const RecordedSweep s = ReadSweep(a);
+  ASSERT_EQ(s.frames.size(), 4u);  // 5 mm at 50 mm/s and 30 Hz
+  const cv::Mat mask = LoadSweepMask(s, 0);
+  EXPECT_EQ(mask.cols, s.header.image_width_px);
+  EXPECT_GT(cv::countNonZero(mask), 0) << "the default scene's vessels are in view";
+  for (const auto& f : s.frames) {
+    ASSERT_FALSE(f.image.empty());
+    std::ifstream ia(fs::path(a) / f.image, std::ios::binary), ib(fs::path(b) / f.image, std::ios::binary);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(ia), {}), std::string(std::istreambuf_iterator<char>(ib), {}))
+        << f.image << " differs between two runs with the same seed";
+  }
+  EXPECT_TRUE(fs::exists(fs::path(a) / "ground_truth.json"));
+  EXPECT_EQ(Cli("detect " + a + " --out " + (root / "d").string()).code, 0);
+  const CliRun bad = Cli("export scenarios/default.yaml --set probe.depth_mm=-5 --out " + (root / "c").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(Lines(bad.err), 1) << bad.err;
+  EXPECT_NE(bad.err.find("probe.depth_mm"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(root / "c" / "result.json"));
+  fs::remove_all(root);
+}
+
+// The same seed gives the same mesh bytes from two separate runs of bifurc phantom. (Within one
+// process, a second CGAL build may break ties differently: docs/phantoms.md.)
+TEST(CliPhantom, SameSeedGivesIdenticalMeshBytesAcrossRuns) {
+  const fs::path root = fs::temp_directory_path() / ("bifurc_cli_phantom_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  for (const char* run : {"a", "b"})
+    ASSERT_EQ(Cli("phantom scenarios/default.yaml --set seed=11 --out " + (root / run).string()).code, 0);
+  int compared = 0;
+  for (const auto& entry : fs::directory_iterator(root / "a")) {
+    const std::string ext = entry.path().extension().string();
+    if (ext != ".stl" && ext != ".ply") continue;
+    std::ifstream ia(entry.path(), std::ios::binary), ib(root / "b" / entry.path().filename(), std::ios::binary);
+    const std::string da(std::istreambuf_iterator<char>(ia), {}), db(std::istreambuf_iterator<char>(ib), {});
+    EXPECT_GT(da.size(), 1000u);
+    EXPECT_TRUE(da == db) << entry.path().filename() << " differs between runs";
+    ++compared;
+  }
+  EXPECT_EQ(compared, 4);  // arterial and venous trees, STL and PLY
+  fs::remove_all(root);
 }
 
 TEST(CliDocs, ScenarioKeyReferenceIsCurrent) {
