@@ -184,10 +184,24 @@ TEST(Phantom, ImagedDiameterIsRightToATenthOfAMillimetre) {
   }
 }
 
+// The issue asks the *default* resolution to image diameters right to 0.1 mm: same check on a
+// tube meshed with the default MeshConfig, at many positions along it.
+TEST(Phantom, DefaultResolutionImagesDiametersToATenthOfAMillimetre) {
+  const Phantom p = Phantom::Build(TubeScene(), MeshConfig{});
+  const double s = 0.01e-3;
+  const int w = 1000;
+  for (double y = 0.012; y < 0.07; y += 0.0043) {
+    const cv::Mat mask = p.LabelMask(TransversePlane(y, -0.005), w, 2001, s, s);
+    int run = 0;
+    for (int u = 0; u < w; ++u) run += mask.at<uint16_t>(2000, u) == 1;
+    EXPECT_NEAR(run * s, 2 * kR, 0.1e-3) << y;
+  }
+}
+
 // Mesh bytes are NOT compared here: CGAL's Surface_mesher breaks exact ties in facet quality
 // by memory address, so two builds in one process can differ (known problem, docs/phantoms.md).
-// Scene determinism is tested in femoral_scene_test. Two CLI runs of scenarios/default.yaml
-// gave identical arterial STL bytes but different venous meshes (open problem).
+// Scene determinism is tested in femoral_scene_test; mesh bytes across two CLI runs in
+// tests/tools/cli_test.cc (CliPhantom).
 
 }  // namespace
 }  // namespace bifurc
