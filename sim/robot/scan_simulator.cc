@@ -456,30 +456,28 @@ RecordedSweep ToRecordedSweep(const ScanResult& result, const std::string& dir) 
   return sweep;
 }
 
-std::vector<SweepFrame> TrueImagePoseRows(const ScanResult& result) {
+namespace {
+// One frames.csv row per recorded (not dropped) frame, with the pose `member` of the frame.
+std::vector<SweepFrame> PoseRows(const ScanResult& result, Eigen::Isometry3d ScanFrame::*member) {
   std::vector<SweepFrame> rows;
   for (const ScanFrame& f : result.frames) {
     if (f.dropped) continue;
     SweepFrame row;
     row.frame = f.frame;
     row.time_s = f.image_time_s;
-    row.X_WP = f.X_WI_true;
+    row.X_WP = f.*member;
     rows.push_back(row);
   }
   return rows;
 }
+}  // namespace
+
+std::vector<SweepFrame> TrueImagePoseRows(const ScanResult& result) {
+  return PoseRows(result, &ScanFrame::X_WI_true);
+}
 
 std::vector<SweepFrame> LegPoseRows(const ScanResult& result) {
-  std::vector<SweepFrame> rows;
-  for (const ScanFrame& f : result.frames) {
-    if (f.dropped) continue;
-    SweepFrame row;
-    row.frame = f.frame;
-    row.time_s = f.image_time_s;
-    row.X_WP = f.X_WL_true;
-    rows.push_back(row);
-  }
-  return rows;
+  return PoseRows(result, &ScanFrame::X_WL_true);
 }
 
 }  // namespace bifurc
