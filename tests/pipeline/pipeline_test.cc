@@ -32,6 +32,7 @@ TEST(PipelineEndToEnd, YBifurcationIsFoundAtTheCarinaWithInsertionPointInThePare
   const YGeometry truth = YGroundTruth(y);
   ASSERT_EQ(r.bifurcations.bifurcations.size(), 1u);
   const Bifurcation& b = r.bifurcations.bifurcations[0];
+  RecordProperty("carina_error_mm", std::to_string((b.position_W - truth.carina_W).norm() * 1e3));
   EXPECT_LT((b.position_W - truth.carina_W).norm() * 1e3, 3.0)
       << "found at " << (b.position_W * 1e3).transpose() << ", carina "
       << (truth.carina_W * 1e3).transpose();
