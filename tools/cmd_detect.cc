@@ -10,6 +10,7 @@
 #include "pipeline/check.h"
 
 #include "pipeline/pipeline.h"
+#include "pipeline/pose.h"
 #include "pipeline/recorded_sweep.h"
 #include "pipeline/result_io.h"
 #include "tools/cli_common.h"
@@ -46,6 +47,20 @@ std::vector<TruthBifurcation> ReadTruth(const std::string& path) {
   }
   if (!j.contains("bifurcations") || !j["bifurcations"].is_array())
     throw InputError(path + ": bifurcations: missing (expected a list of {carina_mm, junction_mm})");
+  // Truth written in the phantom frame L carries X_WL (bifurc export --robot); without it the
+  // truth is taken to be in W already (straight exports, where W = L, and bifurc tubes).
+  Eigen::Isometry3d X_WL = Eigen::Isometry3d::Identity();
+  if (j.contains("X_WL")) {
+    try {
+      const auto& t = j["X_WL"]["translation_mm"];
+      const auto& r = j["X_WL"]["rotation_wxyz"];
+      X_WL = MakePose(Eigen::Vector3d(t.at(0).get<double>(), t.at(1).get<double>(), t.at(2).get<double>()) * 1e-3,
+                      Eigen::Quaterniond(r.at(0).get<double>(), r.at(1).get<double>(),
+                                         r.at(2).get<double>(), r.at(3).get<double>()));
+    } catch (const std::exception&) {
+      throw InputError(path + ": X_WL: must be {translation_mm: [x, y, z], rotation_wxyz: [w, x, y, z]}");
+    }
+  }
   std::vector<TruthBifurcation> out;
   for (size_t i = 0; i < j["bifurcations"].size(); ++i) {
     const auto& b = j["bifurcations"][i];
@@ -60,8 +75,8 @@ std::vector<TruthBifurcation> ReadTruth(const std::string& path) {
       }
       return p;
     };
-    out.push_back({b.value("name", "bifurcation " + std::to_string(i)), point("carina_mm"),
-                   point("junction_mm")});
+    out.push_back({b.value("name", "bifurcation " + std::to_string(i)), X_WL * point("carina_mm"),
+                   X_WL * point("junction_mm")});
   }
   return out;
 }
@@ -204,8 +219,8 @@ void AddDetectCommand(CLI::App* app) {
   cmd->add_option("--set", o->sets, "override one key: pipeline.KEY=VALUE (repeatable)");
   cmd->add_option("--out", o->out, "output folder (created)")->required();
   cmd->add_option("--truth", o->truth,
-                  "ground_truth.json (bifurcations[].carina_mm, junction_mm in the sweep's frame W)"
-                  " to score against: adds 'score' to result.json");
+                  "ground_truth.json to score against (bifurcations[].carina_mm, junction_mm; in W, or\n"
+                  "in L with an X_WL pose as bifurc export --robot writes): adds 'score' to result.json");
   cmd->add_option("--match-mm", o->match_mm,
                   "a detection within this distance of a true carina matches it")
       ->check(CLI::PositiveNumber);

@@ -33,6 +33,7 @@
 #include "phantoms/ground_truth.h"
 #include "phantoms/phantom.h"
 #include "pipeline/check.h"
+#include "pipeline/pose.h"
 #include "pipeline/recorded_sweep.h"
 #include "sim/ultrasound/bmode_simulator.h"
 #include "sim/ultrasound/phantom_scene.h"
@@ -160,6 +161,14 @@ void RunExport(const ExportOptions& o) {
   truth["frame"] = o.robot ? "L (docs/frames.md); millimetres; W is the robot base (leg_poses.csv: X_WL)"
                            : "L (docs/frames.md); millimetres; the sweep's robot base frame W is L";
   truth["poses"] = o.robot ? "robot simulation (sim/robot)" : "straight transverse sweep";
+  if (o.robot && !leg_rows.empty()) {
+    // The leg pose at the first frame, so that consumers (bifurc detect --truth) can bring the
+    // L-frame truth into W; leg_poses.csv has it per frame (subject motion).
+    const Eigen::Vector3d p = leg_rows.front().X_WP.translation() * 1e3;
+    const Eigen::Quaterniond q = CanonicalQuaternion(leg_rows.front().X_WP);
+    truth["X_WL"] = {{"translation_mm", {p.x(), p.y(), p.z()}},
+                     {"rotation_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+  }
   truth["seed"] = s.seed;
   truth["frames"] = n_frames;
   truth["true_poses"] = "true_poses.csv: true image-plane poses X_WI (columns of frames.csv)";
