@@ -225,6 +225,14 @@ void AddDetectCommand(CLI::App* app) {
                   "a detection within this distance of a true carina matches it")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
+  // Every pipeline key, with its default (pigs preset) and meaning, for --set and --config.
+  std::string footer = "\nPipeline keys (--set pipeline.KEY=VALUE; defaults are the pigs preset):\n";
+  for (const KeyDoc& k : KeyDocWriter::List(PipelineConfig{}, "pipeline")) {
+    footer += "  " + k.key + " = " + k.default_value + "  " + k.doc;
+    if (!k.allowed.empty()) footer += " [" + k.allowed + "]";
+    footer += "\n";
+  }
+  cmd->footer(footer);
   cmd->callback([o]() { RunDetect(*o); });
 }
 
