@@ -33,11 +33,8 @@ FrameDetections DetectVessels(const cv::Mat& mask, const PipelineConfig& config)
   BIFURC_CHECK(mask.channels() == 1 && (mask.depth() == CV_16U || mask.depth() == CV_8U));
   cv::Mat mask16 = mask;
   if (mask.depth() == CV_8U) mask.convertTo(mask16, CV_16U);
-  cv::Mat binary;
-  cv::compare(mask16, 0, binary, cv::CMP_NE);
-
   FrameDetections out;
-  for (const ErodedSegment& s : ErodeSegments(binary, config, &out.segments_before_erosion)) {
+  for (const ErodedSegment& s : ErodeSegments(mask16, config, &out.segments_before_erosion)) {
     if (s.mec.radius_px < config.delta_n_px) {
       ++out.dropped_as_noise;
       continue;

@@ -144,6 +144,22 @@ void ErodeGlobal(const cv::Mat& padded, const PipelineConfig& cfg,
 // subset of S_j), so the first level below delta_s is found by binary search; the levels where
 // the piece splits or vanishes come from one bottom-up union-find pass over its pixels in
 // decreasing distance order. The result equals the level-by-level recursion (tested).
+// Buffers reused across segments and frames. Between uses, dist/eff/mark are all zero and parent
+// all -1 over their whole length, so a segment's grid needs no clearing: each use restores the
+// pixels it touched.
+struct ErosionWorkspace {
+  std::vector<uint16_t> dist, eff;
+  std::vector<int> parent, size;
+  std::vector<uint8_t> mark;
+  std::vector<int> lo, hi;
+  std::vector<cv::Point> points;
+  std::vector<uint16_t> row_tmp;
+  void Reserve(size_t n) {
+    if (dist.size() >= n) return;
+    dist.resize(n, 0), eff.resize(n, 0), parent.resize(n, -1), size.resize(n, 0), mark.resize(n, 0);
+  }
+};
+
 class FastPerSegment {
  public:
   struct Run {
@@ -151,12 +167,14 @@ class FastPerSegment {
   };
 
   FastPerSegment(const std::vector<Run>& runs, const cv::Rect& box, const PipelineConfig& cfg,
-                 std::vector<ErodedSegment>* out)
+                 ErosionWorkspace* ws, std::vector<ErodedSegment>* out)
       : cfg_(cfg), out_(out), w_(box.width + 2), h_(box.height + 2),
-        origin_(box.x - 1, box.y - 1) {
+        row_mul_((uint64_t{1} << 32) / static_cast<uint64_t>(w_) + 1), origin_(box.x - 1, box.y - 1), dist_(ws->dist), eff_(ws->eff), parent_(ws->parent),
+        size_(ws->size), mark_(ws->mark), lo_(ws->lo), hi_(ws->hi), points_(ws->points),
+        row_tmp_(ws->row_tmp) {
     // Local grid with one pixel of background border; chessboard distance by two passes.
-    dist_.assign(static_cast<size_t>(w_) * h_, 0);
-    const uint16_t kFar = 0xFFFF;
+    ws->Reserve(static_cast<size_t>(w_) * h_);
+    const uint16_t kFar = 0x7FFF;  // above any distance, and +1 does not overflow
     std::vector<int> pixels;
     for (const Run& r : runs)
       for (int x = r.x0; x < r.x1; ++x) {
@@ -164,27 +182,43 @@ class FastPerSegment {
         dist_[i] = kFar;
         pixels.push_back(i);
       }
-    for (int y = 1; y < h_ - 1; ++y)
+    // Chamfer passes with unit weights (exact chessboard distance). Each row takes the minimum
+    // over the three neighbours of the previous row (vectorisable), then a running scan along
+    // the row; background stays 0.
+    std::vector<uint16_t>& t = row_tmp_;
+    t.resize(w_);
+    for (int y = 1; y < h_ - 1; ++y) {
+      const uint16_t* prev = &dist_[(y - 1) * w_];
+      uint16_t* cur = &dist_[y * w_];
+      for (int x = 1; x < w_ - 1; ++x)
+        t[x] = static_cast<uint16_t>(std::min(std::min(prev[x - 1], prev[x]), prev[x + 1]) + 1);
+      int run = 0;
       for (int x = 1; x < w_ - 1; ++x) {
-        uint16_t& d = dist_[y * w_ + x];
-        if (!d) continue;
-        const int up = (y - 1) * w_ + x;
-        d = std::min<int>(d, 1 + std::min({dist_[up - 1], dist_[up], dist_[up + 1], dist_[y * w_ + x - 1]}));
+        const int v = cur[x] ? std::min<int>(t[x], run + 1) : 0;
+        cur[x] = static_cast<uint16_t>(v);
+        run = v;
       }
-    for (int y = h_ - 2; y >= 1; --y)
+    }
+    for (int y = h_ - 2; y >= 1; --y) {
+      const uint16_t* next = &dist_[(y + 1) * w_];
+      uint16_t* cur = &dist_[y * w_];
+      for (int x = 1; x < w_ - 1; ++x)
+        t[x] = static_cast<uint16_t>(std::min(std::min(next[x - 1], next[x]), next[x + 1]) + 1);
+      int run = 0;
       for (int x = w_ - 2; x >= 1; --x) {
-        uint16_t& d = dist_[y * w_ + x];
-        if (!d) continue;
-        const int dn = (y + 1) * w_ + x;
-        d = std::min<int>(d, 1 + std::min({dist_[dn - 1], dist_[dn], dist_[dn + 1], dist_[y * w_ + x + 1]}));
+        const int v = cur[x] ? std::min<int>(std::min<int>(cur[x], t[x]), run + 1) : 0;
+        cur[x] = static_cast<uint16_t>(v);
+        run = v;
       }
-    parent_.assign(dist_.size(), -1);
-    size_.assign(dist_.size(), 0);
-    mark_.assign(dist_.size(), 0);
-    Process(std::move(pixels), 0);
+    }
+    Process(pixels, 0);
+    for (int i : pixels) dist_[i] = 0;  // restore the workspace invariant
   }
 
  private:
+  // i / w_ by a multiply: exact for every grid index (i < 2^17, w_ < 2^9; see row_mul_).
+  int Row(int i) const { return static_cast<int>((static_cast<uint64_t>(i) * row_mul_) >> 32); }
+
   int Find(int i) {
     while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
     return i;
@@ -198,7 +232,7 @@ class FastPerSegment {
     lo_.assign(static_cast<size_t>(h_) * levels_, w_);
     hi_.assign(static_cast<size_t>(h_) * levels_, -1);
     for (int i : pixels) {
-      const int y = i / w_, x = i - y * w_, j = dist_[i] - 1;
+      const int y = Row(i), x = i - y * w_, j = dist_[i] - 1;
       lo_[y * levels_ + j] = std::min(lo_[y * levels_ + j], x);
       hi_[y * levels_ + j] = std::max(hi_[y * levels_ + j], x);
     }
@@ -222,6 +256,52 @@ class FastPerSegment {
     }
     BIFURC_CHECK(!points_.empty());
     return MinEnclosingCircle(points_);
+  }
+
+  // Number of 8-connected components of {dist > j} within `pixels` for every j >= level (index
+  // j - level), from Euler numbers by Gray's bit quads (4E = Q1 - Q3 - 2 QD, one pass over the
+  // 2x2 windows for all levels at once). Exact when the piece has no holes: a hole in a level
+  // set of a hole-free segment would be a region within chessboard distance j of the outside
+  // yet enclosed by pixels farther than j, which cannot be, so C = E at every level. Returns an
+  // empty vector when E at `level` is not 1 (the piece has holes); the caller then counts
+  // components by union-find.
+  std::vector<int> EulerCounts(const std::vector<int>& pixels, int level) {
+    int dmax = level, x0 = w_, x1 = 0, y0 = h_, y1 = 0;
+    for (int i : pixels) {
+      eff_[i] = dist_[i];
+      dmax = std::max<int>(dmax, dist_[i]);
+      const int y = Row(i), x = i - y * w_;
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+    std::vector<int> diff(dmax + 2, 0);
+    for (int y = y0 - 1; y <= y1; ++y) {
+      const uint16_t* top = &eff_[y * w_];
+      const uint16_t* bot = &eff_[(y + 1) * w_];
+      for (int x = x0 - 1; x <= x1; ++x) {
+        if ((top[x] | top[x + 1] | bot[x] | bot[x + 1]) == 0) continue;
+        // Keys value * 4 + position (0 top-left, 1 top-right, 2 bottom-left, 3 bottom-right),
+        // sorted ascending by a branch-free network.
+        int k0 = top[x] * 4, k1 = top[x + 1] * 4 + 1, k2 = bot[x] * 4 + 2, k3 = bot[x + 1] * 4 + 3;
+        auto order = [](int& a, int& b) {
+          const int lo = std::min(a, b), hi = std::max(a, b);
+          a = lo, b = hi;
+        };
+        order(k0, k1), order(k2, k3), order(k0, k2), order(k1, k3), order(k1, k2);
+        const int s0 = k0 >> 2, s1 = k1 >> 2, s2 = k2 >> 2, s3 = k3 >> 2;
+        diff[s0] -= 1, diff[s1] += 1;  // three set: Q3 on [s0, s1)
+        if ((k2 & 3) + (k3 & 3) == 3) diff[s1] -= 2, diff[s2] += 2;  // diagonal: QD on [s1, s2)
+        diff[s2] += 1, diff[s3] -= 1;  // one set: Q1 on [s2, s3)
+      }
+    }
+    for (int i : pixels) eff_[i] = 0;
+    std::vector<int> counts(dmax - level + 1, 0);
+    int four_e = 0;
+    for (int j = 0; j <= dmax; ++j) {
+      four_e += diff[j];
+      if (j >= level) counts[j - level] = four_e / 4;
+    }
+    if (counts[0] != 1) return {};
+    return counts;
   }
 
   // Number of components of {dist > j} within `pixels` for every j >= level (index j - level).
@@ -272,7 +352,8 @@ class FastPerSegment {
 
   // `pixels`: one connected component of S_level.
   void Process(std::vector<int> pixels, int level) {
-    const std::vector<int> counts = ComponentCounts(pixels, level);
+    std::vector<int> counts = EulerCounts(pixels, level);
+    if (counts.empty()) counts = ComponentCounts(pixels, level);
     // Last level of the range where the piece is still one component, capped.
     int last = level;
     while (last + 1 - level < static_cast<int>(counts.size()) && counts[last + 1 - level] == 1) ++last;
@@ -316,17 +397,43 @@ class FastPerSegment {
   const PipelineConfig& cfg_;
   std::vector<ErodedSegment>* out_;
   int w_, h_;
+  uint64_t row_mul_;  // floor(2^32 / w_) + 1: floor(i * row_mul_ / 2^32) = i / w_ for i < 2^17
   cv::Point origin_;
-  std::vector<uint16_t> dist_;
-  std::vector<int> parent_, size_;
-  std::vector<uint8_t> mark_;
+  std::vector<uint16_t>& dist_;
+  std::vector<uint16_t>& eff_;
+  std::vector<int>& parent_;
+  std::vector<int>& size_;
+  std::vector<uint8_t>& mark_;
   int levels_ = 1;
-  std::vector<int> lo_, hi_;
-  std::vector<cv::Point> points_;
+  std::vector<int>& lo_;
+  std::vector<int>& hi_;
+  std::vector<cv::Point>& points_;
+  std::vector<uint16_t>& row_tmp_;
 };
 
 // 8-connected components of a binary image as row runs (much cheaper than a labelled image
 // for sparse vessel masks), each with its bounding box.
+// Non-zero runs of one row of `T` pixels, skipping background a 64-bit word at a time.
+template <typename T>
+void RowRuns(const T* p, int cols, int y, std::vector<FastPerSegment::Run>* runs) {
+  constexpr int kPerWord = 8 / sizeof(T);
+  int x = 0;
+  while (x < cols) {
+    while (x + kPerWord <= cols) {
+      uint64_t word;
+      std::memcpy(&word, p + x, 8);
+      if (word) break;
+      x += kPerWord;
+    }
+    while (x < cols && !p[x]) ++x;
+    if (x >= cols) break;
+    const int x0 = x;
+    while (x < cols && p[x]) ++x;
+    runs->push_back({y, x0, x});
+  }
+}
+
+// 8-connected components of the non-zero pixels (CV_8U or CV_16U) as row runs.
 void RunComponents(const cv::Mat& binary, std::vector<std::vector<FastPerSegment::Run>>* comps,
                    std::vector<cv::Rect>* boxes) {
   using Run = FastPerSegment::Run;
@@ -334,21 +441,10 @@ void RunComponents(const cv::Mat& binary, std::vector<std::vector<FastPerSegment
   std::vector<int> row_start(binary.rows + 1, 0);
   for (int y = 0; y < binary.rows; ++y) {
     row_start[y] = static_cast<int>(runs.size());
-    const uint8_t* p = binary.ptr<uint8_t>(y);
-    int x = 0;
-    while (x < binary.cols) {
-      // Skip background eight bytes at a time.
-      while (x + 8 <= binary.cols) {
-        uint64_t word;
-        std::memcpy(&word, p + x, 8);
-        if (word) break;
-        x += 8;
-      }
-      while (x < binary.cols && !p[x]) ++x;
-      if (x >= binary.cols) break;
-      const int x0 = x;
-      while (x < binary.cols && p[x]) ++x;
-      runs.push_back({y, x0, x});
+    if (binary.depth() == CV_16U) {
+      RowRuns(binary.ptr<uint16_t>(y), binary.cols, y, &runs);
+    } else {
+      RowRuns(binary.ptr<uint8_t>(y), binary.cols, y, &runs);
     }
   }
   row_start[binary.rows] = static_cast<int>(runs.size());
@@ -403,22 +499,25 @@ cv::Mat ErodeOnce(const cv::Mat& binary, ErosionRule rule) {
   return out;
 }
 
-std::vector<ErodedSegment> ErodeSegments(const cv::Mat& binary, const PipelineConfig& config,
+std::vector<ErodedSegment> ErodeSegments(const cv::Mat& mask, const PipelineConfig& config,
                                          int* segments_before, bool reference) {
-  BIFURC_CHECK(binary.type() == CV_8UC1);
+  BIFURC_CHECK(mask.type() == CV_8UC1 || mask.type() == CV_16UC1);
   std::vector<ErodedSegment> out;
   if (!reference && config.erosion_rule == ErosionRule::kErode &&
       config.erosion_stop == ErosionStop::kPerSegment) {
     std::vector<std::vector<FastPerSegment::Run>> comps;
     std::vector<cv::Rect> boxes;
-    RunComponents(binary, &comps, &boxes);
+    RunComponents(mask, &comps, &boxes);
     if (segments_before) *segments_before = static_cast<int>(comps.size());
-    for (size_t c = 0; c < comps.size(); ++c) FastPerSegment(comps[c], boxes[c], config, &out);
+    thread_local ErosionWorkspace workspace;
+    for (size_t c = 0; c < comps.size(); ++c)
+      FastPerSegment(comps[c], boxes[c], config, &workspace, &out);
     return out;
   }
+  cv::Mat binary;
+  cv::compare(mask, 0, binary, cv::CMP_NE);
   cv::Mat padded;
   cv::copyMakeBorder(binary, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
-  cv::threshold(padded, padded, 0, 255, cv::THRESH_BINARY);
   std::vector<Piece> pieces = SplitPieces(padded, cv::Point(-1, -1));
   if (segments_before) *segments_before = static_cast<int>(pieces.size());
   if (config.erosion_stop == ErosionStop::kGlobal) {

@@ -35,13 +35,13 @@ struct ErodedSegment {
 /// One erosion step of a whole CV_8U binary image (0 / non-zero) with the given rule.
 cv::Mat ErodeOnce(const cv::Mat& binary, ErosionRule rule);
 
-/// Erodes every 8-connected segment of `binary` (CV_8U, non-zero = vessel) following the
+/// Erodes every 8-connected segment of `mask` (CV_8U or CV_16U, non-zero = vessel) following the
 /// config's rule, stop and cap; returns the final segments (segments that vanish are gone).
 /// If `segments_before` is given, it receives the number of segments before erosion.
 /// The default rule (erode, per_segment) runs a fast exact algorithm (distance levels, binary
 /// search on the monotone MEC radius, union-find split levels); `reference = true` forces the
 /// plain level-by-level recursion, which tests compare it with.
-std::vector<ErodedSegment> ErodeSegments(const cv::Mat& binary, const PipelineConfig& config,
+std::vector<ErodedSegment> ErodeSegments(const cv::Mat& mask, const PipelineConfig& config,
                                          int* segments_before = nullptr, bool reference = false);
 
 }  // namespace bifurc

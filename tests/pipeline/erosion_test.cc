@@ -144,6 +144,9 @@ TEST(Erosion, FastPerSegmentEqualsReferenceRecursion) {
       if (k % 2) cv::circle(m, {x(rng), y(rng)}, r(rng), 255, -1);
       else cv::ellipse(m, {x(rng), y(rng)}, {ax(rng), ax(rng)}, 17.0 * k, 0, 360, 255, -1);
     }
+    // Some segments with holes (rings, a punched ellipse) take the union-find path.
+    if (trial % 3 == 0) cv::circle(m, {x(rng), y(rng)}, 6 + r(rng), 0, 4);
+    if (trial % 4 == 1) cv::circle(m, {x(rng), y(rng)}, 3, 0, -1);
     PipelineConfig cfg;
     cfg.delta_s_px = 3 + trial % 7;
     cfg.max_erosion_iterations = trial % 5 == 0 ? 4 : 64;
