@@ -167,6 +167,30 @@ TEST(Erosion, FastPerSegmentEqualsReferenceRecursion) {
   }
 }
 
+// Segments with holes break the Euler shortcut (C = E + H): the fast path must notice and still
+// agree with the recursion, e.g. on an annulus that erodes into a ring and a punched ellipse.
+TEST(Erosion, FastPathHandlesSegmentsWithHoles) {
+  cv::Mat m = cv::Mat::zeros(120, 160, CV_8U);
+  cv::circle(m, {50, 60}, 30, 255, -1);
+  cv::circle(m, {50, 60}, 12, 0, -1);  // annulus
+  cv::ellipse(m, {125, 60}, {25, 14}, 0, 0, 360, 255, -1);
+  cv::circle(m, {118, 60}, 3, 0, -1);  // punched ellipse
+  // A dumbbell whose left bell has a hole: when the neck erodes away there are two pieces and
+  // one hole, so the Euler number still reads 1.
+  cv::circle(m, {30, 20}, 14, 255, -1);
+  cv::circle(m, {30, 20}, 3, 0, -1);
+  cv::circle(m, {75, 20}, 14, 255, -1);
+  cv::rectangle(m, cv::Point(40, 18), cv::Point(65, 22), 255, -1);
+  for (double delta_s : {4.0, 8.0, 20.0}) {
+    PipelineConfig cfg;
+    cfg.delta_s_px = delta_s;
+    auto fast = ErodeSegments(m, cfg, nullptr, false);
+    auto ref = ErodeSegments(m, cfg, nullptr, true);
+    ASSERT_EQ(fast.size(), ref.size()) << delta_s;
+    EXPECT_EQ(Differences(Paint(fast, m.size()), Paint(ref, m.size())), 0) << delta_s;
+  }
+}
+
 TEST(Erosion, ImageBorderCountsAsBackground) {
   cv::Mat m = cv::Mat::zeros(20, 20, CV_8U);
   m(cv::Rect(0, 0, 10, 10)).setTo(255);  // a square in the corner
