@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "pipeline/check.h"
@@ -36,7 +37,15 @@ struct TruthBifurcation {
   Eigen::Vector3d carina_m, junction_m;
 };
 
-std::vector<TruthBifurcation> ReadTruth(const std::string& path) {
+// The ground truth a run is scored against: bifurcations and, when the phantom provides it, the
+// insertion range as centreline samples of the parent artery with their lumen radius.
+struct Truth {
+  std::vector<TruthBifurcation> bifurcations;
+  std::vector<std::pair<Eigen::Vector3d, double>> insertion_samples;  // point (m, W), radius (m)
+  std::array<double, 2> insertion_range_mm{0, 0};
+};
+
+Truth ReadTruth(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open file");
   nlohmann::json j;
@@ -61,7 +70,8 @@ std::vector<TruthBifurcation> ReadTruth(const std::string& path) {
       throw InputError(path + ": X_WL: must be {translation_mm: [x, y, z], rotation_wxyz: [w, x, y, z]}");
     }
   }
-  std::vector<TruthBifurcation> out;
+  Truth truth;
+  std::vector<TruthBifurcation>& out = truth.bifurcations;
   for (size_t i = 0; i < j["bifurcations"].size(); ++i) {
     const auto& b = j["bifurcations"][i];
     auto point = [&](const char* key) {
@@ -78,14 +88,48 @@ std::vector<TruthBifurcation> ReadTruth(const std::string& path) {
     out.push_back({b.value("name", "bifurcation " + std::to_string(i)), X_WL * point("carina_mm"),
                    X_WL * point("junction_mm")});
   }
-  return out;
+  if (j.contains("insertion")) {
+    try {
+      const auto& ins = j["insertion"];
+      truth.insertion_range_mm = {ins.at("range_mm").at(0).get<double>(), ins.at("range_mm").at(1).get<double>()};
+      for (const auto& smp : ins.at("samples")) {
+        const auto& p = smp.at("point_mm");
+        truth.insertion_samples.emplace_back(
+            X_WL * (Eigen::Vector3d(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>()) * 1e-3),
+            smp.at("radius_mm").get<double>() * 1e-3);
+      }
+    } catch (const std::exception&) {
+      throw InputError(path + ": insertion: must be {range_mm: [near, far], samples: [{point_mm, radius_mm}]}");
+    }
+  }
+  return truth;
+}
+
+// Whether an insertion point lies in the true insertion range: within the lumen radius of the
+// nearest segment of the parent's centreline samples between the range's ends.
+nlohmann::json ScoreInsertion(const Eigen::Vector3d& p_W, const Truth& truth) {
+  nlohmann::json s;
+  const auto& smp = truth.insertion_samples;
+  if (smp.size() < 2) return nullptr;
+  double best = std::numeric_limits<double>::infinity(), radius = 0;
+  for (size_t k = 0; k + 1 < smp.size(); ++k) {
+    const Eigen::Vector3d a = smp[k].first, ab = smp[k + 1].first - a;
+    const double t = std::clamp((p_W - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    const double d = (p_W - (a + t * ab)).norm();
+    if (d < best) best = d, radius = (1 - t) * smp[k].second + t * smp[k + 1].second;
+  }
+  s["range_mm"] = truth.insertion_range_mm;
+  s["distance_to_range_centreline_mm"] = best * 1e3;
+  s["lumen_radius_mm"] = radius * 1e3;
+  s["in_range"] = best <= radius;
+  return s;
 }
 
 // Compares detections with the truth: each detection's nearest truth carina; a detection
 // farther than match_mm from every carina is a false positive; a truth no detection matched is
 // missed.
-nlohmann::json Score(const std::vector<Bifurcation>& found, const std::vector<TruthBifurcation>& truth,
-                     double match_mm) {
+nlohmann::json Score(const std::vector<Bifurcation>& found, const Truth& all_truth, double match_mm) {
+  const std::vector<TruthBifurcation>& truth = all_truth.bifurcations;
   nlohmann::json s;
   s["match_mm"] = match_mm;
   nlohmann::json dets = nlohmann::json::array();
@@ -117,6 +161,10 @@ nlohmann::json Score(const std::vector<Bifurcation>& found, const std::vector<Tr
   s["detections"] = dets;
   s["false_positives"] = false_positives;
   s["missed"] = missed;
+  // The reported insertion point (the earliest bifurcation's) against the true range.
+  s["insertion_point"] = !found.empty() && found[0].insertion
+                             ? ScoreInsertion(found[0].insertion->point.p_W, all_truth)
+                             : nlohmann::json(nullptr);
   return s;
 }
 
@@ -149,8 +197,7 @@ void RunDetect(const DetectOptions& o) {
   const PipelineConfig config = ResolveConfig(o);
   const RecordedSweep sweep = ReadSweep(o.sweep_dir);
   const std::vector<cv::Mat> masks = LoadSweepMasks(sweep);
-  const std::vector<TruthBifurcation> truth =
-      o.truth.empty() ? std::vector<TruthBifurcation>{} : ReadTruth(o.truth);
+  const Truth truth = o.truth.empty() ? Truth{} : ReadTruth(o.truth);
   RunInfo info;
   info.sweep_dir = o.sweep_dir;
   info.load_ms =
@@ -197,6 +244,12 @@ void RunDetect(const DetectOptions& o) {
     if (score["missed"].empty()) std::cout << " none";
     for (const auto& m : score["missed"]) std::cout << " " << m.get<std::string>();
     std::cout << "\n";
+    const auto& ins = score["insertion_point"];
+    if (!ins.is_null())
+      std::cout << "  insertion point " << (ins["in_range"].get<bool>() ? "inside" : "OUTSIDE")
+                << " the true insertion range (" << ins["distance_to_range_centreline_mm"].get<double>()
+                << " mm from its centreline, lumen radius " << ins["lumen_radius_mm"].get<double>()
+                << " mm)\n";
   }
   std::cout << "  report: " << (std::filesystem::path(o.out) / "result.json").string() << "\n";
 }

@@ -86,6 +86,30 @@ TEST_F(CliTest, TruthScoresDetectionsAgainstCarinaAndJunction) {
   EXPECT_EQ(bad.err, "bifurc: " + truth + ": bifurcations[0].carina_mm: must be a list of 3 numbers (mm)\n");
 }
 
+// The insertion point is scored against the true range: parent-centreline samples with radius.
+// The Y's parent runs along y at x = 0, z = -20 mm (r = 3.5 mm); BIFURC's bifurcation lies near
+// the carina (y = 65.2 mm), so its insertion point is near y = 45 mm: inside a range measured
+// 20-50 mm from the carina, outside one measured 20-50 mm from the junction (y = 60 mm).
+TEST_F(CliTest, TruthScoresTheInsertionPointAgainstTheRange) {
+  const std::string truth = (root_ / "truth.json").string();
+  auto write_truth = [&](double from_y_mm) {
+    std::ofstream t(truth);
+    t << "{\"bifurcations\": [{\"carina_mm\": [0, 65.2, -20], \"junction_mm\": [0, 60, -20]}],"
+      << " \"insertion\": {\"range_mm\": [20, 50], \"samples\": [";
+    for (int k = 20; k <= 50; ++k)
+      t << (k > 20 ? ", " : "") << "{\"point_mm\": [0, " << from_y_mm - k << ", -20], \"radius_mm\": 3.5}";
+    t << "]}}";
+  };
+  write_truth(65.2);
+  const CliRun in = Cli("detect " + sweep_ + " --out " + out_ + " --truth " + truth);
+  ASSERT_EQ(in.code, 0) << in.err;
+  EXPECT_NE(in.out.find("insertion point inside the true insertion range"), std::string::npos) << in.out;
+  write_truth(60);
+  const CliRun out = Cli("detect " + sweep_ + " --out " + out_ + " --truth " + truth);
+  ASSERT_EQ(out.code, 0) << out.err;
+  EXPECT_NE(out.out.find("insertion point OUTSIDE the true insertion range"), std::string::npos) << out.out;
+}
+
 TEST_F(CliTest, BadInputIsOneLineExitTwoAndNoResult) {
   // A previous successful run's result must not survive a failed run.
   ASSERT_EQ(Cli("detect " + sweep_ + " --out " + out_).code, 0);
