@@ -90,16 +90,16 @@ double TreeField::BinnedVesselValue(int bin, int vessel_index, const Eigen::Vect
   const auto& candidates = bins_[bin][vessel_index];
   if (candidates.empty()) return far_value_;
   double best = std::numeric_limits<double>::infinity();
-  for (int si : candidates) {
-    const Segment& s = segments_[vessel_index][si];
-    const double dmin = (p - s.mid).norm() - s.bound_radius;
-    if (dmin > 0) {
-      const double lb = (dmin / s.max_axis - 1.0) * s.min_scale;
-      if (lb >= best) continue;
-    }
-    best = std::min(best, SegmentValue(s, p));
-  }
+  for (int si : candidates) best = MinWithSegment(segments_[vessel_index][si], p, best);
   return best;
+}
+
+double TreeField::MinWithSegment(const Segment& s, const Eigen::Vector3d& p, double best) const {
+  // Lower bound: rho >= |d| / max_axis and |d| >= |p - mid| - length / 2; skip the exact value
+  // when the bound cannot beat `best`.
+  const double dmin = (p - s.mid).norm() - s.bound_radius;
+  if (dmin > 0 && (dmin / s.max_axis - 1.0) * s.min_scale >= best) return best;
+  return std::min(best, SegmentValue(s, p));
 }
 
 double TreeField::SegmentValue(const Segment& s, const Eigen::Vector3d& p) const {
@@ -119,15 +119,7 @@ double TreeField::SegmentValue(const Segment& s, const Eigen::Vector3d& p) const
 
 double TreeField::VesselValue(int vessel_index, const Eigen::Vector3d& p) const {
   double best = std::numeric_limits<double>::infinity();
-  for (const Segment& s : segments_[vessel_index]) {
-    // Lower bound: rho >= |d| / max_axis and |d| >= |p - mid| - length / 2.
-    const double dmin = (p - s.mid).norm() - s.bound_radius;
-    if (dmin > 0) {
-      const double lb = (dmin / s.max_axis - 1.0) * s.min_scale;
-      if (lb >= best) continue;
-    }
-    best = std::min(best, SegmentValue(s, p));
-  }
+  for (const Segment& s : segments_[vessel_index]) best = MinWithSegment(s, p, best);
   return best;
 }
 

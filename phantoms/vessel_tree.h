@@ -94,6 +94,8 @@ class TreeField {
     double length, aw0, aw1, ah0, ah1, bound_radius, min_scale, max_axis;
   };
   double SegmentValue(const Segment& s, const Eigen::Vector3d& p) const;
+  /// min(best, SegmentValue(s, p)), skipping the evaluation when a lower bound cannot beat best.
+  double MinWithSegment(const Segment& s, const Eigen::Vector3d& p, double best) const;
   // Minimum over the candidate segments of vessel i in the y bin of p (+far if none).
   double BinnedVesselValue(int bin, int vessel_index, const Eigen::Vector3d& p) const;
   int BinOf(double y) const;

@@ -161,7 +161,9 @@ TEST(Phantom, LabelMaskMatchesTheCircleAndTheInsideTest) {
       const int label = mask.at<uint16_t>(v, u);
       const double r = std::hypot(p.x(), p.z() + kDepth);
       // Analytic circle, except within the mesh tolerance of the wall.
-      if (std::abs(r - kR) > 6e-5) EXPECT_EQ(label, r < kR ? 1 : 0) << u << "," << v;
+      if (std::abs(r - kR) > 6e-5) {
+        EXPECT_EQ(label, r < kR ? 1 : 0) << u << "," << v;
+      }
       // Brute force: CGAL's inside test on the same mesh, per pixel centre.
       if (label != Tube().LabelAt(p)) ++mismatches_inside_test;
       inside_count += label == 1;

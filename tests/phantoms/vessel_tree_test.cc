@@ -64,7 +64,9 @@ TEST(TreeField, BinnedFieldMatchesBruteForceNearTheSurface) {
   for (int i = 0; i < 5000; ++i) {
     const Eigen::Vector3d p(x(rng), y(rng), z(rng));
     const double brute = SmoothMin(f.VesselValue(0, p), f.VesselValue(1, p), 0.001);
-    if (brute < 0.004) EXPECT_NEAR(f(p), brute, 1e-12);
+    if (brute < 0.004) {
+      EXPECT_NEAR(f(p), brute, 1e-12);
+    }
     EXPECT_EQ(f(p) < 0, brute < 0);
   }
 }
