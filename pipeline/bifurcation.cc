@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <numeric>
 
 namespace bifurc {
@@ -131,12 +133,57 @@ std::optional<InsertionPoint> FindInsertion(const MergedTrack& m, const Bifurcat
   }
   return best;
 }
+
+// bifurcation_pairs: branch_start. Keeps the groups whose earliest pair holds the first
+// (measured) point of one of its two tracks, outside the sweep's first frame; of the groups
+// sharing one branch start, the one with the nearest partner.
+std::vector<std::vector<size_t>> BranchStartGroups(const std::vector<BifurcationPair>& pairs,
+                                                   std::vector<std::vector<size_t>> groups,
+                                                   const std::map<int, int>& first_frame, int sweep_first) {
+  struct Start {
+    size_t group;
+    double distance_mm;
+  };
+  std::map<std::pair<int, int>, Start> best;  // (track, frame) of the branch start -> group
+  for (size_t gi = 0; gi < groups.size(); ++gi) {
+    const auto& g = groups[gi];
+    const size_t e = *std::min_element(g.begin(), g.end(), [&](size_t x, size_t y) {
+      return pairs[x].a.time_s + pairs[x].b.time_s < pairs[y].a.time_s + pairs[y].b.time_s;
+    });
+    const BifurcationPair& p = pairs[e];
+    for (const TrackPoint* q : {&p.a, &p.b}) {
+      const auto it = first_frame.find(q->source_track);
+      if (q->interpolated || it == first_frame.end() || it->second != q->frame_index) continue;
+      if (q->frame_index == sweep_first) continue;
+      const auto key = std::make_pair(q->source_track, q->frame_index);
+      const auto b = best.find(key);
+      if (b == best.end() || p.distance_mm < b->second.distance_mm) best[key] = {gi, p.distance_mm};
+    }
+  }
+  std::vector<bool> keep(groups.size(), false);
+  for (const auto& [key, start] : best) keep[start.group] = true;
+  std::vector<std::vector<size_t>> kept;
+  for (size_t gi = 0; gi < groups.size(); ++gi)
+    if (keep[gi]) kept.push_back(std::move(groups[gi]));
+  return kept;
+}
 }  // namespace
 
 BifurcationResult FindBifurcations(const std::vector<MergedTrack>& merged,
                                    const PipelineConfig& config) {
   BifurcationResult r;
   const double dbd_m = config.delta_bd_mm * 1e-3;
+  // First measured frame of every source track, and of the sweep (branch_start).
+  std::map<int, int> first_frame;
+  int sweep_first = std::numeric_limits<int>::max();
+  for (const MergedTrack& m : merged)
+    for (const TrackPoint& p : m.points) {
+      if (p.interpolated) continue;
+      auto it = first_frame.find(p.source_track);
+      if (it == first_frame.end()) first_frame[p.source_track] = p.frame_index;
+      else it->second = std::min(it->second, p.frame_index);
+      sweep_first = std::min(sweep_first, p.frame_index);
+    }
   for (const MergedTrack& m : merged) {
     if (m.source_tracks.size() < 2) continue;
     // Qualifying pairs; points are time-sorted, so scan a window of delta_t.
@@ -158,7 +205,9 @@ BifurcationResult FindBifurcations(const std::vector<MergedTrack>& merged,
       }
     }
     // Group this track's pairs into bifurcations.
-    const std::vector<std::vector<size_t>> groups = GroupPairs(r.pairs, first_pair, config);
+    std::vector<std::vector<size_t>> groups = GroupPairs(r.pairs, first_pair, config);
+    if (config.bifurcation_pairs == BifurcationPairs::kBranchStart)
+      groups = BranchStartGroups(r.pairs, std::move(groups), first_frame, sweep_first);
     for (const auto& g : groups) {
       const size_t earliest = *std::min_element(g.begin(), g.end(), [&](size_t x, size_t y) {
         const double tx = r.pairs[x].a.time_s + r.pairs[x].b.time_s;

@@ -75,6 +75,21 @@ BIFURC_ENUM_NAMES(BifurcationGrouping, {BifurcationGrouping::kSourcePairRuns, "s
                   {BifurcationGrouping::kCompleteLinkage, "complete_linkage"},
                   {BifurcationGrouping::kSingleLinkage, "single_linkage"});
 
+/// Which groups of qualifying pairs are bifurcations (docs/pipeline.md).
+enum class BifurcationPairs {
+  /// Every group (the paper: any pair of points of different tracks closer than delta_t and
+  /// delta_bd). Two vessels that run close together from the sweep's first frame, or a new
+  /// branch that starts near two other vessels, give a bifurcation each.
+  kAny,
+  /// A bifurcation is a branch appearing: a group counts only if its earliest pair holds the
+  /// first point of one of its two tracks, that point is not in the sweep's first frame (every
+  /// vessel "starts" there: the sweep cannot tell where vessels already together parted), and
+  /// of the groups that share that branch start, only the nearest partner's counts.
+  kBranchStart,
+};
+BIFURC_ENUM_NAMES(BifurcationPairs, {BifurcationPairs::kAny, "any"},
+                  {BifurcationPairs::kBranchStart, "branch_start"});
+
 /// Which scan direction is cranial.
 enum class CranialDirection {
   kEarlier,  ///< proximal-to-distal scan (the paper): earlier frames are cranial
@@ -117,6 +132,7 @@ struct PipelineConfig {
   BifurcationPoint bifurcation_point = BifurcationPoint::kEarliestPair;
   BifurcationGrouping bifurcation_grouping = BifurcationGrouping::kSourcePairRuns;
   double bifurcation_group_mm = 10;
+  BifurcationPairs bifurcation_pairs = BifurcationPairs::kAny;
   double insertion_offset_mm = 20;
   CranialDirection cranial = CranialDirection::kEarlier;
 
@@ -169,6 +185,9 @@ struct PipelineConfig {
     a->Visit("bifurcation_group_mm", &bifurcation_group_mm,
              "pairs of one bifurcation have midpoints closer than this to each other",
              Range::Positive());
+    a->Visit("bifurcation_pairs", &bifurcation_pairs,
+             "any (paper: every group of close pairs) | branch_start (only where a branch appears, "
+             "not at the sweep's first frame, nearest partner)");
     a->Visit("insertion_offset_mm", &insertion_offset_mm,
              "insertion point distance cranial of the bifurcation", Range::AtLeast(0));
     a->Visit("cranial", &cranial, "earlier (proximal-to-distal scan, paper) | later");

@@ -59,6 +59,39 @@ TEST(BifurcationGrouping, ParallelVesselsDoNotSwallowTheBranch) {
   EXPECT_GT(NearestToCarinaMm(chained), 10.0);
 }
 
+// The pig situation (docs/results.md): a vein running within delta_bd of the artery from the
+// sweep's first frame and merged with it. The paper's rule (any) reports the artery-vein run
+// that starts at the first frame and the new branch's pairs with the vein beside its pair with
+// the parent; branch_start keeps only the branch appearing, with its nearest partner: one
+// bifurcation, at the carina.
+TEST(BifurcationPairs, BranchStartKeepsOnlyTheBranchAppearing) {
+  const std::vector<Tube> tubes = YBesideAParallelVein();
+  PipelineConfig config;
+  const PipelineResult any = RunTubes(tubes, config);
+  ASSERT_EQ(any.merging.merged.size(), 1u);
+  ASSERT_GE(any.bifurcations.bifurcations.size(), 2u) << "the situation the rule is for";
+  const auto& first = any.bifurcations.bifurcations.front();
+  EXPECT_EQ(first.time_s, 0.0) << "the paper's rule reports the vessels together at the start";
+
+  config.bifurcation_pairs = BifurcationPairs::kBranchStart;
+  const PipelineResult starts = RunTubes(tubes, config);
+  ASSERT_EQ(starts.bifurcations.bifurcations.size(), 1u);
+  EXPECT_GT(starts.bifurcations.bifurcations[0].time_s, 0.0);
+  EXPECT_LT(NearestToCarinaMm(starts), 3.0);
+  EXPECT_TRUE(starts.bifurcations.bifurcations[0].insertion.has_value());
+}
+
+// Without a vessel beside it, a Y gives the same bifurcation under both rules.
+TEST(BifurcationPairs, BranchStartLeavesALoneYAsItIs) {
+  PipelineConfig config;
+  const PipelineResult any = RunTubes(MakeY(YSpec{}, 1, 2), config);
+  config.bifurcation_pairs = BifurcationPairs::kBranchStart;
+  const PipelineResult starts = RunTubes(MakeY(YSpec{}, 1, 2), config);
+  ASSERT_EQ(any.bifurcations.bifurcations.size(), 1u);
+  ASSERT_EQ(starts.bifurcations.bifurcations.size(), 1u);
+  EXPECT_EQ(any.bifurcations.bifurcations[0].position_W, starts.bifurcations.bifurcations[0].position_W);
+}
+
 TEST(BifurcationGrouping, NoGroupSpansMoreThanTheGroupDistance) {
   for (BifurcationGrouping rule :
        {BifurcationGrouping::kSourcePairRuns, BifurcationGrouping::kCompleteLinkage}) {
