@@ -23,6 +23,7 @@ add_library(bifurc_pipeline
   pipeline_config.cc
   circle.cc
   erosion.cc
+  erosion_tree.cc
   detection.cc
   lifting.cc
   hungarian.cc

@@ -5,6 +5,7 @@
 
 #include "pipeline/check.h"
 #include "pipeline/erosion.h"
+#include "pipeline/erosion_tree.h"
 
 namespace bifurc {
 
@@ -44,6 +45,29 @@ FrameDetections DetectVessels(const cv::Mat& mask, const PipelineConfig& config)
     d.v_px = s.mec.v_px;
     d.radius_px = s.mec.radius_px;
     d.label = DominantLabel(mask16, s);
+    d.erosion_iterations = s.iterations;
+    d.converged = s.converged;
+    out.detections.push_back(d);
+  }
+  return out;
+}
+
+FrameDetections DetectVessels(const ErosionTree& tree, const PipelineConfig& config) {
+  BIFURC_CHECK(tree.BuiltFor(config));
+  if (!tree.exact()) return DetectVessels(tree.mask(), config);
+  FrameDetections out;
+  out.segments_before_erosion = tree.segments_before();
+  for (const ErosionTree::Stop& s : tree.Stops(config.delta_s_px)) {
+    const Circle& mec = s.at->mec;
+    if (mec.radius_px < config.delta_n_px) {
+      ++out.dropped_as_noise;
+      continue;
+    }
+    Detection d;
+    d.u_px = mec.u_px;
+    d.v_px = mec.v_px;
+    d.radius_px = mec.radius_px;
+    d.label = s.at->label;
     d.erosion_iterations = s.iterations;
     d.converged = s.converged;
     out.detections.push_back(d);

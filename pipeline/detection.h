@@ -32,4 +32,12 @@ struct FrameDetections {
 /// only to label detections).
 FrameDetections DetectVessels(const cv::Mat& mask, const PipelineConfig& config);
 
+class ErosionTree;
+
+/// The same over the mask's erosion tree (pipeline/erosion_tree.h): equal to DetectVessels on
+/// the mask the tree was built from, for any delta_s_px and delta_n_px (the config's other
+/// erosion keys must be the tree's: checked). For the default erosion rules it only walks the
+/// tree, which is what makes a delta_s_px sweep cheap.
+FrameDetections DetectVessels(const ErosionTree& tree, const PipelineConfig& config);
+
 }  // namespace bifurc

@@ -1,9 +1,11 @@
 #include "pipeline/erosion.h"
 
+#include <algorithm>
 #include <cstring>
 #include <opencv2/imgproc.hpp>
 
 #include "pipeline/check.h"
+#include "pipeline/erosion_tree.h"
 
 namespace bifurc {
 
@@ -160,15 +162,27 @@ struct ErosionWorkspace {
   }
 };
 
+// Where FastPerSegment writes when it builds an erosion tree (ErosionTree::Build) instead of
+// eroding for one delta_s.
+struct TreeSink {
+  const cv::Mat* mask;                      // the frame's mask (labels of the levels)
+  std::vector<ErosionTree::Node>* nodes;
+  std::vector<ErosionTree::Level>* levels;
+  std::vector<uint16_t>* dist;              // the segment's distances, in run order
+  int segment;                              // its index, and the index of its root node
+};
+
 class FastPerSegment {
  public:
   struct Run {
     int y, x0, x1;  // pixels [x0, x1) of row y
   };
 
+  // Erodes one segment for cfg.delta_s_px into `out`, or, with `tree`, records the segment's
+  // whole split hierarchy there (`out` unused).
   FastPerSegment(const std::vector<Run>& runs, const cv::Rect& box, const PipelineConfig& cfg,
-                 ErosionWorkspace* ws, std::vector<ErodedSegment>* out)
-      : cfg_(cfg), out_(out), w_(box.width + 2), h_(box.height + 2),
+                 ErosionWorkspace* ws, std::vector<ErodedSegment>* out, TreeSink* tree = nullptr)
+      : cfg_(cfg), out_(out), tree_(tree), w_(box.width + 2), h_(box.height + 2),
         row_mul_((uint64_t{1} << 32) / static_cast<uint64_t>(w_) + 1), origin_(box.x - 1, box.y - 1), dist_(ws->dist), eff_(ws->eff), parent_(ws->parent),
         size_(ws->size), mark_(ws->mark), lo_(ws->lo), hi_(ws->hi), points_(ws->points),
         row_tmp_(ws->row_tmp) {
@@ -211,7 +225,13 @@ class FastPerSegment {
         run = v;
       }
     }
-    Process(pixels, 0);
+    if (tree_) {
+      tree_->dist->reserve(pixels.size());
+      for (int i : pixels) tree_->dist->push_back(dist_[i]);
+      ProcessTree(tree_->segment, pixels, 0);
+    } else {
+      Process(pixels, 0);
+    }
     for (int i : pixels) dist_[i] = 0;  // restore the workspace invariant
   }
 
@@ -394,8 +414,89 @@ class FastPerSegment {
     }
   }
 
+  // Mask value under grid pixel i (the frame's mask through tree_).
+  int LabelAt(int i) const {
+    const int y = Row(i), x = i - y * w_;
+    const cv::Mat& m = *tree_->mask;
+    return m.depth() == CV_16U ? m.at<uint16_t>(origin_.y + y, origin_.x + x)
+                               : m.at<uint8_t>(origin_.y + y, origin_.x + x);
+  }
+
+  // Tree mode: the same walk as Process, for every delta_s at once. Records the node of
+  // `pixels` (one component of S_level) at `node_index`: its one-component range, the MEC and
+  // dominant label at each level it can stop at, and, unless the cap ends it, its children.
+  void ProcessTree(int node_index, std::vector<int> pixels, int level) {
+    std::vector<int> counts = EulerCounts(pixels, level);
+    if (counts.empty()) counts = ComponentCounts(pixels, level);
+    int last = level;
+    while (last + 1 - level < static_cast<int>(counts.size()) && counts[last + 1 - level] == 1) ++last;
+    const int cap = cfg_.max_erosion_iterations;
+    const int hi = std::min(last, std::max(level, cap));
+    ErosionTree::Node node;
+    node.level = level;
+    node.hi = hi;
+    node.capped = hi >= cap;
+    node.levels_begin = static_cast<int>(tree_->levels->size());
+    node.segment = tree_->segment;
+    node.seed = pixels.front();
+    // MECs at every level the node can stop at (Process probes a subset of these).
+    BuildRowExtremes(pixels);
+    const int n = hi - level + 1;
+    for (int j = level; j <= hi; ++j) tree_->levels->push_back({MecAbove(j), 0});
+    // Dominant labels at every level: a pixel at distance d belongs to levels j < d, so bucket
+    // the pixels by their top level in [level, hi] and sweep down, adding them.
+    std::vector<int> start(n + 1, 0), order(pixels.size());
+    auto top = [&](int i) { return std::min<int>(dist_[i] - 1, hi) - level; };
+    for (int i : pixels) ++start[top(i) + 1];
+    for (int t = 0; t < n; ++t) start[t + 1] += start[t];
+    {
+      std::vector<int> fill(start.begin(), start.end() - 1);
+      for (int i : pixels) order[fill[top(i)]++] = LabelAt(i);
+    }
+    std::vector<std::pair<int, int>> label_counts;  // (value, pixels)
+    for (int t = n - 1; t >= 0; --t) {
+      for (int k = start[t]; k < start[t + 1]; ++k) {
+        auto it = std::find_if(label_counts.begin(), label_counts.end(),
+                               [&](const std::pair<int, int>& c) { return c.first == order[k]; });
+        if (it == label_counts.end()) label_counts.emplace_back(order[k], 1);
+        else ++it->second;
+      }
+      int best = 0, best_n = 0;  // DominantLabel: most pixels, ties to the smallest value
+      for (const auto& [value, count] : label_counts)
+        if (count > best_n || (count == best_n && value < best)) best = value, best_n = count;
+      (*tree_->levels)[node.levels_begin + t].label = best;
+    }
+    // Children: the components at level last + 1, found as Process finds them.
+    std::vector<std::vector<int>> children;
+    if (!node.capped) {
+      const int next = last + 1;
+      for (int i : pixels) mark_[i] = dist_[i] > next ? 1 : 0;
+      for (int seed : pixels) {
+        if (!mark_[seed]) continue;
+        std::vector<int> child{seed};
+        mark_[seed] = 0;
+        for (size_t q = 0; q < child.size(); ++q) {
+          const int i = child[q];
+          static const int kDy[] = {-1, -1, -1, 0, 0, 1, 1, 1}, kDx[] = {-1, 0, 1, -1, 1, -1, 0, 1};
+          for (int k = 0; k < 8; ++k) {
+            const int j = i + kDy[k] * w_ + kDx[k];
+            if (mark_[j]) mark_[j] = 0, child.push_back(j);
+          }
+        }
+        children.push_back(std::move(child));
+      }
+    }
+    node.children_begin = static_cast<int>(tree_->nodes->size());
+    node.children_end = node.children_begin + static_cast<int>(children.size());
+    tree_->nodes->resize(node.children_end);
+    (*tree_->nodes)[node_index] = node;
+    for (size_t k = 0; k < children.size(); ++k)
+      ProcessTree(node.children_begin + static_cast<int>(k), std::move(children[k]), last + 1);
+  }
+
   const PipelineConfig& cfg_;
   std::vector<ErodedSegment>* out_;
+  TreeSink* tree_;
   int w_, h_;
   uint64_t row_mul_;  // floor(2^32 / w_) + 1: floor(i * row_mul_ / 2^32) = i / w_ for i < 2^17
   cv::Point origin_;
@@ -482,6 +583,39 @@ void RunComponents(const cv::Mat& binary, std::vector<std::vector<FastPerSegment
   }
 }
 }  // namespace
+
+ErosionTree ErosionTree::Build(const cv::Mat& mask, const PipelineConfig& config) {
+  BIFURC_CHECK(mask.type() == CV_8UC1 || mask.type() == CV_16UC1);
+  ErosionTree t;
+  t.rule_ = config.erosion_rule;
+  t.stop_ = config.erosion_stop;
+  t.cap_ = config.max_erosion_iterations;
+  t.exact_ = config.erosion_rule == ErosionRule::kErode && config.erosion_stop == ErosionStop::kPerSegment;
+  std::vector<std::vector<FastPerSegment::Run>> comps;
+  std::vector<cv::Rect> boxes;
+  RunComponents(mask, &comps, &boxes);
+  t.segments_before_ = static_cast<int>(comps.size());
+  if (!t.exact_) {
+    t.mask_ = mask;
+    return t;
+  }
+  // The segments' nodes come first, in ErodeSegments' order; their pieces follow.
+  t.nodes_.resize(comps.size());
+  t.segments_.resize(comps.size());
+  thread_local ErosionWorkspace workspace;
+  for (size_t c = 0; c < comps.size(); ++c) {
+    Segment& seg = t.segments_[c];
+    const cv::Rect& box = boxes[c];
+    seg.origin = box.tl() - cv::Point(1, 1);
+    seg.width = box.width + 2;
+    seg.height = box.height + 2;
+    for (const FastPerSegment::Run& r : comps[c])
+      seg.runs.insert(seg.runs.end(), {r.y - seg.origin.y, r.x0 - seg.origin.x, r.x1 - seg.origin.x});
+    TreeSink sink{&mask, &t.nodes_, &t.levels_, &seg.dist, static_cast<int>(c)};
+    FastPerSegment(comps[c], box, config, &workspace, nullptr, &sink);
+  }
+  return t;
+}
 
 cv::Mat ErodeOnce(const cv::Mat& binary, ErosionRule rule) {
   BIFURC_CHECK(binary.type() == CV_8UC1);

@@ -35,6 +35,27 @@ std::vector<FrameDetections> DetectAllFrames(const RecordedSweep& sweep,
   return detections;
 }
 
+std::vector<ErosionTree> BuildErosionTrees(const RecordedSweep& sweep,
+                                           const std::vector<cv::Mat>& masks,
+                                           const PipelineConfig& config) {
+  BIFURC_CHECK(masks.size() == sweep.frames.size());
+  std::vector<ErosionTree> trees;
+  trees.reserve(masks.size());
+  for (const cv::Mat& m : masks) {
+    BIFURC_CHECK(m.cols == sweep.header.image_width_px && m.rows == sweep.header.image_height_px);
+    trees.push_back(ErosionTree::Build(m, config));
+  }
+  return trees;
+}
+
+std::vector<FrameDetections> DetectAllFrames(const std::vector<ErosionTree>& trees,
+                                             const PipelineConfig& config) {
+  std::vector<FrameDetections> detections;
+  detections.reserve(trees.size());
+  for (const ErosionTree& t : trees) detections.push_back(DetectVessels(t, config));
+  return detections;
+}
+
 PipelineResult RunPipeline(const RecordedSweep& sweep, const std::vector<cv::Mat>& masks,
                            const PipelineConfig& config) {
   Stopwatch watch;

@@ -9,6 +9,7 @@
 
 #include "pipeline/bifurcation.h"
 #include "pipeline/detection.h"
+#include "pipeline/erosion_tree.h"
 #include "pipeline/lifting.h"
 #include "pipeline/merging.h"
 #include "pipeline/pipeline_config.h"
@@ -55,6 +56,18 @@ PipelineResult RunPipeline(const RecordedSweep& sweep, const std::vector<cv::Mat
 /// run it once (bifurc sweep).
 std::vector<FrameDetections> DetectAllFrames(const RecordedSweep& sweep,
                                              const std::vector<cv::Mat>& masks,
+                                             const PipelineConfig& config);
+
+/// The erosion tree of every frame (pipeline/erosion_tree.h): the part of DetectAllFrames that
+/// does not depend on delta_s_px or delta_n_px (it reads erosion_rule, erosion_stop and
+/// max_erosion_iterations). Masks must match the sweep's image size (checked).
+std::vector<ErosionTree> BuildErosionTrees(const RecordedSweep& sweep,
+                                           const std::vector<cv::Mat>& masks,
+                                           const PipelineConfig& config);
+
+/// DetectAllFrames over the frames' erosion trees: equal to DetectAllFrames on the masks they
+/// were built from, for any delta_s_px and delta_n_px.
+std::vector<FrameDetections> DetectAllFrames(const std::vector<ErosionTree>& trees,
                                              const PipelineConfig& config);
 
 /// Every stage after detection. `detection_ms` is taken as the time already spent detecting.

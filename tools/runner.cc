@@ -28,7 +28,7 @@ namespace {
 // --cache) never serve stale stages.
 constexpr const char* kStageVersion = "stages-v1";
 
-enum StageKind { kAnatomy, kPoses, kFrames, kSegmentation, kDetection };
+enum StageKind { kAnatomy, kPoses, kFrames, kSegmentation, kDetection, kErosion };
 
 template <typename T>
 std::string YamlOf(const T& value) {
@@ -50,6 +50,12 @@ std::string DetectionKeysText(const PipelineConfig& p) {
   return std::string(EnumName(p.erosion_rule)) + "|" + EnumName(p.erosion_stop) + "|" +
          std::to_string(p.max_erosion_iterations) + "|" + ValidationError::ToText(p.delta_s_px) +
          "|" + ValidationError::ToText(p.delta_n_px);
+}
+
+// The keys the erosion trees read (delta_s_px and delta_n_px are applied when walking them).
+std::string ErosionKeysText(const PipelineConfig& p) {
+  return std::string(EnumName(p.erosion_rule)) + "|" + EnumName(p.erosion_stop) + "|" +
+         std::to_string(p.max_erosion_iterations);
 }
 
 // The learned backend's stage key includes the model file's bytes (a retrained model in the
@@ -319,7 +325,13 @@ StageKeys KeysOf(const Scenario& s, const RunOptions& o) {
   k.segmentation = HashText(std::string(kStageVersion) + "|segmentation|" + Hex(k.frames) + "|" +
                             YamlOf(s.segmentation) + ModelKeyText(s.segmentation));
   k.detection = DetectionKey(k.segmentation, s.pipeline);
+  k.erosion = ErosionKey(k.segmentation, s.pipeline);
   return k;
+}
+
+uint64_t ErosionKey(uint64_t segmentation_key, const PipelineConfig& pipeline) {
+  return HashText(std::string(kStageVersion) + "|erosion|" + Hex(segmentation_key) + "|" +
+                  ErosionKeysText(pipeline));
 }
 
 uint64_t DetectionKey(uint64_t segmentation_key, const PipelineConfig& pipeline) {
@@ -409,13 +421,27 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
   r.segmentation = cache->Get<SegmentationStage>(
       kSegmentation, keys.segmentation, [&] { return MakeSegmentation(s, *r.frames, keys.segmentation); }, &hit);
   record("segmentation", hit ? 0.0 : r.segmentation->seconds, hit);
+  // Detection walks the frames' erosion trees, which rows that differ only in delta_s_px or
+  // delta_n_px share; its time includes building them when they were not cached.
   r.detection = cache->Get<DetectionStage>(
       kDetection, keys.detection,
       [&] {
         const auto t0 = std::chrono::steady_clock::now();
+        bool erosion_hit = false;
+        const auto erosion = cache->Get<ErosionStage>(
+            kErosion, keys.erosion,
+            [&] {
+              const auto t1 = std::chrono::steady_clock::now();
+              auto e = std::make_shared<ErosionStage>();
+              e->key = keys.erosion;
+              e->trees = BuildErosionTrees(r.poses->sweep, r.segmentation->output.masks, s.pipeline);
+              e->seconds = SecondsSince(t1);
+              return std::shared_ptr<const ErosionStage>(e);
+            },
+            &erosion_hit);
         auto d = std::make_shared<DetectionStage>();
         d->key = keys.detection;
-        d->detections = DetectAllFrames(r.poses->sweep, r.segmentation->output.masks, s.pipeline);
+        d->detections = DetectAllFrames(erosion->trees, s.pipeline);
         d->seconds = SecondsSince(t0);
         return std::shared_ptr<const DetectionStage>(d);
       },

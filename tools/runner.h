@@ -9,7 +9,8 @@
 /// is immutable, shared, and keyed by a hash of exactly the configuration that produced it
 /// (its own sections and its upstream stage's key), so a caller that changes only downstream
 /// keys reuses upstream results through a StageCache: a pipeline-threshold sweep never
-/// re-simulates, and keys after detection reuse the erosion and detection results.
+/// re-simulates, keys after detection reuse the erosion and detection results, and
+/// delta_s_px / delta_n_px reuse the erosion trees (only the cheap walk over them is redone).
 /// `bifurc run`, `suite`, `export` and `sweep` are thin commands over this.
 
 #include <Eigen/Geometry>
@@ -83,7 +84,17 @@ struct SegmentationStage {
   double seconds = 0;
 };
 
-/// Stage 5: erosion and detection of every frame (the only pipeline stage that reads masks).
+/// Stage 5a: the erosion tree of every frame (pipeline/erosion_tree.h): what erosion computes
+/// before delta_s_px is known. Keyed by the segmentation and the erosion rule, stop and cap, so
+/// rows that differ only in delta_s_px / delta_n_px share it.
+struct ErosionStage {
+  uint64_t key = 0;
+  std::vector<ErosionTree> trees;  ///< per kept frame
+  double seconds = 0;
+};
+
+/// Stage 5: erosion and detection of every frame (the only pipeline stage that reads masks),
+/// a walk over the frames' erosion trees.
 struct DetectionStage {
   uint64_t key = 0;
   std::vector<FrameDetections> detections;
@@ -159,15 +170,23 @@ struct RunResult {
   double total_seconds = 0;
 };
 
-/// Stage keys of a scenario (what each stage's output depends on).
+/// Stage keys of a scenario (what each stage's output depends on). `erosion` (the erosion
+/// trees) covers the segmentation and erosion_rule, erosion_stop, max_erosion_iterations;
+/// `detection` covers the segmentation and those keys plus delta_s_px and delta_n_px, so
+/// whatever changes the erosion key changes the detection key.
 struct StageKeys {
   uint64_t anatomy = 0, poses = 0, frames = 0, segmentation = 0, detection = 0;
+  uint64_t erosion = 0;
 };
 StageKeys KeysOf(const Scenario& scenario, const RunOptions& options = {});
 
 /// The detection key of a pipeline section over a segmentation key (KeysOf's last step): a
 /// caller that changed only `pipeline` or `scoring` keys reuses the other keys.
 uint64_t DetectionKey(uint64_t segmentation_key, const PipelineConfig& pipeline);
+
+/// The erosion-tree key of a pipeline section over a segmentation key (KeysOf's erosion key):
+/// it reads only erosion_rule, erosion_stop and max_erosion_iterations.
+uint64_t ErosionKey(uint64_t segmentation_key, const PipelineConfig& pipeline);
 
 /// Checks what the runner needs beyond each section's own validation (e.g. faults need robot
 /// poses; a learned model must load and have the right shapes). Throws InputError naming the

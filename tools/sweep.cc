@@ -780,6 +780,7 @@ void RunSweep(const SweepPlan& plan, const std::string& dir_text, const SweepOpt
           ReadConfig(mini["scoring"], "scoring", &source, &s.scoring);
           keys = bases[mi].keys;
           keys.detection = DetectionKey(keys.segmentation, s.pipeline);
+          keys.erosion = ErosionKey(keys.segmentation, s.pipeline);
         } else {
           YAML::Node root;
           {
