@@ -1,6 +1,7 @@
 # Benchmarks (Google Benchmark), run by hand; numbers go into the docs, never into tests.
 #   bench/startup.sh                  whole-process timings of short bifurc commands (plain script)
-#   build/bin/bifurc_bench_pipeline   stages after segmentation, 120-frame 256x256 sweeps
+#   build/bin/bifurc_bench_pipeline   stages after segmentation, 120-frame 256x256 sweeps; erosion and
+#                                     detection from masks vs building erosion trees vs one delta_s walk
 add_executable(bifurc_bench_pipeline pipeline_bench.cc)
 target_link_libraries(bifurc_bench_pipeline PRIVATE bifurc::pipeline bifurc::sim benchmark::benchmark)
 #   build/bin/bifurc_bench_ultrasound B-mode synthesizer, 256 x 512, fps and per-stage cost

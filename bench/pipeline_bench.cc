@@ -60,6 +60,43 @@ BENCHMARK(BM_PipelineAfterSegmentation)
     ->Unit(benchmark::kMillisecond)
     ->Complexity(benchmark::oN);
 
+// Erosion and detection of a 120-frame sweep three ways: directly from the masks (what one run
+// without trees costs per delta_s), building the frames' erosion trees (once per segmentation
+// and erosion rule), and walking built trees for one delta_s (what each further delta_s_px or
+// delta_n_px row of a sweep costs).
+void BM_DetectFromMasks(benchmark::State& state) {
+  const AnalyticSweep s = MakeSweep(120);
+  const PipelineConfig config;
+  for (auto _ : state) benchmark::DoNotOptimize(DetectAllFrames(s.sweep, s.masks, config).size());
+  state.counters["us_per_frame"] =
+      benchmark::Counter(120, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_DetectFromMasks)->Unit(benchmark::kMillisecond);
+
+void BM_ErosionTreeBuild(benchmark::State& state) {
+  const AnalyticSweep s = MakeSweep(120);
+  const PipelineConfig config;
+  for (auto _ : state) benchmark::DoNotOptimize(BuildErosionTrees(s.sweep, s.masks, config).size());
+  state.counters["us_per_frame"] =
+      benchmark::Counter(120, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ErosionTreeBuild)->Unit(benchmark::kMillisecond);
+
+void BM_ErosionTreeQuery(benchmark::State& state) {
+  const AnalyticSweep s = MakeSweep(120);
+  PipelineConfig config;
+  const std::vector<ErosionTree> trees = BuildErosionTrees(s.sweep, s.masks, config);
+  // delta_s_px from 4 to 12 px in 0.01 px steps, as bench/sweep_bench.sh sweeps it.
+  int k = 0;
+  for (auto _ : state) {
+    config.delta_s_px = 4 + 0.01 * (k++ % 801);
+    benchmark::DoNotOptimize(DetectAllFrames(trees, config).size());
+  }
+  state.counters["us_per_frame"] =
+      benchmark::Counter(120, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ErosionTreeQuery)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace bifurc
 
