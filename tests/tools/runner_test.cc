@@ -81,6 +81,69 @@ TEST(Runner, DownstreamKeysReuseUpstreamStages) {
             KeysOf(Load("scenarios/default.yaml", {"scan.length_mm=70", "seed=2"})).anatomy);
 }
 
+TEST(Runner, ErosionKeyCoversTheErosionRulesButNotTheThresholds) {
+  const std::vector<std::string> base = {"scan.length_mm=30"};
+  const StageKeys k = KeysOf(Load("scenarios/default.yaml", base));
+  auto with = [&](const std::string& set) {
+    std::vector<std::string> sets = base;
+    sets.push_back(set);
+    return KeysOf(Load("scenarios/default.yaml", sets));
+  };
+  // delta_s_px and delta_n_px change the detection, not the erosion trees.
+  for (const char* set : {"pipeline.delta_s_px=9", "pipeline.delta_n_px=2", "pipeline.delta_bd_mm=6"}) {
+    EXPECT_EQ(with(set).erosion, k.erosion) << set;
+    EXPECT_EQ(with(set).segmentation, k.segmentation) << set;
+  }
+  EXPECT_NE(with("pipeline.delta_s_px=9").detection, k.detection);
+  // What erosion reads changes both keys; so does the segmentation.
+  for (const char* set : {"pipeline.max_erosion_iterations=5", "pipeline.erosion_stop=global",
+                          "pipeline.erosion_rule=box_threshold", "segmentation.backend=classical"}) {
+    EXPECT_NE(with(set).erosion, k.erosion) << set;
+    EXPECT_NE(with(set).detection, k.detection) << set;
+  }
+  EXPECT_EQ(ErosionKey(k.segmentation, Load("scenarios/default.yaml", base).pipeline), k.erosion);
+}
+
+// Rows that differ only in delta_s_px / delta_n_px walk the cached erosion trees: each must give
+// what erosion and detection straight from the masks give (no trees), and an erosion key that
+// changes must not be served another's trees.
+TEST(Runner, DeltaSRowsOnSharedErosionTreesEqualColdRuns) {
+  StageCache cache;
+  RunOptions o;
+  o.cache = &cache;
+  const std::vector<std::vector<std::string>> rows = {
+      {"pipeline.delta_s_px=6"}, {"pipeline.delta_s_px=8.5"}, {"pipeline.delta_s_px=4.25", "pipeline.delta_n_px=2"},
+      {"pipeline.delta_s_px=8.5", "pipeline.max_erosion_iterations=2"},
+      {"pipeline.delta_s_px=5", "pipeline.erosion_stop=global"}, {"pipeline.delta_s_px=11"}};
+  for (const auto& row : rows) {
+    std::vector<std::string> sets = {"scan.length_mm=40"};
+    sets.insert(sets.end(), row.begin(), row.end());
+    const Scenario s = Load("scenarios/default.yaml", sets);
+    const RunResult warm = RunScenario(s, o);
+    const std::vector<FrameDetections> direct =
+        DetectAllFrames(warm.poses->sweep, warm.segmentation->output.masks, s.pipeline);
+    const std::string what = row.back();
+    ASSERT_EQ(warm.pipeline.detections.size(), direct.size()) << what;
+    size_t found = 0;
+    for (size_t f = 0; f < direct.size(); ++f) {
+      const auto &a = warm.pipeline.detections[f], &b = direct[f];
+      found += b.detections.size();
+      EXPECT_EQ(a.segments_before_erosion, b.segments_before_erosion) << what << " frame " << f;
+      EXPECT_EQ(a.dropped_as_noise, b.dropped_as_noise) << what << " frame " << f;
+      ASSERT_EQ(a.detections.size(), b.detections.size()) << what << " frame " << f;
+      for (size_t i = 0; i < a.detections.size(); ++i) {
+        EXPECT_EQ(a.detections[i].u_px, b.detections[i].u_px) << what << " frame " << f;
+        EXPECT_EQ(a.detections[i].v_px, b.detections[i].v_px) << what << " frame " << f;
+        EXPECT_EQ(a.detections[i].radius_px, b.detections[i].radius_px) << what << " frame " << f;
+        EXPECT_EQ(a.detections[i].erosion_iterations, b.detections[i].erosion_iterations) << what;
+        EXPECT_EQ(a.detections[i].converged, b.detections[i].converged) << what;
+        EXPECT_EQ(a.detections[i].label, b.detections[i].label) << what;
+      }
+    }
+    EXPECT_GT(found, 0u) << what;  // vessels were detected
+  }
+}
+
 TEST(Runner, FrameBytesDoNotDependOnTheJobCount) {
   const Scenario s = Load("scenarios/default.yaml", {"scan.length_mm=15"});
   RunOptions one, two;
