@@ -40,7 +40,8 @@ cv::Mat ErodeOnce(const cv::Mat& binary, ErosionRule rule);
 /// If `segments_before` is given, it receives the number of segments before erosion.
 /// The default rule (erode, per_segment) runs a fast exact algorithm (distance levels, binary
 /// search on the monotone MEC radius, union-find split levels); `reference = true` forces the
-/// plain level-by-level recursion, which tests compare it with.
+/// plain level-by-level recursion, which tests compare it with. For many delta_s values over
+/// one mask, build its ErosionTree once and query that (pipeline/erosion_tree.h).
 std::vector<ErodedSegment> ErodeSegments(const cv::Mat& mask, const PipelineConfig& config,
                                          int* segments_before = nullptr, bool reference = false);
 

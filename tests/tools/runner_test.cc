@@ -112,7 +112,9 @@ TEST(Runner, DeltaSRowsOnSharedErosionTreesEqualColdRuns) {
   RunOptions o;
   o.cache = &cache;
   const std::vector<std::vector<std::string>> rows = {
-      {"pipeline.delta_s_px=6"}, {"pipeline.delta_s_px=8.5"}, {"pipeline.delta_s_px=4.25", "pipeline.delta_n_px=2"},
+      {"pipeline.delta_s_px=6"},
+      {"pipeline.delta_s_px=8.5"},
+      {"pipeline.delta_s_px=4.25", "pipeline.delta_n_px=2"},
       {"pipeline.delta_s_px=8.5", "pipeline.max_erosion_iterations=2"},
       {"pipeline.delta_s_px=5", "pipeline.erosion_stop=global"}, {"pipeline.delta_s_px=11"}};
   for (const auto& row : rows) {
