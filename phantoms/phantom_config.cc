@@ -100,7 +100,9 @@ PhantomConfig PresetPhantomConfig(PhantomPreset preset) {
       // Smaller vessels, packed closer, less regular; the deep branch arises high.
       ArteryConfig& a = c.artery;
       a.cfa_diameter_mm = {4.6, 0.6, 3.5, 6.5};
-      a.aspect_ratio = {0.95, 0.04, 0.85, 1.0};
+      // Issue 13: less round than human vessels and packed closer (the paper: pig vessels
+      // "noisy, asymmetric, situated closer together").
+      a.aspect_ratio = {0.85, 0.07, 0.7, 1.0};
       a.cfa_depth_mm = {15, 4, 9, 28};
       a.cfa_slope_deg = {3, 4, -6, 12};
       a.cfa_length_mm = {18, 6, 8, 32};
@@ -112,8 +114,8 @@ PhantomConfig PresetPhantomConfig(PhantomPreset preset) {
       a.pfa_length_mm = {50, 10, 25, 80};
       VeinConfig& v = c.vein;
       v.cfv_width_mm = {7, 1.5, 4.5, 11};
-      v.aspect_ratio = {0.6, 0.15, 0.35, 1.0};
-      v.medial_offset_mm = {6.8, 1.0, 4.5, 10};
+      v.aspect_ratio = {0.55, 0.15, 0.3, 1.0};
+      v.medial_offset_mm = {6.0, 1.2, 4.0, 10};
       v.depth_offset_mm = {1.5, 1.5, -2, 5};
       v.sfj_offset_mm = {0, 6, -15, 15};
       v.gsv_depth_mm = {6, 2, 3.5, 10};
@@ -124,7 +126,7 @@ PhantomConfig PresetPhantomConfig(PhantomPreset preset) {
       c.bone.gap_below_artery_mm = {9, 3, 4, 18};
       c.geometry.tortuosity_mm = {1.2, 0.5, 0.3, 2.5};
       c.geometry.tortuosity_wavelength_mm = 30;
-      c.geometry.min_vessel_gap_mm = 0.3;
+      c.geometry.min_vessel_gap_mm = 0.1;
       break;
     }
     case PhantomPreset::kPhantom: {

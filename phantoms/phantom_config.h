@@ -186,7 +186,7 @@ struct GeometryConfig {
   Distribution tortuosity_mm{0.5, 0.3, 0, 1.5};  ///< amplitude of a smooth centreline wobble
   double tortuosity_wavelength_mm = 45;
   double junction_blend_mm = 1.0;  ///< smooth-minimum radius at junctions (0 = sharp union)
-  double min_vessel_gap_mm = 0.5;  ///< least wall-to-wall distance between the trees
+  double min_vessel_gap_mm = 0.1;  ///< least lumen-to-lumen distance between the trees (walls may touch)
   double min_depth_mm = 1.0;       ///< least depth of any lumen wall below the skin layer
   double imaging_depth_mm = 50;    ///< the bifurcation and insertion range must lie above this
 

@@ -15,6 +15,7 @@
 #include "pipeline/learned_model.h"
 #include "sim/robot/scan_simulator.h"
 #include "sim/ultrasound/probe_pose.h"
+#include "sim/ultrasound/realistic_scene.h"
 #include "tools/anatomy_truth.h"
 #include "tools/calibration_common.h"
 #include "tools/scan_common.h"
@@ -26,7 +27,7 @@ namespace {
 
 // Bump when a stage's code changes what it produces, so that caches on disk (bifurc sweep
 // --cache) never serve stale stages.
-constexpr const char* kStageVersion = "stages-v1";
+constexpr const char* kStageVersion = "stages-v2";
 
 enum StageKind { kAnatomy, kPoses, kFrames, kSegmentation, kDetection };
 
@@ -105,6 +106,7 @@ std::shared_ptr<const PoseStage> MakePoses(const Scenario& s, uint64_t key) {
       if (f.dropped) continue;
       p->X_LI.push_back(f.X_WL_true.inverse() * f.X_WI_true);
       p->X_WI.push_back(f.X_WI_true);
+      p->contact_force_n.push_back(f.contact_force_n);
     }
     if (!p->leg_rows.empty()) p->X_WL = p->leg_rows.front().X_WP;
     p->scan_stats = cli::ScanStatsJson(r);
@@ -150,15 +152,34 @@ std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomySta
   RenderOptions ro;
   ro.envelope = o.keep_envelope;
   ro.mask = true;
-  // Frames in parallel: each frame's bytes depend on its pose and index only.
+  // Realism (issue 13): look-alikes once per anatomy, the lumen deformation per frame from its
+  // time and contact force (robot: MuJoCo's; straight sweep: the configured force).
+  const RealismConfig& realism = s.ultrasound.realism;
+  const double wall_m = s.ultrasound.vessel_wall_mm * 1e-3;
+  const Lookalikes lookalikes = realism.enabled
+                                    ? PlaceLookalikes(*anatomy.phantom, realism.lookalikes, wall_m, s.seed)
+                                    : Lookalikes{};
+  auto force_of = [&](int k) {
+    return k < static_cast<int>(poses.contact_force_n.size()) ? poses.contact_force_n[k]
+                                                               : realism.compression.straight_sweep_force_n;
+  };
+  // Frames in parallel: each frame's bytes depend on its pose, time, force and index only.
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = std::max(1, std::min(o.jobs > 0 ? o.jobs : hw, n));
   std::vector<BModeWorkspace> workspaces(jobs);
   auto work = [&](int j) {
     BModeFrame frame;
     for (int k = j; k < n; k += jobs) {
-      sim.Render(*anatomy.acoustic, poses.X_LI[k], static_cast<uint64_t>(poses.sweep.frames[k].frame), ro,
-                 &workspaces[j], &frame);
+      const uint64_t index = static_cast<uint64_t>(poses.sweep.frames[k].frame);
+      if (realism.enabled) {
+        const FrameDeformation def =
+            ComputeFrameDeformation(*anatomy.phantom, realism, poses.X_LI[k], poses.sweep.frames[k].time_s,
+                                    force_of(k), s.probe.aperture_width_mm * 1e-3);
+        const RealisticScene scene(*anatomy.acoustic, lookalikes, def);
+        sim.Render(scene, poses.X_LI[k], index, ro, &workspaces[j], &frame);
+      } else {
+        sim.Render(*anatomy.acoustic, poses.X_LI[k], index, ro, &workspaces[j], &frame);
+      }
       fs->bmode[k] = frame.bmode.clone();
       fs->labels[k] = frame.mask.clone();
       if (o.keep_envelope) fs->envelope[k] = frame.envelope.clone();

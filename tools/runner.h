@@ -53,6 +53,7 @@ struct PoseStage {
   RecordedSweep sweep;                    ///< header and kept frames (reported X_WP); no files
   std::vector<Eigen::Isometry3d> X_LI;    ///< true image plane in L, per kept frame
   std::vector<Eigen::Isometry3d> X_WI;    ///< true image plane in W, per kept frame
+  std::vector<double> contact_force_n;    ///< robot: MuJoCo probe-skin force per kept frame (else empty)
   std::vector<SweepFrame> leg_rows;       ///< robot: true leg pose X_WL per kept frame
   Eigen::Isometry3d X_WL = Eigen::Isometry3d::Identity();  ///< leg pose at the first frame
   nlohmann::json scan_stats;              ///< robot: frame counts, tracking, contact (else null)

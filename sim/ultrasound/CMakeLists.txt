@@ -4,6 +4,7 @@ target_sources(bifurc_sim PRIVATE
   analytic_scene.cc
   bmode_simulator.cc
   probe_pose.cc
+  realism.cc
   ultrasound_config.cc
 )
 # The inner loops (hashing, convolutions) are written to auto-vectorise; -O2 does not try.
@@ -12,6 +13,6 @@ target_link_libraries(bifurc_sim PUBLIC opencv_core Eigen3::Eigen PRIVATE opencv
 
 # The phantom adapter is a separate target so that bifurc::sim does not depend on the CGAL
 # phantoms library; the CLI links it.
-add_library(bifurc_ultrasound_phantom phantom_scene.cc)
+add_library(bifurc_ultrasound_phantom phantom_scene.cc realistic_scene.cc)
 add_library(bifurc::ultrasound_phantom ALIAS bifurc_ultrasound_phantom)
 target_link_libraries(bifurc_ultrasound_phantom PUBLIC bifurc::sim bifurc::phantoms)

@@ -29,8 +29,12 @@ enum class Tissue : uint8_t {
   kPhantomGel,        ///< tissue-mimicking matrix of a gel phantom
   kPhantomFluid,      ///< blood-mimicking fluid in a phantom's vessels
   kPhantomInclusion,  ///< hyperechoic inclusion (target) in a gel phantom
+  kLymphNode,         ///< lymph node cortex (issue 13 look-alike)
+  kNodeHilum,         ///< fatty hilum of a lymph node
+  kNerve,             ///< femoral nerve
+  kFascia,            ///< fascia sheet
 };
-constexpr int kNumTissues = 14;
+constexpr int kNumTissues = 18;
 
 /// The YAML/material name of a tissue ("vessel_wall", ...).
 const char* TissueName(Tissue t);

@@ -177,6 +177,32 @@ BModeSimulator::BModeSimulator(const ProbeConfig& probe, const UltrasoundConfig&
     impedance_[t] = p.impedance_mrayl;
     shadows_[t] = p.shadows;
   }
+  // Realism (issue 13, docs/ultrasound.md "Realism"): bright walls, lumen haze, texture,
+  // reverberation and edge shadows.
+  const RealismConfig& rc = config_.realism;
+  if (rc.enabled && ph.speckle) {
+    const ArtefactsConfig& ac = rc.artefacts;
+    const int wall = static_cast<int>(Tissue::kVesselWall), blood = static_cast<int>(Tissue::kBlood);
+    scatter_amp_[wall] *= static_cast<float>(std::pow(10.0, ac.wall_echo_db / 20));
+    scatter_amp_[blood] = std::max(scatter_amp_[blood], static_cast<float>(std::pow(10.0, ac.lumen_haze_db / 20)));
+    textured_[static_cast<int>(Tissue::kMuscle)] = ac.muscle_fibre_db > 0;
+    textured_[static_cast<int>(Tissue::kFat)] = ac.fat_septa_db > 0;
+    textured_[static_cast<int>(Tissue::kNerve)] = true;
+  }
+  texture_amp_.resize(static_cast<size_t>(2 * kTextureDbRange * kTextureStepsPerDb) + 1);
+  for (size_t q = 0; q < texture_amp_.size(); ++q)
+    texture_amp_[q] = static_cast<float>(std::pow(10.0, (q / kTextureStepsPerDb - kTextureDbRange) / 20));
+  if (rc.enabled) {
+    const ArtefactsConfig& ac = rc.artefacts;
+    edge_shadow_ = ph.transmission_loss ? ac.edge_shadow : 0;
+    edge_shadow_cos_ = std::sin(ac.edge_shadow_deg * M_PI / 180);
+    for (Tissue t : {Tissue::kVesselWall, Tissue::kBlood, Tissue::kLymphNode, Tissue::kPhantomFluid})
+      edge_shadowing_[static_cast<int>(t)] = true;
+    reverb_bounces_ = ph.interface_echoes ? ac.reverberation_bounces : 0;
+    reverb_gain_ = std::pow(10.0, ac.reverberation_db / 20);
+    reverb_depth_m_ = ac.reverberation_depth_mm * 1e-3;
+  }
+
   // Scatterer table: kTableSize circular complex values with E|a|^2 = 1, from the seed.
   table_re_.resize(kTableSize);
   table_im_.resize(kTableSize);
@@ -210,6 +236,10 @@ const TissueProperties& BModeSimulator::Properties(Tissue t) const {
     case Tissue::kPhantomGel: return m.phantom_gel;
     case Tissue::kPhantomFluid: return m.phantom_fluid;
     case Tissue::kPhantomInclusion: return m.phantom_inclusion;
+    case Tissue::kLymphNode: return m.lymph_node;
+    case Tissue::kNodeHilum: return m.node_hilum;
+    case Tissue::kNerve: return m.nerve;
+    case Tissue::kFascia: return m.fascia;
   }
   BIFURC_CHECK_MSG(false, "unknown tissue " << static_cast<int>(t));
 }
@@ -221,6 +251,76 @@ uint32_t BModeSimulator::ColumnHash(int32_t ix, int32_t iz) const {
 std::complex<float> BModeSimulator::ScattererAt(int32_t ix, int32_t iy, int32_t iz) const {
   const uint32_t k = (ColumnHash(ix, iz) + static_cast<uint32_t>(iy) * kColumnStride) & (kTableSize - 1);
   return {table_re_[k], table_im_[k]};
+}
+
+namespace {
+
+// Smooth value noise in [-1, 1] on the unit lattice of (u, v), keyed by `salt`.
+inline float ValueNoise(double u, double v, uint32_t salt) {
+  const int32_t i = FastFloor(u), k = FastFloor(v);
+  const float fu = static_cast<float>(u - i), fv = static_cast<float>(v - k);
+  auto node = [&](int32_t a, int32_t b) {
+    return static_cast<float>(Mix32(static_cast<uint32_t>(a) * 0x8da6b343U ^ static_cast<uint32_t>(b) * 0xd8163841U ^ salt)) *
+               (2.0f / 4294967296.0f) - 1.0f;
+  };
+  const float su = fu * fu * (3 - 2 * fu), sv = fv * fv * (3 - 2 * fv);
+  const float a = node(i, k) + su * (node(i + 1, k) - node(i, k));
+  const float b = node(i, k + 1) + su * (node(i + 1, k + 1) - node(i, k + 1));
+  return a + sv * (b - a);
+}
+
+// Cellular (Worley) noise on the unit lattice: F2 - F1, the distance of (u, v) from the
+// nearest cell boundary (times two), 0 on a boundary.
+inline float CellEdge(double u, double v, uint32_t salt) {
+  const int32_t i = FastFloor(u), k = FastFloor(v);
+  float f1 = 1e9f, f2 = 1e9f;
+  for (int a = -1; a <= 1; ++a)
+    for (int b = -1; b <= 1; ++b) {
+      const uint32_t h = Mix32(static_cast<uint32_t>(i + a) * 0x8da6b343U ^ static_cast<uint32_t>(k + b) * 0xd8163841U ^ salt);
+      const float px = static_cast<float>(i + a) + static_cast<float>(h & 0xffffu) * (1.0f / 65536.0f);
+      const float pz = static_cast<float>(k + b) + static_cast<float>(h >> 16) * (1.0f / 65536.0f);
+      const float dx = px - static_cast<float>(u), dz = pz - static_cast<float>(v);
+      const float d = dx * dx + dz * dz;  // squared until the end
+      if (d < f1) {
+        f2 = f1;
+        f1 = d;
+      } else if (d < f2) {
+        f2 = d;
+      }
+    }
+  return std::sqrt(f2) - std::sqrt(f1);
+}
+
+// A Gaussian-like bump, 1 at 0, about exp(-e^2) (1 / (1 + e^2 + e^4 / 2): no libm call).
+inline float Bump(float e) {
+  const float e2 = e * e;
+  return 1.0f / (1.0f + e2 * (1.0f + 0.5f * e2));
+}
+
+}  // namespace
+
+inline float BModeSimulator::TextureAt(int t, double x, double z) const {
+  const ArtefactsConfig& ac = config_.realism.artefacts;
+  float db = 0;
+  if (t == static_cast<int>(Tissue::kMuscle)) {
+    // Streaky fibre texture (transverse view: bundles wider than deep), two octaves, rms ~ 1.
+    const float n = ValueNoise(x * (1 / 1.5e-3), z * (1 / 0.35e-3), seed32_ ^ 0x51u);
+    db = static_cast<float>(ac.muscle_fibre_db * 2.4) * n;
+  } else if (t == static_cast<int>(Tissue::kFat)) {
+    // Hypoechoic lobules separated by bright septa.
+    const double cell = ac.fat_lobule_mm * 1e-3;
+    const float e = CellEdge(x / cell, z / cell, seed32_ ^ 0x53u) / 0.15f;
+    db = static_cast<float>(ac.fat_septa_db) * (Bump(e) - 0.3f);
+  } else if (t == static_cast<int>(Tissue::kNerve)) {
+    // Honeycomb: dark fascicles in bright epineurium.
+    const double cell = ac.nerve_fascicle_mm * 1e-3;
+    const float e = CellEdge(x / cell, z / cell, seed32_ ^ 0x54u) / 0.25f;
+    db = 16 * Bump(e) - 8;
+  }
+  // dB -> amplitude through the table (kTextureDbRange dB either side, 0.03 dB steps).
+  const int q = std::clamp(static_cast<int>(std::lround((db + kTextureDbRange) * kTextureStepsPerDb)), 0,
+                           static_cast<int>(texture_amp_.size()) - 1);
+  return texture_amp_[q];
 }
 
 void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d& o,
@@ -256,10 +356,30 @@ void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d
         const double phase = two_k_ * ((j0 + 0.5) * dz - hit.distance_m);
         re[j0] += static_cast<float>(amp * std::cos(phase));
         im[j0] += static_cast<float>(amp * std::sin(phase));
+        // Reverberation: echoes of shallow interfaces bounce between them and the probe face
+        // and return again at multiples of their depth.
+        if (hit.distance_m < reverb_depth_m_) {
+          double g = 1;
+          for (int b = 1; b <= reverb_bounces_; ++b) {
+            g *= reverb_gain_;
+            const double dist = (b + 1) * hit.distance_m;
+            const int jb = static_cast<int>(std::lround(dist / dz - 0.5));
+            if (jb < 0 || jb >= ns) break;
+            const double pb = two_k_ * ((jb + 0.5) * dz - dist);
+            re[jb] += static_cast<float>(g * amp * std::cos(pb));
+            im[jb] += static_cast<float>(g * amp * std::sin(pb));
+          }
+        }
       }
       if (ph.transmission_loss) {
         t_trans *= 1 - r * r;
         if (shadows_[after]) t_trans = 0;
+        // Edge (refraction) shadow: a ray entering or leaving a lumen at grazing incidence is
+        // bent away, so less energy continues below the vessel's lateral edges.
+        if (edge_shadow_ > 0 && edge_shadowing_[after] != edge_shadowing_[before]) {
+          const double c = std::abs(hit.normal_L.dot(d));
+          if (c < edge_shadow_cos_) t_trans *= 1 - edge_shadow_ * (1 - c / edge_shadow_cos_);
+        }
       }
       m = after;
     }
@@ -287,9 +407,12 @@ void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d
   const double gz0 = (o.z() + 0.5 * dz * d.z()) / node_c_ + 0.5, gdz = dz * d.z() / node_c_;
   const double gy0 = (o.y() + 0.5 * dz * d.y()) / node_dy_ + (columns ? 0.0 : 0.5),
                gdy = dz * d.y() / node_dy_;
+  const double px0 = o.x() + 0.5 * dz * d.x(), pdx = dz * d.x();
+  const double pz0 = o.z() + 0.5 * dz * d.z(), pdz = dz * d.z();
   for (int j = 0; j < ns; ++j) {
-    const float w = att[j] * scatter_amp_[tissue[j]];
+    float w = att[j] * scatter_amp_[tissue[j]];
     if (w == 0.f) continue;
+    if (textured_[tissue[j]]) w *= TextureAt(tissue[j], px0 + j * pdx, pz0 + j * pdz);
     const uint32_t h = ColumnHash(FastFloor(gx0 + j * gdx), FastFloor(gz0 + j * gdz));
     const double gy = gy0 + j * gdy;
     const int32_t iy0 = FastFloor(gy);

@@ -103,6 +103,9 @@ class BModeSimulator {
                    const std::vector<std::array<float, 4>>& wtable, BModeWorkspace* ws) const;
 
   uint32_t ColumnHash(int32_t ix, int32_t iz) const;
+  // Backscatter modulation (amplitude factor) of textured tissue t at (x_L, z_L) (realism
+  // texture; structures run along y_L, so the texture is extruded along it).
+  float TextureAt(int t, double x_L, double z_L) const;
 
   static constexpr uint32_t kTableSize = 1u << 15;
   ProbeConfig probe_;
@@ -122,6 +125,14 @@ class BModeSimulator {
   std::vector<float> table_re_, table_im_;  ///< scatterer table (kTableSize entries)
   uint32_t seed32_ = 0;
   std::vector<float> tgc_;  ///< per-sample amplitude gain (TGC and overall gain)
+  // Realism (issue 13): which tissues are textured, and the artefact parameters in linear form.
+  std::array<bool, kNumTissues> textured_{};
+  std::array<bool, kNumTissues> edge_shadowing_{};  ///< entering it from outside can edge-shadow
+  double edge_shadow_ = 0, edge_shadow_cos_ = 0;
+  double reverb_gain_ = 0, reverb_depth_m_ = 0;
+  int reverb_bounces_ = 0;
+  static constexpr float kTextureDbRange = 40, kTextureStepsPerDb = 32;
+  std::vector<float> texture_amp_;  ///< dB -> amplitude table of the texture
 };
 
 }  // namespace bifurc

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "pipeline/check.h"
+#include "sim/ultrasound/realistic_scene.h"
 
 namespace bifurc {
 
@@ -31,7 +32,7 @@ Tissue PhantomAcousticScene::StructureTissue(int id) const {
   return it->second;
 }
 
-Tissue PhantomAcousticScene::SurroundingTissueAt(const Eigen::Vector3d& p) const {
+Tissue PhantomAcousticScene::SurroundingTissueAt(const Eigen::Vector3d& p, const Lookalikes* look) const {
   const PhantomScene& scene = phantom_.scene();
   for (const SphereStructure& s : scene.plaques)
     if ((p - s.centre_L).squaredNorm() < s.radius_m * s.radius_m) return StructureTissue(s.id);
@@ -39,6 +40,12 @@ Tissue PhantomAcousticScene::SurroundingTissueAt(const Eigen::Vector3d& p) const
     if ((p - s.centre_L).squaredNorm() < s.radius_m * s.radius_m) return StructureTissue(s.id);
   const double depth = -p.z();
   if (depth < 0) return depth >= -gel_layer_m_ ? Tissue::kGel : Tissue::kAir;
+  if (look != nullptr) {
+    for (auto it = look->ellipsoids.rbegin(); it != look->ellipsoids.rend(); ++it)
+      if (it->Contains(p)) return it->tissue;
+    for (const FasciaSheet& f : look->sheets)
+      if (depth >= f.top_depth_m && depth < f.bottom_depth_m) return Tissue::kFascia;
+  }
   for (const TissueLayer& l : scene.layers)
     if (depth >= l.top_depth_m && depth < l.bottom_depth_m) return StructureTissue(l.id);
   return scene.layers.empty() ? Tissue::kMuscle : StructureTissue(scene.layers.back().id);
@@ -49,14 +56,28 @@ bool PhantomAcousticScene::NearVessels(const Eigen::Vector3d& p) const {
 }
 
 Tissue PhantomAcousticScene::TissueAt(const Eigen::Vector3d& p) const {
-  if (!NearVessels(p)) return SurroundingTissueAt(p);
+  return TissueAtWith(nullptr, nullptr, p);
+}
+
+Tissue PhantomAcousticScene::TissueAtWith(const Lookalikes* look, const FrameDeformation* def,
+                                          const Eigen::Vector3d& p) const {
+  if (def != nullptr && def->Any()) {
+    const int label = LabelAtWith(def, p);
+    if (label != 0) return StructureTissue(label);
+    if (wall_m_ > 0 && NearVessels(p)) {
+      const double sd = phantom_.SignedDistance(p);
+      if (sd >= 0 && sd < wall_m_) return Tissue::kVesselWall;
+    }
+    return SurroundingTissueAt(p, look);
+  }
+  if (!NearVessels(p)) return SurroundingTissueAt(p, look);
   const int label = phantom_.LabelAt(p);
   if (label != 0) return StructureTissue(label);
   if (wall_m_ > 0) {
     const double sd = phantom_.SignedDistance(p);
     if (sd >= 0 && sd < wall_m_) return Tissue::kVesselWall;
   }
-  return SurroundingTissueAt(p);
+  return SurroundingTissueAt(p, look);
 }
 
 namespace {
@@ -72,10 +93,16 @@ struct Event {
 
 void PhantomAcousticScene::CastRay(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_dist,
                                    std::vector<Interface>* out) const {
+  CastRayWith(nullptr, nullptr, o, d, max_dist, out);
+}
+
+void PhantomAcousticScene::CastRayWith(const Lookalikes* look, const FrameDeformation* def,
+                                       const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_dist,
+                                       std::vector<Interface>* out) const {
   out->clear();
   // Every phantom surface (plus wall boundaries a little beyond the range).
   const double reach = max_dist + 3 * wall_m_;
-  const std::vector<RayHit> hits = phantom_.CastRay(o, d, reach, kRayAll);
+  const std::vector<RayHit> hits = VesselHits(def, o, d, reach, kRayAll);
   std::vector<Event> events;
   events.reserve(hits.size() * 2 + 1);
   for (size_t k = 0; k < hits.size(); ++k) {
@@ -112,10 +139,32 @@ void PhantomAcousticScene::CastRay(const Eigen::Vector3d& o, const Eigen::Vector
     const double t = (gel_layer_m_ - o.z()) / d.z();
     if (t > 0) events.push_back({t, Eigen::Vector3d::UnitZ()});
   }
+  // Look-alike surfaces: ellipsoids (x' = (p - c) / semi-axes: a unit sphere) and fascia planes.
+  if (look != nullptr) {
+    for (const LookalikeEllipsoid& e : look->ellipsoids) {
+      const Eigen::Vector3d oc = (o - e.centre_L).cwiseQuotient(e.semi_axes_m);
+      const Eigen::Vector3d dd = d.cwiseQuotient(e.semi_axes_m);
+      const double A = dd.squaredNorm(), B = oc.dot(dd), C = oc.squaredNorm() - 1;
+      const double disc = B * B - A * C;
+      if (disc <= 0) continue;
+      const double sq = std::sqrt(disc);
+      for (const double t : {(-B - sq) / A, (-B + sq) / A}) {
+        if (t <= 0 || t > reach) continue;
+        const Eigen::Vector3d q = (oc + t * dd).cwiseQuotient(e.semi_axes_m);
+        events.push_back({t, q.normalized()});
+      }
+    }
+    if (std::abs(d.z()) > 1e-12)
+      for (const FasciaSheet& f : look->sheets)
+        for (const double depth : {f.top_depth_m, f.bottom_depth_m}) {
+          const double t = (-depth - o.z()) / d.z();
+          if (t > 0 && t <= reach) events.push_back({t, Eigen::Vector3d::UnitZ()});
+        }
+  }
   std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.t < b.t; });
 
   // Initial state at the origin, then one tissue per segment between events.
-  const int label0 = NearVessels(o) ? phantom_.LabelAt(o) : 0;
+  const int label0 = NearVessels(o) ? LabelAtWith(def, o) : 0;
   int lumen = label0 != 0 ? 1 : 0;
   Tissue lumen_tissue = lumen ? StructureTissue(label0) : Tissue::kBlood;
   int wall = 0;
@@ -126,7 +175,7 @@ void PhantomAcousticScene::CastRay(const Eigen::Vector3d& o, const Eigen::Vector
   auto tissue_of = [&](double t) {
     if (lumen > 0) return lumen_tissue;
     if (wall > 0) return Tissue::kVesselWall;
-    return SurroundingTissueAt(o + t * d);
+    return SurroundingTissueAt(o + t * d, look);
   };
   Tissue current = tissue_of(1e-9);
   for (size_t k = 0; k < events.size(); ++k) {
@@ -141,6 +190,176 @@ void PhantomAcousticScene::CastRay(const Eigen::Vector3d& o, const Eigen::Vector
     if (after != current && e.t > 0) out->push_back({e.t, e.n, current, after});
     current = after;
   }
+}
+
+
+namespace {
+
+// The image-plane affine map of a cluster: rest -> deformed and back (image coordinates).
+Eigen::Vector3d Deform(const LumenCluster& c, const Eigen::Vector3d& p_I) {
+  return {c.anchor_x + c.scale_x * (p_I.x() - c.anchor_x), c.anchor_y + c.scale_y * (p_I.y() - c.anchor_y), p_I.z()};
+}
+Eigen::Vector3d Undeform(const LumenCluster& c, const Eigen::Vector3d& p_I) {
+  return {c.anchor_x + (p_I.x() - c.anchor_x) / c.scale_x, c.anchor_y + (p_I.y() - c.anchor_y) / c.scale_y, p_I.z()};
+}
+
+// The first deformed cluster of `tree` whose rest bounds hold the rest point p_I, else -1.
+int OwnerCluster(const FrameDeformation& def, int tree, const Eigen::Vector3d& p_I) {
+  for (size_t k = 0; k < def.clusters.size(); ++k)
+    if (def.clusters[k].tree == tree && def.clusters[k].Holds(p_I.x(), p_I.y())) return static_cast<int>(k);
+  return -1;
+}
+
+}  // namespace
+
+std::vector<RayHit> PhantomAcousticScene::VesselHits(const FrameDeformation* def, const Eigen::Vector3d& o,
+                                                     const Eigen::Vector3d& d, double max_dist, unsigned targets,
+                                                     std::vector<int>* cluster) const {
+  std::vector<RayHit> hits = phantom_.CastRay(o, d, max_dist, targets);
+  if (def == nullptr || !def->Any()) {
+    if (cluster != nullptr) cluster->assign(hits.size(), -1);
+    return hits;
+  }
+  const Eigen::Isometry3d X_IL = def->X_LI.inverse();
+  const Eigen::Matrix3d R = def->X_LI.linear();
+  std::vector<std::pair<RayHit, int>> kept;
+  kept.reserve(hits.size() + 8);
+  // Rest crossings outside every deformed cluster.
+  for (const RayHit& h : hits)
+    if (h.tree < 0 || OwnerCluster(*def, h.tree, X_IL * h.point_L) < 0) kept.push_back({h, -1});
+  // Each deformed cluster: the rest crossings along the mapped ray, mapped back.
+  const Eigen::Vector3d o_I = X_IL * o, d_I = R.transpose() * d;
+  for (size_t k = 0; k < def->clusters.size(); ++k) {
+    const LumenCluster& c = def->clusters[k];
+    if (c.closed || !(targets & kRayVessels)) continue;
+    const Eigen::Vector3d o_r_I = Undeform(c, o_I);
+    const Eigen::Vector3d d_r_I(d_I.x() / c.scale_x, d_I.y() / c.scale_y, d_I.z());
+    // A scanline (along y_I) that misses the cluster's rest bounds needs no cast.
+    if (std::abs(d_r_I.x()) < 1e-12 && (o_r_I.x() < c.x_min || o_r_I.x() > c.x_max)) continue;
+    const double len = d_r_I.norm();
+    const Eigen::Vector3d o_r = def->X_LI * o_r_I, d_r = R * (d_r_I / len);
+    const double reach = std::isfinite(max_dist) ? max_dist * len : max_dist;
+    for (RayHit h : phantom_.CastRay(o_r, d_r, reach, kRayVessels)) {
+      if (h.tree != c.tree || OwnerCluster(*def, h.tree, X_IL * h.point_L) != static_cast<int>(k)) continue;
+      const double t = h.distance_m / len;
+      if (t <= 0 || t > max_dist) continue;
+      Eigen::Vector3d n_I = R.transpose() * h.normal_L;
+      n_I = Eigen::Vector3d(n_I.x() / c.scale_x, n_I.y() / c.scale_y, n_I.z()).normalized();
+      h.normal_L = R * n_I;
+      h.distance_m = t;
+      h.point_L = o + t * d;
+      kept.push_back({h, static_cast<int>(k)});
+    }
+  }
+  std::stable_sort(kept.begin(), kept.end(),
+                   [](const auto& a, const auto& b) { return a.first.distance_m < b.first.distance_m; });
+  hits.clear();
+  if (cluster != nullptr) cluster->clear();
+  for (const auto& [h, k] : kept) {
+    hits.push_back(h);
+    if (cluster != nullptr) cluster->push_back(k);
+  }
+  return hits;
+}
+
+int PhantomAcousticScene::LabelAtWith(const FrameDeformation* def, const Eigen::Vector3d& p) const {
+  if (def == nullptr || !def->Any()) return phantom_.LabelAt(p);
+  const Eigen::Isometry3d X_IL = def->X_LI.inverse();
+  const Eigen::Vector3d p_I = X_IL * p;
+  // Inside a deformed lumen: the label of its rest point.
+  for (size_t k = 0; k < def->clusters.size(); ++k) {
+    const LumenCluster& c = def->clusters[k];
+    if (c.closed) continue;
+    const Eigen::Vector3d q_I = Undeform(c, p_I);
+    if (!c.Holds(q_I.x(), q_I.y())) continue;
+    const int label = phantom_.LabelAt(def->X_LI * q_I);
+    if (label != 0 && phantom_.structure(label).tree == c.tree &&
+        OwnerCluster(*def, c.tree, q_I) == static_cast<int>(k))
+      return label;
+  }
+  // Elsewhere the rest label, unless that lumen belongs to a deformed cluster.
+  const int label = phantom_.LabelAt(p);
+  if (label == 0 || OwnerCluster(*def, phantom_.structure(label).tree, p_I) >= 0) return 0;
+  return label;
+}
+
+cv::Mat PhantomAcousticScene::LabelMaskWith(const FrameDeformation* def, const Eigen::Isometry3d& X_LI,
+                                            int width, int height, double sx, double sy) const {
+  if (def == nullptr || !def->Any()) return phantom_.LabelMask(X_LI, width, height, sx, sy);
+  BIFURC_CHECK_MSG(width > 0 && height > 0 && sx > 0 && sy > 0, "mask size or spacing");
+  cv::Mat mask(height, width, CV_16UC1, cv::Scalar(0));
+  const Eigen::Vector3d d = X_LI.linear().col(1).normalized();
+  const Eigen::Isometry3d X_IL = def->X_LI.inverse();
+  const int num_trees = phantom_.num_trees();
+  std::vector<int> depth(num_trees), entry_label(num_trees), entry_cluster(num_trees);
+  std::vector<int> owner;
+  for (int u = 0; u < width; ++u) {
+    const Eigen::Vector3d o = X_LI * Eigen::Vector3d(u * sx, 0, 0);
+    // The same crossings as the image's scanlines (the whole ray, as Phantom::LabelMask).
+    const std::vector<RayHit> hits =
+        VesselHits(def, o, d, std::numeric_limits<double>::infinity(), kRayVessels, &owner);
+    if (hits.empty()) continue;
+    std::fill(depth.begin(), depth.end(), 0);
+    std::fill(entry_label.begin(), entry_label.end(), 0);
+    std::fill(entry_cluster.begin(), entry_cluster.end(), -1);
+    std::vector<bool> seen(num_trees, false);
+    for (size_t k = 0; k < hits.size(); ++k) {
+      const RayHit& h = hits[k];
+      if (seen[h.tree]) continue;
+      seen[h.tree] = true;
+      if (!h.entering) {
+        depth[h.tree] = 1;
+        entry_label[h.tree] = h.structure_id;
+        entry_cluster[h.tree] = owner[k];
+      }
+    }
+    double t_prev = 0;
+    for (size_t k = 0; k <= hits.size(); ++k) {
+      const double t_next = k < hits.size() ? hits[k].distance_m : std::numeric_limits<double>::infinity();
+      int tree_in = -1;
+      for (int ti = 0; ti < num_trees; ++ti)
+        if (depth[ti] > 0) {
+          tree_in = ti;
+          break;
+        }
+      if (tree_in >= 0) {
+        const int v0 = std::max(0, static_cast<int>(std::ceil(t_prev / sy)));
+        const double v_end = t_next / sy;
+        int v1 = std::isfinite(v_end) ? static_cast<int>(std::ceil(v_end)) - 1 : height - 1;
+        if (std::isfinite(v_end) && v1 >= 0 && v1 * sy >= t_next) --v1;
+        v1 = std::min(v1, height - 1);
+        const int exit_label = k < hits.size() && hits[k].tree == tree_in ? hits[k].structure_id : 0;
+        const bool single = phantom_.scene().trees[tree_in].vessels.size() == 1 ||
+                            (entry_label[tree_in] != 0 && entry_label[tree_in] == exit_label);
+        const int kc = entry_cluster[tree_in];
+        for (int v = v0; v <= v1; ++v) {
+          int label = entry_label[tree_in];
+          if (!single || label == 0) {
+            // The label of the rest point (junction lumens: the nearest vessel there).
+            Eigen::Vector3d q_I = X_IL * (o + (v * sy) * d);
+            if (kc >= 0) q_I = Undeform(def->clusters[kc], q_I);
+            const int rest = phantom_.LabelAt(def->X_LI * q_I);
+            if (rest != 0) label = rest;
+            if (label == 0) label = exit_label != 0 ? exit_label : phantom_.scene().trees[tree_in].vessels[0].id;
+          }
+          mask.at<uint16_t>(v, u) = static_cast<uint16_t>(label);
+        }
+      }
+      if (k < hits.size()) {
+        const RayHit& h = hits[k];
+        if (h.entering) {
+          if (depth[h.tree]++ == 0) {
+            entry_label[h.tree] = h.structure_id;
+            entry_cluster[h.tree] = owner[k];
+          }
+        } else {
+          depth[h.tree] = std::max(0, depth[h.tree] - 1);
+        }
+        t_prev = t_next;
+      }
+    }
+  }
+  return mask;
 }
 
 }  // namespace bifurc

@@ -18,6 +18,9 @@
 
 namespace bifurc {
 
+struct Lookalikes;
+struct FrameDeformation;
+
 /// The phantom as an acoustic scene. Keeps a reference: `phantom` must outlive it.
 class PhantomAcousticScene : public AcousticScene {
  public:
@@ -33,9 +36,31 @@ class PhantomAcousticScene : public AcousticScene {
     return phantom_.LabelMask(X_LI, width, height, spacing_x_m, spacing_y_m);
   }
 
+  /// The queries above with look-alikes and a frame's lumen deformation (realistic_scene.h);
+  /// either may be null, and with both null (or nothing deformed) they equal the plain ones.
+  void CastRayWith(const Lookalikes* lookalikes, const FrameDeformation* deformation,
+                   const Eigen::Vector3d& origin_L, const Eigen::Vector3d& dir_L, double max_dist_m,
+                   std::vector<Interface>* out) const;
+  Tissue TissueAtWith(const Lookalikes* lookalikes, const FrameDeformation* deformation,
+                      const Eigen::Vector3d& p_L) const;
+  int LabelAtWith(const FrameDeformation* deformation, const Eigen::Vector3d& p_L) const;
+  cv::Mat LabelMaskWith(const FrameDeformation* deformation, const Eigen::Isometry3d& X_LI, int width,
+                        int height, double spacing_x_m, double spacing_y_m) const;
+
+  const Phantom& phantom() const { return phantom_; }
+  double wall_m() const { return wall_m_; }
+
+  /// Vessel crossings of the ray after `deformation` (null: the rest mesh), sorted by
+  /// distance: rest crossings outside the deformed clusters, plus each deformed cluster's
+  /// crossings along the mapped ray, mapped back (realistic_scene.h). `cluster` (if not null)
+  /// receives per hit the index of its deformed cluster, -1 for rest hits.
+  std::vector<RayHit> VesselHits(const FrameDeformation* deformation, const Eigen::Vector3d& origin_L,
+                                 const Eigen::Vector3d& dir_L, double max_dist_m, unsigned targets,
+                                 std::vector<int>* cluster = nullptr) const;
+
  private:
-  // Tissue at p ignoring vessels: plaque, bone, layer, gel or air.
-  Tissue SurroundingTissueAt(const Eigen::Vector3d& p_L) const;
+  // Tissue at p ignoring vessels: plaque, bone, look-alike, fascia, layer, gel or air.
+  Tissue SurroundingTissueAt(const Eigen::Vector3d& p_L, const Lookalikes* lookalikes = nullptr) const;
   Tissue StructureTissue(int id) const;
   bool NearVessels(const Eigen::Vector3d& p_L) const;
 

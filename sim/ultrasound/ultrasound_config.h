@@ -12,6 +12,7 @@
 #include <string>
 
 #include "pipeline/yaml_archive.h"
+#include "sim/ultrasound/realism_config.h"
 
 namespace bifurc {
 
@@ -102,6 +103,11 @@ struct MaterialsConfig {
   TissueProperties phantom_gel{1540, 0.5, 1.62, -4, false};
   TissueProperties phantom_fluid{1570, 0.05, 1.65, -70, false};
   TissueProperties phantom_inclusion{1540, 0.5, 1.70, 12, false};
+  // Look-alikes and clutter (issue 13, ultrasound.realism; docs/ultrasound.md "Realism").
+  TissueProperties lymph_node{1540, 0.6, 1.60, -22, false};
+  TissueProperties node_hilum{1460, 0.7, 1.40, 6, false};
+  TissueProperties nerve{1580, 1.0, 1.66, 6, false};
+  TissueProperties fascia{1600, 1.5, 1.75, 10, false};
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -119,6 +125,10 @@ struct MaterialsConfig {
     a->Visit("phantom_gel", &phantom_gel, "tissue-mimicking matrix of a gel phantom (IEC 61391-1)");
     a->Visit("phantom_fluid", &phantom_fluid, "blood-mimicking fluid of a phantom's vessels (IEC 61685)");
     a->Visit("phantom_inclusion", &phantom_inclusion, "hyperechoic inclusion in a gel phantom");
+    a->Visit("lymph_node", &lymph_node, "lymph node cortex (hypoechoic)");
+    a->Visit("node_hilum", &node_hilum, "fatty hilum of a lymph node (echogenic)");
+    a->Visit("nerve", &nerve, "femoral nerve (fascicles in bright epineurium)");
+    a->Visit("fascia", &fascia, "fascia sheet (dense connective tissue)");
   }
 };
 
@@ -158,6 +168,7 @@ struct UltrasoundConfig {
   double noise_db = -90;              ///< receiver noise rms before TGC (dB re muscle speckle)
   double speckle_cell_mm = 0.1;       ///< in-plane scatterer lattice spacing in L
   double vessel_wall_mm = 0.6;        ///< wall added outside phantom lumens (phantom_scene.h)
+  RealismConfig realism;              ///< pulsation, compression, look-alikes, artefacts
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -180,6 +191,7 @@ struct UltrasoundConfig {
              Range::Positive());
     a->Visit("vessel_wall_mm", &vessel_wall_mm,
              "vessel wall thickness added outside each phantom lumen (mm)", Range::AtLeast(0));
+    a->Visit("realism", &realism, "what real scans show: pulsation, compression, look-alikes, artefacts");
   }
 };
 
