@@ -195,10 +195,7 @@ void PhantomAcousticScene::CastRayWith(const Lookalikes* look, const FrameDeform
 
 namespace {
 
-// The image-plane affine map of a cluster: rest -> deformed and back (image coordinates).
-Eigen::Vector3d Deform(const LumenCluster& c, const Eigen::Vector3d& p_I) {
-  return {c.anchor_x + c.scale_x * (p_I.x() - c.anchor_x), c.anchor_y + c.scale_y * (p_I.y() - c.anchor_y), p_I.z()};
-}
+// The inverse of a cluster's image-plane affine map: deformed -> rest (image coordinates).
 Eigen::Vector3d Undeform(const LumenCluster& c, const Eigen::Vector3d& p_I) {
   return {c.anchor_x + (p_I.x() - c.anchor_x) / c.scale_x, c.anchor_y + (p_I.y() - c.anchor_y) / c.scale_y, p_I.z()};
 }

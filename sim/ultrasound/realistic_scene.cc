@@ -115,16 +115,24 @@ Lookalikes PlaceLookalikes(const Phantom& ph, const LookalikesConfig& c, double 
     }
   }
 
-  // Femoral nerve: a flat band lateral to the CFA at its depth, running along the leg.
+  // Femoral nerve: a flat band lateral to the CFA at its depth, tapering (an ellipsoid) from
+  // above the scan to the arterial bifurcation: the nerve divides a few centimetres below the
+  // inguinal ligament, and the PFA runs laterally below it.
   if (c.femoral_nerve) {
-    const Eigen::Vector3d semi(0.5 * c.nerve_width_mm * kMm, (y1 - y0) + 0.04, 0.5 * c.nerve_thickness_mm * kMm);
-    for (int attempt = 0; attempt < 6; ++attempt) {
-      const double gap = (2 + 2 * attempt) * kMm;
-      const double x = a_mid.p_L.x() - medial * (a_mid.semi_width_m + wall_m + gap + semi.x());
-      const LookalikeEllipsoid nerve{{x, ymid, a_mid.p_L.z()}, semi, Tissue::kNerve};
-      if (ClearOfVessels(ph, nerve, wall_m + 1 * kMm, y0, y1)) {
-        out.ellipsoids.insert(out.ellipsoids.begin(), nerve);
-        break;
+    const double y_end = std::min(y1, artery->nodes.back().p_L.y());
+    const double y_start = y0 - 0.02;
+    if (y_end > y0) {
+      const double yc = 0.5 * (y_start + y_end);
+      const CentrelineNode a_c = NodeAtY(*artery, std::max(y0, yc));
+      const Eigen::Vector3d semi(0.5 * c.nerve_width_mm * kMm, 0.5 * (y_end - y_start), 0.5 * c.nerve_thickness_mm * kMm);
+      for (int attempt = 0; attempt < 6; ++attempt) {
+        const double gap = (2 + 2 * attempt) * kMm;
+        const double x = a_c.p_L.x() - medial * (a_c.semi_width_m + wall_m + gap + semi.x());
+        const LookalikeEllipsoid nerve{{x, yc, a_c.p_L.z()}, semi, Tissue::kNerve};
+        if (ClearOfVessels(ph, nerve, wall_m + 1 * kMm, y0, y1)) {
+          out.ellipsoids.insert(out.ellipsoids.begin(), nerve);
+          break;
+        }
       }
     }
   }

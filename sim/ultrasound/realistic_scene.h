@@ -47,7 +47,8 @@ struct Lookalikes {
 /// Places the look-alikes of `config` around the phantom's vessels, seeded by `seed` (same
 /// seed and phantom: same placement): nodes in the subcutaneous fat near the veins, clear of
 /// every lumen wall by 1 mm (a node that fits nowhere after 50 draws is left out); the nerve
-/// lateral to the CFA at its depth, 2 mm clear of the arterial walls (left out when that fails);
+/// lateral to the CFA at its depth from above the scan to the bifurcation, tapering, 2-12 mm
+/// clear of the arterial walls and 1 mm clear of every wall (left out when that fails);
 /// the fascia lata at the fat/muscle boundary and an intermuscular fascia 6 mm below the
 /// deepest CFA wall.
 Lookalikes PlaceLookalikes(const Phantom& phantom, const LookalikesConfig& config, double wall_m,

@@ -106,7 +106,7 @@ struct MaterialsConfig {
   // Look-alikes and clutter (issue 13, ultrasound.realism; docs/ultrasound.md "Realism").
   TissueProperties lymph_node{1540, 0.6, 1.60, -22, false};
   TissueProperties node_hilum{1460, 0.7, 1.40, 6, false};
-  TissueProperties nerve{1580, 1.0, 1.66, 6, false};
+  TissueProperties nerve{1580, 1.0, 1.66, 10, false};
   TissueProperties fascia{1600, 1.5, 1.75, 10, false};
 
   template <typename Archive>

@@ -128,7 +128,7 @@ TEST(FemoralScene, ImpossibleGeometryNamesTheParameter) {
   } catch (const InputError& e) {
     const std::string m = e.what();
     EXPECT_EQ(m.rfind("phantom.vein.medial_offset_mm: the arterial and venous lumen walls come ", 0), 0u) << m;
-    EXPECT_NE(m.find("less than geometry.min_vessel_gap_mm = 0.5 (got 5)"), std::string::npos) << m;
+    EXPECT_NE(m.find("less than geometry.min_vessel_gap_mm = 0.1 (got 5)"), std::string::npos) << m;
   }
   c = FixedHuman();
   c.artery.cfa_depth_mm = Distribution::Fixed(4);

@@ -226,6 +226,7 @@ TEST(BModeSimulator, BehindBoneIsTheNoiseFloor) {
   // back surface does not show (one bright line); muscle beside it is >= 20 dB brighter.
   ProbeConfig probe;
   UltrasoundConfig cfg;
+  cfg.realism.enabled = false;  // base physics against its closed form (realism: realism_test.cc)
   cfg.physics.tgc = false;
   AnalyticScene scene(Tissue::kGel);
   scene.AddLayerBelow(0, Tissue::kMuscle).AddCylinder({0, 0, -0.015}, {0, 1, 0}, 0.005, Tissue::kBone);
@@ -253,6 +254,7 @@ TEST(BModeSimulator, TissueBehindAVesselIsBrighter) {
   // form averaged over the lines measured; tolerance 25 %).
   ProbeConfig probe;
   UltrasoundConfig cfg;
+  cfg.realism.enabled = false;  // base physics against its closed form (realism: realism_test.cc)
   AnalyticScene scene(Tissue::kGel);
   const double r = 0.004, w = 0.0006, depth = 0.015;
   scene.AddLayerBelow(0, Tissue::kMuscle).AddVessel({0, 0, -depth}, {0, 1, 0}, r, w, 1);
@@ -398,6 +400,7 @@ TEST(BModeSimulator, LostContactIsATotalShadow) {
   // tolerance 10 %).
   ProbeConfig probe;
   UltrasoundConfig cfg;
+  cfg.realism.enabled = false;  // base physics against its closed form (realism: realism_test.cc)
   AnalyticScene scene(Tissue::kAir);
   scene.AddLayerBelow(0, Tissue::kMuscle);
   BModeSimulator sim(probe, cfg, 2);

@@ -14,6 +14,7 @@ inline UltrasoundConfig AllPhysicsOff() {
   UltrasoundConfig c;
   c.physics.attenuation = c.physics.tgc = c.physics.interface_echoes = false;
   c.physics.transmission_loss = c.physics.speckle = c.physics.elevation = c.physics.noise = false;
+  c.realism.enabled = false;  // the issue-13 texture and artefacts have their own tests
   return c;
 }
 

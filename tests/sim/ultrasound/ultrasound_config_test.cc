@@ -40,6 +40,39 @@ ultrasound:
   EXPECT_DOUBLE_EQ(b.noise_db, -66);
 }
 
+TEST(RealismConfig, LoadSaveLoadRoundTripAndErrorsNameFileKeyAndValue) {
+  const std::string text = R"(
+ultrasound:
+  realism:
+    pulsation: {heart_rate_bpm: 90, diameter_change_percent: 10}
+    compression: {straight_sweep_force_n: 5, enabled: false}
+    lookalikes: {lymph_nodes: 3, femoral_nerve: false}
+    artefacts: {edge_shadow: 0, reverberation_bounces: 1}
+)";
+  const auto a = Load<UltrasoundConfig>(text, "ultrasound");
+  EXPECT_EQ(a.realism.pulsation.heart_rate_bpm, 90);
+  EXPECT_FALSE(a.realism.compression.enabled);
+  EXPECT_EQ(a.realism.lookalikes.lymph_nodes, 3);
+  EXPECT_EQ(a.realism.artefacts.edge_shadow, 0);
+  EXPECT_TRUE(a.realism.enabled);
+  YAML::Node saved;
+  saved["ultrasound"] = YamlWriter::Write(a);
+  const auto b = Load<UltrasoundConfig>(EmitYaml(saved), "ultrasound");
+  EXPECT_EQ(EmitYaml(YamlWriter::Write(a)), EmitYaml(YamlWriter::Write(b)));
+  auto message = [](const std::string& t) {
+    try {
+      Load<UltrasoundConfig>(t, "ultrasound");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("ultrasound:\n  realism:\n    pulsation: {heart_rate_bpm: 500}\n"),
+            "t.yaml:3:33: ultrasound.realism.pulsation.heart_rate_bpm: must be in [20, 240] (got 500)");
+  EXPECT_EQ(message("ultrasound:\n  realism:\n    artefacts: {edge_shadow: 1.5}\n"),
+            "t.yaml:3:30: ultrasound.realism.artefacts.edge_shadow: must be in [0, 1] (got 1.5)");
+}
+
 TEST(ProbeConfig, LoadSaveLoadRoundTrip) {
   const auto a = Load<ProbeConfig>("probe: {num_scanlines: 300, f_number: 2, depth_mm: 40}\n", "probe");
   EXPECT_EQ(a.num_scanlines, 300);
