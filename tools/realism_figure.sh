@@ -11,7 +11,7 @@ build/bin/bifurc export scenarios/default.yaml --out "$out/after" > /dev/null
 frames="${FRAMES:-00004 00024 00030 00060}"
 mkdir -p docs/figures
 gnuplot <<GP
-set terminal pngcairo size 1040,560 font ",10"
+set terminal png size 1040,560 font ",10"
 set output 'docs/figures/realism_before_after.png'
 set multiplot layout 2,4 margins 0.01,0.99,0.01,0.95 spacing 0.005,0.05
 unset border; unset tics; unset key; unset colorbox
