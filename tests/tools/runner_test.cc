@@ -81,6 +81,19 @@ TEST(Runner, DownstreamKeysReuseUpstreamStages) {
             KeysOf(Load("scenarios/default.yaml", {"scan.length_mm=70", "seed=2"})).anatomy);
 }
 
+TEST(Runner, RealismKeysEnterTheFramesKeyOnly) {
+  // Issue 13: a realism key changes the frames (and later) stages, not the anatomy or poses.
+  const StageKeys a = KeysOf(Load("scenarios/default.yaml", {}));
+  for (const std::string set : {"ultrasound.realism.pulsation.heart_rate_bpm=90",
+                                "ultrasound.realism.compression.straight_sweep_force_n=4",
+                                "ultrasound.realism.lookalikes.lymph_nodes=0", "ultrasound.realism.enabled=false"}) {
+    const StageKeys b = KeysOf(Load("scenarios/default.yaml", {set}));
+    EXPECT_EQ(a.anatomy, b.anatomy) << set;
+    EXPECT_EQ(a.poses, b.poses) << set;
+    EXPECT_NE(a.frames, b.frames) << set;
+  }
+}
+
 TEST(Runner, FrameBytesDoNotDependOnTheJobCount) {
   const Scenario s = Load("scenarios/default.yaml", {"scan.length_mm=15"});
   RunOptions one, two;
