@@ -16,6 +16,7 @@ if(CCACHE_PROGRAM)
   set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+include(cmake/BifurcSanitizers.cmake)
 
 # Dependencies: Debian 12 packages only (see tools/setup.sh).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

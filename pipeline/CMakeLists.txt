@@ -3,6 +3,7 @@
 add_library(bifurc_pipeline
   check.cc
   file_io.cc
+  strict_json.cc
   yaml_archive.cc
   pose.cc
   recorded_sweep.cc

@@ -20,6 +20,10 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// `text` made safe for a one-line message: control characters and bytes outside printable
+/// ASCII become `\xNN` (newline `\n`), and text longer than `max_chars` is cut with "...".
+std::string Printable(const std::string& text, size_t max_chars = 80);
+
 namespace internal {
 [[noreturn]] void CheckFailed(const char* condition, const char* file, int line,
                               const std::string& detail);

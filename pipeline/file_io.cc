@@ -1,7 +1,13 @@
 #include "pipeline/file_io.h"
 
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "pipeline/check.h"
 
@@ -11,26 +17,52 @@ namespace fs = std::filesystem;
 
 void PrepareOutputDir(const std::string& dir) {
   std::error_code ec;
+  if (dir.empty()) throw InputError("--out: must name a folder (got '')");
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw InputError("--out " + dir + ": exists and is not a directory");
   fs::create_directories(dir, ec);
   if (ec) throw InputError("--out " + dir + ": cannot create directory: " + ec.message());
   fs::remove(fs::path(dir) / "result.json", ec);
   if (ec) throw InputError("--out " + dir + ": cannot remove the old result.json: " + ec.message());
+  // A folder we cannot write into fails now, before the work, not at the first output.
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    throw InputError("--out " + dir + ": cannot write into the folder: " + std::strerror(errno));
+}
+
+std::string ReadTextFile(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read file");
+  return ss.str();
 }
 
 void WriteFileAtomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
+  // A name of our own next to the target (same file system, so the rename is atomic), unique
+  // per process and call: two writers of one path never share a temporary file.
+  static std::atomic<unsigned> counter{0};
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(path + ": cannot write file");
     out << text;
     out.flush();
-    if (!out) throw InputError(path + ": write failed");
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw InputError(path + ": write failed");
+    }
   }
   std::error_code ec;
   fs::rename(tmp, path, ec);
-  if (ec) throw InputError(path + ": cannot rename into place: " + ec.message());
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw InputError(path + ": cannot rename into place: " + ec.message());
+  }
 }
 
 }  // namespace bifurc

@@ -12,6 +12,11 @@ namespace bifurc {
 /// Throws InputError naming the folder when it cannot be created or is a file.
 void PrepareOutputDir(const std::string& dir);
 
+/// The whole content of the file at `path`. A missing file, a folder, or a file that cannot be
+/// read is an InputError naming the path ("PATH: cannot open file", "PATH: is a directory, not a
+/// file", "PATH: cannot read file").
+std::string ReadTextFile(const std::string& path);
+
 /// Writes `text` to `path` through a temporary file and a rename: readers see the old file or
 /// the whole new one, never a part. Throws InputError naming the path.
 void WriteFileAtomic(const std::string& path, const std::string& text);

@@ -1,13 +1,17 @@
 #include "pipeline/recorded_sweep.h"
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "pipeline/check.h"
+#include "pipeline/file_io.h"
 #include "pipeline/pose.h"
 #include "pipeline/yaml_archive.h"
 
@@ -31,6 +35,19 @@ std::vector<std::string> SplitCsvLine(const std::string& line) {
   }
   out.push_back(cur);
   return out;
+}
+
+// The shortest decimal text that reads back to exactly `v` (at most 17 significant digits): a
+// robot clock in epoch seconds needs 16 digits to keep its frames apart.
+std::string ShortestDouble(double v) {
+  for (int p = 12; p < 17; ++p) {
+    std::ostringstream t;
+    t << std::setprecision(p) << v;
+    if (std::strtod(t.str().c_str(), nullptr) == v) return t.str();
+  }
+  std::ostringstream t;
+  t << std::setprecision(17) << v;
+  return t.str();
 }
 
 std::string FormatDouble(double v, int precision) {
@@ -83,26 +100,28 @@ void SweepHeader::Validate() const {
   if (frames.empty()) throw ValidationError("frames", "must name the frames table", "''");
 }
 
-RecordedSweep ReadSweep(const std::string& dir) {
-  RecordedSweep sweep;
-  sweep.dir = dir;
-  const std::string yaml_path = (fs::path(dir) / "sweep.yaml").string();
-  if (!fs::is_directory(dir)) throw InputError(dir + ": not a directory (expected a recorded sweep)");
-  if (!fs::exists(yaml_path)) throw InputError(yaml_path + ": missing (a recorded sweep needs sweep.yaml)");
-  YamlSource source{yaml_path, {}, {}};
-  ReadConfig(ParseYamlFile(yaml_path), "", &source, &sweep.header);
+SweepHeader ParseSweepHeader(const std::string& text, const std::string& name) {
+  const YAML::Node root = ParseYamlText(text, name);
+  if (!root || root.IsNull())
+    throw InputError(name + ": empty file (expected the sweep header: image_width_px, "
+                     "image_height_px, pixel_spacing_mm, X_PI, frames)");
+  SweepHeader header;
+  YamlSource source{name, {}, {}};
+  ReadConfig(root, "", &source, &header);
+  return header;
+}
 
-  // frames.csv: strict header, one row per frame, monotonic times, finite poses.
-  const std::string csv_path = (fs::path(dir) / sweep.header.frames).string();
-  std::ifstream in(csv_path);
-  if (!in) throw InputError(csv_path + ": cannot open (named by " + yaml_path + ": frames)");
+std::vector<SweepFrame> ParseFramesCsv(const std::string& text, const std::string& csv_path) {
+  // Strict header, one row per frame, monotonic times and frame numbers, finite poses.
+  std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line)) throw InputError(csv_path + ": empty file (expected header)");
   if (!line.empty() && line.back() == '\r') line.pop_back();
   if (line != kFramesHeader)
     throw InputError(csv_path + ":1: header must be '" + std::string(kFramesHeader) + "' (got '" +
-                     line + "')");
+                     Printable(line) + "')");
   const std::vector<std::string> names = SplitCsvLine(kFramesHeader);
+  std::vector<SweepFrame> frames;
   int row = 1;
   while (std::getline(in, line)) {
     ++row;
@@ -114,33 +133,32 @@ RecordedSweep ReadSweep(const std::string& dir) {
                        std::to_string(cells.size()) + ")");
     double v[9];
     for (int c = 0; c < 9; ++c) {
-      size_t used = 0;
-      bool ok = !cells[c].empty();
-      try {
-        if (ok) v[c] = std::stod(cells[c], &used);
-      } catch (const std::exception&) {
-        ok = false;
-      }
-      if (!ok || used != cells[c].size())
-        throw InputError(where + ": " + names[c] + ": not a number (got '" + cells[c] + "')");
+      // strtod, not stod: stod throws on subnormal values, which are numbers.
+      const char* begin = cells[c].c_str();
+      char* end = nullptr;
+      const bool ok = !cells[c].empty() && !std::isspace(static_cast<unsigned char>(cells[c][0]));
+      if (ok) v[c] = std::strtod(begin, &end);
+      if (!ok || end != begin + cells[c].size())
+        throw InputError(where + ": " + names[c] + ": not a number (got '" + Printable(cells[c]) + "')");
       if (!std::isfinite(v[c]))
-        throw InputError(where + ": " + names[c] + ": must be finite (got '" + cells[c] + "')");
+        throw InputError(where + ": " + names[c] + ": must be finite (got '" + Printable(cells[c]) + "')");
     }
     SweepFrame f;
-    if (v[0] != std::floor(v[0]) || v[0] < 0)
-      throw InputError(where + ": frame: must be a non-negative integer (got '" + cells[0] + "')");
+    if (v[0] != std::floor(v[0]) || v[0] < 0 || v[0] > std::numeric_limits<int>::max())
+      throw InputError(where + ": frame: must be a non-negative integer below 2^31 (got '" +
+                       Printable(cells[0]) + "')");
     f.frame = static_cast<int>(v[0]);
     f.time_s = v[1];
     const Eigen::Quaterniond q(v[5], v[6], v[7], v[8]);
-    if (std::abs(q.norm() - 1.0) > 1e-3)
+    if (!std::isfinite(q.norm()) || std::abs(q.norm() - 1.0) > 1e-3)
       throw InputError(where + ": qw,qx,qy,qz: must be a unit quaternion (got norm " +
                        FormatDouble(q.norm(), 6) + ")");
     f.X_WP = MakePose(Eigen::Vector3d(v[2], v[3], v[4]) * 1e-3, q);
     f.mask = cells[9];
     f.image = cells[10];
     if (f.mask.empty()) throw InputError(where + ": mask: empty (every frame needs a mask)");
-    if (!sweep.frames.empty()) {
-      const SweepFrame& prev = sweep.frames.back();
+    if (!frames.empty()) {
+      const SweepFrame& prev = frames.back();
       if (!(f.time_s > prev.time_s))
         throw InputError(where + ": time_s: must increase (got " + cells[1] + " after " +
                          FormatDouble(prev.time_s, 12) + ")");
@@ -148,9 +166,24 @@ RecordedSweep ReadSweep(const std::string& dir) {
         throw InputError(where + ": frame: must increase (got " + cells[0] + " after " +
                          std::to_string(prev.frame) + ")");
     }
-    sweep.frames.push_back(f);
+    frames.push_back(f);
   }
-  if (sweep.frames.empty()) throw InputError(csv_path + ": no frames");
+  if (frames.empty()) throw InputError(csv_path + ": no frames (a header and no rows)");
+  return frames;
+}
+
+RecordedSweep ReadSweep(const std::string& dir) {
+  RecordedSweep sweep;
+  sweep.dir = dir;
+  const std::string yaml_path = (fs::path(dir) / "sweep.yaml").string();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InputError(dir + ": not a directory (expected a recorded sweep)");
+  if (!fs::exists(yaml_path, ec)) throw InputError(yaml_path + ": missing (a recorded sweep needs sweep.yaml)");
+  sweep.header = ParseSweepHeader(ReadTextFile(yaml_path), yaml_path);
+  const std::string csv_path = (fs::path(dir) / sweep.header.frames).string();
+  if (!fs::exists(csv_path, ec))
+    throw InputError(csv_path + ": missing (named by " + yaml_path + ": frames)");
+  sweep.frames = ParseFramesCsv(ReadTextFile(csv_path), csv_path);
   return sweep;
 }
 
@@ -185,22 +218,22 @@ std::vector<cv::Mat> LoadSweepMasks(const RecordedSweep& sweep) {
   return masks;
 }
 
-void WriteFramesCsv(const std::string& path, const std::vector<SweepFrame>& rows) {
+std::string FramesCsvText(const std::vector<SweepFrame>& rows) {
   std::ostringstream os;
   os << kFramesHeader << "\n";
   for (const SweepFrame& f : rows) {
     const Eigen::Vector3d p = f.X_WP.translation() * 1e3;
     const Eigen::Quaterniond q = CanonicalQuaternion(f.X_WP);
-    os << f.frame << "," << FormatDouble(f.time_s, 12) << "," << FormatDouble(p.x(), 12) << ","
-       << FormatDouble(p.y(), 12) << "," << FormatDouble(p.z(), 12) << ","
-       << FormatDouble(q.w(), 15) << "," << FormatDouble(q.x(), 15) << ","
-       << FormatDouble(q.y(), 15) << "," << FormatDouble(q.z(), 15) << "," << f.mask << ","
-       << f.image << "\n";
+    os << f.frame << "," << ShortestDouble(f.time_s) << "," << ShortestDouble(p.x()) << ","
+       << ShortestDouble(p.y()) << "," << ShortestDouble(p.z()) << "," << ShortestDouble(q.w())
+       << "," << ShortestDouble(q.x()) << "," << ShortestDouble(q.y()) << ","
+       << ShortestDouble(q.z()) << "," << f.mask << "," << f.image << "\n";
   }
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(path + ": cannot write");
-  out << os.str();
-  if (!out) throw InputError(path + ": write failed");
+  return os.str();
+}
+
+void WriteFramesCsv(const std::string& path, const std::vector<SweepFrame>& rows) {
+  WriteFileAtomic(path, FramesCsvText(rows));
 }
 
 void WriteSweep(const std::string& dir, const RecordedSweep& sweep) {
@@ -209,11 +242,8 @@ void WriteSweep(const std::string& dir, const RecordedSweep& sweep) {
   if (ec) throw InputError(dir + ": cannot create directory: " + ec.message());
   WriteFramesCsv((fs::path(dir) / sweep.header.frames).string(), sweep.frames);
   const std::string yaml_path = (fs::path(dir) / "sweep.yaml").string();
-  std::ofstream out(yaml_path, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(yaml_path + ": cannot write");
-  out << "# BIFURC recorded sweep (docs/recorded-sweep-format.md)\n"
-      << EmitYaml(YamlWriter::Write(sweep.header)) << "\n";
-  if (!out) throw InputError(yaml_path + ": write failed");
+  WriteFileAtomic(yaml_path, "# BIFURC recorded sweep (docs/recorded-sweep-format.md)\n" +
+                                 EmitYaml(YamlWriter::Write(sweep.header)) + "\n");
 }
 
 }  // namespace bifurc

@@ -64,6 +64,15 @@ struct RecordedSweep {
 /// `InputError`s naming the file, the row/key and the value.
 RecordedSweep ReadSweep(const std::string& dir);
 
+/// Parses sweep.yaml text (tests, fuzzing); `name` is the file name used in messages. An empty
+/// document, an unknown key, a duplicate key, a wrong type or an out-of-range value is an
+/// `InputError` naming `name:line:col`, the key and the value.
+SweepHeader ParseSweepHeader(const std::string& text, const std::string& name);
+
+/// Parses frames.csv text (tests, fuzzing); `name` is the file name used in messages. Every
+/// malformed row is an `InputError` naming `name:row`, the column and the value.
+std::vector<SweepFrame> ParseFramesCsv(const std::string& text, const std::string& name);
+
 /// Loads frame `i`'s mask as CV_16UC1 label image (0 background). 8- or 16-bit single-channel
 /// PNGs are accepted; a missing/unreadable file or a size mismatch is an `InputError`.
 cv::Mat LoadSweepMask(const RecordedSweep& sweep, size_t i);
@@ -74,6 +83,9 @@ std::vector<cv::Mat> LoadSweepMasks(const RecordedSweep& sweep);
 /// Writes sweep.yaml and frames.csv into `dir` (created if needed). Masks and images are the
 /// caller's to write at the paths the frames name.
 void WriteSweep(const std::string& dir, const RecordedSweep& sweep);
+
+/// `rows` as frames.csv text: every number in the shortest form that reads back exactly.
+std::string FramesCsvText(const std::vector<SweepFrame>& rows);
 
 /// Writes `rows` as a frames.csv-format file (also used for true_poses.csv by the simulator).
 void WriteFramesCsv(const std::string& path, const std::vector<SweepFrame>& rows);

@@ -5,7 +5,9 @@
 #include <sstream>
 
 #include "pipeline/check.h"
+#include "pipeline/file_io.h"
 #include "pipeline/pose.h"
+#include "pipeline/strict_json.h"
 
 namespace bifurc {
 
@@ -63,8 +65,8 @@ class Reader {
     return obj[field].get<bool>();
   }
   static std::string Short(const json& j) {
-    std::string s = j.dump();
-    return s.size() > 40 ? s.substr(0, 37) + "..." : s;
+    // dump() throws on invalid UTF-8 in strings; the replacement keeps the message one line.
+    return Printable(j.dump(-1, ' ', false, json::error_handler_t::replace), 40);
   }
 
  private:
@@ -77,7 +79,7 @@ InsertionRange ReadRange(const json& j, const std::string& key, const std::strin
   InsertionRange r;
   r.reference = rd.String(j, "reference", key, reference);
   if (r.reference != "carina" && r.reference != "junction")
-    rd.Fail(key + ".reference", "must be carina or junction (got " + r.reference + ")");
+    rd.Fail(key + ".reference", "must be carina or junction (got " + Printable(r.reference, 40) + ")");
   r.vessel = rd.String(j, "vessel", key, "");
   if (!j.contains("range_mm") || !j["range_mm"].is_array() || j["range_mm"].size() != 2)
     rd.Fail(key + ".range_mm", "must be a list [near, far] (mm)");
@@ -127,12 +129,7 @@ json TruthToJson(const SweepTruth& t) {
 }
 
 SweepTruth ParseTruth(const std::string& text, const std::string& name) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const std::exception& e) {
-    throw InputError(name + ": invalid JSON: " + e.what());
-  }
+  json j = ParseJsonStrict(text, name);
   const Reader rd(name);
   if (!j.is_object()) rd.Fail("(top level)", "must be a JSON object");
   if (!j.contains("bifurcations") || !j["bifurcations"].is_array())
@@ -168,10 +165,14 @@ SweepTruth ParseTruth(const std::string& text, const std::string& name) {
   if (!t.bifurcations.empty()) {
     bool known = false;
     for (const auto& b : t.bifurcations) known |= b.name == t.target;
-    if (!known) rd.Fail("target", "names no bifurcation of the file (got " + t.target + ")");
+    if (!known) rd.Fail("target", "names no bifurcation of the file (got " + Printable(t.target, 40) + ")");
   }
+  // A range the file does not give is unavailable, with its reference named, so that the truth
+  // as TruthToJson writes it reads back.
   t.insertion.available = false;
+  t.insertion.reference = "carina";
   t.insertion_from_junction.available = false;
+  t.insertion_from_junction.reference = "junction";
   if (j.contains("insertion")) {
     // Files before issue 8 hold one junction-based range under "insertion".
     const bool has_reference = j["insertion"].is_object() && j["insertion"].contains("reference");
@@ -185,12 +186,10 @@ SweepTruth ParseTruth(const std::string& text, const std::string& name) {
 }
 
 SweepTruth ReadTruth(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (ss.str().empty()) throw InputError(path + ": empty file (expected ground-truth JSON)");
-  return ParseTruth(ss.str(), path);
+  const std::string text = ReadTextFile(path);
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError(path + ": empty file (expected ground-truth JSON)");
+  return ParseTruth(text, path);
 }
 
 }  // namespace bifurc

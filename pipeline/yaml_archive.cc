@@ -1,8 +1,16 @@
 #include "pipeline/yaml_archive.h"
 
 #include <algorithm>
+#include <charconv>
 #include <fstream>
 #include <iomanip>
+#include <map>
+
+#include <yaml-cpp/anchor.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
+#include "pipeline/file_io.h"
 
 namespace bifurc {
 
@@ -36,23 +44,138 @@ std::string YamlSource::LocationOf(const std::string& path, const YAML::Node& no
   return file_name + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
 }
 
+namespace {
+std::string At(const std::string& file_name, const YAML::Mark& m) {
+  return file_name + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+// What yaml-cpp accepts silently and strict loading does not: a key twice in one mapping (yaml-cpp
+// keeps one of them), a second document (YAML::Load reads the first only), and anchors/aliases
+// (one node shared by several keys: an override of one would change the others, and a message
+// quoting an alias of aliases can grow exponentially). Walks the parser's events once.
+class StrictDocumentCheck : public YAML::EventHandler {
+ public:
+  explicit StrictDocumentCheck(std::string file_name) : file_name_(std::move(file_name)) {}
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1)
+      throw InputError(At(file_name_, mark) +
+                       ": a second YAML document (---): a file holds exactly one");
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    if (ExpectingKey())
+      throw InputError(At(file_name_, mark) + ": " + Path() + ": a key must be a plain string (got an empty key)");
+    Leaf(mark, anchor, "~");
+  }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    throw InputError(At(file_name_, mark) + ": " + Path() +
+                     ": aliases (*name) are not supported: write the value out");
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                const std::string& value) override {
+    Leaf(mark, anchor, value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    Open(mark, anchor, false);
+  }
+  void OnSequenceEnd() override { Close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    Open(mark, anchor, true);
+  }
+  void OnMapEnd() override { Close(); }
+
+ private:
+  struct Frame {
+    bool map = false;
+    bool expect_key = true;          // maps: the next node is a key
+    size_t index = 0;                // sequences: the next item's index
+    std::string key;                 // maps: the current key ("" for a non-scalar key)
+    std::map<std::string, int> seen; // maps: scalar keys and their line
+  };
+
+  void CheckAnchor(const YAML::Mark& mark, YAML::anchor_t anchor) const {
+    if (anchor != YAML::NullAnchor)
+      throw InputError(At(file_name_, mark) + ": " + Path() +
+                       ": anchors (&name) are not supported: write the value out");
+  }
+  // A scalar or null: a key of the enclosing map, or a value.
+  void Leaf(const YAML::Mark& mark, YAML::anchor_t anchor, const std::string& value) {
+    CheckAnchor(mark, anchor);
+    if (!stack_.empty() && stack_.back().map && stack_.back().expect_key) {
+      Frame& f = stack_.back();
+      f.key = value;
+      const auto [it, inserted] = f.seen.emplace(value, mark.line + 1);
+      if (!inserted)
+        throw InputError(At(file_name_, mark) + ": " + Path() + ": duplicate key (first at line " +
+                         std::to_string(it->second) + ")");
+      f.expect_key = false;
+      return;
+    }
+    Done();
+  }
+  bool ExpectingKey() const { return !stack_.empty() && stack_.back().map && stack_.back().expect_key; }
+  void Open(const YAML::Mark& mark, YAML::anchor_t anchor, bool map) {
+    CheckAnchor(mark, anchor);
+    if (ExpectingKey())
+      throw InputError(At(file_name_, mark) + ": " + Path() + ": a key must be a plain string (got a " +
+                       (map ? "mapping" : "list") + ")");
+    if (stack_.size() > 64)
+      throw InputError(At(file_name_, mark) + ": " + Path() + ": nested deeper than 64 levels");
+    Frame f;
+    f.map = map;
+    stack_.push_back(std::move(f));
+  }
+  void Close() {
+    if (!stack_.empty()) stack_.pop_back();
+    Done();
+  }
+  // A value ended: the enclosing map expects a key, the enclosing sequence its next item.
+  void Done() {
+    if (stack_.empty()) return;
+    Frame& f = stack_.back();
+    if (f.map) {
+      f.expect_key = true;
+      f.key.clear();
+    } else {
+      ++f.index;
+    }
+  }
+  // Dotted path of the node being read ("document" at the top).
+  std::string Path() const {
+    std::string p;
+    for (const Frame& f : stack_) {
+      if (f.map) {
+        if (!f.key.empty()) p += (p.empty() ? "" : ".") + Printable(f.key, 40);
+      } else {
+        p += "[" + std::to_string(f.index) + "]";
+      }
+    }
+    return p.empty() ? "document" : p;
+  }
+
+  std::string file_name_;
+  int documents_ = 0;
+  std::vector<Frame> stack_;
+};
+}  // namespace
+
 YAML::Node ParseYamlText(const std::string& text, const std::string& file_name) {
   try {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    StrictDocumentCheck check(file_name);
+    while (parser.HandleNextDocument(check)) {
+    }
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(file_name + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": invalid YAML: " + e.msg);
+    throw InputError(At(file_name, e.mark) + ": invalid YAML: " + Printable(e.msg));
   }
 }
 
-YAML::Node ParseYamlFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read file");
-  return ParseYamlText(ss.str(), path);
-}
+YAML::Node ParseYamlFile(const std::string& path) { return ParseYamlText(ReadTextFile(path), path); }
 
 void ApplyOverride(YAML::Node* root, const std::string& assignment, YamlSource* source) {
   const auto eq = assignment.find('=');
@@ -96,14 +219,17 @@ void ApplyOverride(YAML::Node* root, const std::string& assignment, YamlSource* 
 
 std::string YamlReader::Describe(const YAML::Node& n) {
   if (!n || n.IsNull()) return "null";
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
-  return EmitYaml(n);
+  if (n.IsScalar()) return "'" + Printable(n.Scalar(), 60) + "'";
+  std::string text = EmitYaml(n);
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  return Printable(text, 60);
 }
 
 void YamlReader::Fail(const std::string& path, const YAML::Node& node, const std::string& what,
                       const std::string& got) const {
   std::string g = got;
   std::replace(g.begin(), g.end(), '\n', ' ');
+  g = Printable(g, 80);
   throw InputError(source_->LocationOf(path, node) + ": " + (path.empty() ? "document" : path) +
                    ": " + what + " (got " + g + ")");
 }
@@ -139,13 +265,17 @@ double YamlReader::ReadNumber(const YAML::Node& n, const std::string& path, bool
   double v = 0;
   try {
     v = std::stod(s, &used);
+  } catch (const std::out_of_range&) {
+    Fail(path, n, "is out of the range of a double", Describe(n));
   } catch (const std::exception&) {
     used = 0;
   }
   if (used == 0 || used != s.size())
     Fail(path, n, integer ? "must be an integer" : "must be a number", Describe(n));
   if (!std::isfinite(v)) Fail(path, n, "must be finite", Describe(n));
-  if (integer && (v != std::floor(v) || s.find_first_of(".eE") != std::string::npos))
+  // Integers in decimal digits only (stod would also read 0x10, which stoull reads as 0).
+  if (integer && (v != std::floor(v) || s.find_first_not_of("0123456789", s[0] == '-' || s[0] == '+') !=
+                                            std::string::npos))
     Fail(path, n, "must be an integer", Describe(n));
   return v;
 }
@@ -153,6 +283,28 @@ double YamlReader::ReadNumber(const YAML::Node& n, const std::string& path, bool
 void YamlReader::CheckRange(double v, const std::string& path, const YAML::Node& n,
                             const Range& r) const {
   if (!r.Contains(v)) Fail(path, n, r.Describe(), n.Scalar());
+}
+
+void YamlReader::ReadValue(const YAML::Node& n, const std::string& path, int* v, const Range& r) {
+  const double d = ReadNumber(n, path, true);
+  if (!(d >= std::numeric_limits<int>::min() && d <= std::numeric_limits<int>::max()))
+    Fail(path, n, "must be an integer in [-2147483648, 2147483647]", Describe(n));
+  CheckRange(d, path, n, r);
+  *v = static_cast<int>(d);
+}
+
+void YamlReader::ReadValue(const YAML::Node& n, const std::string& path, uint64_t* v, const Range& r) {
+  const double d = ReadNumber(n, path, true);
+  if (d < 0) Fail(path, n, "must be a non-negative integer", Describe(n));
+  CheckRange(d, path, n, r);
+  // The exact value from the digits (a double has 53 bits): ReadNumber checked the syntax.
+  const std::string& s = n.Scalar();
+  const char* begin = s.data() + (s[0] == '+' ? 1 : 0);
+  uint64_t value = 0;
+  const auto [end, ec] = std::from_chars(begin, s.data() + s.size(), value);
+  if (ec != std::errc() || end != s.data() + s.size())
+    Fail(path, n, "must be an integer in [0, 18446744073709551615]", Describe(n));
+  *v = value;
 }
 
 void YamlReader::ReadValue(const YAML::Node& n, const std::string& path, bool* v, const Range&) {
@@ -178,7 +330,7 @@ YAML::Node YamlWriter::ToNode(double v) {
   for (int p = 6; p < 17; ++p) {
     std::ostringstream t;
     t << std::setprecision(p) << v;
-    if (std::stod(t.str()) == v) {
+    if (std::strtod(t.str().c_str(), nullptr) == v) {
       s = t.str();
       break;
     }

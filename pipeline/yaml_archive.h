@@ -197,17 +197,8 @@ class YamlReader {
     *v = ReadNumber(n, path, false);
     CheckRange(*v, path, n, r);
   }
-  void ReadValue(const YAML::Node& n, const std::string& path, int* v, const Range& r) {
-    const double d = ReadNumber(n, path, true);
-    CheckRange(d, path, n, r);
-    *v = static_cast<int>(d);
-  }
-  void ReadValue(const YAML::Node& n, const std::string& path, uint64_t* v, const Range& r) {
-    const double d = ReadNumber(n, path, true);
-    if (d < 0) Fail(path, n, "must be a non-negative integer", Describe(n));
-    CheckRange(d, path, n, r);
-    *v = std::stoull(n.Scalar());
-  }
+  void ReadValue(const YAML::Node& n, const std::string& path, int* v, const Range& r);
+  void ReadValue(const YAML::Node& n, const std::string& path, uint64_t* v, const Range& r);
   void ReadValue(const YAML::Node& n, const std::string& path, bool* v, const Range&);
   void ReadValue(const YAML::Node& n, const std::string& path, std::string* v, const Range&);
   template <size_t N>

@@ -11,9 +11,10 @@ add_library(bifurc::runner ALIAS bifurc_runner)
 target_link_libraries(bifurc_runner PUBLIC bifurc::scenario bifurc::ultrasound_phantom bifurc::phantoms
   bifurc::pipeline bifurc::sim PRIVATE opencv_imgproc opencv_imgcodecs Threads::Threads)
 
-# The `bifurc` CLI: one file per subcommand.
-add_executable(bifurc
-  bifurc_main.cc
+# The `bifurc` CLI: one file per subcommand, as a library (tools/cli_app.h) so that the
+# command-line fuzzer parses the real subcommand set; the executable is its main().
+add_library(bifurc_cli STATIC
+  cli_app.cc
   cmd_detect.cc
   cmd_tubes.cc
   cmd_keys.cc
@@ -24,5 +25,10 @@ add_executable(bifurc
   cmd_run.cc
   cmd_suite.cc
 )
-target_link_libraries(bifurc PRIVATE bifurc::runner bifurc::ultrasound_phantom bifurc::scenario bifurc::phantoms bifurc::pipeline bifurc::sim CLI11::CLI11
-  nlohmann_json::nlohmann_json bifurc::sim_render opencv_videoio opencv_imgcodecs)
+add_library(bifurc::cli ALIAS bifurc_cli)
+target_include_directories(bifurc_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bifurc_cli PUBLIC CLI11::CLI11 PRIVATE bifurc::runner bifurc::ultrasound_phantom
+  bifurc::scenario bifurc::phantoms bifurc::pipeline bifurc::sim nlohmann_json::nlohmann_json
+  bifurc::sim_render opencv_videoio opencv_imgcodecs)
+add_executable(bifurc bifurc_main.cc)
+target_link_libraries(bifurc PRIVATE bifurc::cli)

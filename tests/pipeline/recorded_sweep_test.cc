@@ -129,11 +129,33 @@ TEST_F(SweepFiles, UnknownIllTypedAndOutOfRangeYamlKeys) {
                                 "(norm within 1e-3 of 1) (got 1.41421 = norm)");
 }
 
+// A robot clock in epoch seconds at 30 fps: 16 significant digits tell the frames apart. The
+// written table reads back to exactly the same times (12 digits made them equal: a sweep that
+// bifurc wrote and could not read).
+TEST(FramesCsv, EpochTimesRoundTripExactly) {
+  std::vector<SweepFrame> frames(3);
+  for (int i = 0; i < 3; ++i) {
+    frames[i].frame = i;
+    frames[i].time_s = 1733000000.0 + i / 30.0;
+    frames[i].X_WP.translation() = Eigen::Vector3d(-0.3805, 0.0121 + 1e-4 * i, 0.3);
+    frames[i].mask = "masks/" + std::to_string(i) + ".png";
+  }
+  const std::vector<SweepFrame> back = ParseFramesCsv(FramesCsvText(frames), "frames.csv");
+  ASSERT_EQ(back.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(back[i].time_s, frames[i].time_s) << i;
+    EXPECT_EQ(back[i].X_WP.translation(), frames[i].X_WP.translation()) << i;
+  }
+  // Subnormal numbers are numbers (std::stod throws on them).
+  const std::string header = "frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image\n";
+  EXPECT_EQ(ParseFramesCsv(header + "0,0,1e-310,0,0,1,0,0,0,m.png,\n", "f.csv")[0].X_WP.translation().x(), 1e-313);
+}
+
 TEST_F(SweepFiles, MissingFolderAndFiles) {
   EXPECT_EQ(ErrorOf([&] { ReadSweep(dir_ + "/nope"); }),
             dir_ + "/nope: not a directory (expected a recorded sweep)");
   fs::remove(fs::path(dir_) / "frames.csv");
-  EXPECT_EQ(LoadError(), dir_ + "/frames.csv: cannot open (named by " + dir_ + "/sweep.yaml: frames)");
+  EXPECT_EQ(LoadError(), dir_ + "/frames.csv: missing (named by " + dir_ + "/sweep.yaml: frames)");
 }
 
 }  // namespace

@@ -77,6 +77,40 @@ TEST(YamlArchive, ErrorsNameFileLineKeyAndValue) {
   EXPECT_EQ(ErrorOf("- 1\n- 2\n"), "test.yaml:1:1: document: must be a mapping of keys (got - 1 - 2)");
 }
 
+// What yaml-cpp accepts silently (it keeps one of two equal keys, reads the first document only,
+// shares aliased nodes) and strict loading rejects, naming file:line:col and the dotted key.
+TEST(YamlArchive, DuplicateKeysDocumentsAndAliasesAreRejected) {
+  EXPECT_EQ(ErrorOf("angle_deg: 10\non: true\nangle_deg: 20\n"),
+            "test.yaml:3:1: angle_deg: duplicate key (first at line 1)");
+  EXPECT_EQ(ErrorOf("inner:\n  count: 2\n  p_mm: [0, 0, 0]\n  count: 3\n"),
+            "test.yaml:4:3: inner.count: duplicate key (first at line 2)");
+  EXPECT_EQ(ErrorOf("items:\n  - count: 2\n  - {count: 3, count: 4}\n"),
+            "test.yaml:3:16: items[1].count: duplicate key (first at line 3)");
+  EXPECT_EQ(ErrorOf("\"on\": true\non: false\n"), "test.yaml:2:1: on: duplicate key (first at line 1)");
+  // Equal keys in different mappings are not duplicates.
+  EXPECT_EQ(ErrorOf("items:\n  - count: 2\n  - count: 3\ninner: {count: 4}\n"), "<no error>");
+  EXPECT_EQ(ErrorOf("angle_deg: 10\n---\nangle_deg: 20\n"),
+            "test.yaml:2:1: a second YAML document (---): a file holds exactly one");
+  EXPECT_EQ(ErrorOf("inner: &a {count: 2}\n"),
+            "test.yaml:1:8: inner: anchors (&name) are not supported: write the value out");
+  EXPECT_EQ(ErrorOf("radii_mm: [1]\nitems: [*a]\n"), "test.yaml:2:9: invalid YAML: the referenced anchor is not defined");
+  EXPECT_EQ(ErrorOf("? [a, b]\n: 1\n"), "test.yaml:1:3: document: a key must be a plain string (got a list)");
+  EXPECT_EQ(ErrorOf(": 1\n"), "test.yaml:1:1: document: a key must be a plain string (got an empty key)");
+  std::string deep;
+  for (int i = 0; i < 100; ++i) deep = "[" + deep + "]";
+  EXPECT_EQ(ErrorOf("radii_mm: " + deep + "\n"), "test.yaml:1:75: radii_mm[0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0]: nested deeper than 64 levels");
+}
+
+// Integers: decimal digits within the type's range (no silent wrap, no hex read as 0).
+TEST(YamlArchive, IntegersAreDecimalAndInRange) {
+  EXPECT_EQ(ErrorOf("inner:\n  count: 0x10\n"), "test.yaml:2:10: inner.count: must be an integer (got '0x10')");
+  EXPECT_EQ(ErrorOf("inner:\n  count: 99999999999\n"),
+            "test.yaml:2:10: inner.count: must be an integer in [-2147483648, 2147483647] (got '99999999999')");
+  EXPECT_EQ(ErrorOf("angle_deg: 1e999\n"), "test.yaml:1:12: angle_deg: is out of the range of a double (got '1e999')");
+  EXPECT_EQ(ErrorOf("name: \"a\\nb\"\nangle_deg: \"x\\ty\"\n"),
+            "test.yaml:2:12: angle_deg: must be a number (got 'x\\ty')");
+}
+
 TEST(YamlArchive, OverridesApplyAndAreNamedInErrors) {
   EXPECT_EQ(ErrorOf("angle_deg: 10\n", {"inner.count=0"}),
             "--set inner.count=0: inner.count: must be in [1, 10] (got 0)");
