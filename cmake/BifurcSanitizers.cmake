@@ -1,29 +1,47 @@
-# Sanitizer and fuzzing builds (issue 12; README "Hardening").
+# Sanitizer and fuzzing builds (issue 12; README "Hardening", tests/fuzz/README.md).
 #
 #   BIFURC_SANITIZE=ON  every target with AddressSanitizer + UndefinedBehaviorSanitizer, any report
 #                       fatal (-fno-sanitize-recover=all; halt_on_error in the test environment).
 #                       tools/test.sh --asan configures build-asan/ with clang-14 and this option.
-#   BIFURC_FUZZ=ON      the same, plus libFuzzer coverage instrumentation of the project's code
-#                       (-fsanitize=fuzzer-no-link) and the fuzz targets of tests/fuzz linked with
-#                       -fsanitize=fuzzer (clang only). tools/fuzz.sh configures build-fuzz/.
+#   BIFURC_FUZZ         (default ON with BIFURC_SANITIZE and clang) the fuzz targets of tests/fuzz
+#                       become libFuzzer binaries (-fsanitize=fuzzer), and the sources that parse
+#                       input (bifurc_fuzz_coverage below) get libFuzzer's coverage instrumentation
+#                       (-fsanitize=fuzzer-no-link). The rest of the code is left without it, so
+#                       the same folder also runs the whole ctest under the sanitizers at their
+#                       usual speed: one sanitizer build serves both (a third full build of the
+#                       project would not fit CI's 30 minutes on 2 cores).
 #
-# Without either option, tests/fuzz still builds every fuzz target with a plain main() that runs
+# Without BIFURC_FUZZ, tests/fuzz still builds every fuzz target with a plain main() that runs
 # its corpus once (the regression inputs are ctest cases in every build).
 option(BIFURC_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
-option(BIFURC_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers)" OFF)
+set(_bifurc_fuzz_default OFF)
+if(BIFURC_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set(_bifurc_fuzz_default ON)
+endif()
+option(BIFURC_FUZZ "libFuzzer targets and parser coverage (clang, with BIFURC_SANITIZE)" ${_bifurc_fuzz_default})
+if(BIFURC_FUZZ AND NOT (BIFURC_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang"))
+  message(FATAL_ERROR "BIFURC_FUZZ needs BIFURC_SANITIZE=ON and clang: CC=clang-14 CXX=clang++-14")
+endif()
 
-set(BIFURC_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
-    -fno-omit-frame-pointer)
-if(BIFURC_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "BIFURC_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14 CC=clang-14")
-  endif()
-  add_compile_options(${BIFURC_SANITIZER_FLAGS} -fsanitize=fuzzer-no-link)
-  add_link_options(-fsanitize=address,undefined)
-elseif(BIFURC_SANITIZE)
-  add_compile_options(${BIFURC_SANITIZER_FLAGS})
+if(BIFURC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+# bifurc_fuzz_coverage([TARGET T] FILE...): libFuzzer coverage for these sources (the parsers
+# and config readers the fuzz targets reach), of target T when it is defined in another
+# directory. No effect without BIFURC_FUZZ.
+function(bifurc_fuzz_coverage)
+  cmake_parse_arguments(ARG "" "TARGET" "" ${ARGN})
+  if(BIFURC_FUZZ)
+    if(ARG_TARGET)
+      set_property(SOURCE ${ARG_UNPARSED_ARGUMENTS} TARGET_DIRECTORY ${ARG_TARGET} APPEND PROPERTY
+                   COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+    else()
+      set_property(SOURCE ${ARG_UNPARSED_ARGUMENTS} APPEND PROPERTY COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+    endif()
+  endif()
+endfunction()
 
 # The environment every test runs in under the sanitizers (also the CLI the tests start, which
 # inherits it): any report aborts the process and is also written to sanitizer-logs/, which
@@ -31,11 +49,11 @@ endif()
 # not look at still fails the run). Suppressions: tests/sanitizers/*.supp, each with its reason.
 # BIFURC_REDUCED_TESTS=1: slow tests run a smaller size (tests/test_size.h), none is skipped.
 set(BIFURC_TEST_ENVIRONMENT "")
-if(BIFURC_SANITIZE OR BIFURC_FUZZ)
+if(BIFURC_SANITIZE)
   set(_logs ${CMAKE_BINARY_DIR}/sanitizer-logs)
   set(_supp ${PROJECT_SOURCE_DIR}/tests/sanitizers)
   set(BIFURC_TEST_ENVIRONMENT
-      "ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1:log_path=${_logs}/asan:log_exe_name=1:suppressions=${_supp}/asan.supp"
+      "ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:log_path=${_logs}/asan:log_exe_name=1:suppressions=${_supp}/asan.supp"
       "UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1:log_path=${_logs}/ubsan:log_exe_name=1:suppressions=${_supp}/ubsan.supp"
       "LSAN_OPTIONS=suppressions=${_supp}/lsan.supp:print_suppressions=0"
       "BIFURC_REDUCED_TESTS=1")

@@ -12,6 +12,7 @@ add_library(bifurc_phantoms
   phantom.cc
 )
 add_library(bifurc::phantoms ALIAS bifurc_phantoms)
+bifurc_fuzz_coverage(phantom_config.cc)
 target_include_directories(bifurc_phantoms PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bifurc_phantoms
   PUBLIC bifurc::pipeline opencv_core

@@ -28,6 +28,7 @@ add_library(bifurc_pipeline
 )
 add_library(bifurc::pipeline ALIAS bifurc_pipeline)
 target_include_directories(bifurc_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
+bifurc_fuzz_coverage(check.cc file_io.cc strict_json.cc yaml_archive.cc recorded_sweep.cc pipeline_config.cc truth.cc)
 target_link_libraries(bifurc_pipeline
   PUBLIC Eigen3::Eigen yaml-cpp opencv_core nlohmann_json::nlohmann_json
   PRIVATE opencv_imgproc opencv_imgcodecs)

@@ -27,6 +27,8 @@ add_library(bifurc_cli STATIC
 )
 add_library(bifurc::cli ALIAS bifurc_cli)
 target_include_directories(bifurc_cli PUBLIC ${PROJECT_SOURCE_DIR})
+bifurc_fuzz_coverage(scenario.cc suite.cc runner.cc cli_app.cc cmd_detect.cc cmd_tubes.cc cmd_keys.cc
+  cmd_export.cc cmd_phantom.cc cmd_scan.cc cmd_render.cc cmd_run.cc cmd_suite.cc)
 target_link_libraries(bifurc_cli PUBLIC CLI11::CLI11 PRIVATE bifurc::runner bifurc::ultrasound_phantom
   bifurc::scenario bifurc::phantoms bifurc::pipeline bifurc::sim nlohmann_json::nlohmann_json
   bifurc::sim_render opencv_videoio opencv_imgcodecs)

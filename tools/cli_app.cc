@@ -45,6 +45,17 @@ std::unique_ptr<CLI::App> MakeApp(bool parse_only) {
 int RunMain(int argc, const char* const* argv) {
   try {
     const std::unique_ptr<CLI::App> app = MakeApp();
+    // CLI11 would report "A subcommand is required" for a misspelt command: name it instead.
+    if (argc > 1 && argv[1][0] != '-') {
+      std::string names;
+      bool known = false;
+      for (CLI::App* sub : app->get_subcommands([](CLI::App*) { return true; })) {
+        known |= sub->check_name(argv[1]);
+        names += (names.empty() ? "" : ", ") + sub->get_name();
+      }
+      if (!known)
+        throw InputError(Printable(argv[1], 60) + ": unknown command (commands: " + names + ")");
+    }
     try {
       app->parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -2,6 +2,8 @@
 /// `bifurc detect SWEEP_DIR --out DIR`: runs the BIFURC pipeline on a recorded sweep.
 
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -50,6 +52,8 @@ PipelineConfig ResolveConfig(const DetectOptions& o) {
   YamlSource source{o.config_file.empty() ? "<command line>" : o.config_file, {}, {}};
   YAML::Node root = o.config_file.empty() ? YAML::Node(YAML::NodeType::Map)
                                           : ParseYamlFile(o.config_file);
+  if (!o.config_file.empty() && (!root || root.IsNull()))
+    throw InputError(o.config_file + ": empty file (expected a 'pipeline:' section)");
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw InputError(o.config_file + ": must be a mapping with a 'pipeline' key");
   for (auto it = root.begin(); it != root.end(); ++it) {
@@ -166,7 +170,15 @@ void AddDetectCommand(CLI::App* app) {
                   "in L with an X_WL pose as bifurc export --robot writes): adds 'score' to result.json");
   cmd->add_option("--match-mm", o->match_mm,
                   "a detection within this distance of a true carina matches it")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Validator(
+          [](std::string& v) -> std::string {
+            char* end = nullptr;
+            const double d = std::strtod(v.c_str(), &end);
+            if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(d) || !(d > 0))
+              return "must be a positive number of millimetres (got " + v + ")";
+            return "";
+          },
+          "MM > 0"));
   cmd->add_option("--matching", o->matching, "hungarian | nearest_first: one-to-one matching rule")
       ->check(CLI::IsMember({"hungarian", "nearest_first"}));
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");

@@ -31,6 +31,8 @@ struct PhantomOptions {
 nlohmann::json Mm(const Eigen::Vector3d& p) { return {p.x() * 1e3, p.y() * 1e3, p.z() * 1e3}; }
 
 void RunPhantom(const PhantomOptions& o) {
+  // First: a failed run never leaves an older result.json that looks like its own.
+  PrepareOutputDir(o.out);
   const Scenario s = LoadScenario(o.scenario, o.overrides);
   const DrawnScene drawn = MakeFemoralScene(s.phantom, s.seed);
   const Phantom phantom = Phantom::Build(drawn.scene, s.phantom.mesh);
@@ -39,7 +41,6 @@ void RunPhantom(const PhantomOptions& o) {
                          {s.phantom.insertion_range_mm[0] * 1e-3,
                           s.phantom.insertion_range_mm[1] * 1e-3},
                          s.phantom.insertion_step_mm * 1e-3, kInguinalLigamentY_L);
-  PrepareOutputDir(o.out);
   const std::filesystem::path dir(o.out);
 
   nlohmann::json truth = GroundTruthJson(gt, Eigen::Isometry3d::Identity(), phantom);

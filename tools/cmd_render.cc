@@ -33,6 +33,8 @@ struct RenderOptionsCli {
 };
 
 void RunRender(const RenderOptionsCli& o) {
+  // First: a failed run never leaves an older result.json that looks like its own.
+  PrepareOutputDir(o.out);
   const Scenario scenario = LoadScenario(o.scenario, o.sets);
   const RenderConfig& rc = scenario.render;
   ScanOptions options;
@@ -60,7 +62,6 @@ void RunRender(const RenderOptionsCli& o) {
   }
   const ScanResult r = SimulateScan(scenario.robot, scenario.scan, scenario.seed, options);
 
-  PrepareOutputDir(o.out);
   const std::filesystem::path dir(o.out);
   std::filesystem::create_directories(dir / "frames");
   ScanRenderer renderer(r.mjcf, rc.width_px, rc.height_px);

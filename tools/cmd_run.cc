@@ -55,7 +55,8 @@ void Execute(const RunCommandOptions& o) {
       line << "bifurc run: [" << ++index << "/" << total << "] " << std::left << std::setw(12) << t.stage << " ";
       if (t.cached) line << "cached";
       else line << std::fixed << std::setprecision(3) << t.seconds << " s";
-      std::cerr << line.str() << "\n";
+      // stdout, not stderr: stderr holds nothing but the one-line error of a failed run.
+      std::cout << line.str() << std::endl;
     };
   const RunResult r = RunScenario(s, ro);
   WriteRunReport(o.out, r, o.scenario, report);

@@ -46,12 +46,13 @@ std::string JointsCsv(const ScanResult& r) {
 }
 
 void RunScan(const ScanOptionsCli& o) {
+  // First: a failed run never leaves an older result.json that looks like its own.
+  PrepareOutputDir(o.out);
   const Scenario scenario = LoadScenario(o.scenario, o.sets);
   ScanOptions options;
   options.image = ImageGridOf(scenario);
   const ScanResult r = SimulateScan(scenario.robot, scenario.scan, scenario.seed, options);
 
-  PrepareOutputDir(o.out);
   const std::filesystem::path dir(o.out);
   WriteSweep(o.out, ToRecordedSweep(r, o.out));
   WriteFramesCsv((dir / "true_poses.csv").string(), TrueImagePoseRows(r));

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "pipeline/check.h"
+#include "pipeline/strict_json.h"
 #include "tools/cli_common.h"
 #include "tools/commands.h"
 #include "tools/run_report.h"
@@ -59,25 +60,17 @@ std::string ResultsCsv(const std::vector<SuiteRunResult>& runs) {
   return os.str();
 }
 
-json ReadJsonFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open file");
-  try {
-    return json::parse(in);
-  } catch (const std::exception& e) {
-    throw InputError(path + ": invalid JSON: " + e.what());
-  }
-}
 
 void Execute(const SuiteOptions& o) {
+  // Before anything is read: a failed run never leaves an older result.json.
+  PrepareOutputDir(o.out);
   if (o.update_baseline && o.baseline.empty()) throw InputError("--update-baseline: needs --baseline FILE to write");
   const Suite suite = LoadSuite(o.suite, o.overrides);
   json baseline;
   if (!o.baseline.empty() && !o.update_baseline) {
-    baseline = ReadJsonFile(o.baseline);
+    baseline = ReadJsonFileStrict(o.baseline, "a suite baseline: suite, aggregate, runs");
     CheckBaseline(suite, baseline, o.baseline);  // before the work, not after
   }
-  PrepareOutputDir(o.out);
   StageCache cache(16);
   std::vector<SuiteRunResult> results;
   if (!o.quiet)

@@ -1,5 +1,7 @@
 #include "tools/scenario.h"
 
+#include "pipeline/check.h"
+
 namespace bifurc {
 
 namespace {
@@ -19,7 +21,11 @@ Scenario ReadScenarioNode(YAML::Node root, YamlSource* source,
 
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
   YamlSource source{path, {}, {}};
-  return ReadScenarioNode(ParseYamlFile(path), &source, overrides);
+  const YAML::Node root = ParseYamlFile(path);
+  // An empty file is more likely a truncated copy than a wish for every default.
+  if (!root || root.IsNull())
+    throw InputError(path + ": empty file (a scenario names at least one section; {} keeps every default)");
+  return ReadScenarioNode(root, &source, overrides);
 }
 
 Scenario ParseScenario(const std::string& text, const std::string& name,

@@ -2,8 +2,22 @@
 # Shared setup for tools/demo.sh and tools/test.sh: installs the Debian 12 packages the project
 # needs when they are missing, then configures and builds into build/ (CLI: build/bin/bifurc).
 # Idempotent: with nothing changed, a second run takes seconds.
+#
+#   tools/setup.sh                 packages + build/
+#   tools/setup.sh --packages-only packages only (also clang-14 and its sanitizer/fuzzer runtime
+#                                  with --sanitizers: tools/test.sh --asan, tools/fuzz.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+packages_only=0
+sanitizers=0
+for arg in "$@"; do
+  case "$arg" in
+    --packages-only) packages_only=1 ;;
+    --sanitizers) sanitizers=1 ;;
+    *) echo "setup: unknown option $arg (--packages-only, --sanitizers)"; exit 2 ;;
+  esac
+done
 
 packages=(
   build-essential cmake pkg-config ccache git
@@ -13,6 +27,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
 )
+# The sanitizer and fuzzing builds: clang with its ASan/UBSan/libFuzzer runtime, and the
+# symbolizer that turns their reports into file:line stacks.
+[ "$sanitizers" -eq 1 ] && packages+=(clang-14 libclang-rt-14-dev llvm-14)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -25,6 +42,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -q
   $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
+
+[ "$packages_only" -eq 1 ] && exit 0
 
 jobs=$(nproc 2>/dev/null || echo 2)
 if [ ! -f build/CMakeCache.txt ]; then

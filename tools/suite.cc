@@ -1,6 +1,7 @@
 #include "tools/suite.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -88,13 +89,20 @@ class SuiteReader {
   }
 
  private:
+  // A seed in decimal digits that fits 64 bits (stoull would throw out_of_range: exit 3).
+  static bool ParseSeed(const std::string& t, uint64_t* seed) {
+    if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos) return false;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), *seed);
+    return ec == std::errc() && end == t.data() + t.size();
+  }
+
   std::vector<uint64_t> Seeds(const YAML::Node& n, const std::string& key) const {
     std::vector<uint64_t> seeds;
     auto one = [&](const YAML::Node& x) {
-      const std::string t = x.IsScalar() ? x.Scalar() : "";
-      if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos)
-        Fail(x, key, "must be non-negative integers: N, [N, M, ...] or \"A..B\"");
-      return static_cast<uint64_t>(std::stoull(t));
+      uint64_t seed = 0;
+      if (!ParseSeed(x.IsScalar() ? x.Scalar() : "", &seed))
+        Fail(x, key, "must be integers in [0, 2^64): N, [N, M, ...] or \"A..B\"");
+      return seed;
     };
     if (!n) return {1};
     if (n.IsSequence()) {
@@ -103,12 +111,15 @@ class SuiteReader {
       const std::string t = n.Scalar();
       const size_t dots = t.find("..");
       const std::string a = t.substr(0, dots), b = t.substr(dots + 2);
-      if (a.empty() || b.empty() || a.find_first_not_of("0123456789") != std::string::npos ||
-          b.find_first_not_of("0123456789") != std::string::npos)
-        Fail(n, key, "must be a range \"A..B\" of non-negative integers");
-      const uint64_t lo = std::stoull(a), hi = std::stoull(b);
+      uint64_t lo = 0, hi = 0;
+      if (!ParseSeed(a, &lo) || !ParseSeed(b, &hi))
+        Fail(n, key, "must be a range \"A..B\" of integers in [0, 2^64)");
       if (hi < lo || hi - lo > 100000) Fail(n, key, "must be a range A..B with A <= B (at most 100000 seeds)");
-      for (uint64_t k = lo; k <= hi; ++k) seeds.push_back(k);
+      // Not `k <= hi; ++k`: that never ends when hi is the largest seed.
+      for (uint64_t k = lo;; ++k) {
+        seeds.push_back(k);
+        if (k == hi) break;
+      }
     } else {
       seeds.push_back(one(n));
     }
@@ -219,7 +230,9 @@ Suite ParseSuite(const std::string& text, const std::string& name, const std::st
 
 Suite LoadSuite(const std::string& path, const std::vector<std::string>& extra_overrides) {
   SuiteReader reader(path, fs::path(path).parent_path().string());
-  return reader.Read(ParseYamlFile(path), extra_overrides);
+  const YAML::Node root = ParseYamlFile(path);
+  if (!root || root.IsNull()) throw InputError(path + ": empty file (expected a suite: name, runs)");
+  return reader.Read(root, extra_overrides);
 }
 
 json AggregateMetrics(const std::vector<SuiteRunResult>& runs) {
@@ -305,8 +318,9 @@ void CheckBaseline(const Suite& suite, const json& baseline, const std::string& 
       !baseline.contains("aggregate") || !baseline.contains("runs") || !baseline["runs"].is_object())
     throw InputError(file + ": not a suite baseline (expected {suite, aggregate, runs}; write one with --update-baseline)");
   if (baseline["suite"].get<std::string>() != suite.name)
-    throw InputError(file + ": suite: is the baseline of suite '" + baseline["suite"].get<std::string>() +
-                     "', not '" + suite.name + "' (" + suite.file + ")");
+    throw InputError(file + ": suite: is the baseline of suite '" +
+                     Printable(baseline["suite"].get<std::string>(), 60) + "', not '" + suite.name + "' (" +
+                     suite.file + ")");
   std::set<std::string> now, then;
   for (const SuiteRun& r : suite.runs) now.insert(r.id);
   for (auto it = baseline["runs"].begin(); it != baseline["runs"].end(); ++it) then.insert(it.key());
@@ -319,6 +333,28 @@ void CheckBaseline(const Suite& suite, const json& baseline, const std::string& 
     throw InputError(file + ": runs: the baseline's runs differ from the suite's (only in the suite: " +
                      (only_now.empty() ? "none" : only_now) + "; only in the baseline: " +
                      (only_then.empty() ? "none" : only_then) + "); rewrite it with --update-baseline");
+  }
+  // Every value the comparison reads after the runs, checked now: a baseline that fails after an
+  // hour of runs is a bad input found too late.
+  auto short_text = [](const json& j) {
+    return Printable(j.dump(-1, ' ', false, json::error_handler_t::replace), 40);
+  };
+  const json& agg = baseline["aggregate"];
+  if (!agg.is_object())
+    throw InputError(file + ": aggregate: must be an object of metrics (got " + short_text(agg) + ")");
+  for (const Tolerance& t : suite.tolerances)
+    if (agg.contains(t.metric) && !agg[t.metric].is_number() && !agg[t.metric].is_null())
+      throw InputError(file + ": aggregate." + t.metric + ": must be a number or null (got " +
+                       short_text(agg[t.metric]) + ")");
+  for (auto it = baseline["runs"].begin(); it != baseline["runs"].end(); ++it) {
+    const std::string where = file + ": runs." + Printable(it.key(), 60);
+    if (!it->is_object()) throw InputError(where + ": must be an object of metrics (got " + short_text(*it) + ")");
+    for (const char* key : {"success", "target_found", "insertion_hit"})
+      if (it->contains(key) && !(*it)[key].is_boolean())
+        throw InputError(where + "." + key + ": must be true or false (got " + short_text((*it)[key]) + ")");
+    for (const char* key : {"false_positives", "target_bifurcation_error_mm"})
+      if (it->contains(key) && !(*it)[key].is_number() && !(*it)[key].is_null())
+        throw InputError(where + "." + key + ": must be a number or null (got " + short_text((*it)[key]) + ")");
   }
 }
 

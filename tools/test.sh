@@ -1,8 +1,82 @@
 #!/usr/bin/env bash
-# Setup (packages, build), then the whole test suite through ctest.
+# Setup (packages, build), then the whole test suite through ctest; optionally the same suite
+# under AddressSanitizer + UndefinedBehaviorSanitizer and a smoke run of every fuzz target.
+#
+#   tools/test.sh [CTEST_ARGS...]    build/ and ctest (the default)
+#   tools/test.sh --asan             also build-asan/ (clang-14, ASan + UBSan, RelWithDebInfo) and
+#                                    the whole ctest there: any sanitizer report fails; slow tests
+#                                    run a reduced size (BIFURC_REDUCED_TESTS=1), none is skipped
+#   tools/test.sh --fuzz SECONDS     also build-fuzz/ and every fuzz target for SECONDS each
+#                                    (tools/fuzz.sh)
+#   tools/test.sh --ci               --asan --fuzz 30: what CI (.ci/run) runs
+#   tools/test.sh --no-default       skip build/ + ctest (with --asan or --fuzz)
+# Each phase prints its wall time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tools/setup.sh
+
+asan=0
+fuzz_seconds=0
+default=1
+ctest_args=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --asan) asan=1 ;;
+    --fuzz) fuzz_seconds="$2"; shift ;;
+    --ci) asan=1; fuzz_seconds=30 ;;
+    --no-default) default=0 ;;
+    *) ctest_args+=("$1") ;;
+  esac
+  shift
+done
 jobs=$(nproc 2>/dev/null || echo 2)
-cd build
-ctest --output-on-failure -j "$jobs" "$@"
+phase_start=$(date +%s)
+phase() {  # phase NAME: prints how long the previous phase took
+  local now; now=$(date +%s)
+  echo "test.sh: ${1} took $((now - phase_start)) s"
+  phase_start=$now
+}
+
+if [ "$asan" -eq 1 ] || [ "$fuzz_seconds" -gt 0 ]; then
+  tools/setup.sh --packages-only --sanitizers
+  phase "packages (sanitizer toolchain)"
+fi
+
+if [ "$default" -eq 1 ]; then
+  tools/setup.sh
+  phase "setup and build (build/)"
+  (cd build && ctest --output-on-failure -j "$jobs" ${ctest_args[@]+"${ctest_args[@]}"})
+  phase "ctest (build/)"
+fi
+
+if [ "$asan" -eq 1 ]; then
+  if [ ! -f build-asan/CMakeCache.txt ]; then
+    mkdir -p build-asan
+    CC=clang-14 CXX=clang++-14 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DBIFURC_SANITIZE=ON > build-asan/configure.log 2>&1 || {
+      cat build-asan/configure.log; rm -f build-asan/CMakeCache.txt; echo "test.sh: asan configure failed"; exit 1; }
+  fi
+  echo "test.sh: building into build-asan/ (log: build-asan/build.log)"
+  if ! cmake --build build-asan -j "$jobs" > build-asan/build.log 2>&1; then
+    grep -E -B2 -A6 'error|Error' build-asan/build.log | head -80
+    echo "test.sh: asan build failed (full log: build-asan/build.log)"
+    exit 1
+  fi
+  phase "build (build-asan/)"
+  rm -rf build-asan/sanitizer-logs && mkdir -p build-asan/sanitizer-logs
+  status=0
+  (cd build-asan && ctest --output-on-failure -j "$jobs" ${ctest_args[@]+"${ctest_args[@]}"}) || status=$?
+  # A report in a child process (the CLI a test runs) whose exit code the test ignores still
+  # fails the run: every report is also a file here.
+  if compgen -G "build-asan/sanitizer-logs/*" > /dev/null; then
+    echo "test.sh: sanitizer reports:"
+    for f in build-asan/sanitizer-logs/*; do echo "== $f"; head -60 "$f"; done
+    status=1
+  fi
+  phase "ctest (build-asan/, ASan + UBSan)"
+  [ "$status" -eq 0 ] || { echo "test.sh: the sanitizer run failed"; exit 1; }
+fi
+
+if [ "$fuzz_seconds" -gt 0 ]; then
+  tools/fuzz.sh --seconds "$fuzz_seconds"
+  phase "fuzz (build-fuzz/, ${fuzz_seconds} s per target)"
+fi

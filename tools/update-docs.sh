@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Regenerates docs/scenario-keys.md from the config structs (needs a build: tools/setup.sh).
+# Regenerates docs/scenario-keys.md from the config structs and docs/bad-inputs.md from
+# tests/tools/bad_inputs.yaml (needs a build: tools/setup.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 {
@@ -13,3 +14,5 @@ cd "$(dirname "$0")/.."
   build/bin/bifurc keys
 } > docs/scenario-keys.md
 echo "wrote docs/scenario-keys.md"
+BIFURC_UPDATE_DOCS=1 build/tests/bad_inputs_test --gtest_filter=BadInputsDoc.IsCurrent > /dev/null
+echo "wrote docs/bad-inputs.md"

@@ -9,6 +9,7 @@ target_sources(bifurc_sim PRIVATE
   internal/mujoco_support.cc
 )
 target_link_libraries(bifurc_sim PRIVATE mujoco::mujoco)
+bifurc_fuzz_coverage(TARGET bifurc_sim robot_config.cc)
 
 # bifurc::sim_render — headless OSMesa rendering of a simulated scan. Only the CLI (and its own
 # test) link it: never EGL or GLFW in the same binary (docs/robot.md, MuJoCo 2.2.2 GL loader).

@@ -9,6 +9,7 @@ target_sources(bifurc_sim PRIVATE
 # The inner loops (hashing, convolutions) are written to auto-vectorise; -O2 does not try.
 set_source_files_properties(bmode_simulator.cc TARGET_DIRECTORY bifurc_sim PROPERTIES COMPILE_OPTIONS "-O3")
 target_link_libraries(bifurc_sim PUBLIC opencv_core Eigen3::Eigen PRIVATE opencv_imgproc)
+bifurc_fuzz_coverage(TARGET bifurc_sim ultrasound_config.cc)
 
 # The phantom adapter is a separate target so that bifurc::sim does not depend on the CGAL
 # phantoms library; the CLI links it.

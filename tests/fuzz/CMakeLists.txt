@@ -1,7 +1,8 @@
 # Fuzz targets (tests/fuzz/README.md), one per parser the project owns, each with a seed corpus
-# in corpus/<target>/. With BIFURC_FUZZ (clang; tools/fuzz.sh) they are libFuzzer binaries in
-# build-fuzz/fuzz/; otherwise corpus_main.cc runs each corpus once. Either way every corpus is a
-# ctest case (fuzz_corpus.<target>): the inputs that once crashed stay fixed.
+# in corpus/<target>/. With BIFURC_FUZZ (the clang sanitizer build, build-asan/; tools/fuzz.sh)
+# they are libFuzzer binaries in fuzz/; otherwise corpus_main.cc runs each corpus once. Either
+# way every corpus is a ctest case (fuzz_corpus.<target>): the inputs that once crashed stay
+# fixed.
 add_custom_target(bifurc_fuzzers)
 
 function(bifurc_add_fuzzer name source)

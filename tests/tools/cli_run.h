@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,7 +20,7 @@ struct CliRun {
 
 /// Runs `bifurc ARGS` with stdin from /dev/null.
 inline CliRun Cli(const std::string& args) {
-  static int calls = 0;
+  static std::atomic<int> calls{0};
   const std::filesystem::path err_file =
       std::filesystem::temp_directory_path() /
       ("bifurc_cli_err_" + std::to_string(::getpid()) + "_" + std::to_string(calls++));

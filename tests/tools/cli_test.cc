@@ -264,7 +264,8 @@ TEST(CliRun, SavedSweepReproducesTheRunWithDetect) {
                        "--save images,segmentation --no-figures --out " + (out / "run").string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("target femoral_bifurcation: "), std::string::npos) << r.out;
-  EXPECT_NE(r.err.find("[7/7] scoring"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("[7/7] scoring"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err, "");
   const CliRun d = Cli("detect " + (out / "run/sweep").string() + " --out " + (out / "det").string());
   ASSERT_EQ(d.code, 0) << d.err;
   std::ifstream a(out / "run/bifurcations.csv"), b(out / "det/bifurcations.csv");
