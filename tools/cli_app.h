@@ -1,9 +1,9 @@
 #pragma once
 /// @file
-/// The `bifurc` command line as a library: the app with every subcommand, and main's error
-/// handling. Exit codes: 0 success, 2 bad input or usage (one line on stderr naming the file,
-/// key and value), 3 internal error (a bug: please report), 1 anything else (e.g. a suite that
-/// regressed against its baseline).
+/// The `bifurc` command line as a library: the app with every subcommand. Exit codes
+/// (tools/cli_common.h RunCommandLine): 0 success, 2 bad input or usage (one line on stderr
+/// naming the file, key and value), 3 internal error (a bug: please report), 1 anything else
+/// (e.g. a suite that regressed against its baseline).
 
 #include <CLI/CLI.hpp>
 #include <memory>
@@ -19,8 +19,7 @@ struct ParsedOnly {};
 /// command-line fuzzer. (The subcommands' callbacks stay: they own the options' storage.)
 std::unique_ptr<CLI::App> MakeApp(bool parse_only = false);
 
-/// Parses the command line and runs the chosen subcommand; returns the exit code. Errors are
-/// printed as one line on stderr.
-int RunMain(int argc, const char* const* argv);
+/// `bifurc`'s main(): MakeApp(), then RunCommandLine.
+int RunMain(int argc, char** argv);
 
 }  // namespace bifurc::cli

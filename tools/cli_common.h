@@ -1,7 +1,11 @@
 #pragma once
 /// @file
-/// Helpers shared by the subcommands (pipeline/file_io.h: output folders that never look
-/// complete when a run failed, atomic file writes).
+/// Helpers shared by the subcommands: the command-line entry with its exit codes, and
+/// (pipeline/file_io.h) output folders that never look complete when a run failed and atomic
+/// file writes.
+
+#include <CLI/CLI.hpp>
+#include <string>
 
 #include "pipeline/file_io.h"
 
@@ -9,5 +13,10 @@ namespace bifurc::cli {
 
 using bifurc::PrepareOutputDir;
 using bifurc::WriteFileAtomic;
+
+/// Parses argv with `app` and runs the chosen subcommand's callback. Returns the exit code:
+/// 0 success, 2 bad input or usage (one line on stderr naming the file, key and value), 3
+/// internal error (a bug), 1 anything else.
+int RunCommandLine(CLI::App* app, int argc, char** argv);
 
 }  // namespace bifurc::cli

@@ -8,6 +8,7 @@
 
 #include "pipeline/check.h"
 #include "pipeline/file_io.h"
+#include "pipeline/learned_model.h"
 #include "pipeline/pose.h"
 #include "pipeline/result_io.h"
 #include "tools/anatomy_truth.h"
@@ -46,7 +47,7 @@ std::string SegmentationCsv(const RunResult& r) {
 }  // namespace
 
 json RunGroundTruthJson(const RunResult& r) {
-  json truth = GroundTruthJson(r.anatomy->truth_L, r.poses->X_WL, *r.anatomy->phantom);
+  json truth = GroundTruthJson(r.frames->truth_L, r.poses->X_WL, r.frames->label_info);
   truth["poses"] = std::string(EnumName(r.scenario.scan.poses));
   truth["seed"] = r.scenario.seed;
   truth["preset"] = EnumName(r.scenario.phantom.preset);
@@ -158,6 +159,10 @@ json RunResultJson(const RunResult& r, const std::string& scenario_file) {
                        {"mean_iou", r.segmentation->quality.mean_iou},
                        {"mean_dice", r.segmentation->quality.mean_dice},
                        {"per_frame", "segmentation.csv"}};
+  if (s.segmentation.backend == SegmentationBackendKind::kLearned) {
+    j["segmentation"]["model"] = ModelPathOf(s.segmentation);
+    j["segmentation"]["threshold"] = s.segmentation.threshold;
+  }
   RunInfo info;
   info.sweep_dir = "(in memory)";
   json pipeline = PipelineResultJsonObject(r.poses->sweep, s.pipeline, r.pipeline, info);
@@ -170,7 +175,8 @@ json RunResultJson(const RunResult& r, const std::string& scenario_file) {
     std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(v));
     return std::string(buf);
   };
-  j["stage_keys"] = {{"anatomy", hex(r.anatomy->key)}, {"poses", hex(r.poses->key)},
+  const StageKeys keys = KeysOf(s);
+  j["stage_keys"] = {{"anatomy", hex(keys.anatomy)}, {"poses", hex(r.poses->key)},
                      {"frames", hex(r.frames->key)}, {"segmentation", hex(r.segmentation->key)},
                      {"detection", hex(r.detection->key)}};
   j["resolved_scenario"] = ScenarioToYaml(s);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <fstream>
 #include <future>
 #include <list>
 #include <map>
@@ -11,10 +12,13 @@
 #include <thread>
 
 #include "pipeline/check.h"
+#include "pipeline/learned_model.h"
 #include "sim/robot/scan_simulator.h"
 #include "sim/ultrasound/probe_pose.h"
 #include "tools/anatomy_truth.h"
+#include "tools/calibration_common.h"
 #include "tools/scan_common.h"
+#include "tools/scan_file.h"
 
 namespace bifurc {
 
@@ -48,6 +52,17 @@ std::string DetectionKeysText(const PipelineConfig& p) {
          "|" + ValidationError::ToText(p.delta_n_px);
 }
 
+// The learned backend's stage key includes the model file's bytes (a retrained model in the
+// same place is another segmentation); a missing file hashes as such and fails when loaded.
+std::string ModelKeyText(const SegmentationConfig& c) {
+  if (c.backend != SegmentationBackendKind::kLearned) return "";
+  const std::string path = ModelPathOf(c);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "|model-missing:" + path;
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return "|model:" + Hex(HashText(bytes));
+}
+
 bool AnyFault(const ScanFaultsConfig& f) {
   auto nonzero = [](const std::array<double, 3>& a) { return a[0] != 0 || a[1] != 0 || a[2] != 0; };
   return nonzero(f.calibration_translation_mm) || nonzero(f.calibration_rotation_deg) ||
@@ -60,7 +75,8 @@ std::shared_ptr<const AnatomyStage> MakeAnatomy(const Scenario& s, uint64_t key)
   auto a = std::make_shared<AnatomyStage>();
   a->key = key;
   a->drawn = MakeFemoralScene(s.phantom, s.seed);
-  a->phantom = std::make_unique<const Phantom>(Phantom::Build(a->drawn.scene, s.phantom.mesh));
+  // Only the part of each tree the scan can image is meshed (ScanMeshExtent).
+  a->phantom = std::make_unique<const Phantom>(Phantom::Build(a->drawn.scene, s.phantom.mesh, ScanMeshExtent(s)));
   a->acoustic = std::make_unique<const PhantomAcousticScene>(*a->phantom, s.ultrasound.vessel_wall_mm * 1e-3);
   a->truth_L = ComputeGroundTruth(
       a->drawn.scene, {s.phantom.insertion_range_mm[0] * 1e-3, s.phantom.insertion_range_mm[1] * 1e-3},
@@ -81,6 +97,9 @@ std::shared_ptr<const PoseStage> MakePoses(const Scenario& s, uint64_t key) {
     options.image = cli::ImageGridOf(s);
     const ScanResult r = SimulateScan(s.robot, s.scan, s.seed, options);
     p->sweep = ToRecordedSweep(r, "");
+    // calibration.scan_calibration: the X_PI and time offset sweep.yaml declares
+    // (docs/calibration.md).
+    const std::string calibration_note = cli::ApplyScanCalibration(s, &p->sweep.header);
     p->leg_rows = LegPoseRows(r);
     for (const ScanFrame& f : r.frames) {
       if (f.dropped) continue;
@@ -89,6 +108,7 @@ std::shared_ptr<const PoseStage> MakePoses(const Scenario& s, uint64_t key) {
     }
     if (!p->leg_rows.empty()) p->X_WL = p->leg_rows.front().X_WP;
     p->scan_stats = cli::ScanStatsJson(r);
+    if (!calibration_note.empty()) p->scan_stats["declared_calibration"] = calibration_note;
   } else {
     // A straight constant-speed transverse sweep on the skin; W = L.
     const Eigen::Vector3d start(s.scan.start_in_L_mm[0] * 1e-3, s.scan.start_in_L_mm[1] * 1e-3, 0);
@@ -169,19 +189,22 @@ std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomySta
     for (int st = 0; st < BModeTimings::kNumStages; ++st) fs->timings.seconds[st] += w.timings.seconds[st];
     fs->timings.frames += w.timings.frames;
   }
+  fs->truth_L = anatomy.truth_L;
+  fs->artery_ids = anatomy.artery_ids;
+  fs->label_info = PhantomLabelsJson(*anatomy.phantom);
   fs->seconds = SecondsSince(t0);
   return fs;
 }
 
-std::shared_ptr<const SegmentationStage> MakeSegmentation(const Scenario& s, const AnatomyStage& anatomy,
-                                                          const FrameStage& frames, uint64_t key) {
+std::shared_ptr<const SegmentationStage> MakeSegmentation(const Scenario& s, const FrameStage& frames,
+                                                          uint64_t key) {
   const auto t0 = std::chrono::steady_clock::now();
   auto seg = std::make_shared<SegmentationStage>();
   seg->key = key;
   SegmentationInput in;
   in.bmode = frames.bmode;
   in.labels = frames.labels;
-  in.artery_ids = anatomy.artery_ids;
+  in.artery_ids = frames.artery_ids;
   const ProbeGeometry g = MakeProbeGeometry(s.probe);
   in.pixel_x_m = g.pixel_x_m;
   in.pixel_y_m = g.pixel_y_m;
@@ -190,7 +213,7 @@ std::shared_ptr<const SegmentationStage> MakeSegmentation(const Scenario& s, con
   std::vector<cv::Mat> exact;
   exact.reserve(frames.labels.size());
   for (const cv::Mat& l : frames.labels)
-    exact.push_back(ExactVesselMask(l, s.segmentation.classes, anatomy.artery_ids));
+    exact.push_back(ExactVesselMask(l, s.segmentation.classes, frames.artery_ids));
   seg->quality = EvaluateSegmentation(seg->output.masks, exact);
   seg->seconds = SecondsSince(t0);
   return seg;
@@ -282,52 +305,98 @@ const std::vector<std::string>& StageNames() {
 StageKeys KeysOf(const Scenario& s, const RunOptions& o) {
   StageKeys k;
   const std::string seed = std::to_string(s.seed);
+  const MeshExtent extent = ScanMeshExtent(s);
   k.anatomy = HashText(std::string(kStageVersion) + "|anatomy|" + seed + "|" + YamlOf(s.phantom) + "|" +
-                       ValidationError::ToText(s.ultrasound.vessel_wall_mm));
+                       ValidationError::ToText(s.ultrasound.vessel_wall_mm) + "|" +
+                       ValidationError::ToText(extent.y_min_m) + "," + ValidationError::ToText(extent.y_max_m));
   // The robot section matters only to robot poses; the probe's grid to both.
   const std::string robot = s.scan.poses == ScanPoses::kRobot ? YamlOf(s.robot) : std::string();
   k.poses = HashText(std::string(kStageVersion) + "|poses|" + seed + "|" + YamlOf(s.scan) + "|" + robot +
-                     "|" + YamlOf(s.probe));
+                     "|" + YamlOf(s.probe) + cli::ScanCalibrationKeyText(s));
   k.frames = HashText(std::string(kStageVersion) + "|frames|" + Hex(k.anatomy) + Hex(k.poses) + "|" +
                       YamlOf(s.probe) + "|" + YamlOf(s.ultrasound) + "|" + (o.keep_envelope ? "e" : "") +
                       (o.keep_native ? "n" : ""));
   k.segmentation = HashText(std::string(kStageVersion) + "|segmentation|" + Hex(k.frames) + "|" +
-                            YamlOf(s.segmentation));
-  k.detection = HashText(std::string(kStageVersion) + "|detection|" + Hex(k.segmentation) + "|" +
-                         DetectionKeysText(s.pipeline));
+                            YamlOf(s.segmentation) + ModelKeyText(s.segmentation));
+  k.detection = DetectionKey(k.segmentation, s.pipeline);
   return k;
+}
+
+uint64_t DetectionKey(uint64_t segmentation_key, const PipelineConfig& pipeline) {
+  return HashText(std::string(kStageVersion) + "|detection|" + Hex(segmentation_key) + "|" +
+                  DetectionKeysText(pipeline));
 }
 
 void ValidateForRun(const Scenario& s) {
   if (s.scan.poses == ScanPoses::kStraight && AnyFault(s.scan.faults))
     throw InputError("scan.faults: faults act on the robot's recording; set scan.poses: robot "
                      "(got scan.poses: straight with a fault set)");
+  if (s.scan.poses == ScanPoses::kStraight && s.calibration.scan_calibration != ScanCalibration::kAssumed)
+    throw InputError("calibration.scan_calibration: estimated needs scan.poses: robot (the estimate is "
+                     "X_PI in the robot's flange frame; got scan.poses: straight)");
+  // A learned model that does not load fails before anything is simulated.
+  if (s.segmentation.backend == SegmentationBackendKind::kLearned)
+    LearnedSegmenter(ModelPathOf(s.segmentation), s.segmentation.threshold);
 }
 
-RunResult RunScenario(const Scenario& s, const RunOptions& o) {
+RunResult RunScenario(const Scenario& s, const RunOptions& o) { return RunScenario(s, o, KeysOf(s, o)); }
+
+RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& keys) {
   ValidateForRun(s);
   const auto t_run = std::chrono::steady_clock::now();
   StageCache local(1);
   StageCache* cache = o.cache ? o.cache : &local;
-  const StageKeys keys = KeysOf(s, o);
   RunResult r;
   r.scenario = s;
+  // A cached stage reports 0 s, unless it was loaded from the disk cache (the load time).
   auto record = [&](const std::string& name, double seconds, bool cached) {
-    r.timing.push_back({name, cached ? 0.0 : seconds, cached});
+    r.timing.push_back({name, seconds, cached});
     if (o.on_stage) o.on_stage(r.timing.back());
   };
   bool hit = false;
 
-  r.anatomy = cache->Get<AnatomyStage>(kAnatomy, keys.anatomy, [&] { return MakeAnatomy(s, keys.anatomy); }, &hit);
-  record("anatomy", r.anatomy->seconds, hit);
-  r.poses = cache->Get<PoseStage>(kPoses, keys.poses, [&] { return MakePoses(s, keys.poses); }, &hit);
-  record("poses", r.poses->seconds, hit);
+  // The simulated scan: from memory, else from the disk cache, else anatomy + poses + frames.
+  bool simulated = false, from_disk = false;
+  double anatomy_s = 0, poses_s = 0, load_s = 0;
+  bool anatomy_hit = true, poses_hit = true;
+  std::shared_ptr<const PoseStage> disk_poses;
+  const std::string disk_file =
+      o.disk_cache_dir.empty() ? std::string() : o.disk_cache_dir + "/" + Hex(keys.frames) + ".scan";
   r.frames = cache->Get<FrameStage>(
-      kFrames, keys.frames, [&] { return MakeFrames(s, *r.anatomy, *r.poses, o, keys.frames); }, &hit);
-  record("frames", r.frames->seconds, hit);
+      kFrames, keys.frames,
+      [&]() -> std::shared_ptr<const FrameStage> {
+        if (!disk_file.empty()) {
+          const auto t0 = std::chrono::steady_clock::now();
+          auto poses = std::make_shared<PoseStage>();
+          auto frames = std::make_shared<FrameStage>();
+          if (LoadScanFile(disk_file, keys.poses, keys.frames, poses.get(), frames.get())) {
+            disk_poses = poses;
+            from_disk = true;
+            load_s = SecondsSince(t0);
+            return frames;
+          }
+        }
+        simulated = true;
+        r.anatomy = cache->Get<AnatomyStage>(kAnatomy, keys.anatomy, [&] { return MakeAnatomy(s, keys.anatomy); },
+                                             &anatomy_hit);
+        anatomy_s = anatomy_hit ? 0 : r.anatomy->seconds;
+        r.poses = cache->Get<PoseStage>(kPoses, keys.poses, [&] { return MakePoses(s, keys.poses); }, &poses_hit);
+        poses_s = poses_hit ? 0 : r.poses->seconds;
+        auto frames = MakeFrames(s, *r.anatomy, *r.poses, o, keys.frames);
+        if (!disk_file.empty()) SaveScanFile(disk_file, *r.poses, *frames);
+        return frames;
+      },
+      &hit);
+  if (!r.poses)
+    r.poses = cache->Get<PoseStage>(
+        kPoses, keys.poses, [&] { return disk_poses ? disk_poses : MakePoses(s, keys.poses); }, &poses_hit);
+  if (!poses_hit && !disk_poses) poses_s = r.poses->seconds;
+  record("anatomy", anatomy_s, !simulated || anatomy_hit);
+  record("poses", from_disk ? 0.0 : poses_s, from_disk || poses_hit);
+  record("frames", from_disk ? load_s : (hit ? 0.0 : r.frames->seconds), hit || from_disk);
 
   // The truth in W and what the sweep imaged.
-  r.truth = ToSweepTruth(r.anatomy->truth_L, r.poses->X_WL);
+  r.truth = ToSweepTruth(r.frames->truth_L, r.poses->X_WL);
   r.extent.X_WI = r.poses->X_WI;
   const ProbeGeometry g = MakeProbeGeometry(s.probe);
   r.extent.width_m = (g.out_width - 1) * g.pixel_x_m;
@@ -338,9 +407,8 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o) {
   }
 
   r.segmentation = cache->Get<SegmentationStage>(
-      kSegmentation, keys.segmentation, [&] { return MakeSegmentation(s, *r.anatomy, *r.frames, keys.segmentation); },
-      &hit);
-  record("segmentation", r.segmentation->seconds, hit);
+      kSegmentation, keys.segmentation, [&] { return MakeSegmentation(s, *r.frames, keys.segmentation); }, &hit);
+  record("segmentation", hit ? 0.0 : r.segmentation->seconds, hit);
   r.detection = cache->Get<DetectionStage>(
       kDetection, keys.detection,
       [&] {
@@ -352,7 +420,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o) {
         return std::shared_ptr<const DetectionStage>(d);
       },
       &hit);
-  record("detection", r.detection->seconds, hit);
+  record("detection", hit ? 0.0 : r.detection->seconds, hit);
 
   auto t0 = std::chrono::steady_clock::now();
   r.pipeline = RunPipelineOnDetections(r.poses->sweep, r.detection->detections, s.pipeline,

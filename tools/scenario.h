@@ -15,7 +15,9 @@
 #include "pipeline/scoring.h"
 #include "pipeline/segmentation_config.h"
 #include "pipeline/yaml_archive.h"
+#include "phantoms/phantom.h"
 #include "phantoms/phantom_config.h"
+#include "sim/calibration/calibration_config.h"
 #include "sim/robot/robot_config.h"
 #include "sim/ultrasound/ultrasound_config.h"
 
@@ -33,6 +35,7 @@ struct Scenario {
   UltrasoundConfig ultrasound;  ///< the B-mode synthesizer (sim/ultrasound)
   SegmentationConfig segmentation;  ///< frames -> vessel masks (pipeline/segmentation.h)
   ScoringConfig scoring;            ///< detections vs ground truth (pipeline/scoring.h)
+  CalibrationSectionConfig calibration;  ///< wire-phantom calibration (sim/calibration)
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -46,6 +49,8 @@ struct Scenario {
     a->Visit("ultrasound", &ultrasound, "B-mode ultrasound synthesizer");
     a->Visit("segmentation", &segmentation, "segmentation backend: frames to vessel masks");
     a->Visit("scoring", &scoring, "scoring against the ground truth");
+    a->Visit("calibration", &calibration,
+             "wire-phantom calibration (bifurc calibrate); the calibration scans declare");
   }
 };
 
@@ -57,7 +62,23 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 Scenario ParseScenario(const std::string& text, const std::string& name,
                        const std::vector<std::string>& overrides);
 
+/// A scenario from an already parsed file (`root` is not modified: it is cloned before the
+/// overrides apply); `name` is used in messages. Sweeps parse a file once and build every
+/// configuration from it.
+Scenario ScenarioFromYaml(const YAML::Node& root, const std::string& name,
+                          const std::vector<std::string>& overrides);
+
 /// The resolved scenario as YAML text (loadable again).
 std::string ScenarioToYaml(const Scenario& scenario);
+
+/// The y_L range (m) the scenario's scan can image, for Phantom::Build: the sweep of the
+/// transducer-face centre (scan.start_in_L_mm, scan.direction_in_L projected into the skin
+/// plane, scan.length_mm), widened by the image's own reach along y_L (half the aperture times
+/// the lateral axis's y component; the depth times the sine of the tilt plus the calibration
+/// rotation error), by the faults that move the image against the leg (calibration translation,
+/// drift over the sweep, periodic amplitude) and by 5 mm for the elevation beam (FWHM about
+/// 1.5 mm at 5 MHz) and the controller's tracking error. Conservative: more is meshed than
+/// is seen.
+MeshExtent ScanMeshExtent(const Scenario& scenario);
 
 }  // namespace bifurc

@@ -21,11 +21,13 @@ done
 
 packages=(
   build-essential cmake pkg-config ccache git
-  libeigen3-dev libopencv-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
+  libeigen3-dev libopencv-dev libpng-dev libdeflate-dev libtiff-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libmujoco-dev libosmesa6-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  slurm-wlm munge
+  python3-torch python3-numpy python3-pil  # tools/train_segmentation.py and its test (~2 min to install)
 )
 # The sanitizer and fuzzing builds: clang with its ASan/UBSan/libFuzzer runtime, and the
 # symbolizer that turns their reports into file:line stacks.

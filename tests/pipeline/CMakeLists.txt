@@ -9,8 +9,13 @@ bifurc_add_test(dbscan_test dbscan_test.cc bifurc::pipeline)
 bifurc_add_test(line_fit_test line_fit_test.cc bifurc::pipeline)
 bifurc_add_test(tracking_test tracking_test.cc bifurc::pipeline)
 bifurc_add_test(lifting_test lifting_test.cc bifurc::pipeline bifurc::sim)
+bifurc_add_test(image_io_test image_io_test.cc bifurc::pipeline opencv_imgcodecs PNG::PNG)
 bifurc_add_test(recorded_sweep_test recorded_sweep_test.cc bifurc::pipeline bifurc::sim opencv_imgcodecs)
 bifurc_add_test(pipeline_test pipeline_test.cc bifurc::pipeline bifurc::sim)
 bifurc_add_test(bifurcation_test bifurcation_test.cc bifurc::pipeline bifurc::sim)
 bifurc_add_test(scoring_test scoring_test.cc bifurc::pipeline)
 bifurc_add_test(segmentation_test segmentation_test.cc bifurc::pipeline opencv_imgproc)
+bifurc_add_test(learned_model_test learned_model_test.cc bifurc::pipeline)
+
+# the wire-phantom calibration estimator
+add_subdirectory(calibration)
