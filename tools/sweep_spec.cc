@@ -118,7 +118,8 @@ ParamSpec ParseParam(const std::string& assignment) {
     long long a = 0, b = 0;
     if (!ToInteger(t.substr(0, dots), &a) || !ToInteger(t.substr(dots + 2), &b)) Bad(assignment, "A..B needs integers");
     if (b < a) Bad(assignment, "A..B needs A <= B");
-    if (b - a >= 1000000) Bad(assignment, "A..B has more than 1000000 values");
+    if (static_cast<unsigned long long>(b) - static_cast<unsigned long long>(a) >= 1000000ull)  // no signed overflow
+      Bad(assignment, "A..B has more than 1000000 values");
     for (long long k = a; k <= b; ++k) p.values.push_back(std::to_string(k));
     return p;
   }

@@ -228,16 +228,19 @@ Phantom DefaultPhantom(uint64_t seed) {
   return Phantom::Build(MakeFemoralScene(c, seed).scene, c.mesh);
 }
 
-// Runs only as the child of the test below (the environment names its output file).
-TEST(PhantomDeterminism, ChildProcessBuild) {
+// The child of the test below: when the environment names an output file, this binary builds
+// the default phantom on one processor, writes its mesh bytes there and exits before any test
+// runs (a static initialiser, so the child is never a test case of its own).
+[[maybe_unused]] const bool kRunAsChild = [] {
   const char* out = std::getenv(kChildOut);
-  if (out == nullptr) GTEST_SKIP() << "run by SameMeshBytesInOneProcessAndAcrossProcesses";
+  if (out == nullptr) return false;
   cpu_set_t one;
   CPU_ZERO(&one);
   CPU_SET(sched_getcpu(), &one);
-  ASSERT_EQ(sched_setaffinity(0, sizeof(one), &one), 0);
+  if (sched_setaffinity(0, sizeof(one), &one) != 0) std::_Exit(3);
   std::ofstream(out, std::ios::binary) << MeshBytes(DefaultPhantom(1));
-}
+  std::_Exit(0);
+}();
 
 TEST(PhantomDeterminism, SameMeshBytesInOneProcessAndAcrossProcesses) {
   const std::string first = MeshBytes(DefaultPhantom(1));
@@ -250,8 +253,7 @@ TEST(PhantomDeterminism, SameMeshBytesInOneProcessAndAcrossProcesses) {
                             ("bifurc_phantom_child_" + std::to_string(::getpid()))).string();
   // system() runs a shell, whose /proc/self/exe is the shell: resolve this binary first.
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-  ASSERT_EQ(std::system((std::string(kChildOut) + "=" + path + " " + self +
-                         " --gtest_filter=PhantomDeterminism.ChildProcessBuild > /dev/null")
+  ASSERT_EQ(std::system((std::string(kChildOut) + "=" + path + " " + self + " > /dev/null")
                             .c_str()),
             0);
   std::ifstream in(path, std::ios::binary);

@@ -288,7 +288,7 @@ cases:
     edit: [{file: "{dir}/sweep/masks/0002.png", write: "not a picture\n"}]
     run: detect {dir}/sweep --out {dir}/out
     names: ["{dir}/sweep/masks/0002.png", "frame 2"]
-    expect: "bifurc: {dir}/sweep/masks/0002.png (frame 2): mask unreadable (not a PNG image?)"
+    expect: "bifurc: {dir}/sweep/masks/0002.png (frame 2): mask unreadable (not a PNG file)"
   - id: mask-empty-file
     area: mask PNG
     case: a mask file of 0 bytes
@@ -296,7 +296,7 @@ cases:
     edit: [{file: "{dir}/sweep/masks/0002.png", write: ""}]
     run: detect {dir}/sweep --out {dir}/out
     names: ["{dir}/sweep/masks/0002.png", "frame 2"]
-    expect: "bifurc: {dir}/sweep/masks/0002.png (frame 2): mask unreadable (not a PNG image?)"
+    expect: "bifurc: {dir}/sweep/masks/0002.png (frame 2): mask unreadable (not a PNG file)"
   - id: mask-folder
     area: mask PNG
     case: a mask path that is a folder
@@ -304,7 +304,7 @@ cases:
     edit: [{file: "{dir}/sweep/masks/0002.png", mkdir: true}]
     run: detect {dir}/sweep --out {dir}/out
     names: ["{dir}/sweep/masks/0002.png", "frame 2"]
-    expect: "bifurc: {dir}/sweep/masks/0002.png (frame 2): mask unreadable (not a PNG image?)"
+    expect: "bifurc: {dir}/sweep/masks/0002.png (frame 2): mask unreadable (cannot read (Is a directory))"
   - id: mask-wrong-size
     area: mask PNG
     case: a mask of another size than sweep.yaml says (mismatched sizes)
@@ -323,14 +323,14 @@ cases:
     expect: "bifurc: {dir}/sweep/masks/0001.png (frame 1): mask must be single-channel (got 3 channels)"
   - id: mask-wrong-depth
     area: mask PNG
-    case: a mask of the wrong depth (32-bit float TIFF)
+    case: a mask in another format (a 32-bit float TIFF; masks are 8- or 16-bit PNG)
     sweep: true
     edit:
       - {file: "{dir}/sweep/masks/0001.tiff", image: {width: 256, height: 256, type: 32FC1}}
       - {file: "{dir}/sweep/frames.csv", line: 3, replace: ["masks/0001.png", "masks/0001.tiff"]}
     run: detect {dir}/sweep --out {dir}/out
-    names: ["{dir}/sweep/masks/0001.tiff", "8 or 16 bit"]
-    expect: "bifurc: {dir}/sweep/masks/0001.tiff (frame 1): mask must be 8 or 16 bit"
+    names: ["{dir}/sweep/masks/0001.tiff", "not a PNG file"]
+    expect: "bifurc: {dir}/sweep/masks/0001.tiff (frame 1): mask unreadable (not a PNG file)"
   # --- bifurc detect options ---
   - id: detect-config-missing
     area: detect --config
@@ -542,7 +542,7 @@ cases:
     edit: [{file: "{dir}/s.yaml", write: "seed: 2\nscna:\n  length_mm: 30\n"}]
     run: run {dir}/s.yaml --out {dir}/out
     names: ["{dir}/s.yaml:2:1", scna]
-    expect: "bifurc: {dir}/s.yaml:2:1: scna: unknown key (known keys here: seed, pipeline, phantom, robot, scan, render, probe, ultrasound, segmentation, scoring)"
+    expect: "bifurc: {dir}/s.yaml:2:1: scna: unknown key (known keys here: seed, pipeline, phantom, robot, scan, render, probe, ultrasound, segmentation, scoring, calibration)"
   - id: scenario-duplicate-section
     area: scenario
     case: a section twice (the second would replace the first)
@@ -625,7 +625,7 @@ cases:
     case: a segmentation backend that does not exist
     run: run scenarios/default.yaml --set segmentation.backend=cnn --out {dir}/out
     names: ["--set segmentation.backend=cnn", segmentation.backend, cnn]
-    expect: "bifurc: --set segmentation.backend=cnn: segmentation.backend: must be one of oracle | degraded | classical (got cnn)"
+    expect: "bifurc: --set segmentation.backend=cnn: segmentation.backend: must be one of oracle | degraded | classical | learned (got cnn)"
   - id: run-save-unknown
     area: bifurc run
     case: an unknown --save item
@@ -887,7 +887,7 @@ cases:
     stale: false
     run: analyse {dir}/sweep
     names: [analyse]
-    expect: "bifurc: analyse: unknown command (commands: detect, tubes, keys, export, phantom, scan, render, run, suite)"
+    expect: "bifurc: analyse: unknown command (commands: detect, tubes, keys, export, phantom, scan, render, run, calibrate, suite, dataset, sweep, merge)"
   - id: cli-missing-out
     area: command line
     case: --out missing
