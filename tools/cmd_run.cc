@@ -74,7 +74,7 @@ void AddRunCommand(CLI::App* app) {
       "run",
       "Run one scenario end to end and score it: anatomy (phantom + ground truth) -> poses\n"
       "(scan.poses: straight | robot) -> B-mode frames and exact labels -> segmentation\n"
-      "(segmentation.backend: oracle | degraded | classical) -> BIFURC -> score against the\n"
+      "(segmentation.backend: oracle | degraded | classical | learned) -> BIFURC -> score against the\n"
       "ground truth. Writes result.json (metrics, per-stage times, detections and their matches,\n"
       "ground truth, resolved scenario; written last), summary.txt, fig_tracks.png,\n"
       "fig_frames.png, segmentation.csv and the pipeline intermediates into --out.");
