@@ -1,4 +1,4 @@
-# Sanitizer and fuzzing builds (issue 12; README "Hardening", tests/fuzz/README.md).
+# Sanitizer and fuzzing builds (issue 12; README, top, tests/fuzz/README.md).
 #
 #   BIFURC_SANITIZE=ON  every target with AddressSanitizer + UndefinedBehaviorSanitizer, any report
 #                       fatal (-fno-sanitize-recover=all; halt_on_error in the test environment).
@@ -25,6 +25,12 @@ endif()
 
 if(BIFURC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # Line tables are all a sanitizer report needs (file:line in every frame); full debug info
+  # of the CGAL-heavy sources would add minutes to CI's build (after RelWithDebInfo's -g, so
+  # this wins).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_compile_options(-gline-tables-only)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -34,7 +34,7 @@ build=build-asan
 if [ ! -f $build/CMakeCache.txt ]; then
   mkdir -p $build
   CC=clang-14 CXX=clang++-14 cmake -S . -B $build -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DBIFURC_SANITIZE=ON > $build/configure.log 2>&1 || {
+    -DBIFURC_SANITIZE=ON -DBIFURC_BENCH=OFF > $build/configure.log 2>&1 || {
     cat $build/configure.log; rm -f $build/CMakeCache.txt; echo "fuzz: configure failed"; exit 1; }
 fi
 grep -q '^BIFURC_FUZZ:BOOL=ON' $build/CMakeCache.txt || { echo "fuzz: $build is not a clang BIFURC_FUZZ build"; exit 1; }
