@@ -51,7 +51,7 @@ fi
 if [ "$asan" -eq 1 ]; then
   if [ ! -f build-asan/CMakeCache.txt ]; then
     mkdir -p build-asan
-    CC=clang-14 CXX=clang++-14 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    CC=clang-14 CXX=clang++-14 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" \
       -DBIFURC_SANITIZE=ON -DBIFURC_BENCH=OFF > build-asan/configure.log 2>&1 || {
       cat build-asan/configure.log; rm -f build-asan/CMakeCache.txt; echo "test.sh: asan configure failed"; exit 1; }
   fi
