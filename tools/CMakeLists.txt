@@ -12,9 +12,10 @@ add_library(bifurc::runner ALIAS bifurc_runner)
 target_link_libraries(bifurc_runner PUBLIC bifurc::scenario bifurc::ultrasound_phantom bifurc::phantoms
   bifurc::pipeline bifurc::sim PRIVATE opencv_imgproc Threads::Threads)
 
-# The `bifurc` CLI: one file per subcommand.
-add_executable(bifurc
-  bifurc_main.cc
+# The `bifurc` CLI: one file per subcommand, as a library (tools/cli_app.h) so that the
+# command-line fuzzer parses the real subcommand set; the executable is its main().
+add_library(bifurc_cli STATIC
+  cli_app.cc
   cli_common.cc
   cmd_detect.cc
   cmd_tubes.cc
@@ -29,8 +30,15 @@ add_executable(bifurc
   cmd_sweep.cc
   render_command.cc
 )
-target_link_libraries(bifurc PRIVATE bifurc::runner bifurc::ultrasound_phantom bifurc::scenario bifurc::phantoms bifurc::pipeline bifurc::sim CLI11::CLI11
-  nlohmann_json::nlohmann_json)
+add_library(bifurc::cli ALIAS bifurc_cli)
+target_include_directories(bifurc_cli PUBLIC ${PROJECT_SOURCE_DIR})
+bifurc_fuzz_coverage(scenario.cc suite.cc sweep_spec.cc runner.cc cli_app.cc cli_common.cc cmd_detect.cc
+  cmd_tubes.cc cmd_keys.cc cmd_export.cc cmd_phantom.cc cmd_scan.cc cmd_run.cc cmd_calibrate.cc cmd_suite.cc
+  cmd_dataset.cc cmd_sweep.cc render_command.cc)
+target_link_libraries(bifurc_cli PUBLIC CLI11::CLI11 PRIVATE bifurc::runner bifurc::ultrasound_phantom
+  bifurc::scenario bifurc::phantoms bifurc::pipeline bifurc::sim nlohmann_json::nlohmann_json)
+add_executable(bifurc bifurc_main.cc)
+target_link_libraries(bifurc PRIVATE bifurc::cli)
 
 # bifurc-render: the worker `bifurc render` execs (tools/render_command.h), installed next to
 # bifurc. The only executable linking OSMesa and OpenCV's videoio/imgcodecs, so that no other

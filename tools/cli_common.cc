@@ -1,13 +1,35 @@
 #include "tools/cli_common.h"
 
+#include <algorithm>
 #include <iostream>
 
 #include "pipeline/check.h"
 
 namespace bifurc::cli {
 
+namespace {
+// The message as exactly one line: a message that spans lines is a bug of its own, but the
+// contract with scripts (one line on stderr) holds even then.
+std::string OneLine(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  std::replace(s.begin(), s.end(), '\r', ' ');
+  return s;
+}
+}  // namespace
+
 int RunCommandLine(CLI::App* app, int argc, char** argv) {
   try {
+    // CLI11 would report "A subcommand is required" for a misspelt command: name it instead.
+    if (argc > 1 && argv[1][0] != '-' && app->get_require_subcommand_min() > 0) {
+      std::string names;
+      bool known = false;
+      for (CLI::App* sub : app->get_subcommands([](CLI::App*) { return true; })) {
+        known |= sub->check_name(argv[1]);
+        names += (names.empty() ? "" : ", ") + sub->get_name();
+      }
+      if (!known) throw InputError(Printable(argv[1], 60) + ": unknown command (commands: " + names + ")");
+    }
     app->parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app->exit(e);
@@ -16,17 +38,20 @@ int RunCommandLine(CLI::App* app, int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app->exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "bifurc: " << e.what() << " (see bifurc --help)\n";
+    std::cerr << "bifurc: " << OneLine(e.what()) << " (see bifurc --help)\n";
     return 2;
   } catch (const bifurc::InputError& e) {
-    std::cerr << "bifurc: " << e.what() << "\n";
+    std::cerr << "bifurc: " << OneLine(e.what()) << "\n";
     return 2;
   } catch (const std::logic_error& e) {
-    std::cerr << "bifurc: " << e.what() << "\n";
+    std::cerr << "bifurc: " << OneLine(e.what()) << "\n";
     return 3;
   } catch (const std::exception& e) {
-    std::cerr << "bifurc: error: " << e.what() << "\n";
+    std::cerr << "bifurc: error: " << OneLine(e.what()) << "\n";
     return 1;
+  } catch (...) {
+    std::cerr << "bifurc: internal error: an exception that is not a std::exception\n";
+    return 3;
   }
   return 0;
 }

@@ -55,7 +55,8 @@ void Execute(const RunCommandOptions& o) {
       line << "bifurc run: [" << ++index << "/" << total << "] " << std::left << std::setw(12) << t.stage << " ";
       if (t.cached) line << "cached";
       else line << std::fixed << std::setprecision(3) << t.seconds << " s";
-      std::cerr << line.str() << "\n";
+      // stdout, not stderr: stderr holds nothing but the one-line error of a failed run.
+      std::cout << line.str() << std::endl;
     };
   const RunResult r = RunScenario(s, ro);
   WriteRunReport(o.out, r, o.scenario, report);
@@ -73,7 +74,7 @@ void AddRunCommand(CLI::App* app) {
       "run",
       "Run one scenario end to end and score it: anatomy (phantom + ground truth) -> poses\n"
       "(scan.poses: straight | robot) -> B-mode frames and exact labels -> segmentation\n"
-      "(segmentation.backend: oracle | degraded | classical) -> BIFURC -> score against the\n"
+      "(segmentation.backend: oracle | degraded | classical | learned) -> BIFURC -> score against the\n"
       "ground truth. Writes result.json (metrics, per-stage times, detections and their matches,\n"
       "ground truth, resolved scenario; written last), summary.txt, fig_tracks.png,\n"
       "fig_frames.png, segmentation.csv and the pipeline intermediates into --out.");

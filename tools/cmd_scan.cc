@@ -47,12 +47,13 @@ std::string JointsCsv(const ScanResult& r) {
 }
 
 void RunScan(const ScanOptionsCli& o) {
+  // First: a failed run never leaves an older result.json that looks like its own.
+  PrepareOutputDir(o.out);
   const Scenario scenario = LoadScenario(o.scenario, o.sets);
   ScanOptions options;
   options.image = ImageGridOf(scenario);
   const ScanResult r = SimulateScan(scenario.robot, scenario.scan, scenario.seed, options);
 
-  PrepareOutputDir(o.out);
   const std::filesystem::path dir(o.out);
   RecordedSweep sweep = ToRecordedSweep(r, o.out);
   // calibration.scan_calibration: the X_PI and time offset sweep.yaml declares.
