@@ -649,7 +649,7 @@ cases:
     case: a scenario whose anatomy cannot be drawn (veins through the artery)
     run: phantom scenarios/default.yaml --set phantom.vein.medial_offset_mm.sd=0 --set phantom.vein.medial_offset_mm.mean=0 --set phantom.vein.medial_offset_mm.min=0 --out {dir}/out
     names: [phantom.vein.medial_offset_mm]
-    expect: "bifurc: phantom: no feasible anatomy in 200 draws of seed 1; the last: phantom.vein.medial_offset_mm: the arterial and venous lumen walls come -4.794 mm close at y_L = 36.09 mm, less than geometry.min_vessel_gap_mm = 0.5 (got 0)"
+    expect: "bifurc: phantom: no feasible anatomy in 200 draws of seed 1; the last: phantom.vein.medial_offset_mm: the arterial and venous lumen walls come -4.794 mm close at y_L = 36.09 mm, less than geometry.min_vessel_gap_mm = 0.1 (got 0)"
   - id: scan-unreachable-pose
     area: bifurc scan
     case: an unreachable robot pose (the leg 2 m from the robot)
