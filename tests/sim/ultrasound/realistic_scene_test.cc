@@ -56,7 +56,7 @@ class RealisticSceneTest : public ::testing::Test {
   }
   static Phantom* phantom_;
   static PhantomAcousticScene* base_;
-  const Lookalikes none_;
+  const Lookalikes none_{};
 };
 Phantom* RealisticSceneTest::phantom_ = nullptr;
 PhantomAcousticScene* RealisticSceneTest::base_ = nullptr;
