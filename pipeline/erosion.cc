@@ -397,7 +397,13 @@ class FastPerSegment {
     if (hi >= cfg_.max_erosion_iterations) return Emit(pixels, hi, c_hi, false);
     // The piece splits (or vanishes) at level last + 1: recurse into its components there.
     const int next = last + 1;
-    for (int i : pixels) mark_[i] = dist_[i] > next ? 1 : 0;
+    ForEachComponentAbove(pixels, next, [&](std::vector<int> child) { Process(std::move(child), next); });
+  }
+
+  // Calls f(component) for each 8-connected component of {dist > level} within `pixels`.
+  template <typename F>
+  void ForEachComponentAbove(const std::vector<int>& pixels, int level, F&& f) {
+    for (int i : pixels) mark_[i] = dist_[i] > level ? 1 : 0;
     for (int seed : pixels) {
       if (!mark_[seed]) continue;
       std::vector<int> child{seed};
@@ -410,7 +416,7 @@ class FastPerSegment {
           if (mark_[j]) mark_[j] = 0, child.push_back(j);
         }
       }
-      Process(std::move(child), next);
+      f(std::move(child));
     }
   }
 
@@ -469,22 +475,8 @@ class FastPerSegment {
     // Children: the components at level last + 1, found as Process finds them.
     std::vector<std::vector<int>> children;
     if (!node.capped) {
-      const int next = last + 1;
-      for (int i : pixels) mark_[i] = dist_[i] > next ? 1 : 0;
-      for (int seed : pixels) {
-        if (!mark_[seed]) continue;
-        std::vector<int> child{seed};
-        mark_[seed] = 0;
-        for (size_t q = 0; q < child.size(); ++q) {
-          const int i = child[q];
-          static const int kDy[] = {-1, -1, -1, 0, 0, 1, 1, 1}, kDx[] = {-1, 0, 1, -1, 1, -1, 0, 1};
-          for (int k = 0; k < 8; ++k) {
-            const int j = i + kDy[k] * w_ + kDx[k];
-            if (mark_[j]) mark_[j] = 0, child.push_back(j);
-          }
-        }
-        children.push_back(std::move(child));
-      }
+      ForEachComponentAbove(pixels, last + 1,
+                            [&](std::vector<int> child) { children.push_back(std::move(child)); });
     }
     node.children_begin = static_cast<int>(tree_->nodes->size());
     node.children_end = node.children_begin + static_cast<int>(children.size());
