@@ -52,15 +52,20 @@ endfunction()
 # The environment every test runs in under the sanitizers (also the CLI the tests start, which
 # inherits it): any report aborts the process and is also written to sanitizer-logs/, which
 # tools/test.sh checks after ctest (so a report in a child process whose exit code a test does
-# not look at still fails the run). Suppressions: tests/sanitizers/*.supp, each with its reason.
-# BIFURC_REDUCED_TESTS=1: slow tests run a smaller size (tests/test_size.h), none is skipped.
+# not look at still fails the run; `log_path` is a flag the three sanitizers share). Suppressions
+# are compiled into the object they concern, with their reason (grep __lsan_default_suppressions;
+# the only one: Mesa's own per-context leak, sim/robot/scan_renderer.cc), so they hold however a
+# program is started.
+#
+# ONE variable on purpose: gtest_discover_tests (CMake 3.25) flattens a list given to
+# PROPERTIES ENVIRONMENT, so only its first entry reached the tests (the others became bogus
+# property names, which is why an earlier LSAN_OPTIONS suppression never took effect).
+# UBSan's own print_stacktrace comes from tools/test.sh's environment; the reduced test sizes
+# come from BIFURC_SANITIZE_BUILD (tests/test_size.h), not from the environment.
 set(BIFURC_TEST_ENVIRONMENT "")
 if(BIFURC_SANITIZE)
+  add_compile_definitions(BIFURC_SANITIZE_BUILD=1)
   set(_logs ${CMAKE_BINARY_DIR}/sanitizer-logs)
-  set(_supp ${PROJECT_SOURCE_DIR}/tests/sanitizers)
   set(BIFURC_TEST_ENVIRONMENT
-      "ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:log_path=${_logs}/asan:log_exe_name=1:suppressions=${_supp}/asan.supp"
-      "UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1:log_path=${_logs}/ubsan:log_exe_name=1:suppressions=${_supp}/ubsan.supp"
-      "LSAN_OPTIONS=suppressions=${_supp}/lsan.supp:print_suppressions=0"
-      "BIFURC_REDUCED_TESTS=1")
+      "ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:log_path=${_logs}/asan:log_exe_name=1:print_suppressions=0")
 endif()

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include "pipeline/check.h"
 #include "pipeline/image_io.h"
@@ -12,20 +13,89 @@ namespace bifurc {
 
 namespace fs = std::filesystem;
 
-bool Tube::Contains(const Eigen::Vector3d& p) const {
-  const Eigen::Vector3d axis = b_W - a_W;
-  const double len2 = axis.squaredNorm();
-  const double s = len2 > 0 ? std::clamp((p - a_W).dot(axis) / len2, 0.0, 1.0) : 0.0;
-  const Eigen::Vector3d d = p - (a_W + s * axis);
-  const Eigen::Vector3d u = len2 > 0 ? Eigen::Vector3d(axis / std::sqrt(len2)) : Eigen::Vector3d::UnitY();
-  // Lateral and depth directions normal to the axis.
-  const Eigen::Vector3d e1 = (lateral_W - lateral_W.dot(u) * u).normalized();
-  const Eigen::Vector3d e2 = u.cross(e1);
-  const double x = d.dot(e1) / radius_lateral_m;
-  const double y = d.dot(e2) / radius_depth_m;
-  const double z = d.dot(u) / std::min(radius_lateral_m, radius_depth_m);
-  return x * x + y * y + z * z < 1.0;
+namespace {
+
+/// A tube with everything Contains needs that does not depend on the point, computed once
+/// (the same expressions as evaluating them per point, so the same bits): a 256 x 256 mask
+/// asks every tube for every pixel.
+struct PreparedTube {
+  explicit PreparedTube(const Tube& t)
+      : a_W(t.a_W), axis(t.b_W - t.a_W), len2(axis.squaredNorm()), label(t.label) {
+    u = len2 > 0 ? Eigen::Vector3d(axis / std::sqrt(len2)) : Eigen::Vector3d::UnitY();
+    // Lateral and depth directions normal to the axis.
+    e1 = (t.lateral_W - t.lateral_W.dot(u) * u).normalized();
+    e2 = u.cross(e1);
+    rx = t.radius_lateral_m;
+    ry = t.radius_depth_m;
+    rz = std::min(t.radius_lateral_m, t.radius_depth_m);
+  }
+  bool Contains(const Eigen::Vector3d& p) const {
+    const double s = len2 > 0 ? std::clamp((p - a_W).dot(axis) / len2, 0.0, 1.0) : 0.0;
+    const Eigen::Vector3d d = p - (a_W + s * axis);
+    const double x = d.dot(e1) / rx;
+    const double y = d.dot(e2) / ry;
+    const double z = d.dot(u) / rz;
+    return x * x + y * y + z * z < 1.0;
+  }
+  Eigen::Vector3d a_W, axis;
+  double len2;
+  int label;
+  Eigen::Vector3d u, e1, e2;
+  double rx = 0, ry = 0, rz = 0;
+};
+
+/// Pixels [u0, u1] x [v0, v1] of one image outside which the tube contains no pixel.
+struct PixelBox {
+  size_t tube = 0;
+  int u0 = 0, u1 = -1, v0 = 0, v1 = -1;
+};
+
+/// For an image with pixel (u, v) at o + u ex + v ey (ex, ey orthogonal): a box per tube that
+/// reaches the image plane, in the tubes' order. A point inside a tube lies within
+/// max(radii) of a point of its segment (|d|^2 <= max r^2 (x^2 + y^2 + z^2) < max r^2), so
+/// only the part of the segment within that distance of the plane can reach it, and its
+/// in-plane projection, grown by the radius (and a pixel for rounding), bounds the pixels.
+std::vector<PixelBox> TubeBoxes(const std::vector<PreparedTube>& tubes, const Eigen::Vector3d& o,
+                                const Eigen::Vector3d& ex, const Eigen::Vector3d& ey, int width,
+                                int height) {
+  const Eigen::Vector3d n = ex.cross(ey).normalized();
+  const double lx = ex.norm(), ly = ey.norm();
+  std::vector<PixelBox> boxes;
+  for (size_t i = 0; i < tubes.size(); ++i) {
+    const PreparedTube& t = tubes[i];
+    const double r = std::max({t.rx, t.ry, t.rz});
+    const double da = n.dot(t.a_W - o), db = n.dot(t.a_W + t.axis - o);
+    if ((da > r && db > r) || (da < -r && db < -r)) continue;
+    double t0 = 0, t1 = 1;
+    if (std::abs(db - da) > 1e-15) {
+      const double ta = (-r - da) / (db - da), tb = (r - da) / (db - da);
+      t0 = std::max(0.0, std::min(ta, tb));
+      t1 = std::min(1.0, std::max(ta, tb));
+    }
+    double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
+    for (const double s : {t0, t1}) {
+      const Eigen::Vector3d q = t.a_W + s * t.axis - o;
+      const double uq = q.dot(ex) / (lx * lx), vq = q.dot(ey) / (ly * ly);
+      umin = std::min(umin, uq);
+      umax = std::max(umax, uq);
+      vmin = std::min(vmin, vq);
+      vmax = std::max(vmax, vq);
+    }
+    PixelBox b;
+    b.tube = i;
+    b.u0 = static_cast<int>(std::max(-1.0, std::floor(umin - r / lx) - 1));
+    b.u1 = static_cast<int>(std::min<double>(width, std::ceil(umax + r / lx) + 1));
+    b.v0 = static_cast<int>(std::max(-1.0, std::floor(vmin - r / ly) - 1));
+    b.v1 = static_cast<int>(std::min<double>(height, std::ceil(vmax + r / ly) + 1));
+    if (b.u1 < 0 || b.v1 < 0 || b.u0 >= width || b.v0 >= height) continue;
+    boxes.push_back(b);
+  }
+  return boxes;
 }
+
+}  // namespace
+
+bool Tube::Contains(const Eigen::Vector3d& p) const { return PreparedTube(*this).Contains(p); }
 
 AnalyticSweep MakeAnalyticSweep(const std::vector<Tube>& tubes, const AnalyticSweepSpec& spec) {
   BIFURC_CHECK(spec.frames > 0 && spec.fps > 0 && spec.width_px > 0 && spec.height_px > 0);
@@ -57,6 +127,7 @@ AnalyticSweep MakeAnalyticSweep(const std::vector<Tube>& tubes, const AnalyticSw
     return MakePose(Eigen::Vector3d(spec.probe_x_mm * 1e-3, y, 0), Eigen::Quaterniond(R_WP));
   };
 
+  const std::vector<PreparedTube> prepared(tubes.begin(), tubes.end());
   for (int i = 0; i < spec.frames; ++i) {
     const double t = i / spec.fps;
     SweepFrame f;
@@ -76,11 +147,16 @@ AnalyticSweep MakeAnalyticSweep(const std::vector<Tube>& tubes, const AnalyticSw
     if (!blank) {
       const Eigen::Vector3d ex = X_WI.linear().col(0) * sx_mm * 1e-3;
       const Eigen::Vector3d ey = X_WI.linear().col(1) * sy_mm * 1e-3;
+      // Only the pixels a tube can reach are asked (same mask: the others answer no).
+      const std::vector<PixelBox> boxes = TubeBoxes(prepared, X_WI.translation(), ex, ey,
+                                                    spec.width_px, spec.height_px);
       for (int v = 0; v < spec.height_px; ++v) {
         uint16_t* row = mask.ptr<uint16_t>(v);
         for (int u = 0; u < spec.width_px; ++u) {
           const Eigen::Vector3d p = X_WI.translation() + u * ex + v * ey;
-          for (const Tube& tube : tubes) {
+          for (const PixelBox& box : boxes) {
+            if (v < box.v0 || v > box.v1 || u < box.u0 || u > box.u1) continue;
+            const PreparedTube& tube = prepared[box.tube];
             if (tube.Contains(p)) {
               row[u] = static_cast<uint16_t>(tube.label);
               break;

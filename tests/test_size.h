@@ -1,8 +1,10 @@
 #pragma once
 /// @file
-/// Test sizes under the sanitizers. `BIFURC_REDUCED_TESTS=1` (set for every test of a sanitizer
-/// build, cmake/BifurcSanitizers.cmake) makes slow tests run a smaller size: fewer seeds,
+/// Test sizes under the sanitizers. A sanitizer build (BIFURC_SANITIZE_BUILD, set by
+/// cmake/BifurcSanitizers.cmake) runs slow tests at a smaller size: fewer seeds, fewer anatomies,
 /// shorter sweeps. No test is skipped; each still checks what it checks, on less data.
+/// `BIFURC_REDUCED_TESTS=1` asks for the reduced size in any build, `=0` for the full size in a
+/// sanitizer build.
 
 #include <cstdlib>
 #include <string>
@@ -12,10 +14,15 @@ namespace bifurc::testing_size {
 /// True when the tests run at the reduced size.
 inline bool Reduced() {
   const char* v = std::getenv("BIFURC_REDUCED_TESTS");
-  return v != nullptr && *v != '\0' && std::string(v) != "0";
+  if (v != nullptr && *v != '\0') return std::string(v) != "0";
+#ifdef BIFURC_SANITIZE_BUILD
+  return true;
+#else
+  return false;
+#endif
 }
 
-/// `full` normally, `reduced` under BIFURC_REDUCED_TESTS.
+/// `full` normally, `reduced` under the sanitizers (or BIFURC_REDUCED_TESTS=1).
 template <typename T>
 T Size(T full, T reduced) {
   return Reduced() ? reduced : full;

@@ -45,9 +45,8 @@ if ! cmake --build $build -j "$jobs" --target bifurc_fuzzers > $build/fuzz-build
   exit 1
 fi
 
-export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1"
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
-export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
 run_one() {
   local t=$1
   local work=$build/fuzz-corpus/$t art=$build/fuzz-artifacts/$t log=$build/fuzz-logs/$t.log

@@ -151,8 +151,22 @@ std::vector<std::string> GridValues(const ParamSpec& spec) {
   return spec.values;
 }
 
+size_t GridSize(const std::vector<ParamSpec>& specs) {
+  size_t n = 1;
+  for (const ParamSpec& s : specs) {
+    n *= GridValues(s).size();  // each at most 1000001 values and n <= 10^7: no overflow
+    if (n > kMaxGridConfigurations)
+      throw InputError("--param: the grid has more than " + std::to_string(kMaxGridConfigurations) +
+                       " configurations (use --random N, or fewer values)");
+  }
+  return n;
+}
+
 std::vector<std::vector<std::string>> GridProduct(const std::vector<ParamSpec>& specs) {
-  std::vector<std::vector<std::string>> rows = {{}};
+  // Sized first: a grid too big fails at once instead of after building gigabytes of rows.
+  std::vector<std::vector<std::string>> rows;
+  rows.reserve(GridSize(specs));
+  rows.emplace_back();
   for (const ParamSpec& s : specs) {
     const std::vector<std::string> values = GridValues(s);
     std::vector<std::vector<std::string>> next;
@@ -163,7 +177,6 @@ std::vector<std::vector<std::string>> GridProduct(const std::vector<ParamSpec>& 
         next.back().push_back(v);
       }
     rows = std::move(next);
-    if (rows.size() > 10000000) throw InputError("--param: the grid has more than 10000000 configurations");
   }
   return rows;
 }

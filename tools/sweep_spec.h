@@ -39,7 +39,15 @@ std::vector<std::string> GridValues(const ParamSpec& spec);
 /// Deterministic from `seed`. Returns samples[i][p].
 std::vector<std::vector<std::string>> LatinHypercube(const std::vector<ParamSpec>& specs, int n, uint64_t seed);
 
-/// The cartesian product of the specs' grids (the last spec varies fastest).
+/// The most configurations a grid may have (beyond it: --random N, or fewer values).
+inline constexpr size_t kMaxGridConfigurations = 10000000;
+
+/// How many configurations the product of the specs' grids has; InputError beyond
+/// kMaxGridConfigurations, found before anything is built.
+size_t GridSize(const std::vector<ParamSpec>& specs);
+
+/// The cartesian product of the specs' grids (the last spec varies fastest); InputError when
+/// GridSize would.
 std::vector<std::vector<std::string>> GridProduct(const std::vector<ParamSpec>& specs);
 
 /// A number as sweep values are written (at most 12 significant digits).

@@ -5,7 +5,7 @@
 #   tools/test.sh [CTEST_ARGS...]    build/ and ctest (the default)
 #   tools/test.sh --asan             also build-asan/ (clang-14, ASan + UBSan, RelWithDebInfo) and
 #                                    the whole ctest there: any sanitizer report fails; slow tests
-#                                    run a reduced size (BIFURC_REDUCED_TESTS=1), none is skipped
+#                                    run a reduced size (tests/test_size.h), none is skipped
 #   tools/test.sh --fuzz SECONDS     also build-fuzz/ and every fuzz target for SECONDS each
 #                                    (tools/fuzz.sh)
 #   tools/test.sh --ci               --asan --fuzz 30: what CI (.ci/run) runs
@@ -64,7 +64,9 @@ if [ "$asan" -eq 1 ]; then
   phase "build (build-asan/)"
   rm -rf build-asan/sanitizer-logs && mkdir -p build-asan/sanitizer-logs
   status=0
-  (cd build-asan && ctest --output-on-failure -j "$jobs" ${ctest_args[@]+"${ctest_args[@]}"}) || status=$?
+  # ASAN_OPTIONS (reports fatal, into sanitizer-logs/, suppressions) is each test's own
+  # environment (cmake/BifurcSanitizers.cmake); UBSan's stack traces come from here.
+  (cd build-asan && UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j "$jobs" ${ctest_args[@]+"${ctest_args[@]}"}) || status=$?
   # A report in a child process (the CLI a test runs) whose exit code the test ignores still
   # fails the run: every report is also a file here.
   if compgen -G "build-asan/sanitizer-logs/*" > /dev/null; then

@@ -10,6 +10,16 @@
 
 #include "sim/robot/internal/mujoco_support.h"
 
+#ifdef BIFURC_SANITIZE_BUILD
+// LeakSanitizer suppression, in the one object that creates Mesa contexts (so every program
+// that renders, and only those, carries it; cmake/BifurcSanitizers.cmake): Mesa 22.3 (Debian
+// 12's libOSMesa.so.8) keeps 480 bytes of per-context state (object labels and the
+// current-context bookkeeping, allocated in glLabelObjectEXT / OSMesaMakeCurrent) after
+// OSMesaDestroyContext, which ScanRenderer calls for every context it creates. Not this
+// project's leak; seen in scan_renderer_test and bifurc-render under ASan.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+#endif
+
 namespace bifurc {
 
 namespace {

@@ -30,8 +30,14 @@ extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, size_t size) {
   for (const auto& row : a) FUZZ_CHECK(row.size() == specs.size(), "hypercube row");
   FUZZ_CHECK(LatinHypercube(specs, 7, 42) == a, "hypercube not deterministic");
   try {
-    const auto g = GridProduct(specs);
-    FUZZ_CHECK(!g.empty(), "empty grid product");
+    // The size comes first and bounds the product (a grid of millions of rows is legal but
+    // takes seconds to build: built here only when small).
+    const size_t n = GridSize(specs);
+    FUZZ_CHECK(n >= 1 && n <= kMaxGridConfigurations, "grid size out of bounds");
+    if (n <= 100000) {
+      const auto g = GridProduct(specs);
+      FUZZ_CHECK(g.size() == n, "grid product size differs from GridSize");
+    }
   } catch (const InputError&) {
   }
   return 0;

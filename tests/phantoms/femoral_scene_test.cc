@@ -2,6 +2,7 @@
 // seed gives the same anatomy, the frame-L conventions hold, impossible geometry is an error
 // naming the parameter.
 #include "phantoms/femoral_scene.h"
+#include "tests/test_size.h"
 
 #include <gtest/gtest.h>
 
@@ -33,12 +34,13 @@ TEST(FemoralScene, DrawsStayInsideTheirBounds) {
     const YAML::Node orig = YamlWriter::Write(c);
     std::mt19937_64 rng = PhantomRng(7);
     int count = 0;
-    for (int seed = 0; seed < 2000; ++seed) {
+    const int draws = testing_size::Size(2000, 300);  // fewer under the sanitizers
+    for (int seed = 0; seed < draws; ++seed) {
       const PhantomConfig d = DrawParameters(c, &rng);
       ExpectDrawInside(orig, YamlWriter::Write(d), "phantom", &count);
       if (::testing::Test::HasFailure()) return;
     }
-    EXPECT_GT(count, 2000 * 30);
+    EXPECT_GT(count, draws * 30);
   }
 }
 

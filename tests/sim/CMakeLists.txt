@@ -4,3 +4,5 @@ foreach(area robot ultrasound calibration)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+bifurc_add_test(analytic_tubes_test analytic_tubes_test.cc bifurc::sim opencv_imgproc)

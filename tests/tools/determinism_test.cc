@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "tests/tools/cli_run.h"
+#include "tests/test_size.h"
 
 namespace bifurc {
 namespace {
@@ -108,7 +109,8 @@ TEST_F(Determinism, KilledRunLeavesNoResultOrACompleteOne) {
   // Most kills land inside the run; a few near its end, where result.json is being written.
   std::uniform_real_distribution<double> when(0.0, 1.1 * whole_s);
   int without = 0, complete = 0;
-  for (int k = 0; k < 8; ++k) {
+  const int kills = testing_size::Size(8, 4);  // fewer under the sanitizers
+  for (int k = 0; k < kills; ++k) {
     const fs::path out = root_ / ("kill" + std::to_string(k));
     const double delay = k < 6 ? when(rng) : whole_s * (0.9 + 0.05 * (k - 6));
     SCOPED_TRACE("seed " + std::to_string(seed) + ", kill " + std::to_string(k) + " after " +

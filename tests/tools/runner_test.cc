@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "pipeline/check.h"
+#include "tests/test_size.h"
 
 namespace bifurc {
 namespace {
@@ -36,8 +37,11 @@ TEST(Runner, DegradedReachesItsTargetIouOnThreeAnatomies) {
   StageCache cache;
   RunOptions o;
   o.cache = &cache;
+  // Under the sanitizers (tests/test_size.h) the middle target only, on the three anatomies.
+  const std::vector<double> targets =
+      testing_size::Reduced() ? std::vector<double>{0.75} : std::vector<double>{0.6, 0.75, 0.9};
   for (const char* file : {"scenarios/default.yaml", "scenarios/pig.yaml", "scenarios/phantom.yaml"}) {
-    for (double target : {0.6, 0.75, 0.9}) {
+    for (double target : targets) {
       const RunResult r = RunScenario(
           Load(file, {"segmentation.backend=degraded", "segmentation.target_iou=" + std::to_string(target)}), o);
       EXPECT_NEAR(r.segmentation->quality.mean_iou, target, 0.03) << file << " at " << target;

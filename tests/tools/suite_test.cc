@@ -9,6 +9,7 @@
 
 #include "pipeline/check.h"
 #include "tests/tools/cli_run.h"
+#include "tests/test_size.h"
 
 namespace bifurc {
 namespace {
@@ -135,12 +136,26 @@ TEST_F(RegressionSuite, PassesAgainstItsBaseline) {
 
 TEST_F(RegressionSuite, AWrongThresholdFailsIt) {
   const fs::path out = Dir("bad");
-  const CliRun r = Cli("suite scenarios/suites/regression.yaml --set pipeline.delta_bd_mm=0.5 "
-                       "--baseline scenarios/suites/regression.baseline.json --out " + out.string());
+  std::string suite = "scenarios/suites/regression.yaml";
+  std::string baseline = "scenarios/suites/regression.baseline.json";
+  if (testing_size::Reduced()) {
+    // Under the sanitizers: the same check on a one-run suite, against a baseline
+    // this suite writes first (the committed one is PassesAgainstItsBaseline's).
+    fs::create_directories(out);
+    suite = (out / "small.yaml").string();
+    baseline = (out / "small.baseline.json").string();
+    std::ofstream(suite) << "name: small\nruns:\n  - {scenario: " << fs::absolute("scenarios/default.yaml").string()
+                         << ", seeds: 1}\ntolerances: {target_error_mean_mm: 0.5, success_rate: 0.0}\n";
+    const CliRun w = Cli("suite " + suite + " --baseline " + baseline + " --update-baseline --out " +
+                         (out / "ref").string());
+    ASSERT_EQ(w.code, 0) << w.out << w.err;
+  }
+  const CliRun r = Cli("suite " + suite + " --set pipeline.delta_bd_mm=0.5 --baseline " + baseline + " --out " +
+                       (out / "run").string());
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("REGRESSION "), std::string::npos) << r.out;
   EXPECT_EQ(Lines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find("regressed against scenarios/suites/regression.baseline.json: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("regressed against " + baseline + ": "), std::string::npos) << r.err;
   fs::remove_all(out);
 }
 

@@ -38,6 +38,23 @@ TEST(SweepSpec, ExpandsAsDocumented) {
   EXPECT_EQ(grid[3], (std::vector<std::string>{"2", "x"}));
 }
 
+// The size comes before the rows: a grid over the limit fails at once (it used to build the
+// rows first: a fuzzer's 50 x 50 x 50 x 31 grid took seconds), one that is under it is counted.
+TEST(SweepSpec, GridSizeIsCountedBeforeTheRowsAreBuilt) {
+  const std::vector<ParamSpec> big = {ParseParam("a=1..50"), ParseParam("b=1..50"), ParseParam("c=1..50"),
+                                      ParseParam("d=2..32")};
+  EXPECT_EQ(GridSize(big), 50u * 50 * 50 * 31);
+  std::vector<ParamSpec> huge = big;
+  huge.push_back(ParseParam("e=1..1000"));
+  try {
+    GridProduct(huge);
+    ADD_FAILURE() << "a grid of 3.9e9 configurations was accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--param: the grid has more than 10000000 configurations (use --random N, or fewer values)");
+  }
+  EXPECT_EQ(GridSize({ParseParam("a=1,2"), ParseParam("b=x,y,z")}), 6u);
+}
+
 TEST(SweepSpec, BadSpecsAreOneLineNamingKeyAndSpec) {
   EXPECT_EQ(ErrorOf("pipeline.delta_s_px=5:x"), "--param pipeline.delta_s_px=5:x: A:B:STEP needs numbers (got 5:x)");
   EXPECT_EQ(ErrorOf("a=5:1:1"), "--param a=5:1:1: A:B:STEP needs A <= B (got 5:1:1)");
