@@ -37,8 +37,28 @@ bifurc_fuzz_coverage(scenario.cc suite.cc sweep_spec.cc runner.cc cli_app.cc cli
   cmd_dataset.cc cmd_sweep.cc render_command.cc)
 target_link_libraries(bifurc_cli PUBLIC CLI11::CLI11 PRIVATE bifurc::runner bifurc::ultrasound_phantom
   bifurc::scenario bifurc::phantoms bifurc::pipeline bifurc::sim nlohmann_json::nlohmann_json)
-add_executable(bifurc bifurc_main.cc)
-target_link_libraries(bifurc PRIVATE bifurc::cli)
+# The real command line lives in bifurc-full; `bifurc` (tools/front_main.cc) is a small static
+# program that prints --help, --version, COMMAND --help and `keys` from text bifurc-full's code
+# printed at build time (tools/static_text_gen.cc) and execs bifurc-full for everything else, so
+# that those start without loading OpenCV, MuJoCo and CGAL. Users type `bifurc`.
+add_executable(bifurc_full bifurc_main.cc)
+set_target_properties(bifurc_full PROPERTIES OUTPUT_NAME bifurc-full)
+target_link_libraries(bifurc_full PRIVATE bifurc::cli)
+
+add_executable(bifurc_static_text_gen static_text_gen.cc)
+target_link_libraries(bifurc_static_text_gen PRIVATE bifurc::cli bifurc::scenario bifurc::pipeline)
+set_target_properties(bifurc_static_text_gen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/bifurc_static_text.inc
+  COMMAND bifurc_static_text_gen ${CMAKE_CURRENT_BINARY_DIR}/bifurc_static_text.inc
+  DEPENDS bifurc_static_text_gen
+  COMMENT "Recording bifurc's help, version and key reference for the front")
+add_executable(bifurc front_main.cc ${CMAKE_CURRENT_BINARY_DIR}/bifurc_static_text.inc)
+target_include_directories(bifurc PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+if(NOT BIFURC_SANITIZE)
+  # Static: no shared library to find and relocate at start-up (the sanitizers need dynamic).
+  target_link_options(bifurc PRIVATE -static)
+endif()
+add_dependencies(bifurc bifurc_full)
 
 # bifurc-render: the worker `bifurc render` execs (tools/render_command.h), installed next to
 # bifurc. The only executable linking OSMesa and OpenCV's videoio/imgcodecs, so that no other
@@ -46,4 +66,4 @@ target_link_libraries(bifurc PRIVATE bifurc::cli)
 add_executable(bifurc-render render_main.cc render_command.cc cmd_render.cc cli_common.cc scan_common.cc)
 target_link_libraries(bifurc-render PRIVATE bifurc::scenario bifurc::phantoms bifurc::sim
   bifurc::sim_render CLI11::CLI11 nlohmann_json::nlohmann_json opencv_videoio)
-add_dependencies(bifurc bifurc-render)
+add_dependencies(bifurc_full bifurc-render)

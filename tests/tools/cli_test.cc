@@ -205,7 +205,12 @@ std::string Ldd(const std::string& binary) {
 }
 
 TEST(CliStartup, OnlyTheRenderHelperLinksVideoImageCodecsAndGl) {
-  const std::string bifurc = Ldd(BIFURC_CLI);
+  // The front users type (tools/front_main.cc) loads none of the heavy libraries; bifurc-full,
+  // which it hands the commands to, loads OpenCV's core but no codec, video or GL library.
+  const std::string front = Ldd(BIFURC_CLI);
+  for (const char* lib : {"libopencv", "libmujoco", "libgmp", "libyaml-cpp", "libOSMesa"})
+    EXPECT_EQ(front.find(lib), std::string::npos) << lib << " is linked by the bifurc front: " << front;
+  const std::string bifurc = Ldd((fs::path(BIFURC_CLI).parent_path() / "bifurc-full").string());
   ASSERT_NE(bifurc.find("libopencv_core"), std::string::npos) << bifurc;
   for (const char* lib : {"libopencv_imgcodecs", "libopencv_videoio", "libOSMesa", "libgdal", "libavcodec",
                           "libtiff"})
