@@ -9,6 +9,7 @@
 
 #include "pipeline/check.h"
 #include "sim/calibration/wire_phantom.h"
+#include "sim/robot/internal/arm_control.h"
 #include "sim/robot/internal/mujoco_support.h"
 
 namespace bifurc {
@@ -19,8 +20,9 @@ namespace {
 // separate there so that this file adds to the robot simulation without changing it).
 using mujoco_support::DataPtr;
 using mujoco_support::ModelPtr;
-using Vector6d = Eigen::Matrix<double, 6, 1>;
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using arm_control::RotationError;
+using arm_control::SitePose;
+using arm_control::SolveIk;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180;
@@ -54,51 +56,6 @@ Eigen::Matrix3d ExpRot(const Eigen::Vector3d& w) {
 Eigen::Vector3d LogRot(const Eigen::Matrix3d& R) {
   const Eigen::AngleAxisd aa(R);
   return aa.angle() * aa.axis();
-}
-
-Eigen::Isometry3d SitePose(const mjData* d, int site) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(d->site_xpos + 3 * site);
-  X.linear() =
-      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
-  return X;
-}
-
-Eigen::Vector3d RotationError(const Eigen::Matrix3d& R_des, const Eigen::Matrix3d& R) {
-  return LogRot(R_des * R.transpose());
-}
-
-Matrix6d SiteJacobian(const mjModel* m, const mjData* d, int site) {
-  Eigen::Matrix<double, 3, 6, Eigen::RowMajor> jp, jr;
-  mj_jacSite(m, d, jp.data(), jr.data(), site);
-  Matrix6d J;
-  J << jp, jr;
-  return J;
-}
-
-Vector6d Dls(const Matrix6d& J, const Vector6d& e, double lambda) {
-  const Matrix6d A = J * J.transpose() + lambda * lambda * Matrix6d::Identity();
-  return J.transpose() * A.ldlt().solve(e);
-}
-
-std::pair<double, double> SolveIk(const mjModel* m, mjData* d, int site, const Eigen::Vector3d& p,
-                                  const Eigen::Matrix3d& R, JointVector* q) {
-  double ep = 0, er = 0;
-  for (int it = 0; it < 300; ++it) {
-    for (int i = 0; i < 6; ++i) d->qpos[i] = (*q)[i];
-    mj_kinematics(m, d);
-    mj_comPos(m, d);
-    const Eigen::Isometry3d X = SitePose(d, site);
-    Vector6d e;
-    e << p - X.translation(), RotationError(R, X.linear());
-    ep = e.head<3>().norm();
-    er = e.tail<3>().norm();
-    if (ep < 1e-7 && er < 1e-7) break;
-    const Vector6d dq = Dls(SiteJacobian(m, d, site), e, 1e-3);
-    for (int i = 0; i < 6; ++i)
-      (*q)[i] = std::clamp((*q)[i] + dq[i], m->jnt_range[2 * i], m->jnt_range[2 * i + 1]);
-  }
-  return {ep, er};
 }
 
 JointVector JointsAt(const std::vector<JointVector>& history, double dt, double t) {
@@ -330,29 +287,14 @@ ScanResult SimulateCalibrationScan(const RobotConfig& robot, const CalibrationSe
     const double t_next = step * dt;
     mj_step1(m, d);
     const Target target = plan.At(t_next);
-    JointVector qd_cmd{};
-    if (target.joint_space) {
-      for (int i = 0; i < 6; ++i) qd_cmd[i] = (target.q[i] - q_cmd[i]) / dt;
-      q_cmd = target.q;
-    } else {
-      // Differential IK on the face: feedforward velocity plus pose-error feedback.
-      const Eigen::Isometry3d X = SitePose(d, face_site);
-      Vector6d xdot;
-      xdot << target.v_W + gain * (target.p_W - X.translation()),
-          target.w_W + gain * RotationError(target.R_WS, X.linear());
-      const Vector6d dq = Dls(SiteJacobian(m, d, face_site), xdot * dt, robot.ik_damping);
-      for (int i = 0; i < 6; ++i) {
-        const double q_new =
-            std::clamp(q_cmd[i] + dq[i], m->jnt_range[2 * i], m->jnt_range[2 * i + 1]);
-        qd_cmd[i] = (q_new - q_cmd[i]) / dt;
-        q_cmd[i] = q_new;
-      }
-    }
-    for (int i = 0; i < 6; ++i) {
-      d->ctrl[i] = q_cmd[i];
-      d->ctrl[6 + i] = qd_cmd[i];
-      d->qfrc_applied[i] = d->qfrc_bias[i];
-    }
+    arm_control::ServoTarget servo;
+    servo.joint_space = target.joint_space;
+    servo.q = target.q;
+    servo.p_W = target.p_W;
+    servo.v_W = target.v_W;
+    servo.w_W = target.w_W;
+    servo.R_WS = target.R_WS;
+    arm_control::ServoStep(m, d, face_site, servo, gain, robot.ik_damping, dt, &q_cmd);
     mj_step2(m, d);
     mujoco_support::CheckWarnings(d);
     JointVector q;

@@ -9,6 +9,7 @@
 
 #include "pipeline/check.h"
 #include "pipeline/pose.h"
+#include "sim/robot/internal/arm_control.h"
 #include "sim/robot/internal/mujoco_support.h"
 
 namespace bifurc {
@@ -17,8 +18,9 @@ namespace {
 
 using mujoco_support::DataPtr;
 using mujoco_support::ModelPtr;
-using Vector6d = Eigen::Matrix<double, 6, 1>;
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using arm_control::RotationError;
+using arm_control::SitePose;
+using arm_control::SolveIk;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180;
@@ -46,35 +48,6 @@ std::mt19937_64 Stream(uint64_t seed, uint32_t stream) {
   return std::mt19937_64(seq);
 }
 enum : uint32_t { kJitterStream = 11, kEncoderStream = 12, kDropStream = 13 };
-
-// Site pose in W from MuJoCo's site_xpos / site_xmat (row-major).
-Eigen::Isometry3d SitePose(const mjData* d, int site) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(d->site_xpos + 3 * site);
-  X.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
-  return X;
-}
-
-// Rotation vector of R_des * R^T (world frame), the orientation error to correct.
-Eigen::Vector3d RotationError(const Eigen::Matrix3d& R_des, const Eigen::Matrix3d& R) {
-  const Eigen::AngleAxisd aa(R_des * R.transpose());
-  return aa.angle() * aa.axis();
-}
-
-// The 6 x nv Jacobian of a site (translation rows, then rotation), world frame.
-Eigen::Matrix<double, 6, 6> SiteJacobian(const mjModel* m, const mjData* d, int site) {
-  Eigen::Matrix<double, 3, 6, Eigen::RowMajor> jp, jr;
-  mj_jacSite(m, d, jp.data(), jr.data(), site);
-  Eigen::Matrix<double, 6, 6> J;
-  J << jp, jr;
-  return J;
-}
-
-// Damped least squares: dq = J^T (J J^T + lambda^2 I)^-1 e.
-Vector6d Dls(const Matrix6d& J, const Vector6d& e, double lambda) {
-  const Matrix6d A = J * J.transpose() + lambda * lambda * Matrix6d::Identity();
-  return J.transpose() * A.ldlt().solve(e);
-}
 
 // The desired face-site motion: a time-parametrised sequence of phases.
 struct Target {
@@ -135,28 +108,6 @@ struct Plan {
     return x;
   }
 };
-
-// Kinematic IK for a face pose from q (in place); returns the residual (m, rad).
-std::pair<double, double> SolveIk(const mjModel* m, mjData* d, int site,
-                                  const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
-                                  JointVector* q) {
-  double ep = 0, er = 0;
-  for (int it = 0; it < 300; ++it) {
-    for (int i = 0; i < 6; ++i) d->qpos[i] = (*q)[i];
-    mj_kinematics(m, d);
-    mj_comPos(m, d);
-    const Eigen::Isometry3d X = SitePose(d, site);
-    Vector6d e;
-    e << p - X.translation(), RotationError(R, X.linear());
-    ep = e.head<3>().norm();
-    er = e.tail<3>().norm();
-    if (ep < 1e-7 && er < 1e-7) break;
-    const Vector6d dq = Dls(SiteJacobian(m, d, site), e, 1e-3);
-    for (int i = 0; i < 6; ++i)
-      (*q)[i] = std::clamp((*q)[i] + dq[i], m->jnt_range[2 * i], m->jnt_range[2 * i + 1]);
-  }
-  return {ep, er};
-}
 
 // Sum of normal forces of the contacts between two geoms, and whether any exists.
 std::pair<bool, double> ContactBetween(const mjModel* m, const mjData* d, int g1, int g2) {
@@ -343,29 +294,13 @@ ScanResult SimulateScan(const RobotConfig& robot, const ScanConfig& scan, uint64
     // Positions, velocities and bias forces of the current state.
     mj_step1(m, d);
     const Target target = plan.At(t_next);
-    JointVector qd_cmd{};
-    if (target.joint_space) {
-      for (int i = 0; i < 6; ++i) qd_cmd[i] = (target.q[i] - q_cmd[i]) / dt;
-      q_cmd = target.q;
-    } else {
-      // Differential IK: q_cmd integrates J^+ (v_des + K e), e the actual face-pose error.
-      const Eigen::Isometry3d X = SitePose(d, face_site);
-      Vector6d xdot;
-      xdot << target.v_W + gain * (target.p_W - X.translation()),
-          gain * RotationError(plan.R_WS, X.linear());
-      const Vector6d dq = Dls(SiteJacobian(m, d, face_site), xdot * dt, robot.ik_damping);
-      for (int i = 0; i < 6; ++i) {
-        const double q_new = std::clamp(q_cmd[i] + dq[i], m->jnt_range[2 * i], m->jnt_range[2 * i + 1]);
-        qd_cmd[i] = (q_new - q_cmd[i]) / dt;
-        q_cmd[i] = q_new;
-      }
-    }
-    // PD servo targets (angle, velocity) and the controller's gravity and Coriolis compensation.
-    for (int i = 0; i < 6; ++i) {
-      d->ctrl[i] = q_cmd[i];
-      d->ctrl[6 + i] = qd_cmd[i];
-      d->qfrc_applied[i] = d->qfrc_bias[i];
-    }
+    arm_control::ServoTarget servo;
+    servo.joint_space = target.joint_space;
+    servo.q = target.q;
+    servo.p_W = target.p_W;
+    servo.v_W = target.v_W;
+    servo.R_WS = plan.R_WS;
+    arm_control::ServoStep(m, d, face_site, servo, gain, robot.ik_damping, dt, &q_cmd);
     set_leg(t_next);
     mj_step2(m, d);
     mujoco_support::CheckWarnings(d);
