@@ -47,7 +47,7 @@ target_include_directories(bifurc_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 bifurc_fuzz_coverage(check.cc file_io.cc strict_json.cc yaml_archive.cc recorded_sweep.cc pipeline_config.cc truth.cc)
 target_link_libraries(bifurc_pipeline
   PUBLIC Eigen3::Eigen yaml-cpp opencv_core nlohmann_json::nlohmann_json
-  PRIVATE opencv_imgproc PNG::PNG PkgConfig::LIBDEFLATE ${CMAKE_DL_LIBS})
+  PRIVATE opencv_imgproc PNG::PNG PkgConfig::LIBDEFLATE Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(bifurc_pipeline PRIVATE $<TARGET_PROPERTY:TIFF::TIFF,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_definitions(bifurc_pipeline PRIVATE BIFURC_LIBTIFF_SONAME="${bifurc_tiff_soname}")
 # The PNG row loops (unfiltering, 16-bit byte swaps) are written to auto-vectorise; -O2 does not.

@@ -3,13 +3,16 @@
 #include <sys/mman.h>
 
 #include <cctype>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <thread>
 
 #include "pipeline/check.h"
 #include "pipeline/file_io.h"
@@ -242,15 +245,33 @@ cv::Mat LoadSweepMask(const RecordedSweep& sweep, size_t i) {
 std::vector<cv::Mat> LoadSweepMasks(const RecordedSweep& sweep) {
   // One block for all frames (a row range each): one allocation instead of one per frame.
   const int w = sweep.header.image_width_px, h = sweep.header.image_height_px;
-  cv::Mat block(static_cast<int>(sweep.frames.size()) * h, w, CV_16UC1);
+  const size_t n = sweep.frames.size();
+  cv::Mat block(static_cast<int>(n) * h, w, CV_16UC1);
   AdviseHugePages(block.data, block.total() * block.elemSize());
-  std::vector<cv::Mat> masks;
-  masks.reserve(sweep.frames.size());
-  for (size_t i = 0; i < sweep.frames.size(); ++i) {
-    cv::Mat m = block.rowRange(static_cast<int>(i) * h, static_cast<int>(i + 1) * h);
-    LoadSweepMaskInto(sweep, i, &m);
-    masks.push_back(m);
-  }
+  std::vector<cv::Mat> masks(n);
+  for (size_t i = 0; i < n; ++i) masks[i] = block.rowRange(static_cast<int>(i) * h, static_cast<int>(i + 1) * h);
+  // Decoded on up to 4 threads (frame i on thread i mod k): the same pixels whatever k is. Of
+  // several unreadable masks, the error of the first in frame order is the one reported, as
+  // when they were read one after the other.
+  std::vector<std::exception_ptr> errors(n);
+  auto load = [&](size_t first, size_t step) {
+    for (size_t i = first; i < n; i += step) {
+      try {
+        cv::Mat m = masks[i];
+        LoadSweepMaskInto(sweep, i, &m);
+        if (m.data != masks[i].data) m.copyTo(masks[i]);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  const size_t threads = n < 16 ? 1 : std::min<size_t>(4, std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(load, t, threads);
+  load(0, threads);
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
   return masks;
 }
 

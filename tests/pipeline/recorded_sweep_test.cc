@@ -109,6 +109,32 @@ TEST_F(SweepFiles, TruncatedColourAnd8BitMasks) {
   EXPECT_EQ(cv::norm(masks[1], LoadSweepMask(ReadSweep(dir_), 1), cv::NORM_INF), 0);
 }
 
+// Masks are decoded on several threads: the pixels are those of reading them one by one, and of
+// several bad masks the first in frame order is the one reported.
+TEST(SweepMasks, ParallelLoadEqualsOneByOneAndReportsTheFirstBadFrame) {
+  const std::string dir = (fs::temp_directory_path() / ("bifurc_sweep_par_" + std::to_string(::getpid()))).string();
+  fs::remove_all(dir);
+  AnalyticSweepSpec spec;
+  spec.frames = 64;
+  WriteAnalyticSweep(dir, MakeAnalyticSweep(MakeY(YSpec{}, 1, 2), spec));
+  const RecordedSweep s = ReadSweep(dir);
+  const std::vector<cv::Mat> masks = LoadSweepMasks(s);
+  ASSERT_EQ(masks.size(), 64u);
+  for (size_t i = 0; i < masks.size(); ++i)
+    ASSERT_EQ(cv::norm(masks[i], LoadSweepMask(s, i), cv::NORM_INF), 0) << "frame " << i;
+  for (const int bad : {45, 17, 33}) std::ofstream(fs::path(dir) / s.frames[bad].mask) << "not a png";
+  fs::remove(fs::path(dir) / s.frames[50].mask);
+  for (int k = 0; k < 5; ++k) {
+    try {
+      LoadSweepMasks(s);
+      ADD_FAILURE() << "bad masks were accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), dir + "/masks/0017.png (frame 17): mask unreadable (not a PNG file)");
+    }
+  }
+  fs::remove_all(dir);
+}
+
 TEST_F(SweepFiles, SizeMismatch) {
   cv::imwrite((fs::path(dir_) / "masks/0003.png").string(), cv::Mat::zeros(10, 12, CV_8U));
   EXPECT_EQ(LoadError(), dir_ + "/masks/0003.png (frame 3): mask size 12x10 does not match "
