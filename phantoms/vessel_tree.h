@@ -65,6 +65,16 @@ double SmoothMin(double a, double b, double k);
 
 /// Fast evaluation of a tree's implicit function (precomputed segment frames and bounds).
 /// Immutable after construction; safe to share between threads.
+///
+/// Acceleration (none of it changes a value): the segments are binned along y_L; a point's
+/// value of vessel i is the minimum of the segment values over the candidates of its bin
+/// (the segments that can come within `cutoff` of the bin; a vessel with none gets the positive
+/// far value), folded over the vessels in order with SmoothMin. Candidates and whole vessels are
+/// skipped only when a rigorous lower bound proves them irrelevant by more than kSkipMargin:
+/// a skipped segment's value is above the minimum, and a skipped vessel's value is at least the
+/// blend radius above the running smooth minimum (where SmoothMin returns its first argument
+/// exactly). So every value is the one the plain minimum-and-fold over the candidates gives,
+/// bit for bit, whichever order the candidates are tried in.
 class TreeField {
  public:
   /// @throws std::logic_error (BIFURC_CHECK) for a vessel with < 2 nodes, a zero-length or
@@ -75,7 +85,7 @@ class TreeField {
   /// distance near the surface.
   double operator()(const Eigen::Vector3d& p_L) const;
 
-  /// The field of one vessel alone (index into tree.vessels).
+  /// The field of one vessel alone (index into tree.vessels): the minimum over all its segments.
   double VesselValue(int vessel_index, const Eigen::Vector3d& p_L) const;
 
   /// Id of the vessel whose own field is smallest at p_L (the per-vessel label of a point of
@@ -95,25 +105,50 @@ class TreeField {
 
   const VesselTree& tree() const { return tree_; }
 
+  /// A skip needs its lower bound to beat the value it is compared with by this much (m): far
+  /// above the rounding of any value here (about 1e-17 m), far below any length that matters.
+  static constexpr double kSkipMargin = 1e-12;
+
  private:
   struct Segment {
     Eigen::Vector3d p0, t, w, h, mid;
     double length, aw0, aw1, ah0, ah1, g0, g1, bound_radius, min_scale, max_axis;
+    // Bounds (vessel_tree.cc): 1 / sqrt of the largest axis ratio, the largest g, and per end
+    // 1 / max(aw, ah)^2 and 1 / g^2.
+    double inv_sqrt_k, max_scale, inv_a0_sq, inv_a1_sq, inv_g0_sq, inv_g1_sq;
+  };
+  // One candidate of a bin: a segment and a lower bound of the value of it and of every later
+  // candidate of the list for any point of the bin.
+  struct Candidate {
+    int segment;
+    double suffix_bound;
+  };
+  // The candidates of one vessel in one bin, nearest first, and their bounding box and bound
+  // constants (vessel_tree.cc, VesselLowerBound).
+  struct BinVessel {
+    int begin = 0, end = 0;
+    Eigen::Vector3d lo, hi;
+    double inv_sqrt_k = 1, max_scale = 0, min_scale = 0, max_axis = 0;
   };
   double SegmentValue(const Segment& s, const Eigen::Vector3d& p) const;
-  /// min(best, SegmentValue(s, p)), skipping the evaluation when a lower bound cannot beat best.
+  /// min(best, SegmentValue(s, p)), skipping the evaluation when a lower bound beats best.
   double MinWithSegment(const Segment& s, const Eigen::Vector3d& p, double best) const;
-  // Minimum over the candidate segments of vessel i in the y bin of p (+far if none).
-  double BinnedVesselValue(int bin, int vessel_index, const Eigen::Vector3d& p) const;
+  // Minimum over the candidates of one vessel in a bin (far_value_ if none).
+  double BinnedVesselValue(const BinVessel& bv, const Eigen::Vector3d& p) const;
+  // A lower bound of BinnedVesselValue at p.
+  double VesselLowerBound(const BinVessel& bv, const Eigen::Vector3d& p) const;
   int BinOf(double y) const;
 
   VesselTree tree_;
-  std::vector<std::vector<Segment>> segments_;  // per vessel
+  std::vector<Segment> segments_;       // all vessels' segments, vessel by vessel
+  std::vector<int> vessel_begin_;       // first segment of each vessel, then the total
   Eigen::Vector3d box_min_, box_max_;
   // Acceleration: bins along y_L; per bin and vessel the segments that can be within
   // cutoff_m_ of a point of the bin. Farther points get the positive value far_value_.
   double bin_y0_ = 0, bin_size_ = 0.002, cutoff_m_ = 0, far_value_ = 0, max_axis_ = 0;
-  std::vector<std::vector<std::vector<int>>> bins_;  // [bin][vessel] -> segment indices
+  int num_bins_ = 0;
+  std::vector<BinVessel> bins_;          // [bin * num_vessels + vessel]
+  std::vector<Candidate> candidates_;    // the lists of bins_
 };
 
 }  // namespace bifurc
