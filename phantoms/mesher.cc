@@ -32,14 +32,15 @@
 #include <CGAL/Robust_circumcenter_traits_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_cell_base_3.h>
-#include <CGAL/Surface_mesh_default_criteria_3.h>
 #include <CGAL/Surface_mesh_vertex_base_3.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/make_surface_mesh.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <unordered_map>
 #include <map>
 #include <set>
@@ -151,6 +152,88 @@ using FT = GT::FT;
 using SurfaceMesh = CGAL::Surface_mesh<Point3>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
+// CGAL's Surface_mesh_default_criteria_3 (angle, radius and distance bounds, in that order), with
+// the same arithmetic and so the same facet qualities and refinement order, but a quality of
+// three doubles in place of a std::vector<double>: the queue of bad facets (a CGAL Double_map
+// ordered by quality) then allocates no vector per facet. Like CGAL's, the first bad criterion
+// ends the test and leaves the later components 0; qualities compare lexicographically.
+class FacetCriteria {
+ public:
+  using Facet = Tr::Facet;
+  struct Quality {
+    std::array<double, 3> q{};
+    bool operator<(const Quality& o) const { return q < o.q; }
+  };
+
+  FacetCriteria(double angle_bound_deg, double radius_bound, double distance_bound)
+      : radius_bound_sq_(radius_bound * radius_bound),
+        distance_bound_sq_(distance_bound * distance_bound) {
+    if (angle_bound_deg == 0) {
+      sin_angle_sq_ = 0;
+    } else {
+      sin_angle_sq_ = std::sin(CGAL_PI * CGAL::to_double(angle_bound_deg) / 180);
+      sin_angle_sq_ = sin_angle_sq_ * sin_angle_sq_;
+    }
+  }
+
+  bool is_bad(const Facet& fh, Quality& quality) const {
+    double* q = quality.q.data();
+    return AspectRatioIsBad(fh, &q[0]) || UniformSizeIsBad(fh, &q[1]) || CurvatureSizeIsBad(fh, &q[2]);
+  }
+
+ private:
+  // CGAL::Surface_mesher::Aspect_ratio_criterion.
+  bool AspectRatioIsBad(const Facet& fh, double* q) const {
+    if (sin_angle_sq_ == 0) {
+      *q = 1;
+      return false;
+    }
+    GT gt;
+    const Point3 p1 = fh.first->vertex((fh.second + 1) & 3)->point();
+    const Point3 p2 = fh.first->vertex((fh.second + 2) & 3)->point();
+    const Point3 p3 = fh.first->vertex((fh.second + 3) & 3)->point();
+    const GT::Triangle_3 t = gt.construct_triangle_3_object()(p1, p2, p3);
+    const double d12 = gt.compute_squared_distance_3_object()(p1, p2);
+    const double d13 = gt.compute_squared_distance_3_object()(p1, p3);
+    const double d23 = gt.compute_squared_distance_3_object()(p2, p3);
+    const double min_d = (d12 <= d13 && d12 <= d23) ? d12 : (d13 <= d23 ? d13 : d23);
+    const double aspect_ratio =
+        4 * gt.compute_squared_area_3_object()(t) * min_d / (d12 * d13 * d23);
+    *q = aspect_ratio;
+    return aspect_ratio < sin_angle_sq_;
+  }
+  // CGAL::Surface_mesher::Uniform_size_criterion.
+  bool UniformSizeIsBad(const Facet& fh, double* q) const {
+    if (radius_bound_sq_ == 0) {
+      *q = 1;
+      return false;
+    }
+    GT gt;
+    const Point3& p1 = fh.first->vertex((fh.second + 1) & 3)->point();
+    *q = radius_bound_sq_ /
+         gt.compute_squared_distance_3_object()(p1, fh.first->get_facet_surface_center(fh.second));
+    return *q < 1;
+  }
+  // CGAL::Surface_mesher::Curvature_size_criterion.
+  bool CurvatureSizeIsBad(const Facet& fh, double* q) const {
+    if (distance_bound_sq_ == 0) {
+      *q = 1;
+      return false;
+    }
+    GT gt;
+    const Point3& p1 = fh.first->vertex((fh.second + 1) & 3)->point();
+    const Point3& p2 = fh.first->vertex((fh.second + 2) & 3)->point();
+    const Point3& p3 = fh.first->vertex((fh.second + 3) & 3)->point();
+    const Point3 c = gt.construct_circumcenter_3_object()(p1, p2, p3);
+    const double denom =
+        gt.compute_squared_distance_3_object()(c, fh.first->get_facet_surface_center(fh.second));
+    *q = denom == 0 ? 1 : distance_bound_sq_ / denom;
+    return *q < 1;
+  }
+
+  double sin_angle_sq_ = 0, radius_bound_sq_ = 0, distance_bound_sq_ = 0;
+};
+
 // The implicit function in millimetres inside a ball: CGAL's predicates and our tolerances
 // behave better on O(1..100) coordinates than on metres. < 0 inside the surface.
 //
@@ -178,19 +261,20 @@ class FieldSurface {
     const uint64_t h = (bits[0] * 0x9E3779B97F4A7C15ull) ^ (bits[1] * 0xC2B2AE3D27D4EB4Full) ^
                        (bits[2] * 0x165667B19E3779F9ull);
     Entry& e = cache_[(h ^ (h >> 29)) & (kCacheSize - 1)];
-    if (e.valid && std::memcmp(e.bits, bits, sizeof(bits)) == 0) return e.value;
-    e.valid = true;
+    if (std::memcmp(e.bits, bits, sizeof(bits)) == 0 && !std::isnan(e.value)) return e.value;
     std::memcpy(e.bits, bits, sizeof(bits));
     e.value = (*f_)(Eigen::Vector3d(p.x(), p.y(), p.z()) * 1e-3) * 1e3;
     return e.value;
   }
 
  private:
-  static constexpr size_t kCacheSize = size_t{1} << 16;
+  // 4096 entries of 32 bytes stay in the L2 cache; the hits are circumcentres asked for again
+  // within a few insertions, so a larger table (tried: 65536) saves few evaluations and costs
+  // more in cache misses than it saves.
+  static constexpr size_t kCacheSize = size_t{1} << 12;
   struct Entry {
     uint64_t bits[3] = {0, 0, 0};
-    double value = 0;
-    bool valid = false;
+    double value = std::numeric_limits<double>::quiet_NaN();  // NaN: empty
   };
   const std::function<double(const Eigen::Vector3d&)>* f_;
   Point3 centre_;
@@ -498,8 +582,8 @@ TriangleMesh MeshImplicit(const std::function<double(const Eigen::Vector3d&)>& f
   const FieldSurface surface(f, Point3(c_mm.x(), c_mm.y(), c_mm.z()), radius_m * 1e3);
   // Centring about halves the deviation, so the refinement runs at kRefinementDistanceFactor
   // times the asked distance (mesher.h).
-  CGAL::Surface_mesh_default_criteria_3<Tr> criteria(
-      facet_angle_deg, facet_size_m * 1e3, kRefinementDistanceFactor * facet_distance_m * 1e3);
+  const FacetCriteria criteria(facet_angle_deg, facet_size_m * 1e3,
+                               kRefinementDistanceFactor * facet_distance_m * 1e3);
 
   // The plain restricted-Delaunay refinement is almost always a closed manifold at these
   // resolutions; CGAL's manifold mode guarantees it but scans every edge of the 3D
