@@ -1,10 +1,12 @@
 #include "phantoms/ground_truth.h"
 
 #include <cmath>
-#include <limits>
 #include <cstdint>
+#include <cstdlib>
+#include <limits>
 #include <queue>
 #include <unordered_map>
+#include <vector>
 
 #include "phantoms/vessel_tree.h"
 #include "pipeline/check.h"
@@ -18,15 +20,42 @@ const Vessel& FindVessel(const VesselTree& tree, int id) {
   BIFURC_CHECK_MSG(false, "tree '" << tree.name << "' has no vessel " << id);
 }
 
-// The lumen of a tree cut by a plane, sampled lazily on a grid and flood-filled. Cell states
-// live in a hash map keyed by the packed cell indices (the flood fill visits each cell once).
+// Cell states of a PlaneSlice: a dense square window of cells around the plane's origin,
+// reused from slice to slice (only the touched cells are reset), and a hash map beyond it.
+class SliceCells {
+ public:
+  explicit SliceCells(int half_width) : w_(half_width), dense_(size_t(2 * w_ + 1) * (2 * w_ + 1), 0) {}
+  uint8_t& operator()(int i, int j) {
+    if (std::abs(i) <= w_ && std::abs(j) <= w_) {
+      const size_t k = size_t(i + w_) * (2 * w_ + 1) + size_t(j + w_);
+      if (dense_[k] == 0) touched_.push_back(k);
+      return dense_[k];
+    }
+    return far_[(uint64_t(uint32_t(i)) << 32) | uint32_t(j)];
+  }
+  void Clear() {
+    for (size_t k : touched_) dense_[k] = 0;
+    touched_.clear();
+    far_.clear();
+  }
+
+ private:
+  int w_;
+  std::vector<uint8_t> dense_;
+  std::vector<size_t> touched_;
+  std::unordered_map<uint64_t, uint8_t> far_;
+};
+
+// The lumen of a tree cut by a plane, sampled lazily on a grid and flood-filled (the flood
+// fill visits each cell once). `cells` must be clear; it is cleared again when the slice ends.
 class PlaneSlice {
  public:
   PlaneSlice(const TreeField& field, const Eigen::Vector3d& origin, const Eigen::Vector3d& e1,
-             const Eigen::Vector3d& e2, double h)
-      : field_(field), origin_(origin), e1_(e1), e2_(e2), h_(h) {
-    state_.reserve(1 << 16);
-  }
+             const Eigen::Vector3d& e2, double h, SliceCells* cells)
+      : field_(field), origin_(origin), e1_(e1), e2_(e2), h_(h), state_(*cells) {}
+  ~PlaneSlice() { state_.Clear(); }
+  PlaneSlice(const PlaneSlice&) = delete;
+  PlaneSlice& operator=(const PlaneSlice&) = delete;
 
   Eigen::Vector3d Point(int i, int j) const { return origin_ + (i * h_) * e1_ + (j * h_) * e2_; }
   std::pair<int, int> Cell(const Eigen::Vector3d& p) const {
@@ -79,16 +108,15 @@ class PlaneSlice {
   static constexpr uint8_t kKnown = 1, kInside = 2, kSeen = 4;
   // The state of cell (i, j), evaluating the field the first time.
   uint8_t& Lookup(int i, int j) {
-    const uint64_t key = (uint64_t(uint32_t(i)) << 32) | uint32_t(j);
-    uint8_t& s = state_[key];
-    if (!(s & kKnown)) s = kKnown | (field_(Point(i, j)) < 0 ? kInside : 0);
+    uint8_t& s = state_(i, j);
+    if (!(s & kKnown)) s = kKnown | (field_.IsInside(Point(i, j)) ? kInside : 0);
     return s;
   }
 
   const TreeField& field_;
   Eigen::Vector3d origin_, e1_, e2_;
   double h_;
-  std::unordered_map<uint64_t, uint8_t> state_;
+  SliceCells& state_;
 };
 
 }  // namespace
@@ -105,6 +133,9 @@ Eigen::Vector3d FindCarina(const VesselTree& tree, const Junction& junction, dou
   const Eigen::Vector3d e1 = t.unitOrthogonal();
   const Eigen::Vector3d e2 = t.cross(e1);
   const double r = std::max(parent.nodes.back().semi_width_m, parent.nodes.back().semi_height_m);
+  // Dense cell states over +-6 parent radii around the plane origin (the branch lumens just
+  // after they separate lie there); farther cells, if any, go to the hash map.
+  SliceCells cells(static_cast<int>(std::ceil(6 * r / resolution_m)));
 
   // Where branch b's centreline crosses the plane at offset s (walking its polyline).
   auto centre_at = [&](const Vessel& b, double s, Eigen::Vector3d* p) {
@@ -124,7 +155,7 @@ Eigen::Vector3d FindCarina(const VesselTree& tree, const Junction& junction, dou
     BIFURC_CHECK_MSG(centre_at(b0, s, &pa) && centre_at(b1, s, &pb),
                      "carina search: a branch of '" << junction.name << "' ends before the "
                                                     << "branches separate");
-    auto* slice = new PlaneSlice(field, J + s * t, e1, e2, resolution_m);
+    auto* slice = new PlaneSlice(field, J + s * t, e1, e2, resolution_m, &cells);
     const auto cell_b = slice->Cell(pb);
     bool joined = false;
     *ca = slice->Component(slice->Cell(pa), &cell_b, &joined);

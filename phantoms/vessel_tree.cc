@@ -244,6 +244,23 @@ double TreeField::operator()(const Eigen::Vector3d& p) const {
   return value;
 }
 
+bool TreeField::IsInside(const Eigen::Vector3d& p) const {
+  // The tree value is a SmoothMin fold, at most every vessel value, each the minimum over its
+  // candidates: a candidate segment with a negative value makes it negative. Try each vessel's
+  // nearest two that can be negative (p within max_axis of the segment), then the full value.
+  const double yb = (p.y() - bin_y0_) / bin_size_;
+  if (yb >= 0 && yb < static_cast<double>(num_bins_)) {
+    const int num_vessels = static_cast<int>(tree_.vessels.size());
+    const BinVessel* bv = &bins_[static_cast<size_t>(yb) * num_vessels];
+    for (int i = 0; i < num_vessels; ++i)
+      for (int c = bv[i].begin; c < std::min(bv[i].end, bv[i].begin + 2); ++c) {
+        const Segment& s = segments_[candidates_[c].segment];
+        if ((p - s.mid).norm() - s.bound_radius < s.max_axis && SegmentValue(s, p) < 0) return true;
+      }
+  }
+  return (*this)(p) < 0;
+}
+
 int TreeField::NearestVesselId(const Eigen::Vector3d& p) const {
   int best_id = tree_.vessels.front().id;
   double best = std::numeric_limits<double>::infinity();

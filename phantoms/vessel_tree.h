@@ -85,6 +85,10 @@ class TreeField {
   /// distance near the surface.
   double operator()(const Eigen::Vector3d& p_L) const;
 
+  /// Exactly (*this)(p_L) < 0, sooner for most inside points: the value is at most that of any
+  /// candidate segment, so one negative segment value settles it.
+  bool IsInside(const Eigen::Vector3d& p_L) const;
+
   /// The field of one vessel alone (index into tree.vessels): the minimum over all its segments.
   double VesselValue(int vessel_index, const Eigen::Vector3d& p_L) const;
 
