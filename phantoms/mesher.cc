@@ -466,56 +466,173 @@ void TopologyChecks(const TriangleMesh& mesh, bool* closed, bool* manifold) {
 
 namespace {
 
-// True if the facets of the complex form a closed 2-manifold: every edge in exactly two
-// facets, and the facets around every vertex one single fan.
-bool ComplexIsClosedManifold(const C2t3& c2t3) {
-  // Facets as vertex ids (the vertices' insertion time stamps, compacted).
-  std::unordered_map<std::size_t, int> id;
-  std::vector<std::array<int, 3>> tris;
-  const Tr& tr = c2t3.triangulation();
-  for (auto it = c2t3.facets_begin(); it != c2t3.facets_end(); ++it) {
-    std::array<int, 3> t{};
-    for (int k = 0; k < 3; ++k) {
-      const auto v = it->first->vertex(tr.vertex_triple_index(it->second, k));
-      t[k] = id.emplace(v->time_stamp(), static_cast<int>(id.size())).first->second;
-    }
-    tris.push_back(t);
-  }
+// True if the triangles form a closed 2-manifold: every edge in exactly two triangles, and the
+// triangles around every vertex one single fan (its link one cycle).
+bool IsClosedManifold(const std::vector<std::array<int, 3>>& tris, int num_vertices) {
   if (tris.empty()) return false;
-  // Undirected edges: each in exactly two facets.
-  std::unordered_map<uint64_t, int> edges;
-  auto key = [](int a, int b) {
-    return (uint64_t(std::min(a, b)) << 32) | uint64_t(std::max(a, b));
-  };
+  // Undirected edges: each in exactly two triangles.
+  std::vector<uint64_t> edges;
+  edges.reserve(3 * tris.size());
   for (const auto& t : tris)
-    for (int k = 0; k < 3; ++k) ++edges[key(t[k], t[(k + 1) % 3])];
-  for (const auto& [e, n] : edges)
-    if (n != 2) return false;
-  // Vertex links: the opposite edges of a vertex's facets form one cycle.
-  std::vector<std::vector<std::pair<int, int>>> link(id.size());
-  for (const auto& t : tris)
-    for (int k = 0; k < 3; ++k) link[t[k]].push_back({t[(k + 1) % 3], t[(k + 2) % 3]});
-  for (const auto& l : link) {
-    std::unordered_map<int, std::vector<int>> adjacent;
-    for (const auto& [a, b] : l) {
-      adjacent[a].push_back(b);
-      adjacent[b].push_back(a);
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      edges.push_back((uint64_t(std::min(a, b)) << 32) | uint64_t(std::max(a, b)));
     }
-    for (const auto& [v, n] : adjacent)
+  std::sort(edges.begin(), edges.end());
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    if (j - i != 2) return false;
+    i = j;
+  }
+  // Vertex links: the opposite edges of a vertex's triangles, grouped by vertex.
+  std::vector<int> start(num_vertices + 1, 0);
+  for (const auto& t : tris)
+    for (int k = 0; k < 3; ++k) ++start[t[k] + 1];
+  for (int v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
+  std::vector<std::pair<int, int>> links(start.back());
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (const auto& t : tris)
+    for (int k = 0; k < 3; ++k) links[fill[t[k]]++] = {t[(k + 1) % 3], t[(k + 2) % 3]};
+  // Each link vertex must have two link neighbours, and the walk from the first link edge must
+  // come back after as many steps as the link has edges.
+  std::vector<std::pair<int, std::vector<int>>> adjacent;  // small: a vertex has ~6 link vertices
+  auto neighbours = [&](int v) -> std::vector<int>& {
+    for (auto& [w, n] : adjacent)
+      if (w == v) return n;
+    adjacent.push_back({v, {}});
+    return adjacent.back().second;
+  };
+  for (int v = 0; v < num_vertices; ++v) {
+    const int b = start[v], e = start[v + 1];
+    if (b == e) continue;
+    adjacent.clear();
+    for (int i = b; i < e; ++i) {
+      neighbours(links[i].first).push_back(links[i].second);
+      neighbours(links[i].second).push_back(links[i].first);
+    }
+    for (const auto& [w, n] : adjacent)
       if (n.size() != 2) return false;
-    // Walk the cycle from the first edge; it must visit every link vertex.
-    int prev = l.front().first, cur = l.front().second;
-    size_t steps = 1;
-    while (cur != l.front().first && steps <= l.size()) {
-      const auto& n = adjacent[cur];
+    const int first = links[b].first;
+    int prev = first, cur = links[b].second;
+    int steps = 1;
+    while (cur != first && steps <= e - b) {
+      const auto& n = neighbours(cur);
       const int next = n[0] == prev ? n[1] : n[0];
       prev = cur;
       cur = next;
       ++steps;
     }
-    if (cur != l.front().first || steps != l.size()) return false;
+    if (cur != first || steps != e - b) return false;
   }
   return true;
+}
+
+// CGAL's Complex_2_in_triangulation_3 keeps, for every edge of the complex, the std::set of its
+// facets in a std::map, updated on every facet change; the plain (non-manifold) Surface_mesher
+// never reads it. This complex keeps only what that mesher reads: the facet flags and count
+// (the same bookkeeping as CGAL's change_in_complex_status otherwise). Its facets are read with
+// ExtractOutward, not with CGAL's extraction, which walks the edge map.
+class FacetComplex : public C2t3 {
+ public:
+  using C2t3::C2t3;
+  void add_to_complex(const Facet& f) { Change(f.first, f.second, true); }
+  void add_to_complex(Cell_handle c, int i) { Change(c, i, true); }
+  void set_in_complex(const Facet& f) { Change(f.first, f.second, true); }
+  void set_in_complex(Cell_handle c, int i) { Change(c, i, true); }
+  void remove_from_complex(const Facet& f) { Change(f.first, f.second, false); }
+  void remove_from_complex(Cell_handle c, int i) { Change(c, i, false); }
+
+ private:
+  void Change(Cell_handle c, int i, bool in_complex) {
+    if (c->is_facet_on_surface(i) == in_complex) return;
+    if (in_complex) {
+      ++m_number_of_facets;
+    } else {
+      --m_number_of_facets;
+    }
+    c->set_facet_on_surface(i, in_complex);
+    if (tr.dimension() == 3) {
+      const Cell_handle c2 = c->neighbor(i);
+      c2->set_facet_on_surface(c2->index(c), in_complex);
+    }
+    for (int j = 0; j < tr.dimension() + 1; ++j)
+      if (j != i) c->vertex(j)->invalidate_c2t3_cache();
+  }
+};
+
+// The facets of the complex as triangles oriented outward, with their vertices (mm scaled by
+// `scale`). Each facet separates two cells whose dual-segment ends the oracle found on opposite
+// sides of the surface; the facet is oriented away from the inside cell (its fourth vertex on
+// the negative side). A cell is inside when its circumcentre lies in the ball and the field is
+// negative there (infinite cells and circumcentres outside the ball are outside: the surface
+// keeps a margin from the ball). Returns false when that does not give every facet one inside
+// and one outside cell or a facet is flat: the triangles are all there, but their orientation
+// is not to be trusted (the caller then uses CGAL's extraction).
+bool ExtractOutward(const Tr& tr, const FieldSurface& surface, double scale,
+                    std::vector<Eigen::Vector3d>* vertices, std::vector<std::array<int, 3>>* tris) {
+  const double r2 = surface.radius() * surface.radius();
+  auto inside = [&](const Tr::Cell_handle& c) {
+    if (tr.is_infinite(c)) return false;
+    const Point3& cc = c->circumcenter(tr.geom_traits());
+    if (!(CGAL::squared_distance(cc, surface.centre()) < r2)) return false;
+    return surface(cc) < 0;
+  };
+  std::size_t max_stamp = 0;
+  for (auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
+    max_stamp = std::max(max_stamp, v->time_stamp());
+  std::vector<int> index(max_stamp + 1, -1);
+  auto id = [&](const Tr::Vertex_handle& v) {
+    int& i = index[v->time_stamp()];
+    if (i < 0) {
+      i = static_cast<int>(vertices->size());
+      const Point3& p = v->point();
+      vertices->emplace_back(p.x() * scale, p.y() * scale, p.z() * scale);
+    }
+    return i;
+  };
+  bool oriented = true;
+  for (auto f = tr.finite_facets_begin(); f != tr.finite_facets_end(); ++f) {
+    if (!f->first->is_facet_on_surface(f->second)) continue;
+    const Tr::Cell_handle c1 = f->first, c2 = c1->neighbor(f->second);
+    const bool in1 = inside(c1), in2 = inside(c2);
+    if (in1 == in2) oriented = false;
+    const Tr::Cell_handle c = in1 ? c1 : c2;
+    const int i = in1 ? f->second : c2->index(c1);
+    Tr::Vertex_handle a = c->vertex((i + 1) & 3), b = c->vertex((i + 2) & 3), d = c->vertex((i + 3) & 3);
+    if (tr.is_infinite(c)) {
+      oriented = false;
+    } else {
+      const CGAL::Orientation o =
+          CGAL::orientation(a->point(), b->point(), d->point(), c->vertex(i)->point());
+      if (o == CGAL::COPLANAR) oriented = false;
+      if (o == CGAL::POSITIVE) std::swap(b, d);
+    }
+    tris->push_back({id(a), id(b), id(d)});
+  }
+  return oriented;
+}
+
+// True if every directed edge of the triangles appears once and its reverse once (a closed
+// surface oriented consistently), and the signed volume is positive (outward).
+bool IsConsistentlyOutward(const std::vector<Eigen::Vector3d>& vertices,
+                           const std::vector<std::array<int, 3>>& tris) {
+  std::vector<uint64_t> directed, reversed;
+  directed.reserve(3 * tris.size());
+  reversed.reserve(3 * tris.size());
+  double six_volume = 0;
+  for (const auto& t : tris) {
+    for (int k = 0; k < 3; ++k) {
+      const uint64_t a = uint64_t(t[k]), b = uint64_t(t[(k + 1) % 3]);
+      directed.push_back((a << 32) | b);
+      reversed.push_back((b << 32) | a);
+    }
+    six_volume += vertices[t[0]].dot(vertices[t[1]].cross(vertices[t[2]]));
+  }
+  std::sort(directed.begin(), directed.end());
+  std::sort(reversed.begin(), reversed.end());
+  return std::adjacent_find(directed.begin(), directed.end()) == directed.end() &&
+         directed == reversed && six_volume > 0;
 }
 
 // Unit gradient of f (metres) at p by central differences.
@@ -594,15 +711,32 @@ TriangleMesh MeshImplicit(const std::function<double(const Eigen::Vector3d&)>& f
     CGAL::get_default_random() = CGAL::Random(20240611u);
     Tr tr;
     for (const auto& p : seed_points) tr.insert(Point3(p.x() * 1e3, p.y() * 1e3, p.z() * 1e3));
-    C2t3 c2t3(tr);
-    if (manifold_mode) {
-      CGAL::make_surface_mesh(c2t3, surface, FieldOracle(), criteria, CGAL::Manifold_tag(), 0);
-    } else {
-      CGAL::make_surface_mesh(c2t3, surface, FieldOracle(), criteria, CGAL::Non_manifold_tag(), 0);
-      if (!ComplexIsClosedManifold(c2t3)) continue;
-    }
     SurfaceMesh sm;
-    CGAL::facets_in_complex_2_to_triangle_mesh(c2t3, sm);
+    if (manifold_mode) {
+      C2t3 c2t3(tr);
+      CGAL::make_surface_mesh(c2t3, surface, FieldOracle(), criteria, CGAL::Manifold_tag(), 0);
+      CGAL::facets_in_complex_2_to_triangle_mesh(c2t3, sm);
+    } else {
+      FacetComplex complex(tr);
+      CGAL::make_surface_mesh(complex, surface, FieldOracle(), criteria, CGAL::Non_manifold_tag(), 0);
+      TriangleMesh mesh;
+      const bool oriented = ExtractOutward(tr, surface, 1e-3, &mesh.vertices, &mesh.faces);
+      if (!IsClosedManifold(mesh.faces, static_cast<int>(mesh.vertices.size()))) continue;
+      if (oriented && IsConsistentlyOutward(mesh.vertices, mesh.faces)) {
+        // Canonical order before and after centring: the result depends on the surface only.
+        mesh = Canonical(mesh);
+        CentreOnSurface(f, &mesh);
+        return Canonical(mesh);
+      }
+      // The cells did not orient the facets: CGAL's extraction, from a complex with edges.
+      C2t3 c2t3(tr);
+      for (auto fit = tr.finite_facets_begin(); fit != tr.finite_facets_end(); ++fit)
+        if (fit->first->is_facet_on_surface(fit->second)) {
+          fit->first->set_facet_on_surface(fit->second, false);
+          c2t3.set_in_complex(*fit);
+        }
+      CGAL::facets_in_complex_2_to_triangle_mesh(c2t3, sm);
+    }
     BIFURC_CHECK_MSG(sm.number_of_faces() > 0, "CGAL produced an empty mesh");
     BIFURC_CHECK_MSG(CGAL::is_closed(sm), "CGAL produced an open mesh");
     if (!PMP::is_outward_oriented(sm)) PMP::reverse_face_orientations(sm);
