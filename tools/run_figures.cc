@@ -6,6 +6,7 @@
 #include <fstream>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <thread>
 
 #include "pipeline/check.h"
 #include "pipeline/file_io.h"
@@ -182,23 +183,38 @@ ReportFigures WriteRunFigures(const std::string& dir_text, const RunResult& r) {
   std::error_code ec;
   fs::create_directories(fig, ec);
   if (ec) throw InputError(fig.string() + ": cannot create directory: " + ec.message());
-  out.frames = WriteFrameStrip(dir, r);
   const std::string script = WriteTracksData(fig, r);
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    out.note = "fig_tracks.png skipped: gnuplot not found (tools/setup.sh installs gnuplot-nox); "
-               "data and script are in figures/";
-    return out;
+  // gnuplot draws the tracks (about 0.15 s, a process of its own) while this thread draws the
+  // frame strip; the two write different files.
+  std::string tracks_note;
+  bool tracks_drawn = false;
+  std::thread plot([&]() {
+    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+      tracks_note = "fig_tracks.png skipped: gnuplot not found (tools/setup.sh installs gnuplot-nox); "
+                    "data and script are in figures/";
+      return;
+    }
+    const std::string cmd = "cd " + Quote(fig.string()) + " && gnuplot " + script + " > gnuplot.log 2>&1";
+    if (std::system(cmd.c_str()) != 0) {
+      std::ifstream log(fig / "gnuplot.log");
+      std::string first;
+      std::getline(log, first);
+      tracks_note = "fig_tracks.png failed: gnuplot: " + first + " (figures/gnuplot.log)";
+      return;
+    }
+    std::error_code remove_error;
+    fs::remove(fig / "gnuplot.log", remove_error);
+    tracks_drawn = true;
+  });
+  try {
+    out.frames = WriteFrameStrip(dir, r);
+  } catch (...) {
+    plot.join();
+    throw;
   }
-  const std::string cmd = "cd " + Quote(fig.string()) + " && gnuplot " + script + " > gnuplot.log 2>&1";
-  if (std::system(cmd.c_str()) != 0) {
-    std::ifstream log(fig / "gnuplot.log");
-    std::string first;
-    std::getline(log, first);
-    out.note = "fig_tracks.png failed: gnuplot: " + first + " (figures/gnuplot.log)";
-    return out;
-  }
-  fs::remove(fig / "gnuplot.log", ec);
-  out.tracks = (dir / "fig_tracks.png").string();
+  plot.join();
+  out.note = tracks_note;
+  if (tracks_drawn) out.tracks = (dir / "fig_tracks.png").string();
   return out;
 }
 
