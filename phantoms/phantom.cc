@@ -234,34 +234,16 @@ Phantom Phantom::Build(const PhantomScene& scene, const MeshConfig& mesh, const 
   std::vector<std::unique_ptr<TreeField>> fields;
   for (const VesselTree& tree : scene.trees) fields.push_back(std::make_unique<TreeField>(tree));
 
-  // Mesh the trees, one thread each when more than one processor is usable. Each tree's mesh
-  // depends on its tree only (internal/mesher.h), so the bytes do not depend on the threads.
-  std::vector<TriangleMesh> meshes(num_trees);
-  if (num_trees > 1 && UsableProcessors() > 1) {
-    std::vector<std::exception_ptr> errors(num_trees);
-    std::vector<std::thread> threads;
-    for (int ti = 0; ti < num_trees; ++ti)
-      threads.emplace_back([&, ti]() {
-        try {
-          meshes[ti] = MeshTree(scene.trees[ti], *fields[ti], mesh, extent);
-        } catch (...) {
-          errors[ti] = std::current_exception();
-        }
-      });
-    for (std::thread& th : threads) th.join();
-    for (const auto& e : errors)
-      if (e) std::rethrow_exception(e);
-  } else {
-    for (int ti = 0; ti < num_trees; ++ti)
-      meshes[ti] = MeshTree(scene.trees[ti], *fields[ti], mesh, extent);
-  }
-
-  for (int ti = 0; ti < num_trees; ++ti) {
+  // Mesh each tree and build its query structures, one thread per tree when more than one
+  // processor is usable. Each tree's mesh depends on its tree only (internal/mesher.h), so the
+  // bytes do not depend on the threads.
+  std::vector<std::unique_ptr<Impl::TreeData>> trees(num_trees);
+  auto build_tree = [&](int ti) {
     const VesselTree& tree = scene.trees[ti];
     auto td = std::make_unique<Impl::TreeData>();
+    td->mesh = MeshTree(tree, *fields[ti], mesh, extent);
     td->field = std::move(fields[ti]);
     const TreeField& field = *td->field;
-    td->mesh = std::move(meshes[ti]);
     const Vessel& root = tree.vessels.front();
     const Eigen::Vector3d centre = root.nodes[root.nodes.size() / 2].p_L;
 
@@ -288,16 +270,36 @@ Phantom Phantom::Build(const PhantomScene& scene, const MeshConfig& mesh, const 
       BIFURC_CHECK(fi != SurfaceMesh::null_face());
       BIFURC_CHECK(static_cast<size_t>(fi.idx()) + 1 == td->tris.size());
     }
-    for (const auto& v : td->mesh.vertices) impl->bounds.extend(v);
     td->aabb = std::make_unique<AabbTree>(faces(td->sm).first, faces(td->sm).second, td->sm);
     td->aabb->build();
     td->aabb->accelerate_distance_queries();
     td->side = std::make_unique<SideOf>(td->sm);
     (void)(*td->side)(ToCgal(centre));  // builds its tree now, not on the first query
+    trees[ti] = std::move(td);
+  };
+  if (num_trees > 1 && UsableProcessors() > 1) {
+    std::vector<std::exception_ptr> errors(num_trees);
+    std::vector<std::thread> threads;
+    for (int ti = 0; ti < num_trees; ++ti)
+      threads.emplace_back([&, ti]() {
+        try {
+          build_tree(ti);
+        } catch (...) {
+          errors[ti] = std::current_exception();
+        }
+      });
+    for (std::thread& th : threads) th.join();
+    for (const auto& e : errors)
+      if (e) std::rethrow_exception(e);
+  } else {
+    for (int ti = 0; ti < num_trees; ++ti) build_tree(ti);
+  }
 
-    for (const Vessel& v : tree.vessels)
+  for (int ti = 0; ti < num_trees; ++ti) {
+    for (const auto& v : trees[ti]->mesh.vertices) impl->bounds.extend(v);
+    for (const Vessel& v : scene.trees[ti].vessels)
       impl->structures.push_back({v.id, v.name, StructureKind::kVessel, v.material, ti, v.kind});
-    impl->trees.push_back(std::move(td));
+    impl->trees.push_back(std::move(trees[ti]));
   }
   for (const TissueLayer& l : scene.layers)
     impl->structures.push_back({l.id, l.name, StructureKind::kLayer, l.material, -1, {}});

@@ -7,9 +7,12 @@
 /// `phantom_parameters.yaml` (the drawn values), `scenario.resolved.yaml`, and last
 /// `result.json` (the completion marker).
 
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <thread>
 
 #include "phantoms/femoral_scene.h"
 #include "phantoms/ground_truth.h"
@@ -38,12 +41,28 @@ void RunPhantom(const PhantomOptions& o) {
   const DrawnScene drawn = MakeFemoralScene(s.phantom, s.seed);
   // Only what the scan can image is meshed (ScanMeshExtent); the ground truth is analytic.
   const MeshExtent extent = ScanMeshExtent(s);
-  const Phantom phantom = Phantom::Build(drawn.scene, s.phantom.mesh, extent);
-  const GroundTruth gt =
-      ComputeGroundTruth(drawn.scene,
-                         {s.phantom.insertion_range_mm[0] * 1e-3,
-                          s.phantom.insertion_range_mm[1] * 1e-3},
-                         s.phantom.insertion_step_mm * 1e-3, kInguinalLigamentY_L);
+  // The ground truth (analytic, from the scene) in a thread while the trees are meshed.
+  GroundTruth gt;
+  std::exception_ptr truth_error;
+  std::thread truth_thread([&]() {
+    try {
+      gt = ComputeGroundTruth(drawn.scene,
+                              {s.phantom.insertion_range_mm[0] * 1e-3, s.phantom.insertion_range_mm[1] * 1e-3},
+                              s.phantom.insertion_step_mm * 1e-3, kInguinalLigamentY_L);
+    } catch (...) {
+      truth_error = std::current_exception();
+    }
+  });
+  std::optional<Phantom> built;
+  try {
+    built.emplace(Phantom::Build(drawn.scene, s.phantom.mesh, extent));
+  } catch (...) {
+    truth_thread.join();
+    throw;
+  }
+  truth_thread.join();
+  if (truth_error) std::rethrow_exception(truth_error);
+  const Phantom& phantom = *built;
   const std::filesystem::path dir(o.out);
 
   nlohmann::json truth = GroundTruthJson(gt, Eigen::Isometry3d::Identity(), PhantomLabelsJson(phantom));

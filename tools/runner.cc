@@ -82,12 +82,27 @@ std::shared_ptr<const AnatomyStage> MakeAnatomy(const Scenario& s, uint64_t key)
   auto a = std::make_shared<AnatomyStage>();
   a->key = key;
   a->drawn = MakeFemoralScene(s.phantom, s.seed);
-  // Only the part of each tree the scan can image is meshed (ScanMeshExtent).
-  a->phantom = std::make_unique<const Phantom>(Phantom::Build(a->drawn.scene, s.phantom.mesh, ScanMeshExtent(s)));
-  a->acoustic = std::make_unique<const PhantomAcousticScene>(*a->phantom, s.ultrasound.vessel_wall_mm * 1e-3);
-  a->truth_L = ComputeGroundTruth(
-      a->drawn.scene, {s.phantom.insertion_range_mm[0] * 1e-3, s.phantom.insertion_range_mm[1] * 1e-3},
-      s.phantom.insertion_step_mm * 1e-3, kInguinalLigamentY_L);
+  // The ground truth (analytic, from the scene) in a thread while the trees are meshed.
+  std::exception_ptr truth_error;
+  std::thread truth_thread([&]() {
+    try {
+      a->truth_L = ComputeGroundTruth(
+          a->drawn.scene, {s.phantom.insertion_range_mm[0] * 1e-3, s.phantom.insertion_range_mm[1] * 1e-3},
+          s.phantom.insertion_step_mm * 1e-3, kInguinalLigamentY_L);
+    } catch (...) {
+      truth_error = std::current_exception();
+    }
+  });
+  try {
+    // Only the part of each tree the scan can image is meshed (ScanMeshExtent).
+    a->phantom = std::make_unique<const Phantom>(Phantom::Build(a->drawn.scene, s.phantom.mesh, ScanMeshExtent(s)));
+    a->acoustic = std::make_unique<const PhantomAcousticScene>(*a->phantom, s.ultrasound.vessel_wall_mm * 1e-3);
+  } catch (...) {
+    truth_thread.join();
+    throw;
+  }
+  truth_thread.join();
+  if (truth_error) std::rethrow_exception(truth_error);
   for (const StructureInfo& st : a->phantom->structures())
     if (st.kind == StructureKind::kVessel && st.vessel_kind == VesselKind::kArtery) a->artery_ids.push_back(st.id);
   a->seconds = SecondsSince(t0);
