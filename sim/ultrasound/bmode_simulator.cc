@@ -291,6 +291,16 @@ inline float CellEdge(double u, double v, uint32_t salt) {
   return std::sqrt(f2) - std::sqrt(f1);
 }
 
+// static_cast<int>(std::lround(x)) clamped to [0, hi], without the libm call: for x >= 0 the
+// integer part plus one when the (exactly computed) fraction is >= 0.5, i.e. half away from
+// zero as lround; lround of a negative x (or NaN) is <= 0 and clamps to 0, as here.
+inline int RoundClamped(float x, int hi) {
+  if (!(x >= 0)) return 0;
+  if (!(x < static_cast<float>(hi))) return hi;
+  const int r = static_cast<int>(x);
+  return std::min(hi, r + (x - static_cast<float>(r) >= 0.5f ? 1 : 0));
+}
+
 // A Gaussian-like bump, 1 at 0, about exp(-e^2) (1 / (1 + e^2 + e^4 / 2): no libm call).
 inline float Bump(float e) {
   const float e2 = e * e;
@@ -318,8 +328,8 @@ inline float BModeSimulator::TextureAt(int t, double x, double z) const {
     db = 16 * Bump(e) - 8;
   }
   // dB -> amplitude through the table (kTextureDbRange dB either side, 0.03 dB steps).
-  const int q = std::clamp(static_cast<int>(std::lround((db + kTextureDbRange) * kTextureStepsPerDb)), 0,
-                           static_cast<int>(texture_amp_.size()) - 1);
+  const int q = RoundClamped((db + kTextureDbRange) * kTextureStepsPerDb,
+                             static_cast<int>(texture_amp_.size()) - 1);
   return texture_amp_[q];
 }
 
