@@ -1,9 +1,11 @@
 #include "sim/ultrasound/bmode_simulator.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 
 #include "pipeline/check.h"
@@ -189,6 +191,9 @@ BModeSimulator::BModeSimulator(const ProbeConfig& probe, const UltrasoundConfig&
     textured_[static_cast<int>(Tissue::kFat)] = ac.fat_septa_db > 0;
     textured_[static_cast<int>(Tissue::kNerve)] = true;
   }
+  for (int t = 0; t < kNumTissues; ++t) texture_slot_[t] = textured_[t] ? num_texture_slots_++ : -1;
+  static std::atomic<uint64_t> instances{0};
+  instance_ = ++instances;
   texture_amp_.resize(static_cast<size_t>(2 * kTextureDbRange * kTextureStepsPerDb) + 1);
   for (size_t q = 0; q < texture_amp_.size(); ++q)
     texture_amp_[q] = static_cast<float>(std::pow(10.0, (q / kTextureStepsPerDb - kTextureDbRange) / 20));
@@ -419,10 +424,28 @@ void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d
                gdy = dz * d.y() / node_dy_;
   const double px0 = o.x() + 0.5 * dz * d.x(), pdx = dz * d.x();
   const double pz0 = o.z() + 0.5 * dz * d.z(), pdz = dz * d.z();
+  // The texture factors of this line's samples, kept from an earlier frame when this simulator
+  // sampled the same x_L, z_L there (BModeWorkspace::texture).
+  const int slots = num_texture_slots_;
+  float* texture = nullptr;
+  if (slots > 0) {
+    const std::array<double, 4> key{px0, pdx, pz0, pdz};
+    texture = ws->texture.data() + static_cast<size_t>(line) * ns * slots;
+    if (ws->texture_owner[line] != instance_ ||
+        std::memcmp(ws->texture_key[line].data(), key.data(), sizeof(key)) != 0) {
+      std::fill(texture, texture + static_cast<size_t>(ns) * slots, std::numeric_limits<float>::quiet_NaN());
+      ws->texture_owner[line] = instance_;
+      ws->texture_key[line] = key;
+    }
+  }
   for (int j = 0; j < ns; ++j) {
     float w = att[j] * scatter_amp_[tissue[j]];
     if (w == 0.f) continue;
-    if (textured_[tissue[j]]) w *= TextureAt(tissue[j], px0 + j * pdx, pz0 + j * pdz);
+    if (textured_[tissue[j]]) {
+      float& factor = texture[static_cast<size_t>(j) * slots + texture_slot_[tissue[j]]];
+      if (std::isnan(factor)) factor = TextureAt(tissue[j], px0 + j * pdx, pz0 + j * pdz);
+      w *= factor;
+    }
     const uint32_t h = ColumnHash(FastFloor(gx0 + j * gdx), FastFloor(gz0 + j * gdz));
     const double gy = gy0 + j * gdy;
     const int32_t iy0 = FastFloor(gy);
@@ -459,6 +482,12 @@ void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d&
   ws->att.resize(n);
   ws->tissue.resize(n);
   ws->power.resize(n);
+  if (num_texture_slots_ > 0 && (ws->texture.size() != n * num_texture_slots_ ||
+                                 ws->texture_owner.size() != static_cast<size_t>(nl))) {
+    ws->texture.assign(n * num_texture_slots_, 0.f);
+    ws->texture_owner.assign(nl, 0);
+    ws->texture_key.assign(nl, {});
+  }
 
   const Eigen::Matrix3d R = X_LI.linear();
   const Eigen::Vector3d d = R.col(1);     // scanline direction (y_I, into the tissue)

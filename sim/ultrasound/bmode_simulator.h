@@ -67,6 +67,13 @@ struct BModeWorkspace {
   cv::Mat db_lines;                           ///< native log image (dB), lines x samples
   cv::Mat db;                                 ///< native log image (dB), samples x lines
   std::vector<Interface> hits;
+  /// Realism texture cache (BModeSimulator::SpeckleLine): per scanline, the simulator and the
+  /// exact origin and step in x_L, z_L of its samples; per sample and textured tissue, the
+  /// texture factor (NaN until computed). The texture depends on x_L, z_L only, and a straight
+  /// sweep images the same x_L, z_L on every line of every frame: its frames reuse the values.
+  std::vector<uint64_t> texture_owner;
+  std::vector<std::array<double, 4>> texture_key;
+  std::vector<float> texture;
   BModeTimings timings;
 };
 
@@ -133,6 +140,9 @@ class BModeSimulator {
   int reverb_bounces_ = 0;
   static constexpr float kTextureDbRange = 40, kTextureStepsPerDb = 32;
   std::vector<float> texture_amp_;  ///< dB -> amplitude table of the texture
+  std::array<int, kNumTissues> texture_slot_{};  ///< textured tissue -> 0.., others -1
+  int num_texture_slots_ = 0;
+  uint64_t instance_ = 0;  ///< unique per constructed simulator (keys workspace caches)
 };
 
 }  // namespace bifurc

@@ -437,5 +437,35 @@ TEST(BModeSimulator, SameSeedAndPoseGiveTheSameBytes) {
   EXPECT_EQ(cv::norm(a.mask, c.mask, cv::NORM_L1), 0);    // but the same anatomy
 }
 
+// A workspace keeps the realism texture of its last lines for the next frame (a straight sweep
+// images the same x_L, z_L again): reused after other poses and another simulator, it must give
+// the bytes of a fresh workspace, and the texture must be on (or this checks nothing new).
+TEST(BModeSimulator, AReusedWorkspaceGivesTheBytesOfAFreshOne) {
+  ProbeConfig probe;
+  UltrasoundConfig cfg;
+  ASSERT_TRUE(cfg.realism.enabled);
+  ASSERT_GT(cfg.realism.artefacts.muscle_fibre_db, 0);
+  const AnalyticScene scene = VesselScene(0.02);
+  const BModeSimulator sim(probe, cfg, 7);
+  UltrasoundConfig other_cfg = cfg;
+  other_cfg.realism.artefacts.fat_septa_db *= 2;
+  const BModeSimulator other(probe, other_cfg, 8);
+  auto render = [&](const BModeSimulator& s, double x_m, double y_m, BModeWorkspace* ws) {
+    BModeFrame f;
+    s.Render(scene, TransverseImage(s.geometry(), x_m, y_m), 3, RenderOptions{}, ws, &f);
+    return f.bmode_native.clone();
+  };
+  BModeWorkspace fresh1, fresh2, fresh3, reused;
+  const cv::Mat a = render(sim, 0, 0.001, &fresh1);
+  const cv::Mat b = render(sim, 0, 0.004, &fresh2);     // same x_L, z_L on every line as a
+  const cv::Mat c = render(sim, 0.003, 0.001, &fresh3);  // shifted laterally
+  EXPECT_EQ(0, cv::norm(render(sim, 0, 0.001, &reused), a, cv::NORM_INF));
+  EXPECT_EQ(0, cv::norm(render(sim, 0, 0.004, &reused), b, cv::NORM_INF));  // texture reused
+  EXPECT_EQ(0, cv::norm(render(other, 0, 0.004, &reused), render(other, 0, 0.004, &fresh1), cv::NORM_INF));
+  EXPECT_EQ(0, cv::norm(render(sim, 0.003, 0.001, &reused), c, cv::NORM_INF));
+  EXPECT_EQ(0, cv::norm(render(sim, 0, 0.001, &reused), a, cv::NORM_INF));
+  EXPECT_GT(cv::norm(a, b, cv::NORM_L1), 0);  // another elevation, another speckle
+}
+
 }  // namespace
 }  // namespace bifurc
