@@ -1,13 +1,18 @@
 // Benchmarks of phantoms/: building the default phantom (scene draw, CGAL surfaces, AABB and
 // inside-test structures) for the whole scene and for the part the default scan can image (what
 // `bifurc phantom` meshes), its ground truth (carina searches), and one 256 x 256 label mask of
-// a transverse plane over the bifurcation. Aims (issues 3 and 11): build <= 0.5 s on one core,
+// a transverse plane over the bifurcation, and the tree field near the lumen surface (the query
+// that meshing and the ground truth repeat). Aims (issues 3 and 11): build <= 0.5 s on one core,
 // mask < 1 ms. Run pinned: taskset -c 1 build/bin/bifurc_bench_phantoms
 #include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
 
 #include "phantoms/femoral_scene.h"
 #include "phantoms/ground_truth.h"
 #include "phantoms/phantom.h"
+#include "phantoms/vessel_tree.h"
 #include "tools/scenario.h"
 
 namespace bifurc {
@@ -46,6 +51,31 @@ void BM_DefaultGroundTruth(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_DefaultGroundTruth)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The arterial tree's implicit function at points near its lumen surface (the mesher's and the
+// ground truth's queries): the centreline nodes pushed out along a rotating radial direction to
+// 0.5-1.5 lumen radii, 20 000 points per iteration.
+void BM_TreeFieldNearSurface(benchmark::State& state) {
+  const PhantomConfig c = PresetPhantomConfig(PhantomPreset::kHuman);
+  const DrawnScene d = MakeFemoralScene(c, 1);
+  const TreeField field(d.scene.trees[0]);
+  std::vector<Eigen::Vector3d> points;
+  for (int k = 0; points.size() < 20000; ++k)
+    for (const Vessel& v : d.scene.trees[0].vessels)
+      for (size_t i = 0; i + 1 < v.nodes.size() && points.size() < 20000; ++i) {
+        const double s = (k % 7) / 7.0, a = 2.399 * k, r = 0.5 + (k % 11) / 10.0;
+        const Eigen::Vector3d p = v.nodes[i].p_L + s * (v.nodes[i + 1].p_L - v.nodes[i].p_L);
+        points.push_back(p + r * v.nodes[i].semi_width_m * Eigen::Vector3d(std::cos(a), 0, std::sin(a)));
+      }
+  for (auto _ : state) {
+    double sum = 0;
+    for (const Eigen::Vector3d& p : points) sum += field(p);
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["queries_per_s"] = benchmark::Counter(static_cast<double>(points.size()),
+                                                      benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_TreeFieldNearSurface)->Unit(benchmark::kMillisecond);
 
 void BM_LabelMask256(benchmark::State& state) {
   const PhantomConfig c = PresetPhantomConfig(PhantomPreset::kHuman);

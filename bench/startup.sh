@@ -3,8 +3,9 @@
 #   bench/startup.sh [BIFURC] [RUNS]
 # BIFURC defaults to build/bin/bifurc, RUNS to 20. Prints min / median / max wall milliseconds
 # of `bifurc --help`, `bifurc keys`, `bifurc detect` on a 120-frame 256 x 256 tube sweep
-# (written first with `bifurc tubes`), and `bifurc phantom scenarios/default.yaml` (5 runs,
-# on one processor with taskset when available). Numbers go into the docs, never into tests.
+# (written first with `bifurc tubes`), `bifurc phantom scenarios/default.yaml` (5 runs, on one
+# processor with taskset when available) and `bifurc run scenarios/default.yaml` (5 runs, on two
+# processors when available). Numbers go into the docs, never into tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bifurc=${1:-build/bin/bifurc}
@@ -37,8 +38,11 @@ time_ms() {
 }
 
 pin=()
+pin2=()
 command -v taskset > /dev/null && pin=(taskset -c 0)
+command -v taskset > /dev/null && [ "$(nproc)" -ge 2 ] && pin2=(taskset -c 0,1)
 time_ms "$runs" "bifurc --help" "$bifurc" --help
 time_ms "$runs" "bifurc keys" "$bifurc" keys
 time_ms "$runs" "bifurc detect (120 frames, 256x256)" "$bifurc" detect "$work/sweep" --out "$work/detect"
 time_ms 5 "bifurc phantom default.yaml (1 cpu)" "${pin[@]}" "$bifurc" phantom scenarios/default.yaml --out "$work/phantom"
+time_ms 5 "bifurc run default.yaml (2 cpus)" "${pin2[@]}" "$bifurc" run scenarios/default.yaml --quiet --out "$work/run"

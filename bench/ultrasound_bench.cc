@@ -6,6 +6,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
 #include "phantoms/femoral_scene.h"
 #include "sim/ultrasound/analytic_scene.h"
 #include "sim/ultrasound/bmode_simulator.h"
@@ -71,7 +73,9 @@ void BM_NoPhysics(benchmark::State& state) {
 }
 BENCHMARK(BM_NoPhysics)->Unit(benchmark::kMillisecond);
 
-// The meshed CGAL femoral phantom (default config, seed 3) through the adapter, mid scan.
+// The meshed CGAL femoral phantom (default config, seed 3) through the adapter, mid scan. The
+// pose repeats, so every frame after the first reuses the workspace's texture (as a straight
+// sweep does; BM_PhantomStraightSweep).
 void BM_PhantomAllPhysics(benchmark::State& state) {
   const DrawnScene drawn = MakeFemoralScene(PhantomConfig{}, 3);
   const Phantom phantom = Phantom::Build(drawn.scene, PhantomConfig{}.mesh);
@@ -79,6 +83,32 @@ void BM_PhantomAllPhysics(benchmark::State& state) {
   RunScene(state, UltrasoundConfig{}, scene, 0.5 * (drawn.scene.scan_y_min_m + drawn.scene.scan_y_max_m));
 }
 BENCHMARK(BM_PhantomAllPhysics)->Unit(benchmark::kMillisecond);
+
+// A straight sweep over the same phantom as `bifurc run` renders it on one thread: one
+// workspace, the probe 1.667 mm further along y_L each frame (0.05 m/s at 30 Hz), wrapping over
+// the scan range.
+void BM_PhantomStraightSweep(benchmark::State& state) {
+  const DrawnScene drawn = MakeFemoralScene(PhantomConfig{}, 3);
+  const Phantom phantom = Phantom::Build(drawn.scene, PhantomConfig{}.mesh);
+  const PhantomAcousticScene scene(phantom, 0.6e-3);
+  ProbeConfig probe;
+  const BModeSimulator sim(probe, UltrasoundConfig{}, 1);
+  BModeWorkspace ws;
+  BModeFrame frame;
+  const double y0 = drawn.scene.scan_y_min_m, length = drawn.scene.scan_y_max_m - y0;
+  uint64_t k = 0;
+  for (auto _ : state) {
+    const double y = y0 + std::fmod(k * 0.05 / 30, length);
+    const Eigen::Isometry3d X_LI =
+        TransverseProbePose({0, y, 0}, Eigen::Vector3d::UnitY()) * ImageInProbe(sim.geometry());
+    sim.Render(scene, X_LI, k++, RenderOptions{}, &ws, &frame);
+    benchmark::DoNotOptimize(frame.bmode.data);
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  for (int s = 0; s < BModeTimings::kNumStages; ++s)
+    state.counters[std::string("ms_") + BModeTimings::Name(s)] = 1e3 * ws.timings.seconds[s] / ws.timings.frames;
+}
+BENCHMARK(BM_PhantomStraightSweep)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace bifurc
