@@ -1,6 +1,7 @@
 /// @file
-/// CGAL Surface_mesher behind phantoms/internal/mesher.h, with three departures from CGAL's
-/// defaults (Surface_mesh_default_triangulation_3 and Implicit_surface_3), each for a reason:
+/// CGAL Surface_mesher behind phantoms/internal/mesher.h, with these departures from CGAL's
+/// defaults (Surface_mesh_default_triangulation_3, Implicit_surface_3,
+/// Surface_mesh_default_criteria_3, Complex_2_in_triangulation_3), each for a reason:
 ///  - Determinism: vertices and cells carry insertion time stamps (CGAL's Has_timestamp
 ///    protocol), so that every comparison and hash of handles inside CGAL (the std::set of bad
 ///    edges and vertices of the manifold mesher, facet keys, the output maps) orders by
@@ -15,6 +16,11 @@
 ///    with lazy exact arithmetic. FilteredCircumcenterTraits computes it in doubles when the
 ///    simplex is well enough conditioned for that to be accurate to about 1e-9 of its size, and
 ///    falls back to CGAL's exact construction otherwise.
+///  - Speed, same result (issue 11): the facet criteria are CGAL's arithmetic with a quality of
+///    three doubles instead of a std::vector (FacetCriteria); the plain refinement runs on a
+///    complex without CGAL's per-edge map of facet sets, which only the manifold mode reads
+///    (FacetComplex), and its facets are extracted and oriented from the cells' sides of the
+///    surface (ExtractOutward; CGAL's extraction remains the fallback).
 
 #include "phantoms/internal/mesher.h"
 
