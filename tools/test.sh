@@ -80,5 +80,5 @@ fi
 
 if [ "$fuzz_seconds" -gt 0 ]; then
   tools/fuzz.sh --seconds "$fuzz_seconds"
-  phase "fuzz (build-fuzz/, ${fuzz_seconds} s per target)"
+  phase "fuzz (build-asan/fuzz/, ${fuzz_seconds} s per target)"
 fi
