@@ -212,7 +212,9 @@ void ApplyOverride(YAML::Node* root, const std::string& assignment, YamlSource* 
   }
   YAML::Node parent = chain.back();
   if (!parent.IsMap())
-    throw InputError(where + ": '" + parts[parts.size() - 2] + "' is not a mapping");
+    throw InputError(where + ": " +
+                     (parts.size() >= 2 ? "'" + parts[parts.size() - 2] + "' is not a mapping"
+                                        : std::string("the document is not a mapping")));
   parent[parts.back()] = value;
   source->overrides[path] = where;
 }

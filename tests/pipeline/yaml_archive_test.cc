@@ -115,6 +115,10 @@ TEST(YamlArchive, OverridesApplyAndAreNamedInErrors) {
   EXPECT_EQ(ErrorOf("angle_deg: 10\n", {"inner.count=0"}),
             "--set inner.count=0: inner.count: must be in [1, 10] (got 0)");
   EXPECT_EQ(ErrorOf("", {"nonsense"}), "--set nonsense: expected KEY=VALUE (e.g. pipeline.delta_n_px=4)");
+  // A one-segment key over a document that is a scalar (found by the scenario fuzzer: the error
+  // message read the key segment before the first one).
+  EXPECT_EQ(ErrorOf("scan:no_space_after_the_colon\n", {"angle_deg=1"}),
+            "--set angle_deg=1: the document is not a mapping");
   EXPECT_EQ(ErrorOf("", {"inner.colour=red"}),
             "--set inner.colour=red: inner.colour: unknown key (known keys here: p_mm, count)");
   YamlSource src{"t", {}, {}};
