@@ -106,6 +106,10 @@ ParamSpec ParseParam(const std::string& assignment) {
     } else if (name == "randint") {
       long long a = 0, b = 0;
       if (!ToInteger(args[0], &a) || !ToInteger(args[1], &b)) Bad(assignment, "randint(A,B) needs integers");
+      // Exact as doubles, and B - A + 1 fits a 64-bit integer (found by the sweep_spec fuzzer).
+      constexpr long long kExact = 1LL << 53;
+      if (a < -kExact || a > kExact || b < -kExact || b > kExact)
+        Bad(assignment, "randint(A,B) needs integers within +-9007199254740992");
       p.kind = ParamSpec::Kind::kRandInt;
     } else {
       p.kind = ParamSpec::Kind::kUniform;

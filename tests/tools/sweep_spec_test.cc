@@ -56,6 +56,9 @@ TEST(SweepSpec, GridSizeIsCountedBeforeTheRowsAreBuilt) {
 }
 
 TEST(SweepSpec, BadSpecsAreOneLineNamingKeyAndSpec) {
+  EXPECT_EQ(ErrorOf("seed=randint(1,9595088888888888810)"),
+            "--param seed=randint(1,9595088888888888810): randint(A,B) needs integers within +-9007199254740992 "
+            "(got randint(1,9595088888888888810))");
   EXPECT_EQ(ErrorOf("pipeline.delta_s_px=5:x"), "--param pipeline.delta_s_px=5:x: A:B:STEP needs numbers (got 5:x)");
   EXPECT_EQ(ErrorOf("a=5:1:1"), "--param a=5:1:1: A:B:STEP needs A <= B (got 5:1:1)");
   EXPECT_EQ(ErrorOf("a=1:5:0"), "--param a=1:5:0: A:B:STEP needs STEP > 0 (got 1:5:0)");
