@@ -78,12 +78,8 @@ struct Waypoint {
 };
 
 // The desired face motion at time t.
-struct Target {
-  bool joint_space = false;
-  JointVector q{};
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero(), v_W = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d R_WS = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d w_W = Eigen::Vector3d::Zero();
+// The servo's target (joint-space or face pose, velocity and angular velocity) and where it is.
+struct Target : arm_control::ServoTarget {
   int segment = -1;  // index of the trajectory segment, -1 outside
 };
 
@@ -287,14 +283,7 @@ ScanResult SimulateCalibrationScan(const RobotConfig& robot, const CalibrationSe
     const double t_next = step * dt;
     mj_step1(m, d);
     const Target target = plan.At(t_next);
-    arm_control::ServoTarget servo;
-    servo.joint_space = target.joint_space;
-    servo.q = target.q;
-    servo.p_W = target.p_W;
-    servo.v_W = target.v_W;
-    servo.w_W = target.w_W;
-    servo.R_WS = target.R_WS;
-    arm_control::ServoStep(m, d, face_site, servo, gain, robot.ik_damping, dt, &q_cmd);
+    arm_control::ServoStep(m, d, face_site, target, gain, robot.ik_damping, dt, &q_cmd);
     mj_step2(m, d);
     mujoco_support::CheckWarnings(d);
     JointVector q;
