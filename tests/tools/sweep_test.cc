@@ -63,36 +63,57 @@ TEST_F(SweepCli, SameBytesWithOneAndTwoJobs) {
 TEST_F(SweepCli, KilledAtARandomRowAndResumedEqualsUninterrupted) {
   const std::string ref = Reference();
   // The kill lands at a random moment while the second anatomy is simulated: after the first
-  // anatomy's 2 rows, plus 0-400 ms (the next row takes seconds).
+  // anatomy's 2 rows, plus 0-400 ms. The whole sweep takes about a second, so when the random
+  // moment falls after its end (the run finished first), the attempt is repeated with half the
+  // range, up to 6 times; one of them must have killed the sweep before it finished.
   std::mt19937 rng(static_cast<unsigned>(::getpid()));
   const int kill_after = 2;
-  const int extra_ms = static_cast<int>(rng() % 400);
+  int extra_ms = 0;
+  bool killed = false;
   const fs::path out = root_ / "killed";
-  const std::string cmd = std::string(BIFURC_CLI) + " " + kSweep + " --jobs 1 --out " + out.string();
-  pid_t pid = 0;
-  const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
-  ASSERT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
-  // Wait until the journal holds kill_after rows (or the run ends), then SIGKILL the group.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
-  while (std::chrono::steady_clock::now() < deadline) {
-    const std::string j = Read(out / "rows.journal");
-    if (std::count(j.begin(), j.end(), '\n') >= kill_after) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(extra_ms));
-      break;
+  for (int attempt = 0; attempt < 6 && !killed; ++attempt) {
+    fs::remove_all(out);
+    extra_ms = static_cast<int>(rng() % (400u >> attempt));
+    const std::string cmd = std::string(BIFURC_CLI) + " " + kSweep + " --jobs 1 --out " + out.string();
+    pid_t pid = 0;
+    const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
+    ASSERT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
+    // Wait until the journal holds kill_after rows (or the run ends), then SIGKILL the group.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+    bool reached = false;
+    while (std::chrono::steady_clock::now() < deadline) {
+      const std::string j = Read(out / "rows.journal");
+      if (std::count(j.begin(), j.end(), '\n') >= kill_after) {
+        reached = true;
+        break;
+      }
+      int status = 0;
+      if (waitpid(pid, &status, WNOHANG) == pid) {
+        pid = 0;
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
+    ASSERT_TRUE(reached) << "the sweep ended or hung before writing " << kill_after << " rows";
+    const auto kill_at = std::chrono::steady_clock::now() + std::chrono::milliseconds(extra_ms);
     int status = 0;
-    if (waitpid(pid, &status, WNOHANG) == pid) {
-      pid = 0;
-      break;
+    while (pid != 0 && std::chrono::steady_clock::now() < kill_at) {
+      if (waitpid(pid, &status, WNOHANG) == pid) pid = 0;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (pid != 0) {
+      ::system(("pkill -KILL -f -- '--out " + out.string() + "'").c_str());
+      waitpid(pid, &status, 0);
+      // The run may still have finished in the moment before the signal (then its results are
+      // whole, and the attempt is repeated).
+      if (fs::exists(out / "results.csv")) {
+        EXPECT_EQ(Read(out / "results.csv"), ref) << "killed " << extra_ms << " ms after " << kill_after << " rows";
+      } else {
+        killed = true;
+      }
+    }
   }
-  if (pid != 0) {
-    ::system(("pkill -KILL -f -- '--out " + out.string() + "'").c_str());
-    int status = 0;
-    waitpid(pid, &status, 0);
-  }
-  EXPECT_FALSE(fs::exists(out / "results.csv")) << "killed " << extra_ms << " ms after " << kill_after << " rows";
+  ASSERT_TRUE(killed) << "every attempt finished before its kill";
   // A torn trailing line, as a kill in the middle of a write leaves.
   std::ofstream(out / "rows.journal", std::ios::app) << "3\tdefault/seed2,def";
   const CliRun r = Cli(kSweep + " --jobs 1 --out " + out.string());
