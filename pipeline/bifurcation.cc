@@ -1,4 +1,5 @@
 #include "pipeline/bifurcation.h"
+#include "pipeline/internal/small_helpers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,10 +10,7 @@
 namespace bifurc {
 
 namespace {
-int Find(std::vector<int>& parent, int i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
+using internal::FindRoot;
 
 bool WithinAll(const std::vector<BifurcationPair>& pairs, const std::vector<size_t>& group,
                size_t k, double group_m) {
@@ -30,11 +28,11 @@ std::vector<std::vector<size_t>> SingleLinkage(const std::vector<BifurcationPair
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 1; j < n; ++j)
       if ((pairs[first + i].midpoint_W - pairs[first + j].midpoint_W).norm() < group_m)
-        parent[Find(parent, i)] = Find(parent, j);
+        parent[FindRoot(parent, i)] = FindRoot(parent, j);
   std::vector<int> group_of_root(n, -1);
   std::vector<std::vector<size_t>> groups;
   for (size_t i = 0; i < n; ++i) {  // pairs are in time order of their first point
-    const int root = Find(parent, i);
+    const int root = FindRoot(parent, i);
     if (group_of_root[root] < 0) {
       group_of_root[root] = static_cast<int>(groups.size());
       groups.emplace_back();

@@ -1,4 +1,5 @@
 #include "pipeline/merging.h"
+#include "pipeline/internal/small_helpers.h"
 
 #include <algorithm>
 #include <numeric>
@@ -14,10 +15,7 @@ double MeanDepthMm(const Track& t) {
   return n ? sum / n : 0;
 }
 
-int Find(std::vector<int>& parent, int i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
+using internal::FindRoot;
 }  // namespace
 
 MergeResult MergeTracks(const std::vector<Track>& tracks, const PipelineConfig& config) {
@@ -52,7 +50,7 @@ MergeResult MergeTracks(const std::vector<Track>& tracks, const PipelineConfig& 
       t.closest_value = config.closest_distance == ClosestDistance::kSquared ? d_mm * d_mm : d_mm;
       t.distance_ok = !t.approach.parallel && t.closest_value < config.delta_sd_mm;
       t.merged = t.height_ok && t.angle_ok && t.in_bbox && t.distance_ok;
-      if (t.merged) parent[Find(parent, i)] = Find(parent, j);
+      if (t.merged) parent[FindRoot(parent, i)] = FindRoot(parent, j);
       r.tests.push_back(t);
     }
   }
@@ -60,7 +58,7 @@ MergeResult MergeTracks(const std::vector<Track>& tracks, const PipelineConfig& 
   // Connected components, in order of their smallest track index.
   std::vector<int> component_of_root(n, -1);
   for (int i = 0; i < n; ++i) {
-    const int root = Find(parent, i);
+    const int root = FindRoot(parent, i);
     if (component_of_root[root] < 0) {
       component_of_root[root] = static_cast<int>(r.merged.size());
       r.merged.push_back(MergedTrack{static_cast<int>(r.merged.size()), {}, {}});

@@ -8,6 +8,7 @@
 
 #include "pipeline/check.h"
 #include "pipeline/file_io.h"
+#include "pipeline/internal/small_helpers.h"
 
 namespace bifurc {
 
@@ -15,7 +16,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-json Mm(const Eigen::Vector3d& p_m) { return {p_m.x() * 1e3, p_m.y() * 1e3, p_m.z() * 1e3}; }
+using internal::PointMmJson;
 
 void WriteText(const fs::path& path, const std::string& text) { WriteFileAtomic(path.string(), text); }
 
@@ -110,13 +111,13 @@ json PipelineResultJsonObject(const RecordedSweep& sweep, const PipelineConfig& 
     const Bifurcation& b = r.bifurcations.bifurcations[i];
     json e;
     e["index"] = i;
-    e["position_mm"] = Mm(b.position_W);
+    e["position_mm"] = PointMmJson(b.position_W);
     e["time_s"] = b.time_s;
     e["merged_track"] = b.merged_track;
     e["source_tracks"] = {b.source_track_a, b.source_track_b};
     e["pair_count"] = b.pair_count;
     if (b.insertion) {
-      e["insertion_point"] = {{"position_mm", Mm(b.insertion->point.p_W)},
+      e["insertion_point"] = {{"position_mm", PointMmJson(b.insertion->point.p_W)},
                               {"time_s", b.insertion->point.time_s},
                               {"frame", sweep.frames[b.insertion->point.frame_index].frame},
                               {"source_track", b.insertion->point.source_track},

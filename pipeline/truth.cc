@@ -6,6 +6,7 @@
 
 #include "pipeline/check.h"
 #include "pipeline/file_io.h"
+#include "pipeline/internal/small_helpers.h"
 #include "pipeline/pose.h"
 #include "pipeline/strict_json.h"
 
@@ -14,7 +15,7 @@ namespace bifurc {
 namespace {
 using json = nlohmann::json;
 
-json Mm(const Eigen::Vector3d& p) { return {p.x() * 1e3, p.y() * 1e3, p.z() * 1e3}; }
+using internal::PointMmJson;
 
 json RangeToJson(const InsertionRange& r) {
   json j;
@@ -27,7 +28,7 @@ json RangeToJson(const InsertionRange& r) {
   j["samples"] = json::array();
   for (const RangeSample& s : r.samples)
     j["samples"].push_back({{"cranial_distance_mm", s.cranial_distance_m * 1e3},
-                            {"point_mm", Mm(s.p_W)},
+                            {"point_mm", PointMmJson(s.p_W)},
                             {"radius_mm", s.radius_m * 1e3}});
   return j;
 }
@@ -121,8 +122,8 @@ json TruthToJson(const SweepTruth& t) {
   for (const TrueBifurcation& b : t.bifurcations)
     j["bifurcations"].push_back({{"name", b.name},
                                  {"tree", b.tree},
-                                 {"carina_mm", Mm(b.carina_W)},
-                                 {"junction_mm", Mm(b.junction_W)}});
+                                 {"carina_mm", PointMmJson(b.carina_W)},
+                                 {"junction_mm", PointMmJson(b.junction_W)}});
   j["insertion"] = RangeToJson(t.insertion);
   j["insertion_from_junction"] = RangeToJson(t.insertion_from_junction);
   return j;

@@ -7,13 +7,14 @@
 #include <sstream>
 
 #include "pipeline/check.h"
+#include "pipeline/internal/small_helpers.h"
 #include "pipeline/pose.h"
 
 namespace bifurc::cli {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using internal::kPi;
 
 nlohmann::json PoseJson(const Eigen::Isometry3d& X) {
   const CalibrationConfig c = CalibrationConfig::FromPose(X);

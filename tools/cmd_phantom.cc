@@ -18,6 +18,7 @@
 #include "phantoms/ground_truth.h"
 #include "phantoms/phantom.h"
 #include "pipeline/check.h"
+#include "pipeline/internal/small_helpers.h"
 #include "tools/anatomy_truth.h"
 #include "tools/cli_common.h"
 #include "tools/commands.h"
@@ -32,7 +33,7 @@ struct PhantomOptions {
   std::string out;
 };
 
-nlohmann::json Mm(const Eigen::Vector3d& p) { return {p.x() * 1e3, p.y() * 1e3, p.z() * 1e3}; }
+using internal::PointMmJson;
 
 void RunPhantom(const PhantomOptions& o) {
   // First: a failed run never leaves an older result.json that looks like its own.
@@ -79,7 +80,7 @@ void RunPhantom(const PhantomOptions& o) {
                                                        : nlohmann::json(nullptr)}});
   for (const auto* list : {&drawn.scene.bones, &drawn.scene.plaques})
     for (const SphereStructure& b : *list)
-      truth["spheres"].push_back({{"id", b.id}, {"name", b.name}, {"centre_mm", Mm(b.centre_L)},
+      truth["spheres"].push_back({{"id", b.id}, {"name", b.name}, {"centre_mm", PointMmJson(b.centre_L)},
                                   {"radius_mm", b.radius_m * 1e3}});
 
   // Meshes, in millimetres.

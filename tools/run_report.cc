@@ -8,6 +8,7 @@
 
 #include "pipeline/check.h"
 #include "pipeline/file_io.h"
+#include "pipeline/internal/small_helpers.h"
 #include "pipeline/learned_model.h"
 #include "pipeline/pose.h"
 #include "pipeline/result_io.h"
@@ -27,7 +28,7 @@ std::string FrameName(int k, const char* ext) {
   return buf;
 }
 
-json Mm(const Eigen::Vector3d& p) { return {p.x() * 1e3, p.y() * 1e3, p.z() * 1e3}; }
+using internal::PointMmJson;
 
 std::string Fixed(double v, int digits = 1) {
   std::ostringstream os;
@@ -142,9 +143,9 @@ json RunResultJson(const RunResult& r, const std::string& scenario_file) {
   const auto& found = r.pipeline.bifurcations.bifurcations;
   for (size_t i = 0; i < found.size(); ++i) {
     json d = score["detections"][i];
-    d["position_mm"] = Mm(found[i].position_W);
+    d["position_mm"] = PointMmJson(found[i].position_W);
     d["time_s"] = found[i].time_s;
-    d["insertion_point_mm"] = found[i].insertion ? Mm(found[i].insertion->point.p_W) : json(nullptr);
+    d["insertion_point_mm"] = found[i].insertion ? PointMmJson(found[i].insertion->point.p_W) : json(nullptr);
     dets.push_back(d);
   }
   j["detections"] = dets;

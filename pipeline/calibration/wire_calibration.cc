@@ -15,6 +15,7 @@
 #include "pipeline/calibration/pose_spline.h"
 #include "pipeline/check.h"
 #include "pipeline/hungarian.h"
+#include "pipeline/internal/small_helpers.h"
 
 namespace bifurc {
 
@@ -22,8 +23,8 @@ namespace {
 
 using Vec7 = Eigen::Matrix<double, 7, 1>;
 using Mat7 = Eigen::Matrix<double, 7, 7>;
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
+using internal::kDeg;
+using internal::kPi;
 constexpr int kOffset = 6;  // index of the time offset parameter
 
 Eigen::Matrix3d ExpRot(const Eigen::Vector3d& w) {

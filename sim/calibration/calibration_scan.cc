@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "pipeline/check.h"
+#include "pipeline/internal/small_helpers.h"
 #include "sim/calibration/wire_phantom.h"
 #include "sim/robot/internal/arm_control.h"
 #include "sim/robot/internal/mujoco_support.h"
@@ -24,8 +25,8 @@ using arm_control::RotationError;
 using arm_control::SitePose;
 using arm_control::SolveIk;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
+using internal::kDeg;
+using internal::kPi;
 
 // Random streams of the calibration recording's faults: distinct from the anatomy scan's
 // (11, 12, 13), so a calibration and a scan of one scenario draw independent noise.

@@ -4,12 +4,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "pipeline/check.h"
+#include "pipeline/internal/small_helpers.h"
 
 namespace bifurc {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
+using internal::kDeg;
+using internal::kPi;
 constexpr double kSampleStepM = 0.02e-3;  // wire sampling along its length
 constexpr double kSliceSigmas = 3.5;      // sampled half-width of the slice, in sigma_e
 }  // namespace

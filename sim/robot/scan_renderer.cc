@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "pipeline/internal/small_helpers.h"
 #include "sim/robot/internal/mujoco_support.h"
 
 #ifdef BIFURC_SANITIZE_BUILD
@@ -23,8 +24,8 @@ extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so
 namespace bifurc {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
+using internal::kDeg;
+using internal::kPi;
 
 // Forward direction of a MuJoCo free camera (from the camera towards the target).
 Eigen::Vector3d Forward(const RenderCamera& c) {

@@ -5,14 +5,15 @@
 #include <sstream>
 
 #include "pipeline/check.h"
+#include "pipeline/internal/small_helpers.h"
 #include "sim/robot/ur3e_kinematics.h"
 
 namespace bifurc {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
+using internal::kDeg;
+using internal::kPi;
 
 std::string Num(double v) {
   std::ostringstream os;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "pipeline/check.h"
+#include "pipeline/internal/small_helpers.h"
 #include "pipeline/pose.h"
 #include "sim/robot/internal/arm_control.h"
 #include "sim/robot/internal/mujoco_support.h"
@@ -22,8 +23,8 @@ using arm_control::RotationError;
 using arm_control::SitePose;
 using arm_control::SolveIk;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
+using internal::kDeg;
+using internal::kPi;
 
 Eigen::Vector3d V3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 

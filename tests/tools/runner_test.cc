@@ -71,9 +71,13 @@ TEST(Runner, DownstreamKeysReuseUpstreamStages) {
   std::vector<std::string> ds = shorter;
   ds.push_back("pipeline.delta_s_px=8");
   const RunResult c = RunScenario(Load("scenarios/default.yaml", ds), o);
-  for (const StageTime& t : c.timing)
-    if (t.stage == "segmentation") EXPECT_TRUE(t.cached);
-    else if (t.stage == "detection") EXPECT_FALSE(t.cached);
+  for (const StageTime& t : c.timing) {
+    if (t.stage == "segmentation") {
+      EXPECT_TRUE(t.cached);
+    } else if (t.stage == "detection") {
+      EXPECT_FALSE(t.cached);
+    }
+  }
   // A segmentation key: frames are reused, segmentation is redone.
   std::vector<std::string> seg = shorter;
   seg.push_back("segmentation.backend=classical");

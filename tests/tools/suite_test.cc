@@ -37,8 +37,11 @@ TEST(Suite, ParsesSeedsSetsAndLabels) {
   EXPECT_EQ(s.runs[4].id, "p/seed9");
   EXPECT_EQ(s.runs[4].overrides,
             (std::vector<std::string>{"seed=9", "pipeline.delta_bd_mm=12", "pipeline.delta_t_s=0.02"}));
-  for (const Tolerance& t : s.tolerances)
-    if (t.metric == "success_rate") EXPECT_DOUBLE_EQ(t.tolerance, 0.1);
+  for (const Tolerance& t : s.tolerances) {
+    if (t.metric == "success_rate") {
+      EXPECT_DOUBLE_EQ(t.tolerance, 0.1);
+    }
+  }
 }
 
 TEST(Suite, BadFilesAreOneLineNamingKeyAndValue) {

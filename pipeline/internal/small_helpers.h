@@ -1,0 +1,26 @@
+#pragma once
+/// @file
+/// Helpers and constants several sources share (each used to carry its own copy, which a unity
+/// build, CMakeLists.txt, would see as a redefinition).
+
+#include <nlohmann/json.hpp>
+#include <Eigen/Core>
+#include <vector>
+
+namespace bifurc::internal {
+
+inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kDeg = kPi / 180;
+
+/// Root of `i` in a union-find forest stored as parent indices, halving the path on the way.
+inline int FindRoot(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+/// A point in metres as a JSON array in millimetres.
+inline nlohmann::json PointMmJson(const Eigen::Vector3d& p_m) {
+  return {p_m.x() * 1e3, p_m.y() * 1e3, p_m.z() * 1e3};
+}
+
+}  // namespace bifurc::internal
