@@ -16,11 +16,12 @@ if(CCACHE_PROGRAM)
   set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
-# Unity build: each target's sources compile in batches of up to 8 per compiler run. Most of a
-# file's compile time here is its headers (CLI11 2.1 alone is ~7 s per file, JSON, Eigen, OpenCV
-# and yaml-cpp ~2 s each), so batching cuts the cold build to about a third; CI builds the project
-# twice (build/, build-asan/). -DBIFURC_UNITY=OFF compiles file by file (faster after touching
-# one file). The CGAL sources stay on their own (phantoms/CMakeLists.txt).
+# Unity build: each target's sources compile in batches of up to 8 per compiler run (the tests in
+# one executable per folder, cmake/BifurcHelpers.cmake). Most of a file's compile time here is
+# what its headers make it parse and instantiate (CLI11 2.1 alone is ~7 s per file; JSON, Eigen,
+# OpenCV, yaml-cpp and GoogleTest ~2 s each), which a batch pays once: the cold build/ went from
+# 698 s to 302 s on 2 cores (1322 to 560 CPU-s), and CI builds the project twice (build/,
+# build-asan/). -DBIFURC_UNITY=OFF compiles file by file (faster after touching one file).
 option(BIFURC_UNITY "Compile each target's sources in batches (unity build)" ON)
 if(BIFURC_UNITY)
   set(CMAKE_UNITY_BUILD ON)

@@ -1,10 +1,31 @@
 include(GoogleTest)
 
-# bifurc_add_test(NAME SOURCE LIBS...): one GoogleTest executable, tests discovered by ctest.
-function(bifurc_add_test name source)
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+# The tests are four GoogleTest executables, one per source folder (tests/pipeline, tests/sim,
+# tests/phantoms, tests/tools, each with its subfolders), compiled as unity builds: most of a
+# test file's compile time is the templates it instantiates (GoogleTest, JSON, Eigen), which a
+# batch of test files instantiates once. ctest still runs every test case as its own process
+# (gtest_discover_tests), so a test sees nothing of the others.
+#
+# bifurc_test_executable(NAME): the executable this folder's bifurc_add_test calls (and its
+# subfolders') add to.
+function(bifurc_test_executable name)
+  add_executable(${name})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
+  # BIFURC_CLI: the `bifurc` the CLI tests run.
+  target_compile_definitions(${name} PRIVATE BIFURC_CLI="$<TARGET_FILE:bifurc>")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 120
                        PROPERTIES ENVIRONMENT "${BIFURC_TEST_ENVIRONMENT}")
+  set(BIFURC_TEST_TARGET ${name} PARENT_SCOPE)
+endfunction()
+
+# bifurc_add_test(NAME SOURCE LIBS...): SOURCE's tests, with the libraries they need, join the
+# folder's test executable (NAME names the file's tests in the CMake files; it is no target).
+function(bifurc_add_test name source)
+  if(NOT BIFURC_TEST_TARGET)
+    message(FATAL_ERROR "bifurc_add_test(${name}): no bifurc_test_executable() in this folder")
+  endif()
+  target_sources(${BIFURC_TEST_TARGET} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${source})
+  target_link_libraries(${BIFURC_TEST_TARGET} PRIVATE ${ARGN})
 endfunction()

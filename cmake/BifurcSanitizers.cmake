@@ -34,6 +34,17 @@ if(BIFURC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# bifurc_fuzz_coverage_target(T): libFuzzer coverage for every source of target T (no effect
+# without BIFURC_FUZZ). For targets whose code is all input handling (the CLI, the runner's
+# scenario, suite and spec readers with their callers): a source with its own compile options
+# leaves the unity build (CMakeLists.txt), which costs more build time than the coverage of the
+# rest of such a target costs at run time.
+function(bifurc_fuzz_coverage_target target)
+  if(BIFURC_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
+endfunction()
+
 # bifurc_fuzz_coverage([TARGET T] FILE...): libFuzzer coverage for these sources (the parsers
 # and config readers the fuzz targets reach), of target T when it is defined in another
 # directory. No effect without BIFURC_FUZZ.

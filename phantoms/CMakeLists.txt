@@ -13,8 +13,6 @@ add_library(bifurc_phantoms
 )
 add_library(bifurc::phantoms ALIAS bifurc_phantoms)
 bifurc_fuzz_coverage(phantom_config.cc)
-# The two CGAL sources (~30 s each) compile on their own, in parallel with the rest.
-set_source_files_properties(mesher.cc phantom.cc PROPERTIES SKIP_UNITY_BUILD_INCLUDE ON)
 target_include_directories(bifurc_phantoms PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bifurc_phantoms
   PUBLIC bifurc::pipeline opencv_core

@@ -32,9 +32,9 @@ add_library(bifurc_cli STATIC
 )
 add_library(bifurc::cli ALIAS bifurc_cli)
 target_include_directories(bifurc_cli PUBLIC ${PROJECT_SOURCE_DIR})
-bifurc_fuzz_coverage(scenario.cc suite.cc sweep_spec.cc runner.cc cli_app.cc cli_common.cc cmd_detect.cc
-  cmd_tubes.cc cmd_keys.cc cmd_export.cc cmd_phantom.cc cmd_scan.cc cmd_run.cc cmd_calibrate.cc cmd_suite.cc
-  cmd_dataset.cc cmd_sweep.cc render_command.cc)
+bifurc_fuzz_coverage_target(bifurc_scenario)
+bifurc_fuzz_coverage_target(bifurc_runner)
+bifurc_fuzz_coverage_target(bifurc_cli)
 target_link_libraries(bifurc_cli PUBLIC CLI11::CLI11 PRIVATE bifurc::runner bifurc::ultrasound_phantom
   bifurc::scenario bifurc::phantoms bifurc::pipeline bifurc::sim nlohmann_json::nlohmann_json)
 # The real command line lives in bifurc-full; `bifurc` (tools/front_main.cc) is a small static

@@ -14,5 +14,5 @@ cd "$(dirname "$0")/.."
   build/bin/bifurc keys
 } > docs/scenario-keys.md
 echo "wrote docs/scenario-keys.md"
-BIFURC_UPDATE_DOCS=1 build/tests/bad_inputs_test --gtest_filter=BadInputsDoc.IsCurrent > /dev/null
+BIFURC_UPDATE_DOCS=1 build/tests/tools_tests --gtest_filter=BadInputsDoc.IsCurrent > /dev/null
 echo "wrote docs/bad-inputs.md"

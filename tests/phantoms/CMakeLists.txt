@@ -1,4 +1,5 @@
 # tests for phantoms/ (one per header, plus the per-preset watertightness sweep)
+bifurc_test_executable(phantoms_tests)
 bifurc_add_test(phantom_config_test phantom_config_test.cc bifurc::phantoms)
 bifurc_add_test(vessel_tree_test vessel_tree_test.cc bifurc::phantoms)
 bifurc_add_test(triangle_mesh_test triangle_mesh_test.cc bifurc::phantoms)

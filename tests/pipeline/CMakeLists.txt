@@ -1,4 +1,5 @@
 # tests for pipeline/ (one *_test.cc per header)
+bifurc_test_executable(pipeline_tests)
 bifurc_add_test(yaml_archive_test yaml_archive_test.cc bifurc::pipeline)
 bifurc_add_test(pipeline_config_test pipeline_config_test.cc bifurc::pipeline)
 bifurc_add_test(circle_test circle_test.cc bifurc::pipeline opencv_imgproc)

@@ -1,4 +1,5 @@
 #include "pipeline/erosion.h"
+#include "tests/pipeline/paint_segments.h"
 
 #include <gtest/gtest.h>
 
@@ -43,18 +44,7 @@ TEST(Erosion, StepsMatchDirectPixelComputation) {
   }
 }
 
-// Union of eroded segments, painted into a frame.
-cv::Mat Paint(const std::vector<ErodedSegment>& segs, cv::Size size) {
-  cv::Mat out = cv::Mat::zeros(size, CV_8U);
-  for (const auto& s : segs)
-    for (int y = 0; y < s.roi.height; ++y)
-      for (int x = 0; x < s.roi.width; ++x) {
-        const int fx = s.roi.x + x, fy = s.roi.y + y;
-        if (s.pixels.at<uint8_t>(y, x) && fx >= 0 && fy >= 0 && fx < size.width && fy < size.height)
-          out.at<uint8_t>(fy, fx) = 255;
-      }
-  return out;
-}
+using testing_paint::Paint;
 
 TEST(Erosion, DistanceTransformLevelsEqualRepeatedSteps) {
   // A single disc: per-segment erosion must equal k direct steps where k is the reported count.

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "pipeline/detection.h"
+#include "tests/pipeline/paint_segments.h"
 
 namespace bifurc {
 namespace {
@@ -54,18 +55,7 @@ void ExpectSameSegments(const std::vector<ErodedSegment>& a, const std::vector<E
   }
 }
 
-// Union of segments painted into a frame.
-cv::Mat Paint(const std::vector<ErodedSegment>& segs, cv::Size size) {
-  cv::Mat out = cv::Mat::zeros(size, CV_8U);
-  for (const auto& s : segs)
-    for (int y = 0; y < s.roi.height; ++y)
-      for (int x = 0; x < s.roi.width; ++x) {
-        const int fx = s.roi.x + x, fy = s.roi.y + y;
-        if (s.pixels.at<uint8_t>(y, x) && fx >= 0 && fy >= 0 && fx < size.width && fy < size.height)
-          out.at<uint8_t>(fy, fx) = 255;
-      }
-  return out;
-}
+using testing_paint::Paint;
 
 void ExpectSameDetections(const FrameDetections& a, const FrameDetections& b, const std::string& what) {
   EXPECT_EQ(a.segments_before_erosion, b.segments_before_erosion) << what;

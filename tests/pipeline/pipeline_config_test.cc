@@ -11,7 +11,7 @@ PipelineConfig Load(const std::string& text, const std::string& preset = "pigs")
   return ReadPipelineConfig(root["pipeline"], "pipeline", preset, &src);
 }
 
-std::string ErrorOf(const std::string& text) {
+std::string ConfigErrorOf(const std::string& text) {
   try {
     Load(text);
   } catch (const InputError& e) {
@@ -49,16 +49,16 @@ TEST(PipelineConfig, FileStartsFromItsPresetThenItsKeys) {
 }
 
 TEST(PipelineConfig, ValidationErrorsNameTheKey) {
-  EXPECT_EQ(ErrorOf("pipeline:\n  preset: cows\n"),
+  EXPECT_EQ(ConfigErrorOf("pipeline:\n  preset: cows\n"),
             "p.yaml:2:11: pipeline.preset: must be one of pigs | phantom | pig4 (got cows)");
-  EXPECT_EQ(ErrorOf("pipeline:\n  delta_n_px: 7\n"),
+  EXPECT_EQ(ConfigErrorOf("pipeline:\n  delta_n_px: 7\n"),
             "p.yaml:2:15: pipeline.delta_n_px: must be below delta_s_px (segments are eroded to "
             "below delta_s_px before the noise test) (got 7)");
-  EXPECT_EQ(ErrorOf("pipeline:\n  delta_theta_deg: 95\n"),
+  EXPECT_EQ(ConfigErrorOf("pipeline:\n  delta_theta_deg: 95\n"),
             "p.yaml:2:20: pipeline.delta_theta_deg: must be in [0, 90] (got 95)");
-  EXPECT_EQ(ErrorOf("pipeline:\n  erosion_rule: dilate\n"),
+  EXPECT_EQ(ConfigErrorOf("pipeline:\n  erosion_rule: dilate\n"),
             "p.yaml:2:17: pipeline.erosion_rule: must be one of erode | box_threshold (got dilate)");
-  EXPECT_EQ(ErrorOf("pipeline:\n  delta_t: 0.1\n").substr(0, 45),
+  EXPECT_EQ(ConfigErrorOf("pipeline:\n  delta_t: 0.1\n").substr(0, 45),
             "p.yaml:2:3: pipeline.delta_t: unknown key (kn");
 }
 

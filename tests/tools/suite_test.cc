@@ -16,7 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ErrorOf(const std::string& text) {
+std::string SuiteErrorOf(const std::string& text) {
   try {
     ParseSuite(text, "s.yaml", "scenarios/suites", {});
   } catch (const InputError& e) {
@@ -45,24 +45,24 @@ TEST(Suite, ParsesSeedsSetsAndLabels) {
 }
 
 TEST(Suite, BadFilesAreOneLineNamingKeyAndValue) {
-  EXPECT_EQ(ErrorOf("name: t\nruns:\n  - {scenario: missing.yaml}\n"),
+  EXPECT_EQ(SuiteErrorOf("name: t\nruns:\n  - {scenario: missing.yaml}\n"),
             "s.yaml:3:16: runs[0].scenario: file not found: scenarios/suites/missing.yaml (got missing.yaml)");
-  EXPECT_EQ(ErrorOf("name: t\nruns:\n  - {scenario: ../default.yaml, seeds: 5..2}\n"),
+  EXPECT_EQ(SuiteErrorOf("name: t\nruns:\n  - {scenario: ../default.yaml, seeds: 5..2}\n"),
             "s.yaml:3:40: runs[0].seeds: must be a range A..B with A <= B (at most 100000 seeds) (got 5..2)");
-  EXPECT_EQ(ErrorOf("name: t\nruns:\n  - {scenario: ../default.yaml, seed: 3}\n"),
+  EXPECT_EQ(SuiteErrorOf("name: t\nruns:\n  - {scenario: ../default.yaml, seed: 3}\n"),
             "s.yaml:3:33: runs[0].seed: unknown key (a run has scenario, seeds, set, label) (got seed)");
-  EXPECT_EQ(ErrorOf("runs:\n  - {scenario: ../default.yaml}\n"),
+  EXPECT_EQ(SuiteErrorOf("runs:\n  - {scenario: ../default.yaml}\n"),
             "s.yaml: name: missing or not a string (every suite names itself; baselines check it) (got null)");
-  EXPECT_EQ(ErrorOf("name: t\nruns:\n  - {scenario: ../default.yaml}\n  - {scenario: ../default.yaml}\n"),
+  EXPECT_EQ(SuiteErrorOf("name: t\nruns:\n  - {scenario: ../default.yaml}\n  - {scenario: ../default.yaml}\n"),
             "s.yaml:4:5: runs[1]: run default/seed1 appears twice (give one of them a different label) (got "
             "{scenario: ../default.yaml})");
-  EXPECT_EQ(ErrorOf("name: t\nruns: []\n"), "s.yaml:2:7: runs: must be a non-empty list (got [])");
-  EXPECT_EQ(ErrorOf("name: t\nruns:\n  - {scenario: ../default.yaml}\ntolerances: {speed: 1}\n"),
+  EXPECT_EQ(SuiteErrorOf("name: t\nruns: []\n"), "s.yaml:2:7: runs: must be a non-empty list (got [])");
+  EXPECT_EQ(SuiteErrorOf("name: t\nruns:\n  - {scenario: ../default.yaml}\ntolerances: {speed: 1}\n"),
             "s.yaml:4:14: tolerances.speed: unknown metric, must be one of target_error_mean_mm | "
             "target_error_median_mm | target_error_p90_mm | target_found_rate | success_rate | "
             "false_positives_per_scan | insertion_hit_rate | mean_iou | run_target_error_mm (got speed)");
   // A bad value inside a run's overrides fails before anything runs.
-  EXPECT_NE(ErrorOf("name: t\nruns:\n  - {scenario: ../default.yaml, set: {segmentation.target_iou: 1.5}}\n")
+  EXPECT_NE(SuiteErrorOf("name: t\nruns:\n  - {scenario: ../default.yaml, set: {segmentation.target_iou: 1.5}}\n")
                 .find("segmentation.target_iou: must be in (0, 1] (got 1.5)"),
             std::string::npos);
 }

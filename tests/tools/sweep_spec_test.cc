@@ -12,7 +12,7 @@
 namespace bifurc {
 namespace {
 
-std::string ErrorOf(const std::string& a) {
+std::string SpecErrorOf(const std::string& a) {
   try {
     ParseParam(a);
   } catch (const InputError& e) {
@@ -56,21 +56,21 @@ TEST(SweepSpec, GridSizeIsCountedBeforeTheRowsAreBuilt) {
 }
 
 TEST(SweepSpec, BadSpecsAreOneLineNamingKeyAndSpec) {
-  EXPECT_EQ(ErrorOf("seed=randint(1,9595088888888888810)"),
+  EXPECT_EQ(SpecErrorOf("seed=randint(1,9595088888888888810)"),
             "--param seed=randint(1,9595088888888888810): randint(A,B) needs integers within +-9007199254740992 "
             "(got randint(1,9595088888888888810))");
-  EXPECT_EQ(ErrorOf("pipeline.delta_s_px=5:x"), "--param pipeline.delta_s_px=5:x: A:B:STEP needs numbers (got 5:x)");
-  EXPECT_EQ(ErrorOf("a=5:1:1"), "--param a=5:1:1: A:B:STEP needs A <= B (got 5:1:1)");
-  EXPECT_EQ(ErrorOf("a=1:5:0"), "--param a=1:5:0: A:B:STEP needs STEP > 0 (got 1:5:0)");
-  EXPECT_EQ(ErrorOf("seed=4..1"), "--param seed=4..1: A..B needs A <= B (got 4..1)");
-  EXPECT_EQ(ErrorOf("seed=1..x"), "--param seed=1..x: A..B needs integers (got 1..x)");
-  EXPECT_EQ(ErrorOf("a=1,,2"), "--param a=1,,2: a list has an empty value (got 1,,2)");
-  EXPECT_EQ(ErrorOf("novalue"), "--param novalue: must be KEY=SPEC (got novalue)");
-  EXPECT_EQ(ErrorOf("a=normal(0,1)"),
+  EXPECT_EQ(SpecErrorOf("pipeline.delta_s_px=5:x"), "--param pipeline.delta_s_px=5:x: A:B:STEP needs numbers (got 5:x)");
+  EXPECT_EQ(SpecErrorOf("a=5:1:1"), "--param a=5:1:1: A:B:STEP needs A <= B (got 5:1:1)");
+  EXPECT_EQ(SpecErrorOf("a=1:5:0"), "--param a=1:5:0: A:B:STEP needs STEP > 0 (got 1:5:0)");
+  EXPECT_EQ(SpecErrorOf("seed=4..1"), "--param seed=4..1: A..B needs A <= B (got 4..1)");
+  EXPECT_EQ(SpecErrorOf("seed=1..x"), "--param seed=1..x: A..B needs integers (got 1..x)");
+  EXPECT_EQ(SpecErrorOf("a=1,,2"), "--param a=1,,2: a list has an empty value (got 1,,2)");
+  EXPECT_EQ(SpecErrorOf("novalue"), "--param novalue: must be KEY=SPEC (got novalue)");
+  EXPECT_EQ(SpecErrorOf("a=normal(0,1)"),
             "--param a=normal(0,1): unknown distribution, must be uniform(A,B) | loguniform(A,B) | "
             "randint(A,B) | choice(...) (got normal(0,1))");
-  EXPECT_EQ(ErrorOf("a=loguniform(0,1)"), "--param a=loguniform(0,1): loguniform(A,B) needs 0 < A < B (got loguniform(0,1))");
-  EXPECT_EQ(ErrorOf("a=uniform(2)"), "--param a=uniform(2): uniform(A,B) needs two numbers (got uniform(2))");
+  EXPECT_EQ(SpecErrorOf("a=loguniform(0,1)"), "--param a=loguniform(0,1): loguniform(A,B) needs 0 < A < B (got loguniform(0,1))");
+  EXPECT_EQ(SpecErrorOf("a=uniform(2)"), "--param a=uniform(2): uniform(A,B) needs two numbers (got uniform(2))");
   try {
     GridValues(ParseParam("a=uniform(1,2)"));
     FAIL();

@@ -6,12 +6,13 @@
 #include <random>
 
 #include "pipeline/check.h"
+#include "pipeline/internal/small_helpers.h"
 #include "pipeline/pose.h"
 
 namespace bifurc {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
+using internal::kDeg;
 
 // Wires in W (mm): three N-wires at three depths and two parallel wires, along y_W.
 std::vector<Wire> TestWires() {
@@ -48,7 +49,7 @@ Eigen::Isometry3d AssumedXpi() {
 }
 
 // The nominal image pose at time t of a motion; the flange follows as X_WI * X_PI_assumed^-1.
-using Motion = Eigen::Isometry3d (*)(double);
+using MotionFn = Eigen::Isometry3d (*)(double);
 
 // The start orientation: x_I = x_W (lateral), y_I = -z_W (down), z_I = y_W (along the wires).
 Eigen::Matrix3d StartRotation() {
@@ -92,7 +93,7 @@ struct Synthetic {
 // Frames at 30 Hz over [0, duration]: the robot reports the flange pose of t + delay at t; the
 // image at t shows the wires where the true image plane X_WP(t) X_PI_true cuts them, plus
 // Gaussian pixel noise.
-Synthetic Make(Motion motion, double duration_s, const Eigen::Matrix<double, 7, 1>& error,
+Synthetic Make(MotionFn motion, double duration_s, const Eigen::Matrix<double, 7, 1>& error,
                double delay_s, double noise_px, uint64_t seed) {
   Synthetic s;
   const std::vector<Wire> wires = TestWires();

@@ -1,3 +1,4 @@
+#include "pipeline/internal/small_helpers.h"
 #include "sim/calibration/calibration_scan.h"
 
 #include <gtest/gtest.h>
@@ -12,7 +13,7 @@
 namespace bifurc {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
+using internal::kDeg;
 
 ScanOptions Options() {
   ScanOptions o;

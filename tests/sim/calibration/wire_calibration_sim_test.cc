@@ -2,6 +2,7 @@
 // B-mode images, Gaussian-fitted echoes, solve) recovers injected calibration and delay errors,
 // and a constant-speed pass reports the delay unobservable. Truth: the scenario's injected
 // faults (independent of the estimator).
+#include "pipeline/internal/small_helpers.h"
 #include "sim/calibration/wire_calibration_sim.h"
 
 #include <gtest/gtest.h>
@@ -13,7 +14,7 @@
 namespace bifurc {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
+using internal::kDeg;
 
 struct Errors {
   double translation_mm, rotation_deg, offset_ms;

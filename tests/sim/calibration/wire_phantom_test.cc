@@ -1,3 +1,4 @@
+#include "pipeline/internal/small_helpers.h"
 #include "sim/calibration/wire_phantom.h"
 
 #include <gtest/gtest.h>
@@ -10,7 +11,7 @@
 namespace bifurc {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
+using internal::kDeg;
 
 // The image frame of a probe whose face centre is at `face_T_mm`, looking down (y_I = -z_T),
 // lateral x_T, elevation y_T, then turned by `rot_deg` (rotation vector in that face frame).

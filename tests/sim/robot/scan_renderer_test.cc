@@ -1,3 +1,4 @@
+#include "pipeline/internal/small_helpers.h"
 #include "sim/robot/scan_renderer.h"
 
 #include <gtest/gtest.h>
@@ -11,7 +12,7 @@
 namespace bifurc {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using internal::kPi;
 
 // Done-means: a rendered frame differs from the empty-scene render where the arm is. "Where the
 // arm is" comes from the DH chain (closed-form joint positions of the home pose) projected by

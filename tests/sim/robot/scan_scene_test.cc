@@ -1,3 +1,4 @@
+#include "pipeline/internal/small_helpers.h"
 #include "sim/robot/scan_scene.h"
 
 #include <gtest/gtest.h>
@@ -11,7 +12,7 @@
 namespace bifurc {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using internal::kPi;
 
 Eigen::Isometry3d Site(const mjData* d, int id) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();

@@ -1,3 +1,4 @@
+#include "pipeline/internal/small_helpers.h"
 #include "sim/robot/scan_simulator.h"
 
 #include <gtest/gtest.h>
@@ -11,8 +12,8 @@
 namespace bifurc {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
+using internal::kDeg;
+using internal::kPi;
 
 // The expected face orientation of a default sweep, from frame L's definition alone: x_S lateral
 // (= x_L), y_S into the skin (= -z_L), z_S along the sweep (= y_L).

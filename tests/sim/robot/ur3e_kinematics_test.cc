@@ -1,3 +1,4 @@
+#include "pipeline/internal/small_helpers.h"
 #include "sim/robot/ur3e_kinematics.h"
 
 #include <gtest/gtest.h>
@@ -7,7 +8,7 @@
 namespace bifurc {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using internal::kPi;
 
 // Universal Robots' published UR3e values.
 TEST(Ur3eKinematicsTest, TableHoldsOfficialValues) {
