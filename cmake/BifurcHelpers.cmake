@@ -17,6 +17,8 @@ function(bifurc_test_executable name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 120
                        PROPERTIES ENVIRONMENT "${BIFURC_TEST_ENVIRONMENT}")
+  # After the discovered tests: the slowest start first (tests/test_costs.cmake).
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${PROJECT_SOURCE_DIR}/tests/test_costs.cmake)
   set(BIFURC_TEST_TARGET ${name} PARENT_SCOPE)
 endfunction()
 

@@ -58,7 +58,9 @@ TEST(Segmentation, DegradedIsDeterministicAndWorsensWithStrength) {
   double last = 1.0;
   for (double s : {0.0, 0.5, 1.0, 2.0, 4.0}) {
     const double iou = EvaluateSegmentation(DegradeMasks(in, c, s), exact).mean_iou;
-    if (s == 0) EXPECT_DOUBLE_EQ(iou, 1.0) << "strength 0 is the exact mask";
+    if (s == 0) {
+      EXPECT_DOUBLE_EQ(iou, 1.0) << "strength 0 is the exact mask";
+    }
     EXPECT_LE(iou, last + 0.02) << "strength " << s;
     last = iou;
   }

@@ -14,7 +14,7 @@ bifurc_add_test(sweep_test sweep_test.cc bifurc::pipeline)
 # A one-node Slurm cluster on loopback runs tools/slurm/submit.sh (needs root and slurm-wlm).
 add_test(NAME SlurmShardedSweep COMMAND bash ${CMAKE_SOURCE_DIR}/tests/tools/slurm_test.sh $<TARGET_FILE:bifurc>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(SlurmShardedSweep PROPERTIES TIMEOUT 900)
+set_tests_properties(SlurmShardedSweep PROPERTIES TIMEOUT 900 COST 24)  # COST: tests/test_costs.cmake
 bifurc_add_test(learned_test learned_test.cc bifurc::runner)
 bifurc_add_test(bad_inputs_test bad_inputs_test.cc yaml-cpp opencv_imgcodecs)
 bifurc_add_test(determinism_test determinism_test.cc bifurc::pipeline nlohmann_json::nlohmann_json)

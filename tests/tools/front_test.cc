@@ -102,7 +102,7 @@ TEST(Front, StaticAnswersAreWhatBifurcFullPrints) {
       ExpectSame({c, "-h"}, argv0);
     }
   }
-  for (const std::string& section : {"", "pipeline", "pipeline.delta", "ultrasound.realism", "seed", "scan.", "p"})
+  for (const char* section : {"", "pipeline", "pipeline.delta", "ultrasound.realism", "seed", "scan.", "p"})
     ExpectSame({"keys", section}, kFront);
   ExpectSame({"keys"}, kFront);
 }
