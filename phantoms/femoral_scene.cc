@@ -6,12 +6,13 @@
 
 #include "phantoms/vessel_tree.h"
 #include "pipeline/check.h"
+#include "pipeline/internal/small_helpers.h"
 
 namespace bifurc {
 namespace {
 
 constexpr double kMm = 1e-3;
-constexpr double kDeg = M_PI / 180.0;
+using internal::kDeg;
 
 uint64_t SplitMix64(uint64_t x) {
   x += 0x9E3779B97F4A7C15ull;

@@ -6,6 +6,7 @@
 
 #include "pipeline/check.h"
 #include "pipeline/erosion_tree.h"
+#include "pipeline/internal/small_helpers.h"
 
 namespace bifurc {
 
@@ -239,10 +240,7 @@ class FastPerSegment {
   // i / w_ by a multiply: exact for every grid index (i < 2^17, w_ < 2^9; see row_mul_).
   int Row(int i) const { return static_cast<int>((static_cast<uint64_t>(i) * row_mul_) >> 32); }
 
-  int Find(int i) {
-    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
-    return i;
-  }
+  int Find(int i) { return internal::FindRoot(parent_, i); }
 
   // Row extremes of the piece for every level: lo_[y * levels_ + j] is the leftmost x of row y
   // with dist > j (suffix minima over distance), hi_ the rightmost.

@@ -1,12 +1,13 @@
 #include "sim/robot/ur3e_kinematics.h"
+#include "pipeline/internal/small_helpers.h"
 
 #include <cmath>
 
 namespace bifurc {
 
 const std::array<Ur3eJoint, 6>& Ur3eJoints() {
-  constexpr double kPi = 3.14159265358979323846;
-  constexpr double kDeg = kPi / 180;
+  using internal::kDeg;
+  using internal::kPi;
   // Universal Robots, "DH parameters for calculations of kinematics and dynamics" (UR3e);
   // limits: +-360 deg, elbow +-180 deg as for planning; speeds 180 / 360 deg/s.
   static const std::array<Ur3eJoint, 6> kJoints = {{
