@@ -22,11 +22,12 @@ PAPER = [  # subject, IoU, error (mm), false positives, time (s); paper Table I
     ("pig 6", 0.606, 6.68, 0, 3.30)]
 
 
-def stats(values):
+def stats(values, digits):
     v = [x for x in values if x is not None]
     if not v:
         return "-", "-"
-    return f"{statistics.mean(v):.3g}", (f"{statistics.stdev(v):.3g}" if len(v) > 1 else "-")
+    sd = f"{statistics.stdev(v):.{digits}f}" if len(v) > 1 else "-"
+    return f"{statistics.mean(v):.{digits}f}", sd
 
 
 def main(argv):
@@ -67,7 +68,7 @@ def main(argv):
                        f"{'empty range' if hit is None else ('yes' if hit else 'no')} | {bt:.3f} | {seg:.2f} |")
         found = sum(1 for e in cols["err"] if e is not None)
         success = sum(1 for (e, fp) in zip(cols["err"], cols["fp"]) if e is not None and fp == 0)
-        means = [stats(cols[k]) for k in cols]
+        means = [stats(cols[k], d) for k, d in zip(cols, (3, 2, 2, 2, 3, 2))]
         out.append("| mean | " + " | ".join(m for m, _ in means) + " |")
         out.append("| sd | " + " | ".join(s for _, s in means) + " |")
         hits = [h for h in cols["hit"] if h is not None]

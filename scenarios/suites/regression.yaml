@@ -1,7 +1,8 @@
 # The regression suite CI runs (tests/tools/suite_test.cc): every phantom preset with every
-# segmentation backend, plus the scoring edge cases (nothing to find, a clipped range) and
-# robot poses. 17 runs on 7 anatomies; stages are shared between runs of one anatomy.
-# The learned runs use the shipped model (pipeline/models/, trained on human seeds 11..40): a
+# segmentation backend, the paper-like pig (scenarios/pig_paper.yaml) with the paper_pigs
+# profile, plus the scoring edge cases (nothing to find, a clipped range) and robot poses.
+# 20 runs on 8 anatomies; stages are shared between runs of one anatomy.
+# The learned runs use the shipped model (pipeline/models/, trained on seeds 11..34): a
 # change to the image model that leaves the model behind shows as their IoU and metrics
 # falling against the baseline (then retrain: docs/segmentation.md, "Model card").
 # Baseline: regression.baseline.json (bifurc suite ... --baseline F --update-baseline).
@@ -18,6 +19,11 @@ runs:
      set: {segmentation.backend: degraded, segmentation.target_iou: 0.66}}
   - {scenario: ../pig.yaml, seeds: 1, label: pig-classical, set: {segmentation.backend: classical}}
   - {scenario: ../pig.yaml, seeds: 1, label: pig-learned, set: {segmentation.backend: learned}}
+  - {scenario: ../pig_paper.yaml, seeds: 1, label: pig_paper-oracle}
+  - {scenario: ../pig_paper.yaml, seeds: 1, label: pig_paper-degraded,
+     set: {segmentation.backend: degraded, segmentation.degraded.profile: paper_pigs,
+           segmentation.target_iou: 0.66}}
+  - {scenario: ../pig_paper.yaml, seeds: 1, label: pig_paper-learned, set: {segmentation.backend: learned}}
   - {scenario: ../phantom.yaml, seeds: 1, label: phantom-oracle}
   - {scenario: ../phantom.yaml, seeds: 1, label: phantom-degraded,
      set: {segmentation.backend: degraded, segmentation.target_iou: 0.73}}
