@@ -2,11 +2,17 @@
 """Markdown tables of docs/results.md from `bifurc sweep` output folders.
 
     tools/results_tables.py [--bootstrap] SWEEP_DIR [SWEEP_DIR ...]
+    tools/results_tables.py --brief SWEEP_DIR@KEY=V[,KEY=V...] [...]
 
 For each folder, one table: a row per configuration of aggregate.csv (the swept values, then
 runs, mean IoU, target error mean +- sd / median / p90, target found, success, false positives
 per scan, insertion hits). With a cv.csv (--cv leave-one-out), the held-out summary below it.
 The numbers are copied from aggregate.csv, never recomputed.
+
+--brief (for grids such as delta_bd x delta_t): one table with two rows per folder, the
+configuration named after `@` (e.g. the paper's thresholds) and the best configuration by success
+rate (ties: fewer false positives, then smaller mean error), and the leave-one-out summary of
+each folder below it.
 
 --bootstrap: a second table per folder with 95 % percentile-bootstrap intervals of the success
 rate, false positives per scan, insertion-hit rate (over runs with a covered target and a
@@ -46,8 +52,7 @@ def table(folder):
         rows = list(csv.DictReader(f))
     if not rows:
         sys.exit(f"results_tables: {path}: no configurations")
-    known = {m[0] for m in METRICS} | {"config"}
-    swept = [k for k in rows[0] if k not in known and "." in k]
+    swept = _swept(rows)
     head = swept + [m[1] for m in METRICS]
     out = [f"`{folder}`", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
@@ -68,6 +73,54 @@ def table(folder):
             out += ["", f"Leave-one-out over {len(folds)} anatomies: mean in-sample success "
                     f"{ins:.2f}, held-out success {held:.2f}; chosen: {chosen}."]
     return "\n".join(out)
+
+
+def _swept(rows):
+    known = {m[0] for m in METRICS} | {"config"}
+    return [k for k in rows[0] if k not in known and "." in k]
+
+
+def _same(a, b):
+    try:
+        return abs(float(a) - float(b)) < 1e-9
+    except ValueError:
+        return a == b
+
+
+def brief_table(specs):
+    """Rows at the named configuration and the best one, per folder (see --brief)."""
+    head = ["folder", "row", "configuration"] + [m[1] for m in METRICS if m[0] != "runs"]
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    notes = []
+    for spec in specs:
+        folder, _, at = spec.partition("@")
+        with open(os.path.join(folder, "aggregate.csv"), newline="") as f:
+            rows = list(csv.DictReader(f))
+        if not rows:
+            sys.exit(f"results_tables: {folder}/aggregate.csv: no configurations")
+        swept = _swept(rows)
+        want = dict(kv.split("=", 1) for kv in at.split(",") if kv)
+        for k in want:
+            if k not in swept:
+                sys.exit(f"results_tables: {spec}: {k} is not a swept key of {folder} ({', '.join(swept)})")
+        named = [r for r in rows if all(_same(r[k], v) for k, v in want.items())]
+        if want and not named:
+            sys.exit(f"results_tables: {spec}: no configuration of {folder} has {at}")
+
+        def rank(r):
+            err = _num(r.get("target_error_mean_mm", ""))
+            return (-float(r["success_rate"]), float(r["false_positives_per_scan"]),
+                    err if err is not None else 1e9)
+        best = min(rows, key=rank)
+        picks = ([("given", named[0])] if named else []) + [("best", best)]
+        for label, r in picks:
+            conf = ", ".join(f"{k.split('.')[-1]}={r[k]}" for k in swept)
+            cells = [fmt(sp, r.get(key, "")) for key, _, sp in METRICS if key != "runs"]
+            out.append("| " + " | ".join([f"`{os.path.basename(folder)}`", label, conf] + cells) + " |")
+        loo = table(folder).split("\n")[-1]
+        if loo.startswith("Leave-one-out"):
+            notes.append(f"`{os.path.basename(folder)}`: {loo}")
+    return "\n".join(out + [""] + ["- " + n for n in notes])
 
 
 def _num(x):
@@ -124,9 +177,13 @@ def bootstrap_table(folder, resamples=2000):
 def main(argv):
     args = argv[1:]
     boot = "--bootstrap" in args
-    args = [a for a in args if a != "--bootstrap"]
+    brief = "--brief" in args
+    args = [a for a in args if a not in ("--bootstrap", "--brief")]
     if not args:
         sys.exit(__doc__.strip())
+    if brief:
+        print(brief_table(args))
+        return
     parts = []
     for d in args:
         parts.append(table(d))

@@ -153,8 +153,12 @@ lag() {
 tables() {
   tools/results_tables.py --bootstrap "$O"/pop-pig_paper "$O"/pop-pig "$O"/pop-phantom "$O"/pop-human > "$O/populations.md"
   tools/results_tables.py "$O"/bdt-pig_paper "$O"/bdt-pig "$O"/bdt-phantom "$O"/bdt-human > "$O/bdt.md"
+  local PAPER_T="pipeline.delta_bd_mm=10,pipeline.delta_t_s=0.01"
+  tools/results_tables.py --brief "$O/bdt-pig_paper@$PAPER_T" "$O/bdt-pig@$PAPER_T" \
+    "$O/bdt-phantom@pipeline.delta_bd_mm=40,pipeline.delta_t_s=0.01" "$O/bdt-human@$PAPER_T" > "$O/bdt_brief.md"
   tools/results_tables.py --bootstrap "$O"/iou-pig_paper "$O"/iou-phantom > "$O/iou.md"
   tools/results_tables.py --bootstrap "$O"/bp-pig_paper "$O"/bp-pig "$O"/bp-phantom "$O"/bp-human > "$O/pairs.md"
+  tools/study_ruleout.py "$O"/fit1-pig "$O"/fit2-pig > "$O/ruleout.md"
   tools/results_tables.py --bootstrap "$O"/lag-pig_paper "$O"/fit4-labels > "$O/lag.md"
   for p in pig_paper pig phantom human; do
     [ -f "$O/bdt-$p/sweep_heatmap.png" ] && cp "$O/bdt-$p/sweep_heatmap.png" "docs/figures/results_bdt_$p.png"
