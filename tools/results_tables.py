@@ -3,11 +3,16 @@
 
     tools/results_tables.py [--bootstrap] SWEEP_DIR [SWEEP_DIR ...]
     tools/results_tables.py --brief SWEEP_DIR@KEY=V[,KEY=V...] [...]
+    tools/results_tables.py --paired KEY=A,B SWEEP_DIR [...]
 
 For each folder, one table: a row per configuration of aggregate.csv (the swept values, then
 runs, mean IoU, target error mean +- sd / median / p90, target found, success, false positives
 per scan, insertion hits). With a cv.csv (--cv leave-one-out), the held-out summary below it.
 The numbers are copied from aggregate.csv, never recomputed.
+
+--paired KEY=A,B: the same anatomies under two values of KEY, per value of the other swept keys:
+successes under each, anatomies that succeed under one only, the exact two-sided sign test over
+those, and false positives per scan under each (a paired comparison, for a default's choice).
 
 --brief (for grids such as delta_bd x delta_t): one table with two rows per folder, the
 configuration named after `@` (e.g. the paper's thresholds) and the best configuration by success
@@ -21,6 +26,7 @@ replacement (random.Random(2022), so the same files give the same intervals). On
 standard library.
 """
 import csv
+import math
 import os
 import random
 import sys
@@ -72,6 +78,47 @@ def table(folder):
             chosen = ", ".join(f"{k} ({n} folds)" for k, n in sorted(picks.items(), key=lambda kv: -kv[1]))
             out += ["", f"Leave-one-out over {len(folds)} anatomies: mean in-sample success "
                     f"{ins:.2f}, held-out success {held:.2f}; chosen: {chosen}."]
+    return "\n".join(out)
+
+
+def paired_table(spec, folders):
+    """KEY=A,B: per folder and per value of the other swept keys, the same anatomies under A and
+    under B: how many succeed under each, how many change (A only / B only), the exact two-sided
+    sign test over the changed ones, and the false positives per scan under each."""
+    key, _, vals = spec.partition("=")
+    a, _, b = vals.partition(",")
+    if not key or not a or not b:
+        sys.exit(f"results_tables: --paired {spec}: expected KEY=A,B")
+    head = ["folder", "other keys", "anatomies", f"success {a}", f"success {b}", f"{a} only",
+            f"{b} only", "sign test p", f"FP/scan {a}", f"FP/scan {b}"]
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for folder in folders:
+        with open(os.path.join(folder, "results.csv"), newline="") as f:
+            rows = list(csv.DictReader(f))
+        if not rows or key not in rows[0]:
+            sys.exit(f"results_tables: {folder}/results.csv: no column {key}")
+        others = [k for k in rows[0] if "." in k and k != key]
+        groups = {}
+        for r in rows:
+            g = tuple(r[k] for k in others)
+            groups.setdefault(g, {}).setdefault(r[key], {})[r["seed"]] = r
+        for g, by in groups.items():
+            if a not in by or b not in by:
+                continue
+            seeds = sorted(set(by[a]) & set(by[b]))
+            sa = [by[a][x]["success"] == "1" for x in seeds]
+            sb = [by[b][x]["success"] == "1" for x in seeds]
+            only_a = sum(x and not y for x, y in zip(sa, sb))
+            only_b = sum(y and not x for x, y in zip(sa, sb))
+            n = only_a + only_b
+            k = min(only_a, only_b)
+            p = min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n) if n else 1.0
+            fa = sum(float(by[a][x]["false_positives"]) for x in seeds) / len(seeds)
+            fb = sum(float(by[b][x]["false_positives"]) for x in seeds) / len(seeds)
+            other = ", ".join(f"{k2.split('.')[-1]}={v}" for k2, v in zip(others, g)) or "-"
+            out.append("| " + " | ".join([f"`{os.path.basename(folder)}`", other, str(len(seeds)),
+                                          str(sum(sa)), str(sum(sb)), str(only_a), str(only_b),
+                                          f"{p:.3f}", f"{fa:.2f}", f"{fb:.2f}"]) + " |")
     return "\n".join(out)
 
 
@@ -181,6 +228,11 @@ def main(argv):
     args = [a for a in args if a not in ("--bootstrap", "--brief")]
     if not args:
         sys.exit(__doc__.strip())
+    if args[0] == "--paired":
+        if len(args) < 3:
+            sys.exit(__doc__.strip())
+        print(paired_table(args[1], args[2:]))
+        return
     if brief:
         print(brief_table(args))
         return

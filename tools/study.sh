@@ -158,6 +158,8 @@ tables() {
     "$O/bdt-phantom@pipeline.delta_bd_mm=40,pipeline.delta_t_s=0.01" "$O/bdt-human@$PAPER_T" > "$O/bdt_brief.md"
   tools/results_tables.py --bootstrap "$O"/iou-pig_paper "$O"/iou-phantom > "$O/iou.md"
   tools/results_tables.py --bootstrap "$O"/bp-pig_paper "$O"/bp-pig "$O"/bp-phantom "$O"/bp-human > "$O/pairs.md"
+  tools/results_tables.py --paired pipeline.bifurcation_pairs=any,branch_start \
+    "$O"/bp-pig_paper "$O"/bp-pig "$O"/bp-phantom "$O"/bp-human > "$O/pairs_paired.md"
   tools/study_ruleout.py "$O"/fit1-pig "$O"/fit2-pig > "$O/ruleout.md"
   tools/results_tables.py --bootstrap "$O"/lag-pig_paper "$O"/fit4-labels > "$O/lag.md"
   for p in pig_paper pig phantom human; do
