@@ -160,6 +160,7 @@ tables() {
   tools/results_tables.py --bootstrap "$O"/bp-pig_paper "$O"/bp-pig "$O"/bp-phantom "$O"/bp-human > "$O/pairs.md"
   tools/results_tables.py --paired pipeline.bifurcation_pairs=any,branch_start \
     "$O"/bp-pig_paper "$O"/bp-pig "$O"/bp-phantom "$O"/bp-human > "$O/pairs_paired.md"
+  tools/study_top.py --score "$O/fit2-top" > "$O/fit2_top.md"
   tools/study_ruleout.py "$O"/fit1-pig "$O"/fit2-pig > "$O/ruleout.md"
   tools/results_tables.py --bootstrap "$O"/lag-pig_paper "$O"/fit4-labels > "$O/lag.md"
   for p in pig_paper pig phantom human; do
