@@ -549,10 +549,12 @@ std::string WriteSweepFigures(const fs::path& dir, const SweepMeta& m, const std
        << m.param_keys[1] << ": aggregates over " << m.member_ids.size() << " anatomies'\n"
        << xtics(0) << ytics << "set xlabel '" << m.param_keys[0] << "'\nset ylabel '" << m.param_keys[1] << "'\n"
        << "set xrange [-0.5:" << levels[0].size() - 0.5 << "]\nset yrange [-0.5:" << levels[1].size() - 0.5 << "]\n"
-       << "set palette rgbformulae 33,13,10\n";
+       // Viridis (perceptually uniform, readable in grey) at its five standard stops.
+       << "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n"
+       << "set style textbox opaque fillcolor 'white' noborder margins 0.5,0.5\n";
     for (size_t i = 0; i < metrics.size(); ++i)
       gp << "set title '" << titles[i] << "'\nplot 'sweep.dat' using 1:2:" << (i + 3)
-         << " with image notitle, '' using 1:2:(sprintf('%.2f', $" << (i + 3) << ")) with labels font 'Sans,7' notitle\n";
+         << " with image notitle, '' using 1:2:(sprintf('%.2f', $" << (i + 3) << ")) with labels boxed font 'Sans,7' notitle\n";
     gp << "unset multiplot\n";
   }
   WriteFileAtomic((fig / "sweep.gp").string(), gp.str());
