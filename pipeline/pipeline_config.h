@@ -132,7 +132,9 @@ struct PipelineConfig {
   BifurcationPoint bifurcation_point = BifurcationPoint::kEarliestPair;
   BifurcationGrouping bifurcation_grouping = BifurcationGrouping::kSourcePairRuns;
   double bifurcation_group_mm = 10;
-  BifurcationPairs bifurcation_pairs = BifurcationPairs::kAny;
+  // Not the paper's rule (kAny): branch starts succeed more often on held-out anatomies of every
+  // preset but the human-like one, where they tie (docs/results.md, "Branch starts").
+  BifurcationPairs bifurcation_pairs = BifurcationPairs::kBranchStart;
   double insertion_offset_mm = 20;
   CranialDirection cranial = CranialDirection::kEarlier;
 

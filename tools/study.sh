@@ -3,10 +3,10 @@
 # picks up its finished rows (rows.journal), a suite or table is skipped when its result.json
 # exists. Rerun the script after an interruption; remove a step's folder to redo it.
 #
-#   tools/study.sh [STEP...]      steps: fit table1 eval populations bdt iou pairs lag tables
+#   tools/study.sh [STEP...]      steps: fit labels table1 eval populations bdt iou pairs lag tables
 #                                 (default: all, in this order)
 #
-# Seeds (docs/results.md, "Seeds"): fits 1001-1050 (pigs) and 1001-1016 (phantom); the learned
+# Seeds (docs/results.md, "Seeds"): fits 1001-1250 (pigs) and 1001-1016 (phantom); the learned
 # model's training 11-34 and its held-out test 1-5; the Table I analog 3001-3006 (pigs) and
 # 3001 (phantom); every population 2001-2050. No seed is used in two of these roles.
 # Needs a build (tools/setup.sh). About 2 to 3 hours on 2 cores, most of it the fits.
@@ -17,7 +17,7 @@ O=out/study
 C="--cache out/cache"
 mkdir -p "$O"
 steps=("$@")
-[ ${#steps[@]} -eq 0 ] && steps=(fit table1 eval populations bdt iou pairs lag tables)
+[ ${#steps[@]} -eq 0 ] && steps=(fit labels table1 eval populations bdt iou pairs lag tables)
 
 # The paper's Table I as targets of the fits (7 subjects: sd/sqrt(7) for means, the binomial and
 # Poisson standard errors for the rates, sd/sqrt(2(n-1)) for the sd).
@@ -29,6 +29,9 @@ DEG731="--set segmentation.backend=degraded --set segmentation.target_iou=0.731 
 PIG_PROFILE="--set segmentation.degraded.profile=paper_pigs --set segmentation.target_iou=0.66"
 PHANTOM_PROFILE="--set segmentation.degraded.profile=paper_phantom --set segmentation.target_iou=0.731"
 LABELS="--set scoring.label_along_sweep_sd_mm=7.4"
+# The paper's bifurcation rule (every close pair of different tracks), pinned: the harness's
+# default became branch_start after this study (section "Branch starts"); the pairs step sweeps it.
+RULE="--set pipeline.bifurcation_pairs=any"
 
 suite() {  # suite FILE OUT: run unless done
   [ -f "$2/result.json" ] || "$b" suite "$1" --out "$2" --quiet || [ -f "$2/result.json" ]
@@ -36,7 +39,7 @@ suite() {  # suite FILE OUT: run unless done
 
 fit() {
   # Round 1: 160 mixes (every rate free, late splits up to 12 mm) on pigs 1001-1024.
-  "$b" sweep scenarios/pig_paper.yaml --param seed=1001..1024 $DEG66 \
+  "$b" sweep scenarios/pig_paper.yaml $RULE --param seed=1001..1024 $DEG66 \
     --param 'segmentation.degraded.boundary_noise_px=uniform(0.5,4)' \
     --param 'segmentation.degraded.boundary_noise_scale_px=uniform(3,15)' \
     --param 'segmentation.degraded.bias_px=uniform(-2,0.5)' \
@@ -50,7 +53,7 @@ fit() {
     --param 'segmentation.degraded.split_lag_sd_mm=uniform(0,8)' \
     --random 160 --random-seed 22 $PAPER_MATCH $C --no-figures --quiet --out "$O/fit1-pig"
   # Round 2: rates that may be zero, shorter late splits, and the expert-label model, on 1001-1020.
-  "$b" sweep scenarios/pig_paper.yaml --param seed=1001..1020 $DEG66 \
+  "$b" sweep scenarios/pig_paper.yaml $RULE --param seed=1001..1020 $DEG66 \
     --param 'segmentation.degraded.boundary_noise_px=uniform(0.5,4)' \
     --param 'segmentation.degraded.boundary_noise_scale_px=uniform(6,16)' \
     --param 'segmentation.degraded.bias_px=uniform(-2,0.5)' \
@@ -71,7 +74,7 @@ fit() {
     "$b" suite "$O/fit2_top.yaml" --out "$O/fit2-top" --quiet || true
   fi
   # The phantom row: 48 mixes on phantoms 1001-1016 (one subject: weak constraints).
-  "$b" sweep scenarios/phantom.yaml --param seed=1001..1016 $DEG731 \
+  "$b" sweep scenarios/phantom.yaml $RULE --param seed=1001..1016 $DEG731 \
     --set segmentation.degraded.merge_probability=0 --set segmentation.degraded.miss_frame_probability=0 \
     --param 'segmentation.degraded.boundary_noise_px=uniform(0.5,4)' \
     --param 'segmentation.degraded.boundary_noise_scale_px=uniform(6,16)' \
@@ -86,11 +89,23 @@ fit() {
     --random 48 --random-seed 24 --match success_rate=1/0.35 --match false_positives_per_scan=0/0.5 \
     --match target_error_mean_mm=5.92/4.91 --match mean_iou=0.731/0.02 $C --no-figures --quiet --out "$O/fit3-phantom"
   # The expert-label model on paper_pigs: along-sweep x in-plane sd on all 50 calibration pigs.
-  "$b" sweep scenarios/pig_paper.yaml --param seed=1001..1050 --set segmentation.backend=degraded \
+  "$b" sweep scenarios/pig_paper.yaml $RULE --param seed=1001..1050 --set segmentation.backend=degraded \
     --set segmentation.degraded.profile=paper_pigs --set segmentation.target_iou=0.66 \
     --param scoring.label_along_sweep_sd_mm=0:12:1 --param scoring.label_in_plane_sd_mm=0,1,2 \
     --match target_error_mean_mm=7.66/1.86 --match target_error_sd_mm=4.91/1.42 $C --no-figures --quiet \
     --out "$O/fit4-labels"
+}
+
+labels() {
+  # The expert-label model refitted on 250 calibration pigs (1001-1250): fit4's 50 anatomies give
+  # about 40 found targets, too few for the sd (its best value, 7.4 mm, gave 7.70 mm there and
+  # 5.22 mm on the evaluation pigs 2001-2050: the mean of |label offset| over 40 draws varies by
+  # about +-1.5 mm). Along-sweep sd only (fit4: in-plane sd 0 fits best).
+  "$b" sweep scenarios/pig_paper.yaml $RULE --param seed=1001..1250 --set segmentation.backend=degraded \
+    --set segmentation.degraded.profile=paper_pigs --set segmentation.target_iou=0.66 \
+    --param scoring.label_along_sweep_sd_mm=4:14:1 \
+    --match target_error_mean_mm=7.66/1.86 --match target_error_sd_mm=4.91/1.42 $C --no-figures --quiet \
+    --out "$O/fit5-labels"
 }
 
 table1() {
@@ -106,30 +121,30 @@ eval_() {
 populations() {
   # Every backend on 50 anatomies of each preset (exact truth: what the simulator measures).
   local B="--param segmentation.backend=oracle,classical,learned,degraded"
-  "$b" sweep scenarios/pig_paper.yaml --param seed=2001..2050 $B $PIG_PROFILE $C --no-figures --quiet --out "$O/pop-pig_paper"
-  "$b" sweep scenarios/pig.yaml --param seed=2001..2050 $B $PIG_PROFILE $C --no-figures --quiet --out "$O/pop-pig"
-  "$b" sweep scenarios/phantom.yaml --param seed=2001..2050 $B $PHANTOM_PROFILE $C --no-figures --quiet --out "$O/pop-phantom"
-  "$b" sweep scenarios/default.yaml --param seed=2001..2050 $B $PIG_PROFILE $C --no-figures --quiet --out "$O/pop-human"
+  "$b" sweep scenarios/pig_paper.yaml $RULE --param seed=2001..2050 $B $PIG_PROFILE $C --no-figures --quiet --out "$O/pop-pig_paper"
+  "$b" sweep scenarios/pig.yaml $RULE --param seed=2001..2050 $B $PIG_PROFILE $C --no-figures --quiet --out "$O/pop-pig"
+  "$b" sweep scenarios/phantom.yaml $RULE --param seed=2001..2050 $B $PHANTOM_PROFILE $C --no-figures --quiet --out "$O/pop-phantom"
+  "$b" sweep scenarios/default.yaml $RULE --param seed=2001..2050 $B $PIG_PROFILE $C --no-figures --quiet --out "$O/pop-human"
 }
 
 bdt() {
   # delta_bd x delta_t with the degraded paper profiles, leave-one-out over the anatomies.
   local G="--param pipeline.delta_bd_mm=5:40:5 --param pipeline.delta_t_s=0.01,0.04,0.07,0.1,0.15"
-  "$b" sweep scenarios/pig_paper.yaml --param seed=2001..2050 $G --set segmentation.backend=degraded $PIG_PROFILE \
+  "$b" sweep scenarios/pig_paper.yaml $RULE --param seed=2001..2050 $G --set segmentation.backend=degraded $PIG_PROFILE \
     --cv leave-one-out $C --quiet --out "$O/bdt-pig_paper"
-  "$b" sweep scenarios/pig.yaml --param seed=2001..2050 $G --set segmentation.backend=degraded $PIG_PROFILE \
+  "$b" sweep scenarios/pig.yaml $RULE --param seed=2001..2050 $G --set segmentation.backend=degraded $PIG_PROFILE \
     --cv leave-one-out $C --quiet --out "$O/bdt-pig"
-  "$b" sweep scenarios/phantom.yaml --param seed=2001..2050 $G --set segmentation.backend=degraded $PHANTOM_PROFILE \
+  "$b" sweep scenarios/phantom.yaml $RULE --param seed=2001..2050 $G --set segmentation.backend=degraded $PHANTOM_PROFILE \
     --cv leave-one-out $C --quiet --out "$O/bdt-phantom"
-  "$b" sweep scenarios/default.yaml --param seed=2001..2050 $G --set segmentation.backend=degraded $PIG_PROFILE \
+  "$b" sweep scenarios/default.yaml $RULE --param seed=2001..2050 $G --set segmentation.backend=degraded $PIG_PROFILE \
     --cv leave-one-out $C --quiet --out "$O/bdt-human"
 }
 
 iou() {
   # The profile's boundary strength set to other IoUs (its event rates unchanged).
-  "$b" sweep scenarios/pig_paper.yaml --param seed=2001..2050 --param segmentation.target_iou=0.5,0.6,0.7,0.8,0.9 \
+  "$b" sweep scenarios/pig_paper.yaml $RULE --param seed=2001..2050 --param segmentation.target_iou=0.5,0.6,0.7,0.8,0.9 \
     --set segmentation.backend=degraded --set segmentation.degraded.profile=paper_pigs $C --quiet --out "$O/iou-pig_paper"
-  "$b" sweep scenarios/phantom.yaml --param seed=2001..2050 --param segmentation.target_iou=0.5,0.6,0.7,0.8,0.9 \
+  "$b" sweep scenarios/phantom.yaml $RULE --param seed=2001..2050 --param segmentation.target_iou=0.5,0.6,0.7,0.8,0.9 \
     --set segmentation.backend=degraded --set segmentation.degraded.profile=paper_phantom $C --quiet --out "$O/iou-phantom"
 }
 
@@ -145,7 +160,7 @@ pairs() {
 lag() {
   # Late splits as the other explanation of the paper's error: the profile with splits late by
   # 0-8 mm, exact truth, calibration pigs 1001-1050.
-  "$b" sweep scenarios/pig_paper.yaml --param seed=1001..1050 --set segmentation.backend=degraded $PIG_PROFILE \
+  "$b" sweep scenarios/pig_paper.yaml $RULE --param seed=1001..1050 --set segmentation.backend=degraded $PIG_PROFILE \
     --param segmentation.degraded.split_lag_mm=0,2,4,6,8 --set segmentation.degraded.split_lag_sd_mm=2 \
     $C --quiet --out "$O/lag-pig_paper"
 }
@@ -162,14 +177,16 @@ tables() {
     "$O"/bp-pig_paper "$O"/bp-pig "$O"/bp-phantom "$O"/bp-human > "$O/pairs_paired.md"
   tools/study_top.py --score "$O/fit2-top" > "$O/fit2_top.md"
   tools/study_ruleout.py "$O"/fit1-pig "$O"/fit2-pig > "$O/ruleout.md"
-  tools/results_tables.py --bootstrap "$O"/lag-pig_paper "$O"/fit4-labels > "$O/lag.md"
+  tools/results_tables.py --bootstrap "$O"/lag-pig_paper > "$O/lag.md"
+  tools/results_tables.py "$O"/fit5-labels > "$O/labels.md"
   for p in pig_paper pig phantom human; do
     [ -f "$O/bdt-$p/sweep_heatmap.png" ] && cp "$O/bdt-$p/sweep_heatmap.png" "docs/figures/results_bdt_$p.png"
   done
   for p in pig_paper phantom; do
     [ -f "$O/iou-$p/sweep_lines.png" ] && cp "$O/iou-$p/sweep_lines.png" "docs/figures/results_iou_$p.png"
   done
-  echo "study: tables in $O/*.md, figures in docs/figures/"
+  tools/study_fill.py docs/results.md "$O"
+  echo "study: tables in $O/*.md and docs/results.md, figures in docs/figures/"
 }
 
 for s in "${steps[@]}"; do
@@ -183,7 +200,8 @@ for s in "${steps[@]}"; do
     iou) iou ;;
     pairs) pairs ;;
     lag) lag ;;
+    labels) labels ;;
     tables) tables ;;
-    *) echo "study: unknown step $s (fit table1 eval populations bdt iou pairs lag tables)"; exit 2 ;;
+    *) echo "study: unknown step $s (fit labels table1 eval populations bdt iou pairs lag tables)"; exit 2 ;;
   esac
 done

@@ -1,7 +1,8 @@
 # The paper's Table I, pig row, in simulation (issue 22): 50 paper-like pig anatomies (seeds
 # 2001..2050, none used in any fit: the paper_pigs profile was fitted on 1001..1050), the
-# degraded segmentation with the paper_pigs profile at the paper's IoU, the pigs thresholds, and
-# the expert-label model fitted with it (the paper scored against clinicians' labels). Compare
+# degraded segmentation with the paper_pigs profile at the paper's IoU, the pigs thresholds, the
+# paper's bifurcation rule (pipeline.bifurcation_pairs any, under which the profile was fitted)
+# and the expert-label model fitted with it (the paper scored against clinicians' labels). Compare
 # its aggregate with the paper's 85.7 % success, one false positive in seven subjects and
 # 7.66 +- 4.91 mm (docs/results.md):
 #   bifurc suite scenarios/suites/paper_pigs_eval.yaml --out out/paper_pigs_eval
@@ -11,4 +12,4 @@ runs:
   - {scenario: ../pig_paper.yaml, seeds: 2001..2050, label: pig_paper,
      set: {segmentation.backend: degraded, segmentation.degraded.profile: paper_pigs,
            segmentation.target_iou: 0.66, scoring.label_along_sweep_sd_mm: 7.4,
-           scoring.label_in_plane_sd_mm: 0}}
+           scoring.label_in_plane_sd_mm: 0, pipeline.bifurcation_pairs: any}}

@@ -41,6 +41,7 @@ double NearestToCarinaMm(const PipelineResult& r) {
 TEST(BifurcationGrouping, ParallelVesselsDoNotSwallowTheBranch) {
   const std::vector<Tube> tubes = YBesideAParallelVein();
   PipelineConfig config;  // pigs: source_pair_runs
+  config.bifurcation_pairs = BifurcationPairs::kAny;  // the grouping rules under the paper's rule
   const PipelineResult r = RunTubes(tubes, config);
   // The situation of the bug: every track in one merged group, pairs in every frame.
   ASSERT_EQ(r.merging.merged.size(), 1u) << "the test needs the vein merged with the Y";
@@ -67,6 +68,7 @@ TEST(BifurcationGrouping, ParallelVesselsDoNotSwallowTheBranch) {
 TEST(BifurcationPairs, BranchStartKeepsOnlyTheBranchAppearing) {
   const std::vector<Tube> tubes = YBesideAParallelVein();
   PipelineConfig config;
+  config.bifurcation_pairs = BifurcationPairs::kAny;
   const PipelineResult any = RunTubes(tubes, config);
   ASSERT_EQ(any.merging.merged.size(), 1u);
   ASSERT_GE(any.bifurcations.bifurcations.size(), 2u) << "the situation the rule is for";
@@ -137,6 +139,7 @@ TEST(BifurcationGrouping, SourcePairRunsGiveOneBifurcationPerRunAtItsEarliestPai
     if (f >= 50) add(2, 0.5 * (f - 50) + 1);  // 1 mm from source 0 at frame 50, then apart
   }
   PipelineConfig config;
+  config.bifurcation_pairs = BifurcationPairs::kAny;  // every run, not only branch starts
   const BifurcationResult r = FindBifurcations({m}, config);
   ASSERT_EQ(r.bifurcations.size(), 3u);
   const int frames[3] = {0, 30, 50};
