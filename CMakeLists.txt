@@ -28,6 +28,24 @@ if(BIFURC_UNITY)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 endif()
 include(cmake/BifurcSanitizers.cmake)
+# The Python module `bifurc` (tools/python/, docs/python.md): a shared object that links the
+# project's static libraries, so they are compiled position-independent (-fPIC) when it is
+# built. -fno-semantic-interposition keeps what -fPIE allowed (calls to the project's own
+# functions inlined and not routed through the PLT): the executables run as fast as before and
+# the bytes they write are the same (no floating-point flag changes).
+# Off in the sanitizer build: an ASan/UBSan-built extension cannot load into Debian's
+# uninstrumented /usr/bin/python3 (tests/tools/python/CMakeLists.txt registers the skip).
+set(_bifurc_python_default ON)
+if(BIFURC_SANITIZE)
+  set(_bifurc_python_default OFF)
+endif()
+option(BIFURC_PYTHON "Build the Python module into build/python (pybind11; tools/python/)" ${_bifurc_python_default})
+if(BIFURC_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-fno-semantic-interposition)
+  endif()
+endif()
 
 # Dependencies: Debian 12 packages only (see tools/setup.sh).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

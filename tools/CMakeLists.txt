@@ -7,7 +7,7 @@ target_link_libraries(bifurc_scenario PUBLIC bifurc::pipeline bifurc::sim bifurc
 # bifurc::runner — the scenario runner library: anatomy -> poses -> frames -> segmentation ->
 # BIFURC -> score, as calls over values (tools/runner.h); the commands are thin over it.
 add_library(bifurc_runner anatomy_truth.cc runner.cc run_report.cc run_figures.cc image_files.cc scan_common.cc suite.cc
-  scan_file.cc sweep_spec.cc sweep.cc calibration_common.cc run_formats.cc)
+  scan_file.cc sweep_spec.cc sweep.cc calibration_common.cc run_formats.cc detect_common.cc)
 add_library(bifurc::runner ALIAS bifurc_runner)
 target_link_libraries(bifurc_runner PUBLIC bifurc::scenario bifurc::ultrasound_phantom bifurc::phantoms
   bifurc::pipeline bifurc::sim bifurc::formats PRIVATE opencv_imgproc Threads::Threads)
@@ -71,3 +71,8 @@ add_executable(bifurc-render render_main.cc render_command.cc cmd_render.cc cli_
 target_link_libraries(bifurc-render PRIVATE bifurc::scenario bifurc::phantoms bifurc::sim
   bifurc::sim_render CLI11::CLI11 nlohmann_json::nlohmann_json opencv_videoio)
 add_dependencies(bifurc_full bifurc-render)
+
+# The Python module `bifurc` (tools/python/, docs/python.md).
+if(BIFURC_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -1,11 +1,16 @@
 #include "tools/anatomy_truth.h"
 
+#include <cmath>
+
 #include "phantoms/femoral_scene.h"
+#include "pipeline/internal/small_helpers.h"
 #include "pipeline/pose.h"
 
 namespace bifurc {
 
 namespace {
+using internal::PointMmJson;
+
 InsertionRange ToRange(const InsertionRangeTruth& r, const std::string& vessel,
                        const Eigen::Isometry3d& X_WL, InsertionClip clip) {
   InsertionRange out;
@@ -77,6 +82,29 @@ nlohmann::json GroundTruthJson(const GroundTruth& truth_L, const Eigen::Isometry
                           {"note", "the points above are already in W; this is the leg pose used"}};
   j["labels"] = labels;
   return j;
+}
+
+nlohmann::json PhantomGroundTruthJson(const Scenario& scenario, const DrawnScene& drawn, const Phantom& phantom,
+                                      const GroundTruth& truth_L, const MeshExtent& extent) {
+  nlohmann::json truth = GroundTruthJson(truth_L, Eigen::Isometry3d::Identity(), PhantomLabelsJson(phantom),
+                                         ResolveInsertionClip(scenario.scoring.insertion_clip, scenario.phantom.preset));
+  truth["frame"] = "L (docs/frames.md) = W; millimetres";
+  truth["seed"] = scenario.seed;
+  truth["preset"] = EnumName(scenario.phantom.preset);
+  truth["draw_attempts"] = drawn.attempts;
+  truth["scan_y_range_mm"] = {drawn.scene.scan_y_min_m * 1e3, drawn.scene.scan_y_max_m * 1e3};
+  truth["mesh_y_range_mm"] = {extent.y_min_m * 1e3, extent.y_max_m * 1e3};
+  for (const TissueLayer& l : drawn.scene.layers)
+    truth["layers"].push_back({{"id", l.id}, {"name", l.name}, {"top_depth_mm", l.top_depth_m * 1e3},
+                               {"bottom_depth_mm", std::isfinite(l.bottom_depth_m)
+                                                       ? nlohmann::json(l.bottom_depth_m * 1e3)
+                                                       : nlohmann::json(nullptr)}});
+  for (const auto* list : {&drawn.scene.bones, &drawn.scene.plaques})
+    for (const SphereStructure& b : *list)
+      truth["spheres"].push_back({{"id", b.id}, {"name", b.name}, {"centre_mm", PointMmJson(b.centre_L)},
+                                  {"radius_mm", b.radius_m * 1e3}});
+
+  return truth;
 }
 
 }  // namespace bifurc

@@ -12,6 +12,8 @@
 #include "phantoms/phantom.h"
 #include "pipeline/scoring.h"
 #include "pipeline/truth.h"
+#include "phantoms/femoral_scene.h"
+#include "tools/scenario.h"
 
 namespace bifurc {
 
@@ -34,5 +36,11 @@ nlohmann::json PhantomLabelsJson(const Phantom& phantom);
 /// carina offset; the labels of the masks (PhantomLabelsJson); X_WL.
 nlohmann::json GroundTruthJson(const GroundTruth& truth_L, const Eigen::Isometry3d& X_WL,
                                const nlohmann::json& labels, InsertionClip clip);
+
+/// ground_truth.json of `bifurc phantom` (docs/phantoms.md), without its `meshes` list (the
+/// files the command writes): GroundTruthJson in L = W plus the seed, preset, draw attempts, the
+/// scanned and meshed y_L ranges, the tissue layers and the spheres (bones, plaques).
+nlohmann::json PhantomGroundTruthJson(const Scenario& scenario, const DrawnScene& drawn, const Phantom& phantom,
+                                      const GroundTruth& truth_L, const MeshExtent& extent);
 
 }  // namespace bifurc

@@ -24,6 +24,7 @@
 #include "pipeline/truth.h"
 #include "tools/cli_common.h"
 #include "tools/commands.h"
+#include "tools/detect_common.h"
 
 namespace bifurc::cli {
 
@@ -41,76 +42,12 @@ struct DetectOptions {
   formats::SequenceInputOptions sequence;
 };
 
-// The sweep's image planes as recorded (reported poses, assumed calibration): what it covered.
-SweepExtent ExtentOf(const RecordedSweep& sweep) {
-  SweepExtent e;
-  const Eigen::Isometry3d X_PI = sweep.header.X_PI.ToPose();
-  for (const SweepFrame& f : sweep.frames) e.X_WI.push_back(f.X_WP * X_PI);
-  e.width_m = (sweep.header.image_width_px - 1) * sweep.header.pixel_spacing_mm[0] * 1e-3;
-  e.depth_m = (sweep.header.image_height_px - 1) * sweep.header.pixel_spacing_mm[1] * 1e-3;
-  return e;
-}
-
-// Defaults, then --preset, then the config file's `pipeline:` section (and its own preset
-// key), then --set pipeline.KEY=VALUE.
-PipelineConfig ResolveConfig(const DetectOptions& o) {
-  YamlSource source{o.config_file.empty() ? "<command line>" : o.config_file, {}, {}};
-  YAML::Node root = o.config_file.empty() ? YAML::Node(YAML::NodeType::Map)
-                                          : ParseYamlFile(o.config_file);
-  if (!o.config_file.empty() && (!root || root.IsNull()))
-    throw InputError(o.config_file + ": empty file (expected a 'pipeline:' section)");
-  if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  if (!root.IsMap()) throw InputError(o.config_file + ": must be a mapping with a 'pipeline' key");
-  for (auto it = root.begin(); it != root.end(); ++it) {
-    const std::string key = it->first.as<std::string>();
-    if (key != "pipeline")
-      throw InputError(source.LocationOf(key, it->first) + ": " + key +
-                       ": unknown key (a --config file holds only a 'pipeline' section)");
-  }
-  for (const auto& s : o.sets) {
-    if (s.rfind("segmentation.", 0) == 0) continue;  // SegmentationOf
-    if (s.rfind("pipeline.", 0) != 0)
-      throw InputError("--set " + s + ": detect takes only pipeline.KEY=VALUE and segmentation.KEY=VALUE overrides");
-    ApplyOverride(&root, s, &source);
-  }
-  return ReadPipelineConfig(root["pipeline"], "pipeline", o.preset, &source);
-}
-
-// The segmentation section when --set segmentation.KEY=VALUE is given: the sweep's images are
-// then B-mode, segmented by that backend, instead of masks.
-std::optional<SegmentationConfig> SegmentationOf(const DetectOptions& o) {
-  YamlSource source{"<command line>", {}, {}};
-  YAML::Node root(YAML::NodeType::Map);
-  bool any = false;
-  for (const auto& s : o.sets)
-    if (s.rfind("segmentation.", 0) == 0) {
-      ApplyOverride(&root, s, &source);
-      any = true;
-    }
-  if (!any) return std::nullopt;
-  SegmentationConfig config;
-  ReadConfig(root["segmentation"], "segmentation", &source, &config);
-  return config;
-}
-
-// The sweep's B-mode images (a folder's image column, as 8-bit grey).
-std::vector<cv::Mat> LoadSweepImages(const RecordedSweep& sweep) {
-  std::vector<cv::Mat> images;
-  const std::string csv = (std::filesystem::path(sweep.dir) / sweep.header.frames).string();
-  for (const SweepFrame& f : sweep.frames) {
-    if (f.image.empty())
-      throw InputError(csv + ": frame " + std::to_string(f.frame) + ": image: empty (a segmentation backend needs the B-mode images)");
-    images.push_back(ReadPng((std::filesystem::path(sweep.dir) / f.image).string()));
-  }
-  return images;
-}
-
 void RunDetect(const DetectOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   // First, so that a failed run never leaves an older result.json that looks like its own.
   PrepareOutputDir(o.out);
-  const PipelineConfig config = ResolveConfig(o);
-  const std::optional<SegmentationConfig> segmentation = SegmentationOf(o);
+  const PipelineConfig config = ResolveDetectConfig(o.preset, o.config_file, o.sets);
+  const std::optional<SegmentationConfig> segmentation = DetectSegmentationOf(o.sets);
   // A recorded-sweep folder, or one sequence file (PLUS .mha/.mhd, Slicer .seq.nrrd) of masks
   // or, with a segmentation backend, of B-mode images.
   const bool sequence = formats::IsSequenceFile(o.sweep_dir);
@@ -120,18 +57,7 @@ void RunDetect(const DetectOptions& o) {
   if (!imported.warning.empty()) std::cerr << "bifurc detect: warning: " << imported.warning << "\n";
   std::vector<cv::Mat> masks;
   if (segmentation) {
-    SegmentationInput input;
-    input.bmode = sequence ? imported.images : LoadSweepImages(sweep);
-    for (const cv::Mat& m : input.bmode)
-      if (m.type() != CV_8UC1)
-        throw InputError(o.sweep_dir + ": segmentation.backend " + std::string(EnumName(segmentation->backend)) +
-                         ": needs 8-bit one-channel B-mode images (a 16-bit sequence is a label sequence)");
-    input.pixel_x_m = sweep.header.pixel_spacing_mm[0] * 1e-3;
-    input.pixel_y_m = sweep.header.pixel_spacing_mm[1] * 1e-3;
-    if (sweep.frames.size() > 1)
-      input.frame_spacing_m = (sweep.frames.back().X_WP.translation() - sweep.frames.front().X_WP.translation()).norm() /
-                              double(sweep.frames.size() - 1);
-    masks = Segment(*segmentation, input).masks;
+    masks = SegmentSweepImages(sweep, sequence ? imported.images : LoadSweepImages(sweep), *segmentation, o.sweep_dir);
   } else {
     masks = sequence ? imported.images : LoadSweepMasks(sweep);
   }
@@ -143,11 +69,7 @@ void RunDetect(const DetectOptions& o) {
   const PipelineResult result = RunPipeline(sweep, masks, config);
   nlohmann::json score;
   if (!o.truth.empty()) {
-    ScoringConfig scoring;
-    scoring.match_tolerance_mm = o.match_mm;
-    scoring.matching = o.matching == "nearest_first" ? Matching::kNearestFirst : Matching::kHungarian;
-    const SweepExtent extent = ExtentOf(sweep);
-    score = ScoreJson(ScoreDetections(result.bifurcations.bifurcations, truth, &extent, scoring), truth, scoring);
+    score = ScoreRecordedSweep(sweep, result.bifurcations.bifurcations, truth, o.match_mm, o.matching);
     info.score_json = score.dump();
   }
   WritePipelineOutputs(o.out, sweep, config, result, info);

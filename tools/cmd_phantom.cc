@@ -66,23 +66,7 @@ void RunPhantom(const PhantomOptions& o) {
   const Phantom& phantom = *built;
   const std::filesystem::path dir(o.out);
 
-  nlohmann::json truth = GroundTruthJson(gt, Eigen::Isometry3d::Identity(), PhantomLabelsJson(phantom),
-                                         ResolveInsertionClip(s.scoring.insertion_clip, s.phantom.preset));
-  truth["frame"] = "L (docs/frames.md) = W; millimetres";
-  truth["seed"] = s.seed;
-  truth["preset"] = EnumName(s.phantom.preset);
-  truth["draw_attempts"] = drawn.attempts;
-  truth["scan_y_range_mm"] = {drawn.scene.scan_y_min_m * 1e3, drawn.scene.scan_y_max_m * 1e3};
-  truth["mesh_y_range_mm"] = {extent.y_min_m * 1e3, extent.y_max_m * 1e3};
-  for (const TissueLayer& l : drawn.scene.layers)
-    truth["layers"].push_back({{"id", l.id}, {"name", l.name}, {"top_depth_mm", l.top_depth_m * 1e3},
-                               {"bottom_depth_mm", std::isfinite(l.bottom_depth_m)
-                                                       ? nlohmann::json(l.bottom_depth_m * 1e3)
-                                                       : nlohmann::json(nullptr)}});
-  for (const auto* list : {&drawn.scene.bones, &drawn.scene.plaques})
-    for (const SphereStructure& b : *list)
-      truth["spheres"].push_back({{"id", b.id}, {"name", b.name}, {"centre_mm", PointMmJson(b.centre_L)},
-                                  {"radius_mm", b.radius_m * 1e3}});
+  nlohmann::json truth = PhantomGroundTruthJson(s, drawn, phantom, gt, extent);
 
   // Meshes, in millimetres.
   for (int i = 0; i < phantom.num_trees(); ++i) {

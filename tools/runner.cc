@@ -191,6 +191,7 @@ std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomySta
   auto work = [&](int j) {
     BModeFrame frame;
     for (int k = j; k < n; k += jobs) {
+      if (o.cancel && o.cancel->load()) throw RunCancelled();
       const uint64_t index = static_cast<uint64_t>(poses.sweep.frames[k].frame);
       if (realism.enabled) {
         const FrameDeformation def =
@@ -409,6 +410,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
   auto record = [&](const std::string& name, double seconds, bool cached) {
     r.timing.push_back({name, seconds, cached});
     if (o.on_stage) o.on_stage(r.timing.back());
+    if (o.cancel && o.cancel->load()) throw RunCancelled();
   };
   bool hit = false;
 

@@ -14,7 +14,9 @@
 /// `bifurc run`, `suite`, `export` and `sweep` are thin commands over this.
 
 #include <Eigen/Geometry>
+#include <atomic>
 #include <functional>
+#include <stdexcept>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -152,6 +154,16 @@ struct RunOptions {
   std::string disk_cache_dir;
   /// Called when a stage ends (progress lines); may be empty.
   std::function<void(const StageTime&)> on_stage;
+  /// Cancellation (the Python module's KeyboardInterrupt, tools/python/): when another thread
+  /// sets it, the run throws RunCancelled before its next frame is rendered or after the stage
+  /// that is running ends; a stage it stops is not cached. May be null.
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+/// Thrown by RunScenario when RunOptions::cancel was set.
+class RunCancelled : public std::runtime_error {
+ public:
+  RunCancelled() : std::runtime_error("the run was cancelled") {}
 };
 
 /// Everything a run computed.

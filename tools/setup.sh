@@ -32,6 +32,7 @@ packages=(
   chromium      # the report pages' tests drive it headless (tests/tools/report/)
   libinsighttoolkit5-dev  # ITK's MetaIO and NrrdIO for PLUS / Slicer files (pipeline/formats; ~45 s to install)
   python3-vtk9            # the independent reader of those files in tests/tools/formats_reader_test.py (~20 s)
+  pybind11-dev python3-dev python3-pytest  # the `bifurc` Python module (tools/python/) and its pytest tests
 )
 # The sanitizer and fuzzing builds: clang with its ASan/UBSan/libFuzzer runtime, and the
 # symbolizer that turns their reports into file:line stacks.

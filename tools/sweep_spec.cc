@@ -185,6 +185,21 @@ std::vector<std::vector<std::string>> GridProduct(const std::vector<ParamSpec>& 
   return rows;
 }
 
+std::string SampleValue(const ParamSpec& s, double u) {
+  switch (s.kind) {
+    case ParamSpec::Kind::kUniform: return FormatValue(s.lo + u * (s.hi - s.lo));
+    case ParamSpec::Kind::kLogUniform: return FormatValue(s.lo * std::pow(s.hi / s.lo, u));
+    case ParamSpec::Kind::kRandInt: {
+      const long long lo = static_cast<long long>(s.lo), hi = static_cast<long long>(s.hi);
+      return std::to_string(std::min(hi, lo + static_cast<long long>(std::floor(u * (hi - lo + 1)))));
+    }
+    case ParamSpec::Kind::kGrid:
+    case ParamSpec::Kind::kChoice:
+      break;
+  }
+  return s.values[std::min(s.values.size() - 1, static_cast<size_t>(std::floor(u * s.values.size())))];
+}
+
 std::vector<std::vector<std::string>> LatinHypercube(const std::vector<ParamSpec>& specs, int n, uint64_t seed) {
   BIFURC_CHECK(n > 0);
   std::vector<std::vector<std::string>> out(n, std::vector<std::string>(specs.size()));
@@ -196,28 +211,18 @@ std::vector<std::vector<std::string>> LatinHypercube(const std::vector<ParamSpec
       const int j = static_cast<int>(Uniform01(seed, 2 * p, i) * (i + 1));
       std::swap(perm[i], perm[std::min(j, i)]);
     }
-    const ParamSpec& s = specs[p];
     for (int i = 0; i < n; ++i) {
       const double u = (perm[i] + Uniform01(seed, 2 * p + 1, i)) / n;  // in stratum perm[i]
-      std::string v;
-      switch (s.kind) {
-        case ParamSpec::Kind::kUniform: v = FormatValue(s.lo + u * (s.hi - s.lo)); break;
-        case ParamSpec::Kind::kLogUniform: v = FormatValue(s.lo * std::pow(s.hi / s.lo, u)); break;
-        case ParamSpec::Kind::kRandInt: {
-          const long long lo = static_cast<long long>(s.lo), hi = static_cast<long long>(s.hi);
-          v = std::to_string(std::min(hi, lo + static_cast<long long>(std::floor(u * (hi - lo + 1)))));
-          break;
-        }
-        case ParamSpec::Kind::kGrid:
-        case ParamSpec::Kind::kChoice: {
-          const size_t k = std::min(s.values.size() - 1, static_cast<size_t>(std::floor(u * s.values.size())));
-          v = s.values[k];
-          break;
-        }
-      }
-      out[i][p] = v;
+      out[i][p] = SampleValue(specs[p], u);
     }
   }
+  return out;
+}
+
+std::vector<std::string> IndependentSample(const std::vector<ParamSpec>& specs, uint64_t seed, uint64_t index) {
+  std::vector<std::string> out;
+  // One random stream per parameter (2^40 + p), apart from LatinHypercube's (2p, 2p + 1).
+  for (size_t p = 0; p < specs.size(); ++p) out.push_back(SampleValue(specs[p], Uniform01(seed, (uint64_t(1) << 40) + p, index)));
   return out;
 }
 

@@ -39,6 +39,16 @@ std::vector<std::string> GridValues(const ParamSpec& spec);
 /// Deterministic from `seed`. Returns samples[i][p].
 std::vector<std::vector<std::string>> LatinHypercube(const std::vector<ParamSpec>& specs, int n, uint64_t seed);
 
+/// The value of one spec at a quantile `u` in [0, 1): uniform and loguniform between lo and hi,
+/// randint's integers lo..hi, a grid or choice's values in equal parts (what LatinHypercube
+/// draws in its strata).
+std::string SampleValue(const ParamSpec& spec, double u);
+
+/// One independent draw of every spec (no hypercube: the draws of an unbounded stream, e.g.
+/// the Python module's training stream), a function of (`seed`, `index`) only. Returns
+/// sample[p].
+std::vector<std::string> IndependentSample(const std::vector<ParamSpec>& specs, uint64_t seed, uint64_t index);
+
 /// The most configurations a grid may have (beyond it: --random N, or fewer values).
 inline constexpr size_t kMaxGridConfigurations = 10000000;
 

@@ -24,3 +24,5 @@ add_subdirectory(report)
 # The field's file formats: PLUS, 3D Slicer, nnU-Net, MONAI (docs/file-formats.md); runs
 # tests/tools/formats_reader.py (Debian's python3-vtk9) as the independent reader.
 bifurc_add_test(formats_cli_test formats_cli_test.cc bifurc::formats bifurc::sim nlohmann_json::nlohmann_json)
+# The Python module `bifurc` (tools/python/, docs/python.md): pytest under ctest.
+add_subdirectory(python)

@@ -1,0 +1,87 @@
+#!/usr/bin/python3
+"""Benchmarks of the Python module (docs/python.md; numbers go into the README, never tests):
+
+    PYTHONPATH=build/python bench/python_stream.py [--anatomies N] [--frames-per-anatomy F]
+        [--threads T] [--set KEY=VALUE]... [--import-runs R]
+
+1. The training stream's throughput: labelled 256 x 256 frames per second from
+   scenarios/default.yaml with a fresh anatomy every F frames (default 100), T producer threads
+   (default: all cores), over N anatomies (default 6) after one warm-up anatomy; with the mean
+   per-anatomy stage times (anatomy = drawing + meshing, frames = rendering).
+2. Start-up: wall milliseconds of `python3 -c "import bifurc"` against `python3 -c pass`,
+   `bifurc --version` (the static front) and `bifurc-full --version` (the full CLI's load),
+   median of R runs (default 15) after one warm-up.
+"""
+
+import argparse
+import os
+import statistics
+import subprocess
+import sys
+import time
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+
+
+def wall_ms(cmd, runs, env=None):
+    subprocess.run(cmd, capture_output=True, env=env, check=True)
+    t = []
+    for _ in range(runs):
+        a = time.perf_counter()
+        subprocess.run(cmd, capture_output=True, env=env, check=True)
+        t.append((time.perf_counter() - a) * 1e3)
+    return min(t), statistics.median(t), max(t)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--anatomies", type=int, default=6)
+    ap.add_argument("--frames-per-anatomy", type=int, default=100)
+    ap.add_argument("--threads", type=int, default=0)
+    ap.add_argument("--set", action="append", default=[])
+    ap.add_argument("--import-runs", type=int, default=15)
+    ap.add_argument("--bin", default=os.path.join(ROOT, "build/bin"))
+    a = ap.parse_args()
+
+    import bifurc
+
+    # 1. The stream.
+    s = bifurc.stream(os.path.join(ROOT, "scenarios/default.yaml"), set=a.set, seed=5000,
+                      count=a.anatomies + 1, frames_per_anatomy=a.frames_per_anatomy, threads=a.threads)
+    it = s.anatomies()
+    first = next(it)
+    h, w = first["images"].shape[1:]
+    t0 = time.perf_counter()
+    frames = 0
+    times, render = {}, {}
+    for anat in it:
+        frames += anat["images"].shape[0]
+        for k, v in anat["times"].items():
+            times[k] = times.get(k, 0.0) + v
+        for k, v in anat["render_times"].items():
+            render[k] = render.get(k, 0.0) + v
+    dt = time.perf_counter() - t0
+    n = a.anatomies
+    print(f"stream: {frames} labelled {w}x{h} frames from {n} fresh anatomies ({a.frames_per_anatomy} frames each), "
+          f"{s.threads} producer threads on {os.cpu_count()} cores: {dt:.2f} s, {frames / dt:.1f} frames/s")
+    print("  mean per anatomy (s, one thread each): " +
+          ", ".join(f"{k} {v / n:.3f}" for k, v in times.items() if v / n >= 0.0005))
+    print("  of the frames stage, per anatomy (s): " +
+          ", ".join(f"{k} {v / n:.3f}" for k, v in render.items() if v / n >= 0.0005))
+    print(f"  load average: {os.getloadavg()[0]:.2f}")
+
+    # 2. Start-up.
+    env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "build/python"))
+    rows = [("python3 -c pass", [sys.executable, "-c", "pass"], env),
+            ("python3 -c 'import bifurc'", [sys.executable, "-c", "import bifurc"], env),
+            ("python3 -c 'import bifurc, numpy'", [sys.executable, "-c", "import bifurc, numpy"], env),
+            ("bifurc --version", [os.path.join(a.bin, "bifurc"), "--version"], None),
+            ("bifurc-full --version", [os.path.join(a.bin, "bifurc-full"), "--version"], None)]
+    print(f"start-up, wall ms (min / median / max of {a.import_runs}):")
+    for label, cmd, e in rows:
+        lo, med, hi = wall_ms(cmd, a.import_runs, e)
+        print(f"  {label:34s} {lo:7.1f} {med:7.1f} {hi:7.1f}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,85 @@
+"""bifurc.detect and bifurc.detect_arrays: the same result as `bifurc detect` on the folder."""
+
+import json
+
+import numpy as np
+import pytest
+
+from conftest import DEFAULT, SHORT_SET, cli, load_json
+
+# Fields of detect's result.json that name the input or time the call.
+VOLATILE = ("timing_ms", "timing_s", "sweep_dir", "load_ms", "input")
+
+
+def clean(doc):
+    if isinstance(doc, dict):
+        return {k: clean(v) for k, v in doc.items() if k not in VOLATILE}
+    if isinstance(doc, list):
+        return [clean(v) for v in doc]
+    return doc
+
+
+@pytest.fixture(scope="module")
+def sweep_dir(tmp_path_factory):
+    out = tmp_path_factory.mktemp("run")
+    # The long default sweep, so that there is a bifurcation to detect.
+    cli("run", DEFAULT, "--out", str(out), "--save", "images,masks", "--no-figures", "--quiet", "--jobs", "2")
+    return out / "sweep"
+
+
+@pytest.fixture(scope="module")
+def cli_detect(sweep_dir, tmp_path_factory):
+    out = tmp_path_factory.mktemp("detect")
+    cli("detect", str(sweep_dir), "--truth", str(sweep_dir / "ground_truth.json"), "--out", str(out), "--quiet")
+    return load_json(out / "result.json")
+
+
+def test_detect_on_the_folder_equals_the_cli(bifurc, sweep_dir, cli_detect):
+    d = bifurc.detect(sweep_dir, truth=sweep_dir / "ground_truth.json")
+    assert json.dumps(clean(d.result), sort_keys=True) == json.dumps(clean(cli_detect), sort_keys=True)
+    assert d.score is not None and len(d.bifurcations) >= 1
+
+
+def test_detect_on_arrays_equals_detect_on_the_folder(bifurc, sweep_dir, cli_detect):
+    s = bifurc.read_sweep(sweep_dir)
+    n = len(s["frame"])
+    assert s["masks"].dtype == np.uint16 and s["masks"].shape[0] == n
+    assert s["images"].dtype == np.uint8 and s["images"].shape == s["masks"].shape
+    assert s["poses"].shape == (n, 4, 4)
+    truth = load_json(sweep_dir / "ground_truth.json")
+    d = bifurc.detect_arrays(s["masks"], s["poses"], s["time_s"], s["pixel_spacing_mm"],
+                             image_to_probe=s["image_to_probe"], pose_time_offset_s=s["pose_time_offset_s"],
+                             frame_numbers=s["frame"], truth=truth)
+    assert json.dumps(clean(d.result), sort_keys=True) == json.dumps(clean(cli_detect), sort_keys=True)
+    # Column tables agree with the folder's detection too.
+    f = bifurc.detect(sweep_dir)
+    for k, v in f.tracks().items():
+        assert np.array_equal(v, d.tracks()[k]), k
+    assert d.poses().shape == (n, 4, 4) and not d.poses().flags.writeable
+
+
+def test_bad_arrays_raise_input_errors(bifurc):
+    masks = np.zeros((3, 8, 8), np.uint16)
+    poses = np.tile(np.eye(4), (3, 1, 1))
+    with pytest.raises(bifurc.InputError, match="poses: must hold one pose per frame"):
+        bifurc.detect_arrays(masks, poses[:2], [0, 1, 2], (0.1, 0.1))
+    with pytest.raises(bifurc.InputError, match=r"times_s\[2\]: must increase"):
+        bifurc.detect_arrays(masks, poses, [0, 1, 1], (0.1, 0.1))
+    with pytest.raises(bifurc.InputError, match="must be uint8 or uint16"):
+        bifurc.detect_arrays(masks.astype(np.float32), poses, [0, 1, 2], (0.1, 0.1))
+    bad = poses.copy()
+    bad[1, 0, 0] = 2
+    with pytest.raises(bifurc.InputError, match=r"poses\[1\]: the rotation is not orthonormal"):
+        bifurc.detect_arrays(masks, bad, [0, 1, 2], (0.1, 0.1))
+    with pytest.raises(bifurc.InputError) as e:
+        bifurc.detect_arrays(masks, poses, [0, 1, 2], (0.1, 0.1), set={"pipeline.nope": 1})
+    assert isinstance(e.value, bifurc.UnknownKeyError)
+
+
+def test_bad_detect_keys_raise_the_cli_message(bifurc, sweep_dir, tmp_path):
+    p = cli("detect", str(sweep_dir), "--set", "pipeline.delta_s_px=-1", "--out", str(tmp_path / "x"), check=False)
+    assert p.returncode == 2
+    with pytest.raises(bifurc.InputError) as e:
+        bifurc.detect(sweep_dir, set={"pipeline.delta_s_px": -1})
+    assert p.stderr == f"bifurc: {e.value}\n"
+    assert e.value.key == "pipeline.delta_s_px" and e.value.value == "-1"

@@ -1,0 +1,190 @@
+"""bifurc.scenario, bifurc.keys, bifurc.run: the same documents and bytes as the CLI."""
+
+import csv
+import json
+import os
+import threading
+import time
+import _thread
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from conftest import DEFAULT, SHORT, SHORT_SET, cli, load_json
+
+# result.json keys that differ between two identical runs (wall-clock) or that only the
+# command's files have (figures).
+VOLATILE = ("timing_s", "figures")
+
+
+@pytest.fixture(scope="module")
+def cli_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("cli_run")
+    cli("run", DEFAULT, *sum((["--set", s] for s in SHORT_SET), []), "--out", str(out), "--save",
+        "images,masks,segmentation", "--no-figures", "--quiet", "--jobs", "2")
+    return out
+
+
+@pytest.fixture(scope="module")
+def py_run(bifurc):
+    return bifurc.run(DEFAULT, set=SHORT, jobs=2)
+
+
+def stripped(doc):
+    return {k: v for k, v in doc.items() if k not in VOLATILE}
+
+
+def test_result_json_equals_the_cli_after_a_json_round_trip(cli_run, py_run):
+    on_disk = load_json(cli_run / "result.json")
+    assert json.dumps(py_run.metrics, sort_keys=True) == json.dumps(on_disk["metrics"], sort_keys=True)
+    assert json.dumps(stripped(py_run.result), sort_keys=True) == json.dumps(stripped(on_disk), sort_keys=True)
+    assert set(py_run.times) == set(on_disk["timing_s"])
+    assert py_run.ground_truth == load_json(cli_run / "ground_truth.json")
+
+
+def png_stack(folder):
+    names = sorted(os.listdir(folder))
+    return np.stack([np.asarray(Image.open(os.path.join(folder, n))) for n in names])
+
+
+def test_frames_labels_and_masks_equal_the_saved_pngs(cli_run, py_run):
+    n = py_run.result["frames"]
+    frames, labels, seg = py_run.frames(), py_run.labels(), py_run.segmentation()
+    h, w = frames.shape[1:]
+    assert frames.dtype == np.uint8 and frames.shape == (n, h, w) and (w, h) == (256, 256)
+    assert labels.dtype == np.uint16 and labels.shape == (n, h, w)
+    assert seg.dtype == np.uint8 and seg.shape == (n, h, w) and set(np.unique(seg)) <= {0, 255}
+    assert np.array_equal(frames, png_stack(cli_run / "sweep/images"))
+    assert np.array_equal(labels, png_stack(cli_run / "sweep/masks").astype(np.uint16))
+    assert np.array_equal(seg, png_stack(cli_run / "sweep/segmentation"))
+    # The oracle's masks are the exact vessels.
+    assert np.array_equal(seg > 0, labels > 0)
+    assert py_run.iou().shape == (n,) and np.all(py_run.iou() == 1.0)
+
+
+def test_poses_are_read_only_rigid_and_equal_the_sweep_files(cli_run, py_run):
+    n = py_run.result["frames"]
+    X_WP, X_WI = py_run.poses_reported(), py_run.poses_true()
+    for X in (X_WP, X_WI):
+        assert X.dtype == np.float64 and X.shape == (n, 4, 4) and not X.flags.writeable
+        assert np.allclose(X[:, 3], [0, 0, 0, 1])
+        R = X[:, :3, :3]
+        assert np.allclose(R @ R.transpose(0, 2, 1), np.eye(3), atol=1e-9)
+    # A view of the library's memory, not a copy.
+    assert X_WP.base is not None
+    sweep = py_run.sweep()
+    assert sweep["frame"].shape == (n,) and np.all(np.diff(sweep["time_s"]) > 0)
+    # The image plane is X_WP @ X_PI; for a straight sweep the reported poses are true.
+    assert np.allclose(X_WP @ sweep["image_to_probe"], X_WI, atol=1e-12)
+    with open(cli_run / "sweep/frames.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert [int(r["frame"]) for r in rows] == list(sweep["frame"])
+    assert np.allclose([float(r["time_s"]) for r in rows], sweep["time_s"], rtol=0, atol=1e-9)
+
+
+def test_tracks_and_detections_are_the_csv_files(cli_run, py_run):
+    tracks = py_run.tracks()
+    with open(cli_run / "tracks.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(tracks["track"]) == len(rows)
+    if rows:
+        assert np.allclose(tracks["x_mm"], [float(r["x_mm"]) for r in rows], atol=1e-6)
+    dets = py_run.frame_detections()
+    with open(cli_run / "detections.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(dets["frame"]) == len(rows)
+
+
+def test_scenario_from_dict_and_overrides(bifurc):
+    a = bifurc.scenario(DEFAULT, set={"seed": 7, "pipeline.delta_s_px": 5})
+    assert a.seed == 7 and a.to_dict()["pipeline"]["delta_s_px"] == 5
+    b = bifurc.scenario({"seed": 7, "phantom": {"preset": "human", "insertion_range_mm": [20, 50]},
+                         "pipeline": {"preset": "pigs", "delta_s_px": 5}})
+    assert a.yaml() == b.yaml()
+    c = bifurc.scenario(a, set=["seed=8"])
+    assert c.seed == 8 and c.overrides == ["seed=7", "pipeline.delta_s_px=5", "seed=8"]
+
+
+def test_the_resolved_yaml_loads_back(bifurc, tmp_path):
+    a = bifurc.scenario(DEFAULT, set={"seed": 7, "pipeline.delta_s_px": 5})
+    f = tmp_path / "resolved.yaml"
+    f.write_text(a.yaml())
+    assert bifurc.scenario(f).yaml() == a.yaml()
+
+
+def test_keys_are_the_cli_reference(bifurc):
+    keys = bifurc.keys()
+    table = cli("keys").stdout.splitlines()
+    cli_keys = [line.split("|")[1].strip().strip("`") for line in table[2:] if line.startswith("| `")]
+    assert [k["key"] for k in keys] == cli_keys
+    by = {k["key"]: k for k in keys}
+    assert by["seed"]["default"] == 1 and by["seed"]["type"] == "integer"
+    assert by["pipeline.erosion_rule"]["allowed"].startswith("erode")
+
+
+@pytest.mark.parametrize("override", ["pipeline.nope=1", "seed=-1", "phantom.preset=martian", "scan.length_mm=abc"])
+def test_bad_overrides_raise_with_the_cli_message(bifurc, tmp_path, override):
+    p = cli("run", DEFAULT, "--set", override, "--out", str(tmp_path / "x"), check=False)
+    assert p.returncode == 2
+    with pytest.raises(ValueError) as e:
+        bifurc.scenario(DEFAULT, set=[override])
+    assert isinstance(e.value, bifurc.InputError)
+    assert p.stderr == f"bifurc: {e.value}\n"
+    key = override.split("=")[0]
+    assert e.value.key == key
+    if "nope" in override:
+        assert isinstance(e.value, bifurc.UnknownKeyError)
+    else:
+        assert e.value.value == override.split("=")[1]
+
+
+def test_a_bad_file_raises_with_its_location(bifurc, tmp_path):
+    f = tmp_path / "bad.yaml"
+    f.write_text("seed: 1\nphantom:\n  preset: human\n  insertion_range_mm: [50, 20]\n")
+    p = cli("run", str(f), "--out", str(tmp_path / "x"), check=False)
+    with pytest.raises(bifurc.InputError) as e:
+        bifurc.scenario(f)
+    assert p.stderr == f"bifurc: {e.value}\n"
+    assert e.value.file == str(f) and e.value.line is not None
+
+
+def test_keyboard_interrupt_stops_a_long_run_cleanly(bifurc):
+    stages = []
+    timer = threading.Timer(0.5, _thread.interrupt_main)
+    t0 = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        # About 400 frames: many seconds when not interrupted.
+        bifurc.run(DEFAULT, set={"scan.length_mm": 600}, jobs=2, progress=stages.append)
+    elapsed = time.monotonic() - t0
+    timer.cancel()
+    assert elapsed < 4.0, f"the run went on {elapsed:.1f} s after Ctrl-C"
+    assert all(s["stage"] != "frames" for s in stages)
+    # The module works on after it.
+    assert bifurc.run(DEFAULT, set={**SHORT, "seed": 2}, jobs=1).result["frames"] > 0
+
+
+def test_a_progress_callback_that_raises_cancels_the_run(bifurc):
+    def stop(event):
+        raise RuntimeError("stop at " + event["stage"])
+    with pytest.raises(RuntimeError, match="stop at anatomy"):
+        bifurc.run(DEFAULT, set=SHORT, progress=stop)
+
+
+def test_two_threads_give_the_results_of_one(bifurc, py_run):
+    seeds = [1, 2]
+    alone = {1: py_run}
+    alone[2] = bifurc.run(DEFAULT, set={**SHORT, "seed": 2}, jobs=2)
+    together = {}
+    def work(seed):
+        together[seed] = bifurc.run(DEFAULT, set={**SHORT, "seed": seed}, jobs=1)
+    threads = [threading.Thread(target=work, args=(s,)) for s in seeds]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for s in seeds:
+        assert stripped(together[s].result) == stripped(alone[s].result)
+        assert np.array_equal(together[s].frames(), alone[s].frames())
+    assert not np.array_equal(together[1].frames()[:1], together[2].frames()[:1])

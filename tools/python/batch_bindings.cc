@@ -1,0 +1,95 @@
+/// @file
+/// bifurc.suite and bifurc.sweep (docs/python.md): a suite's runs in memory with the metrics
+/// `bifurc suite` keeps (tools/suite.h), and a sweep run into its folder as `bifurc sweep` does
+/// (tools/sweep.h; the Python side reads its tables back).
+
+#include "pipeline/scoring.h"
+#include "tools/python/binding.h"
+#include "tools/runner.h"
+#include "tools/suite.h"
+#include "tools/sweep.h"
+
+namespace bifurc::python {
+
+void BindBatch(py::module_& m) {
+  m.def(
+      "suite",
+      [](const std::string& path, const std::vector<std::string>& overrides, int jobs, py::object progress) {
+        const Suite suite = LoadSuite(path, overrides);
+        std::vector<SuiteRunResult> results = RunJob(progress, [&](Job& job) {
+          StageCache cache(16);
+          std::vector<SuiteRunResult> out;
+          for (const SuiteRun& run : suite.runs) {
+            const Scenario s = LoadScenario(run.scenario_file, run.overrides);
+            RunOptions ro;
+            ro.jobs = jobs;
+            ro.cache = &cache;
+            ro.cancel = &job.cancel;
+            RunResult r;
+            try {
+              r = RunScenario(s, ro);
+            } catch (const InputError& e) {
+              throw InputError("run " + run.id + " (" + run.scenario_file + "): " + e.what());
+            }
+            // The metrics cmd_suite.cc keeps of a run (results.csv, the baseline).
+            SuiteRunResult x;
+            x.run = run;
+            x.metrics = ScoreMetricsJson(r.score);
+            x.metrics["mean_iou"] = r.segmentation->quality.mean_iou;
+            x.metrics["mean_dice"] = r.segmentation->quality.mean_dice;
+            x.seconds = r.total_seconds;
+            job.Post({{"run", run.id}, {"index", out.size() + 1}, {"total", suite.runs.size()},
+                      {"seconds", x.seconds}, {"success", x.metrics["success"]}});
+            out.push_back(std::move(x));
+          }
+          return out;
+        });
+        py::list runs;
+        for (const SuiteRunResult& r : results) {
+          py::dict d;
+          d["id"] = r.run.id;
+          d["label"] = r.run.label;
+          d["scenario"] = r.run.scenario_file;
+          d["seed"] = r.run.seed;
+          d["overrides"] = r.run.overrides;
+          d["seconds"] = r.seconds;
+          d["metrics"] = JsonToPython(r.metrics);
+          runs.append(d);
+        }
+        py::dict out;
+        out["name"] = suite.name;
+        out["file"] = suite.file;
+        out["runs"] = runs;
+        out["aggregate"] = JsonToPython(AggregateMetrics(results));
+        return out;
+      },
+      py::arg("path"), py::arg("overrides"), py::arg("jobs") = 0, py::arg("progress") = py::none());
+
+  m.def(
+      "sweep",
+      [](const std::string& base, const std::string& out, const std::vector<std::string>& overrides,
+         const std::vector<std::string>& params, int random, uint64_t random_seed, const std::string& objective,
+         int jobs, bool figures, py::object progress) {
+        SweepDefinition d;
+        d.base = base;
+        d.overrides = overrides;
+        d.params = params;
+        d.random = random;
+        d.random_seed = random_seed;
+        SweepOptions o;
+        o.jobs = jobs;
+        o.objective = objective;
+        o.quiet = true;
+        o.figures = figures;
+        ValidateSweepOptions(o);
+        const SweepPlan plan = PlanSweep(d);
+        // RunSweep has no cancellation hook: a KeyboardInterrupt is raised when it ends (its
+        // journal makes a rerun resume).
+        RunJob(progress, [&](Job&) { RunSweep(plan, out, o); });
+        return plan.rows();
+      },
+      py::arg("base"), py::arg("out"), py::arg("overrides"), py::arg("params"), py::arg("random"),
+      py::arg("random_seed"), py::arg("objective"), py::arg("jobs"), py::arg("figures"), py::arg("progress"));
+}
+
+}  // namespace bifurc::python

@@ -1,0 +1,63 @@
+"""The errors of the bifurc package (docs/python.md, "Errors").
+
+The C++ library reports bad input as one line, the same the CLI prints after `bifurc: error: `:
+
+    scenarios/pig.yaml:12:5: phantom.artery.branch_angle_deg: must be in (0, 90) (got 120)
+    --set pipeline.nope=1: pipeline.nope: unknown key (...)
+
+Those become InputError (a ValueError) whose str() is exactly that line, with the parts it
+names parsed into attributes: `file`, `line`, `column`, `key`, `value` (without the quotes the
+message may put around it), `override` (the --set KEY=VALUE it names); None when the line does
+not name one. An unknown key is the subclass UnknownKeyError.
+"""
+
+import re
+
+__all__ = ["InputError", "UnknownKeyError"]
+
+# file:line:col: KEY: what (got VALUE)  -- each part optional but the message.
+_LOCATED = re.compile(r"^(?P<file>.+?):(?P<line>\d+):(?P<column>\d+): (?P<rest>.*)$", re.S)
+_KEY = re.compile(r"^(?P<key>[A-Za-z_][\w.\[\]-]*): (?P<rest>.*)$", re.S)
+_SET = re.compile(r"^--set (?P<assignment>[^:]*?): (?P<rest>.*)$", re.S)
+_GOT = re.compile(r"\(got (?P<value>.*)\)\s*$", re.S)
+
+
+class InputError(ValueError):
+    """Bad input (a scenario, key, value, file or array): str(e) is the CLI's one-line message.
+
+    Attributes: message (the line), file, line, column (the location in a YAML file, when
+    named), key (the dotted key, when named), value (the offending value as text, when named),
+    override (the --set KEY=VALUE, when the error is an override's).
+    """
+
+    def __init__(self, message):
+        super().__init__(message)
+        self.message = message
+        self.file = self.line = self.column = self.key = self.value = self.override = None
+        rest = message
+        m = _LOCATED.match(rest)
+        if m:
+            self.file, self.line, self.column = m["file"], int(m["line"]), int(m["column"])
+            rest = m["rest"]
+        m = _SET.match(rest)
+        if m:
+            self.override, rest = m["assignment"], m["rest"]
+        m = _KEY.match(rest)
+        if m:
+            self.key = m["key"]
+        m = _GOT.search(message)
+        if m:
+            value = m["value"]
+            if len(value) >= 2 and value[0] == value[-1] and value[0] in "'\"":
+                value = value[1:-1]
+            self.value = value
+
+
+class UnknownKeyError(InputError):
+    """A key that the scenario (or a config section) does not have."""
+
+
+def _make(message):
+    """The exception for a message of the library (called by the extension)."""
+    cls = UnknownKeyError if "unknown key" in message else InputError
+    return cls(message)

@@ -1,0 +1,104 @@
+/// @file
+/// bifurc.phantom (docs/python.md): the scenario's anatomy as `bifurc phantom` builds it
+/// (tools/cmd_phantom.cc): every vessel tree's mesh over the y_L range the scan images, in
+/// millimetres in frame L, and ground_truth.json's document (tools/anatomy_truth.h).
+
+#include <exception>
+#include <optional>
+#include <thread>
+
+#include "phantoms/femoral_scene.h"
+#include "phantoms/ground_truth.h"
+#include "phantoms/phantom.h"
+#include "tools/anatomy_truth.h"
+#include "tools/python/binding.h"
+
+namespace bifurc::python {
+
+namespace {
+
+// What the worker builds, before anything becomes a Python object.
+struct BuiltPhantom {
+  DrawnScene drawn;
+  std::optional<Phantom> phantom;
+  GroundTruth truth_L;
+  MeshExtent extent;
+};
+
+BuiltPhantom Build(const Scenario& s) {
+  BuiltPhantom b;
+  b.drawn = MakeFemoralScene(s.phantom, s.seed);
+  b.extent = ScanMeshExtent(s);
+  // The ground truth (analytic) in a thread while the trees are meshed, as the command does.
+  std::exception_ptr truth_error;
+  std::thread truth_thread([&]() {
+    try {
+      b.truth_L = ComputeGroundTruth(b.drawn.scene,
+                                     {s.phantom.insertion_range_mm[0] * 1e-3, s.phantom.insertion_range_mm[1] * 1e-3},
+                                     s.phantom.insertion_step_mm * 1e-3);
+    } catch (...) {
+      truth_error = std::current_exception();
+    }
+  });
+  try {
+    b.phantom.emplace(Phantom::Build(b.drawn.scene, s.phantom.mesh, b.extent));
+  } catch (...) {
+    truth_thread.join();
+    throw;
+  }
+  truth_thread.join();
+  if (truth_error) std::rethrow_exception(truth_error);
+  return b;
+}
+
+}  // namespace
+
+void BindPhantom(py::module_& m) {
+  m.def(
+      "phantom",
+      [](const PyScenario& s, py::object progress) {
+        BuiltPhantom b = RunJob(progress, [&](Job&) { return Build(s.value); });
+        const Phantom& phantom = *b.phantom;
+        nlohmann::json truth = PhantomGroundTruthJson(s.value, b.drawn, phantom, b.truth_L, b.extent);
+        py::list meshes;
+        for (int i = 0; i < phantom.num_trees(); ++i) {
+          const TriangleMesh& mesh = phantom.tree_mesh(i);
+          const MeshCheck c = phantom.CheckTreeMesh(i);
+          py::array_t<double> vertices({static_cast<py::ssize_t>(mesh.vertices.size()), py::ssize_t(3)});
+          double* v = vertices.mutable_data();
+          for (size_t k = 0; k < mesh.vertices.size(); ++k)
+            for (int d = 0; d < 3; ++d) v[3 * k + d] = mesh.vertices[k][d] * 1e3;
+          py::array_t<int32_t> faces({static_cast<py::ssize_t>(mesh.faces.size()), py::ssize_t(3)});
+          int32_t* f = faces.mutable_data();
+          for (size_t k = 0; k < mesh.faces.size(); ++k)
+            for (int d = 0; d < 3; ++d) f[3 * k + d] = mesh.faces[k][d];
+          py::dict d;
+          d["tree"] = b.drawn.scene.trees[i].name;
+          d["vertices_mm"] = vertices;
+          d["faces"] = faces;
+          d["face_vessel_ids"] = ArrayOf(phantom.face_vessel_ids(i));
+          d["closed"] = c.closed;
+          d["manifold"] = c.manifold;
+          d["self_intersecting"] = c.self_intersecting;
+          d["components"] = c.components;
+          d["volume_mm3"] = c.volume_m3 * 1e9;
+          meshes.append(d);
+          truth["meshes"].push_back({{"tree", b.drawn.scene.trees[i].name},
+                                     {"vertices", mesh.vertices.size()},
+                                     {"faces", mesh.faces.size()},
+                                     {"closed", c.closed},
+                                     {"manifold", c.manifold},
+                                     {"self_intersecting", c.self_intersecting},
+                                     {"components", c.components},
+                                     {"volume_mm3", c.volume_m3 * 1e9}});
+        }
+        py::dict out;
+        out["meshes"] = meshes;
+        out["ground_truth"] = JsonToPython(truth);
+        out["parameters_yaml"] = EmitYaml(YamlWriter::Write(b.drawn.parameters)) + "\n";
+        return out;
+      },
+      py::arg("scenario"), py::arg("progress") = py::none());
+}
+
+}  // namespace bifurc::python
