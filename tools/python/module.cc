@@ -40,7 +40,7 @@ py::list Keys() {
     py::dict row;
     row["key"] = k.key;
     row["type"] = k.type;
-    row["default"] = defaults.contains(k.key) ? defaults[py::str(k.key)] : py::none();
+    row["default"] = defaults.contains(k.key) ? py::object(defaults[py::str(k.key)]) : py::object(py::none());
     row["default_text"] = k.default_value;
     row["allowed"] = k.allowed;
     row["doc"] = k.doc;

@@ -7,13 +7,13 @@ import pytest
 
 from conftest import DEFAULT, SHORT_SET, cli, load_json
 
-# Fields of detect's result.json that name the input or time the call.
-VOLATILE = ("timing_ms", "timing_s", "sweep_dir", "load_ms", "input")
+# The field of detect's result.json that times the call (wall-clock).
+VOLATILE = ("timings_ms",)
 
 
-def clean(doc):
+def clean(doc, drop=()):
     if isinstance(doc, dict):
-        return {k: clean(v) for k, v in doc.items() if k not in VOLATILE}
+        return {k: clean(v) for k, v in doc.items() if k not in VOLATILE and k not in drop}
     if isinstance(doc, list):
         return [clean(v) for v in doc]
     return doc
@@ -50,7 +50,9 @@ def test_detect_on_arrays_equals_detect_on_the_folder(bifurc, sweep_dir, cli_det
     d = bifurc.detect_arrays(s["masks"], s["poses"], s["time_s"], s["pixel_spacing_mm"],
                              image_to_probe=s["image_to_probe"], pose_time_offset_s=s["pose_time_offset_s"],
                              frame_numbers=s["frame"], truth=truth)
-    assert json.dumps(clean(d.result), sort_keys=True) == json.dumps(clean(cli_detect), sort_keys=True)
+    # The same document but the input's name ("sweep": the folder, or "(arrays)").
+    assert d.result["sweep"] == "(arrays)"
+    assert json.dumps(clean(d.result, ["sweep"]), sort_keys=True) == json.dumps(clean(cli_detect, ["sweep"]), sort_keys=True)
     # Column tables agree with the folder's detection too.
     f = bifurc.detect(sweep_dir)
     for k, v in f.tracks().items():

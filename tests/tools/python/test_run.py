@@ -13,9 +13,9 @@ from PIL import Image
 
 from conftest import DEFAULT, SHORT, SHORT_SET, cli, load_json
 
-# result.json keys that differ between two identical runs (wall-clock) or that only the
+# result.json keys that differ between two identical runs (wall-clock times) or that only the
 # command's files have (figures).
-VOLATILE = ("timing_s", "figures")
+VOLATILE = ("timing_s", "timings_ms", "figures")
 
 
 @pytest.fixture(scope="module")
@@ -32,7 +32,11 @@ def py_run(bifurc):
 
 
 def stripped(doc):
-    return {k: v for k, v in doc.items() if k not in VOLATILE}
+    if isinstance(doc, dict):
+        return {k: stripped(v) for k, v in doc.items() if k not in VOLATILE}
+    if isinstance(doc, list):
+        return [stripped(v) for v in doc]
+    return doc
 
 
 def test_result_json_equals_the_cli_after_a_json_round_trip(cli_run, py_run):

@@ -62,7 +62,7 @@ def test_drawn_keys_follow_their_distributions(bifurc):
         drawn = dict(o.split("=", 1) for o in a["overrides"])
         assert 40 <= float(drawn["probe.depth_mm"]) <= 60
         assert drawn["ultrasound.realism.enabled"] in ("true", "false")
-        assert f"probe.depth_mm: {drawn['probe.depth_mm']}" in s.scenario_yaml(a["seed"])
+        assert f"  depth_mm: {drawn['probe.depth_mm']}\n" in s.scenario_yaml(a["seed"])
     assert len({a["overrides"][0] for a in anatomies}) == 3
 
 
