@@ -2,12 +2,14 @@
 """Benchmarks of the Python module (docs/python.md; numbers go into the README, never tests):
 
     PYTHONPATH=build/python bench/python_stream.py [--anatomies N] [--frames-per-anatomy F]
-        [--threads T] [--set KEY=VALUE]... [--import-runs R]
+        [--threads T] [--profile default|fast] [--set KEY=VALUE]... [--import-runs R]
 
 1. The training stream's throughput: labelled 256 x 256 frames per second from
    scenarios/default.yaml with a fresh anatomy every F frames (default 100), T producer threads
    (default: all cores), over N anatomies (default 6) after one warm-up anatomy; with the mean
-   per-anatomy stage times (anatomy = drawing + meshing, frames = rendering).
+   per-anatomy stage times (anatomy = drawing + meshing, frames = rendering). --profile fast
+   trades fidelity for speed: the clean synthesizer (no realism), a coarser mesh and 256
+   native samples per line (FAST below).
 2. Start-up: wall milliseconds of `python3 -c "import bifurc"` against `python3 -c pass`,
    `bifurc --version` (the static front) and `bifurc-full --version` (the full CLI's load),
    median of R runs (default 15) after one warm-up.
@@ -21,6 +23,8 @@ import sys
 import time
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+FAST = ["ultrasound.realism.enabled=false", "phantom.mesh.facet_distance_mm=0.2", "phantom.mesh.facet_size_mm=3",
+        "probe.samples_per_line=256"]
 
 
 def wall_ms(cmd, runs, env=None):
@@ -38,6 +42,7 @@ def main():
     ap.add_argument("--anatomies", type=int, default=6)
     ap.add_argument("--frames-per-anatomy", type=int, default=100)
     ap.add_argument("--threads", type=int, default=0)
+    ap.add_argument("--profile", choices=("default", "fast"), default="default")
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--import-runs", type=int, default=15)
     ap.add_argument("--bin", default=os.path.join(ROOT, "build/bin"))
@@ -46,7 +51,8 @@ def main():
     import bifurc
 
     # 1. The stream.
-    s = bifurc.stream(os.path.join(ROOT, "scenarios/default.yaml"), set=a.set, seed=5000,
+    overrides = (FAST if a.profile == "fast" else []) + a.set
+    s = bifurc.stream(os.path.join(ROOT, "scenarios/default.yaml"), set=overrides, seed=1,
                       count=a.anatomies + 1, frames_per_anatomy=a.frames_per_anatomy, threads=a.threads)
     it = s.anatomies()
     first = next(it)
@@ -62,8 +68,8 @@ def main():
             render[k] = render.get(k, 0.0) + v
     dt = time.perf_counter() - t0
     n = a.anatomies
-    print(f"stream: {frames} labelled {w}x{h} frames from {n} fresh anatomies ({a.frames_per_anatomy} frames each), "
-          f"{s.threads} producer threads on {os.cpu_count()} cores: {dt:.2f} s, {frames / dt:.1f} frames/s")
+    print(f"stream ({a.profile} profile{', ' + ' '.join(a.set) if a.set else ''}): {frames} labelled {w}x{h} frames from {n} fresh anatomies ({a.frames_per_anatomy} frames each), "
+          f"{s.threads or os.cpu_count()} producer threads on {os.cpu_count()} cores: {dt:.2f} s, {frames / dt:.1f} frames/s")
     print("  mean per anatomy (s, one thread each): " +
           ", ".join(f"{k} {v / n:.3f}" for k, v in times.items() if v / n >= 0.0005))
     print("  of the frames stage, per anatomy (s): " +

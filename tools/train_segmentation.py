@@ -2,6 +2,13 @@
 """Train the `learned` segmentation backend's U-Net on a `bifurc dataset` folder, on the CPU.
 
     python3 tools/train_segmentation.py DATA --out MODEL.onnx [--epochs N] [--size S] [--base C]
+    python3 tools/train_segmentation.py --stream SCENARIO --train-seeds A..B --val-seeds C..D
+        [--param KEY=SPEC]... [--set KEY=VALUE]... [--frames-per-anatomy N] --out MODEL.onnx
+
+With --stream the frames come from the Python module's training stream (docs/python.md,
+PYTHONPATH=build/python) instead of files: fresh anatomies of SCENARIO with seeds A..B (train)
+and C..D (val, also the held-out set unless --test-seeds), the keys of --param drawn per
+anatomy (the distributions of `bifurc sweep --random`), simulated in memory.
 
 DATA is what `bifurc dataset` writes (manifest.csv: image, mask, anatomy, preset, split, ...).
 The network is a plain U-Net sized for a CPU (docs/segmentation.md, "learned"): `--levels`
@@ -54,6 +61,47 @@ def load_split(root, rows, size):
         images[i] = np.asarray(im)
         masks[i] = (np.asarray(mk) >= 128).astype(np.uint8)
     return images, masks
+
+
+def parse_seeds(text):
+    """A..B (inclusive) as a list of ints."""
+    try:
+        a, b = (int(x) for x in text.split(".."))
+    except ValueError:
+        sys.exit(f"train_segmentation.py: seeds {text!r}: must be A..B")
+    if b < a:
+        sys.exit(f"train_segmentation.py: seeds {text!r}: B must be >= A")
+    return list(range(a, b + 1))
+
+
+def stream_split(a, seeds_text):
+    """Frames of the anatomies with seeds A..B from the training stream, as load_split returns
+    them, with manifest-like rows (anatomy, preset) for the per-anatomy scores."""
+    if not seeds_text:
+        return np.zeros((0, a.size, a.size), np.uint8), np.zeros((0, a.size, a.size), np.uint8), []
+    try:
+        import bifurc
+    except ImportError:
+        sys.exit("train_segmentation.py: --stream needs the bifurc module (PYTHONPATH=build/python; docs/python.md)")
+    seeds = parse_seeds(seeds_text)
+    base = bifurc.scenario(a.stream, set=a.set)
+    base_preset = base.to_dict()["phantom"]["preset"]
+    s = bifurc.stream(base, params=a.param, seed=seeds[0], count=len(seeds),
+                      frames_per_anatomy=a.frames_per_anatomy)
+    images, masks, rows = [], [], []
+    for anat in s.anatomies():
+        x, y = anat["images"], anat["masks"]
+        if x.shape[1:] != (a.size, a.size):
+            from PIL import Image
+            x = np.stack([np.asarray(Image.fromarray(f).resize((a.size, a.size), Image.BOX)) for f in x])
+            y = np.stack([np.asarray(Image.fromarray(f * 255).resize((a.size, a.size), Image.BOX)) >= 128
+                          for f in y]).astype(np.uint8)
+        drawn = dict(o.split("=", 1) for o in anat["overrides"])
+        preset = drawn.get("phantom.preset", base_preset)
+        images.append(x)
+        masks.append(y)
+        rows += [{"anatomy": f"seed{anat['seed']}", "preset": preset}] * len(x)
+    return np.concatenate(images), np.concatenate(masks), rows
 
 
 def read_manifest(root):
@@ -162,7 +210,14 @@ def git_commit():
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("data", help="a `bifurc dataset` folder (manifest.csv)")
+    ap.add_argument("data", nargs="?", help="a `bifurc dataset` folder (manifest.csv); or --stream")
+    ap.add_argument("--stream", help="train on the bifurc module's stream of this scenario instead of DATA")
+    ap.add_argument("--train-seeds", help="--stream: the training anatomies' seeds, A..B")
+    ap.add_argument("--val-seeds", help="--stream: the validation anatomies' seeds, C..D")
+    ap.add_argument("--test-seeds", help="--stream: held-out anatomies' seeds (default: the val seeds)")
+    ap.add_argument("--param", action="append", default=[], help="--stream: KEY=SPEC drawn per anatomy")
+    ap.add_argument("--set", action="append", default=[], help="--stream: KEY=VALUE for every anatomy")
+    ap.add_argument("--frames-per-anatomy", type=int, default=100, help="--stream: frames per anatomy")
     ap.add_argument("--out", required=True, help="the ONNX model to write (MODEL.json beside it)")
     ap.add_argument("--test", help="a second `bifurc dataset` folder whose frames (every split) are the "
                     "held-out test set (default: DATA's test split, else its val split)")
@@ -186,27 +241,43 @@ def main():
     rng = np.random.default_rng(a.seed)
     t_start = time.time()
 
-    rows = read_manifest(a.data)
-    by_split = {s: [r for r in rows if r["split"] == s] for s in ("train", "val", "test")}
-    if not by_split["train"]:
-        sys.exit(f"train_segmentation.py: {a.data}/manifest.csv: no frame in the train split")
-    held_name = "test" if by_split["test"] else "val"
-    held_root, held_rows = a.data, by_split[held_name]
-    if a.test:
-        held_root, held_rows, held_name = a.test, read_manifest(a.test), "--test " + a.test
-        train_anat = {r["anatomy"] for r in rows}
-        both = sorted(train_anat & {r["anatomy"] for r in held_rows})
-        if both:
-            print(f"train_segmentation.py: warning: anatomies in both DATA and --test: {', '.join(both)}",
+    if a.stream:
+        if a.data or not a.train_seeds:
+            sys.exit("train_segmentation.py: --stream takes no DATA folder and needs --train-seeds")
+        train_x, train_y, train_rows = stream_split(a, a.train_seeds)
+        val_x, val_y, val_rows = stream_split(a, a.val_seeds)
+        by_split = {"train": train_rows, "val": val_rows, "test": []}
+        held_name = "test" if a.test_seeds else "val"
+        held_x, held_y, held_rows = stream_split(a, a.test_seeds) if a.test_seeds else (val_x, val_y, val_rows)
+        by_split["test"] = held_rows if a.test_seeds else []
+        anat = lambda s: sorted({r["anatomy"] for r in by_split[s]})
+        if not a.quiet:
+            print(f"data: stream of {a.stream}: train {len(train_x)} frames of {len(anat('train'))} anatomies, "
+                  f"val {len(val_x)} of {len(anat('val'))}", file=sys.stderr)
+    elif not a.data:
+        sys.exit("train_segmentation.py: give a DATA folder or --stream SCENARIO")
+    else:
+        rows = read_manifest(a.data)
+        by_split = {s: [r for r in rows if r["split"] == s] for s in ("train", "val", "test")}
+        if not by_split["train"]:
+            sys.exit(f"train_segmentation.py: {a.data}/manifest.csv: no frame in the train split")
+        held_name = "test" if by_split["test"] else "val"
+        held_root, held_rows = a.data, by_split[held_name]
+        if a.test:
+            held_root, held_rows, held_name = a.test, read_manifest(a.test), "--test " + a.test
+            train_anat = {r["anatomy"] for r in rows}
+            both = sorted(train_anat & {r["anatomy"] for r in held_rows})
+            if both:
+                print(f"train_segmentation.py: warning: anatomies in both DATA and --test: {', '.join(both)}",
+                      file=sys.stderr)
+        train_x, train_y = load_split(a.data, by_split["train"], a.size)
+        val_x, val_y = load_split(a.data, by_split["val"], a.size)
+        held_x, held_y = (val_x, val_y) if held_name == "val" else load_split(held_root, held_rows, a.size)
+        anat = lambda s: sorted({r["anatomy"] for r in by_split[s]})
+        if not a.quiet:
+            print(f"data: {a.data}: train {len(train_x)} frames of {len(anat('train'))} anatomies, "
+                  f"val {len(val_x)} of {len(anat('val'))}, test {len(by_split['test'])} of {len(anat('test'))}",
                   file=sys.stderr)
-    train_x, train_y = load_split(a.data, by_split["train"], a.size)
-    val_x, val_y = load_split(a.data, by_split["val"], a.size)
-    held_x, held_y = (val_x, val_y) if held_name == "val" else load_split(held_root, held_rows, a.size)
-    anat = lambda s: sorted({r["anatomy"] for r in by_split[s]})
-    if not a.quiet:
-        print(f"data: {a.data}: train {len(train_x)} frames of {len(anat('train'))} anatomies, "
-              f"val {len(val_x)} of {len(anat('val'))}, test {len(by_split['test'])} of {len(anat('test'))}",
-              file=sys.stderr)
 
     model = UNet(a.base, a.levels)
     params = sum(p.numel() for p in model.parameters())
@@ -279,8 +350,8 @@ def main():
 
     card = {
         "command": " ".join([os.path.basename(sys.executable), "tools/train_segmentation.py"] + sys.argv[1:]),
-        "data": os.path.abspath(a.data),
-        "data_result": json.load(open(os.path.join(a.data, "result.json"))) if os.path.exists(
+        "data": os.path.abspath(a.data) if a.data else f"stream: {a.stream}",
+        "data_result": json.load(open(os.path.join(a.data, "result.json"))) if a.data and os.path.exists(
             os.path.join(a.data, "result.json")) else None,
         "git_commit": git_commit(),
         "torch": torch.__version__,

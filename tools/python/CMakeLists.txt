@@ -46,5 +46,9 @@ foreach(f ${_bifurc_py_files})
     COMMENT "Python package: bifurc/${f}")
   list(APPEND _bifurc_py_outputs ${CMAKE_BINARY_DIR}/python/bifurc/${f})
 endforeach()
-add_custom_target(bifurc_python_files ALL DEPENDS ${_bifurc_py_outputs})
+# Byte-compiled here, so that an interpreter that does not write __pycache__
+# (PYTHONDONTWRITEBYTECODE) does not compile the package at every import (~14 ms).
+add_custom_target(bifurc_python_files ALL
+  COMMAND ${Python3_EXECUTABLE} -m compileall -q ${CMAKE_BINARY_DIR}/python/bifurc
+  DEPENDS ${_bifurc_py_outputs})
 add_dependencies(bifurc_python bifurc_python_files)

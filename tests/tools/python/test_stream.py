@@ -1,6 +1,9 @@
 """bifurc.stream: labelled frames from fresh anatomies, deterministic per seed, shardable."""
 
+import _thread
 import importlib.util
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -102,3 +105,20 @@ def test_a_dataloader_with_two_workers_yields_disjoint_seeds(bifurc):
         for w, seed in zip(batch["worker"], batch["seed"]):
             seeds_by_worker.setdefault(int(w), set()).add(int(seed))
     assert seeds_by_worker == {0: {100, 102}, 1: {101, 103}}
+
+
+def test_keyboard_interrupt_stops_waiting_and_cancels_the_producers(bifurc):
+    # Long anatomies (400 frames each), unbounded: nothing is ready within the 0.3 s.
+    s = bifurc.stream(DEFAULT, seed=1, frames_per_anatomy=400, threads=1)
+    it = s.anatomies()
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    t0 = time.monotonic()
+    timer.start()
+    # The interrupt leaves the generator, which closes its C++ stream: the running simulation
+    # stops before its next frame (a mesh being built is finished first) and is joined.
+    with pytest.raises(KeyboardInterrupt):
+        next(it)
+    timer.cancel()
+    assert time.monotonic() - t0 < 4.0
+    with pytest.raises(StopIteration):
+        next(it)

@@ -11,15 +11,22 @@ message may put around it), `override` (the --set KEY=VALUE it names); None when
 not name one. An unknown key is the subclass UnknownKeyError.
 """
 
-import re
-
 __all__ = ["InputError", "UnknownKeyError"]
 
-# file:line:col: KEY: what (got VALUE)  -- each part optional but the message.
-_LOCATED = re.compile(r"^(?P<file>.+?):(?P<line>\d+):(?P<column>\d+): (?P<rest>.*)$", re.S)
-_KEY = re.compile(r"^(?P<key>[A-Za-z_][\w.\[\]-]*): (?P<rest>.*)$", re.S)
-_SET = re.compile(r"^--set (?P<assignment>[^:]*?): (?P<rest>.*)$", re.S)
-_GOT = re.compile(r"\(got (?P<value>.*)\)\s*$", re.S)
+# file:line:col: KEY: what (got VALUE)  -- each part optional but the message. Compiled when the
+# first error is made: `re` costs a tenth of `import bifurc` otherwise.
+_patterns = None
+
+
+def _compiled():
+    global _patterns
+    if _patterns is None:
+        import re
+        _patterns = (re.compile(r"^(?P<file>.+?):(?P<line>\d+):(?P<column>\d+): (?P<rest>.*)$", re.S),
+                     re.compile(r"^--set (?P<assignment>[^:]*?): (?P<rest>.*)$", re.S),
+                     re.compile(r"^(?P<key>[A-Za-z_][\w.\[\]-]*): (?P<rest>.*)$", re.S),
+                     re.compile(r"\(got (?P<value>.*)\)\s*$", re.S))
+    return _patterns
 
 
 class InputError(ValueError):
@@ -34,18 +41,19 @@ class InputError(ValueError):
         super().__init__(message)
         self.message = message
         self.file = self.line = self.column = self.key = self.value = self.override = None
+        located, assignment, keyed, got = _compiled()
         rest = message
-        m = _LOCATED.match(rest)
+        m = located.match(rest)
         if m:
             self.file, self.line, self.column = m["file"], int(m["line"]), int(m["column"])
             rest = m["rest"]
-        m = _SET.match(rest)
+        m = assignment.match(rest)
         if m:
             self.override, rest = m["assignment"], m["rest"]
-        m = _KEY.match(rest)
+        m = keyed.match(rest)
         if m:
             self.key = m["key"]
-        m = _GOT.search(message)
+        m = got.search(message)
         if m:
             value = m["value"]
             if len(value) >= 2 and value[0] == value[-1] and value[0] in "'\"":
