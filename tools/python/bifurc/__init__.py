@@ -125,8 +125,9 @@ class RunResult:
     # Arrays: frames stacked into one new array each (the library keeps one buffer per frame);
     # poses are read-only views of the library's memory (no copy).
     def frames(self):
-        """B-mode frames, uint8 N x H x W (H rows down the depth, W columns across the probe),
-        on the segmentation grid: the bytes of `bifurc run --save images` (sweep/images/*.png)."""
+        """B-mode frames, uint8 N x H x W, index [k, v, u] (rows v down from the probe, columns
+        u lateral; docs/frames.md, frame I), on the segmentation grid: the bytes of `bifurc run
+        --save images` (sweep/images/*.png)."""
         return self._r.frames()
 
     def labels(self):
@@ -160,8 +161,8 @@ class RunResult:
         return self._r.poses_reported()
 
     def poses_true(self):
-        """True image-plane poses X_WI (image I: x right along the row, y down the depth,
-        origin at the first pixel), float64 N x 4 x 4, metres: true_poses.csv."""
+        """True image-plane poses X_WI (image I: x_I along the columns, y_I down the rows,
+        origin at the centre of the top-left pixel), float64 N x 4 x 4, metres: true_poses.csv."""
         return self._r.poses_true()
 
     def poses_true_L(self):
@@ -207,8 +208,8 @@ def run(scenario_or_path, set=None, *, cache=None, jobs=0, envelope=False, nativ
     recomputed). jobs: frame-rendering threads (0: all cores; results do not depend on it).
     envelope, native: keep those arrays. progress: called with a dict per finished stage
     {"stage", "seconds", "cached", "index", "total"}; an exception it raises cancels the run.
-    The GIL is released while C++ simulates; Ctrl-C (KeyboardInterrupt) cancels the run
-    cleanly (before its next frame) and is raised.
+    The GIL is released while C++ simulates; Ctrl-C cancels the run (before its next frame,
+    or at the end of the stage running) and KeyboardInterrupt is then raised.
     """
     s = scenario_or_path if isinstance(scenario_or_path, Scenario) and set is None \
         else scenario(scenario_or_path, set)
