@@ -35,7 +35,10 @@ target_link_libraries(bifurc_python PRIVATE bifurc::runner bifurc::scenario bifu
 # dynamic symbol table (faster import) and no clash with another extension's copies.
 target_link_options(bifurc_python PRIVATE -Wl,--exclude-libs,ALL)
 
-# The pure-Python files, copied beside the extension (again whenever one changes).
+# The pure-Python files, copied beside the extension (again whenever one changes), and
+# byte-compiled there, so that an interpreter that does not write __pycache__
+# (PYTHONDONTWRITEBYTECODE) does not compile the package at every import (~14 ms). They are
+# sources of the module's target: one target builds the whole package.
 set(_bifurc_py_files __init__.py _errors.py data.py torchdata.py __init__.pyi py.typed)
 set(_bifurc_py_outputs "")
 foreach(f ${_bifurc_py_files})
@@ -46,9 +49,9 @@ foreach(f ${_bifurc_py_files})
     COMMENT "Python package: bifurc/${f}")
   list(APPEND _bifurc_py_outputs ${CMAKE_BINARY_DIR}/python/bifurc/${f})
 endforeach()
-# Byte-compiled here, so that an interpreter that does not write __pycache__
-# (PYTHONDONTWRITEBYTECODE) does not compile the package at every import (~14 ms).
-add_custom_target(bifurc_python_files ALL
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/bifurc_pyc.stamp
   COMMAND ${Python3_EXECUTABLE} -m compileall -q ${CMAKE_BINARY_DIR}/python/bifurc
-  DEPENDS ${_bifurc_py_outputs})
-add_dependencies(bifurc_python bifurc_python_files)
+  COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_CURRENT_BINARY_DIR}/bifurc_pyc.stamp
+  DEPENDS ${_bifurc_py_outputs}
+  COMMENT "Python package: byte-compiling")
+target_sources(bifurc_python PRIVATE ${_bifurc_py_outputs} ${CMAKE_CURRENT_BINARY_DIR}/bifurc_pyc.stamp)
