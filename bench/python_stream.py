@@ -57,7 +57,7 @@ def main():
     it = s.anatomies()
     first = next(it)
     h, w = first["images"].shape[1:]
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     frames = 0
     times, render = {}, {}
     for anat in it:
@@ -66,10 +66,14 @@ def main():
             times[k] = times.get(k, 0.0) + v
         for k, v in anat["render_times"].items():
             render[k] = render.get(k, 0.0) + v
-    dt = time.perf_counter() - t0
+    dt, cpu = time.perf_counter() - t0, time.process_time() - c0
     n = a.anatomies
     print(f"stream ({a.profile} profile{', ' + ' '.join(a.set) if a.set else ''}): {frames} labelled {w}x{h} frames from {n} fresh anatomies ({a.frames_per_anatomy} frames each), "
           f"{s.threads or os.cpu_count()} producer threads on {os.cpu_count()} cores: {dt:.2f} s, {frames / dt:.1f} frames/s")
+    # CPU seconds of every thread of this process: on a shared machine the wall time measures
+    # the load; frames per CPU-second times the cores is what idle cores would give.
+    print(f"  CPU {cpu:.2f} s: {frames / cpu:.1f} frames per CPU-second, {os.cpu_count() * frames / cpu:.0f} frames/s "
+          f"on {os.cpu_count()} idle cores")
     print("  mean per anatomy (s, one thread each): " +
           ", ".join(f"{k} {v / n:.3f}" for k, v in times.items() if v / n >= 0.0005))
     print("  of the frames stage, per anatomy (s): " +
