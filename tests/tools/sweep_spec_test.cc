@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "pipeline/check.h"
@@ -106,6 +107,38 @@ TEST(SweepSpec, LatinHypercubePutsOneSampleInEveryStratum) {
   for (const auto& [v, count] : ints) EXPECT_EQ(count, 2) << v;     // over 10 integers
   EXPECT_EQ(LatinHypercube(specs, n, 7), s);
   EXPECT_NE(LatinHypercube(specs, n, 8), s);
+}
+
+TEST(SweepSpec, SampleValueMapsQuantilesAsDocumented) {
+  EXPECT_EQ(SampleValue(ParseParam("u=uniform(2,4)"), 0.25), "2.5");
+  EXPECT_EQ(SampleValue(ParseParam("l=loguniform(1,100)"), 0.5), "10");
+  EXPECT_EQ(SampleValue(ParseParam("i=randint(1,4)"), 0.0), "1");
+  EXPECT_EQ(SampleValue(ParseParam("i=randint(1,4)"), 0.999), "4");
+  EXPECT_EQ(SampleValue(ParseParam("c=choice(a,b)"), 0.49), "a");
+  EXPECT_EQ(SampleValue(ParseParam("c=choice(a,b)"), 0.5), "b");
+  EXPECT_EQ(SampleValue(ParseParam("g=1:3:1"), 0.7), "3");
+}
+
+// The training stream's draws (tools/python/): a function of (seed, index) alone, spread
+// over the range (a histogram of 2000 uniform draws against the expected 200 per tenth).
+TEST(SweepSpec, IndependentSampleIsAFunctionOfSeedAndIndexOnly) {
+  const std::vector<ParamSpec> specs = {ParseParam("u=uniform(0,1)"), ParseParam("c=choice(a,b,c,d)")};
+  EXPECT_EQ(IndependentSample(specs, 1, 42), IndependentSample(specs, 1, 42));
+  EXPECT_NE(IndependentSample(specs, 1, 42), IndependentSample(specs, 2, 42));
+  EXPECT_NE(IndependentSample(specs, 1, 42)[0], IndependentSample(specs, 1, 43)[0]);
+  std::vector<int> tenths(10, 0);
+  std::map<std::string, int> choices;
+  for (uint64_t i = 0; i < 2000; ++i) {
+    const auto v = IndependentSample(specs, 1, i);
+    const double u = std::stod(v[0]);
+    ASSERT_GE(u, 0);
+    ASSERT_LT(u, 1);
+    ++tenths[static_cast<int>(u * 10)];
+    ++choices[v[1]];
+  }
+  for (int t = 0; t < 10; ++t) EXPECT_NEAR(tenths[t], 200, 60) << t;  // > 4 sd of a binomial
+  EXPECT_EQ(choices.size(), 4u);
+  for (const auto& [v, count] : choices) EXPECT_NEAR(count, 500, 100) << v;
 }
 
 }  // namespace
