@@ -28,7 +28,6 @@ DEG66="--set segmentation.backend=degraded --set segmentation.target_iou=0.66 --
 DEG731="--set segmentation.backend=degraded --set segmentation.target_iou=0.731 --set segmentation.degraded.scaling=boundary"
 PIG_PROFILE="--set segmentation.degraded.profile=paper_pigs --set segmentation.target_iou=0.66"
 PHANTOM_PROFILE="--set segmentation.degraded.profile=paper_phantom --set segmentation.target_iou=0.731"
-LABELS="--set scoring.label_along_sweep_sd_mm=7.4"
 # The paper's bifurcation rule (every close pair of different tracks), pinned: the harness's
 # default became branch_start after this study (section "Branch starts"); the pairs step sweeps it.
 RULE="--set pipeline.bifurcation_pairs=any"
@@ -175,6 +174,7 @@ tables() {
   tools/results_tables.py --bootstrap "$O"/bp-pig_paper "$O"/bp-pig "$O"/bp-phantom "$O"/bp-human > "$O/pairs.md"
   tools/results_tables.py --paired pipeline.bifurcation_pairs=any,branch_start \
     "$O"/bp-pig_paper "$O"/bp-pig "$O"/bp-phantom "$O"/bp-human > "$O/pairs_paired.md"
+  tools/table1.py --versus-paper "$O/paper_pigs_eval" > "$O/eval.md"
   tools/study_top.py --score "$O/fit2-top" > "$O/fit2_top.md"
   tools/study_ruleout.py "$O"/fit1-pig "$O"/fit2-pig > "$O/ruleout.md"
   tools/results_tables.py --bootstrap "$O"/lag-pig_paper > "$O/lag.md"

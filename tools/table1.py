@@ -2,6 +2,12 @@
 """The paper's Table I shaped from a `bifurc suite` folder (docs/results.md).
 
     tools/table1.py SUITE_OUT_DIR
+    tools/table1.py --versus-paper SUITE_OUT_DIR
+
+--versus-paper: the suite's runs pooled into one column beside the paper's pig row and its 95 %
+intervals (success 6/7 Clopper-Pearson, false positives 1 in 7 Poisson, the mean error's t
+interval): success, false positives per scan (and how many scans had 0, 1, 2 or more), target
+found, error mean +- sd, median / p90 / range, insertion hits and empty ranges, mean IoU.
 
 The suite's runs are grouped by the part of their label after the first '-' (e.g. `pig-learned`
 and `phantom-learned` form the table of `learned`); within a group the pig runs come first, in
@@ -30,7 +36,43 @@ def stats(values, digits):
     return f"{statistics.mean(v):.{digits}f}", sd
 
 
+def versus_paper(root):
+    with open(os.path.join(root, "results.csv"), newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        sys.exit(f"table1: {root}/results.csv: no runs")
+    n = len(rows)
+    success = sum(r["success"] == "1" for r in rows)
+    fps = [int(float(r["false_positives"])) for r in rows]
+    hist = ", ".join(f"{sum(f == k for f in fps)} scans {k}" for k in range(max(fps) + 1) if any(f == k for f in fps))
+    found = sum(r["target_found"] == "1" for r in rows)
+    errs = sorted(float(r["target_bifurcation_error_mm"]) for r in rows if r["target_bifurcation_error_mm"])
+    inside = sum(1.73 <= e <= 17.72 for e in errs)
+    p90 = errs[int(0.9 * (len(errs) - 1))] if errs else float("nan")
+    empty = sum(r.get("insertion_range_empty", "0") == "1" for r in rows)
+    scored = [r for r in rows if r["target_covered"] == "1" and r.get("insertion_range_empty", "0") != "1"]
+    hits = sum(r["insertion_hit"] == "1" for r in scored)
+    iou = statistics.mean(float(r["mean_iou"]) for r in rows)
+    print(f"| | simulated ({n} runs) | paper (6 pigs + phantom) | paper's 95 % interval |")
+    print("|---|---|---|---|")
+    print(f"| success | {success / n:.2f} ({success}/{n}) | 0.857 (6/7) | [0.42, 0.996] |")
+    print(f"| false positives per scan | {sum(fps) / n:.2f} ({hist}) | 0.143 (1 in 7) | [0.004, 0.80] |")
+    print(f"| target found | {found}/{n} | 7/7 | |")
+    if errs:
+        print(f"| error mean +- sd (mm) | {statistics.mean(errs):.2f} +- {statistics.stdev(errs):.2f} | "
+              "7.66 +- 4.91 | mean [3.1, 12.2] |")
+        print(f"| error median / p90 / range (mm) | {statistics.median(errs):.2f} / {p90:.2f} / "
+              f"{errs[0]:.2f}-{errs[-1]:.2f} ({inside} of {len(errs)} inside the paper's 1.73-17.72) | "
+              "6.68 / - / 1.73-17.72 | |")
+    print(f"| insertion hits | {hits / len(scored) if scored else float('nan'):.2f} ({hits}/{len(scored)}; "
+          f"{empty} empty ranges) | every point inside the experts' range | |")
+    print(f"| mean IoU | {iou:.3f} | 0.659 | |")
+
+
 def main(argv):
+    if len(argv) == 3 and argv[1] == "--versus-paper":
+        versus_paper(argv[2])
+        return
     if len(argv) != 2:
         sys.exit(__doc__.strip())
     root = argv[1]
