@@ -165,13 +165,32 @@ Eigen::Vector3d FindCarina(const VesselTree& tree, const Junction& junction, dou
     return apart;
   };
 
+  // The last plane both branches cross (their centrelines run distal of J; a branch may end at
+  // the scene's edge before the lumens part).
+  auto reach = [&](const Vessel& b) {
+    double m = -std::numeric_limits<double>::infinity();
+    for (const auto& n : b.nodes) m = std::max(m, (n.p_L - J).dot(t));
+    return m;
+  };
+  const double s_end = std::min(reach(b0), reach(b1));
+
   // Bracket the split, then bisect.
   std::vector<std::pair<int, int>> ca, cb;
   double lo = 0, hi = r;
-  while (!separated(hi, &ca, nullptr, nullptr)) {
+  while (hi < s_end && !separated(hi, &ca, nullptr, nullptr)) {
     lo = hi;
     hi *= 1.5;
     BIFURC_CHECK_MSG(hi < 20 * r, "branches of '" << junction.name << "' never separate");
+  }
+  if (hi >= s_end) {
+    hi = s_end;
+    if (!separated(hi, &ca, nullptr, nullptr)) {
+      // Still joined where a branch ends: the carina lies beyond the scene (see the header).
+      Eigen::Vector3d pa, pb;
+      BIFURC_CHECK(centre_at(b0, hi, &pa) && centre_at(b1, hi, &pb));
+      if (offset_m) *offset_m = hi;
+      return 0.5 * (pa + pb);
+    }
   }
   while (hi - lo > 0.25 * resolution_m) {
     const double mid = 0.5 * (lo + hi);

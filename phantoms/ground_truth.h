@@ -62,7 +62,9 @@ struct GroundTruth {
 
 /// Carina of `junction` in `tree` (see BifurcationTruth::carina_L), found by bisection on the
 /// plane offset with a connected-component test of the implicit lumen on a planar grid of
-/// spacing `resolution_m`.
+/// spacing `resolution_m`. Where a branch ends (the scene's edge) before the lumens have
+/// separated, the carina is taken in the last plane that both branches cross, midway between
+/// their centres: the split lies beyond the scene and no sweep of it images the carina.
 /// @throws std::logic_error if the branches never separate within 20 parent radii.
 Eigen::Vector3d FindCarina(const VesselTree& tree, const Junction& junction, double resolution_m,
                            double* offset_m = nullptr);

@@ -41,6 +41,23 @@ TEST(GroundTruth, CarinaOfSymmetricYIsWhereGeometrySays) {
   }
 }
 
+// A narrow Y whose branches end (the scene's edge) before their lumens part: the split at
+// r / sin(20 deg) = 8.8 mm lies beyond branches 5 mm long (4.7 mm along the parent), so the
+// carina is taken in the last plane both cross, midway between their centres. It threw before.
+TEST(GroundTruth, CarinaBeyondTheSceneIsInTheLastPlaneBothBranchesCross) {
+  VesselTree t = SymmetricY(20, 0.003, 0);
+  const double th = 20 * M_PI / 180;
+  const Eigen::Vector3d J(0, 0, -0.02);
+  t.vessels[1].nodes.back().p_L = J + 0.005 * Eigen::Vector3d(std::sin(th), std::cos(th), 0);
+  t.vessels[2].nodes.back().p_L = J + 0.005 * Eigen::Vector3d(-std::sin(th), std::cos(th), 0);
+  double offset = 0;
+  const Eigen::Vector3d c = FindCarina(t, t.junctions[0], 0.05e-3, &offset);
+  EXPECT_NEAR(offset, 0.005 * std::cos(th), 1e-9);
+  EXPECT_NEAR(c.x(), 0, 1e-9);
+  EXPECT_NEAR(c.y(), 0.005 * std::cos(th), 1e-9);
+  EXPECT_NEAR(c.z(), -0.02, 1e-9);
+}
+
 TEST(GroundTruth, InsertionRangeAlongAStraightParent) {
   PhantomScene s;
   s.trees.push_back(SymmetricY(30, 0.003, 0.001));
