@@ -36,6 +36,7 @@ template <typename Fn>
 class DistributionVisitor {
  public:
   explicit DistributionVisitor(Fn fn) : fn_(fn) {}
+  static Range ParentRange() { return {}; }
   template <typename T>
   void Visit(const char*, T* value, const char* = "", Range = Range::Any()) {
     if constexpr (std::is_same_v<T, Distribution>) {

@@ -3,20 +3,6 @@
 #include <sstream>
 
 namespace bifurc {
-namespace {
-
-// Both bounds of a distribution must lie inside the parameter's hard limits.
-void RequireIn(const std::string& key, const Distribution& d, const Range& r,
-               const std::string& why = "") {
-  const std::string what = r.Describe() + (why.empty() ? "" : ": " + why);
-  if (!r.Contains(d.min)) throw ValidationError(key + ".min", what, d.min);
-  if (!r.Contains(d.max)) throw ValidationError(key + ".max", what, d.max);
-}
-
-const char* kNarrower = "a branch must not be wider than its parent";
-
-}  // namespace
-
 void Distribution::Validate() const {
   if (max < min) throw ValidationError("max", "must be >= min (" + ValidationError::ToText(min) + ")", max);
   if (mean < min || mean > max)
@@ -24,52 +10,6 @@ void Distribution::Validate() const {
                           "must lie in [min, max] = [" + ValidationError::ToText(min) + ", " +
                               ValidationError::ToText(max) + "]",
                           mean);
-}
-
-void ArteryConfig::Validate() const {
-  RequireIn("cfa_diameter_mm", cfa_diameter_mm, Range::Open(0, 30));
-  RequireIn("aspect_ratio", aspect_ratio, Range::LeftOpen(0, 2));
-  RequireIn("cfa_depth_mm", cfa_depth_mm, Range::Above(0));
-  RequireIn("cfa_slope_deg", cfa_slope_deg, Range::Open(-45, 45));
-  RequireIn("cfa_length_mm", cfa_length_mm, Range::Above(0));
-  RequireIn("sfa_diameter_ratio", sfa_diameter_ratio, Range::LeftOpen(0, 1), kNarrower);
-  RequireIn("pfa_diameter_ratio", pfa_diameter_ratio, Range::LeftOpen(0, 1), kNarrower);
-  RequireIn("sfa_angle_deg", sfa_angle_deg, Range::RightOpen(0, 80));
-  RequireIn("pfa_angle_deg", pfa_angle_deg, Range::Open(0, 80));
-  RequireIn("sfa_azimuth_deg", sfa_azimuth_deg, Range::Closed(-360, 360));
-  RequireIn("pfa_azimuth_deg", pfa_azimuth_deg, Range::Closed(-360, 360));
-  RequireIn("pfa_length_mm", pfa_length_mm, Range::Above(0));
-}
-
-void VeinConfig::Validate() const {
-  RequireIn("cfv_width_mm", cfv_width_mm, Range::Open(0, 40));
-  RequireIn("aspect_ratio", aspect_ratio, Range::LeftOpen(0, 2));
-  RequireIn("medial_offset_mm", medial_offset_mm, Range::Any());
-  RequireIn("fv_width_ratio", fv_width_ratio, Range::LeftOpen(0, 1), kNarrower);
-  RequireIn("gsv_width_ratio", gsv_width_ratio, Range::LeftOpen(0, 1), kNarrower);
-  RequireIn("gsv_angle_deg", gsv_angle_deg, Range::Open(0, 80));
-  RequireIn("gsv_azimuth_deg", gsv_azimuth_deg, Range::Closed(-360, 360));
-  RequireIn("gsv_depth_mm", gsv_depth_mm, Range::Above(0));
-}
-
-void BoneConfig::Validate() const {
-  RequireIn("head_diameter_mm", head_diameter_mm, Range::Above(0));
-  RequireIn("gap_below_artery_mm", gap_below_artery_mm, Range::AtLeast(0));
-}
-
-void PlaqueConfig::Validate() const {
-  RequireIn("diameter_mm", diameter_mm, Range::Above(0));
-  RequireIn("position_mm", position_mm, Range::Any());
-  RequireIn("azimuth_deg", azimuth_deg, Range::Closed(-360, 360));
-}
-
-void TissueConfig::Validate() const {
-  RequireIn("skin_thickness_mm", skin_thickness_mm, Range::Above(0));
-  RequireIn("fat_thickness_mm", fat_thickness_mm, Range::AtLeast(0));
-}
-
-void GeometryConfig::Validate() const {
-  RequireIn("tortuosity_mm", tortuosity_mm, Range::Closed(0, 10));
 }
 
 void PhantomConfig::Validate() const {

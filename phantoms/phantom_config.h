@@ -30,12 +30,19 @@ struct Distribution {
   double min = 0;
   double max = 0;
 
+  /// The range and its reason come from the parameter's own Visit (`a->ParentRange()`):
+  /// mean, min and max lie in it, and sd is at most its width (a wider spread would only be
+  /// truncated away).
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("mean", &mean, "mean value (units of the parameter)");
-    a->Visit("sd", &sd, "standard deviation before truncation; 0 fixes the value", Range::AtLeast(0));
-    a->Visit("min", &min, "lower bound of every draw");
-    a->Visit("max", &max, "upper bound of every draw");
+    const Range r = a->ParentRange();
+    const Range spread = r.IsBounded() ? Range::Closed(0, r.hi - r.lo).Because(
+                                             "at most the width of the parameter's range")
+                                       : Range::AtLeast(0);
+    a->Visit("mean", &mean, "mean value (units of the parameter)", r);
+    a->Visit("sd", &sd, "standard deviation before truncation; 0 fixes the value", spread);
+    a->Visit("min", &min, "lower bound of every draw", r);
+    a->Visit("max", &max, "upper bound of every draw", r);
   }
   /// Throws ValidationError unless min <= mean <= max.
   void Validate() const;
@@ -61,23 +68,32 @@ struct ArteryConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("cfa_diameter_mm", &cfa_diameter_mm, "CFA lumen width along x_L (mm)");
-    a->Visit("aspect_ratio", &aspect_ratio, "arterial lumen height / width (1 = round)");
-    a->Visit("cfa_depth_mm", &cfa_depth_mm, "CFA centreline depth below the skin at y_L = 0 (mm)");
-    a->Visit("cfa_slope_deg", &cfa_slope_deg, "CFA descent angle, > 0 deeper distally (deg)");
-    a->Visit("cfa_length_mm", &cfa_length_mm, "y_L = 0 (inguinal ligament) to the bifurcation (mm)");
-    a->Visit("sfa_diameter_ratio", &sfa_diameter_ratio, "SFA width / CFA width (<= 1)");
-    a->Visit("pfa_diameter_ratio", &pfa_diameter_ratio, "PFA width / CFA width (<= 1)");
-    a->Visit("sfa_angle_deg", &sfa_angle_deg, "SFA deviation from the CFA axis (deg)");
-    a->Visit("pfa_angle_deg", &pfa_angle_deg, "PFA deviation from the CFA axis (deg)");
-    a->Visit("sfa_azimuth_deg", &sfa_azimuth_deg,
-             "direction of the SFA deviation around the CFA axis: 0 deep, 90 lateral, 180 "
-             "anterior, 270 medial (deg)");
-    a->Visit("pfa_azimuth_deg", &pfa_azimuth_deg,
-             "direction of the PFA deviation around the CFA axis: 0 deep, 90 lateral (deg)");
-    a->Visit("pfa_length_mm", &pfa_length_mm, "PFA centreline length from the junction (mm)");
+    a->Visit("cfa_diameter_mm", &cfa_diameter_mm, "CFA lumen width along x_L (mm)",
+             Range::Open(0, 30).Because("human CFA 5-10 mm, aneurysmal up to about 20"));
+    a->Visit("aspect_ratio", &aspect_ratio, "arterial lumen height / width (1 = round)",
+             Range::LeftOpen(0, 2).Because("a lumen flatter than 1:2 either way is not a femoral artery"));
+    a->Visit("cfa_depth_mm", &cfa_depth_mm, "CFA centreline depth below the skin at y_L = 0 (mm)",
+             Range::LeftOpen(0, 120).Because("1-5 cm in people, up to about 10 in obesity; within the leg"));
+    a->Visit("cfa_slope_deg", &cfa_slope_deg, "CFA descent angle, > 0 deeper distally (deg)",
+             Range::Open(-45, 45).Because("the CFA runs along the leg, within 45 deg of the skin"));
+    a->Visit("cfa_length_mm", &cfa_length_mm, "y_L = 0 (inguinal ligament) to the bifurcation (mm)",
+             Range::LeftOpen(0, 150).Because("inguinal ligament to bifurcation 1-8 cm (anatomy.md)"));
+    a->Visit("sfa_diameter_ratio", &sfa_diameter_ratio, "SFA width / CFA width (<= 1)",
+             Range::LeftOpen(0, 1).Because("a branch is not wider than its parent"));
+    a->Visit("pfa_diameter_ratio", &pfa_diameter_ratio, "PFA width / CFA width (<= 1)",
+             Range::LeftOpen(0, 1).Because("a branch is not wider than its parent"));
+    a->Visit("sfa_angle_deg", &sfa_angle_deg, "SFA deviation from the CFA axis (deg)",
+             Range::RightOpen(0, 80).Because("a branch at right angles is not imaged as a Y"));
+    a->Visit("pfa_angle_deg", &pfa_angle_deg, "PFA deviation from the CFA axis (deg)",
+             Range::Open(0, 80).Because("a branch at right angles is not imaged as a Y"));
+    a->Visit("sfa_azimuth_deg", &sfa_azimuth_deg, "direction of the SFA deviation around the CFA axis: 0 deep, 90 lateral, 180 "
+             "anterior, 270 medial (deg)",
+             Range::Closed(-360, 360).Because("one turn either way"));
+    a->Visit("pfa_azimuth_deg", &pfa_azimuth_deg, "direction of the PFA deviation around the CFA axis: 0 deep, 90 lateral (deg)",
+             Range::Closed(-360, 360).Because("one turn either way"));
+    a->Visit("pfa_length_mm", &pfa_length_mm, "PFA centreline length from the junction (mm)",
+             Range::LeftOpen(0, 300).Because("the PFA is 10-20 cm long"));
   }
-  void Validate() const;
 };
 
 /// The venous tree: common femoral vein (CFV) medial to the CFA, continuing distally as the
@@ -98,20 +114,27 @@ struct VeinConfig {
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit("enabled", &enabled, "include the venous tree");
-    a->Visit("cfv_width_mm", &cfv_width_mm, "CFV lumen width along x_L (mm)");
-    a->Visit("aspect_ratio", &aspect_ratio, "venous lumen height / width (veins are flattened)");
-    a->Visit("medial_offset_mm", &medial_offset_mm, "CFV centre medial of the CFA centre (mm)");
-    a->Visit("depth_offset_mm", &depth_offset_mm, "CFV centre deeper than the CFA centre (mm)");
-    a->Visit("fv_width_ratio", &fv_width_ratio, "femoral vein width / CFV width (<= 1)");
-    a->Visit("gsv_width_ratio", &gsv_width_ratio, "GSV width / CFV width (<= 1)");
-    a->Visit("sfj_offset_mm", &sfj_offset_mm,
-             "saphenofemoral junction y_L minus the arterial bifurcation y_L (mm)");
-    a->Visit("gsv_angle_deg", &gsv_angle_deg, "GSV deviation from the CFV axis (deg)");
-    a->Visit("gsv_azimuth_deg", &gsv_azimuth_deg,
-             "direction of the GSV deviation: 180 anterior, 270 medial (deg)");
-    a->Visit("gsv_depth_mm", &gsv_depth_mm, "depth at which the GSV levels off (mm)");
+    a->Visit("cfv_width_mm", &cfv_width_mm, "CFV lumen width along x_L (mm)",
+             Range::Open(0, 40).Because("human CFV 8-18 mm, distended up to about 25"));
+    a->Visit("aspect_ratio", &aspect_ratio, "venous lumen height / width (veins are flattened)",
+             Range::LeftOpen(0, 2).Because("a vein flatter than 1:2 upright is collapsed, which compression models"));
+    a->Visit("medial_offset_mm", &medial_offset_mm, "CFV centre medial of the CFA centre (mm)",
+             Range::Closed(-60, 60).Because("artery and vein share the femoral sheath, a few cm wide"));
+    a->Visit("depth_offset_mm", &depth_offset_mm, "CFV centre deeper than the CFA centre (mm)",
+             Range::Closed(-50, 50).Because("artery and vein share the femoral sheath"));
+    a->Visit("fv_width_ratio", &fv_width_ratio, "femoral vein width / CFV width (<= 1)",
+             Range::LeftOpen(0, 1).Because("a branch is not wider than its parent"));
+    a->Visit("gsv_width_ratio", &gsv_width_ratio, "GSV width / CFV width (<= 1)",
+             Range::LeftOpen(0, 1).Because("a branch is not wider than its parent"));
+    a->Visit("sfj_offset_mm", &sfj_offset_mm, "saphenofemoral junction y_L minus the arterial bifurcation y_L (mm)",
+             Range::Closed(-100, 100).Because("the SFJ lies within a few cm of the arterial bifurcation"));
+    a->Visit("gsv_angle_deg", &gsv_angle_deg, "GSV deviation from the CFV axis (deg)",
+             Range::Open(0, 80).Because("a branch at right angles is not imaged as a Y"));
+    a->Visit("gsv_azimuth_deg", &gsv_azimuth_deg, "direction of the GSV deviation: 180 anterior, 270 medial (deg)",
+             Range::Closed(-360, 360).Because("one turn either way"));
+    a->Visit("gsv_depth_mm", &gsv_depth_mm, "depth at which the GSV levels off (mm)",
+             Range::LeftOpen(0, 50).Because("the GSV is subcutaneous, in the fat layer"));
   }
-  void Validate() const;
 };
 
 /// Femoral head (bone) beneath the vessels, a sphere.
@@ -125,14 +148,14 @@ struct BoneConfig {
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit("enabled", &enabled, "include the femoral head");
-    a->Visit("head_diameter_mm", &head_diameter_mm, "femoral head diameter (mm)");
-    a->Visit("above_bifurcation_mm", &above_bifurcation_mm,
-             "how far the head centre lies cranial of the arterial bifurcation (mm)");
-    a->Visit("gap_below_artery_mm", &gap_below_artery_mm,
-             "from the CFA centreline down to the top of the head at its centre (mm)");
+    a->Visit("head_diameter_mm", &head_diameter_mm, "femoral head diameter (mm)",
+             Range::LeftOpen(0, 80).Because("femoral head 38-54 mm in adults, 28-42 in pigs"));
+    a->Visit("above_bifurcation_mm", &above_bifurcation_mm, "how far the head centre lies cranial of the arterial bifurcation (mm)",
+             Range::Closed(-150, 150).Because("the head lies in the groin, near the bifurcation"));
+    a->Visit("gap_below_artery_mm", &gap_below_artery_mm, "from the CFA centreline down to the top of the head at its centre (mm)",
+             Range::Closed(0, 100).Because("the CFA runs over the femoral head, within the leg"));
     a->Visit("material", &material, "material name for the ultrasound synthesizer");
   }
-  void Validate() const;
 };
 
 /// Optional calcified plaque: a sphere on the outside of an arterial lumen wall (touching it,
@@ -147,13 +170,14 @@ struct PlaqueConfig {
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit("enabled", &enabled, "include one calcified plaque on the CFA wall");
-    a->Visit("diameter_mm", &diameter_mm, "plaque sphere diameter (mm)");
-    a->Visit("position_mm", &position_mm,
-             "centre along the CFA measured from the bifurcation, < 0 cranial (mm)");
-    a->Visit("azimuth_deg", &azimuth_deg, "around the CFA: 0 deep, 90 lateral, 180 anterior (deg)");
+    a->Visit("diameter_mm", &diameter_mm, "plaque sphere diameter (mm)",
+             Range::LeftOpen(0, 20).Because("calcified nodules are mm to 1 cm"));
+    a->Visit("position_mm", &position_mm, "centre along the CFA measured from the bifurcation, < 0 cranial (mm)",
+             Range::Closed(-300, 300).Because("on the CFA, within the scene's cranial extent"));
+    a->Visit("azimuth_deg", &azimuth_deg, "around the CFA: 0 deep, 90 lateral, 180 anterior (deg)",
+             Range::Closed(-360, 360).Because("one turn either way"));
     a->Visit("material", &material, "material name for the ultrasound synthesizer");
   }
-  void Validate() const;
 };
 
 /// Flat tissue layers below the skin plane z_L = 0; muscle fills everything deeper.
@@ -168,15 +192,16 @@ struct TissueConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("skin_thickness_mm", &skin_thickness_mm, "skin layer thickness (mm)");
-    a->Visit("fat_thickness_mm", &fat_thickness_mm, "subcutaneous fat thickness (mm)");
+    a->Visit("skin_thickness_mm", &skin_thickness_mm, "skin layer thickness (mm)",
+             Range::LeftOpen(0, 10).Because("epidermis and dermis are 1-4 mm"));
+    a->Visit("fat_thickness_mm", &fat_thickness_mm, "subcutaneous fat thickness (mm)",
+             Range::Closed(0, 100).Because("subcutaneous fat is up to about 10 cm in severe obesity"));
     a->Visit("skin_material", &skin_material, "material name of the skin layer");
     a->Visit("fat_material", &fat_material, "material name of the fat layer");
     a->Visit("muscle_material", &muscle_material, "material name below the fat");
     a->Visit("artery_material", &artery_material, "material name of arterial lumens");
     a->Visit("vein_material", &vein_material, "material name of venous lumens");
   }
-  void Validate() const;
 };
 
 /// Extent of the scene, regularity and the feasibility rules.
@@ -193,25 +218,22 @@ struct GeometryConfig {
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit("cranial_extent_mm", &cranial_extent_mm, "vessels start at y_L = -this (mm)",
-             Range::Positive());
+             Range::LeftOpen(0, 300).Because("the external iliac above the ligament, inside the pelvis"));
     a->Visit("distal_extent_mm", &distal_extent_mm, "vessels end at y_L = +this (mm)",
-             Range::Positive());
-    a->Visit("tortuosity_mm", &tortuosity_mm, "amplitude of a smooth centreline wobble (mm)");
-    a->Visit("tortuosity_wavelength_mm", &tortuosity_wavelength_mm,
-             "wavelength of the wobble along y_L (mm)", Range::Above(5));
-    a->Visit("junction_blend_mm", &junction_blend_mm,
-             "smooth-minimum radius that rounds the crotch of each junction (mm)",
-             Range::Closed(0, 5));
-    a->Visit("min_vessel_gap_mm", &min_vessel_gap_mm,
-             "least wall-to-wall distance allowed between the arterial and venous trees (mm)",
-             Range::AtLeast(0));
-    a->Visit("min_depth_mm", &min_depth_mm,
-             "least depth of any lumen wall below the skin layer (mm)", Range::AtLeast(0));
-    a->Visit("imaging_depth_mm", &imaging_depth_mm,
-             "the arterial bifurcation and insertion range must lie above this depth (mm)",
-             Range::Positive());
+             Range::LeftOpen(0, 1000).Because("a leg, groin to ankle, is under 1 m"));
+    a->Visit("tortuosity_mm", &tortuosity_mm, "amplitude of a smooth centreline wobble (mm)",
+             Range::Closed(0, 10).Because("a wobble wider than a vessel diameter is a loop"));
+    a->Visit("tortuosity_wavelength_mm", &tortuosity_wavelength_mm, "wavelength of the wobble along y_L (mm)",
+             Range::LeftOpen(5, 1000).Because("shorter is a kink; no longer than a leg"));
+    a->Visit("junction_blend_mm", &junction_blend_mm, "smooth-minimum radius that rounds the crotch of each junction (mm)",
+             Range::Closed(0, 5).Because("below a branch radius"));
+    a->Visit("min_vessel_gap_mm", &min_vessel_gap_mm, "least wall-to-wall distance allowed between the arterial and venous trees (mm)",
+             Range::Closed(0, 50).Because("the trees share the femoral sheath, a few cm wide"));
+    a->Visit("min_depth_mm", &min_depth_mm, "least depth of any lumen wall below the skin layer (mm)",
+             Range::Closed(0, 100).Because("no deeper than the deepest CFA"));
+    a->Visit("imaging_depth_mm", &imaging_depth_mm, "the arterial bifurcation and insertion range must lie above this depth (mm)",
+             Range::LeftOpen(0, 300).Because("clinical ultrasound images at most about 30 cm deep"));
   }
-  void Validate() const;
 };
 
 /// Surface meshing resolution (CGAL Surface_mesher criteria).
@@ -222,12 +244,12 @@ struct MeshConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("facet_distance_mm", &facet_distance_mm,
-             "surface approximation bound; 0.05 keeps imaged diameters within 0.1 mm (mm)",
-             Range::Closed(0.001, 1));
-    a->Visit("facet_size_mm", &facet_size_mm, "largest facet radius (mm)", Range::Closed(0.05, 10));
+    a->Visit("facet_distance_mm", &facet_distance_mm, "surface approximation bound; 0.05 keeps imaged diameters within 0.1 mm (mm)",
+             Range::Closed(0.001, 1).Because("finer costs hours of meshing; coarser misdraws a 4 mm lumen"));
+    a->Visit("facet_size_mm", &facet_size_mm, "largest facet radius (mm)",
+             Range::Closed(0.05, 10).Because("finer costs hours of meshing; coarser misdraws a 4 mm lumen"));
     a->Visit("facet_angle_deg", &facet_angle_deg, "smallest facet angle (deg)",
-             Range::Closed(1, 30));
+             Range::Closed(1, 30).Because("CGAL guarantees termination up to 30 deg"));
   }
 };
 
@@ -266,11 +288,10 @@ struct PhantomConfig {
     a->Visit("plaque", &plaque, "optional calcified plaque");
     a->Visit("geometry", &geometry, "scene extent and feasibility rules");
     a->Visit("mesh", &mesh, "surface meshing resolution");
-    a->Visit("insertion_range_mm", &insertion_range_mm,
-             "needle-site range cranial of the bifurcation along the parent artery (mm)",
-             Range::AtLeast(0));
+    a->Visit("insertion_range_mm", &insertion_range_mm, "needle-site range cranial of the bifurcation along the parent artery (mm)",
+             Range::Closed(0, 500).Because("within cranial_extent_mm + cfa_length_mm"));
     a->Visit("insertion_step_mm", &insertion_step_mm, "sample spacing of the insertion range (mm)",
-             Range::Above(0.01));
+             Range::LeftOpen(0.01, 100).Because("finer is below the mesh accuracy; coarser skips the range"));
   }
   /// Cross-field checks (ranges inside hard limits, branches not wider than parents, the
   /// insertion range inside the parent artery). Throws ValidationError.

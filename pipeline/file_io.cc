@@ -40,20 +40,29 @@ std::string ReadTextFile(const std::string& path) {
   return ss.str();
 }
 
+namespace {
+// ": No space left on device" etc. from errno, or nothing when the stream set none.
+std::string Reason() { return errno != 0 ? std::string(": ") + std::strerror(errno) : std::string(); }
+}  // namespace
+
 void WriteFileAtomic(const std::string& path, const std::string& text) {
   // A name of our own next to the target (same file system, so the rename is atomic), unique
   // per process and call: two writers of one path never share a temporary file.
   static std::atomic<unsigned> counter{0};
   const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   {
+    errno = 0;
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write file");
+    if (!out) throw InputError(path + ": cannot write file" + Reason());
     out << text;
     out.flush();
+    // A full disk shows at the write, the flush or the close; the partial file goes.
+    if (out) out.close();
     if (!out) {
+      const std::string reason = Reason();
       std::error_code ec;
       fs::remove(tmp, ec);
-      throw InputError(path + ": write failed");
+      throw InputError(path + ": write failed" + reason);
     }
   }
   std::error_code ec;

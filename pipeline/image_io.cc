@@ -439,10 +439,15 @@ void WritePng(const std::string& path, const cv::Mat& image, const PngWriteOptio
   BIFURC_CHECK(f.info != nullptr);
   std::vector<png_bytep> rows;
   const bool encoded = EncodePng(&f, image, options.compression_level, &rows);
+  // libpng's "Write Error" is a failed fwrite: say why (a full disk: ENOSPC).
+  const int encode_errno = errno;
+  const bool io_error = std::ferror(f.file) != 0;
   const bool flushed = std::fflush(f.file) == 0 && !std::ferror(f.file);
   if (!encoded || !flushed) {
-    const std::string reason = encoded ? OpenFailure("write failed")
-                                       : std::string("write failed (libpng: ") + f.message + ")";
+    if (io_error) errno = encode_errno;
+    const std::string reason = encoded || io_error
+                                   ? OpenFailure("write failed")
+                                   : std::string("write failed (libpng: ") + f.message + ")";
     std::fclose(f.file);
     f.file = nullptr;
     std::remove(path.c_str());

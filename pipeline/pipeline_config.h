@@ -143,53 +143,50 @@ struct PipelineConfig {
              "erode = true 3x3 erosion (text); box_threshold = 3x3 box/9 > 0.5 (formula)");
     a->Visit("erosion_stop", &erosion_stop,
              "per_segment = each segment stops below delta_s; global = whole frame (literal)");
-    a->Visit("max_erosion_iterations", &max_erosion_iterations,
-             "cap on erosion steps so erosion always terminates", Range::Closed(0, 10000));
+    a->Visit("max_erosion_iterations", &max_erosion_iterations, "cap on erosion steps so erosion always terminates",
+             Range::Closed(0, 10000).Because("more steps than half the 4096 px image side erode nothing more"));
     a->Visit("delta_s_px", &delta_s_px, "erosion stops when the MEC radius is below this (px)",
-             Range::Positive());
+             Range::LeftOpen(0, 4096).Because("at most the 4096 px image side"));
     a->Visit("delta_n_px", &delta_n_px, "segments whose MEC radius is below this are noise (px)",
-             Range::AtLeast(0));
+             Range::Closed(0, 4096).Because("at most the 4096 px image side"));
     a->Visit("delta_td_mm", &delta_td_mm, "max distance from a track's last point to join it",
-             Range::Positive());
+             Range::LeftOpen(0, 1000).Because("no farther than the longest sweep (scan.length_mm)"));
     a->Visit("gating", &gating, "reject_after | forbid_in_cost: how delta_td gates the assignment");
-    a->Visit("max_missed_frames", &max_missed_frames,
-             "a track unassigned this many consecutive frames terminates", Range::Closed(1, 1000));
+    a->Visit("max_missed_frames", &max_missed_frames, "a track unassigned this many consecutive frames terminates",
+             Range::Closed(1, 1000).Because("a track lost longer than 1000 frames is another vessel"));
     a->Visit("min_track_points", &min_track_points, "tracks with fewer points are discarded",
-             Range::Closed(1, 100000));
+             Range::Closed(1, 100000).Because("more than any sweep's frames (scan.length_mm)"));
     a->Visit("dbscan_eps_mm", &dbscan_eps_mm, "DBSCAN neighbourhood radius per track (mm)",
-             Range::Positive());
-    a->Visit("dbscan_min_points", &dbscan_min_points,
-             "DBSCAN core-point threshold (neighbours incl. the point)", Range::Closed(1, 100000));
+             Range::LeftOpen(0, 1000).Because("no larger than the longest sweep"));
+    a->Visit("dbscan_min_points", &dbscan_min_points, "DBSCAN core-point threshold (neighbours incl. the point)",
+             Range::Closed(1, 100000).Because("more than any sweep's frames"));
     a->Visit("delta_h_mm", &delta_h_mm, "max difference of mean depth below the skin to merge",
-             Range::Positive());
+             Range::LeftOpen(0, 300).Because("no deeper than the 300 mm imaging depth limit"));
     a->Visit("delta_theta_deg", &delta_theta_deg, "min angle between track lines to merge",
-             Range::Closed(0, 90));
-    a->Visit("delta_sd_mm", &delta_sd_mm,
-             "max closest distance between track lines to merge (mm, or mm^2 if squared)",
-             Range::Positive());
+             Range::Closed(0, 90).Because("the angle between two lines"));
+    a->Visit("delta_sd_mm", &delta_sd_mm, "max closest distance between track lines to merge (mm, or mm^2 if squared)",
+             Range::LeftOpen(0, 1000000).Because("1000 mm, the longest sweep, or its square when squared"));
     a->Visit("closest_distance", &closest_distance,
              "plain = distance < delta_sd; squared = distance^2 < delta_sd (paper's text)");
-    a->Visit("parallel_tolerance", &parallel_tolerance,
-             "lines are parallel when |(V1.V2)^2 - |V1|^2|V2|^2| <= this (unit V: sin^2 angle)",
-             Range::AtLeast(0));
-    a->Visit("bbox_margin_mm", &bbox_margin_mm,
-             "padding of the all-tracks bounding box the intersection must lie in",
-             Range::AtLeast(0));
+    a->Visit("parallel_tolerance", &parallel_tolerance, "lines are parallel when |(V1.V2)^2 - |V1|^2|V2|^2| <= this (unit V: sin^2 angle)",
+             Range::Closed(0, 1).Because("sin^2 of an angle"));
+    a->Visit("bbox_margin_mm", &bbox_margin_mm, "padding of the all-tracks bounding box the intersection must lie in",
+             Range::Closed(0, 1000).Because("no larger than the longest sweep"));
     a->Visit("delta_t_s", &delta_t_s, "max time difference of a bifurcation pair (s)",
-             Range::Positive());
-    a->Visit("delta_bd_mm", &delta_bd_mm, "max distance of a bifurcation pair", Range::Positive());
+             Range::LeftOpen(0, 3600).Because("an hour: longer than any sweep"));
+    a->Visit("delta_bd_mm", &delta_bd_mm, "max distance of a bifurcation pair",
+             Range::LeftOpen(0, 1000).Because("no larger than the longest sweep"));
     a->Visit("bifurcation_point", &bifurcation_point,
              "earliest_pair | mean_of_pairs: how a group of pairs becomes one point");
     a->Visit("bifurcation_grouping", &bifurcation_grouping,
              "source_pair_runs | complete_linkage | single_linkage (chains: old rule, compare only)");
-    a->Visit("bifurcation_group_mm", &bifurcation_group_mm,
-             "pairs of one bifurcation have midpoints closer than this to each other",
-             Range::Positive());
+    a->Visit("bifurcation_group_mm", &bifurcation_group_mm, "pairs of one bifurcation have midpoints closer than this to each other",
+             Range::LeftOpen(0, 1000).Because("no larger than the longest sweep"));
     a->Visit("bifurcation_pairs", &bifurcation_pairs,
              "any (paper: every group of close pairs) | branch_start (only where a branch appears, "
              "not at the sweep's first frame, nearest partner)");
-    a->Visit("insertion_offset_mm", &insertion_offset_mm,
-             "insertion point distance cranial of the bifurcation", Range::AtLeast(0));
+    a->Visit("insertion_offset_mm", &insertion_offset_mm, "insertion point distance cranial of the bifurcation",
+             Range::Closed(0, 500).Because("within phantom.insertion_range_mm's bounds; the paper uses 20"));
     a->Visit("cranial", &cranial, "earlier (proximal-to-distal scan, paper) | later");
   }
 

@@ -46,14 +46,13 @@ struct ScoringConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("match_tolerance_mm", &match_tolerance_mm,
-             "a detection matches a true carina within this distance (mm)", Range::Positive());
+    a->Visit("match_tolerance_mm", &match_tolerance_mm, "a detection matches a true carina within this distance (mm)",
+             Range::LeftOpen(0, 1000).Because("no larger than the longest sweep"));
     a->Visit("matching", &matching, "hungarian | nearest_first: one-to-one matching rule");
-    a->Visit("label_along_sweep_sd_mm", &label_along_sweep_sd_mm,
-             "expert-label model: sd of the truth points' offset along the sweep (mm; 0 = exact)",
-             Range::Closed(0, 50));
-    a->Visit("label_in_plane_sd_mm", &label_in_plane_sd_mm,
-             "expert-label model: sd of the offset in each in-plane axis (mm; 0 = exact)", Range::Closed(0, 50));
+    a->Visit("label_along_sweep_sd_mm", &label_along_sweep_sd_mm, "expert-label model: sd of the truth points' offset along the sweep (mm; 0 = exact)",
+             Range::Closed(0, 50).Because("expert labels scatter by mm to a few cm (sd 7.4 mm fitted, docs/results.md)"));
+    a->Visit("label_in_plane_sd_mm", &label_in_plane_sd_mm, "expert-label model: sd of the offset in each in-plane axis (mm; 0 = exact)",
+             Range::Closed(0, 50).Because("expert labels scatter by mm to a few cm"));
     a->Visit("insertion_clip", &insertion_clip,
              "auto (human: ligament; pig, phantom: scanned) | ligament | vessel_end | scanned: what "
              "ends the insertion range cranially besides the parent vessel's end");

@@ -122,7 +122,8 @@ std::vector<cv::Mat> ExactMasks(const SegmentationConfig& config, const Segmenta
 
 }  // namespace
 
-SegmentationOutput Segment(const SegmentationConfig& config, const SegmentationInput& in) {
+SegmentationOutput Segment(const SegmentationConfig& config, const SegmentationInput& in,
+                           const std::function<void(size_t, size_t)>& on_frame) {
   const bool needs_labels = config.backend != SegmentationBackendKind::kClassical &&
                             config.backend != SegmentationBackendKind::kLearned;
   if (needs_labels && in.labels.empty() && !in.bmode.empty())
@@ -142,15 +143,20 @@ SegmentationOutput Segment(const SegmentationConfig& config, const SegmentationI
     case SegmentationBackendKind::kClassical: {
       SegmentationOutput out;
       out.masks.reserve(in.bmode.size());
-      for (const cv::Mat& b : in.bmode)
+      for (const cv::Mat& b : in.bmode) {
         out.masks.push_back(ClassicalSegment(b, config.classical, in.pixel_x_m, in.pixel_y_m));
+        if (on_frame) on_frame(out.masks.size(), in.bmode.size());
+      }
       return out;
     }
     case SegmentationBackendKind::kLearned: {
       SegmentationOutput out;
       LearnedSegmenter net(ModelPathOf(config), config.threshold);
       out.masks.reserve(in.bmode.size());
-      for (const cv::Mat& b : in.bmode) out.masks.push_back(net.Segment(b));
+      for (const cv::Mat& b : in.bmode) {
+        out.masks.push_back(net.Segment(b));
+        if (on_frame) on_frame(out.masks.size(), in.bmode.size());
+      }
       return out;
     }
   }

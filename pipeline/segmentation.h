@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <opencv2/core.hpp>
+#include <functional>
 #include <vector>
 
 #include "pipeline/segmentation_config.h"
@@ -51,7 +52,10 @@ SegmentationQuality EvaluateSegmentation(const std::vector<cv::Mat>& masks,
 /// Runs the configured backend on a scan. Throws InputError when the input lacks what the
 /// backend needs (labels for oracle/degraded, images for classical/learned) and, for learned,
 /// when the model does not load or has the wrong input or output shape.
-SegmentationOutput Segment(const SegmentationConfig& config, const SegmentationInput& input);
+/// `on_frame(done, total)`, if given, is called after each frame of the per-frame backends
+/// (classical, learned): progress lines (tools/progress.h).
+SegmentationOutput Segment(const SegmentationConfig& config, const SegmentationInput& input,
+                           const std::function<void(size_t, size_t)>& on_frame = {});
 
 /// The degraded backend at a fixed strength (no calibration): for tests and studies. Needs
 /// `input.labels`; uses `input.bmode` (when given) to place spurious blobs in dark regions.

@@ -87,33 +87,34 @@ struct DegradedConfig {
     a->Visit("scaling", &scaling,
              "all (every error grows with the strength the IoU calibration finds) | boundary (only "
              "boundary noise and bias do; merges, blobs and misses keep their rates)");
-    a->Visit("boundary_noise_px", &boundary_noise_px,
-             "smooth boundary displacement amplitude at strength 1 (px)", Range::AtLeast(0));
-    a->Visit("boundary_noise_scale_px", &boundary_noise_scale_px,
-             "spatial correlation length of the boundary displacement (px)", Range::Positive());
-    a->Visit("bias_px", &bias_px, "uniform dilation (> 0) or erosion (< 0) at strength 1 (px)");
-    a->Visit("temporal_correlation", &temporal_correlation,
-             "frame-to-frame AR(1) correlation of noise and events", Range::Closed(0, 0.999));
+    a->Visit("boundary_noise_px", &boundary_noise_px, "smooth boundary displacement amplitude at strength 1 (px)",
+             Range::Closed(0, 4096).Because("at most the 4096 px image side"));
+    a->Visit("boundary_noise_scale_px", &boundary_noise_scale_px, "spatial correlation length of the boundary displacement (px)",
+             Range::LeftOpen(0, 4096).Because("at most the 4096 px image side"));
+    a->Visit("bias_px", &bias_px, "uniform dilation (> 0) or erosion (< 0) at strength 1 (px)",
+             Range::Closed(-4096, 4096).Because("at most the 4096 px image side"));
+    a->Visit("temporal_correlation", &temporal_correlation, "frame-to-frame AR(1) correlation of noise and events",
+             Range::Closed(0, 0.999).Because("an AR(1) coefficient below 1 stays stationary"));
     a->Visit("merge_gap_px", &merge_gap_px, "vessels closer than this are bridged when merging (px)",
-             Range::AtLeast(0));
-    a->Visit("merge_probability", &merge_probability,
-             "fraction of frames with adjacent vessels merged at strength 1", Range::Closed(0, 1));
-    a->Visit("spurious_rate", &spurious_rate,
-             "spurious blobs born per frame in dark regions at strength 1", Range::AtLeast(0));
+             Range::Closed(0, 4096).Because("at most the 4096 px image side"));
+    a->Visit("merge_probability", &merge_probability, "fraction of frames with adjacent vessels merged at strength 1",
+             Range::Closed(0, 1).Because("a probability"));
+    a->Visit("spurious_rate", &spurious_rate, "spurious blobs born per frame in dark regions at strength 1",
+             Range::Closed(0, 100).Because("100 blobs a frame hides every vessel"));
     a->Visit("spurious_radius_px", &spurious_radius_px, "mean radius of a spurious blob (px)",
-             Range::Positive());
-    a->Visit("spurious_lifetime_frames", &spurious_lifetime_frames,
-             "frames a spurious blob persists", Range::Closed(1, 1000));
-    a->Visit("miss_vessel_probability", &miss_vessel_probability,
-             "fraction of frames in which a vessel is missed, at strength 1", Range::Closed(0, 1));
-    a->Visit("miss_frame_probability", &miss_frame_probability,
-             "fraction of empty frames at strength 1", Range::Closed(0, 1));
-    a->Visit("max_strength", &max_strength, "upper end of the strength search", Range::Positive());
-    a->Visit("split_lag_mm", &split_lag_mm,
-             "mean distance along the sweep a splitting lumen stays one blob after it splits (mm)",
-             Range::Closed(0, 100));
+             Range::LeftOpen(0, 4096).Because("at most the 4096 px image side"));
+    a->Visit("spurious_lifetime_frames", &spurious_lifetime_frames, "frames a spurious blob persists",
+             Range::Closed(1, 1000).Because("longer than a sweep is a vessel"));
+    a->Visit("miss_vessel_probability", &miss_vessel_probability, "fraction of frames in which a vessel is missed, at strength 1",
+             Range::Closed(0, 1).Because("a probability"));
+    a->Visit("miss_frame_probability", &miss_frame_probability, "fraction of empty frames at strength 1",
+             Range::Closed(0, 1).Because("a probability"));
+    a->Visit("max_strength", &max_strength, "upper end of the strength search",
+             Range::LeftOpen(0, 100).Because("strength multiplies the rates; 100 saturates every probability"));
+    a->Visit("split_lag_mm", &split_lag_mm, "mean distance along the sweep a splitting lumen stays one blob after it splits (mm)",
+             Range::Closed(0, 100).Because("a lumen stays one blob at most a few cm past its split"));
     a->Visit("split_lag_sd_mm", &split_lag_sd_mm, "spread of that distance (mm; gamma distribution)",
-             Range::Closed(0, 100));
+             Range::Closed(0, 100).Because("a lumen stays one blob at most a few cm past its split"));
   }
 };
 
@@ -139,28 +140,37 @@ struct ClassicalConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("median_px", &median_px, "median filter aperture (odd, px)", Range::Closed(1, 31));
+    a->Visit("median_px", &median_px, "median filter aperture (odd, px)",
+             Range::Closed(1, 31).Because("OpenCV's 8-bit median takes apertures up to 255; beyond 31 it blurs out a vessel"));
     a->Visit("smooth_sigma_px", &smooth_sigma_px, "Gaussian smoothing after the median (px)",
-             Range::AtLeast(0));
-    a->Visit("background_sigma_px", &background_sigma_px,
-             "scale of the local tissue brightness estimate (px)", Range::Positive());
+             Range::Closed(0, 100).Because("a blur wider than a vessel"));
+    a->Visit("background_sigma_px", &background_sigma_px, "scale of the local tissue brightness estimate (px)",
+             Range::LeftOpen(0, 4096).Because("at most the 4096 px image side"));
     a->Visit("dark_ratio", &dark_ratio, "dark below this fraction of the local brightness",
-             Range::Open(0, 1));
-    a->Visit("min_tissue_level", &min_tissue_level,
-             "local brightness below this (8-bit) is not tissue (shadow, gel)", Range::Closed(0, 255));
-    a->Visit("open_px", &open_px, "opening kernel size (px, 0 = none)", Range::Closed(0, 31));
-    a->Visit("close_px", &close_px, "closing kernel size (px, 0 = none)", Range::Closed(0, 31));
-    a->Visit("min_area_mm2", &min_area_mm2, "smallest kept region (mm^2)", Range::AtLeast(0));
-    a->Visit("max_area_mm2", &max_area_mm2, "largest kept region (mm^2)", Range::Positive());
-    a->Visit("min_depth_mm", &min_depth_mm, "shallowest kept region centroid (mm)", Range::AtLeast(0));
-    a->Visit("max_depth_mm", &max_depth_mm, "deepest kept region centroid (mm)", Range::Positive());
+             Range::Open(0, 1).Because("a fraction of the local brightness"));
+    a->Visit("min_tissue_level", &min_tissue_level, "local brightness below this (8-bit) is not tissue (shadow, gel)",
+             Range::Closed(0, 255).Because("an 8-bit grey level"));
+    a->Visit("open_px", &open_px, "opening kernel size (px, 0 = none)",
+             Range::Closed(0, 31).Because("a kernel wider than a vessel"));
+    a->Visit("close_px", &close_px, "closing kernel size (px, 0 = none)",
+             Range::Closed(0, 31).Because("a kernel wider than a vessel"));
+    a->Visit("min_area_mm2", &min_area_mm2, "smallest kept region (mm^2)",
+             Range::Closed(0, 90000).Because("the 300 x 300 mm largest image"));
+    a->Visit("max_area_mm2", &max_area_mm2, "largest kept region (mm^2)",
+             Range::LeftOpen(0, 90000).Because("the 300 x 300 mm largest image"));
+    a->Visit("min_depth_mm", &min_depth_mm, "shallowest kept region centroid (mm)",
+             Range::Closed(0, 300).Because("the 300 mm imaging depth limit"));
+    a->Visit("max_depth_mm", &max_depth_mm, "deepest kept region centroid (mm)",
+             Range::LeftOpen(0, 300).Because("the 300 mm imaging depth limit"));
     a->Visit("max_aspect_ratio", &max_aspect_ratio, "largest fitted-ellipse axis ratio",
-             Range::AtLeast(1));
-    a->Visit("min_solidity", &min_solidity, "smallest area / convex hull area", Range::Closed(0, 1));
+             Range::Closed(1, 100).Because("an axis ratio; 100 is a line"));
+    a->Visit("min_solidity", &min_solidity, "smallest area / convex hull area",
+             Range::Closed(0, 1).Because("a fraction"));
     a->Visit("min_contrast", &min_contrast, "smallest 1 - mean(region) / mean(surrounding ring)",
-             Range::Closed(0, 1));
+             Range::Closed(0, 1).Because("a fraction"));
     a->Visit("reject_bottom", &reject_bottom, "drop regions touching the image bottom (shadows)");
-    a->Visit("grow_px", &grow_px, "dilate kept regions by this radius (px)", Range::Closed(0, 20));
+    a->Visit("grow_px", &grow_px, "dilate kept regions by this radius (px)",
+             Range::Closed(0, 20).Because("growth wider than a vessel"));
   }
 };
 
@@ -181,12 +191,12 @@ struct SegmentationConfig {
     a->Visit("backend", &backend, "oracle | degraded | classical | learned");
     a->Visit("classes", &classes, "vessels (one class, as the paper) | arteries");
     a->Visit("target_iou", &target_iou, "degraded: mean IoU of the scan to reach",
-             Range::LeftOpen(0, 1));
+             Range::LeftOpen(0, 1).Because("an IoU"));
     a->Visit("degraded", &degraded, "the degradation model (docs/segmentation.md)");
     a->Visit("classical", &classical, "the classical B-mode chain (docs/segmentation.md)");
     a->Visit("model", &model, "learned: ONNX model file (empty: the shipped model)");
     a->Visit("threshold", &threshold, "learned: probability above which a pixel is vessel",
-             Range::Open(0, 1));
+             Range::Open(0, 1).Because("a probability strictly inside: 0 or 1 keeps all or nothing"));
   }
   void Validate() const;
 };

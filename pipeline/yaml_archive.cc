@@ -17,6 +17,11 @@ namespace bifurc {
 namespace {
 std::string FormatNumber(double v) {
   std::ostringstream os;
+  // Whole numbers up to 2^53 in full (a seed's bound), others with 12 digits.
+  if (v == std::floor(v) && std::abs(v) <= 9007199254740992.0) {
+    os << std::fixed << std::setprecision(0) << v;
+    return os.str();
+  }
   os << std::setprecision(12) << v;
   return os.str();
 }
@@ -268,7 +273,12 @@ double YamlReader::ReadNumber(const YAML::Node& n, const std::string& path, bool
   try {
     v = std::stod(s, &used);
   } catch (const std::out_of_range&) {
-    Fail(path, n, "is out of the range of a double", Describe(n));
+    // stod reports underflow too: a subnormal or a tiny value is a number (strtod rounds it),
+    // only an overflow is out of range.
+    char* end = nullptr;
+    v = std::strtod(s.c_str(), &end);
+    if (std::isinf(v)) Fail(path, n, "is out of the range of a double", Describe(n));
+    used = static_cast<size_t>(end - s.c_str());
   } catch (const std::exception&) {
     used = 0;
   }
@@ -297,8 +307,8 @@ void YamlReader::ReadValue(const YAML::Node& n, const std::string& path, int* v,
 
 void YamlReader::ReadValue(const YAML::Node& n, const std::string& path, uint64_t* v, const Range& r) {
   const double d = ReadNumber(n, path, true);
+  CheckRange(d, path, n, r);  // names the bound when there is one (seed: [0, 2^53])
   if (d < 0) Fail(path, n, "must be a non-negative integer", Describe(n));
-  CheckRange(d, path, n, r);
   // The exact value from the digits (a double has 53 bits): ReadNumber checked the syntax.
   const std::string& s = n.Scalar();
   const char* begin = s.data() + (s[0] == '+' ? 1 : 0);
@@ -306,6 +316,10 @@ void YamlReader::ReadValue(const YAML::Node& n, const std::string& path, uint64_
   const auto [end, ec] = std::from_chars(begin, s.data() + s.size(), value);
   if (ec != std::errc() || end != s.data() + s.size())
     Fail(path, n, "must be an integer in [0, 18446744073709551615]", Describe(n));
+  // The range on the exact value too (2^53 + 1 reads as the double 2^53).
+  if (r.hi < 18446744073709551615.0 &&
+      (value > static_cast<uint64_t>(r.hi) || (r.hi_open && value == static_cast<uint64_t>(r.hi))))
+    Fail(path, n, r.Describe(), n.Scalar());
   *v = value;
 }
 

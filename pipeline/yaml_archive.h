@@ -75,12 +75,16 @@ std::string EnumChoices() {
   return out;
 }
 
-/// Allowed interval of a numeric field; each bound open or closed or absent.
+/// Allowed interval of a numeric field; each bound open or closed or absent. Every numeric
+/// scenario key has both bounds finite, and says with `Because` what they are based on (the
+/// physics, the anatomy, the UR3e, the memory): `bifurc keys` prints the reason beside the
+/// key's meaning, and the test `KeyBounds.*` tries each key just past each bound.
 struct Range {
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();
   bool lo_open = false;
   bool hi_open = false;
+  const char* basis = "";  ///< what the bounds are based on (static text), "" if unstated
 
   static Range Any() { return {}; }
   static Range Positive() { return {0, std::numeric_limits<double>::infinity(), true, false}; }
@@ -91,8 +95,15 @@ struct Range {
   static Range LeftOpen(double lo, double hi) { return {lo, hi, true, false}; }
   static Range RightOpen(double lo, double hi) { return {lo, hi, false, true}; }
 
+  /// The same interval with the reason for its bounds.
+  Range Because(const char* why) const {
+    Range r = *this;
+    r.basis = why;
+    return r;
+  }
   bool Contains(double v) const;
   bool IsAny() const { return std::isinf(lo) && std::isinf(hi); }
+  bool IsBounded() const { return std::isfinite(lo) && std::isfinite(hi); }
   /// "must be in (0, 90]", "must be >= 0", ... ; empty for Any.
   std::string Describe() const;
 };
@@ -148,8 +159,13 @@ struct HasValidate<T, std::void_t<decltype(std::declval<const T&>().Validate())>
 /// Strict reader: visits a struct against a YAML map node.
 class YamlReader {
  public:
-  YamlReader(YAML::Node node, std::string path, YamlSource* source)
-      : node_(std::move(node)), path_(std::move(path)), source_(source) {}
+  YamlReader(YAML::Node node, std::string path, YamlSource* source, Range parent_range = {})
+      : node_(std::move(node)), path_(std::move(path)), source_(source),
+        parent_range_(parent_range) {}
+
+  /// The range the enclosing Visit gave this struct (a Distribution's values share the range
+  /// of the parameter it describes); Any at the top.
+  const Range& ParentRange() const { return parent_range_; }
 
   /// Reads every field of `value` from the node, rejects unknown keys, then runs
   /// `value->Validate()` if the struct has one, turning a ValidationError into an InputError
@@ -233,7 +249,7 @@ class YamlReader {
     }
   }
   template <typename T>
-  void ReadValue(const YAML::Node& n, const std::string& path, T* v, const Range&) {
+  void ReadValue(const YAML::Node& n, const std::string& path, T* v, const Range& r) {
     if constexpr (std::is_enum_v<T>) {
       if (!n.IsScalar()) Fail(path, n, "must be one of " + EnumChoices<T>(), Describe(n));
       for (const auto& [value, name] : EnumNames<T>::Get()) {
@@ -244,7 +260,7 @@ class YamlReader {
       }
       Fail(path, n, "must be one of " + EnumChoices<T>(), n.Scalar());
     } else {
-      YamlReader sub(n, path, source_);
+      YamlReader sub(n, path, source_, r);
       sub.ReadStruct(v);
     }
   }
@@ -252,6 +268,7 @@ class YamlReader {
   YAML::Node node_;
   std::string path_;
   YamlSource* source_;
+  Range parent_range_;
   std::vector<std::string> visited_;
 };
 
@@ -269,6 +286,7 @@ class YamlWriter {
   void Visit(const char* key, T* value, const char* = "", Range = Range::Any()) {
     node_[key] = ToNode(*value);
   }
+  static Range ParentRange() { return {}; }
 
  private:
   YamlWriter() : node_(YAML::NodeType::Map) {}
@@ -311,29 +329,41 @@ class YamlWriter {
 /// One row of the key reference: dotted key, type, default, allowed values, description.
 struct KeyDoc {
   std::string key, type, default_value, allowed, doc;
+  bool numeric = false;  ///< number, integer or a list of numbers (range applies to each)
+  bool integer = false;  ///< integer key
+  size_t elements = 0;   ///< numbers in a fixed-size list key (0: a scalar or a free list)
+  Range range;           ///< the declared interval (numeric keys)
 };
 
 /// Lists every key of a struct with its default and documentation (for docs and `bifurc keys`).
 class KeyDocWriter {
  public:
   template <typename T>
-  static std::vector<KeyDoc> List(const T& value, const std::string& prefix) {
-    KeyDocWriter w(prefix);
+  static std::vector<KeyDoc> List(const T& value, const std::string& prefix,
+                                  Range parent_range = {}) {
+    KeyDocWriter w(prefix, parent_range);
     const_cast<T&>(value).Serialize(&w);
     return w.rows_;
   }
+
+  const Range& ParentRange() const { return parent_range_; }
 
   template <typename T>
   void Visit(const char* key, T* value, const char* doc = "", Range range = Range::Any()) {
     const std::string path = prefix_.empty() ? key : prefix_ + "." + key;
     if constexpr (IsStruct<T>()) {
-      auto sub = List(*value, path);
+      auto sub = List(*value, path, range);
       rows_.insert(rows_.end(), sub.begin(), sub.end());
     } else {
       KeyDoc row;
       row.key = path;
       row.doc = doc;
+      if (range.basis[0] != '\0') row.doc += std::string(" (bounds: ") + range.basis + ")";
       row.allowed = range.Describe();
+      row.range = range;
+      row.numeric = IsNumeric<T>::value;
+      row.integer = std::is_same_v<T, int> || std::is_same_v<T, uint64_t>;
+      if constexpr (IsArray<T>::value) row.elements = std::tuple_size_v<T>;
       row.type = TypeName(value);
       if constexpr (std::is_enum_v<T>) row.allowed = EnumChoices<T>();
       YAML::Emitter e;
@@ -344,7 +374,8 @@ class KeyDocWriter {
   }
 
  private:
-  explicit KeyDocWriter(std::string prefix) : prefix_(std::move(prefix)) {}
+  KeyDocWriter(std::string prefix, Range parent_range)
+      : prefix_(std::move(prefix)), parent_range_(parent_range) {}
   template <typename T>
   static constexpr bool IsStruct() {
     return std::is_class_v<T> && !std::is_same_v<T, std::string> &&
@@ -358,6 +389,11 @@ class KeyDocWriter {
   struct IsVector : std::false_type {};
   template <typename U>
   struct IsVector<std::vector<U>> : std::true_type {};
+  template <typename T>
+  struct IsNumeric
+      : std::bool_constant<std::is_same_v<T, double> || std::is_same_v<T, int> ||
+                           std::is_same_v<T, uint64_t> || std::is_same_v<T, std::vector<double>> ||
+                           IsArray<T>::value> {};
 
   template <typename T>
   static YAML::Node YamlWriterShim(const T& v);
@@ -378,6 +414,7 @@ class KeyDocWriter {
   }
 
   std::string prefix_;
+  Range parent_range_;
   std::vector<KeyDoc> rows_;
 };
 

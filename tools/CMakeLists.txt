@@ -7,7 +7,7 @@ target_link_libraries(bifurc_scenario PUBLIC bifurc::pipeline bifurc::sim bifurc
 # bifurc::runner — the scenario runner library: anatomy -> poses -> frames -> segmentation ->
 # BIFURC -> score, as calls over values (tools/runner.h); the commands are thin over it.
 add_library(bifurc_runner anatomy_truth.cc runner.cc run_report.cc run_figures.cc image_files.cc scan_common.cc suite.cc
-  scan_file.cc sweep_spec.cc sweep.cc calibration_common.cc run_formats.cc)
+  scan_file.cc sweep_spec.cc sweep.cc calibration_common.cc run_formats.cc progress.cc)
 add_library(bifurc::runner ALIAS bifurc_runner)
 target_link_libraries(bifurc_runner PUBLIC bifurc::scenario bifurc::ultrasound_phantom bifurc::phantoms
   bifurc::pipeline bifurc::sim bifurc::formats PRIVATE opencv_imgproc Threads::Threads)

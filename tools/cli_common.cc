@@ -1,6 +1,7 @@
 #include "tools/cli_common.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 
 #include "pipeline/check.h"
@@ -17,6 +18,16 @@ std::string OneLine(std::string s) {
   return s;
 }
 }  // namespace
+
+void AfterResult(const std::string& dir, const std::function<void()>& steps) {
+  try {
+    steps();
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(std::filesystem::path(dir) / "result.json", ec);
+    throw;
+  }
+}
 
 int RunCommandLine(CLI::App* app, int argc, char** argv) {
   try {

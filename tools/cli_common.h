@@ -5,6 +5,7 @@
 /// file writes.
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <string>
 
 #include "pipeline/file_io.h"
@@ -18,5 +19,10 @@ using bifurc::WriteFileAtomic;
 /// 0 success, 2 bad input or usage (one line on stderr naming the file, key and value), 3
 /// internal error (a bug), 1 anything else.
 int RunCommandLine(CLI::App* app, int argc, char** argv);
+
+/// Runs `steps`, what a command does after it wrote DIR/result.json (its page drawn from the
+/// folder's files, saved runs); if one throws (a full disk), DIR/result.json is removed before
+/// the error goes on, so that a failed command never leaves a folder that looks complete.
+void AfterResult(const std::string& dir, const std::function<void()>& steps);
 
 }  // namespace bifurc::cli

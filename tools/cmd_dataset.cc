@@ -34,6 +34,7 @@
 #include "pipeline/formats/dataset_layouts.h"
 #include "tools/cli_common.h"
 #include "tools/commands.h"
+#include "tools/progress.h"
 #include "tools/image_files.h"
 #include "tools/runner.h"
 #include "tools/suite.h"
@@ -203,12 +204,21 @@ void Execute(const DatasetOptions& o) {
     RunOptions ro;
     ro.jobs = o.jobs;
     ro.until = RunUntil::kFrames;
+    // The anatomy's frames on a terminal: "bifurc dataset: anatomy 3/50 frames 40/72, ..."
+    auto progress = std::make_shared<StageProgress>(
+        "bifurc dataset: anatomy " + std::to_string(index) + "/" + std::to_string(anatomies.size()),
+        Progress::Wanted(o.quiet));
+    ro.on_progress = [progress](const std::string& stage, size_t done, size_t n) {
+      progress->Report(stage, done, n);
+    };
     RunResult r;
     try {
       r = RunScenario(a.scenario, ro);
     } catch (const InputError& e) {
+      progress->Finish();
       throw InputError("run " + a.run.id + " (" + a.run.scenario_file + "): " + e.what());
     }
+    progress->Finish();
     for (const char* sub : {"images", "masks", "labels"}) fs::create_directories(out / sub / a.id, ec);
     if (ec) throw InputError((out / "labels" / a.id).string() + ": cannot create directory: " + ec.message());
     const std::string preset(EnumName(a.scenario.phantom.preset));

@@ -12,6 +12,7 @@
 #include "pipeline/check.h"
 #include "tools/cli_common.h"
 #include "tools/commands.h"
+#include "tools/progress.h"
 #include "tools/report/report.h"
 #include "tools/report/viewer_data.h"
 #include "tools/run_report.h"
@@ -54,8 +55,14 @@ void Execute(const RunCommandOptions& o) {
   }
   const int total = static_cast<int>(StageNames().size());
   int index = 0;
+  // Frames done / total, elapsed and time left on a terminal (tools/progress.h).
+  auto progress = std::make_shared<StageProgress>("bifurc run:", Progress::Wanted(o.quiet));
+  ro.on_progress = [progress](const std::string& stage, size_t done, size_t n) {
+    progress->Report(stage, done, n);
+  };
   if (!o.quiet)
     ro.on_stage = [&](const StageTime& t) {
+      progress->Finish();
       std::ostringstream line;
       line << "bifurc run: [" << ++index << "/" << total << "] " << std::left << std::setw(12) << t.stage << " ";
       if (t.cached) line << "cached";
@@ -67,7 +74,8 @@ void Execute(const RunCommandOptions& o) {
   // The page's data first, result.json last of the run's files, then the page drawn from them.
   bifurc::report::WriteRunViewerData(o.out, r);
   WriteRunReport(o.out, r, o.scenario, report);
-  const std::string page = bifurc::report::WriteReportPage(o.out);
+  std::string page;
+  AfterResult(o.out, [&] { page = bifurc::report::WriteReportPage(o.out); });
   if (o.quiet) return;
   std::ifstream summary(o.out + "/summary.txt");
   std::cout << summary.rdbuf();

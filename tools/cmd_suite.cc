@@ -8,12 +8,14 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "pipeline/check.h"
 #include "pipeline/strict_json.h"
 #include "tools/cli_common.h"
 #include "tools/commands.h"
+#include "tools/progress.h"
 #include "tools/report/report.h"
 #include "tools/report/suite_data.h"
 #include "tools/report/viewer_data.h"
@@ -84,16 +86,47 @@ void Execute(const SuiteOptions& o) {
               << std::left << std::setw(34) << "  run" << std::right << std::setw(9) << "err mm" << std::setw(5)
               << "FP" << std::setw(8) << "insert" << std::setw(7) << "IoU" << std::setw(9) << "success"
               << std::setw(8) << "time s" << "\n";
+  // Every run's scenario and stage keys first (a bad run fails before anything is simulated),
+  // and the last run that needs each stage: after it, the stage leaves the cache, so memory
+  // holds what later runs share, not every run's scan (flat in the number of runs).
+  std::vector<Scenario> scenarios;
+  std::vector<StageKeys> run_keys;
+  std::map<uint64_t, size_t> last_use;
   for (const SuiteRun& run : suite.runs) {
-    const Scenario s = LoadScenario(run.scenario_file, run.overrides);
+    scenarios.push_back(LoadScenario(run.scenario_file, run.overrides));
+    RunOptions ko;
+    ko.jobs = o.jobs;
+    run_keys.push_back(KeysOf(scenarios.back(), ko));
+    const StageKeys& k = run_keys.back();
+    for (uint64_t key : {k.anatomy, k.poses, k.frames, k.segmentation, k.erosion, k.detection})
+      last_use[key] = scenarios.size() - 1;
+  }
+  size_t run_index = 0;
+  for (const SuiteRun& run : suite.runs) {
+    const size_t i = run_index;
+    const Scenario& s = scenarios[i];
     RunOptions ro;
     ro.jobs = o.jobs;
     ro.cache = &cache;
+    // Each run's long stages on a terminal: "bifurc suite: run 3/12 frames 40/72, ..."
+    auto progress = std::make_shared<StageProgress>(
+        "bifurc suite: run " + std::to_string(++run_index) + "/" + std::to_string(suite.runs.size()),
+        Progress::Wanted(o.quiet));
+    ro.on_progress = [progress](const std::string& stage, size_t done, size_t n) {
+      progress->Report(stage, done, n);
+    };
     RunResult r;
     try {
-      r = RunScenario(s, ro);
+      r = RunScenario(s, ro, run_keys[i]);
     } catch (const InputError& e) {
+      progress->Finish();
       throw InputError("run " + run.id + " (" + run.scenario_file + "): " + e.what());
+    }
+    progress->Finish();
+    {
+      const StageKeys& k = run_keys[i];
+      for (uint64_t key : {k.anatomy, k.poses, k.frames, k.segmentation, k.erosion, k.detection})
+        if (last_use[key] == i) cache.Forget(key);
     }
     ReportOptions report;
     report.figures = o.figures;
@@ -162,7 +195,8 @@ void Execute(const SuiteOptions& o) {
   result["run_regressions"] = run_regressions;
   result["run_checks"] = o.run_checks;
   WriteFileAtomic((out / "result.json").string(), result.dump(2) + "\n");  // last of the results
-  const std::string page = bifurc::report::WriteReportPage(o.out, {false, ""});  // drawn from the files
+  std::string page;  // drawn from the files
+  AfterResult(o.out, [&] { page = bifurc::report::WriteReportPage(o.out, {false, ""}); });
   if (!o.quiet)
     std::cout << summary.str() << "  report: " << (out / "result.json").string() << " (results.csv, aggregate.json, runs/)\n"
               << "  page: " << page << " (open it in a browser; each run links to its own)\n";

@@ -145,8 +145,11 @@ void AddSweepCommand(CLI::App* app) {
                 << " anatom" << (plan.population.size() == 1 ? "y" : "ies") << " = " << plan.rows() << " rows\n";
     RunSweep(plan, o->out, o->options);
     if (o->options.shards > 1) return;  // a shard has no aggregate: bifurc merge writes the page
-    if (o->save_runs > 0) SaveBestRuns(plan, o->out, o->options, o->save_runs);
-    const std::string page = bifurc::report::WriteReportPage(o->out, {false, ""});
+    std::string page;
+    AfterResult(o->out, [&] {
+      if (o->save_runs > 0) SaveBestRuns(plan, o->out, o->options, o->save_runs);
+      page = bifurc::report::WriteReportPage(o->out, {false, ""});
+    });
     if (!o->options.quiet) std::cout << "page: " << page << " (open it in a browser)\n";
   });
 }
@@ -170,7 +173,8 @@ void AddMergeCommand(CLI::App* app) {
     for (const std::string& m : *match) options->match.push_back(ParseMatchTarget(m));
     if (!options->match.empty() && options->objective == "success_rate") options->objective = "match_chi2";
     MergeSweeps(*dirs, *out, *options);
-    const std::string page = bifurc::report::WriteReportPage(*out, {false, ""});
+    std::string page;
+    AfterResult(*out, [&] { page = bifurc::report::WriteReportPage(*out, {false, ""}); });
     if (!options->quiet) std::cout << "page: " << page << " (open it in a browser)\n";
   });
 }

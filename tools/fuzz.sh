@@ -26,7 +26,7 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-all=(sweep_yaml frames_csv truth scenario suite baseline sweep_spec cli plus_sequence seq_nrrd)
+all=(sweep_yaml frames_csv truth scenario scenario_parse suite baseline sweep_spec cli plus_sequence seq_nrrd)
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
 
 tools/setup.sh --packages-only --sanitizers
@@ -53,10 +53,13 @@ run_one() {
   mkdir -p "$work" "$art" "$(dirname "$log")"
   local dict=()
   [ -f tests/fuzz/$t.dict ] && dict=(-dict=tests/fuzz/$t.dict)
+  # scenario_parse starts from scenario's seed corpus (the same inputs).
+  local seed=tests/fuzz/corpus/$t
+  [ -d "$seed" ] || seed=tests/fuzz/corpus/${t%_parse}
   local rc=0
   # -timeout: an input that takes more than 10 s is a hang; -rss_limit_mb: memory is a finding too.
   $build/fuzz/fuzz_$t -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 -max_len=16384 \
-    -print_final_stats=1 -artifact_prefix="$art/" ${dict[@]+"${dict[@]}"} "$work" "tests/fuzz/corpus/$t" \
+    -print_final_stats=1 -artifact_prefix="$art/" ${dict[@]+"${dict[@]}"} "$work" "$seed" \
     > "$log" 2>&1 || rc=$?
   local stats execs
   stats=$(grep -E '^#[0-9]+.*cov:' "$log" | tail -1 | sed -E 's/^#[0-9]+[[:space:]]+[A-Z]+[[:space:]]+//')

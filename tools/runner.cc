@@ -1,6 +1,7 @@
 #include "tools/runner.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -188,6 +189,7 @@ std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomySta
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = std::max(1, std::min(o.jobs > 0 ? o.jobs : hw, n));
   std::vector<BModeWorkspace> workspaces(jobs);
+  std::atomic<size_t> rendered{0};
   auto work = [&](int j) {
     BModeFrame frame;
     for (int k = j; k < n; k += jobs) {
@@ -205,6 +207,7 @@ std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomySta
       fs->labels[k] = frame.mask.clone();
       if (o.keep_envelope) fs->envelope[k] = frame.envelope.clone();
       if (o.keep_native) fs->native[k] = frame.bmode_native.clone();
+      if (o.on_progress) o.on_progress("frames", ++rendered, static_cast<size_t>(n));
     }
   };
   std::vector<std::thread> threads;
@@ -247,7 +250,8 @@ double MeanFrameSpacing(const std::vector<Eigen::Isometry3d>& X_WI) {
 }
 
 std::shared_ptr<const SegmentationStage> MakeSegmentation(const Scenario& s, const PoseStage& poses,
-                                                          const FrameStage& frames, uint64_t key) {
+                                                          const FrameStage& frames, uint64_t key,
+                                                          const RunOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   auto seg = std::make_shared<SegmentationStage>();
   seg->key = key;
@@ -260,7 +264,9 @@ std::shared_ptr<const SegmentationStage> MakeSegmentation(const Scenario& s, con
   in.pixel_y_m = g.pixel_y_m;
   in.seed = s.seed;
   in.frame_spacing_m = MeanFrameSpacing(poses.X_WI);
-  seg->output = Segment(s.segmentation, in);
+  std::function<void(size_t, size_t)> on_frame;
+  if (o.on_progress) on_frame = [&o](size_t done, size_t total) { o.on_progress("segmentation", done, total); };
+  seg->output = Segment(s.segmentation, in, on_frame);
   std::vector<cv::Mat> exact;
   exact.reserve(frames.labels.size());
   for (const cv::Mat& l : frames.labels)
@@ -298,6 +304,16 @@ StageCache::StageCache(size_t capacity) : impl_(std::make_unique<Impl>()) {
   impl_->capacity = std::max<size_t>(1, capacity);
 }
 StageCache::~StageCache() = default;
+
+void StageCache::Forget(uint64_t key) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  for (auto& [kind, table] : impl_->entries) {
+    auto it = table.find(key);
+    if (it == table.end()) continue;
+    impl_->lru[kind].erase(it->second.lru);
+    table.erase(it);
+  }
+}
 
 std::shared_ptr<const void> StageCache::GetOrCompute(int kind, uint64_t key,
                                                      const std::function<std::shared_ptr<const void>()>& make,
@@ -469,7 +485,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
   }
 
   r.segmentation = cache->Get<SegmentationStage>(
-      kSegmentation, keys.segmentation, [&] { return MakeSegmentation(s, *r.poses, *r.frames, keys.segmentation); }, &hit);
+      kSegmentation, keys.segmentation, [&] { return MakeSegmentation(s, *r.poses, *r.frames, keys.segmentation, o); }, &hit);
   record("segmentation", hit ? 0.0 : r.segmentation->seconds, hit);
   // Detection walks the frames' erosion trees, which rows that differ only in delta_s_px or
   // delta_n_px share; its time includes building them when they were not cached.

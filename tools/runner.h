@@ -117,6 +117,10 @@ class StageCache {
   std::shared_ptr<const void> GetOrCompute(int kind, uint64_t key,
                                            const std::function<std::shared_ptr<const void>()>& make,
                                            bool* hit);
+  /// Drops the entries of `key` in every stage kind (a caller that knows no later run needs
+  /// them: bifurc suite keeps only the stages later runs share, so its memory stays flat in
+  /// the number of runs).
+  void Forget(uint64_t key);
   /// Typed wrapper.
   template <typename T>
   std::shared_ptr<const T> Get(int kind, uint64_t key, const std::function<std::shared_ptr<const T>()>& make,
@@ -152,6 +156,9 @@ struct RunOptions {
   std::string disk_cache_dir;
   /// Called when a stage ends (progress lines); may be empty.
   std::function<void(const StageTime&)> on_stage;
+  /// Called from any thread as a long stage advances: ("frames" | "segmentation", done, total)
+  /// (tools/progress.h); may be empty. Must be thread-safe.
+  std::function<void(const std::string&, size_t, size_t)> on_progress;
 };
 
 /// Everything a run computed.

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -124,12 +125,23 @@ void SaveScanFile(const std::string& path, const PoseStage& poses, const FrameSt
                           std::to_string(static_cast<unsigned long>(::getpid()));
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write the scan cache file");
+    if (!out) throw InputError(path + ": cannot write the scan cache file: " + std::strerror(errno));
     out.write(blob.data(), static_cast<std::streamsize>(blob.size()));
-    if (!out) throw InputError(path + ": cannot write the scan cache file");
+    out.flush();
+    out.close();
+    // A full disk shows at the write, the flush or the close: no partial file is left.
+    if (!out) {
+      const std::string reason = std::strerror(errno);
+      std::filesystem::remove(tmp, ec);
+      throw InputError(path + ": cannot write the scan cache file: " + reason);
+    }
   }
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw InputError(path + ": cannot rename the scan cache file into place: " + ec.message());
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw InputError(path + ": cannot rename the scan cache file into place: " + ec.message());
+  }
 }
 
 bool LoadScanFile(const std::string& path, uint64_t poses_key, uint64_t frames_key, PoseStage* poses,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "pipeline/check.h"
 
@@ -45,6 +46,27 @@ Scenario ScenarioFromYaml(const YAML::Node& root, const std::string& name,
 
 std::string ScenarioToYaml(const Scenario& scenario) {
   return EmitYaml(YamlWriter::Write(scenario)) + "\n";
+}
+
+void Scenario::Validate() const {
+  // Frames of the sweep as the straight and the robot scan record them (one per 1 / rate).
+  const double frames = std::floor(scan.length_mm / scan.speed_mm_s * scan.frame_rate_hz) + 1;
+  const double bytes = frames * probe.image_width_px * probe.image_height_px * kBytesPerPixel;
+  std::ostringstream what;
+  what.precision(3);
+  if (frames > kMaxFrames) {
+    what << "the sweep would record " << static_cast<long long>(frames) << " frames (length_mm / speed_mm_s * frame_rate_hz = "
+         << scan.length_mm << " / " << scan.speed_mm_s << " * " << scan.frame_rate_hz
+         << "), more than " << static_cast<long long>(kMaxFrames) << "; shorten it, scan faster or lower the frame rate";
+    throw ValidationError("scan.length_mm", what.str(), scan.length_mm);
+  }
+  if (bytes > kMaxFrameBytes) {
+    what << "the sweep's " << static_cast<long long>(frames) << " frames of " << probe.image_width_px << " x "
+         << probe.image_height_px << " px need " << bytes / (1024.0 * 1024 * 1024)
+         << " GiB in memory, more than " << kMaxFrameBytes / (1024.0 * 1024 * 1024)
+         << " GiB; shorten the sweep, scan faster, or lower the frame rate or image size";
+    throw ValidationError("scan.length_mm", what.str(), scan.length_mm);
+  }
 }
 
 MeshExtent ScanMeshExtent(const Scenario& s) {

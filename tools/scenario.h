@@ -39,7 +39,9 @@ struct Scenario {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("seed", &seed, "seed of every random draw in the scenario", Range::AtLeast(0));
+    a->Visit("seed", &seed, "seed of every random draw in the scenario",
+             Range::Closed(0, 9007199254740992).Because(
+                 "2^53: exact in a double, so JSON and sweep specs carry it unchanged"));
     a->Visit("pipeline", &pipeline, "BIFURC pipeline parameters");
     a->Visit("phantom", &phantom, "procedural anatomy: vessel trees, tissue, ground truth");
     a->Visit("robot", &robot, "simulated UR3e, probe, leg and table");
@@ -52,6 +54,21 @@ struct Scenario {
     a->Visit("calibration", &calibration,
              "wire-phantom calibration (bifurc calibrate); the calibration scans declare");
   }
+
+  /// Cross-section checks, before anything is simulated: the sweep's frames (scan.length_mm /
+  /// scan.speed_mm_s * scan.frame_rate_hz) at most kMaxFrames, and their images
+  /// (probe.image_width_px x image_height_px, kBytesPerPixel each) at most kMaxFrameBytes.
+  /// Throws ValidationError at scan.length_mm.
+  void Validate() const;
+
+  /// A run keeps every frame of its sweep in memory: B-mode (1 byte a pixel), exact labels (2),
+  /// the segmentation's mask (1).
+  static constexpr double kBytesPerPixel = 4;
+  /// The frames' share of memory a run may take: 2 GiB, a tenth of the 24 GB machine the
+  /// project runs on, so that two runs in parallel (bifurc suite, sweep) fit with their caches.
+  static constexpr double kMaxFrameBytes = 2.0 * 1024 * 1024 * 1024;
+  /// Frames of one sweep: 30 000 (1000 s at 30 fps; the paper's sweeps have a few hundred).
+  static constexpr double kMaxFrames = 30000;
 };
 
 /// Loads a scenario file with `--set` overrides (KEY=VALUE, dotted keys). Every error is an

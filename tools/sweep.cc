@@ -21,6 +21,7 @@
 #include "pipeline/check.h"
 #include "pipeline/file_io.h"
 #include "pipeline/yaml_archive.h"
+#include "tools/progress.h"
 #include "tools/runner.h"
 #include "tools/scenario.h"
 #include "tools/suite.h"
@@ -793,24 +794,13 @@ void RunSweep(const SweepPlan& plan, const std::string& dir_text, const SweepOpt
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = std::max(1, std::min<int>(o.jobs > 0 ? o.jobs : hw, static_cast<int>(std::max<size_t>(1, todo.size()))));
   std::atomic<size_t> next{0};
-  std::atomic<size_t> finished{0};
   std::atomic<bool> failed{false};
   std::string error;
   bool error_is_input = true;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto last_print = t0;
-  const bool tty = ::isatty(2);
-  auto progress = [&](bool final_line) {
-    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const size_t f = finished.load();
-    const double rate = el > 0 ? f / el : 0;
-    const double left = rate > 0 ? (todo.size() - f) / rate : 0;
-    std::ostringstream line;
-    line << "bifurc sweep: " << done.size() + f << "/" << shard_rows << " rows";
-    if (o.shards > 1) line << " of shard " << o.shard << "/" << o.shards;
-    line << ", " << std::fixed << std::setprecision(1) << rate << " rows/s, " << std::setprecision(0) << left << " s left";
-    std::cerr << (tty ? "\r" : "") << line.str() << (tty && !final_line ? "" : "\n") << std::flush;
-  };
+  // Progress on a terminal (tools/progress.h); rows done before a resume count, not in the rate.
+  Progress progress("bifurc sweep:", shard_rows, "rows", Progress::Wanted(o.quiet));
+  progress.SetOffset(done.size());
+  if (o.shards > 1) progress.SetSuffix(" of shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards));
   auto work = [&]() {
     while (!failed) {
       const size_t i = next++;
@@ -866,12 +856,7 @@ void RunSweep(const SweepPlan& plan, const std::string& dir_text, const SweepOpt
         // One write per row: a kill leaves at most one torn line, which the next run redoes.
         if (::write(fd, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
           throw InputError(journal + ": write failed");
-        ++finished;
-        const auto now = std::chrono::steady_clock::now();
-        if (!o.quiet && std::chrono::duration<double>(now - last_print).count() >= 1.0) {
-          last_print = now;
-          progress(false);
-        }
+        progress.Add();
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(io_mutex);
         if (!failed) {
@@ -891,7 +876,7 @@ void RunSweep(const SweepPlan& plan, const std::string& dir_text, const SweepOpt
     if (error_is_input) throw InputError(error);
     throw std::runtime_error(error);
   }
-  if (!o.quiet) progress(true);
+  progress.Finish(true);
   done = ReadJournal(journal, meta);
   std::map<size_t, std::string> mine;
   for (const auto& [row, csv] : done)

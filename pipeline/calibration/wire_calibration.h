@@ -64,35 +64,32 @@ struct WireCalibrationSolverConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("association_gates_mm", &association_gates_mm,
-             "echo-to-wire gates of the association rounds, one solve per round (mm)",
-             Range::Positive());
-    a->Visit("shift_search_mm", &shift_search_mm,
-             "largest common echo shift the first round searches (mm)", Range::Positive());
+    a->Visit("association_gates_mm", &association_gates_mm, "echo-to-wire gates of the association rounds, one solve per round (mm)",
+             Range::LeftOpen(0, 1000).Because("no wider than a tank"));
+    a->Visit("shift_search_mm", &shift_search_mm, "largest common echo shift the first round searches (mm)",
+             Range::LeftOpen(0, 1000).Because("no wider than a tank"));
     a->Visit("outlier_factor", &outlier_factor, "drop residuals above this times the rms",
-             Range::Above(1));
+             Range::LeftOpen(1, 100).Because("a multiple of the rms above 1"));
     a->Visit("min_noise_mm", &min_noise_mm, "floor of the residual rms in the covariance (mm)",
-             Range::Positive());
-    a->Visit("max_std_translation_mm", &max_std_translation_mm,
-             "larger std: translation component unobservable, held at the prior (mm)",
-             Range::Positive());
-    a->Visit("max_std_rotation_deg", &max_std_rotation_deg,
-             "larger std: rotation component unobservable, held at the prior (deg)",
-             Range::Positive());
-    a->Visit("max_std_offset_ms", &max_std_offset_ms,
-             "larger std: time offset unobservable, held at the prior (ms)", Range::Positive());
-    a->Visit("prior_std_translation_mm", &prior_std_translation_mm,
-             "weak prior around the sweep's X_PI, translation (mm)", Range::Positive());
-    a->Visit("prior_std_rotation_deg", &prior_std_rotation_deg,
-             "weak prior around the sweep's X_PI, rotation (deg)", Range::Positive());
-    a->Visit("prior_std_offset_ms", &prior_std_offset_ms,
-             "weak prior around the sweep's pose_time_offset_s (ms)", Range::Positive());
+             Range::LeftOpen(0, 100).Because("residuals of mm"));
+    a->Visit("max_std_translation_mm", &max_std_translation_mm, "larger std: translation component unobservable, held at the prior (mm)",
+             Range::LeftOpen(0, 1000).Because("no wider than a tank"));
+    a->Visit("max_std_rotation_deg", &max_std_rotation_deg, "larger std: rotation component unobservable, held at the prior (deg)",
+             Range::LeftOpen(0, 360).Because("one turn"));
+    a->Visit("max_std_offset_ms", &max_std_offset_ms, "larger std: time offset unobservable, held at the prior (ms)",
+             Range::LeftOpen(0, 100000).Because("100 s: longer than a calibration recording"));
+    a->Visit("prior_std_translation_mm", &prior_std_translation_mm, "weak prior around the sweep's X_PI, translation (mm)",
+             Range::LeftOpen(0, 10000).Because("a weak prior: wider than the robot's scene"));
+    a->Visit("prior_std_rotation_deg", &prior_std_rotation_deg, "weak prior around the sweep's X_PI, rotation (deg)",
+             Range::LeftOpen(0, 360).Because("one turn"));
+    a->Visit("prior_std_offset_ms", &prior_std_offset_ms, "weak prior around the sweep's pose_time_offset_s (ms)",
+             Range::LeftOpen(0, 100000).Because("100 s: longer than a calibration recording"));
     a->Visit("estimate_time_offset", &estimate_time_offset,
              "estimate pose_time_offset_s (false: keep the sweep's value)");
-    a->Visit("max_function_evaluations", &max_function_evaluations,
-             "Levenberg-Marquardt evaluation budget per solve", Range::Closed(10, 1000000));
+    a->Visit("max_function_evaluations", &max_function_evaluations, "Levenberg-Marquardt evaluation budget per solve",
+             Range::Closed(10, 1000000).Because("Levenberg-Marquardt converges in tens; a million is minutes"));
     a->Visit("min_observations", &min_observations, "fewer associated wire echoes is an error",
-             Range::AtLeast(8));
+             Range::Closed(8, 1000000).Because("8 fix the 7 unknowns with one to spare; a million exceeds any recording"));
   }
   void Validate() const;
 };

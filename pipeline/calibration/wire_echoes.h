@@ -34,19 +34,19 @@ struct WireDetectionConfig {
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit("min_peak_grey", &min_peak_grey, "smoothed grey level a wire echo must reach (0-255)",
-             Range::AtLeast(0));
-    a->Visit("min_contrast_grey", &min_contrast_grey,
-             "fitted Gaussian amplitude above the background (grey levels)", Range::AtLeast(0));
+             Range::Closed(0, 255).Because("an 8-bit grey level"));
+    a->Visit("min_contrast_grey", &min_contrast_grey, "fitted Gaussian amplitude above the background (grey levels)",
+             Range::Closed(0, 255).Because("an 8-bit grey level"));
     a->Visit("min_separation_mm", &min_separation_mm, "minimum distance between two echoes (mm)",
-             Range::Positive());
+             Range::LeftOpen(0, 300).Because("the 300 mm imaging depth limit"));
     a->Visit("window_half_mm", &window_half_mm, "half size of the Gaussian fit window (mm)",
-             Range::Positive());
+             Range::LeftOpen(0, 100).Because("a window about a thin wire"));
     a->Visit("smoothing_px", &smoothing_px, "smoothing sigma before the peak search (px)",
-             Range::AtLeast(0));
+             Range::Closed(0, 100).Because("a blur wider than a wire echo"));
     a->Visit("max_sigma_mm", &max_sigma_mm, "largest Gaussian sigma accepted as a wire (mm)",
-             Range::Positive());
+             Range::LeftOpen(0, 100).Because("a window about a thin wire"));
     a->Visit("max_echoes", &max_echoes, "strongest candidates kept per image",
-             Range::Closed(1, 10000));
+             Range::Closed(1, 10000).Because("more candidates than wires by far"));
   }
 };
 

@@ -39,9 +39,12 @@ struct NWireConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("centre_x_mm", &centre_x_mm, "x_T of the middle of the N (mm)");
-    a->Visit("depth_mm", &depth_mm, "depth below the water surface (mm)", Range::Positive());
-    a->Visit("width_mm", &width_mm, "distance between the side wires (mm)", Range::Positive());
+    a->Visit("centre_x_mm", &centre_x_mm, "x_T of the middle of the N (mm)",
+             Range::Closed(-500, 500).Because("a tank within the UR3e's 500 mm reach"));
+    a->Visit("depth_mm", &depth_mm, "depth below the water surface (mm)",
+             Range::LeftOpen(0, 300).Because("the 300 mm imaging depth limit"));
+    a->Visit("width_mm", &width_mm, "distance between the side wires (mm)",
+             Range::LeftOpen(0, 500).Because("a tank within the UR3e's 500 mm reach"));
     a->Visit("diagonal", &diagonal, "rising | falling: which way the middle wire runs");
   }
 };
@@ -53,8 +56,10 @@ struct ParallelWireConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("x_mm", &x_mm, "x_T of the wire (mm)");
-    a->Visit("depth_mm", &depth_mm, "depth below the water surface (mm)", Range::Positive());
+    a->Visit("x_mm", &x_mm, "x_T of the wire (mm)",
+             Range::Closed(-500, 500).Because("a tank within the UR3e's 500 mm reach"));
+    a->Visit("depth_mm", &depth_mm, "depth below the water surface (mm)",
+             Range::LeftOpen(0, 300).Because("the 300 mm imaging depth limit"));
   }
 };
 
@@ -78,21 +83,22 @@ struct WirePhantomConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("origin_in_base_mm", &origin_in_base_mm,
-             "origin of tank frame T (water surface above the wires) in W (mm)");
-    a->Visit("rpy_deg", &rpy_deg, "orientation of T in W, roll pitch yaw (deg), Rz*Ry*Rx");
-    a->Visit("wire_length_mm", &wire_length_mm, "wire length along y_T (mm)", Range::Positive());
+    a->Visit("origin_in_base_mm", &origin_in_base_mm, "origin of tank frame T (water surface above the wires) in W (mm)",
+             Range::Closed(-2000, 2000).Because("within the UR3e's 500 mm reach plus a tank's size"));
+    a->Visit("rpy_deg", &rpy_deg, "orientation of T in W, roll pitch yaw (deg), Rz*Ry*Rx",
+             Range::Closed(-360, 360).Because("one turn either way"));
+    a->Visit("wire_length_mm", &wire_length_mm, "wire length along y_T (mm)",
+             Range::LeftOpen(0, 1000).Because("a tank within the UR3e's 500 mm reach"));
     a->Visit("n_wires", &n_wires, "N-wires: centre_x_mm, depth_mm, width_mm, diagonal");
     a->Visit("parallel_wires", &parallel_wires, "single wires along y_T: x_mm, depth_mm");
     a->Visit("water_depth_mm", &water_depth_mm, "tank floor below the water surface (mm)",
-             Range::Positive());
-    a->Visit("echo_amplitude", &echo_amplitude,
-             "wire echo relative to a perfect specular reflector", Range::Positive());
+             Range::LeftOpen(0, 1000).Because("a tank within the UR3e's 500 mm reach"));
+    a->Visit("echo_amplitude", &echo_amplitude, "wire echo relative to a perfect specular reflector",
+             Range::LeftOpen(0, 1).Because("a wire reflects less than a perfect specular reflector"));
     a->Visit("mask_radius_mm", &mask_radius_mm, "label disc radius at wire crossings (mm)",
-             Range::Positive());
-    a->Visit("tgc_db_per_cm", &tgc_db_per_cm,
-             "TGC slope while imaging the tank (replaces ultrasound.tgc_db_per_cm)",
-             Range::AtLeast(0));
+             Range::LeftOpen(0, 50).Because("a label disc about a thin wire"));
+    a->Visit("tgc_db_per_cm", &tgc_db_per_cm, "TGC slope while imaging the tank (replaces ultrasound.tgc_db_per_cm)",
+             Range::Closed(0, 100).Because("scanners compensate a few dB/cm"));
   }
   /// Fewer than 2 wires, or a wire below the floor, is a ValidationError.
   void Validate() const;
@@ -117,10 +123,12 @@ struct TrajectorySegmentConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("offset_mm", &offset_mm, "face centre target relative to the start, in T (mm)");
-    a->Visit("rotation_deg", &rotation_deg,
-             "face orientation target: rotation vector in the start face frame (deg)");
-    a->Visit("duration_s", &duration_s, "segment duration (s)", Range::Positive());
+    a->Visit("offset_mm", &offset_mm, "face centre target relative to the start, in T (mm)",
+             Range::Closed(-500, 500).Because("UR3e reach 500 mm"));
+    a->Visit("rotation_deg", &rotation_deg, "face orientation target: rotation vector in the start face frame (deg)",
+             Range::Closed(-180, 180).Because("half a turn each way"));
+    a->Visit("duration_s", &duration_s, "segment duration (s)",
+             Range::LeftOpen(0, 600).Because("ten minutes: longer than any calibration move"));
     a->Visit("profile", &profile, "smooth | linear");
     a->Visit("record", &record, "record images during this segment");
   }
@@ -147,13 +155,16 @@ struct CalibrationTrajectoryConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("start_in_T_mm", &start_in_T_mm, "face centre at the start, in tank frame T (mm)");
-    a->Visit("approach_height_mm", &approach_height_mm,
-             "height above the start before descending (mm)", Range::Positive());
+    a->Visit("start_in_T_mm", &start_in_T_mm, "face centre at the start, in tank frame T (mm)",
+             Range::Closed(-500, 500).Because("a tank within the UR3e's 500 mm reach"));
+    a->Visit("approach_height_mm", &approach_height_mm, "height above the start before descending (mm)",
+             Range::LeftOpen(0, 500).Because("UR3e reach 500 mm"));
     a->Visit("approach_time_s", &approach_time_s, "home to above-start move duration (s)",
-             Range::Positive());
-    a->Visit("descend_speed_mm_s", &descend_speed_mm_s, "descent speed (mm/s)", Range::Positive());
-    a->Visit("settle_time_s", &settle_time_s, "dwell at the start (s)", Range::AtLeast(0));
+             Range::LeftOpen(0, 60).Because("a minute for a joint move is a stalled robot"));
+    a->Visit("descend_speed_mm_s", &descend_speed_mm_s, "descent speed (mm/s)",
+             Range::LeftOpen(0, 1000).Because("UR3e tool speed limit 1 m/s"));
+    a->Visit("settle_time_s", &settle_time_s, "dwell at the start (s)",
+             Range::Closed(0, 60).Because("a dwell longer than a minute is a stalled scan"));
     a->Visit("segments", &segments,
              "moves: offset_mm (T), rotation_deg (start face frame), duration_s, profile, record");
   }

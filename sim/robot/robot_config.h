@@ -26,13 +26,15 @@ struct ProbeBodyConfig {
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit("length_mm", &length_mm, "flange to transducer face along the tool axis (mm)",
-             Range::Positive());
-    a->Visit("aperture_mm", &aperture_mm, "transducer face width, lateral (mm)", Range::Positive());
+             Range::LeftOpen(0, 500).Because("no longer than the UR3e's 500 mm reach"));
+    a->Visit("aperture_mm", &aperture_mm, "transducer face width, lateral (mm)",
+             Range::LeftOpen(0, 200).Because("linear arrays are 2.5-6 cm wide, curved ones up to 10"));
     a->Visit("thickness_mm", &thickness_mm, "transducer face size along the elevation (mm)",
-             Range::Positive());
+             Range::LeftOpen(0, 100).Because("a hand-held probe head"));
     a->Visit("lens_radius_mm", &lens_radius_mm, "radius of the cylindrical face lens (mm)",
-             Range::Positive());
-    a->Visit("mass_kg", &mass_kg, "probe and holder mass (kg)", Range::Positive());
+             Range::LeftOpen(0, 100).Because("a hand-held probe head"));
+    a->Visit("mass_kg", &mass_kg, "probe and holder mass (kg)",
+             Range::LeftOpen(0, 3).Because("UR3e payload 3 kg"));
   }
   void Validate() const;
 };
@@ -59,18 +61,22 @@ struct LegConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("origin_in_base_mm", &origin_in_base_mm, "origin of phantom frame L in W (mm)");
-    a->Visit("rpy_deg", &rpy_deg, "orientation of L in W, roll pitch yaw (deg), Rz*Ry*Rx");
+    a->Visit("origin_in_base_mm", &origin_in_base_mm, "origin of phantom frame L in W (mm)",
+             Range::Closed(-2000, 2000).Because("within the UR3e's 500 mm reach plus a leg's length"));
+    a->Visit("rpy_deg", &rpy_deg, "orientation of L in W, roll pitch yaw (deg), Rz*Ry*Rx",
+             Range::Closed(-360, 360).Because("one turn either way"));
     a->Visit("size_mm", &size_mm, "leg box width (x_L), length (y_L), thickness (z_L) (mm)",
-             Range::Positive());
-    a->Visit("top_centre_in_L_mm", &top_centre_in_L_mm,
-             "centre of the leg's top face (the skin, z_L = 0) in L, x and y (mm)");
+             Range::LeftOpen(0, 1000).Because("a leg, groin to ankle, is under 1 m"));
+    a->Visit("top_centre_in_L_mm", &top_centre_in_L_mm, "centre of the leg's top face (the skin, z_L = 0) in L, x and y (mm)",
+             Range::Closed(-1000, 1000).Because("within a leg's length of L"));
     a->Visit("solref", &solref, "skin contact MuJoCo solref: time constant (s), damping ratio",
-             Range::Positive());
-    a->Visit("solimp", &solimp, "skin contact MuJoCo solimp: dmin dmax width(m) midpoint power");
-    a->Visit("friction", &friction, "sliding friction coefficient probe-skin", Range::AtLeast(0));
+             Range::LeftOpen(0, 10).Because("MuJoCo solref: a time constant or damping ratio above 10 is no contact"));
+    a->Visit("solimp", &solimp, "skin contact MuJoCo solimp: dmin dmax width(m) midpoint power",
+             Range::Closed(0, 10).Because("MuJoCo solimp: dmin, dmax, midpoint in [0, 1], width (m) and power small"));
+    a->Visit("friction", &friction, "sliding friction coefficient probe-skin",
+             Range::Closed(0, 2).Because("gel 0.01-0.1, dry rubber on skin about 1"));
     a->Visit("table_thickness_mm", &table_thickness_mm, "table slab below the leg (mm)",
-             Range::Positive());
+             Range::LeftOpen(0, 500).Because("a table slab"));
   }
   void Validate() const;
 };
@@ -89,14 +95,15 @@ struct RobotConfig {
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit("home_joints_deg", &home_joints_deg, "start joint angles (deg)",
-             Range::Closed(-360, 360));
+             Range::Closed(-360, 360).Because("UR3e joint limits +-360 deg"));
     a->Visit("physics_rate_hz", &physics_rate_hz, "physics steps per second (multiple of frame rate)",
-             Range::Closed(100, 10000));
-    a->Visit("ik_damping", &ik_damping, "damped-least-squares lambda", Range::Positive());
+             Range::Closed(100, 10000).Because("slower is unstable for contact; faster only costs"));
+    a->Visit("ik_damping", &ik_damping, "damped-least-squares lambda",
+             Range::LeftOpen(0, 10).Because("larger damping than the 500 mm reach stops the arm"));
     a->Visit("ik_gain_per_s", &ik_gain_per_s, "differential IK error gain (1/s)",
-             Range::Positive());
-    a->Visit("max_tracking_error_mm", &max_tracking_error_mm,
-             "probe tracking error that aborts the sweep (mm)", Range::Positive());
+             Range::LeftOpen(0, 500).Because("at most the UR3e's 500 Hz control rate"));
+    a->Visit("max_tracking_error_mm", &max_tracking_error_mm, "probe tracking error that aborts the sweep (mm)",
+             Range::LeftOpen(0, 100).Because("larger errors miss the leg"));
     a->Visit("probe", &probe, "the probe on the flange");
     a->Visit("leg", &leg, "the leg and table; places phantom frame L");
   }
@@ -131,22 +138,27 @@ struct ScanFaultsConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("calibration_translation_mm", &calibration_translation_mm,
-             "true X_PI = assumed X_PI * error; error translation in I (mm)");
-    a->Visit("calibration_rotation_deg", &calibration_rotation_deg,
-             "error rotation vector in I (deg)");
-    a->Visit("pose_delay_ms", &pose_delay_ms, "pose time minus image time, constant (ms)");
+    a->Visit("calibration_translation_mm", &calibration_translation_mm, "true X_PI = assumed X_PI * error; error translation in I (mm)",
+             Range::Closed(-100, 100).Because("a calibration 10 cm off puts the image beside the probe"));
+    a->Visit("calibration_rotation_deg", &calibration_rotation_deg, "error rotation vector in I (deg)",
+             Range::Closed(-180, 180).Because("half a turn each way"));
+    a->Visit("pose_delay_ms", &pose_delay_ms, "pose time minus image time, constant (ms)",
+             Range::Closed(-1000, 1000).Because("tracking lags are tens of ms; 1 s is a lost clock"));
     a->Visit("pose_jitter_ms", &pose_jitter_ms, "std. dev. of per-frame pose time jitter (ms)",
-             Range::AtLeast(0));
+             Range::Closed(0, 1000).Because("tracking lags are tens of ms; 1 s is a lost clock"));
     a->Visit("encoder_noise_deg", &encoder_noise_deg, "std. dev. of joint angle noise (deg)",
-             Range::AtLeast(0));
+             Range::Closed(0, 10).Because("UR3e repeatability 0.03 mm: encoder noise is far below a degree"));
     a->Visit("subject_motion", &subject_motion, "none | drift | periodic");
-    a->Visit("motion_direction_in_L", &motion_direction_in_L, "direction of subject motion in L");
-    a->Visit("drift_mm_s", &drift_mm_s, "drift speed (mm/s)");
-    a->Visit("amplitude_mm", &amplitude_mm, "periodic motion amplitude (mm)", Range::AtLeast(0));
-    a->Visit("period_s", &period_s, "periodic motion period (s)", Range::Positive());
+    a->Visit("motion_direction_in_L", &motion_direction_in_L, "direction of subject motion in L",
+             Range::Closed(-1000, 1000).Because("a direction (normalised); mm-like magnitudes"));
+    a->Visit("drift_mm_s", &drift_mm_s, "drift speed (mm/s)",
+             Range::Closed(-100, 100).Because("a subject moving 10 cm/s is getting up"));
+    a->Visit("amplitude_mm", &amplitude_mm, "periodic motion amplitude (mm)",
+             Range::Closed(0, 100).Because("breathing and fidgeting move the leg mm to cm"));
+    a->Visit("period_s", &period_s, "periodic motion period (s)",
+             Range::LeftOpen(0, 3600).Because("an hour: longer than any sweep"));
     a->Visit("drop_probability", &drop_probability, "probability that a frame is dropped",
-             Range::RightOpen(0, 1));
+             Range::RightOpen(0, 1).Because("a probability; 1 would drop every frame"));
   }
   void Validate() const;
 };
@@ -193,26 +205,32 @@ struct ScanConfig {
   void Serialize(Archive* a) {
     a->Visit("poses", &poses,
              "straight (constant-speed sweep on the skin, W = L, faults off) | robot (MuJoCo UR3e)");
-    a->Visit("start_in_L_mm", &start_in_L_mm, "face centre at the first frame, in L (mm)");
-    a->Visit("direction_in_L", &direction_in_L, "sweep direction in L (normalised)");
-    a->Visit("length_mm", &length_mm, "recorded sweep length (mm)", Range::Positive());
-    a->Visit("speed_mm_s", &speed_mm_s, "sweep speed (mm/s)", Range::Positive());
-    a->Visit("frame_rate_hz", &frame_rate_hz, "image frame rate (Hz)", Range::Positive());
+    a->Visit("start_in_L_mm", &start_in_L_mm, "face centre at the first frame, in L (mm)",
+             Range::Closed(-1000, 1000).Because("on a leg under 1 m long"));
+    a->Visit("direction_in_L", &direction_in_L, "sweep direction in L (normalised)",
+             Range::Closed(-1000, 1000).Because("a direction (normalised); mm-like magnitudes"));
+    a->Visit("length_mm", &length_mm, "recorded sweep length (mm)",
+             Range::LeftOpen(0, 1000).Because("a leg, groin to ankle, is under 1 m"));
+    a->Visit("speed_mm_s", &speed_mm_s, "sweep speed (mm/s)",
+             Range::LeftOpen(0, 1000).Because("UR3e tool speed limit 1 m/s"));
+    a->Visit("frame_rate_hz", &frame_rate_hz, "image frame rate (Hz)",
+             Range::LeftOpen(0, 1000).Because("B-mode runs at tens to a few hundred frames per second"));
     a->Visit("contact_depth_mm", &contact_depth_mm, "commanded face depth below skin (mm)",
-             Range::Closed(0, 20));
+             Range::Closed(0, 20).Because("skin indentation of a sweep, a few mm"));
     a->Visit("tilt_deg", &tilt_deg, "probe tilt about its lateral axis (deg)",
-             Range::Closed(-30, 30));
+             Range::Closed(-30, 30).Because("beyond 30 deg the face loses contact"));
     a->Visit("approach_height_mm", &approach_height_mm, "height above start before descent (mm)",
-             Range::Positive());
+             Range::LeftOpen(0, 500).Because("UR3e reach 500 mm"));
     a->Visit("approach_time_s", &approach_time_s, "home to above-start move duration (s)",
-             Range::Positive());
-    a->Visit("descend_speed_mm_s", &descend_speed_mm_s, "descent speed (mm/s)", Range::Positive());
+             Range::LeftOpen(0, 60).Because("a minute for a joint move is a stalled robot"));
+    a->Visit("descend_speed_mm_s", &descend_speed_mm_s, "descent speed (mm/s)",
+             Range::LeftOpen(0, 1000).Because("UR3e tool speed limit 1 m/s"));
     a->Visit("settle_time_s", &settle_time_s, "dwell in contact before sweeping (s)",
-             Range::AtLeast(0));
+             Range::Closed(0, 60).Because("a dwell longer than a minute is a stalled scan"));
     a->Visit("ramp_time_s", &ramp_time_s, "acceleration time to sweep speed (s)",
-             Range::Positive());
+             Range::LeftOpen(0, 60).Because("a dwell longer than a minute is a stalled scan"));
     a->Visit("lift_height_mm", &lift_height_mm, "lift-off height after the sweep (mm)",
-             Range::Positive());
+             Range::LeftOpen(0, 500).Because("UR3e reach 500 mm"));
     a->Visit("faults", &faults, "faults and realism of the recording");
   }
   void Validate() const;
@@ -234,17 +252,24 @@ struct RenderConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("width_px", &width_px, "image width (px)", Range::Closed(16, 4096));
-    a->Visit("height_px", &height_px, "image height (px)", Range::Closed(16, 4096));
-    a->Visit("lookat_in_L_mm", &lookat_in_L_mm, "camera target in L (mm)");
+    a->Visit("width_px", &width_px, "image width (px)",
+             Range::Closed(16, 4096).Because("an OSMesa buffer of at most 4096 px a side"));
+    a->Visit("height_px", &height_px, "image height (px)",
+             Range::Closed(16, 4096).Because("an OSMesa buffer of at most 4096 px a side"));
+    a->Visit("lookat_in_L_mm", &lookat_in_L_mm, "camera target in L (mm)",
+             Range::Closed(-2000, 2000).Because("within the robot's scene"));
     a->Visit("distance_mm", &distance_mm, "camera distance from the target (mm)",
-             Range::Positive());
-    a->Visit("azimuth_deg", &azimuth_deg, "camera azimuth (deg)");
-    a->Visit("elevation_deg", &elevation_deg, "camera elevation (deg)", Range::Closed(-90, 90));
-    a->Visit("fovy_deg", &fovy_deg, "vertical field of view (deg)", Range::Open(0, 180));
-    a->Visit("leg_alpha", &leg_alpha, "leg opacity", Range::Closed(0, 1));
+             Range::LeftOpen(0, 10000).Because("the scene is about a metre across"));
+    a->Visit("azimuth_deg", &azimuth_deg, "camera azimuth (deg)",
+             Range::Closed(-360, 360).Because("one turn either way"));
+    a->Visit("elevation_deg", &elevation_deg, "camera elevation (deg)",
+             Range::Closed(-90, 90).Because("straight down to straight up"));
+    a->Visit("fovy_deg", &fovy_deg, "vertical field of view (deg)",
+             Range::Open(0, 180).Because("a perspective camera"));
+    a->Visit("leg_alpha", &leg_alpha, "leg opacity",
+             Range::Closed(0, 1).Because("an opacity"));
     a->Visit("frame_rate_hz", &frame_rate_hz, "rendered frames per simulated second",
-             Range::Positive());
+             Range::LeftOpen(0, 1000).Because("a video; the simulation steps at most 10 kHz"));
     a->Visit("video", &video, "write scan.mp4 besides the PNG frames");
     a->Visit("vessels", &vessels, "draw the phantom's vessel trees (arteries red, veins blue)");
   }

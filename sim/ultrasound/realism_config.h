@@ -22,13 +22,14 @@ struct PulsationConfig {
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit("enabled", &enabled, "arterial lumens follow a cardiac waveform");
-    a->Visit("heart_rate_bpm", &heart_rate_bpm, "heart rate (beats per minute)", Range::Closed(20, 240));
-    a->Visit("diameter_change_percent", &diameter_change_percent,
-             "systolic arterial diameter increase over diastole (%)", Range::Closed(0, 30));
-    a->Visit("systole_fraction", &systole_fraction,
-             "fraction of the cycle the systolic pulse lasts", Range::LeftOpen(0, 1));
+    a->Visit("heart_rate_bpm", &heart_rate_bpm, "heart rate (beats per minute)",
+             Range::Closed(20, 240).Because("resting bradycardia to maximal tachycardia"));
+    a->Visit("diameter_change_percent", &diameter_change_percent, "systolic arterial diameter increase over diastole (%)",
+             Range::Closed(0, 30).Because("femoral diameter changes 5-10% over a beat"));
+    a->Visit("systole_fraction", &systole_fraction, "fraction of the cycle the systolic pulse lasts",
+             Range::LeftOpen(0, 1).Because("a fraction of the cycle"));
     a->Visit("phase_at_start", &phase_at_start, "cycle phase of the first frame (0..1)",
-             Range::RightOpen(0, 1));
+             Range::RightOpen(0, 1).Because("a phase of the cycle"));
   }
 };
 
@@ -48,20 +49,18 @@ struct CompressionConfig {
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit("enabled", &enabled, "veins flatten under the probe's contact pressure");
-    a->Visit("straight_sweep_force_n", &straight_sweep_force_n,
-             "probe contact force of a straight sweep (N); robot poses use MuJoCo's contact force",
-             Range::AtLeast(0));
+    a->Visit("straight_sweep_force_n", &straight_sweep_force_n, "probe contact force of a straight sweep (N); robot poses use MuJoCo's contact force",
+             Range::Closed(0, 50).Because("sweeps press 1-20 N; the UR3e carries 30 N"));
     a->Visit("footprint_mm", &footprint_mm, "probe face extent along the leg (elevation, mm)",
-             Range::Positive());
+             Range::LeftOpen(0, 100).Because("a probe face is 1-2 cm thick"));
     a->Visit("venous_pressure_mmhg", &venous_pressure_mmhg, "femoral venous pressure, supine (mmHg)",
-             Range::AtLeast(0));
-    a->Visit("collapse_pressure_mmhg", &collapse_pressure_mmhg,
-             "collapsing transmural pressure that flattens a vein to zero height (mmHg)", Range::Positive());
-    a->Visit("closed_height_fraction", &closed_height_fraction,
-             "height / rest height below which a vein is closed (absent from image and mask)",
-             Range::Closed(0, 1));
+             Range::Closed(0, 100).Because("supine femoral venous pressure is 5-15 mmHg"));
+    a->Visit("collapse_pressure_mmhg", &collapse_pressure_mmhg, "collapsing transmural pressure that flattens a vein to zero height (mmHg)",
+             Range::LeftOpen(0, 300).Because("above systolic pressure everything collapses"));
+    a->Visit("closed_height_fraction", &closed_height_fraction, "height / rest height below which a vein is closed (absent from image and mask)",
+             Range::Closed(0, 1).Because("a fraction of the rest height"));
     a->Visit("widening", &widening, "vein width gain per unit of relative height lost",
-             Range::Closed(0, 1));
+             Range::Closed(0, 1).Because("a compressed vein keeps its perimeter: at most as much wider as it is lower"));
   }
 };
 
@@ -79,18 +78,19 @@ struct LookalikesConfig {
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit("lymph_nodes", &lymph_nodes, "inguinal lymph nodes (hypoechoic ovals, bright hilum)",
-             Range::Closed(0, 8));
+             Range::Closed(0, 8).Because("the superficial inguinal group has 8-10 nodes, few in one sweep"));
     a->Visit("node_short_axis_mm", &node_short_axis_mm, "lymph node short axis (depth, mm)",
-             Range::Closed(1, 15));
+             Range::Closed(1, 15).Because("inguinal nodes are normal below 10-15 mm short axis"));
     a->Visit("node_long_axis_mm", &node_long_axis_mm, "lymph node long axis (along the leg, mm)",
-             Range::Closed(1, 40));
+             Range::Closed(1, 40).Because("inguinal nodes are up to about 3 cm long"));
     a->Visit("femoral_nerve", &femoral_nerve, "femoral nerve lateral to the artery");
-    a->Visit("nerve_width_mm", &nerve_width_mm, "femoral nerve width (mm)", Range::Closed(1, 20));
+    a->Visit("nerve_width_mm", &nerve_width_mm, "femoral nerve width (mm)",
+             Range::Closed(1, 20).Because("the femoral nerve is about 1 cm wide"));
     a->Visit("nerve_thickness_mm", &nerve_thickness_mm, "femoral nerve thickness (mm)",
-             Range::Closed(0.5, 10));
+             Range::Closed(0.5, 10).Because("the femoral nerve is a few mm thick"));
     a->Visit("fascia", &fascia, "bright fascia sheets (fascia lata, intermuscular)");
     a->Visit("fascia_thickness_mm", &fascia_thickness_mm, "fascia sheet thickness (mm)",
-             Range::Closed(0.05, 3));
+             Range::Closed(0.05, 3).Because("fascia lata is under 1-2 mm"));
   }
 };
 
@@ -111,27 +111,27 @@ struct ArtefactsConfig {
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit("muscle_fibre_db", &muscle_fibre_db, "rms of the streaky muscle fibre texture (dB)",
-             Range::Closed(0, 20));
-    a->Visit("fat_lobule_mm", &fat_lobule_mm, "fat lobule size (mm)", Range::Closed(0.5, 20));
+             Range::Closed(0, 20).Because("texture contrast seen in B-mode, a few dB"));
+    a->Visit("fat_lobule_mm", &fat_lobule_mm, "fat lobule size (mm)",
+             Range::Closed(0.5, 20).Because("fat lobules are mm to 2 cm"));
     a->Visit("fat_septa_db", &fat_septa_db, "brightness of the septa between fat lobules (dB)",
-             Range::Closed(0, 30));
+             Range::Closed(0, 30).Because("texture contrast seen in B-mode"));
     a->Visit("nerve_fascicle_mm", &nerve_fascicle_mm, "fascicle size of the nerve honeycomb (mm)",
-             Range::Closed(0.2, 5));
+             Range::Closed(0.2, 5).Because("fascicles are about 1 mm"));
     a->Visit("wall_echo_db", &wall_echo_db, "extra backscatter of the vessel wall (intima-media, dB)",
-             Range::Closed(0, 30));
-    a->Visit("reverberation_db", &reverberation_db,
-             "level of each reverberation bounce relative to its source echo (dB)", Range::Closed(-80, 0));
-    a->Visit("reverberation_depth_mm", &reverberation_depth_mm,
-             "interfaces shallower than this reverberate (mm)", Range::AtLeast(0));
+             Range::Closed(0, 30).Because("texture contrast seen in B-mode"));
+    a->Visit("reverberation_db", &reverberation_db, "level of each reverberation bounce relative to its source echo (dB)",
+             Range::Closed(-80, 0).Because("a bounce is weaker than its source echo"));
+    a->Visit("reverberation_depth_mm", &reverberation_depth_mm, "interfaces shallower than this reverberate (mm)",
+             Range::Closed(0, 300).Because("within the 300 mm depth limit"));
     a->Visit("reverberation_bounces", &reverberation_bounces, "reverberation copies per interface",
-             Range::Closed(0, 5));
+             Range::Closed(0, 5).Because("each bounce loses tens of dB"));
     a->Visit("lumen_haze_db", &lumen_haze_db, "clutter haze backscatter in blood (dB re muscle)",
-             Range::Closed(-80, 0));
-    a->Visit("edge_shadow", &edge_shadow,
-             "fraction of transmission lost by a ray grazing a vessel wall (refraction shadow)",
-             Range::Closed(0, 1));
-    a->Visit("edge_shadow_deg", &edge_shadow_deg,
-             "half-width of the grazing-incidence band that shadows (deg from 90)", Range::LeftOpen(0, 90));
+             Range::Closed(-80, 0).Because("haze is darker than muscle"));
+    a->Visit("edge_shadow", &edge_shadow, "fraction of transmission lost by a ray grazing a vessel wall (refraction shadow)",
+             Range::Closed(0, 1).Because("a fraction"));
+    a->Visit("edge_shadow_deg", &edge_shadow_deg, "half-width of the grazing-incidence band that shadows (deg from 90)",
+             Range::LeftOpen(0, 90).Because("an angle off grazing"));
   }
 };
 

@@ -38,29 +38,29 @@ struct ProbeConfig {
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit("num_scanlines", &num_scanlines, "scanlines across the aperture (native columns)",
-             Range::AtLeast(8));
+             Range::Closed(8, 4096).Because("fewer is no image; arrays have at most a few hundred elements"));
     a->Visit("samples_per_line", &samples_per_line, "samples per scanline (native rows)",
-             Range::AtLeast(16));
+             Range::Closed(16, 16384).Because("4 samples per wavelength over 300 mm at 20 MHz"));
     a->Visit("aperture_width_mm", &aperture_width_mm, "width covered by the scanlines (mm)",
-             Range::Positive());
-    a->Visit("depth_mm", &depth_mm, "imaging depth (mm)", Range::Positive());
+             Range::LeftOpen(0, 200).Because("linear arrays are 2.5-6 cm wide, curved ones up to 10"));
+    a->Visit("depth_mm", &depth_mm, "imaging depth (mm)",
+             Range::LeftOpen(0, 300).Because("clinical ultrasound images at most about 30 cm deep"));
     a->Visit("center_frequency_mhz", &center_frequency_mhz, "transmit centre frequency (MHz)",
-             Range::Positive());
+             Range::LeftOpen(0, 50).Because("diagnostic 1-20 MHz, high-frequency probes up to 50"));
     a->Visit("f_number", &f_number, "lateral F-number; lateral FWHM = wavelength * F#",
-             Range::Positive());
+             Range::LeftOpen(0, 20).Because("receive F-numbers are 0.5-4"));
     a->Visit("pulse_cycles", &pulse_cycles, "pulse length in cycles; axial FWHM = cycles * wavelength / 2",
-             Range::Positive());
+             Range::LeftOpen(0, 20).Because("imaging pulses are 1-4 cycles"));
     a->Visit("element_height_mm", &element_height_mm, "element height (elevation aperture, mm)",
-             Range::Positive());
-    a->Visit("elevation_focus_mm", &elevation_focus_mm,
-             "elevation lens focus (mm); slice thickness = wavelength * focus / element height",
-             Range::Positive());
+             Range::LeftOpen(0, 50).Because("elevation apertures are a few mm"));
+    a->Visit("elevation_focus_mm", &elevation_focus_mm, "elevation lens focus (mm); slice thickness = wavelength * focus / element height",
+             Range::LeftOpen(0, 300).Because("within the 300 mm depth limit"));
     a->Visit("speed_of_sound_m_s", &speed_of_sound_m_s, "speed of sound the scanner assumes (m/s)",
-             Range::Positive());
+             Range::Closed(1000, 2000).Because("soft tissue 1450-1650 m/s, water 1480; scanners assume 1540"));
     a->Visit("image_width_px", &image_width_px, "output image width (segmentation grid)",
-             Range::AtLeast(1));
+             Range::Closed(1, 4096).Because("the segmentation grid; with the frame count it must fit the memory (scan.length_mm)"));
     a->Visit("image_height_px", &image_height_px, "output image height (segmentation grid)",
-             Range::AtLeast(1));
+             Range::Closed(1, 4096).Because("the segmentation grid; with the frame count it must fit the memory (scan.length_mm)"));
   }
   /// Throws ValidationError when the native grid is coarser than the output grid.
   void Validate() const;
@@ -76,11 +76,14 @@ struct TissueProperties {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("speed_of_sound_m_s", &speed_of_sound_m_s, "speed of sound (m/s)", Range::Positive());
+    a->Visit("speed_of_sound_m_s", &speed_of_sound_m_s, "speed of sound (m/s)",
+             Range::Closed(300, 6000).Because("air 343 m/s to cortical bone 4000, steel 5900"));
     a->Visit("attenuation_db_cm_mhz", &attenuation_db_cm_mhz, "attenuation (dB/cm/MHz, one way)",
-             Range::AtLeast(0));
-    a->Visit("impedance_mrayl", &impedance_mrayl, "acoustic impedance (MRayl)", Range::Positive());
-    a->Visit("scatter_db", &scatter_db, "speckle amplitude relative to muscle (dB)");
+             Range::Closed(0, 100).Because("air's 40 dB/cm/MHz is the most attenuating medium here"));
+    a->Visit("impedance_mrayl", &impedance_mrayl, "acoustic impedance (MRayl)",
+             Range::LeftOpen(0, 100).Because("air 0.0004 MRayl to steel 45"));
+    a->Visit("scatter_db", &scatter_db, "speckle amplitude relative to muscle (dB)",
+             Range::Closed(-120, 40).Because("dB re muscle: anechoic fluid -80 to the brightest tissue +20"));
     a->Visit("shadows", &shadows,
              "total shadow after entering (air: nothing returns from inside or behind)");
   }
@@ -175,22 +178,25 @@ struct UltrasoundConfig {
     a->Visit("physics", &physics, "switches of each physics term");
     a->Visit("materials", &materials, "tissue parameters");
     a->Visit("tgc_db_per_cm", &tgc_db_per_cm, "TGC gain slope (dB/cm of depth)",
-             Range::AtLeast(0));
-    a->Visit("gain_db", &gain_db, "overall gain (dB)");
-    a->Visit("display_max_db", &display_max_db, "envelope level shown white (dB re muscle speckle)");
+             Range::Closed(0, 100).Because("scanners compensate a few dB/cm"));
+    a->Visit("gain_db", &gain_db, "overall gain (dB)",
+             Range::Closed(-100, 100).Because("a scanner's gain knob spans tens of dB"));
+    a->Visit("display_max_db", &display_max_db, "envelope level shown white (dB re muscle speckle)",
+             Range::Closed(-100, 100).Because("a scanner's gain knob spans tens of dB"));
     a->Visit("dynamic_range_db", &dynamic_range_db, "log-compression dynamic range (dB)",
-             Range::Positive());
-    a->Visit("interface_gain_db", &interface_gain_db,
-             "specular echo amplitude of a perfect reflector (dB re muscle speckle)");
+             Range::LeftOpen(0, 120).Because("scanners display 40-90 dB"));
+    a->Visit("interface_gain_db", &interface_gain_db, "specular echo amplitude of a perfect reflector (dB re muscle speckle)",
+             Range::Closed(-100, 100).Because("a scanner's gain knob spans tens of dB"));
     a->Visit("specular_lobe_deg", &specular_lobe_deg, "specular lobe sigma (deg)",
-             Range::LeftOpen(0, 180));
+             Range::LeftOpen(0, 180).Because("an angle off the normal"));
     a->Visit("diffuse_fraction", &diffuse_fraction, "Lambertian part of interface echoes",
-             Range::Closed(0, 1));
-    a->Visit("noise_db", &noise_db, "receiver noise rms before TGC (dB re muscle speckle)");
+             Range::Closed(0, 1).Because("a fraction"));
+    a->Visit("noise_db", &noise_db, "receiver noise rms before TGC (dB re muscle speckle)",
+             Range::Closed(-200, 100).Because("dB re muscle: from none to noise above every echo"));
     a->Visit("speckle_cell_mm", &speckle_cell_mm, "in-plane scatterer lattice spacing (mm)",
-             Range::Positive());
-    a->Visit("vessel_wall_mm", &vessel_wall_mm,
-             "vessel wall thickness added outside each phantom lumen (mm)", Range::AtLeast(0));
+             Range::Closed(0.01, 10).Because("finer than 0.01 mm is 1/10 of a 15 MHz wavelength and costs 100x; 10 mm is no speckle"));
+    a->Visit("vessel_wall_mm", &vessel_wall_mm, "vessel wall thickness added outside each phantom lumen (mm)",
+             Range::Closed(0, 5).Because("femoral walls are about 1 mm"));
     a->Visit("realism", &realism, "what real scans show: pulsation, compression, look-alikes, artefacts");
   }
 };

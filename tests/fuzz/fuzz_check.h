@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 /// Aborts with a message when a property of the parser does not hold.
 #define FUZZ_CHECK(cond, what)                                                      \
@@ -24,6 +25,27 @@ namespace bifurc::fuzz {
 /// The input as text.
 inline std::string Text(const unsigned char* data, size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);
+}
+
+/// A scenario input (targets `scenario`, `scenario_parse`): the YAML text, then after a line
+/// "#--set" one KEY=VALUE override per line (at most 16). Returns the text; fills `sets`.
+inline std::string ScenarioInput(const unsigned char* data, size_t size, std::vector<std::string>* sets) {
+  std::string text = Text(data, size);
+  const std::string marker = "#--set\n";
+  const size_t at = text.find(marker);
+  if (at != std::string::npos) {
+    std::string rest = text.substr(at + marker.size());
+    text.resize(at);
+    size_t start = 0;
+    while (start <= rest.size() && sets->size() < 16) {
+      const size_t nl = rest.find('\n', start);
+      const std::string line = rest.substr(start, nl == std::string::npos ? std::string::npos : nl - start);
+      if (!line.empty()) sets->push_back(line);
+      if (nl == std::string::npos) break;
+      start = nl + 1;
+    }
+  }
+  return text;
 }
 
 }  // namespace bifurc::fuzz

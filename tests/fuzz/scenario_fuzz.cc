@@ -1,7 +1,8 @@
-// Scenario YAML with --set overrides (tools/scenario.h ParseScenario, tools/runner.h
-// ValidateForRun). Input: the scenario text; after a line "#--set", one KEY=VALUE override per
-// line. Property: the resolved scenario (scenario.resolved.yaml, which "reproduces the run")
-// loads again and resolves to the same text.
+// Scenario YAML with --set overrides, the whole scenario (tools/scenario.h ParseScenario,
+// tools/runner.h ValidateForRun). Input: the scenario text; after a line "#--set", one
+// KEY=VALUE override per line. Property: the resolved scenario (scenario.resolved.yaml, which
+// "reproduces the run") loads again and resolves to the same text. The parser alone, many
+// times faster, is `scenario_parse` (same inputs).
 #include "pipeline/check.h"
 #include "tests/fuzz/fuzz_check.h"
 #include "tools/runner.h"
@@ -9,22 +10,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, size_t size) {
   using namespace bifurc;
-  std::string text = fuzz::Text(data, size);
   std::vector<std::string> sets;
-  const std::string marker = "#--set\n";
-  const size_t at = text.find(marker);
-  if (at != std::string::npos) {
-    std::string rest = text.substr(at + marker.size());
-    text.resize(at);
-    size_t start = 0;
-    while (start <= rest.size() && sets.size() < 16) {
-      const size_t nl = rest.find('\n', start);
-      const std::string line = rest.substr(start, nl == std::string::npos ? std::string::npos : nl - start);
-      if (!line.empty()) sets.push_back(line);
-      if (nl == std::string::npos) break;
-      start = nl + 1;
-    }
-  }
+  const std::string text = fuzz::ScenarioInput(data, size, &sets);
   Scenario s;
   try {
     s = ParseScenario(text, "fuzz.yaml", sets);

@@ -74,8 +74,7 @@ TEST(PhantomConfig, UnknownKeyAndBadValuesNameFileKeyValue) {
 
 TEST(PhantomConfig, ValidationErrorsPinned) {
   EXPECT_EQ(ErrorOf("phantom:\n  artery:\n    sfa_diameter_ratio: {mean: 1.1, sd: 0, min: 1.1, max: 1.1}\n"),
-            "test.yaml:3:49: phantom.artery.sfa_diameter_ratio.min: must be in (0, 1]: a branch "
-            "must not be wider than its parent (got 1.1)");
+            "test.yaml:3:32: phantom.artery.sfa_diameter_ratio.mean: must be in (0, 1] (got 1.1)");
   EXPECT_EQ(ErrorOf("phantom:\n  vein:\n    cfv_width_mm: {mean: 30, sd: 1, min: 8, max: 18}\n"),
             "test.yaml:3:26: phantom.vein.cfv_width_mm.mean: must lie in [min, max] = [8, 18] "
             "(got 30)");

@@ -4,6 +4,8 @@ bifurc_test_executable(tools_tests)
 add_dependencies(tools_tests bifurc)
 bifurc_add_test(cli_test cli_test.cc bifurc::pipeline bifurc::sim)
 bifurc_add_test(scenario_test scenario_test.cc bifurc::scenario)
+# every numeric key of the registry just past / just inside each bound (issue 23)
+bifurc_add_test(key_bounds_test key_bounds_test.cc bifurc::scenario)
 bifurc_add_test(preset_matrix_test preset_matrix_test.cc bifurc::phantoms)
 bifurc_add_test(runner_test runner_test.cc bifurc::runner)
 bifurc_add_test(suite_test suite_test.cc bifurc::runner)
@@ -24,3 +26,12 @@ add_subdirectory(report)
 # The field's file formats: PLUS, 3D Slicer, nnU-Net, MONAI (docs/file-formats.md); runs
 # tests/tools/formats_reader.py (Debian's python3-vtk9) as the independent reader.
 bifurc_add_test(formats_cli_test formats_cli_test.cc bifurc::formats bifurc::sim nlohmann_json::nlohmann_json)
+# --out on a small tmpfs that fills up: one line naming the file, exit 2, no result.json
+# (issue 23; a user + mount namespace, skipped where the kernel forbids them).
+add_test(NAME FullDisk COMMAND bash ${CMAKE_SOURCE_DIR}/tests/tools/full_disk_test.sh $<TARGET_FILE:bifurc>
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(FullDisk PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+# Progress lines on a terminal (a pty), none with --quiet or a pipe (issue 23).
+add_test(NAME ProgressLines COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/tools/progress_test.py $<TARGET_FILE:bifurc>
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(ProgressLines PROPERTIES TIMEOUT 120)

@@ -384,7 +384,7 @@ cases:
     sweep: true
     run: detect {dir}/sweep --set pipeline.delta_bd_mm=-1 --out {dir}/out
     names: ["--set pipeline.delta_bd_mm=-1", pipeline.delta_bd_mm, "got -1"]
-    expect: "bifurc: --set pipeline.delta_bd_mm=-1: pipeline.delta_bd_mm: must be > 0 (got -1)"
+    expect: "bifurc: --set pipeline.delta_bd_mm=-1: pipeline.delta_bd_mm: must be in (0, 1000] (got -1)"
   - id: detect-set-no-value
     area: detect --set
     case: an override without `=`
@@ -589,13 +589,31 @@ cases:
     case: a negative seed
     run: run scenarios/default.yaml --set seed=-1 --out {dir}/out
     names: ["--set seed=-1", seed, "-1"]
-    expect: "bifurc: --set seed=-1: seed: must be a non-negative integer (got '-1')"
+    expect: "bifurc: --set seed=-1: seed: must be in [0, 9007199254740992] (got -1)"
   - id: scenario-seed-too-large
+    area: scenario
+    case: a seed beyond 2^53 (exact in a double, so JSON and sweep specs carry it)
+    run: run scenarios/default.yaml --set seed=9007199254740993 --out {dir}/out
+    names: ["--set seed=9007199254740993", seed, "9007199254740992"]
+    expect: "bifurc: --set seed=9007199254740993: seed: must be in [0, 9007199254740992] (got 9007199254740993)"
+  - id: scenario-seed-beyond-64-bits
     area: scenario
     case: a seed beyond 64 bits
     run: run scenarios/default.yaml --set seed=18446744073709551616 --out {dir}/out
     names: ["--set seed=18446744073709551616", seed]
-    expect: "bifurc: --set seed=18446744073709551616: seed: must be an integer in [0, 18446744073709551615] (got '18446744073709551616')"
+    expect: "bifurc: --set seed=18446744073709551616: seed: must be in [0, 9007199254740992] (got 18446744073709551616)"
+  - id: scenario-scan-longer-than-a-leg
+    area: scenario
+    case: a 100 m scan (refused before anything is simulated; a leg is under 1 m)
+    run: run scenarios/default.yaml --set scan.length_mm=100000 --out {dir}/out
+    names: ["--set scan.length_mm=100000", scan.length_mm, "100000", "1000"]
+    expect: "bifurc: --set scan.length_mm=100000: scan.length_mm: must be in (0, 1000] (got 100000)"
+  - id: scenario-sweep-frames-beyond-memory
+    area: scenario
+    case: every key in range, but the sweep's frames would not fit in memory
+    run: run scenarios/default.yaml --set scan.length_mm=1000 --set scan.speed_mm_s=2 --out {dir}/out
+    names: ["--set scan.length_mm=1000", scan.length_mm, "3.66 GiB", "1000"]
+    expect: "bifurc: --set scan.length_mm=1000: scan.length_mm: the sweep's 15001 frames of 256 x 256 px need 3.66 GiB in memory, more than 2 GiB; shorten the sweep, scan faster, or lower the frame rate or image size (got 1000)"
   - id: scenario-set-unknown-key
     area: scenario --set
     case: an override of a key that does not exist
@@ -619,7 +637,7 @@ cases:
     case: a negative imaging depth
     run: export scenarios/default.yaml --set probe.depth_mm=-5 --out {dir}/out
     names: ["--set probe.depth_mm=-5", probe.depth_mm, "-5"]
-    expect: "bifurc: --set probe.depth_mm=-5: probe.depth_mm: must be > 0 (got -5)"
+    expect: "bifurc: --set probe.depth_mm=-5: probe.depth_mm: must be in (0, 300] (got -5)"
   - id: run-backend-unknown
     area: bifurc run
     case: a segmentation backend that does not exist
@@ -782,7 +800,7 @@ cases:
     edit: [{file: "{dir}/suite.yaml", write: "name: s\nruns:\n  - scenario: {src}/scenarios/default.yaml\n    set: {scan.speed_mm_s: -3}\n"}]
     run: suite {dir}/suite.yaml --out {dir}/out
     names: ["scan.speed_mm_s", "-3"]
-    expect: "bifurc: --set scan.speed_mm_s=-3: scan.speed_mm_s: must be > 0 (got -3)"
+    expect: "bifurc: --set scan.speed_mm_s=-3: scan.speed_mm_s: must be in (0, 1000] (got -3)"
   - id: suite-tolerance-unknown
     area: suite
     case: a tolerance for a metric that does not exist

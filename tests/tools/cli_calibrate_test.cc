@@ -213,7 +213,7 @@ TEST_F(CliCalibrate, BadInputIsOneLineExitTwoAndNoResult) {
       {"calibrate --sweep " + dark + " --wires " + wires +
            " --set calibration.estimator.detection.min_peak_grey=-1 --out " + out,
        "bifurc: --set calibration.estimator.detection.min_peak_grey=-1: "
-       "calibration.estimator.detection.min_peak_grey: must be >= 0 (got -1)\n"},
+       "calibration.estimator.detection.min_peak_grey: must be in [0, 255] (got -1)\n"},
       {"calibrate scenarios/default.yaml '--set=calibration.trajectory.segments=[{offset_mm: [0, "
        "900, 0]}]' --out " +
            out,

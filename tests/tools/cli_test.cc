@@ -106,7 +106,7 @@ TEST_F(CliTest, BadOptionsNameKeyAndValue) {
     std::string args, err;
   } cases[] = {
       {"detect " + sweep_ + " --out " + out_ + " --set pipeline.delta_bd_mm=-1",
-       "bifurc: --set pipeline.delta_bd_mm=-1: pipeline.delta_bd_mm: must be > 0 (got -1)\n"},
+       "bifurc: --set pipeline.delta_bd_mm=-1: pipeline.delta_bd_mm: must be in (0, 1000] (got -1)\n"},
       {"detect " + sweep_ + " --out " + out_ + " --set pipeline.delta_q=1",
        "bifurc: --set pipeline.delta_q=1: pipeline.delta_q: unknown key"},
       {"detect " + sweep_ + " --out " + out_ + " --set pipeline.erosion_rule=shrink",

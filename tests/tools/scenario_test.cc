@@ -33,9 +33,9 @@ TEST(Scenario, OverridesAndPresetLayering) {
 
 TEST(Scenario, StrictTopLevelAndNestedErrors) {
   EXPECT_EQ(ErrorOf("sede: 3\n").substr(0, 35), "s.yaml:1:1: sede: unknown key (know");
-  EXPECT_EQ(ErrorOf("seed: -1\n"), "s.yaml:1:7: seed: must be a non-negative integer (got '-1')");
+  EXPECT_EQ(ErrorOf("seed: -1\n"), "s.yaml:1:7: seed: must be in [0, 9007199254740992] (got -1)");
   EXPECT_EQ(ErrorOf("pipeline:\n  delta_t_s: 0\n"),
-            "s.yaml:2:14: pipeline.delta_t_s: must be > 0 (got 0)");
+            "s.yaml:2:14: pipeline.delta_t_s: must be in (0, 3600] (got 0)");
   EXPECT_EQ(ErrorOf("", {"pipeline.delta_h_mm=high"}),
             "--set pipeline.delta_h_mm=high: pipeline.delta_h_mm: must be a number (got 'high')");
   EXPECT_EQ(ErrorOf("[1, 2]\n"), "s.yaml: a scenario must be a mapping of sections");

@@ -177,7 +177,7 @@ TEST_F(SweepCli, BadSpecsKeysAndFoldersAreOneLineExitTwo) {
       {"--param pipeline.no_such_key=1:2:1",
        "bifurc: --param pipeline.no_such_key=1:2:1: pipeline.no_such_key: unknown key"},
       {"--param pipeline.delta_bd_mm=-5,5",
-       "bifurc: --param pipeline.delta_bd_mm=-5,5: pipeline.delta_bd_mm: must be > 0 (got -5)\n"},
+       "bifurc: --param pipeline.delta_bd_mm=-5,5: pipeline.delta_bd_mm: must be in (0, 1000] (got -5)\n"},
       {"--param pipeline.delta_bd_mm=5 --shard 3/2",
        "bifurc: --shard 3/2: must be K/N with 1 <= K <= N (e.g. 2/8)\n"},
       {"--param pipeline.delta_bd_mm=5 --objective speed", "bifurc: --objective speed: must be one of"},

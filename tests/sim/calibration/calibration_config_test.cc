@@ -73,7 +73,7 @@ TEST(CalibrationSectionConfig, ValidationErrorsNameKeyAndValue) {
       "s.yaml:2:46: calibration.estimator.solver.association_gates_mm: must list at least one "
       "gate (got [])");
   EXPECT_EQ(ErrorOf("calibration:\n  trajectory: {segments: [{duration_s: 0}]}\n"),
-            "s.yaml:2:40: calibration.trajectory.segments[0].duration_s: must be > 0 (got 0)");
+            "s.yaml:2:40: calibration.trajectory.segments[0].duration_s: must be in (0, 600] (got 0)");
 }
 
 }  // namespace

@@ -47,7 +47,7 @@ TEST(RobotConfigTest, ValidationErrorsNameKeyAndValue) {
             "test.yaml:2:19: scan.direction_in_L: must lie in the skin plane (z component 0) "
             "(got 0.5)");
   EXPECT_EQ(ErrorOf("scan:\n  speed_mm_s: -5\n"),
-            "test.yaml:2:15: scan.speed_mm_s: must be > 0 (got -5)");
+            "test.yaml:2:15: scan.speed_mm_s: must be in (0, 1000] (got -5)");
   EXPECT_EQ(ErrorOf("scan:\n  faults: {subject_motion: sideways}\n"),
             "test.yaml:2:28: scan.faults.subject_motion: must be one of none | drift | periodic "
             "(got sideways)");

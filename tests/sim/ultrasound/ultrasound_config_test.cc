@@ -95,7 +95,7 @@ TEST(ProbeConfig, ErrorsNameFileKeyAndValue) {
   };
   EXPECT_EQ(message("probe:\n  samples_per_line: 100\n"),
             "t.yaml:2:21: probe.samples_per_line: must be >= image_height_px (256) (got 100)");
-  EXPECT_EQ(message("probe:\n  f_number: -1\n"), "t.yaml:2:13: probe.f_number: must be > 0 (got -1)");
+  EXPECT_EQ(message("probe:\n  f_number: -1\n"), "t.yaml:2:13: probe.f_number: must be in (0, 20] (got -1)");
   EXPECT_EQ(message("probe:\n  fnumber: 2\n"),
             "t.yaml:2:3: probe.fnumber: unknown key (known keys here: num_scanlines, samples_per_line, "
             "aperture_width_mm, depth_mm, center_frequency_mhz, f_number, pulse_cycles, element_height_mm, "
