@@ -659,9 +659,9 @@ cases:
   - id: run-anatomy-cannot-be-drawn
     area: bifurc run
     case: a scenario whose anatomy cannot be drawn (CFA longer than the leg)
-    run: run scenarios/default.yaml --set phantom.artery.cfa_length_mm.sd=0 --set phantom.artery.cfa_length_mm.mean=200 --set phantom.artery.cfa_length_mm.max=200 --out {dir}/out
-    names: [phantom.artery.cfa_length_mm, "200"]
-    expect: "bifurc: phantom: no feasible anatomy in 200 draws of seed 1; the last: phantom.artery.cfa_length_mm: the bifurcation lies beyond geometry.distal_extent_mm = 110 mm (got 200)"
+    run: run scenarios/default.yaml --set phantom.artery.cfa_length_mm.sd=0 --set phantom.artery.cfa_length_mm.mean=140 --set phantom.artery.cfa_length_mm.max=140 --out {dir}/out
+    names: [phantom.artery.cfa_length_mm, "140"]
+    expect: "bifurc: phantom: no feasible anatomy in 200 draws of seed 1; the last: phantom.artery.cfa_length_mm: the bifurcation lies beyond geometry.distal_extent_mm = 110 mm (got 140)"
   - id: phantom-anatomy-cannot-be-drawn
     area: bifurc phantom
     case: a scenario whose anatomy cannot be drawn (veins through the artery)

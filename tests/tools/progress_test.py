@@ -79,7 +79,9 @@ with tempfile.TemporaryDirectory() as tmp:
     expect("sweep on a pty shows rows done/total", rc == 0 and rows and rows[-1][0] == "3", repr(err[-400:]))
     rc, err = run(["sweep", "scenarios/default.yaml"] + SHORT +
                   ["--param", "pipeline.delta_bd_mm=5,10,15", "--no-figures", "--out", tmp + "/sw2"], tty=False)
-    expect("sweep with stderr a pipe prints nothing on stderr", rc == 0 and err == "", repr(err[:300]))
+    # (its plan line, "3 configuration(s) x 1 anatomy = 3 rows", is not progress and stays)
+    expect("sweep with stderr a pipe prints no progress", rc == 0 and "\r" not in err and " rows, " not in err,
+           repr(err[:300]))
     # bifurc suite: each run's frames, labelled with the run.
     with open(tmp + "/suite.yaml", "w") as f:
         f.write("name: p\nruns:\n  - {scenario: %s/scenarios/default.yaml, seeds: 1..2, set: {scan.length_mm: 20}}\n"
