@@ -252,14 +252,18 @@ void AddDetectCommand(CLI::App* app) {
   cmd->add_option("--matching", o->matching, "hungarian | nearest_first: one-to-one matching rule")
       ->check(CLI::IsMember({"hungarian", "nearest_first"}));
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
-  // Every pipeline key, with its default (pigs preset) and meaning, for --set and --config.
-  std::string footer = "\nPipeline keys (--set pipeline.KEY=VALUE; defaults are the pigs preset):\n";
-  for (const KeyDoc& k : KeyDocWriter::List(PipelineConfig{}, "pipeline")) {
-    footer += "  " + k.key + " = " + k.default_value + "  " + k.doc;
-    if (!k.allowed.empty()) footer += " [" + k.allowed + "]";
-    footer += "\n";
-  }
-  cmd->footer(footer);
+  // Every pipeline key, with its default (pigs preset) and meaning, for --set and --config;
+  // built when --help asks for it, not for every command line (each default is emitted as YAML).
+  cmd->footer([]() {
+    std::string footer = "\nPipeline keys (--set pipeline.KEY=VALUE; defaults are the pigs preset):\n";
+    for (const KeyDoc& k : KeyDocWriter::List(PipelineConfig{}, "pipeline")) {
+      footer += "  " + k.key + " = " + k.default_value + "  " + k.doc;
+      if (!k.allowed.empty()) footer += " [" + k.allowed + "]";
+      footer += "\n";
+    }
+    footer.pop_back();  // CLI11 adds the newline after a footer function's text
+    return footer;
+  });
   cmd->callback([o]() { RunDetect(*o); });
 }
 
