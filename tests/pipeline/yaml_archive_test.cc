@@ -43,6 +43,23 @@ struct Outer {
   }
 };
 
+// A range handed down to a struct's own visitor (a phantom Distribution's pattern).
+struct ArchiveSpread {
+  double lo = 1, hi = 2;
+  template <typename A>
+  void Serialize(A* a) {
+    a->Visit("lo", &lo, "low end", a->ParentRange());
+    a->Visit("hi", &hi, "high end", a->ParentRange());
+  }
+};
+struct ArchiveHolder {
+  ArchiveSpread width_mm;
+  template <typename A>
+  void Serialize(A* a) {
+    a->Visit("width_mm", &width_mm, "a width", Range::LeftOpen(0, 30).Because("a femoral artery"));
+  }
+};
+
 std::string ErrorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
   YamlSource src{"test.yaml", {}, {}};
   try {
@@ -165,6 +182,36 @@ TEST(YamlArchive, KeyDocsListEveryLeafKey) {
   EXPECT_EQ(rows[0].allowed, "must be in (0, 90)");
   EXPECT_EQ(rows[3].allowed, "red | green");
   EXPECT_EQ(rows[0].default_value, "30");
+}
+
+TEST(YamlArchive, TinyNumbersAreNumbersAndOnlyOverflowIsOutOfRange) {
+  // A subnormal just past a bound of 0 is refused by the range, not as "out of the range of a
+  // double" (stod reports its underflow as ERANGE); an overflow is.
+  EXPECT_EQ(ErrorOf("radii_mm: [-4.9406564584124654e-324]\n"),
+            "test.yaml:1:12: radii_mm: must be > 0 (got -4.9406564584124654e-324)");
+  EXPECT_EQ(ErrorOf("radii_mm: [1e-320]\n"), "<no error>");
+  EXPECT_EQ(ErrorOf("radii_mm: [1e400]\n"),
+            "test.yaml:1:12: radii_mm: is out of the range of a double (got '1e400')");
+}
+
+TEST(YamlArchive, RangesWithReasonsAndTheParentRange) {
+  // The reason travels with the range into the key docs; a struct's Visit hands its range to
+  // the struct's own visitor (ParentRange), as a phantom Distribution reads it.
+  const auto rows = KeyDocWriter::List(ArchiveHolder{}, "");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1].key, "width_mm.hi");
+  EXPECT_EQ(rows[1].allowed, "must be in (0, 30]");
+  EXPECT_EQ(rows[1].doc, "high end (bounds: a femoral artery)");
+  EXPECT_TRUE(rows[1].numeric);
+  EXPECT_TRUE(rows[1].range.IsBounded());
+  YamlSource src{"h.yaml", {}, {}};
+  ArchiveHolder h;
+  try {
+    ReadConfig(ParseYamlText("width_mm: {lo: 1, hi: 31}\n", "h.yaml"), "", &src, &h);
+    ADD_FAILURE() << "31 accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "h.yaml:1:23: width_mm.hi: must be in (0, 30] (got 31)");
+  }
 }
 
 }  // namespace

@@ -26,12 +26,16 @@ add_subdirectory(report)
 # The field's file formats: PLUS, 3D Slicer, nnU-Net, MONAI (docs/file-formats.md); runs
 # tests/tools/formats_reader.py (Debian's python3-vtk9) as the independent reader.
 bifurc_add_test(formats_cli_test formats_cli_test.cc bifurc::formats bifurc::sim nlohmann_json::nlohmann_json)
+# Whole-process behaviour (issue 23), in the plain build only: under the sanitizers the dozen
+# short runs would cost a minute of CI for no memory-safety coverage the other tests lack.
+if(NOT BIFURC_SANITIZE)
 # --out on a small tmpfs that fills up: one line naming the file, exit 2, no result.json
-# (issue 23; a user + mount namespace, skipped where the kernel forbids them).
+# (a user + mount namespace, skipped where the kernel forbids them).
 add_test(NAME FullDisk COMMAND bash ${CMAKE_SOURCE_DIR}/tests/tools/full_disk_test.sh $<TARGET_FILE:bifurc>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(FullDisk PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
-# Progress lines on a terminal (a pty), none with --quiet or a pipe (issue 23).
+# Progress lines on a terminal (a pty), none with --quiet or a pipe.
 add_test(NAME ProgressLines COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/tools/progress_test.py $<TARGET_FILE:bifurc>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(ProgressLines PROPERTIES TIMEOUT 120)
+endif()

@@ -215,7 +215,7 @@ TEST_F(CliCalibrate, BadInputIsOneLineExitTwoAndNoResult) {
        "bifurc: --set calibration.estimator.detection.min_peak_grey=-1: "
        "calibration.estimator.detection.min_peak_grey: must be in [0, 255] (got -1)\n"},
       {"calibrate scenarios/default.yaml '--set=calibration.trajectory.segments=[{offset_mm: [0, "
-       "900, 0]}]' --out " +
+       "450, 0]}]' --out " +
            out,
        "bifurc: calibration.trajectory: the UR3e cannot reach the segments[0] pose"},
       {"scan scenarios/default.yaml --set calibration.scan_calibration=estimated "
