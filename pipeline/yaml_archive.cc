@@ -248,7 +248,8 @@ void YamlReader::RejectUnknownKeys() const {
       std::string known;
       for (const auto& k : visited_) known += (known.empty() ? "" : ", ") + k;
       const std::string path = Join(path_, key);
-      throw InputError(source_->LocationOf(path, it->first) + ": " + path +
+      // The key as the user can read it on one line (a key may hold control characters).
+      throw InputError(source_->LocationOf(path, it->first) + ": " + Printable(path, 120) +
                        ": unknown key (known keys here: " + known + ")");
     }
   }

@@ -194,6 +194,16 @@ TEST(YamlArchive, TinyNumbersAreNumbersAndOnlyOverflowIsOutOfRange) {
             "test.yaml:1:12: radii_mm: is out of the range of a double (got '1e400')");
 }
 
+TEST(YamlArchive, AnUnknownKeyWithControlCharactersIsShownOnOneLine) {
+  // Fuzzing found (scenario_parse): a key holding a form feed and a NUL, which yaml-cpp reads
+  // as a line break, printed raw made the one-line error two lines.
+  const std::string error = ErrorOf(std::string("sd\x0c\0ne: 1\n", 10));
+  EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  EXPECT_EQ(error.substr(0, 17), "test.yaml:1:1: sd") << error;
+  EXPECT_NE(error.find("\\x0C"), std::string::npos) << error;
+  EXPECT_NE(error.find(": unknown key (known keys here: angle_deg, "), std::string::npos) << error;
+}
+
 TEST(YamlArchive, RangesWithReasonsAndTheParentRange) {
   // The reason travels with the range into the key docs; a struct's Visit hands its range to
   // the struct's own visitor (ParentRange), as a phantom Distribution reads it.
