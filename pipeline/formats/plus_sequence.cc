@@ -121,7 +121,13 @@ PlusSequence PlusSequenceFromMetaImage(const MetaImageFile& file, const std::str
     const std::string where = path + ": " + Printable(name);
     int k = 0;
     std::string rest;
-    if (!SplitFrameField(name, &k, &rest)) {
+    const bool frame_field = SplitFrameField(name, &k, &rest);
+    // One field per frame and name however its number is written: Seq_Frame0_FrameNumber is
+    // Seq_Frame0000_FrameNumber, which the writer would write twice (fuzzing, plus_sequence).
+    if (frame_field && FrameKey(k) + rest != name && !seen.insert(FrameKey(k) + rest).second)
+      throw InputError(where + ": repeated field (frame " + std::to_string(k) + "'s " + Printable(rest) +
+                       " is given twice)");
+    if (!frame_field) {
       if (name == "UltrasoundImageOrientation") {
         s.orientation = Trim(value);
         has_orientation = true;

@@ -168,6 +168,11 @@ TEST(PlusSequence, BadFilesAreOneLineNamingTheFileAndField) {
             p + ":3: header line of 20000 characters (at most 10000)");
   EXPECT_EQ(error_of(replace(good, "Seq_Frame0001_ProbeToTrackerTransform", "Seq_Frame0009_ProbeToTrackerTransform")),
             p + ": Seq_Frame0009_ProbeToTrackerTransform: frame 9 beyond DimSize's 3 frames");
+  // Fuzzing found: one frame's field under two spellings of its number (written once, it
+  // would be written twice and not read back).
+  EXPECT_EQ(error_of(replace(good, "Seq_Frame0002_Timestamp = 12.700000",
+                             "Seq_Frame0002_Timestamp = 12.700000\nSeq_Frame2_Timestamp = 12.8")),
+            p + ": Seq_Frame2_Timestamp: repeated field (frame 2's Timestamp is given twice)");
   fs::remove_all(dir);
 }
 
