@@ -117,7 +117,7 @@ struct VeinConfig {
     a->Visit("cfv_width_mm", &cfv_width_mm, "CFV lumen width along x_L (mm)",
              Range::Open(0, 40).Because("human CFV 8-18 mm, distended up to about 25"));
     a->Visit("aspect_ratio", &aspect_ratio, "venous lumen height / width (veins are flattened)",
-             Range::LeftOpen(0, 2).Because("a vein flatter than 1:2 upright is collapsed, which compression models"));
+             Range::LeftOpen(0, 2).Because("a lumen flatter than 1:2 either way; compression flattens veins further"));
     a->Visit("medial_offset_mm", &medial_offset_mm, "CFV centre medial of the CFA centre (mm)",
              Range::Closed(-60, 60).Because("artery and vein share the femoral sheath, a few cm wide"));
     a->Visit("depth_offset_mm", &depth_offset_mm, "CFV centre deeper than the CFA centre (mm)",

@@ -99,7 +99,7 @@ struct RobotConfig {
     a->Visit("physics_rate_hz", &physics_rate_hz, "physics steps per second (multiple of frame rate)",
              Range::Closed(100, 10000).Because("slower is unstable for contact; faster only costs"));
     a->Visit("ik_damping", &ik_damping, "damped-least-squares lambda",
-             Range::LeftOpen(0, 10).Because("larger damping than the 500 mm reach stops the arm"));
+             Range::LeftOpen(0, 10).Because("lambda in m or rad: beyond 10 the arm stops moving"));
     a->Visit("ik_gain_per_s", &ik_gain_per_s, "differential IK error gain (1/s)",
              Range::LeftOpen(0, 500).Because("at most the UR3e's 500 Hz control rate"));
     a->Visit("max_tracking_error_mm", &max_tracking_error_mm, "probe tracking error that aborts the sweep (mm)",
@@ -150,7 +150,7 @@ struct ScanFaultsConfig {
              Range::Closed(0, 10).Because("UR3e repeatability 0.03 mm: encoder noise is far below a degree"));
     a->Visit("subject_motion", &subject_motion, "none | drift | periodic");
     a->Visit("motion_direction_in_L", &motion_direction_in_L, "direction of subject motion in L",
-             Range::Closed(-1000, 1000).Because("a direction (normalised); mm-like magnitudes"));
+             Range::Closed(-1000, 1000).Because("a direction, normalised when applied: components past 1000 are a typo"));
     a->Visit("drift_mm_s", &drift_mm_s, "drift speed (mm/s)",
              Range::Closed(-100, 100).Because("a subject moving 10 cm/s is getting up"));
     a->Visit("amplitude_mm", &amplitude_mm, "periodic motion amplitude (mm)",
@@ -208,7 +208,7 @@ struct ScanConfig {
     a->Visit("start_in_L_mm", &start_in_L_mm, "face centre at the first frame, in L (mm)",
              Range::Closed(-1000, 1000).Because("on a leg under 1 m long"));
     a->Visit("direction_in_L", &direction_in_L, "sweep direction in L (normalised)",
-             Range::Closed(-1000, 1000).Because("a direction (normalised); mm-like magnitudes"));
+             Range::Closed(-1000, 1000).Because("a direction, normalised when applied: components past 1000 are a typo"));
     a->Visit("length_mm", &length_mm, "recorded sweep length (mm)",
              Range::LeftOpen(0, 1000).Because("a leg, groin to ankle, is under 1 m"));
     a->Visit("speed_mm_s", &speed_mm_s, "sweep speed (mm/s)",
