@@ -54,6 +54,8 @@ YAML::Node YamlFromPython(py::handle value, const std::string& path);
 /// float or int, enums as their names, lists, nested dicts.
 class PyWriter {
  public:
+  /// Ranges only matter for readers; writers visit a struct's fields without them.
+  static Range ParentRange() { return {}; }
   template <typename T>
   static py::dict Write(const T& value) {
     PyWriter w;
@@ -94,6 +96,8 @@ class PyWriter {
 /// lists of structs kept as lists of dicts): {"pipeline.delta_s_px": 5.0, ...}.
 class PyFlatWriter {
  public:
+  /// Ranges only matter for readers; writers visit a struct's fields without them.
+  static Range ParentRange() { return {}; }
   template <typename T>
   static void Write(const T& value, const std::string& prefix, py::dict* out) {
     PyFlatWriter w{prefix, out};
