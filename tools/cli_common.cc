@@ -56,4 +56,26 @@ int RunCommandLine(CLI::App* app, int argc, char** argv) {
   return 0;
 }
 
+CLI::Option* AddInputArgument(CLI::App* cmd, const std::string& name, std::string* path,
+                              const std::string& help, bool required) {
+  return cmd->add_option(name, *path, help)->required(required);
+}
+
+CLI::Option* AddSetOption(CLI::App* cmd, std::vector<std::string>* sets, const std::string& help) {
+  // A vector option takes every following value by default, the positional argument included.
+  return cmd->add_option("--set", *sets, help)->allow_extra_args(false);
+}
+
+CLI::Option* AddOutOption(CLI::App* cmd, std::string* out, const std::string& help) {
+  return cmd->add_option("--out", *out, help)->required();
+}
+
+CLI::Option* AddJobsOption(CLI::App* cmd, int* jobs, const std::string& help) {
+  return cmd->add_option("--jobs", *jobs, help)->check(CLI::Range(0, 1024));
+}
+
+CLI::Option* AddQuietFlag(CLI::App* cmd, bool* quiet, const std::string& help) {
+  return cmd->add_flag("--quiet", *quiet, help);
+}
+
 }  // namespace bifurc::cli

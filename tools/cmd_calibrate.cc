@@ -172,7 +172,7 @@ void AddCalibrateCommand(CLI::App* app) {
       "writes the calibration sweep, calibration.yaml (sweep.yaml keys X_PI and\n"
       "pose_time_offset_s), the error against the injected truth and result.json. With --sweep:\n"
       "the same estimator on a recorded calibration sweep and a wires file.");
-  cmd->add_option("scenario", o->scenario, "scenario YAML file (simulated calibration)");
+  AddInputArgument(cmd, "scenario", &o->scenario, "scenario YAML file (simulated calibration)", /*required=*/false);
   cmd->add_option("--sweep", o->sweep,
                   "recorded calibration sweep folder (B-mode images required), or a B-mode sequence file:\n"
                   "PLUS .mha/.mhd or Slicer .seq.nrrd (docs/file-formats.md; its ImageToProbe is the prior)");
@@ -186,10 +186,10 @@ void AddCalibrateCommand(CLI::App* app) {
   cmd->add_option(
       "--truth", o->truth,
       "scenario whose scan.faults are the true calibration of the sweep (with --sweep)");
-  cmd->add_option("--set", o->sets,
-                  "override a key: section.KEY=VALUE (repeatable; with --sweep only "
-                  "calibration.estimator.*)");
-  cmd->add_option("--out", o->out, "output folder")->required();
+  AddSetOption(cmd, &o->sets,
+               "override a key: section.KEY=VALUE (repeatable; with --sweep only "
+               "calibration.estimator.*)");
+  AddOutOption(cmd, &o->out);
   cmd->callback([o]() { RunCalibrate(*o); });
 }
 

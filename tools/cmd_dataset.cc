@@ -308,11 +308,10 @@ void AddDatasetCommand(CLI::App* app) {
       "per-vessel label masks of every anatomy of a suite (scenarios x seeds) or of one\n"
       "scenario over --seeds, with manifest.csv (file, anatomy, preset, seed, frame, split).\n"
       "Splits are by anatomy, never by frame, reproducible from --split-seed.");
-  cmd->add_option("input", o->input, "scenario or suite YAML file")->required();
-  cmd->add_option("--out", o->out, "output folder")->required();
+  AddInputArgument(cmd, "input", &o->input, "scenario or suite YAML file");
+  AddOutOption(cmd, &o->out);
   cmd->add_option("--seeds", o->seeds, "a scenario's seeds: N, A..B or [N, M]; default 1 (a suite lists its own)");
-  cmd->add_option("--set", o->overrides, "override a key in every run: --set ultrasound.dynamic_range_db=50")
-      ->allow_extra_args(false);
+  AddSetOption(cmd, &o->overrides, "override a key in every run: --set ultrasound.dynamic_range_db=50");
   cmd->add_option("--every", o->every, "keep every N-th frame of each scan (default 1: all)")
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--split", o->split, "auto (by the fractions) | train | val | test (every anatomy in one split)");
@@ -321,14 +320,13 @@ void AddDatasetCommand(CLI::App* app) {
   cmd->add_option("--test-fraction", o->test_fraction, "fraction of anatomies in test (auto; default 0)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--split-seed", o->split_seed, "seed of the split assignment (default 1)");
-  cmd->add_option("--jobs", o->jobs, "frame-rendering threads (default: all cores; bytes do not depend on it)")
-      ->check(CLI::Range(0, 1024));
+  AddJobsOption(cmd, &o->jobs, "frame-rendering threads (default: all cores; bytes do not depend on it)");
   cmd->add_option("--layout", o->layouts,
                   "also these layouts beside manifest.csv: nnunet (nnunet/Dataset501_BifurcVessels: imagesTr,\n"
                   "labelsTr, imagesTs, dataset.json, splits_final.json) | monai (monai_datalist.json);\n"
                   "comma-separated (docs/segmentation.md)")
       ->delimiter(',');
-  cmd->add_flag("--quiet", o->quiet, "print nothing on success");
+  AddQuietFlag(cmd, &o->quiet);
   cmd->callback([o]() { Execute(*o); });
 }
 

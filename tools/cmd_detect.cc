@@ -137,10 +137,9 @@ void AddDetectCommand(CLI::App* app) {
       "lifting, tracking, merging, bifurcations and the insertion point. Writes result.json\n"
       "(written last: a folder without it is not a result), config.resolved.yaml,\n"
       "detections.csv, tracks.csv, merges.csv and bifurcations.csv into --out.");
-  cmd->add_option("sweep_dir", o->sweep_dir,
-                  "recorded sweep folder (sweep.yaml, frames.csv), or a sequence file of masks (or B-mode with\n"
-                  "--set segmentation.backend=...): PLUS .mha/.mhd, 3D Slicer .seq.nrrd (docs/file-formats.md)")
-      ->required();
+  AddInputArgument(cmd, "sweep_dir", &o->sweep_dir,
+                   "recorded sweep folder (sweep.yaml, frames.csv), or a sequence file of masks (or B-mode with\n"
+                   "--set segmentation.backend=...): PLUS .mha/.mhd, 3D Slicer .seq.nrrd (docs/file-formats.md)");
   cmd->add_option("--probe-to-world", o->sequence.probe_to_world,
                   "sequence file: transform NAME giving the probe pose, NAMETransform (default ProbeToReference;\n"
                   "e.g. ProbeToTracker)");
@@ -153,10 +152,10 @@ void AddDetectCommand(CLI::App* app) {
       ->check(CLI::IsMember({"pigs", "phantom", "pig4"}));
   cmd->add_option("--config", o->config_file,
                   "YAML file with a 'pipeline:' section (keys: bifurc keys pipeline)");
-  cmd->add_option("--set", o->sets,
-                  "override one key: pipeline.KEY=VALUE (repeatable); segmentation.KEY=VALUE segments the\n"
-                  "sweep's B-mode images with that backend (classical | learned) instead of reading masks");
-  cmd->add_option("--out", o->out, "output folder (created)")->required();
+  AddSetOption(cmd, &o->sets,
+               "override one key: pipeline.KEY=VALUE (repeatable); segmentation.KEY=VALUE segments the\n"
+               "sweep's B-mode images with that backend (classical | learned) instead of reading masks");
+  AddOutOption(cmd, &o->out, "output folder (created)");
   cmd->add_option("--truth", o->truth,
                   "ground_truth.json to score against (bifurcations[].carina_mm, junction_mm; in W, or\n"
                   "in L with an X_WL pose as bifurc export --robot writes): adds 'score' to result.json");
@@ -173,7 +172,7 @@ void AddDetectCommand(CLI::App* app) {
           "MM > 0"));
   cmd->add_option("--matching", o->matching, "hungarian | nearest_first: one-to-one matching rule")
       ->check(CLI::IsMember({"hungarian", "nearest_first"}));
-  cmd->add_flag("--quiet", o->quiet, "print nothing on success");
+  AddQuietFlag(cmd, &o->quiet);
   // Every pipeline key, with its default (pigs preset) and meaning, for --set and --config.
   std::string footer = "\nPipeline keys (--set pipeline.KEY=VALUE; defaults are the pigs preset):\n";
   for (const KeyDoc& k : KeyDocWriter::List(PipelineConfig{}, "pipeline")) {

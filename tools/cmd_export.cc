@@ -86,22 +86,20 @@ void AddExportCommand(CLI::App* app) {
       "export",
       "Simulate B-mode images and exact label masks of a sweep over the scenario's phantom\n"
       "(scan.poses: straight | robot) and write them as a recorded sweep plus ground truth.");
-  cmd->add_option("scenario", o->scenario, "scenario YAML file")->required();
-  cmd->add_option("--set", o->overrides, "override a dotted key: --set ultrasound.dynamic_range_db=50")
-      ->allow_extra_args(false);
+  AddInputArgument(cmd, "scenario", &o->scenario, "scenario YAML file");
+  AddSetOption(cmd, &o->overrides, "override a dotted key: --set ultrasound.dynamic_range_db=50");
   cmd->add_flag("--save-envelope", o->save_envelope,
                 "also write the linear envelope (32-bit float TIFF, native grid) of every frame");
   cmd->add_flag("--save-native", o->save_native,
                 "also write the 8-bit B-mode image on the native grid (samples x scanlines)");
   cmd->add_flag("--robot", o->robot,
                 "take the poses from the MuJoCo UR3e scan (same as --set scan.poses=robot)");
-  cmd->add_option("--jobs", o->jobs, "frame-rendering threads (default: all cores; bytes do not depend on it)")
-      ->check(CLI::Range(0, 1024));
+  AddJobsOption(cmd, &o->jobs, "frame-rendering threads (default: all cores; bytes do not depend on it)");
   cmd->add_option("--format", o->formats,
                   "folder (always) | plus (plus/bmode.mha, labels.mha: PLUS sequence files) | slicer (slicer/:\n"
                   "*.seq.nrrd, ground_truth.mrk.json, meshes): comma-separated (docs/file-formats.md)")
       ->delimiter(',');
-  cmd->add_option("--out", o->out, "output folder")->required();
+  AddOutOption(cmd, &o->out);
   cmd->callback([o]() { RunExport(*o); });
 }
 

@@ -105,9 +105,9 @@ void AddPhantomCommand(CLI::App* app) {
       "Draw the scenario's femoral anatomy and write each vessel tree, over the y_L range the\n"
       "scan can image, as binary STL and PLY (mm, frame L) plus ground_truth.json (junctions,\n"
       "carinas, insertion range).");
-  cmd->add_option("scenario", o->scenario, "scenario YAML file")->required();
-  cmd->add_option("--set", o->overrides, "override a dotted key: --set phantom.preset=pig");
-  cmd->add_option("--out", o->out, "output folder")->required();
+  AddInputArgument(cmd, "scenario", &o->scenario, "scenario YAML file");
+  AddSetOption(cmd, &o->overrides, "override a dotted key: --set phantom.preset=pig");
+  AddOutOption(cmd, &o->out);
   cmd->callback([o]() { RunPhantom(*o); });
 }
 

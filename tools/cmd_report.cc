@@ -5,6 +5,7 @@
 
 #include <iostream>
 
+#include "tools/cli_common.h"
 #include "tools/commands.h"
 #include "tools/report/report.h"
 
@@ -22,7 +23,7 @@ void AddReportCommand(CLI::App* app) {
       "sweep. The pages of the runs a suite or sweep folder holds are written too. Self-contained:\n"
       "it opens from the file system, with no server and no network.");
   cmd->add_option("dir", *dir, "output folder of bifurc run, suite or sweep (holding its result.json)")->required();
-  cmd->add_flag("--quiet", *quiet, "print nothing on success");
+  AddQuietFlag(cmd, quiet.get());
   cmd->callback([dir, quiet]() {
     const std::string page = bifurc::report::WriteReportPage(*dir);
     if (!*quiet) std::cout << page << "\n";

@@ -88,20 +88,18 @@ void AddRunCommand(CLI::App* app) {
       "ground truth, resolved scenario), summary.txt, fig_tracks.png, fig_frames.png,\n"
       "segmentation.csv and the pipeline intermediates into --out, result.json last; then\n"
       "report.html, the run's page for a browser (with its frames in report_data/).");
-  cmd->add_option("scenario", o->scenario, "scenario YAML file")->required();
-  cmd->add_option("--set", o->overrides, "override a dotted key: --set segmentation.backend=degraded")
-      ->allow_extra_args(false);
-  cmd->add_option("--out", o->out, "output folder")->required();
+  AddInputArgument(cmd, "scenario", &o->scenario, "scenario YAML file");
+  AddSetOption(cmd, &o->overrides, "override a dotted key: --set segmentation.backend=degraded");
+  AddOutOption(cmd, &o->out);
   cmd->add_option("--save", o->save,
                   "also write the frames as a recorded sweep in OUT/sweep: images,masks,segmentation; with\n"
                   "plus and/or slicer also as PLUS (sweep/plus/*.mha) and 3D Slicer files (sweep/slicer/:\n"
                   "*.seq.nrrd, ground truth and detections as .mrk.json, meshes; docs/file-formats.md)")
       ->delimiter(',')
       ->allow_extra_args(false);
-  cmd->add_option("--jobs", o->jobs, "frame-rendering threads (default: all cores; results do not depend on it)")
-      ->check(CLI::Range(0, 1024));
+  AddJobsOption(cmd, &o->jobs, "frame-rendering threads (default: all cores; results do not depend on it)");
   cmd->add_flag("--no-figures", o->no_figures, "skip fig_tracks.png and fig_frames.png");
-  cmd->add_flag("--quiet", o->quiet, "print nothing on success (no progress, no summary)");
+  AddQuietFlag(cmd, &o->quiet, "print nothing on success (no progress, no summary)");
   cmd->callback([o]() { Execute(*o); });
 }
 

@@ -87,9 +87,9 @@ void AddScanCommand(CLI::App* app) {
       "and write it as a recorded sweep: sweep.yaml + frames.csv (reported probe poses),\n"
       "true_poses.csv (true image-plane poses), leg_poses.csv, joints.csv, scene.xml,\n"
       "scenario.resolved.yaml and result.json (written last).");
-  cmd->add_option("scenario", o->scenario, "scenario YAML file")->required();
-  cmd->add_option("--set", o->sets, "override one key: section.KEY=VALUE (repeatable)");
-  cmd->add_option("--out", o->out, "output folder")->required();
+  AddInputArgument(cmd, "scenario", &o->scenario, "scenario YAML file");
+  AddSetOption(cmd, &o->sets, "override one key: section.KEY=VALUE (repeatable)");
+  AddOutOption(cmd, &o->out);
   cmd->callback([o]() { RunScan(*o); });
 }
 

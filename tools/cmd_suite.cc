@@ -184,10 +184,9 @@ void AddSuiteCommand(CLI::App* app) {
       "(mean/median/p90 target error, success rate, false positives per scan, insertion-hit\n"
       "rate, mean IoU), and compare with a baseline: exit 1 names each regressed aggregate metric\n"
       "and each run that regressed (one verdict: exit 1 exactly when the JUnit report fails).");
-  cmd->add_option("suite", o->suite, "suite YAML file")->required();
-  cmd->add_option("--out", o->out, "output folder (runs/LABEL/seedN/, results.csv, aggregate.json)")->required();
-  cmd->add_option("--set", o->overrides, "override a key in every run: --set pipeline.delta_s_px=8")
-      ->allow_extra_args(false);
+  AddInputArgument(cmd, "suite", &o->suite, "suite YAML file");
+  AddOutOption(cmd, &o->out, "output folder (runs/LABEL/seedN/, results.csv, aggregate.json)");
+  AddSetOption(cmd, &o->overrides, "override a key in every run: --set pipeline.delta_s_px=8");
   cmd->add_option("--baseline", o->baseline, "baseline JSON to compare with (or to write with --update-baseline)");
   cmd->add_flag("--update-baseline", o->update_baseline, "write this run's metrics as the baseline");
   cmd->add_option("--junit", o->junit, "write JUnit XML (one test case per run, plus the aggregate)");
@@ -195,8 +194,8 @@ void AddSuiteCommand(CLI::App* app) {
   cmd->add_flag("--no-run-checks", [o](int64_t) { o->run_checks = false; },
                 "judge only the aggregate against the baseline: a run's own regressions are reported, "
                 "not failed (JUnit: skipped)");
-  cmd->add_option("--jobs", o->jobs, "frame-rendering threads per run (default: all cores)")->check(CLI::Range(0, 1024));
-  cmd->add_flag("--quiet", o->quiet, "print nothing on success");
+  AddJobsOption(cmd, &o->jobs, "frame-rendering threads per run (default: all cores)");
+  AddQuietFlag(cmd, &o->quiet);
   cmd->callback([o]() { Execute(*o); });
 }
 

@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "pipeline/check.h"
+#include "tools/cli_common.h"
 #include "tools/commands.h"
 #include "tools/report/csv_table.h"
 #include "tools/report/report.h"
@@ -104,14 +105,12 @@ void AddSweepCommand(CLI::App* app) {
       "command); --shard K/N runs one of N disjoint parts, bifurc merge combines them.\n"
       "SPEC: A:B:STEP | A..B (integers) | V1,V2,... | V; with --random N: uniform(A,B) |\n"
       "loguniform(A,B) | randint(A,B) | choice(V1,...). `seed` sweeps the anatomy population.");
-  cmd->add_option("base", o->definition.base, "scenario or suite YAML file")->required();
+  AddInputArgument(cmd, "base", &o->definition.base, "scenario or suite YAML file");
   cmd->add_option("--param", o->definition.params, "KEY=SPEC (repeatable), e.g. pipeline.delta_bd_mm=5:40:5")
       ->allow_extra_args(false)->required();
-  cmd->add_option("--set", o->definition.overrides, "override a key in every row (before the parameters)")
-      ->allow_extra_args(false);
-  cmd->add_option("--out", o->out, "output folder (rerun with the same one to resume)")->required();
-  cmd->add_option("--jobs", o->options.jobs, "rows in parallel (default: all cores; results do not depend on it)")
-      ->check(CLI::Range(0, 1024));
+  AddSetOption(cmd, &o->definition.overrides, "override a key in every row (before the parameters)");
+  AddOutOption(cmd, &o->out, "output folder (rerun with the same one to resume)");
+  AddJobsOption(cmd, &o->options.jobs, "rows in parallel (default: all cores; results do not depend on it)");
   cmd->add_option("--shard", o->shard, "run the K-th of N disjoint parts: K/N");
   cmd->add_option("--random", o->definition.random, "N configurations by a Latin hypercube over the specs")
       ->check(CLI::Range(1, 10000000));
@@ -129,7 +128,7 @@ void AddSweepCommand(CLI::App* app) {
                   "run the N best configurations again on every anatomy and keep their run folders "
                   "(OUT/runs/configC/LABEL/seedN, each with its report.html)")
       ->check(CLI::Range(0, 1000));
-  cmd->add_flag("--quiet", o->options.quiet, "no progress, no summary");
+  AddQuietFlag(cmd, &o->options.quiet, "no progress, no summary");
   cmd->callback([o]() {
     ParseShard(o->shard, &o->options);
     if (o->save_runs > 0 && o->options.shards > 1)
@@ -158,14 +157,14 @@ void AddMergeCommand(CLI::App* app) {
   CLI::App* cmd = app->add_subcommand(
       "merge", "Combine the shards of one sweep (bifurc sweep --shard K/N) into the whole sweep's outputs.");
   cmd->add_option("shards", *dirs, "shard output folders")->required();
-  cmd->add_option("--out", *out, "output folder")->required();
+  AddOutOption(cmd, out.get());
   auto match = std::make_shared<std::vector<std::string>>();
   cmd->add_option("--objective", options->objective, "rank configurations by: " + ObjectiveNames());
   cmd->add_option("--match", *match, "METRIC=VALUE/SCALE (repeatable): rank by match_chi2 (as bifurc sweep)")
       ->allow_extra_args(false);
   cmd->add_flag("--cv-leave-one-out", options->cv_leave_one_out, "also the leave-one-out result");
   cmd->add_flag("--no-figures", [options](int64_t) { options->figures = false; }, "skip the figure");
-  cmd->add_flag("--quiet", options->quiet, "no summary");
+  AddQuietFlag(cmd, &options->quiet, "no summary");
   cmd->callback([=]() {
     for (const std::string& m : *match) options->match.push_back(ParseMatchTarget(m));
     if (!options->match.empty() && options->objective == "success_rate") options->objective = "match_chi2";

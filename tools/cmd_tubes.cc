@@ -69,7 +69,7 @@ void AddTubesCommand(CLI::App* app) {
       ->check(CLI::Range(1.0, 80.0));
   cmd->add_option("--depth-mm", o->depth_mm, "vessel depth below the skin")
       ->check(CLI::Range(5.0, 45.0));
-  cmd->add_option("--out", o->out, "output folder")->required();
+  AddOutOption(cmd, &o->out);
   cmd->callback([o]() { RunTubes(*o); });
 }
 

@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "pipeline/check.h"
+#include "tools/cli_common.h"
 #include "tools/commands.h"
 
 namespace bifurc::cli {
@@ -22,9 +23,9 @@ CLI::App* AddRenderSubcommand(CLI::App* app, RenderOptionsCli* o) {
       "render",
       "Simulate the scenario's scan and render it headless (OSMesa): PNG frames and scan.mp4\n"
       "from the `render` camera (640x480 default), then result.json with the render rate.");
-  cmd->add_option("scenario", o->scenario, "scenario YAML file")->required();
-  cmd->add_option("--set", o->sets, "override one key: section.KEY=VALUE (repeatable)");
-  cmd->add_option("--out", o->out, "output folder")->required();
+  AddInputArgument(cmd, "scenario", &o->scenario, "scenario YAML file");
+  AddSetOption(cmd, &o->sets, "override one key: section.KEY=VALUE (repeatable)");
+  AddOutOption(cmd, &o->out);
   return cmd;
 }
 

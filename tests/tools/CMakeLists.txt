@@ -3,6 +3,8 @@ bifurc_test_executable(tools_tests)
 # The CLI tests run build/bin/bifurc.
 add_dependencies(tools_tests bifurc)
 bifurc_add_test(cli_test cli_test.cc bifurc::pipeline bifurc::sim)
+# The options the scenario commands share, parsed by the real app (tools/cli_common.h).
+bifurc_add_test(cli_common_test cli_common_test.cc bifurc::cli)
 bifurc_add_test(scenario_test scenario_test.cc bifurc::scenario)
 bifurc_add_test(preset_matrix_test preset_matrix_test.cc bifurc::phantoms)
 bifurc_add_test(runner_test runner_test.cc bifurc::runner)
