@@ -114,13 +114,6 @@ void AssignSplits(std::vector<Anatomy>* anatomies, const DatasetOptions& o) {
   }
 }
 
-std::string Csv(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
 void Execute(const DatasetOptions& o) {
   // A stale result.json goes first: a failure below leaves no result behind.
   PrepareOutputDir(o.out);
@@ -220,8 +213,8 @@ void Execute(const DatasetOptions& o) {
       WritePng8((out / "images" / name).string(), r.frames->bmode[k]);
       WritePng8((out / "masks" / name).string(), mask);
       WritePng16((out / "labels" / name).string(), r.frames->labels[k]);
-      manifest << "images/" << name << ",masks/" << name << ",labels/" << name << "," << Csv(a.id) << ","
-               << Csv(scenario_name(a)) << "," << preset << "," << a.scenario.seed << "," << row.frame << ","
+      manifest << "images/" << name << ",masks/" << name << ",labels/" << name << "," << CsvCell(a.id) << ","
+               << CsvCell(scenario_name(a)) << "," << preset << "," << a.scenario.seed << "," << row.frame << ","
                << row.time_s << "," << a.split << "," << double(cv::countNonZero(mask)) / double(mask.total())
                << "\n";
       const formats::DatasetFrame frame{a.id, row.frame, a.split, "images/" + name, "masks/" + name};
@@ -233,10 +226,8 @@ void Execute(const DatasetOptions& o) {
     json vessels = json::array();  // the label ids that are vessels (what labels/ holds)
     for (const json& l : r.frames->label_info)
       if (l.value("in_masks", false)) vessels.push_back(l);
-    char key[17];
-    std::snprintf(key, sizeof(key), "%016llx", static_cast<unsigned long long>(a.keys.anatomy));
-    char fkey[17];
-    std::snprintf(fkey, sizeof(fkey), "%016llx", static_cast<unsigned long long>(a.keys.frames));
+    const std::string key = HashHex(a.keys.anatomy);
+    const std::string fkey = HashHex(a.keys.frames);
     anat_json.push_back({{"id", a.id},
                          {"split", a.split},
                          {"run", a.run.id},

@@ -32,7 +32,7 @@ void RunRender(const RenderOptionsCli& o) {
   const Scenario scenario = LoadScenario(o.scenario, o.sets);
   const RenderConfig& rc = scenario.render;
   ScanOptions options;
-  options.image = ImageGridOf(scenario);
+  options.image = ImageGridOf(scenario.probe);
   options.state_rate_hz = rc.frame_rate_hz;
   options.scene.leg_alpha = rc.leg_alpha;
   options.scene.offscreen_width_px = rc.width_px;

@@ -51,7 +51,7 @@ void RunScan(const ScanOptionsCli& o) {
   PrepareOutputDir(o.out);
   const Scenario scenario = LoadScenario(o.scenario, o.sets);
   ScanOptions options;
-  options.image = ImageGridOf(scenario);
+  options.image = ImageGridOf(scenario.probe);
   const ScanResult r = SimulateScan(scenario.robot, scenario.scan, scenario.seed, options);
 
   const std::filesystem::path dir(o.out);

@@ -11,18 +11,13 @@
 #include "pipeline/check.h"
 #include "pipeline/file_io.h"
 #include "tools/image_files.h"
+#include "tools/text_helpers.h"
 
 namespace bifurc {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string Quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 // Points in the phantom frame L (mm): the anatomy's own axes, whatever the robot base is.
 struct ToL {
@@ -194,7 +189,7 @@ ReportFigures WriteRunFigures(const std::string& dir_text, const RunResult& r) {
                     "data and script are in figures/";
       return;
     }
-    const std::string cmd = "cd " + Quote(fig.string()) + " && gnuplot " + script + " > gnuplot.log 2>&1";
+    const std::string cmd = "cd " + ShellQuote(fig.string()) + " && gnuplot " + script + " > gnuplot.log 2>&1";
     if (std::system(cmd.c_str()) != 0) {
       std::ifstream log(fig / "gnuplot.log");
       std::string first;

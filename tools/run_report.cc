@@ -176,15 +176,10 @@ json RunResultJson(const RunResult& r, const std::string& scenario_file) {
                    {"timings_ms", pipeline["timings_ms"]}, {"bifurcations", pipeline["bifurcations"]}};
   j["frames"] = r.poses->sweep.frames.size();
   if (!r.poses->scan_stats.is_null()) j["scan"] = r.poses->scan_stats;
-  char buf[20];
-  auto hex = [&](uint64_t v) {
-    std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(v));
-    return std::string(buf);
-  };
   const StageKeys keys = KeysOf(s);
-  j["stage_keys"] = {{"anatomy", hex(keys.anatomy)}, {"poses", hex(r.poses->key)},
-                     {"frames", hex(r.frames->key)}, {"segmentation", hex(r.segmentation->key)},
-                     {"detection", hex(r.detection->key)}};
+  j["stage_keys"] = {{"anatomy", HashHex(keys.anatomy)}, {"poses", HashHex(r.poses->key)},
+                     {"frames", HashHex(r.frames->key)}, {"segmentation", HashHex(r.segmentation->key)},
+                     {"detection", HashHex(r.detection->key)}};
   j["resolved_scenario"] = ScenarioToYaml(s);
   return j;
 }

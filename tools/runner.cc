@@ -36,12 +36,6 @@ std::string YamlOf(const T& value) {
   return EmitYaml(YamlWriter::Write(value));
 }
 
-std::string Hex(uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
-
 double SecondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -67,7 +61,7 @@ std::string ModelKeyText(const SegmentationConfig& c) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return "|model-missing:" + path;
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return "|model:" + Hex(HashText(bytes));
+  return "|model:" + HashHex(HashText(bytes));
 }
 
 bool AnyFault(const ScanFaultsConfig& f) {
@@ -116,7 +110,7 @@ std::shared_ptr<const PoseStage> MakePoses(const Scenario& s, uint64_t key) {
   const ProbeGeometry g = MakeProbeGeometry(s.probe);
   if (s.scan.poses == ScanPoses::kRobot) {
     ScanOptions options;
-    options.image = cli::ImageGridOf(s);
+    options.image = ImageGridOf(s.probe);
     const ScanResult r = SimulateScan(s.robot, s.scan, s.seed, options);
     p->sweep = ToRecordedSweep(r, "");
     // calibration.scan_calibration: the X_PI and time offset sweep.yaml declares
@@ -273,15 +267,6 @@ std::shared_ptr<const SegmentationStage> MakeSegmentation(const Scenario& s, con
 
 }  // namespace
 
-uint64_t HashText(const std::string& text) {
-  uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
 // --- StageCache ---------------------------------------------------------------------------
 
 struct StageCache::Impl {
@@ -365,10 +350,10 @@ StageKeys KeysOf(const Scenario& s, const RunOptions& o) {
   const std::string robot = s.scan.poses == ScanPoses::kRobot ? YamlOf(s.robot) : std::string();
   k.poses = HashText(std::string(kStageVersion) + "|poses|" + seed + "|" + YamlOf(s.scan) + "|" + robot +
                      "|" + YamlOf(s.probe) + cli::ScanCalibrationKeyText(s));
-  k.frames = HashText(std::string(kStageVersion) + "|frames|" + Hex(k.anatomy) + Hex(k.poses) + "|" +
+  k.frames = HashText(std::string(kStageVersion) + "|frames|" + HashHex(k.anatomy) + HashHex(k.poses) + "|" +
                       YamlOf(s.probe) + "|" + YamlOf(s.ultrasound) + "|" + (o.keep_envelope ? "e" : "") +
                       (o.keep_native ? "n" : ""));
-  k.segmentation = HashText(std::string(kStageVersion) + "|segmentation|" + Hex(k.frames) + "|" +
+  k.segmentation = HashText(std::string(kStageVersion) + "|segmentation|" + HashHex(k.frames) + "|" +
                             YamlOf(s.segmentation) + ModelKeyText(s.segmentation));
   k.detection = DetectionKey(k.segmentation, s.pipeline);
   k.erosion = ErosionKey(k.segmentation, s.pipeline);
@@ -376,12 +361,12 @@ StageKeys KeysOf(const Scenario& s, const RunOptions& o) {
 }
 
 uint64_t ErosionKey(uint64_t segmentation_key, const PipelineConfig& pipeline) {
-  return HashText(std::string(kStageVersion) + "|erosion|" + Hex(segmentation_key) + "|" +
+  return HashText(std::string(kStageVersion) + "|erosion|" + HashHex(segmentation_key) + "|" +
                   ErosionKeysText(pipeline));
 }
 
 uint64_t DetectionKey(uint64_t segmentation_key, const PipelineConfig& pipeline) {
-  return HashText(std::string(kStageVersion) + "|detection|" + Hex(segmentation_key) + "|" +
+  return HashText(std::string(kStageVersion) + "|detection|" + HashHex(segmentation_key) + "|" +
                   DetectionKeysText(pipeline));
 }
 
@@ -420,7 +405,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
   bool anatomy_hit = true, poses_hit = true;
   std::shared_ptr<const PoseStage> disk_poses;
   const std::string disk_file =
-      o.disk_cache_dir.empty() ? std::string() : o.disk_cache_dir + "/" + Hex(keys.frames) + ".scan";
+      o.disk_cache_dir.empty() ? std::string() : o.disk_cache_dir + "/" + HashHex(keys.frames) + ".scan";
   r.frames = cache->Get<FrameStage>(
       kFrames, keys.frames,
       [&]() -> std::shared_ptr<const FrameStage> {

@@ -33,11 +33,9 @@
 #include "sim/ultrasound/bmode_simulator.h"
 #include "sim/ultrasound/phantom_scene.h"
 #include "tools/scenario.h"
+#include "tools/text_helpers.h"
 
 namespace bifurc {
-
-/// 64-bit FNV-1a hash of text (stage keys).
-uint64_t HashText(const std::string& text);
 
 /// Stage 1: the drawn anatomy, its meshed phantom, the acoustic scene over it, the truth in L.
 struct AnatomyStage {

@@ -2,15 +2,6 @@
 
 namespace bifurc::cli {
 
-ScanImageConfig ImageGridOf(const Scenario& scenario) {
-  ScanImageConfig image;
-  image.width_px = scenario.probe.image_width_px;
-  image.height_px = scenario.probe.image_height_px;
-  image.width_mm = scenario.probe.aperture_width_mm;
-  image.depth_mm = scenario.probe.depth_mm;
-  return image;
-}
-
 nlohmann::json ScanStatsJson(const ScanResult& r) {
   int dropped = 0;
   for (const ScanFrame& f : r.frames) dropped += f.dropped;

@@ -62,14 +62,6 @@ InsertionRangeTruth RangeFrom(const json& j) {
                          x.at(4).get<double>()});
   return r;
 }
-
-uint64_t Fnv(const char* data, size_t n, uint64_t h = 1469598103934665603ULL) {
-  for (size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
 }  // namespace
 
 void SaveScanFile(const std::string& path, const PoseStage& poses, const FrameStage& frames) {
@@ -115,7 +107,7 @@ void SaveScanFile(const std::string& path, const PoseStage& poses, const FrameSt
     blob.append(reinterpret_cast<const char*>(frames.bmode[k].data), frames.bmode[k].total());
     blob.append(reinterpret_cast<const char*>(frames.labels[k].data), frames.labels[k].total() * 2);
   }
-  const uint64_t sum = Fnv(blob.data(), blob.size());
+  const uint64_t sum = HashText(blob);
   blob.append(reinterpret_cast<const char*>(&sum), sizeof(sum));
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
@@ -141,7 +133,7 @@ bool LoadScanFile(const std::string& path, uint64_t poses_key, uint64_t frames_k
   if (blob.size() < magic + 16 || blob.compare(0, magic, kMagic) != 0) return false;
   uint64_t sum = 0;
   std::memcpy(&sum, blob.data() + blob.size() - 8, 8);
-  if (Fnv(blob.data(), blob.size() - 8) != sum) return false;
+  if (HashText(std::string_view(blob.data(), blob.size() - 8)) != sum) return false;
   uint64_t len = 0;
   std::memcpy(&len, blob.data() + magic, 8);
   if (magic + 8 + len > blob.size() - 8) return false;

@@ -65,31 +65,6 @@ const std::vector<std::string>& AggregateColumns() {
   return k;
 }
 
-uint64_t Fnv(const std::string& s, uint64_t h = 1469598103934665603ULL) {
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-std::string Hex(uint64_t v) {
-  char b[17];
-  std::snprintf(b, sizeof(b), "%016llx", static_cast<unsigned long long>(v));
-  return b;
-}
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
-std::string CsvCell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
 
 std::vector<std::string> SplitCsvLine(const std::string& line) {
   std::vector<std::string> out;
@@ -235,7 +210,7 @@ SweepPlan PlanSweep(const SweepDefinition& d) {
         if (o.rfind("seed=", 0) != 0) m.overrides.push_back(o);
       base.push_back(m);
     }
-    identity += "suite " + d.base + "\n" + ReadFile(d.base) + "\n";
+    identity += "suite " + d.base + "\n" + ReadTextFile(d.base) + "\n";
   } else {
     const Scenario s = LoadScenario(d.base, d.overrides);
     base.push_back({"", fs::path(d.base).stem().string(), d.base, s.seed, d.overrides});
@@ -259,14 +234,14 @@ SweepPlan PlanSweep(const SweepDefinition& d) {
   for (PopulationMember& m : plan.population) {
     m.id = m.label + "/seed" + std::to_string(m.seed);
     if (!ids.insert(m.id).second) throw InputError(d.base + ": the population has " + m.id + " twice");
-    identity += "member " + m.id + " " + m.file + " " + Hex(Fnv(ReadFile(m.file)));
+    identity += "member " + m.id + " " + m.file + " " + HashHex(HashText(ReadTextFile(m.file)));
     for (const auto& o : m.overrides) identity += " " + o;
     identity += "\n";
   }
   for (const ParamSpec& p : specs) identity += "param " + p.key + "=" + p.text + "\n";
   if (seed_spec) identity += "param seed=" + seed_spec->text + "\n";
   identity += "random " + std::to_string(d.random) + " " + std::to_string(d.random_seed) + "\n";
-  plan.hash = Hex(Fnv(identity));
+  plan.hash = HashHex(HashText(identity));
   // Validate: every configuration on the first member, every member on the first configuration.
   auto check = [&](size_t c, size_t m) {
     std::vector<std::string> o = plan.population[m].overrides;
@@ -386,7 +361,7 @@ std::map<size_t, std::string> ReadJournal(const std::string& path, const SweepMe
   std::map<size_t, std::string> rows;
   std::error_code ec;
   if (!fs::exists(path, ec)) return rows;
-  const std::string text = ReadFile(path);
+  const std::string text = ReadTextFile(path);
   size_t pos = 0;
   bool dropped = false;
   while (pos < text.size()) {
@@ -401,7 +376,7 @@ std::map<size_t, std::string> ReadJournal(const std::string& path, const SweepMe
     bool ok = t1 != std::string::npos && t2 != t1;
     if (ok) {
       const std::string body = line.substr(0, t2);
-      ok = Hex(Fnv(body)) == line.substr(t2 + 1);
+      ok = HashHex(HashText(body)) == line.substr(t2 + 1);
       if (ok) {
         try {
           const size_t row = std::stoull(line.substr(0, t1));
@@ -420,7 +395,7 @@ std::map<size_t, std::string> ReadJournal(const std::string& path, const SweepMe
     std::string clean;
     for (const auto& [row, csv] : rows) {
       const std::string body = std::to_string(row) + "\t" + csv;
-      clean += body + "\t" + Hex(Fnv(body)) + "\n";
+      clean += body + "\t" + HashHex(HashText(body)) + "\n";
     }
     WriteFileAtomic(path, clean);
   }
@@ -469,11 +444,6 @@ std::string Short(const json& v) {
   return os.str();
 }
 
-std::string Quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 bool AllNumeric(const std::vector<std::string>& v) {
   for (const auto& s : v) {
@@ -558,7 +528,7 @@ std::string WriteSweepFigures(const fs::path& dir, const SweepMeta& m, const std
     gp << "unset multiplot\n";
   }
   WriteFileAtomic((fig / "sweep.gp").string(), gp.str());
-  const std::string cmd = "cd " + Quote(fig.string()) + " && gnuplot sweep.gp > gnuplot.log 2>&1";
+  const std::string cmd = "cd " + ShellQuote(fig.string()) + " && gnuplot sweep.gp > gnuplot.log 2>&1";
   if (std::system(cmd.c_str()) != 0) return "figure failed: see figures/gnuplot.log";
   std::error_code ec;
   fs::remove(fig / "gnuplot.log", ec);
@@ -708,7 +678,7 @@ void ClaimFolder(const fs::path& dir, const SweepMeta& meta) {
   if (fs::exists(f, ec)) {
     json j;
     try {
-      j = json::parse(ReadFile(f.string()));
+      j = json::parse(ReadTextFile(f.string()));
     } catch (const std::exception&) {
       throw InputError(f.string() + ": unreadable; this folder is not a sweep of this version (use another --out)");
     }
@@ -863,7 +833,7 @@ void RunSweep(const SweepPlan& plan, const std::string& dir_text, const SweepOpt
         metrics["mean_iou"] = r.segmentation->quality.mean_iou;
         metrics["mean_dice"] = r.segmentation->quality.mean_dice;
         const std::string body = std::to_string(row) + "\t" + RowLine(row, meta, m, metrics);
-        const std::string line = body + "\t" + Hex(Fnv(body)) + "\n";
+        const std::string line = body + "\t" + HashHex(HashText(body)) + "\n";
         std::lock_guard<std::mutex> lock(io_mutex);
         // One write per row: a kill leaves at most one torn line, which the next run redoes.
         if (::write(fd, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
@@ -928,7 +898,7 @@ void MergeSweeps(const std::vector<std::string>& dirs, const std::string& out, c
     if (!fs::exists(meta_file, ec)) throw InputError(d + ": not a sweep folder (no sweep.json)");
     json mj;
     try {
-      mj = json::parse(ReadFile(meta_file));
+      mj = json::parse(ReadTextFile(meta_file));
     } catch (const std::exception&) {
       throw InputError(meta_file + ": not valid JSON");
     }
@@ -947,7 +917,7 @@ void MergeSweeps(const std::vector<std::string>& dirs, const std::string& out, c
     const size_t nm = m.member_ids.size(), total = m.configs.size() * nm;
     size_t expected = 0;
     for (size_t r = 0; r < total; ++r) expected += ShardOf(r, nm, m.shards) == m.shard;
-    std::istringstream in(ReadFile((dir / "results.csv").string()));
+    std::istringstream in(ReadTextFile((dir / "results.csv").string()));
     std::string line;
     std::getline(in, line);
     if (line + "\n" != ResultsHeader(m)) throw InputError(d + "/results.csv: not this sweep's results (header)");

@@ -23,7 +23,7 @@ std::string FrameName(int k, const char* dir) {
 }
 }  // namespace
 
-ScanImageConfig ImageGridOfProbe(const ProbeConfig& probe) {
+ScanImageConfig ImageGridOf(const ProbeConfig& probe) {
   ScanImageConfig image;
   image.width_px = probe.image_width_px;
   image.height_px = probe.image_height_px;
@@ -35,7 +35,7 @@ ScanImageConfig ImageGridOfProbe(const ProbeConfig& probe) {
 TrueCalibration TrueCalibrationOf(const RobotConfig& robot, const ScanConfig& scan,
                                   const ProbeConfig& probe) {
   TrueCalibration t;
-  t.X_PI_assumed = NominalImageInProbe(robot.probe, ImageGridOfProbe(probe));
+  t.X_PI_assumed = NominalImageInProbe(robot.probe, ImageGridOf(probe));
   Eigen::Matrix<double, 7, 1> delta;
   const auto& f = scan.faults;
   delta << f.calibration_translation_mm[0], f.calibration_translation_mm[1],
@@ -56,7 +56,7 @@ WireCalibrationSim SimulateWireCalibration(const RobotConfig& robot, const ScanC
   // The robot's calibration scan.
   auto t0 = Clock::now();
   ScanOptions options;
-  options.image = ImageGridOfProbe(probe);
+  options.image = ImageGridOf(probe);
   out.scan = SimulateCalibrationScan(robot, calibration, scan, seed, options);
   out.simulate_s = Since(t0);
   out.wires = MakeWiresFile(calibration.phantom);

@@ -55,7 +55,9 @@ struct TrueCalibration {
 TrueCalibration TrueCalibrationOf(const RobotConfig& robot, const ScanConfig& scan,
                                   const ProbeConfig& probe);
 
-/// The image grid scans record (probe.image_width_px x image_height_px over aperture and depth).
-ScanImageConfig ImageGridOfProbe(const ProbeConfig& probe);
+/// The image grid every simulated scan records (sweep.yaml): probe.image_width_px x
+/// probe.image_height_px over probe.aperture_width_mm x probe.depth_mm, so that the synthesizer
+/// and the recorded poses agree. Used by the calibration scans here and by the tools' scans.
+ScanImageConfig ImageGridOf(const ProbeConfig& probe);
 
 }  // namespace bifurc

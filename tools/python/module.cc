@@ -17,17 +17,12 @@ PyObject* g_make_error = nullptr;
 
 py::dict StageKeysDict(const Scenario& s) {
   const StageKeys k = KeysOf(s);
-  auto hex = [](uint64_t v) {
-    char buf[20];
-    std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(v));
-    return std::string(buf);
-  };
   py::dict d;
-  d["anatomy"] = hex(k.anatomy);
-  d["poses"] = hex(k.poses);
-  d["frames"] = hex(k.frames);
-  d["segmentation"] = hex(k.segmentation);
-  d["detection"] = hex(k.detection);
+  d["anatomy"] = HashHex(k.anatomy);
+  d["poses"] = HashHex(k.poses);
+  d["frames"] = HashHex(k.frames);
+  d["segmentation"] = HashHex(k.segmentation);
+  d["detection"] = HashHex(k.detection);
   return d;
 }
 
