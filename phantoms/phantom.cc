@@ -3,6 +3,7 @@
 /// distance, slicing). CGAL stays in this file and mesher.cc.
 
 #include "phantoms/phantom.h"
+#include "phantoms/scanline_labeller.h"
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -527,9 +528,8 @@ cv::Mat Phantom::LabelMask(const Eigen::Isometry3d& X_LI, int width_px, int heig
   BIFURC_CHECK_MSG(spacing_lateral_m > 0 && spacing_axial_m > 0, "mask spacing must be > 0");
   cv::Mat mask(height_px, width_px, CV_16UC1, cv::Scalar(0));
   const Eigen::Vector3d d = X_LI.linear().col(1).normalized();
-  const int num_trees = static_cast<int>(impl_->trees.size());
+  ScanlineLabeller labeller(impl_->scene, height_px, spacing_axial_m);
   std::vector<RayHit> hits;
-  std::vector<int> depth(num_trees), entry_label(num_trees);
   for (int u = 0; u < width_px; ++u) {
     const Eigen::Vector3d o = X_LI * Eigen::Vector3d(u * spacing_lateral_m, 0, 0);
     // One scanline down y_I; the whole ray, so that a column starting inside a lumen is known.
@@ -539,59 +539,15 @@ cv::Mat Phantom::LabelMask(const Eigen::Isometry3d& X_LI, int width_px, int heig
     std::stable_sort(hits.begin(), hits.end(), [](const RayHit& a, const RayHit& b) {
       return a.distance_m < b.distance_m;
     });
-    // Initial state per tree: inside if that tree's first crossing leaves it.
-    std::fill(depth.begin(), depth.end(), 0);
-    std::fill(entry_label.begin(), entry_label.end(), 0);
-    std::vector<bool> seen(num_trees, false);
-    for (const RayHit& h : hits) {
-      if (seen[h.tree]) continue;
-      seen[h.tree] = true;
-      if (!h.entering) {
-        depth[h.tree] = 1;
-        entry_label[h.tree] = h.structure_id;
-      }
-    }
-    // Walk the intervals between crossings and fill the pixels they cover.
-    double t_prev = 0;
-    for (size_t k = 0; k <= hits.size(); ++k) {
-      const double t_next =
-          k < hits.size() ? hits[k].distance_m : std::numeric_limits<double>::infinity();
-      int tree_in = -1;
-      for (int ti = 0; ti < num_trees; ++ti)
-        if (depth[ti] > 0) {
-          tree_in = ti;
-          break;
-        }
-      if (tree_in >= 0) {
-        const int v0 = std::max(0, static_cast<int>(std::ceil(t_prev / spacing_axial_m)));
-        const double v_end = t_next / spacing_axial_m;
-        int v1 = std::isfinite(v_end) ? static_cast<int>(std::ceil(v_end)) - 1 : height_px - 1;
-        if (std::isfinite(v_end) && v1 >= 0 && v1 * spacing_axial_m >= t_next) --v1;
-        v1 = std::min(v1, height_px - 1);
-        const auto& td = *impl_->trees[tree_in];
-        const int exit_label = k < hits.size() && hits[k].tree == tree_in ? hits[k].structure_id : 0;
-        const bool single = impl_->scene.trees[tree_in].vessels.size() == 1 ||
-                            (entry_label[tree_in] != 0 && entry_label[tree_in] == exit_label);
-        for (int v = v0; v <= v1; ++v) {
-          const uint16_t label =
-              single ? static_cast<uint16_t>(entry_label[tree_in] != 0
-                                                 ? entry_label[tree_in]
-                                                 : impl_->scene.trees[tree_in].vessels[0].id)
-                     : static_cast<uint16_t>(
-                           td.field->NearestVesselId(o + (v * spacing_axial_m) * d));
-          mask.at<uint16_t>(v, u) = label;
-        }
-      }
-      if (k == hits.size()) break;
-      const RayHit& h = hits[k];
-      if (h.entering) {
-        if (depth[h.tree]++ == 0) entry_label[h.tree] = h.structure_id;
-      } else {
-        depth[h.tree] = std::max(0, depth[h.tree] - 1);
-      }
-      t_prev = t_next;
-      if (t_prev > height_px * spacing_axial_m) break;
-    }
+    // Inside one vessel its id; across a junction lumen the nearest vessel of the tree.
+    labeller.Walk(hits, [&](const ScanlineRun& run) {
+      const auto& td = *impl_->trees[run.tree];
+      const int single_label =
+          run.entry_label != 0 ? run.entry_label : impl_->scene.trees[run.tree].vessels[0].id;
+      for (int v = run.v0; v <= run.v1; ++v)
+        mask.at<uint16_t>(v, u) = static_cast<uint16_t>(
+            run.single ? single_label : td.field->NearestVesselId(o + (v * spacing_axial_m) * d));
+    });
   }
   return mask;
 }

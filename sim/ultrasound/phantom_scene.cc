@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "phantoms/scanline_labeller.h"
 #include "pipeline/check.h"
 #include "sim/ultrasound/realistic_scene.h"
 
@@ -287,8 +288,7 @@ cv::Mat PhantomAcousticScene::LabelMaskWith(const FrameDeformation* def, const E
   cv::Mat mask(height, width, CV_16UC1, cv::Scalar(0));
   const Eigen::Vector3d d = X_LI.linear().col(1).normalized();
   const Eigen::Isometry3d X_IL = def->X_LI.inverse();
-  const int num_trees = phantom_.num_trees();
-  std::vector<int> depth(num_trees), entry_label(num_trees), entry_cluster(num_trees);
+  ScanlineLabeller labeller(phantom_.scene(), height, sy);
   std::vector<int> owner;
   for (int u = 0; u < width; ++u) {
     const Eigen::Vector3d o = X_LI * Eigen::Vector3d(u * sx, 0, 0);
@@ -296,65 +296,23 @@ cv::Mat PhantomAcousticScene::LabelMaskWith(const FrameDeformation* def, const E
     const std::vector<RayHit> hits =
         VesselHits(def, o, d, std::numeric_limits<double>::infinity(), kRayVessels, &owner);
     if (hits.empty()) continue;
-    std::fill(depth.begin(), depth.end(), 0);
-    std::fill(entry_label.begin(), entry_label.end(), 0);
-    std::fill(entry_cluster.begin(), entry_cluster.end(), -1);
-    std::vector<bool> seen(num_trees, false);
-    for (size_t k = 0; k < hits.size(); ++k) {
-      const RayHit& h = hits[k];
-      if (seen[h.tree]) continue;
-      seen[h.tree] = true;
-      if (!h.entering) {
-        depth[h.tree] = 1;
-        entry_label[h.tree] = h.structure_id;
-        entry_cluster[h.tree] = owner[k];
-      }
-    }
-    double t_prev = 0;
-    for (size_t k = 0; k <= hits.size(); ++k) {
-      const double t_next = k < hits.size() ? hits[k].distance_m : std::numeric_limits<double>::infinity();
-      int tree_in = -1;
-      for (int ti = 0; ti < num_trees; ++ti)
-        if (depth[ti] > 0) {
-          tree_in = ti;
-          break;
+    labeller.Walk(hits, [&](const ScanlineRun& run) {
+      // The deformed cluster the ray entered the tree through (-1: none).
+      const int kc = run.entry_hit >= 0 ? owner[run.entry_hit] : -1;
+      for (int v = run.v0; v <= run.v1; ++v) {
+        int label = run.entry_label;
+        if (!run.single || label == 0) {
+          // The label of the rest point (junction lumens: the nearest vessel there).
+          Eigen::Vector3d q_I = X_IL * (o + (v * sy) * d);
+          if (kc >= 0) q_I = Undeform(def->clusters[kc], q_I);
+          const int rest = phantom_.LabelAt(def->X_LI * q_I);
+          if (rest != 0) label = rest;
+          if (label == 0)
+            label = run.exit_label != 0 ? run.exit_label : phantom_.scene().trees[run.tree].vessels[0].id;
         }
-      if (tree_in >= 0) {
-        const int v0 = std::max(0, static_cast<int>(std::ceil(t_prev / sy)));
-        const double v_end = t_next / sy;
-        int v1 = std::isfinite(v_end) ? static_cast<int>(std::ceil(v_end)) - 1 : height - 1;
-        if (std::isfinite(v_end) && v1 >= 0 && v1 * sy >= t_next) --v1;
-        v1 = std::min(v1, height - 1);
-        const int exit_label = k < hits.size() && hits[k].tree == tree_in ? hits[k].structure_id : 0;
-        const bool single = phantom_.scene().trees[tree_in].vessels.size() == 1 ||
-                            (entry_label[tree_in] != 0 && entry_label[tree_in] == exit_label);
-        const int kc = entry_cluster[tree_in];
-        for (int v = v0; v <= v1; ++v) {
-          int label = entry_label[tree_in];
-          if (!single || label == 0) {
-            // The label of the rest point (junction lumens: the nearest vessel there).
-            Eigen::Vector3d q_I = X_IL * (o + (v * sy) * d);
-            if (kc >= 0) q_I = Undeform(def->clusters[kc], q_I);
-            const int rest = phantom_.LabelAt(def->X_LI * q_I);
-            if (rest != 0) label = rest;
-            if (label == 0) label = exit_label != 0 ? exit_label : phantom_.scene().trees[tree_in].vessels[0].id;
-          }
-          mask.at<uint16_t>(v, u) = static_cast<uint16_t>(label);
-        }
+        mask.at<uint16_t>(v, u) = static_cast<uint16_t>(label);
       }
-      if (k < hits.size()) {
-        const RayHit& h = hits[k];
-        if (h.entering) {
-          if (depth[h.tree]++ == 0) {
-            entry_label[h.tree] = h.structure_id;
-            entry_cluster[h.tree] = owner[k];
-          }
-        } else {
-          depth[h.tree] = std::max(0, depth[h.tree] - 1);
-        }
-        t_prev = t_next;
-      }
-    }
+    });
   }
   return mask;
 }
