@@ -2,7 +2,7 @@
 // inside-test structures) for the whole scene and for the part the default scan can image (what
 // `bifurc phantom` meshes), its ground truth (carina searches), and one 256 x 256 label mask of
 // a transverse plane over the bifurcation, and the tree field near the lumen surface (the query
-// that meshing and the ground truth repeat). Aims (issues 3 and 11): build <= 0.5 s on one core,
+// that meshing and the ground truth repeat). Aims: build <= 0.5 s on one core,
 // mask < 1 ms. Run pinned: taskset -c 1 build/bin/bifurc_bench_phantoms
 #include <benchmark/benchmark.h>
 

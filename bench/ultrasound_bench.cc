@@ -1,4 +1,4 @@
-// B-mode synthesizer benchmark (issue 5): 256 scanlines x 512 samples, one core, an analytic
+// B-mode synthesizer benchmark: 256 scanlines x 512 samples, one core, an analytic
 // femoral-like scene (skin, fat, muscle, artery, vein, femoral head). Reports frames per second,
 // the time of each pipeline stage, and the cost of each physics term (the frame time with the
 // term switched off, to subtract from the all-on time).

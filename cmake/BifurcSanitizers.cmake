@@ -1,4 +1,4 @@
-# Sanitizer and fuzzing builds (issue 12; README, top, tests/fuzz/README.md).
+# Sanitizer and fuzzing builds (README, top, tests/fuzz/README.md).
 #
 #   BIFURC_SANITIZE=ON  every target with AddressSanitizer + UndefinedBehaviorSanitizer, any report
 #                       fatal (-fno-sanitize-recover=all; halt_on_error in the test environment).

@@ -1,4 +1,4 @@
-# bifurc::phantoms — procedural vessel trees as CGAL surfaces plus ground truth (issue 3).
+# bifurc::phantoms — procedural vessel trees as CGAL surfaces plus ground truth.
 # CGAL is PRIVATE and confined to mesher.cc and phantom.cc; the public headers are Eigen-only.
 find_package(CGAL REQUIRED)
 

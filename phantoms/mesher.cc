@@ -16,7 +16,7 @@
 ///    with lazy exact arithmetic. FilteredCircumcenterTraits computes it in doubles when the
 ///    simplex is well enough conditioned for that to be accurate to about 1e-9 of its size, and
 ///    falls back to CGAL's exact construction otherwise.
-///  - Speed, same result (issue 11): the facet criteria are CGAL's arithmetic with a quality of
+///  - Speed without changing the mesh: the facet criteria are CGAL's arithmetic with a quality of
 ///    three doubles instead of a std::vector (FacetCriteria); the plain refinement runs on a
 ///    complex without CGAL's per-edge map of facet sets, which only the manifold mode reads
 ///    (FacetComplex), and its facets are extracted and oriented from the cells' sides of the

@@ -100,7 +100,7 @@ PhantomConfig PresetPhantomConfig(PhantomPreset preset) {
       // Smaller vessels, packed closer, less regular; the deep branch arises high.
       ArteryConfig& a = c.artery;
       a.cfa_diameter_mm = {4.6, 0.6, 3.5, 6.5};
-      // Issue 13: less round than human vessels and packed closer (the paper: pig vessels
+      // Less round than human vessels and packed closer (the paper: pig vessels
       // "noisy, asymmetric, situated closer together").
       a.aspect_ratio = {0.85, 0.07, 0.7, 1.0};
       a.cfa_depth_mm = {15, 4, 9, 28};

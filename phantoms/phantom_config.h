@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Configuration of a procedural femoral phantom (issue 3): the anatomical parameters as
+/// Configuration of a procedural femoral phantom: the anatomical parameters as
 /// distributions, the surrounding tissue, meshing resolution and ground-truth settings. Data
 /// only; the presets and checks live in phantom_config.cc, the sampling in femoral_scene.h.
 ///

@@ -19,7 +19,8 @@ bool WithinAll(const std::vector<BifurcationPair>& pairs, const std::vector<size
   return true;
 }
 
-// Single linkage over pairs [first, end): the rule before issue 15 (chains).
+// Single linkage over pairs [first, end): pairs closer than group_m join, transitively (so
+// groups can chain along vessels that run close together).
 std::vector<std::vector<size_t>> SingleLinkage(const std::vector<BifurcationPair>& pairs,
                                                size_t first, double group_m) {
   const size_t n = pairs.size() - first;

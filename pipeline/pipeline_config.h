@@ -66,7 +66,7 @@ enum class BifurcationGrouping {
   /// Complete linkage in time order over all pairs of a merged track: a pair joins the earliest
   /// group all of whose pairs are within bifurcation_group_mm, else starts a new group.
   kCompleteLinkage,
-  /// Single linkage (the rule before issue 15): chains along vessels that run close together
+  /// Single linkage: chains along vessels that run close together
   /// and can swallow real bifurcations into one reported at the earliest pair. Kept only to
   /// compare against.
   kSingleLinkage,

@@ -41,7 +41,7 @@ BIFURC_ENUM_NAMES(DegradedScaling, {DegradedScaling::kAll, "all"}, {DegradedScal
 /// Named starting values of the degradation model (segmentation.degraded.profile). Reading the
 /// `degraded` section starts from the named profile, then its other keys apply (as phantom.preset).
 enum class DegradedProfile {
-  kIouOnly,       ///< the model before issue 22: every error scaled to reach the IoU, default mix
+  kIouOnly,       ///< every error scaled together to reach the target IoU, default mix
   kPaperPigs,     ///< fitted to the paper's Table I on paper-like pigs (docs/results.md)
   kPaperPhantom,  ///< fitted to the paper's phantom row on phantom anatomies (docs/results.md)
 };

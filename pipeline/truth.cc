@@ -221,7 +221,8 @@ SweepTruth ParseTruth(const std::string& text, const std::string& name) {
   t.insertion_from_junction.available = false;
   t.insertion_from_junction.reference = "junction";
   if (j.contains("insertion")) {
-    // Files before issue 8 hold one junction-based range under "insertion".
+    // An "insertion" object without a "reference" is a junction-based range (the older layout,
+    // still read).
     const bool has_reference = j["insertion"].is_object() && j["insertion"].contains("reference");
     const InsertionRange r = ReadRange(j["insertion"], "insertion", has_reference ? "carina" : "junction", X_WL, rd);
     (r.reference == "carina" ? t.insertion : t.insertion_from_junction) = r;

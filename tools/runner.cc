@@ -167,7 +167,7 @@ std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomySta
   RenderOptions ro;
   ro.envelope = o.keep_envelope;
   ro.mask = true;
-  // Realism (issue 13): look-alikes once per anatomy, the lumen deformation per frame from its
+  // Realism: look-alikes once per anatomy, the lumen deformation per frame from its
   // time and contact force (robot: MuJoCo's; straight sweep: the configured force).
   const RealismConfig& realism = s.ultrasound.realism;
   const double wall_m = s.ultrasound.vessel_wall_mm * 1e-3;

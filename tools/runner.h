@@ -1,11 +1,11 @@
 #pragma once
 /// @file
-/// The scenario runner (issue 8): the whole chain as one call over values,
+/// The scenario runner: the whole chain as one call over values,
 ///
 ///   anatomy (phantom + ground truth) -> poses (straight sweep or MuJoCo UR3e) ->
 ///   frames (B-mode + labels) -> segmentation -> detection -> BIFURC -> score,
 ///
-/// with no files between stages (writing them is optional: run_outputs.h). Each stage's output
+/// with no files between stages (writing them is optional: run_report.h). Each stage's output
 /// is immutable, shared, and keyed by a hash of exactly the configuration that produced it
 /// (its own sections and its upstream stage's key), so a caller that changes only downstream
 /// keys reuses upstream results through a StageCache: a pipeline-threshold sweep never

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Suites (issue 8): a list of scenarios x seeds with overrides, run through the runner, their
+/// Suites: a list of scenarios x seeds with overrides, run through the runner, their
 /// aggregate metrics, and a comparison against a baseline with per-metric tolerances, for CI
 /// regression guarding. File format: docs/suites.md.
 

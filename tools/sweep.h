@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// `bifurc sweep` (issue 9, docs/sweeps.md): thresholds, anatomy populations, backends and
+/// `bifurc sweep` (docs/sweeps.md): thresholds, anatomy populations, backends and
 /// faults swept over a scenario or a suite, on the runner with a shared stage cache (only what
 /// lies downstream of the swept keys is recomputed), in parallel, deterministic whatever the
 /// job count, resumable, shardable across machines and merged back.

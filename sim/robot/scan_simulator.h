@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The simulated robotic scan (issue 4, paper section "Experiments"): the UR3e approaches above
+/// The simulated robotic scan (paper section "Experiments"): the UR3e approaches above
 /// the start point, descends into skin contact, sweeps at constant speed with the probe normal
 /// to the skin and the image plane transverse to the sweep, and lifts off. The motion is real
 /// stepped MuJoCo dynamics with position servos, gravity compensation and probe-skin contact;

@@ -1,4 +1,4 @@
-# The B-mode synthesizer (issue 5): sources of bifurc::sim.
+# The B-mode synthesizer: sources of bifurc::sim.
 target_sources(bifurc_sim PRIVATE
   acoustic_scene.cc
   analytic_scene.cc

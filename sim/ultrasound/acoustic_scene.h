@@ -29,7 +29,7 @@ enum class Tissue : uint8_t {
   kPhantomGel,        ///< tissue-mimicking matrix of a gel phantom
   kPhantomFluid,      ///< blood-mimicking fluid in a phantom's vessels
   kPhantomInclusion,  ///< hyperechoic inclusion (target) in a gel phantom
-  kLymphNode,         ///< lymph node cortex (issue 13 look-alike)
+  kLymphNode,         ///< lymph node cortex (a look-alike: ultrasound.realism.lookalikes)
   kNodeHilum,         ///< fatty hilum of a lymph node
   kNerve,             ///< femoral nerve
   kFascia,            ///< fascia sheet

@@ -179,7 +179,7 @@ BModeSimulator::BModeSimulator(const ProbeConfig& probe, const UltrasoundConfig&
     impedance_[t] = p.impedance_mrayl;
     shadows_[t] = p.shadows;
   }
-  // Realism (issue 13, docs/ultrasound.md "Realism"): bright walls, lumen haze, texture,
+  // Realism (docs/ultrasound.md "Realism"): bright walls, lumen haze, texture,
   // reverberation and edge shadows.
   const RealismConfig& rc = config_.realism;
   if (rc.enabled && ph.speckle) {
@@ -200,7 +200,7 @@ BModeSimulator::BModeSimulator(const ProbeConfig& probe, const UltrasoundConfig&
   if (rc.enabled) {
     const ArtefactsConfig& ac = rc.artefacts;
     edge_shadow_ = ph.transmission_loss ? ac.edge_shadow : 0;
-    edge_shadow_cos_ = std::sin(ac.edge_shadow_deg * M_PI / 180);
+    edge_shadow_sin_ = std::sin(ac.edge_shadow_deg * M_PI / 180);
     for (Tissue t : {Tissue::kVesselWall, Tissue::kBlood, Tissue::kLymphNode, Tissue::kPhantomFluid})
       edge_shadowing_[static_cast<int>(t)] = true;
     reverb_bounces_ = ph.interface_echoes ? ac.reverberation_bounces : 0;
@@ -393,7 +393,7 @@ void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d
         // bent away, so less energy continues below the vessel's lateral edges.
         if (edge_shadow_ > 0 && edge_shadowing_[after] != edge_shadowing_[before]) {
           const double c = std::abs(hit.normal_L.dot(d));
-          if (c < edge_shadow_cos_) t_trans *= 1 - edge_shadow_ * (1 - c / edge_shadow_cos_);
+          if (c < edge_shadow_sin_) t_trans *= 1 - edge_shadow_ * (1 - c / edge_shadow_sin_);
         }
       }
       m = after;

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Ray-based B-mode synthesizer for a linear array (issue 5; model and checks in
+/// Ray-based B-mode synthesizer for a linear array (model and checks in
 /// docs/ultrasound.md). For an image-plane pose X_LI it casts one ray per scanline through an
 /// AcousticScene, builds the complex reflectivity of every native sample (speckle from
 /// scatterers fixed in L summed across the slice thickness, interface echoes, point targets,
@@ -132,10 +132,14 @@ class BModeSimulator {
   std::vector<float> table_re_, table_im_;  ///< scatterer table (kTableSize entries)
   uint32_t seed32_ = 0;
   std::vector<float> tgc_;  ///< per-sample amplitude gain (TGC and overall gain)
-  // Realism (issue 13): which tissues are textured, and the artefact parameters in linear form.
+  // Realism (ultrasound.realism): which tissues are textured, and the artefact parameters in
+  // linear form.
   std::array<bool, kNumTissues> textured_{};
   std::array<bool, kNumTissues> edge_shadowing_{};  ///< entering it from outside can edge-shadow
-  double edge_shadow_ = 0, edge_shadow_cos_ = 0;
+  double edge_shadow_ = 0;  ///< fraction of transmission a fully grazing crossing loses
+  /// sin(edge_shadow_deg): a crossing shadows when |cos(incidence)| is below it, i.e. within
+  /// edge_shadow_deg of grazing.
+  double edge_shadow_sin_ = 0;
   double reverb_gain_ = 0, reverb_depth_m_ = 0;
   int reverb_bounces_ = 0;
   static constexpr float kTextureDbRange = 40, kTextureStepsPerDb = 32;

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// AcousticScene over the phantoms module (issue 3): the meshed femoral phantom seen by the
+/// AcousticScene over the phantoms module: the meshed femoral phantom seen by the
 /// B-mode synthesizer. Tissues come from the phantom's material names (the MaterialsConfig
 /// names; "calcified_plaque" is plaque). Two things the phantom does not model are added here:
 ///  - a vessel wall of constant thickness outside every lumen (the phantom meshes lumens only):

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Closed forms of the realism model (issue 13; docs/ultrasound.md "Realism"): the cardiac
+/// Closed forms of the realism model (docs/ultrasound.md "Realism"): the cardiac
 /// waveform of arterial pulsation and the vein compression under the probe. Pure functions;
 /// the per-frame geometry that applies them is in realistic_scene.h.
 

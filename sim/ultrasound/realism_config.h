@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// What real femoral scans show that the clean synthesizer does not (issue 13): the scenario's
+/// What real femoral scans show that the clean synthesizer does not: the scenario's
 /// `ultrasound.realism` section. Data only; the closed forms are in realism.h, the anatomy
 /// (look-alikes, per-frame lumen deformation) in realistic_scene.h, the image effects in
 /// bmode_simulator.cc. Every effect has its own switch and `enabled` switches them all; model,
@@ -137,7 +137,7 @@ struct ArtefactsConfig {
 
 /// The `ultrasound.realism` section.
 struct RealismConfig {
-  bool enabled = true;  ///< false: the clean synthesizer of issue 5 (every effect off)
+  bool enabled = true;  ///< false: every effect below off (the clean synthesizer)
   PulsationConfig pulsation;
   CompressionConfig compression;
   LookalikesConfig lookalikes;

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The anatomy side of realism (issue 13; docs/ultrasound.md "Realism"): look-alike structures
+/// The anatomy side of realism (docs/ultrasound.md "Realism"): look-alike structures
 /// placed around a phantom's vessels (inguinal lymph nodes with a fatty hilum, the femoral
 /// nerve, fascia sheets) and the per-frame deformation of its lumens (arterial pulsation, vein
 /// compression), seen by the synthesizer through RealisticScene.

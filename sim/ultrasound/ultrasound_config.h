@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Configuration of the B-mode synthesizer (issue 5): the scenario's `probe` section (the linear
+/// Configuration of the B-mode synthesizer: the scenario's `probe` section (the linear
 /// array and the image grid) and `ultrasound` section (tissue parameters, physics switches,
 /// display). Data only; derived quantities are in ProbeGeometry (ultrasound_config.cc), the
 /// model in bmode_simulator.h. Units are in the field names and converted to SI once, in
@@ -103,7 +103,7 @@ struct MaterialsConfig {
   TissueProperties phantom_gel{1540, 0.5, 1.62, -4, false};
   TissueProperties phantom_fluid{1570, 0.05, 1.65, -70, false};
   TissueProperties phantom_inclusion{1540, 0.5, 1.70, 12, false};
-  // Look-alikes and clutter (issue 13, ultrasound.realism; docs/ultrasound.md "Realism").
+  // Look-alikes and clutter (ultrasound.realism; docs/ultrasound.md "Realism").
   TissueProperties lymph_node{1540, 0.6, 1.60, -22, false};
   TissueProperties node_hilum{1460, 0.7, 1.40, 6, false};
   TissueProperties nerve{1580, 1.0, 1.66, 10, false};

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// `report.html`: one page per output folder of `bifurc run`, `bifurc suite` and `bifurc sweep`
-/// (issue 28, docs/outputs.md "report.html"), drawn from the folder's own files alone, so that
+/// (docs/outputs.md "report.html"), drawn from the folder's own files alone, so that
 /// `bifurc report DIR` redraws it for any existing folder. A page is one self-contained HTML
 /// file: its data, styles and scripts (ours, and the plotting library embedded at build time
 /// from npm, tools/report/README.md) are inline; besides the files it links to it loads only
