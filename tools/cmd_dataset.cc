@@ -115,13 +115,6 @@ void AssignSplits(std::vector<Anatomy>* anatomies, const DatasetOptions& o) {
   }
 }
 
-std::string Csv(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
 void Execute(const DatasetOptions& o) {
   // A stale result.json goes first: a failure below leaves no result behind.
   PrepareOutputDir(o.out);
@@ -230,8 +223,8 @@ void Execute(const DatasetOptions& o) {
       WritePng8((out / "images" / name).string(), r.frames->bmode[k]);
       WritePng8((out / "masks" / name).string(), mask);
       WritePng16((out / "labels" / name).string(), r.frames->labels[k]);
-      manifest << "images/" << name << ",masks/" << name << ",labels/" << name << "," << Csv(a.id) << ","
-               << Csv(scenario_name(a)) << "," << preset << "," << a.scenario.seed << "," << row.frame << ","
+      manifest << "images/" << name << ",masks/" << name << ",labels/" << name << "," << CsvCell(a.id) << ","
+               << CsvCell(scenario_name(a)) << "," << preset << "," << a.scenario.seed << "," << row.frame << ","
                << row.time_s << "," << a.split << "," << double(cv::countNonZero(mask)) / double(mask.total())
                << "\n";
       const formats::DatasetFrame frame{a.id, row.frame, a.split, "images/" + name, "masks/" + name};
@@ -243,10 +236,8 @@ void Execute(const DatasetOptions& o) {
     json vessels = json::array();  // the label ids that are vessels (what labels/ holds)
     for (const json& l : r.frames->label_info)
       if (l.value("in_masks", false)) vessels.push_back(l);
-    char key[17];
-    std::snprintf(key, sizeof(key), "%016llx", static_cast<unsigned long long>(a.keys.anatomy));
-    char fkey[17];
-    std::snprintf(fkey, sizeof(fkey), "%016llx", static_cast<unsigned long long>(a.keys.frames));
+    const std::string key = HashHex(a.keys.anatomy);
+    const std::string fkey = HashHex(a.keys.frames);
     anat_json.push_back({{"id", a.id},
                          {"split", a.split},
                          {"run", a.run.id},
@@ -318,11 +309,10 @@ void AddDatasetCommand(CLI::App* app) {
       "per-vessel label masks of every anatomy of a suite (scenarios x seeds) or of one\n"
       "scenario over --seeds, with manifest.csv (file, anatomy, preset, seed, frame, split).\n"
       "Splits are by anatomy, never by frame, reproducible from --split-seed.");
-  cmd->add_option("input", o->input, "scenario or suite YAML file")->required();
-  cmd->add_option("--out", o->out, "output folder")->required();
+  AddInputArgument(cmd, "input", &o->input, "scenario or suite YAML file");
+  AddOutOption(cmd, &o->out);
   cmd->add_option("--seeds", o->seeds, "a scenario's seeds: N, A..B or [N, M]; default 1 (a suite lists its own)");
-  cmd->add_option("--set", o->overrides, "override a key in every run: --set ultrasound.dynamic_range_db=50")
-      ->allow_extra_args(false);
+  AddSetOption(cmd, &o->overrides, "override a key in every run: --set ultrasound.dynamic_range_db=50");
   cmd->add_option("--every", o->every, "keep every N-th frame of each scan (default 1: all)")
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--split", o->split, "auto (by the fractions) | train | val | test (every anatomy in one split)");
@@ -331,14 +321,13 @@ void AddDatasetCommand(CLI::App* app) {
   cmd->add_option("--test-fraction", o->test_fraction, "fraction of anatomies in test (auto; default 0)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--split-seed", o->split_seed, "seed of the split assignment (default 1)");
-  cmd->add_option("--jobs", o->jobs, "frame-rendering threads (default: all cores; bytes do not depend on it)")
-      ->check(CLI::Range(0, 1024));
+  AddJobsOption(cmd, &o->jobs, "frame-rendering threads (default: all cores; bytes do not depend on it)");
   cmd->add_option("--layout", o->layouts,
                   "also these layouts beside manifest.csv: nnunet (nnunet/Dataset501_BifurcVessels: imagesTr,\n"
                   "labelsTr, imagesTs, dataset.json, splits_final.json) | monai (monai_datalist.json);\n"
                   "comma-separated (docs/segmentation.md)")
       ->delimiter(',');
-  cmd->add_flag("--quiet", o->quiet, "print nothing on success");
+  AddQuietFlag(cmd, &o->quiet);
   cmd->callback([o]() { Execute(*o); });
 }
 

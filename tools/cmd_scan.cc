@@ -51,7 +51,7 @@ void RunScan(const ScanOptionsCli& o) {
   PrepareOutputDir(o.out);
   const Scenario scenario = LoadScenario(o.scenario, o.sets);
   ScanOptions options;
-  options.image = ImageGridOf(scenario);
+  options.image = ImageGridOf(scenario.probe);
   const ScanResult r = SimulateScan(scenario.robot, scenario.scan, scenario.seed, options);
 
   const std::filesystem::path dir(o.out);
@@ -87,9 +87,9 @@ void AddScanCommand(CLI::App* app) {
       "and write it as a recorded sweep: sweep.yaml + frames.csv (reported probe poses),\n"
       "true_poses.csv (true image-plane poses), leg_poses.csv, joints.csv, scene.xml,\n"
       "scenario.resolved.yaml and result.json (written last).");
-  cmd->add_option("scenario", o->scenario, "scenario YAML file")->required();
-  cmd->add_option("--set", o->sets, "override one key: section.KEY=VALUE (repeatable)");
-  cmd->add_option("--out", o->out, "output folder")->required();
+  AddInputArgument(cmd, "scenario", &o->scenario, "scenario YAML file");
+  AddSetOption(cmd, &o->sets, "override one key: section.KEY=VALUE (repeatable)");
+  AddOutOption(cmd, &o->out);
   cmd->callback([o]() { RunScan(*o); });
 }
 

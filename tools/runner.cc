@@ -37,12 +37,6 @@ std::string YamlOf(const T& value) {
   return EmitYaml(YamlWriter::Write(value));
 }
 
-std::string Hex(uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
-
 double SecondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -68,7 +62,7 @@ std::string ModelKeyText(const SegmentationConfig& c) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return "|model-missing:" + path;
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return "|model:" + Hex(HashText(bytes));
+  return "|model:" + HashHex(HashText(bytes));
 }
 
 bool AnyFault(const ScanFaultsConfig& f) {
@@ -117,7 +111,7 @@ std::shared_ptr<const PoseStage> MakePoses(const Scenario& s, uint64_t key) {
   const ProbeGeometry g = MakeProbeGeometry(s.probe);
   if (s.scan.poses == ScanPoses::kRobot) {
     ScanOptions options;
-    options.image = cli::ImageGridOf(s);
+    options.image = ImageGridOf(s.probe);
     const ScanResult r = SimulateScan(s.robot, s.scan, s.seed, options);
     p->sweep = ToRecordedSweep(r, "");
     // calibration.scan_calibration: the X_PI and time offset sweep.yaml declares
@@ -174,7 +168,7 @@ std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomySta
   RenderOptions ro;
   ro.envelope = o.keep_envelope;
   ro.mask = true;
-  // Realism (issue 13): look-alikes once per anatomy, the lumen deformation per frame from its
+  // Realism: look-alikes once per anatomy, the lumen deformation per frame from its
   // time and contact force (robot: MuJoCo's; straight sweep: the configured force).
   const RealismConfig& realism = s.ultrasound.realism;
   const double wall_m = s.ultrasound.vessel_wall_mm * 1e-3;
@@ -279,15 +273,6 @@ std::shared_ptr<const SegmentationStage> MakeSegmentation(const Scenario& s, con
 
 }  // namespace
 
-uint64_t HashText(const std::string& text) {
-  uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
 // --- StageCache ---------------------------------------------------------------------------
 
 struct StageCache::Impl {
@@ -381,10 +366,10 @@ StageKeys KeysOf(const Scenario& s, const RunOptions& o) {
   const std::string robot = s.scan.poses == ScanPoses::kRobot ? YamlOf(s.robot) : std::string();
   k.poses = HashText(std::string(kStageVersion) + "|poses|" + seed + "|" + YamlOf(s.scan) + "|" + robot +
                      "|" + YamlOf(s.probe) + cli::ScanCalibrationKeyText(s));
-  k.frames = HashText(std::string(kStageVersion) + "|frames|" + Hex(k.anatomy) + Hex(k.poses) + "|" +
+  k.frames = HashText(std::string(kStageVersion) + "|frames|" + HashHex(k.anatomy) + HashHex(k.poses) + "|" +
                       YamlOf(s.probe) + "|" + YamlOf(s.ultrasound) + "|" + (o.keep_envelope ? "e" : "") +
                       (o.keep_native ? "n" : ""));
-  k.segmentation = HashText(std::string(kStageVersion) + "|segmentation|" + Hex(k.frames) + "|" +
+  k.segmentation = HashText(std::string(kStageVersion) + "|segmentation|" + HashHex(k.frames) + "|" +
                             YamlOf(s.segmentation) + ModelKeyText(s.segmentation));
   k.detection = DetectionKey(k.segmentation, s.pipeline);
   k.erosion = ErosionKey(k.segmentation, s.pipeline);
@@ -392,12 +377,12 @@ StageKeys KeysOf(const Scenario& s, const RunOptions& o) {
 }
 
 uint64_t ErosionKey(uint64_t segmentation_key, const PipelineConfig& pipeline) {
-  return HashText(std::string(kStageVersion) + "|erosion|" + Hex(segmentation_key) + "|" +
+  return HashText(std::string(kStageVersion) + "|erosion|" + HashHex(segmentation_key) + "|" +
                   ErosionKeysText(pipeline));
 }
 
 uint64_t DetectionKey(uint64_t segmentation_key, const PipelineConfig& pipeline) {
-  return HashText(std::string(kStageVersion) + "|detection|" + Hex(segmentation_key) + "|" +
+  return HashText(std::string(kStageVersion) + "|detection|" + HashHex(segmentation_key) + "|" +
                   DetectionKeysText(pipeline));
 }
 
@@ -436,7 +421,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
   bool anatomy_hit = true, poses_hit = true;
   std::shared_ptr<const PoseStage> disk_poses;
   const std::string disk_file =
-      o.disk_cache_dir.empty() ? std::string() : o.disk_cache_dir + "/" + Hex(keys.frames) + ".scan";
+      o.disk_cache_dir.empty() ? std::string() : o.disk_cache_dir + "/" + HashHex(keys.frames) + ".scan";
   r.frames = cache->Get<FrameStage>(
       kFrames, keys.frames,
       [&]() -> std::shared_ptr<const FrameStage> {
