@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "pipeline/check.h"
+
 namespace bifurc {
 
 std::vector<std::string> PipelinePresetNames() { return {"pigs", "phantom", "pig4"}; }
@@ -49,7 +51,7 @@ PipelineConfig ReadPipelineConfig(const YAML::Node& node, const std::string& pat
     if (!p.IsScalar() || std::find(names.begin(), names.end(), p.Scalar()) == names.end())
       throw InputError(source->LocationOf(path + ".preset", p) + ": " + path +
                        ".preset: must be one of pigs | phantom | pig4 (got " +
-                       (p.IsScalar() ? p.Scalar() : std::string("a non-scalar")) + ")");
+                       (p.IsScalar() ? Printable(p.Scalar()) : std::string("a non-scalar")) + ")");
     preset = p.Scalar();
   }
   PipelineConfig config = PipelinePreset(preset);

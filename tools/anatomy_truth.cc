@@ -107,4 +107,17 @@ nlohmann::json PhantomGroundTruthJson(const Scenario& scenario, const DrawnScene
   return truth;
 }
 
+nlohmann::json MeshSummaryJson(const Phantom& phantom, const DrawnScene& drawn, int i) {
+  const TriangleMesh& mesh = phantom.tree_mesh(i);
+  const MeshCheck c = phantom.CheckTreeMesh(i);
+  return {{"tree", drawn.scene.trees[i].name},
+          {"vertices", mesh.vertices.size()},
+          {"faces", mesh.faces.size()},
+          {"closed", c.closed},
+          {"manifold", c.manifold},
+          {"self_intersecting", c.self_intersecting},
+          {"components", c.components},
+          {"volume_mm3", c.volume_m3 * 1e9}};
+}
+
 }  // namespace bifurc

@@ -43,4 +43,8 @@ nlohmann::json GroundTruthJson(const GroundTruth& truth_L, const Eigen::Isometry
 nlohmann::json PhantomGroundTruthJson(const Scenario& scenario, const DrawnScene& drawn, const Phantom& phantom,
                                       const GroundTruth& truth_L, const MeshExtent& extent);
 
+/// One entry of ground_truth.json's `meshes` list: tree `i`'s name, vertex and face counts and
+/// its mesh check (closed, manifold, self-intersecting, components, volume in mm^3).
+nlohmann::json MeshSummaryJson(const Phantom& phantom, const DrawnScene& drawn, int i);
+
 }  // namespace bifurc

@@ -75,17 +75,10 @@ void RunPhantom(const PhantomOptions& o) {
     const std::string header = "bifurc phantom " + name + " (mm, frame L)";
     WriteFileAtomic((dir / (name + ".stl")).string(), BinaryStl(mesh, header, 1e3));
     WriteFileAtomic((dir / (name + ".ply")).string(), BinaryPly(mesh, header, 1e3));
-    const MeshCheck c = phantom.CheckTreeMesh(i);
-    truth["meshes"].push_back({{"tree", name},
-                               {"stl", name + ".stl"},
-                               {"ply", name + ".ply"},
-                               {"vertices", mesh.vertices.size()},
-                               {"faces", mesh.faces.size()},
-                               {"closed", c.closed},
-                               {"manifold", c.manifold},
-                               {"self_intersecting", c.self_intersecting},
-                               {"components", c.components},
-                               {"volume_mm3", c.volume_m3 * 1e9}});
+    nlohmann::json entry = MeshSummaryJson(phantom, drawn, i);
+    entry["stl"] = name + ".stl";
+    entry["ply"] = name + ".ply";
+    truth["meshes"].push_back(entry);
   }
   WriteFileAtomic((dir / "ground_truth.json").string(), truth.dump(2) + "\n");
   WriteFileAtomic((dir / "phantom_parameters.yaml").string(),

@@ -134,12 +134,7 @@ void Execute(const SuiteOptions& o) {
     bifurc::report::WriteRunViewerData(run_dir, r);
     WriteRunReport(run_dir, r, run.scenario_file, report);
     bifurc::report::WriteReportPage(run_dir, bifurc::report::NestedRunPageOptions(o.out, run_dir));
-    SuiteRunResult x;
-    x.run = run;
-    x.metrics = ScoreMetricsJson(r.score);
-    x.metrics["mean_iou"] = r.segmentation->quality.mean_iou;
-    x.metrics["mean_dice"] = r.segmentation->quality.mean_dice;
-    x.seconds = r.total_seconds;
+    SuiteRunResult x = SuiteRunResultOf(run, r);
     const json& m = x.metrics;
     std::ostringstream line;
     line << std::left << std::setw(34) << ("  " + run.id) << std::right << std::setw(9)

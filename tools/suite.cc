@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "pipeline/check.h"
+#include "pipeline/scoring.h"
 #include "pipeline/yaml_archive.h"
 #include "tools/scenario.h"
 
@@ -237,6 +238,25 @@ Suite LoadSuite(const std::string& path, const std::vector<std::string>& extra_o
   const YAML::Node root = ParseYamlFile(path);
   if (!root || root.IsNull()) throw InputError(path + ": empty file (expected a suite: name, runs)");
   return reader.Read(root, extra_overrides);
+}
+
+RunResult RunSuiteEntry(const SuiteRun& run, const RunOptions& options) {
+  const Scenario s = LoadScenario(run.scenario_file, run.overrides);
+  try {
+    return RunScenario(s, options);
+  } catch (const InputError& e) {
+    throw InputError("run " + run.id + " (" + run.scenario_file + "): " + e.what());
+  }
+}
+
+SuiteRunResult SuiteRunResultOf(const SuiteRun& run, const RunResult& result) {
+  SuiteRunResult x;
+  x.run = run;
+  x.metrics = ScoreMetricsJson(result.score);
+  x.metrics["mean_iou"] = result.segmentation->quality.mean_iou;
+  x.metrics["mean_dice"] = result.segmentation->quality.mean_dice;
+  x.seconds = result.total_seconds;
+  return x;
 }
 
 json AggregateMetrics(const std::vector<SuiteRunResult>& runs) {

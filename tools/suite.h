@@ -55,6 +55,14 @@ struct SuiteRunResult {
   std::string summary_line;
 };
 
+/// Runs one entry of a suite (its scenario with its overrides); an InputError is re-thrown
+/// naming the run and its scenario file.
+RunResult RunSuiteEntry(const SuiteRun& run, const RunOptions& options);
+
+/// What a suite keeps of a finished run: ScoreMetricsJson plus mean IoU and Dice, and the
+/// run's seconds (summary_line empty).
+SuiteRunResult SuiteRunResultOf(const SuiteRun& run, const RunResult& result);
+
 /// Aggregate metrics (mean, median and 90th-percentile target error over the runs that found
 /// their target, target-found rate over the runs that covered it, success rate, false
 /// positives per scan, insertion-hit rate over runs that covered the target and have a safe

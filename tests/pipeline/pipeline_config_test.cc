@@ -51,6 +51,12 @@ TEST(PipelineConfig, FileStartsFromItsPresetThenItsKeys) {
 TEST(PipelineConfig, ValidationErrorsNameTheKey) {
   EXPECT_EQ(ConfigErrorOf("pipeline:\n  preset: cows\n"),
             "p.yaml:2:11: pipeline.preset: must be one of pigs | phantom | pig4 (got cows)");
+  // A control character in the value is shown escaped: the error stays one line (fuzzing,
+  // tests/fuzz/corpus/scenario/regression-nul-in-pipeline-preset.yaml).
+  const std::string nul = ConfigErrorOf(std::string("pipeline:\n  preset: \"ph\\0n\\ntom\"\n"));
+  EXPECT_EQ(nul.find('\n'), std::string::npos) << nul;
+  EXPECT_EQ(nul.find('\0'), std::string::npos) << nul;
+  EXPECT_NE(nul.find("pipeline.preset: must be one of"), std::string::npos) << nul;
   EXPECT_EQ(ConfigErrorOf("pipeline:\n  delta_n_px: 7\n"),
             "p.yaml:2:15: pipeline.delta_n_px: must be below delta_s_px (segments are eroded to "
             "below delta_s_px before the noise test) (got 7)");

@@ -20,24 +20,12 @@ void BindBatch(py::module_& m) {
           StageCache cache(16);
           std::vector<SuiteRunResult> out;
           for (const SuiteRun& run : suite.runs) {
-            const Scenario s = LoadScenario(run.scenario_file, run.overrides);
             RunOptions ro;
             ro.jobs = jobs;
             ro.cache = &cache;
             ro.cancel = &job.cancel;
-            RunResult r;
-            try {
-              r = RunScenario(s, ro);
-            } catch (const InputError& e) {
-              throw InputError("run " + run.id + " (" + run.scenario_file + "): " + e.what());
-            }
             // The metrics cmd_suite.cc keeps of a run (results.csv, the baseline).
-            SuiteRunResult x;
-            x.run = run;
-            x.metrics = ScoreMetricsJson(r.score);
-            x.metrics["mean_iou"] = r.segmentation->quality.mean_iou;
-            x.metrics["mean_dice"] = r.segmentation->quality.mean_dice;
-            x.seconds = r.total_seconds;
+            SuiteRunResult x = SuiteRunResultOf(run, RunSuiteEntry(run, ro));
             job.Post({{"run", run.id}, {"index", out.size() + 1}, {"total", suite.runs.size()},
                       {"seconds", x.seconds}, {"success", x.metrics["success"]}});
             out.push_back(std::move(x));

@@ -83,14 +83,7 @@ void BindPhantom(py::module_& m) {
           d["components"] = c.components;
           d["volume_mm3"] = c.volume_m3 * 1e9;
           meshes.append(d);
-          truth["meshes"].push_back({{"tree", b.drawn.scene.trees[i].name},
-                                     {"vertices", mesh.vertices.size()},
-                                     {"faces", mesh.faces.size()},
-                                     {"closed", c.closed},
-                                     {"manifold", c.manifold},
-                                     {"self_intersecting", c.self_intersecting},
-                                     {"components", c.components},
-                                     {"volume_mm3", c.volume_m3 * 1e9}});
+          truth["meshes"].push_back(MeshSummaryJson(phantom, b.drawn, i));
         }
         py::dict out;
         out["meshes"] = meshes;
