@@ -52,6 +52,14 @@ YAML::Node YamlFromPython(py::handle value, const std::string& path);
 
 /// Visits a config struct (its Serialize) into a Python dict with typed values: numbers as
 /// float or int, enums as their names, lists, nested dicts.
+/// A std::array or std::vector field (written as a list, not recursed into as a struct).
+template <typename T>
+struct IsList : std::false_type {};
+template <typename U, size_t N>
+struct IsList<std::array<U, N>> : std::true_type {};
+template <typename U>
+struct IsList<std::vector<U>> : std::true_type {};
+
 class PyWriter {
  public:
   /// Ranges only matter for readers; writers visit a struct's fields without them.
@@ -83,12 +91,6 @@ class PyWriter {
   }
 
  private:
-  template <typename T>
-  struct IsList : std::false_type {};
-  template <typename U, size_t N>
-  struct IsList<std::array<U, N>> : std::true_type {};
-  template <typename U>
-  struct IsList<std::vector<U>> : std::true_type {};
   py::dict dict_;
 };
 
@@ -115,12 +117,6 @@ class PyFlatWriter {
 
  private:
   PyFlatWriter(std::string prefix, py::dict* out) : prefix_(std::move(prefix)), out_(out) {}
-  template <typename T>
-  struct IsList : std::false_type {};
-  template <typename U, size_t N>
-  struct IsList<std::array<U, N>> : std::true_type {};
-  template <typename U>
-  struct IsList<std::vector<U>> : std::true_type {};
   std::string prefix_;
   py::dict* out_;
 };
