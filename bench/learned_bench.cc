@@ -1,4 +1,4 @@
-// Benchmark of the learned segmentation backend (pipeline/learned_model.h): OpenCV DNN forward
+// Benchmark of the learned segmentation backend (pipeline/segmentation/learned_model.h): OpenCV DNN forward
 // of one 256x256 B-mode frame through the shipped model (or BIFURC_BENCH_MODEL=FILE.onnx),
 // including the resize to the network's grid and back and the threshold, plus the model load.
 // Goal: <= 30 ms per frame on one core (the probe's 30 fps). Run on one core:
@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <opencv2/core.hpp>
 
-#include "pipeline/learned_model.h"
+#include "pipeline/segmentation/learned_model.h"
 
 namespace bifurc {
 namespace {

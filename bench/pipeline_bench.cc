@@ -7,7 +7,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "pipeline/pipeline.h"
+#include "pipeline/method/pipeline.h"
 #include "sim/analytic_tubes.h"
 
 namespace bifurc {

@@ -20,5 +20,5 @@ set_source_files_properties(phantom_config.cc vessel_tree.cc triangle_mesh.cc fe
   PROPERTIES UNITY_GROUP plain)
 target_include_directories(bifurc_phantoms PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bifurc_phantoms
-  PUBLIC bifurc::pipeline opencv_core
+  PUBLIC bifurc::core opencv_core
   PRIVATE CGAL::CGAL)

@@ -5,8 +5,8 @@
 #include <type_traits>
 
 #include "phantoms/vessel_tree.h"
-#include "pipeline/check.h"
-#include "pipeline/internal/small_helpers.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/small_helpers.h"
 
 namespace bifurc {
 namespace {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "phantoms/vessel_tree.h"
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 
 namespace bifurc {
 namespace {

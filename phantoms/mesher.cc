@@ -52,7 +52,7 @@
 #include <set>
 #include <tuple>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 
 namespace bifurc::internal {
 namespace {

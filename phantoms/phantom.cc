@@ -23,7 +23,7 @@
 
 #include "phantoms/internal/mesher.h"
 #include "phantoms/vessel_tree.h"
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 
 namespace bifurc {
 namespace {

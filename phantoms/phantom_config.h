@@ -18,7 +18,7 @@
 #include <string>
 #include <type_traits>
 
-#include "pipeline/yaml_archive.h"
+#include "pipeline/core/yaml_archive.h"
 
 namespace bifurc {
 

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/yaml_archive.h"
+#include "pipeline/core/yaml_archive.h"
 
 namespace bifurc {
 

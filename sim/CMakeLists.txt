@@ -6,7 +6,7 @@ add_library(bifurc_sim
 )
 add_library(bifurc::sim ALIAS bifurc_sim)
 target_include_directories(bifurc_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bifurc_sim PUBLIC bifurc::pipeline PRIVATE opencv_imgproc)
+target_link_libraries(bifurc_sim PUBLIC bifurc::core bifurc::calibration PRIVATE opencv_imgproc)
 
 # Each area adds its sources to bifurc_sim with target_sources() in its own CMakeLists.
 foreach(area robot ultrasound calibration)

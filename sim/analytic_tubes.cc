@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <vector>
 
-#include "pipeline/check.h"
-#include "pipeline/image_io.h"
-#include "pipeline/pose.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/image_io.h"
+#include "pipeline/core/pose.h"
 
 namespace bifurc {
 

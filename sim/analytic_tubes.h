@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/recorded_sweep.h"
+#include "pipeline/core/recorded_sweep.h"
 
 namespace bifurc {
 

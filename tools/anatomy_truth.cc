@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "phantoms/femoral_scene.h"
-#include "pipeline/internal/small_helpers.h"
-#include "pipeline/pose.h"
+#include "pipeline/core/small_helpers.h"
+#include "pipeline/core/pose.h"
 
 namespace bifurc {
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The bridge from a phantom's ground truth (phantoms/, frame L) to the scored truth
-/// (pipeline/truth.h, frame W) and to ground_truth.json: one place for every command that
+/// (pipeline/scoring/truth.h, frame W) and to ground_truth.json: one place for every command that
 /// writes or scores truth (phantom, export, run, suite).
 
 #include <Eigen/Geometry>
@@ -10,8 +10,8 @@
 #include "phantoms/ground_truth.h"
 #include "phantoms/phantom_config.h"
 #include "phantoms/phantom.h"
-#include "pipeline/scoring.h"
-#include "pipeline/truth.h"
+#include "pipeline/scoring/scoring.h"
+#include "pipeline/scoring/truth.h"
 #include "phantoms/femoral_scene.h"
 #include "tools/scenario.h"
 
@@ -31,7 +31,7 @@ SweepTruth ToSweepTruth(const GroundTruth& truth_L, const Eigen::Isometry3d& X_W
 /// The labels of a phantom's masks: per structure id, name, kind, material, tree, vessel kind.
 nlohmann::json PhantomLabelsJson(const Phantom& phantom);
 
-/// ground_truth.json: the scored truth in W (pipeline/truth.h's form, readable by
+/// ground_truth.json: the scored truth in W (pipeline/scoring/truth.h's form, readable by
 /// ReadTruth) plus what the phantom knows besides: per bifurcation its parent, branches and
 /// carina offset; the labels of the masks (PhantomLabelsJson); X_WL.
 nlohmann::json GroundTruthJson(const GroundTruth& truth_L, const Eigen::Isometry3d& X_WL,

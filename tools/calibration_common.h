@@ -10,7 +10,7 @@
 
 #include "pipeline/calibration/calibration_file.h"
 #include "pipeline/calibration/wire_calibration.h"
-#include "pipeline/recorded_sweep.h"
+#include "pipeline/core/recorded_sweep.h"
 #include "sim/calibration/wire_calibration_sim.h"
 #include "tools/scenario.h"
 

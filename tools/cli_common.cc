@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 
 namespace bifurc::cli {
 

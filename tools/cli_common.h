@@ -2,7 +2,7 @@
 /// @file
 /// Helpers shared by the subcommands: the command-line entry with its exit codes, the options
 /// every scenario command shares (input file, --set, --out, --jobs, --quiet) with one set of
-/// CLI11 settings, and (pipeline/file_io.h) output folders that never look complete when a run
+/// CLI11 settings, and (pipeline/core/file_io.h) output folders that never look complete when a run
 /// failed and atomic file writes.
 
 #include <CLI/CLI.hpp>
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/file_io.h"
+#include "pipeline/core/file_io.h"
 
 namespace bifurc::cli {
 

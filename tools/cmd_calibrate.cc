@@ -17,15 +17,15 @@
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include "pipeline/image_io.h"
+#include "pipeline/core/image_io.h"
 #include <optional>
 
 #include "pipeline/calibration/calibration_file.h"
 #include "pipeline/calibration/wire_calibration.h"
 #include "pipeline/calibration/wires_file.h"
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "pipeline/formats/sequence_input.h"
-#include "pipeline/recorded_sweep.h"
+#include "pipeline/core/recorded_sweep.h"
 #include "sim/calibration/wire_calibration_sim.h"
 #include "tools/calibration_common.h"
 #include "tools/cli_common.h"

@@ -30,7 +30,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "pipeline/formats/dataset_layouts.h"
 #include "tools/cli_common.h"
 #include "tools/commands.h"

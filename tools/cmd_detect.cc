@@ -11,17 +11,17 @@
 #include <optional>
 #include <nlohmann/json.hpp>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "pipeline/formats/sequence_input.h"
-#include "pipeline/image_io.h"
-#include "pipeline/segmentation.h"
+#include "pipeline/core/image_io.h"
+#include "pipeline/segmentation/segmentation.h"
 
-#include "pipeline/pipeline.h"
-#include "pipeline/pose.h"
-#include "pipeline/recorded_sweep.h"
-#include "pipeline/result_io.h"
-#include "pipeline/scoring.h"
-#include "pipeline/truth.h"
+#include "pipeline/method/pipeline.h"
+#include "pipeline/core/pose.h"
+#include "pipeline/core/recorded_sweep.h"
+#include "pipeline/method/result_io.h"
+#include "pipeline/scoring/scoring.h"
+#include "pipeline/scoring/truth.h"
 #include "tools/cli_common.h"
 #include "tools/commands.h"
 #include "tools/detect_common.h"

@@ -25,7 +25,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "tools/cli_common.h"
 #include "tools/commands.h"
 #include "tools/run_formats.h"

@@ -15,8 +15,8 @@
 
 #include "phantoms/femoral_scene.h"
 #include "phantoms/phantom.h"
-#include "pipeline/check.h"
-#include "pipeline/image_io.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/image_io.h"
 #include "sim/robot/scan_renderer.h"
 #include "sim/robot/scan_simulator.h"
 #include "tools/cli_common.h"

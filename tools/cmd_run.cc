@@ -9,7 +9,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "tools/cli_common.h"
 #include "tools/commands.h"
 #include "tools/progress.h"

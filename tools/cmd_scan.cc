@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "sim/robot/scan_simulator.h"
 #include "tools/calibration_common.h"
 #include "tools/cli_common.h"

@@ -11,8 +11,8 @@
 #include <map>
 #include <sstream>
 
-#include "pipeline/check.h"
-#include "pipeline/strict_json.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/strict_json.h"
 #include "tools/cli_common.h"
 #include "tools/commands.h"
 #include "tools/progress.h"

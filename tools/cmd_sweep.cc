@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "tools/cli_common.h"
 #include "tools/commands.h"
 #include "tools/report/csv_table.h"

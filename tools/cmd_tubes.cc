@@ -7,7 +7,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "sim/analytic_tubes.h"
 #include "tools/cli_common.h"
 #include "tools/commands.h"

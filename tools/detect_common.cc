@@ -2,10 +2,10 @@
 
 #include <filesystem>
 
-#include "pipeline/check.h"
-#include "pipeline/image_io.h"
-#include "pipeline/segmentation.h"
-#include "pipeline/yaml_archive.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/image_io.h"
+#include "pipeline/segmentation/segmentation.h"
+#include "pipeline/core/yaml_archive.h"
 
 namespace bifurc {
 

@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/pipeline.h"
-#include "pipeline/recorded_sweep.h"
-#include "pipeline/scoring.h"
-#include "pipeline/segmentation_config.h"
-#include "pipeline/truth.h"
+#include "pipeline/method/pipeline.h"
+#include "pipeline/core/recorded_sweep.h"
+#include "pipeline/scoring/scoring.h"
+#include "pipeline/segmentation/segmentation_config.h"
+#include "pipeline/scoring/truth.h"
 
 namespace bifurc {
 

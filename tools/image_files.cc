@@ -1,7 +1,7 @@
 #include "tools/image_files.h"
 
-#include "pipeline/check.h"
-#include "pipeline/image_io.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/image_io.h"
 
 namespace bifurc {
 

@@ -12,7 +12,7 @@
 #include <iostream>
 #include <memory>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "tools/cli_common.h"
 #include "tools/commands.h"
 

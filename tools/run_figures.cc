@@ -8,8 +8,8 @@
 #include <sstream>
 #include <thread>
 
-#include "pipeline/check.h"
-#include "pipeline/file_io.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/file_io.h"
 #include "tools/image_files.h"
 #include "tools/text_helpers.h"
 

@@ -3,12 +3,12 @@
 #include <filesystem>
 
 #include "phantoms/triangle_mesh.h"
-#include "pipeline/check.h"
-#include "pipeline/file_io.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/file_io.h"
 #include "pipeline/formats/markups.h"
 #include "pipeline/formats/plus_sequence.h"
 #include "pipeline/formats/slicer_sequence.h"
-#include "pipeline/truth.h"
+#include "pipeline/scoring/truth.h"
 #include "tools/run_report.h"
 
 namespace bifurc {

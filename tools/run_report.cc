@@ -6,12 +6,12 @@
 #include <iomanip>
 #include <sstream>
 
-#include "pipeline/check.h"
-#include "pipeline/file_io.h"
-#include "pipeline/internal/small_helpers.h"
-#include "pipeline/learned_model.h"
-#include "pipeline/pose.h"
-#include "pipeline/result_io.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/file_io.h"
+#include "pipeline/core/small_helpers.h"
+#include "pipeline/segmentation/learned_model.h"
+#include "pipeline/core/pose.h"
+#include "pipeline/method/result_io.h"
 #include "tools/anatomy_truth.h"
 #include "tools/image_files.h"
 #include "tools/run_figures.h"

@@ -12,8 +12,8 @@
 #include <mutex>
 #include <thread>
 
-#include "pipeline/check.h"
-#include "pipeline/learned_model.h"
+#include "pipeline/core/check.h"
+#include "pipeline/segmentation/learned_model.h"
 #include "sim/robot/scan_simulator.h"
 #include "sim/ultrasound/probe_pose.h"
 #include "sim/ultrasound/realistic_scene.h"

@@ -26,10 +26,10 @@
 #include "phantoms/femoral_scene.h"
 #include "phantoms/ground_truth.h"
 #include "phantoms/phantom.h"
-#include "pipeline/pipeline.h"
-#include "pipeline/scoring.h"
-#include "pipeline/segmentation.h"
-#include "pipeline/truth.h"
+#include "pipeline/method/pipeline.h"
+#include "pipeline/scoring/scoring.h"
+#include "pipeline/segmentation/segmentation.h"
+#include "pipeline/scoring/truth.h"
 #include "sim/ultrasound/bmode_simulator.h"
 #include "sim/ultrasound/phantom_scene.h"
 #include "tools/scenario.h"
@@ -85,7 +85,7 @@ struct SegmentationStage {
   double seconds = 0;
 };
 
-/// Stage 5a: the erosion tree of every frame (pipeline/erosion_tree.h): what erosion computes
+/// Stage 5a: the erosion tree of every frame (pipeline/method/erosion_tree.h): what erosion computes
 /// before delta_s_px is known. Keyed by the segmentation and the erosion rule, stop and cap, so
 /// rows that differ only in delta_s_px / delta_n_px share it.
 struct ErosionStage {

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 
 namespace bifurc {
 

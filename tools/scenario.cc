@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 
 namespace bifurc {
 

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/pipeline_config.h"
-#include "pipeline/scoring.h"
-#include "pipeline/segmentation_config.h"
-#include "pipeline/yaml_archive.h"
+#include "pipeline/method/pipeline_config.h"
+#include "pipeline/scoring/scoring.h"
+#include "pipeline/segmentation/segmentation_config.h"
+#include "pipeline/core/yaml_archive.h"
 #include "phantoms/phantom.h"
 #include "phantoms/phantom_config.h"
 #include "sim/calibration/calibration_config.h"
@@ -33,8 +33,8 @@ struct Scenario {
   RenderConfig render;  ///< bifurc render (sim/robot)
   ProbeConfig probe;            ///< the linear array and image grid (sim/ultrasound)
   UltrasoundConfig ultrasound;  ///< the B-mode synthesizer (sim/ultrasound)
-  SegmentationConfig segmentation;  ///< frames -> vessel masks (pipeline/segmentation.h)
-  ScoringConfig scoring;            ///< detections vs ground truth (pipeline/scoring.h)
+  SegmentationConfig segmentation;  ///< frames -> vessel masks (pipeline/segmentation/segmentation.h)
+  ScoringConfig scoring;            ///< detections vs ground truth (pipeline/scoring/scoring.h)
   CalibrationSectionConfig calibration;  ///< wire-phantom calibration (sim/calibration)
 
   template <typename Archive>

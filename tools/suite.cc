@@ -7,9 +7,9 @@
 #include <set>
 #include <sstream>
 
-#include "pipeline/check.h"
-#include "pipeline/scoring.h"
-#include "pipeline/yaml_archive.h"
+#include "pipeline/core/check.h"
+#include "pipeline/scoring/scoring.h"
+#include "pipeline/core/yaml_archive.h"
 #include "tools/scenario.h"
 
 namespace bifurc {

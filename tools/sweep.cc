@@ -18,9 +18,9 @@
 #include <sstream>
 #include <thread>
 
-#include "pipeline/check.h"
-#include "pipeline/file_io.h"
-#include "pipeline/yaml_archive.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/file_io.h"
+#include "pipeline/core/yaml_archive.h"
 #include "tools/progress.h"
 #include "tools/runner.h"
 #include "tools/scenario.h"

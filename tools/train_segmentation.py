@@ -20,7 +20,7 @@ to --size x --size (area interpolation), scaled to [0, 1]; augmentation: left-ri
 a gain jitter. Seeded: the same data, options and torch build give the same model.
 
 Writes MODEL.onnx (input `bmode` 1x1xSxS float in [0, 1], output `vessel_probability`
-1x1xSxS, the sigmoid inside: the contract of pipeline/learned_model.h) and MODEL.json (the
+1x1xSxS, the sigmoid inside: the contract of pipeline/segmentation/learned_model.h) and MODEL.json (the
 command, the data, per-epoch losses, held-out IoU per anatomy and per preset, times).
 
 Needs Debian's python3-torch, python3-numpy and python3-pil (tools/setup.sh installs them).
@@ -340,7 +340,7 @@ def main():
             sel = [i for i, r in enumerate(held_rows) if r["preset"] == preset]
             per_preset[preset] = {"frames": len(sel), "iou": float(ious[sel].mean())}
 
-    # ONNX export: fixed 1x1xSxS input, probability output (pipeline/learned_model.h).
+    # ONNX export: fixed 1x1xSxS input, probability output (pipeline/segmentation/learned_model.h).
     out_dir = os.path.dirname(os.path.abspath(a.out))
     os.makedirs(out_dir, exist_ok=True)
     tmp = a.out + ".tmp"

@@ -1,10 +1,15 @@
-# Wire-phantom calibration of X_PI and the pose/image time offset (docs/calibration.md): part of
-# bifurc::pipeline (it must serve real recorded sweeps, so nothing here depends on sim/).
+# bifurc::calibration — wire-phantom calibration of X_PI and the pose/image time offset
+# (docs/calibration.md): the wires file, echo detection, the pose spline, the solver and the
+# calibration file. Uses bifurc::core and bifurc::method (lifting, Hungarian matching); nothing
+# here depends on sim/, since it must serve real recorded sweeps.
 # Eigen's unsupported LevenbergMarquardt and NumericalDiff are header-only.
-target_sources(bifurc_pipeline PRIVATE
+add_library(bifurc_calibration
   wires_file.cc
   wire_echoes.cc
   pose_spline.cc
   wire_calibration.cc
   calibration_file.cc
 )
+add_library(bifurc::calibration ALIAS bifurc_calibration)
+target_include_directories(bifurc_calibration PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bifurc_calibration PUBLIC bifurc::core bifurc::method PRIVATE opencv_imgproc)

@@ -1,6 +1,6 @@
 #include "pipeline/calibration/calibration_file.h"
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 
 namespace bifurc {
 

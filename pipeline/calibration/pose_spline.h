@@ -2,7 +2,7 @@
 /// @file
 /// The probe pose as a smooth function of time from the recorded samples, for the calibration
 /// solver, which evaluates poses between samples (image time + pose_time_offset_s) and
-/// differentiates through them. Linear interpolation (pipeline/lifting.h) has a kink at every
+/// differentiates through them. Linear interpolation (pipeline/method/lifting.h) has a kink at every
 /// sample and an error of a h^2 / 8 for an acceleration a and sample interval h; over an
 /// accelerating calibration trajectory at 30 Hz that is tens of micrometres, all in one
 /// direction, which would bias the estimated delay. Here: cubic Hermite (Catmull-Rom tangents

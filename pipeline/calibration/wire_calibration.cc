@@ -6,16 +6,16 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include "pipeline/image_io.h"
+#include "pipeline/core/image_io.h"
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <unsupported/Eigen/LevenbergMarquardt>
 #include <unsupported/Eigen/NumericalDiff>
 
 #include "pipeline/calibration/pose_spline.h"
-#include "pipeline/check.h"
-#include "pipeline/hungarian.h"
-#include "pipeline/internal/small_helpers.h"
+#include "pipeline/core/check.h"
+#include "pipeline/method/hungarian.h"
+#include "pipeline/core/small_helpers.h"
 
 namespace bifurc {
 

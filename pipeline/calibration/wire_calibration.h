@@ -22,7 +22,7 @@
 ///
 /// Association. Echoes are not labelled: each round predicts where every wire crosses each
 /// image plane under the current estimate, assigns echoes to wires per frame by minimum total
-/// distance (pipeline/hungarian.h) within a gate, solves, and repeats with the next, tighter
+/// distance (pipeline/method/hungarian.h) within a gate, solves, and repeats with the next, tighter
 /// gate. The first round first finds the common in-plane shift of all echoes against their
 /// predictions (the dominant effect of a calibration error) by a vote over all frames.
 ///
@@ -39,8 +39,8 @@
 
 #include "pipeline/calibration/wire_echoes.h"
 #include "pipeline/calibration/wires_file.h"
-#include "pipeline/recorded_sweep.h"
-#include "pipeline/yaml_archive.h"
+#include "pipeline/core/recorded_sweep.h"
+#include "pipeline/core/yaml_archive.h"
 
 namespace bifurc {
 

@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <unsupported/Eigen/LevenbergMarquardt>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 
 namespace bifurc {
 

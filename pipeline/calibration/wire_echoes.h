@@ -17,7 +17,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "pipeline/yaml_archive.h"
+#include "pipeline/core/yaml_archive.h"
 
 namespace bifurc {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <set>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 
 namespace bifurc {
 

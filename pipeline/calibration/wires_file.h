@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/recorded_sweep.h"
-#include "pipeline/yaml_archive.h"
+#include "pipeline/core/recorded_sweep.h"
+#include "pipeline/core/yaml_archive.h"
 
 namespace bifurc {
 

@@ -1,7 +1,8 @@
 # bifurc::formats — the field's file formats (docs/file-formats.md): PLUS sequence files
 # (MetaImage 2D+t with per-frame transforms), 3D Slicer volume sequences (.seq.nrrd) and
-# markups (.mrk.json), and the nnU-Net / MONAI data-set layouts. Uses bifurc::pipeline (errors,
-# recorded sweeps, poses, PNG). The containers go through ITK's MetaIO and NrrdIO only
+# markups (.mrk.json), and the nnU-Net / MONAI data-set layouts. Uses bifurc::core (errors,
+# recorded sweeps, poses, PNG), bifurc::method (pose interpolation) and bifurc::calibration
+# (a sweep's calibration file). The containers go through ITK's MetaIO and NrrdIO only
 # (libITKMetaIO, libITKNrrdIO: two small libraries of Debian's libinsighttoolkit5-dev that
 # need nothing of ITK but zlib; not ITK's CMake package, which would drag in all of ITK's
 # modules), kept PRIVATE to this target behind containers.h.
@@ -21,7 +22,7 @@ add_library(bifurc_formats
 add_library(bifurc::formats ALIAS bifurc_formats)
 target_include_directories(bifurc_formats PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(bifurc_formats SYSTEM PRIVATE ${BIFURC_ITK_INCLUDE_DIR})
-target_link_libraries(bifurc_formats PUBLIC bifurc::pipeline opencv_core PRIVATE opencv_imgproc ZLIB::ZLIB
+target_link_libraries(bifurc_formats PUBLIC bifurc::core bifurc::method bifurc::calibration opencv_core PRIVATE opencv_imgproc ZLIB::ZLIB
   ${BIFURC_ITK_METAIO} ${BIFURC_ITK_NRRDIO})
 # containers.cc includes the ITK headers; compiled alone so their macros stay out of the batch.
 set_source_files_properties(containers.cc TARGET_DIRECTORY bifurc_formats PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

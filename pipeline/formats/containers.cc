@@ -17,8 +17,8 @@
 #include <unistd.h>
 #include <vector>
 
-#include "pipeline/check.h"
-#include "pipeline/file_io.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/file_io.h"
 
 #ifdef BIFURC_SANITIZE_BUILD
 // NrrdIO (ITK 5.2) leaks on two error paths, inside the library (found by the seq_nrrd fuzz

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 
-#include "pipeline/check.h"
-#include "pipeline/image_io.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/image_io.h"
 
 namespace bifurc::formats {
 

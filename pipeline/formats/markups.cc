@@ -1,6 +1,6 @@
 #include "pipeline/formats/markups.h"
 
-#include "pipeline/file_io.h"
+#include "pipeline/core/file_io.h"
 #include "pipeline/formats/slicer_sequence.h"
 
 namespace bifurc::formats {

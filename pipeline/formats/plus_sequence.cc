@@ -6,9 +6,9 @@
 #include <set>
 #include <sstream>
 
-#include "pipeline/check.h"
-#include "pipeline/lifting.h"
-#include "pipeline/pose.h"
+#include "pipeline/core/check.h"
+#include "pipeline/method/lifting.h"
+#include "pipeline/core/pose.h"
 
 namespace bifurc::formats {
 

@@ -22,7 +22,7 @@
 
 #include "pipeline/calibration/calibration_file.h"
 #include "pipeline/formats/containers.h"
-#include "pipeline/recorded_sweep.h"
+#include "pipeline/core/recorded_sweep.h"
 
 namespace bifurc::formats {
 

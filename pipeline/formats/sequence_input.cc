@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "pipeline/formats/slicer_sequence.h"
 
 namespace bifurc::formats {

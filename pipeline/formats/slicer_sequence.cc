@@ -5,8 +5,8 @@
 #include <map>
 #include <sstream>
 
-#include "pipeline/check.h"
-#include "pipeline/lifting.h"
+#include "pipeline/core/check.h"
+#include "pipeline/method/lifting.h"
 
 namespace bifurc::formats {
 

@@ -19,7 +19,7 @@
 
 #include "pipeline/formats/containers.h"
 #include "pipeline/formats/plus_sequence.h"
-#include "pipeline/recorded_sweep.h"
+#include "pipeline/core/recorded_sweep.h"
 
 namespace bifurc::formats {
 

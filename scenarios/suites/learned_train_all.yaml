@@ -1,4 +1,4 @@
-# Training data of the shipped all-preset U-Net (pipeline/models/vessels_unet_all.onnx, issue 22):
+# Training data of the shipped all-preset U-Net (pipeline/segmentation/models/vessels_unet_all.onnx, issue 22):
 # realistic frames (the synthesizer with every realism effect) of human, pig, paper-like pig and
 # phantom anatomies, seeds 11..34 of each. None of these seeds is evaluated anywhere: the study
 # (docs/results.md) and the regression suite use seeds 1..10 and 1001 on. Made with

@@ -2,7 +2,7 @@
 # segmentation backend, the paper-like pig (scenarios/pig_paper.yaml) with the paper_pigs
 # profile, plus the scoring edge cases (nothing to find, a clipped range) and robot poses.
 # 20 runs on 8 anatomies; stages are shared between runs of one anatomy.
-# The learned runs use the shipped model (pipeline/models/, trained on seeds 11..34): a
+# The learned runs use the shipped model (pipeline/segmentation/models/, trained on seeds 11..34): a
 # change to the image model that leaves the model behind shows as their IoU and metrics
 # falling against the baseline (then retrain: docs/segmentation.md, "Model card").
 # Baseline: regression.baseline.json (bifurc suite ... --baseline F --update-baseline).

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "pipeline/calibration/wire_calibration.h"
-#include "pipeline/yaml_archive.h"
+#include "pipeline/core/yaml_archive.h"
 
 namespace bifurc {
 

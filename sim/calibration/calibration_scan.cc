@@ -7,8 +7,8 @@
 #include <random>
 #include <sstream>
 
-#include "pipeline/check.h"
-#include "pipeline/internal/small_helpers.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/small_helpers.h"
 #include "sim/calibration/wire_phantom.h"
 #include "sim/robot/internal/arm_control.h"
 #include "sim/robot/internal/mujoco_support.h"

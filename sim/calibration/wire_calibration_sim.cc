@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "sim/calibration/calibration_scan.h"
 #include "sim/robot/scan_scene.h"
 #include "sim/ultrasound/bmode_simulator.h"

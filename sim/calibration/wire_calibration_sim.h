@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "pipeline/calibration/wire_calibration.h"
-#include "pipeline/recorded_sweep.h"
+#include "pipeline/core/recorded_sweep.h"
 #include "sim/calibration/calibration_config.h"
 #include "sim/calibration/wire_phantom.h"
 #include "sim/robot/scan_simulator.h"

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "pipeline/check.h"
-#include "pipeline/internal/small_helpers.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/small_helpers.h"
 
 namespace bifurc {
 

@@ -11,7 +11,7 @@
 #include <array>
 #include <string>
 
-#include "pipeline/yaml_archive.h"
+#include "pipeline/core/yaml_archive.h"
 
 namespace bifurc {
 

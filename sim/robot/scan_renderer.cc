@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "pipeline/internal/small_helpers.h"
+#include "pipeline/core/small_helpers.h"
 #include "sim/robot/internal/mujoco_support.h"
 
 #ifdef BIFURC_SANITIZE_BUILD

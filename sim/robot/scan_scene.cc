@@ -4,8 +4,8 @@
 #include <iomanip>
 #include <sstream>
 
-#include "pipeline/check.h"
-#include "pipeline/internal/small_helpers.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/small_helpers.h"
 #include "sim/robot/ur3e_kinematics.h"
 
 namespace bifurc {

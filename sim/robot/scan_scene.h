@@ -10,7 +10,7 @@
 ///  - S: the transducer-face site: origin at the centre of the face, x_S lateral across the
 ///    aperture (= x_F), y_S into the tissue (= z_F), z_S elevation (= -y_F).
 ///  - I: the image frame: axes of S, origin at the centre of pixel (0, 0), i.e. shifted by
-///    -(width_px - 1) / 2 * lateral spacing along x_S (sweep.yaml, pipeline/recorded_sweep.h).
+///    -(width_px - 1) / 2 * lateral spacing along x_S (sweep.yaml, pipeline/core/recorded_sweep.h).
 ///  - L: the phantom frame (docs/frames.md), placed by robot.leg.
 
 #include <Eigen/Geometry>

@@ -7,9 +7,9 @@
 #include <random>
 #include <sstream>
 
-#include "pipeline/check.h"
-#include "pipeline/internal/small_helpers.h"
-#include "pipeline/pose.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/small_helpers.h"
+#include "pipeline/core/pose.h"
 #include "sim/robot/internal/arm_control.h"
 #include "sim/robot/internal/mujoco_support.h"
 

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/recorded_sweep.h"
+#include "pipeline/core/recorded_sweep.h"
 #include "sim/robot/robot_config.h"
 #include "sim/robot/scan_scene.h"
 #include "sim/robot/ur3e_kinematics.h"

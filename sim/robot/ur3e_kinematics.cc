@@ -1,5 +1,5 @@
 #include "sim/robot/ur3e_kinematics.h"
-#include "pipeline/internal/small_helpers.h"
+#include "pipeline/core/small_helpers.h"
 
 #include <cmath>
 

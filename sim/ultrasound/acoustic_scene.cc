@@ -1,6 +1,6 @@
 #include "sim/ultrasound/acoustic_scene.h"
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 
 namespace bifurc {
 

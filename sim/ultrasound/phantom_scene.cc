@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "phantoms/scanline_labeller.h"
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "sim/ultrasound/realistic_scene.h"
 
 namespace bifurc {

@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 
 namespace bifurc {
 

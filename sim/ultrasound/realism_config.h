@@ -6,7 +6,7 @@
 /// bmode_simulator.cc. Every effect has its own switch and `enabled` switches them all; model,
 /// numbers and sources: docs/ultrasound.md ("Realism").
 
-#include "pipeline/yaml_archive.h"
+#include "pipeline/core/yaml_archive.h"
 
 namespace bifurc {
 

@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <string>
 
-#include "pipeline/yaml_archive.h"
+#include "pipeline/core/yaml_archive.h"
 #include "sim/ultrasound/realism_config.h"
 
 namespace bifurc {

@@ -1,8 +1,8 @@
 // Suite baselines (tools/suite.h CheckBaseline, CompareWithBaseline, RunRegressions, SuiteJUnit)
 // against the regression suite (scenarios/suites/regression.yaml), whose baseline file seeds the
 // corpus. A baseline that passes CheckBaseline must be usable by everything after the runs.
-#include "pipeline/check.h"
-#include "pipeline/strict_json.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/strict_json.h"
 #include "tests/fuzz/fuzz_check.h"
 #include "tools/suite.h"
 

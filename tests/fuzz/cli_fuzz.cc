@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "tests/fuzz/fuzz_check.h"
 #include "tools/cli_app.h"
 

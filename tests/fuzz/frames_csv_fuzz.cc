@@ -1,9 +1,9 @@
-// frames.csv (pipeline/recorded_sweep.h ParseFramesCsv): strict rows, and what WriteFramesCsv
+// frames.csv (pipeline/core/recorded_sweep.h ParseFramesCsv): strict rows, and what WriteFramesCsv
 // writes of the frames reads back to the same frames (times exactly: they order the sweep).
 #include <cmath>
 
-#include "pipeline/check.h"
-#include "pipeline/recorded_sweep.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/recorded_sweep.h"
 #include "tests/fuzz/fuzz_check.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, size_t size) {

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "pipeline/formats/plus_sequence.h"
 #include "tests/fuzz/fuzz_check.h"
 

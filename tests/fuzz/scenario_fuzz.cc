@@ -3,7 +3,7 @@
 // KEY=VALUE override per line. Property: the resolved scenario (scenario.resolved.yaml, which
 // "reproduces the run") loads again and resolves to the same text. The parser alone, many
 // times faster, is `scenario_parse` (same inputs).
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "tests/fuzz/fuzz_check.h"
 #include "tools/runner.h"
 #include "tools/scenario.h"

@@ -4,7 +4,7 @@
 // whole resolved scenario (emit, parse and emit again some 20 KB of YAML per accepted input).
 // Same inputs as `scenario` (its corpus). Property: a refused input gives one line that starts
 // with the file name or the --set naming it, as a user sees it.
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "tests/fuzz/fuzz_check.h"
 #include "tools/scenario.h"
 

@@ -5,7 +5,7 @@
 
 #include <fstream>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "pipeline/formats/slicer_sequence.h"
 #include "tests/fuzz/fuzz_check.h"
 

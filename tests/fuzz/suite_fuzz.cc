@@ -1,6 +1,6 @@
 // Suite files (tools/suite.h ParseSuite). Scenario paths resolve against scenarios/suites/ of
 // the source tree, so `../default.yaml` (as in the regression suite) names a real scenario.
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "tests/fuzz/fuzz_check.h"
 #include "tools/suite.h"
 

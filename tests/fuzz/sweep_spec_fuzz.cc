@@ -2,7 +2,7 @@
 // more --param lines after it. Every accepted spec expands to a bounded, non-empty grid or is a
 // distribution; a Latin hypercube over the accepted specs gives one value per sample and spec,
 // the same for the same seed.
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "tests/fuzz/fuzz_check.h"
 #include "tools/sweep_spec.h"
 

@@ -1,8 +1,8 @@
-// sweep.yaml (pipeline/recorded_sweep.h ParseSweepHeader): strict loading, and the header a
+// sweep.yaml (pipeline/core/recorded_sweep.h ParseSweepHeader): strict loading, and the header a
 // recorded sweep is written with reads back to the same header.
-#include "pipeline/check.h"
-#include "pipeline/recorded_sweep.h"
-#include "pipeline/yaml_archive.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/recorded_sweep.h"
+#include "pipeline/core/yaml_archive.h"
 #include "tests/fuzz/fuzz_check.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, size_t size) {

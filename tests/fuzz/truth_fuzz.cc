@@ -1,7 +1,7 @@
-// ground_truth.json (pipeline/truth.h ParseTruth): strict reading, and the truth as
+// ground_truth.json (pipeline/scoring/truth.h ParseTruth): strict reading, and the truth as
 // TruthToJson writes it reads back (the form result.json and ground_truth.json hold).
-#include "pipeline/check.h"
-#include "pipeline/truth.h"
+#include "pipeline/core/check.h"
+#include "pipeline/scoring/truth.h"
 #include "tests/fuzz/fuzz_check.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, size_t size) {

@@ -5,7 +5,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "pipeline/erosion.h"
+#include "pipeline/method/erosion.h"
 
 namespace bifurc::testing_paint {
 

@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "pipeline/pose.h"
+#include "pipeline/core/pose.h"
 #include "sim/analytic_tubes.h"
 
 namespace bifurc {

@@ -11,9 +11,9 @@
 
 #include "pipeline/calibration/calibration_file.h"
 #include "pipeline/formats/plus_sequence.h"
-#include "pipeline/image_io.h"
-#include "pipeline/recorded_sweep.h"
-#include "pipeline/yaml_archive.h"
+#include "pipeline/core/image_io.h"
+#include "pipeline/core/recorded_sweep.h"
+#include "pipeline/core/yaml_archive.h"
 #include "sim/analytic_tubes.h"
 
 namespace bifurc {

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "pipeline/image_io.h"
-#include "pipeline/recorded_sweep.h"
+#include "pipeline/core/image_io.h"
+#include "pipeline/core/recorded_sweep.h"
 #include "tests/tools/cli_run.h"
 #include "sim/analytic_tubes.h"
 
@@ -220,7 +220,7 @@ TEST(CliStartup, OnlyTheRenderHelperLinksVideoImageCodecsAndGl) {
     EXPECT_NE(helper.find(lib), std::string::npos) << lib << " missing from bifurc-render";
 }
 
-// libtiff is loaded on first use (pipeline/image_io.cc): export --save-envelope still writes
+// libtiff is loaded on first use (pipeline/core/image_io.cc): export --save-envelope still writes
 // float TIFFs of the native grid, one per frame.
 TEST(CliStartup, EnvelopeTiffsAreWrittenWithLibtiffLoadedOnDemand) {
   const fs::path out = fs::temp_directory_path() / ("bifurc_cli_envelope_" + std::to_string(::getpid()));

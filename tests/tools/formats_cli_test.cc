@@ -14,8 +14,8 @@
 #include <set>
 
 #include "pipeline/formats/plus_sequence.h"
-#include "pipeline/image_io.h"
-#include "pipeline/recorded_sweep.h"
+#include "pipeline/core/image_io.h"
+#include "pipeline/core/recorded_sweep.h"
 #include "sim/analytic_tubes.h"
 #include "tests/tools/cli_run.h"
 

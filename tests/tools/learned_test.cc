@@ -1,4 +1,4 @@
-// The learned backend end to end: the shipped model (pipeline/models/) segments simulated human,
+// The learned backend end to end: the shipped model (pipeline/segmentation/models/) segments simulated human,
 // paper-like pig and phantom scans it was not trained on (training seeds 11..34,
 // scenarios/suites/learned_train_all.yaml) with IoU >= 0.8 against the exact masks; and the training loop as a user runs it, on a tiny
 // data set: bifurc dataset -> tools/train_segmentation.py (one epoch) -> an ONNX file the C++
@@ -14,7 +14,7 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 
-#include "pipeline/learned_model.h"
+#include "pipeline/segmentation/learned_model.h"
 #include "tests/tools/cli_run.h"
 #include "tools/runner.h"
 #include "tools/scenario.h"

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "tests/test_size.h"
 
 namespace bifurc {

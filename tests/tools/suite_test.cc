@@ -9,7 +9,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "tests/tools/cli_run.h"
 #include "tests/test_size.h"
 

@@ -8,7 +8,7 @@
 #include <map>
 #include <set>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 
 namespace bifurc {
 namespace {

@@ -3,7 +3,7 @@
 /// `bifurc suite` keeps (tools/suite.h), and a sweep run into its folder as `bifurc sweep` does
 /// (tools/sweep.h; the Python side reads its tables back).
 
-#include "pipeline/scoring.h"
+#include "pipeline/scoring/scoring.h"
 #include "tools/python/binding.h"
 #include "tools/runner.h"
 #include "tools/suite.h"

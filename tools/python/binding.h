@@ -29,9 +29,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "pipeline/pipeline.h"
-#include "pipeline/recorded_sweep.h"
-#include "pipeline/yaml_archive.h"
+#include "pipeline/method/pipeline.h"
+#include "pipeline/core/recorded_sweep.h"
+#include "pipeline/core/yaml_archive.h"
 #include "tools/scenario.h"
 
 namespace bifurc::python {

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "tools/python/binding.h"
 
 namespace bifurc::python {

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <limits>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "pipeline/formats/sequence_input.h"
-#include "pipeline/result_io.h"
+#include "pipeline/method/result_io.h"
 #include "tools/detect_common.h"
 #include "tools/python/binding.h"
 

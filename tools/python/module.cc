@@ -4,7 +4,7 @@
 /// training stream in the other binding files. The public API is the pure-Python package around
 /// it (tools/python/bifurc/__init__.py); this module is its engine.
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "tools/python/binding.h"
 #include "tools/runner.h"
 

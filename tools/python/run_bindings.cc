@@ -2,7 +2,7 @@
 /// bifurc.run (docs/python.md): one scenario through the runner (tools/runner.h), and its
 /// result with the same documents `bifurc run` writes (tools/run_report.h) and the arrays.
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "tools/python/binding.h"
 #include "tools/run_report.h"
 #include "tools/runner.h"

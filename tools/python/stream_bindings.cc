@@ -22,8 +22,8 @@
 #include <mutex>
 #include <thread>
 
-#include "pipeline/check.h"
-#include "pipeline/segmentation.h"
+#include "pipeline/core/check.h"
+#include "pipeline/segmentation/segmentation.h"
 #include "tools/python/binding.h"
 #include "tools/runner.h"
 #include "tools/sweep_spec.h"

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "pipeline/check.h"
-#include "pipeline/file_io.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/file_io.h"
 
 namespace bifurc::report {
 

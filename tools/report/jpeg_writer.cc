@@ -10,7 +10,7 @@
 // jpeglib.h needs FILE and size_t declared first.
 #include <jpeglib.h>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 
 namespace bifurc::report {
 

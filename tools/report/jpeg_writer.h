@@ -10,7 +10,7 @@
 namespace bifurc::report {
 
 /// The JPEG bytes of `gray` (CV_8UC1, non-empty) at `quality` in [1, 100], baseline, 4:0:0.
-/// libjpeg is loaded with dlopen on first use (as libtiff in pipeline/image_io.cc), so that it
+/// libjpeg is loaded with dlopen on first use (as libtiff in pipeline/core/image_io.cc), so that it
 /// does not load with every command.
 /// @throws InputError naming `what` when libjpeg cannot be loaded or fails.
 std::string EncodeJpegGray(const cv::Mat& gray, int quality, const std::string& what);

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "pipeline/check.h"
-#include "pipeline/file_io.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/file_io.h"
 #include "tools/report/assets.h"
 #include "tools/report/page_data.h"
 

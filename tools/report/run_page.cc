@@ -2,7 +2,7 @@
 // (report_data/, viewer_data.h) and the folder's files.
 #include <filesystem>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "tools/report/csv_table.h"
 #include "tools/report/page_data.h"
 #include "tools/runner.h"

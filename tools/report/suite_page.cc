@@ -2,7 +2,7 @@
 // aggregate.json, suite.json and the run pages.
 #include <filesystem>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "tools/report/csv_table.h"
 #include "tools/report/page_data.h"
 #include "tools/report/suite_data.h"

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <limits>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "tools/report/csv_table.h"
 #include "tools/report/page_data.h"
 #include "tools/report/sweep_rank.h"

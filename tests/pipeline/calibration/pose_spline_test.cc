@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "pipeline/pose.h"
+#include "pipeline/core/pose.h"
 
 namespace bifurc {
 namespace {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <random>
 
-#include "pipeline/check.h"
-#include "pipeline/internal/small_helpers.h"
-#include "pipeline/pose.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/small_helpers.h"
+#include "pipeline/core/pose.h"
 
 namespace bifurc {
 namespace {

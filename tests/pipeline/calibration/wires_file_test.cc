@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "pipeline/calibration/calibration_file.h"
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 
 namespace bifurc {
 namespace {

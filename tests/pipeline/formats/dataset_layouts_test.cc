@@ -6,7 +6,7 @@
 #include <regex>
 #include <set>
 
-#include "pipeline/image_io.h"
+#include "pipeline/core/image_io.h"
 #include "tests/pipeline/formats/test_sweep.h"
 
 namespace bifurc::formats {

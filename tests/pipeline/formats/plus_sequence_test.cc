@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "pipeline/formats/sequence_input.h"
 #include "tests/pipeline/formats/test_sweep.h"
 

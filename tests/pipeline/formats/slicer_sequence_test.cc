@@ -6,7 +6,7 @@
 #include <fstream>
 
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "pipeline/formats/markups.h"
 #include "tests/pipeline/formats/test_sweep.h"
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/check.h"
-#include "pipeline/recorded_sweep.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/recorded_sweep.h"
 
 namespace bifurc::formats {
 

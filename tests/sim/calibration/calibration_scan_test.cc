@@ -1,12 +1,12 @@
-#include "pipeline/internal/small_helpers.h"
+#include "pipeline/core/small_helpers.h"
 #include "sim/calibration/calibration_scan.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "pipeline/check.h"
-#include "pipeline/pose.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/pose.h"
 #include "sim/calibration/wire_phantom.h"
 #include "sim/robot/scan_scene.h"
 

@@ -2,14 +2,14 @@
 // B-mode images, Gaussian-fitted echoes, solve) recovers injected calibration and delay errors,
 // and a constant-speed pass reports the delay unobservable. Truth: the scenario's injected
 // faults (independent of the estimator).
-#include "pipeline/internal/small_helpers.h"
+#include "pipeline/core/small_helpers.h"
 #include "sim/calibration/wire_calibration_sim.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "pipeline/pose.h"
+#include "pipeline/core/pose.h"
 
 namespace bifurc {
 namespace {

@@ -1,4 +1,4 @@
-#include "pipeline/internal/small_helpers.h"
+#include "pipeline/core/small_helpers.h"
 #include "sim/calibration/wire_phantom.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-#include "pipeline/internal/small_helpers.h"
+#include "pipeline/core/small_helpers.h"
 #include "sim/robot/scan_scene.h"
 
 #include <gtest/gtest.h>

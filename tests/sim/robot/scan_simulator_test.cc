@@ -1,4 +1,4 @@
-#include "pipeline/internal/small_helpers.h"
+#include "pipeline/core/small_helpers.h"
 #include "sim/robot/scan_simulator.h"
 
 #include <gtest/gtest.h>
@@ -6,8 +6,8 @@
 #include <cmath>
 #include <numeric>
 
-#include "pipeline/check.h"
-#include "pipeline/pose.h"
+#include "pipeline/core/check.h"
+#include "pipeline/core/pose.h"
 
 namespace bifurc {
 namespace {

@@ -1,4 +1,4 @@
-#include "pipeline/internal/small_helpers.h"
+#include "pipeline/core/small_helpers.h"
 #include "sim/robot/ur3e_kinematics.h"
 
 #include <gtest/gtest.h>

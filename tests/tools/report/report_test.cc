@@ -13,7 +13,7 @@
 #include <opencv2/imgproc.hpp>
 #include <regex>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 #include "tests/tools/cli_run.h"
 #include "tools/report/assets.h"
 #include "tools/report/csv_table.h"

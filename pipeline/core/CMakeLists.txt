@@ -1,0 +1,36 @@
+# bifurc::core — the foundations every target uses: errors and the always-on check macro
+# (check.h), file reading and atomic writes (file_io.h), strict YAML (yaml_archive.h) and JSON
+# (strict_json.h), poses (pose.h), image files (image_io.h), recorded sweeps (recorded_sweep.h)
+# and small shared helpers (small_helpers.h). Uses no other target of the project.
+# Image files (image_io.cc): libpng, libdeflate (the direct grayscale PNG path), and libtiff,
+# which is dlopen'ed by its soname on first use (its headers only at build time), so that it
+# and its codecs do not load with every command.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+get_target_property(bifurc_tiff_library TIFF::TIFF LOCATION)
+execute_process(COMMAND ${CMAKE_OBJDUMP} -p "${bifurc_tiff_library}" OUTPUT_VARIABLE bifurc_tiff_dynamic)
+string(REGEX MATCH "SONAME +([^ \n]+)" bifurc_tiff_match "${bifurc_tiff_dynamic}")
+set(bifurc_tiff_soname "${CMAKE_MATCH_1}")
+if(NOT bifurc_tiff_soname)
+  message(FATAL_ERROR "cannot read the SONAME of ${bifurc_tiff_library} (objdump: ${CMAKE_OBJDUMP})")
+endif()
+
+add_library(bifurc_core
+  check.cc
+  file_io.cc
+  strict_json.cc
+  yaml_archive.cc
+  pose.cc
+  image_io.cc
+  recorded_sweep.cc
+)
+add_library(bifurc::core ALIAS bifurc_core)
+target_include_directories(bifurc_core PUBLIC ${PROJECT_SOURCE_DIR})
+bifurc_fuzz_coverage(check.cc file_io.cc strict_json.cc yaml_archive.cc recorded_sweep.cc)
+target_link_libraries(bifurc_core
+  PUBLIC Eigen3::Eigen yaml-cpp opencv_core nlohmann_json::nlohmann_json
+  PRIVATE PNG::PNG PkgConfig::LIBDEFLATE Threads::Threads ${CMAKE_DL_LIBS})
+target_include_directories(bifurc_core PRIVATE $<TARGET_PROPERTY:TIFF::TIFF,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(bifurc_core PRIVATE BIFURC_LIBTIFF_SONAME="${bifurc_tiff_soname}")
+# The PNG row loops (unfiltering, 16-bit byte swaps) are written to auto-vectorise; -O2 does not.
+set_source_files_properties(image_io.cc TARGET_DIRECTORY bifurc_core PROPERTIES COMPILE_OPTIONS "-O3")
