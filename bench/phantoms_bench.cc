@@ -13,7 +13,7 @@
 #include "phantoms/ground_truth.h"
 #include "phantoms/phantom.h"
 #include "phantoms/vessel_tree.h"
-#include "tools/scenario.h"
+#include "tools/runner/scenario.h"
 
 namespace bifurc {
 namespace {

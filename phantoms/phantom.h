@@ -68,15 +68,6 @@ struct CrossSectionCurve {
   double area_m2 = 0;     ///< enclosed area in the plane
 };
 
-/// Result of CGAL's checks on one tree mesh.
-struct MeshCheck {
-  bool closed = false;              ///< no border edges
-  bool manifold = false;            ///< no non-manifold vertices
-  bool self_intersecting = true;    ///< CGAL::Polygon_mesh_processing::does_self_intersect
-  bool outward = false;             ///< normals point out of the bounded volume
-  int components = 0;               ///< connected components
-  double volume_m3 = 0;
-};
 
 /// The part of a scene to mesh, along y_L (m, frame L): for a scan, the range its image planes
 /// can reach. Each vessel tree is meshed cut a margin beyond the range (TreeField::cut_margin_m:

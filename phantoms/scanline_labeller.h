@@ -11,7 +11,6 @@
 #include <limits>
 #include <vector>
 
-#include "phantoms/phantom.h"
 #include "phantoms/scene.h"
 
 namespace bifurc {

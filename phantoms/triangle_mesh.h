@@ -25,4 +25,14 @@ std::string BinaryStl(const TriangleMesh& mesh, const std::string& header, doubl
 /// Binary little-endian PLY bytes (float vertices, int32 vertex indices), scaled by `scale`.
 std::string BinaryPly(const TriangleMesh& mesh, const std::string& comment, double scale);
 
+/// Result of CGAL's checks on one tree mesh.
+struct MeshCheck {
+  bool closed = false;              ///< no border edges
+  bool manifold = false;            ///< no non-manifold vertices
+  bool self_intersecting = true;    ///< CGAL::Polygon_mesh_processing::does_self_intersect
+  bool outward = false;             ///< normals point out of the bounded volume
+  int components = 0;               ///< connected components
+  double volume_m3 = 0;
+};
+
 }  // namespace bifurc

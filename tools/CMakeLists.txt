@@ -1,78 +1,20 @@
-# bifurc::scenario — the scenario file aggregating every module's config section.
-add_library(bifurc_scenario scenario.cc)
-add_library(bifurc::scenario ALIAS bifurc_scenario)
-target_include_directories(bifurc_scenario PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bifurc_scenario PUBLIC bifurc::pipeline bifurc::sim bifurc::phantoms)
-
-# bifurc::runner — the scenario runner library: anatomy -> poses -> frames -> segmentation ->
-# BIFURC -> score, as calls over values (tools/runner.h); the commands are thin over it.
-add_library(bifurc_runner anatomy_truth.cc runner.cc run_report.cc run_figures.cc image_files.cc scan_common.cc suite.cc
-  scan_file.cc sweep_spec.cc sweep.cc calibration_common.cc run_formats.cc detect_common.cc progress.cc)
-add_library(bifurc::runner ALIAS bifurc_runner)
-target_link_libraries(bifurc_runner PUBLIC bifurc::scenario bifurc::ultrasound_phantom bifurc::phantoms
-  bifurc::pipeline bifurc::sim bifurc::formats PRIVATE opencv_imgproc Threads::Threads)
-
-# bifurc::report — report.html of run, suite and sweep folders (tools/report/report.h).
+# tools/ — everything a user runs, one room per role:
+#   runner/   bifurc::scenario, bifurc::runner  the scenario file, and one scenario run as calls
+#             over values: anatomy -> poses -> frames -> segmentation -> BIFURC -> score, with
+#             the stage cache, scan files, anatomy truth and detection on recorded sweeps
+#   studies/  bifurc::studies   many runs: suites, parameter sweeps (spec, run, merge), datasets
+#   report/   bifurc::report    what a run, suite or sweep writes for people: run report,
+#             figures, sequence formats, report.html
+#   cli/      bifurc::cli       the `bifurc` command line (one file per command) and the
+#             executables bifurc, bifurc-full, bifurc-render
+#   python/   the Python module `bifurc` (docs/python.md)
+#   scripts/  fuzzing, Slurm, training, study and table scripts
+# setup.sh, demo.sh and test.sh stay here: they are the two commands a newcomer types and
+# their shared set-up. Rooms use the ones above them in this list, never the ones below.
+add_subdirectory(runner)
+add_subdirectory(studies)
 add_subdirectory(report)
-
-# The `bifurc` CLI: one file per subcommand, as a library (tools/cli_app.h) so that the
-# command-line fuzzer parses the real subcommand set; the executable is its main().
-add_library(bifurc_cli STATIC
-  cli_app.cc
-  cli_common.cc
-  cmd_detect.cc
-  cmd_tubes.cc
-  cmd_keys.cc
-  cmd_export.cc
-  cmd_phantom.cc
-  cmd_scan.cc
-  cmd_run.cc
-  cmd_calibrate.cc
-  cmd_suite.cc
-  cmd_dataset.cc
-  cmd_sweep.cc
-  cmd_report.cc
-  render_command.cc
-)
-add_library(bifurc::cli ALIAS bifurc_cli)
-target_include_directories(bifurc_cli PUBLIC ${PROJECT_SOURCE_DIR})
-bifurc_fuzz_coverage_target(bifurc_scenario)
-bifurc_fuzz_coverage_target(bifurc_runner)
-bifurc_fuzz_coverage_target(bifurc_cli)
-target_link_libraries(bifurc_cli PUBLIC CLI11::CLI11 PRIVATE bifurc::runner bifurc::report bifurc::ultrasound_phantom
-  bifurc::scenario bifurc::phantoms bifurc::pipeline bifurc::sim bifurc::formats nlohmann_json::nlohmann_json)
-# The real command line lives in bifurc-full; `bifurc` (tools/front_main.cc) is a small static
-# program that prints --help, --version, COMMAND --help and `keys` from text bifurc-full's code
-# printed at build time (tools/static_text_gen.cc) and execs bifurc-full for everything else, so
-# that those start without loading OpenCV, MuJoCo and CGAL. Users type `bifurc`.
-add_executable(bifurc_full bifurc_main.cc)
-set_target_properties(bifurc_full PROPERTIES OUTPUT_NAME bifurc-full)
-target_link_libraries(bifurc_full PRIVATE bifurc::cli)
-
-add_executable(bifurc_static_text_gen static_text_gen.cc)
-target_link_libraries(bifurc_static_text_gen PRIVATE bifurc::cli bifurc::scenario bifurc::pipeline)
-set_target_properties(bifurc_static_text_gen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/bifurc_static_text.inc
-  COMMAND bifurc_static_text_gen ${CMAKE_CURRENT_BINARY_DIR}/bifurc_static_text.inc
-  DEPENDS bifurc_static_text_gen
-  COMMENT "Recording bifurc's help, version and key reference for the front")
-add_executable(bifurc front_main.cc ${CMAKE_CURRENT_BINARY_DIR}/bifurc_static_text.inc)
-target_include_directories(bifurc PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-if(NOT BIFURC_SANITIZE)
-  # Static: no shared library to find and relocate at start-up (the sanitizers need dynamic).
-  target_link_options(bifurc PRIVATE -static)
-endif()
-add_dependencies(bifurc bifurc_full)
-
-# bifurc-render: the worker `bifurc render` execs (tools/render_command.h), installed next to
-# bifurc. The only executable linking OSMesa and OpenCV's videoio/imgcodecs, so that no other
-# command loads them at start-up.
-add_executable(bifurc-render render_main.cc render_command.cc cmd_render.cc cli_common.cc scan_common.cc)
-target_link_libraries(bifurc-render PRIVATE bifurc::scenario bifurc::phantoms bifurc::sim
-  bifurc::sim_render CLI11::CLI11 nlohmann_json::nlohmann_json opencv_videoio)
-add_dependencies(bifurc_full bifurc-render)
-
-# The Python module `bifurc` (tools/python/, docs/python.md).
+add_subdirectory(cli)
 if(BIFURC_PYTHON)
   add_subdirectory(python)
 endif()

@@ -2,7 +2,7 @@
 # Setup (packages, build), then the main job end to end on the default scenario, then the
 # summary and where the report is. Idempotent.
 #
-# The chain (bifurc run, tools/runner.h): scenarios/default.yaml (a human right-leg femoral
+# The chain (bifurc run, tools/runner/runner.h): scenarios/default.yaml (a human right-leg femoral
 # scene) -> phantom (CGAL vessel trees) and ground truth -> a straight transverse sweep at
 # 0.05 m/s, 30 fps -> B-mode images + exact label masks -> the oracle segmentation -> BIFURC ->
 # the detections scored against the carina and the insertion range.

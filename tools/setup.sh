@@ -5,7 +5,7 @@
 #
 #   tools/setup.sh                 packages + build/
 #   tools/setup.sh --packages-only packages only (also clang-14 and its sanitizer/fuzzer runtime
-#                                  with --sanitizers: tools/test.sh --asan, tools/fuzz.sh)
+#                                  with --sanitizers: tools/test.sh --asan, tools/scripts/fuzz.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -27,11 +27,11 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   slurm-wlm munge
-  python3-torch python3-numpy python3-pil  # tools/train_segmentation.py and its test (~2 min to install)
+  python3-torch python3-numpy python3-pil  # tools/scripts/train_segmentation.py and its test (~2 min to install)
   libjpeg-dev   # the report pages' frame images (tools/report/)
   chromium      # the report pages' tests drive it headless (tests/tools/report/)
   libinsighttoolkit5-dev  # ITK's MetaIO and NrrdIO for PLUS / Slicer files (pipeline/formats; ~45 s to install)
-  python3-vtk9            # the independent reader of those files in tests/tools/formats_reader_test.py (~20 s)
+  python3-vtk9            # the independent reader of those files in tests/tools/cli/formats_reader.py (~20 s)
   pybind11-dev python3-dev python3-pytest  # the `bifurc` Python module (tools/python/) and its pytest tests
 )
 # The sanitizer and fuzzing builds: clang with its ASan/UBSan/libFuzzer runtime, and the

@@ -7,7 +7,7 @@
 #                                    the whole ctest there: any sanitizer report fails; slow tests
 #                                    run a reduced size (tests/test_size.h), none is skipped
 #   tools/test.sh --fuzz SECONDS     also build-fuzz/ and every fuzz target for SECONDS each
-#                                    (tools/fuzz.sh)
+#                                    (tools/scripts/fuzz.sh)
 #   tools/test.sh --ci               --asan --fuzz 25: what CI (.ci/run) runs
 #   tools/test.sh --no-default       skip build/ + ctest (with --asan or --fuzz)
 # Each phase prints its wall time.
@@ -79,6 +79,6 @@ if [ "$asan" -eq 1 ]; then
 fi
 
 if [ "$fuzz_seconds" -gt 0 ]; then
-  tools/fuzz.sh --seconds "$fuzz_seconds"
+  tools/scripts/fuzz.sh --seconds "$fuzz_seconds"
   phase "fuzz (build-asan/fuzz/, ${fuzz_seconds} s per target)"
 fi

@@ -7,7 +7,6 @@
 #include <functional>
 #include <vector>
 
-#include "phantoms/phantom.h"
 #include "phantoms/triangle_mesh.h"
 
 namespace bifurc::internal {

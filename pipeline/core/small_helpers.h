@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 #include <Eigen/Core>
+#include <cmath>
 #include <vector>
 
 namespace bifurc::internal {
@@ -17,6 +18,9 @@ inline int FindRoot(std::vector<int>& parent, int i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
   return i;
 }
+
+/// A finite number as JSON; NaN and infinities as null.
+inline nlohmann::json NumberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 /// A point in metres as a JSON array in millimetres.
 inline nlohmann::json PointMmJson(const Eigen::Vector3d& p_m) {

@@ -19,18 +19,10 @@
 #include <vector>
 
 #include "pipeline/method/circle.h"
+#include "pipeline/method/eroded_segment.h"
 #include "pipeline/method/pipeline_config.h"
 
 namespace bifurc {
-
-/// One segment after erosion.
-struct ErodedSegment {
-  cv::Mat pixels;        ///< CV_8U, 255 on the segment, covering `roi` of the frame
-  cv::Rect roi;          ///< where `pixels` sits in the frame
-  Circle mec;            ///< MEC of the eroded segment (frame pixel coordinates)
-  int iterations = 0;    ///< erosion steps applied to it
-  bool converged = true; ///< false if stopped by the cap or a box_threshold fixed point
-};
 
 /// One erosion step of a whole CV_8U binary image (0 / non-zero) with the given rule.
 cv::Mat ErodeOnce(const cv::Mat& binary, ErosionRule rule);

@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "pipeline/method/circle.h"
-#include "pipeline/method/erosion.h"
+#include "pipeline/method/eroded_segment.h"
 #include "pipeline/method/pipeline_config.h"
 
 namespace bifurc {

@@ -152,13 +152,4 @@ struct Score {
 Score ScoreDetections(const std::vector<Bifurcation>& found, const SweepTruth& truth,
                       const SweepExtent* extent, const ScoringConfig& config);
 
-/// `metrics` as result.json has them: target_found, target_bifurcation_error_mm
-/// (null when not found), junction_error_mm, true_positives, false_positives,
-/// false_negatives, success, insertion_range_available, insertion_range_empty, insertion_hit,
-/// insertion_distance_to_range_mm; NaN is null.
-nlohmann::json ScoreMetricsJson(const Score& score);
-
-/// The full score: metrics plus per-truth and per-detection outcomes.
-nlohmann::json ScoreJson(const Score& score, const SweepTruth& truth, const ScoringConfig& config);
-
 }  // namespace bifurc

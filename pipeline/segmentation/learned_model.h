@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The `learned` segmentation backend: an ONNX network (tools/train_segmentation.py makes one;
+/// The `learned` segmentation backend: an ONNX network (tools/scripts/train_segmentation.py makes one;
 /// a trained U-Net ships in pipeline/segmentation/models/) run by OpenCV DNN on each frame.
 ///
 /// Model contract (checked when the model loads, each failure one InputError line naming

@@ -53,7 +53,7 @@ SegmentationQuality EvaluateSegmentation(const std::vector<cv::Mat>& masks,
 /// backend needs (labels for oracle/degraded, images for classical/learned) and, for learned,
 /// when the model does not load or has the wrong input or output shape.
 /// `on_frame(done, total)`, if given, is called after each frame of the per-frame backends
-/// (classical, learned): progress lines (tools/progress.h).
+/// (classical, learned): progress lines (tools/runner/progress.h).
 SegmentationOutput Segment(const SegmentationConfig& config, const SegmentationInput& input,
                            const std::function<void(size_t, size_t)>& on_frame = {});
 

@@ -1,4 +1,4 @@
-# The regression suite CI runs (tests/tools/suite_test.cc): every phantom preset with every
+# The regression suite CI runs (tests/tools/studies/suite_test.cc): every phantom preset with every
 # segmentation backend, the paper-like pig (scenarios/pig_paper.yaml) with the paper_pigs
 # profile, plus the scoring edge cases (nothing to find, a clipped range) and robot poses.
 # 20 runs on 8 anatomies; stages are shared between runs of one anatomy.

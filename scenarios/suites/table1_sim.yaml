@@ -3,8 +3,8 @@
 # or training, scored against the expert-label model (scoring.label_along_sweep_sd_mm 8, fitted
 # with the paper_pigs profile). Two segmentations: the degraded paper profiles at the paper's
 # IoUs (pigs 0.66, phantom 0.731), and the shipped learned U-Net ("the paper's pipeline in
-# simulation"), both with the paper's bifurcation rule (pipeline.bifurcation_pairs any). tools/table1.py prints the table:
-#   bifurc suite scenarios/suites/table1_sim.yaml --out out/study/table1 && tools/table1.py out/study/table1
+# simulation"), both with the paper's bifurcation rule (pipeline.bifurcation_pairs any). tools/scripts/table1.py prints the table:
+#   bifurc suite scenarios/suites/table1_sim.yaml --out out/study/table1 && tools/scripts/table1.py out/study/table1
 name: table1_sim
 description: six paper-like pigs and a phantom, degraded paper profiles and the learned U-Net
 runs:

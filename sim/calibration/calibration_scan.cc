@@ -12,13 +12,12 @@
 #include "sim/calibration/wire_phantom.h"
 #include "sim/robot/internal/arm_control.h"
 #include "sim/robot/internal/mujoco_support.h"
+#include "sim/robot/internal/robot_sweep.h"
 
 namespace bifurc {
 
 namespace {
 
-// The small kinematic helpers below are the same as in sim/robot/scan_simulator.cc (kept
-// separate there so that this file adds to the robot simulation without changing it).
 using mujoco_support::DataPtr;
 using mujoco_support::ModelPtr;
 using arm_control::RotationError;
@@ -28,49 +27,20 @@ using arm_control::SolveIk;
 using internal::kDeg;
 using internal::kPi;
 
+using robot_sweep::ExpRot;
+using robot_sweep::Mm;
+using robot_sweep::Smooth;
+using robot_sweep::SmoothRate;
+using robot_sweep::V3;
+
 // Random streams of the calibration recording's faults: distinct from the anatomy scan's
 // (11, 12, 13), so a calibration and a scan of one scenario draw independent noise.
-enum : uint32_t { kJitterStream = 21, kEncoderStream = 22, kDropStream = 23 };
-
-std::mt19937_64 Stream(uint64_t seed, uint32_t stream) {
-  std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32), stream};
-  return std::mt19937_64(seq);
-}
-
-Eigen::Vector3d V3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-
-std::string Mm(const Eigen::Vector3d& p_m) {
-  const Eigen::Vector3d p = p_m.unaryExpr([](double v) { return std::abs(v) < 5e-5 ? 0.0 : v; });
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(1) << "(" << p.x() * 1e3 << ", " << p.y() * 1e3 << ", "
-     << p.z() * 1e3 << ") mm";
-  return os.str();
-}
-
-double Smooth(double s) { return s * s * s * (10 + s * (-15 + 6 * s)); }
-double SmoothRate(double s) { return 30 * s * s * (1 - s) * (1 - s); }
-
-Eigen::Matrix3d ExpRot(const Eigen::Vector3d& w) {
-  const double a = w.norm();
-  return a < 1e-15 ? Eigen::Matrix3d::Identity() : Eigen::AngleAxisd(a, w / a).toRotationMatrix();
-}
+constexpr robot_sweep::FaultStreams kCalibrationFaultStreams{21, 22, 23};
 Eigen::Vector3d LogRot(const Eigen::Matrix3d& R) {
   const Eigen::AngleAxisd aa(R);
   return aa.angle() * aa.axis();
 }
 
-JointVector JointsAt(const std::vector<JointVector>& history, double dt, double t) {
-  const double x = t / dt;
-  const long i = static_cast<long>(std::floor(x));
-  if (i < 0 || i + 1 >= static_cast<long>(history.size()))
-    throw InputError("scan.faults: pose sample time " + std::to_string(t) +
-                     " s is outside the simulated calibration run (check pose_delay_ms and "
-                     "pose_jitter_ms)");
-  const double s = x - i;
-  JointVector q;
-  for (int j = 0; j < 6; ++j) q[j] = (1 - s) * history[i][j] + s * history[i + 1][j];
-  return q;
-}
 
 // A face pose of the plan.
 struct Waypoint {
@@ -152,12 +122,7 @@ ScanResult SimulateCalibrationScan(const RobotConfig& robot, const CalibrationSe
 
   // Rates: whole physics steps per image frame.
   const double dt = 1.0 / robot.physics_rate_hz;
-  const double spf_real = robot.physics_rate_hz / scan.frame_rate_hz;
-  const long steps_per_frame = std::lround(spf_real);
-  if (std::abs(spf_real - steps_per_frame) > 1e-9 || steps_per_frame < 1)
-    throw InputError("robot.physics_rate_hz: must be a multiple of scan.frame_rate_hz (got " +
-                     std::to_string(robot.physics_rate_hz) + " and " +
-                     std::to_string(scan.frame_rate_hz) + ")");
+  const long steps_per_frame = robot_sweep::StepsPerFrame(robot.physics_rate_hz, scan.frame_rate_hz);
 
   // Scene: the scan scene with the leg box moved down to be the tank floor (never touched).
   const Eigen::Isometry3d X_WT = TankPoseInBase(cal.phantom);
@@ -236,17 +201,7 @@ ScanResult SimulateCalibrationScan(const RobotConfig& robot, const CalibrationSe
   }
 
   // Calibration: the assumed X_PI (sweep.yaml) and the true one, as in SimulateScan.
-  const Eigen::Isometry3d X_PI_assumed = NominalImageInProbe(robot.probe, options.image);
-  Eigen::Isometry3d X_err = Eigen::Isometry3d::Identity();
-  X_err.translation() = V3(faults.calibration_translation_mm) * 1e-3;
-  X_err.linear() = ExpRot(V3(faults.calibration_rotation_deg) * kDeg);
-  result.X_PI_true = X_PI_assumed * X_err;
-  result.header.image_width_px = options.image.width_px;
-  result.header.image_height_px = options.image.height_px;
-  result.header.pixel_spacing_mm = {options.image.lateral_spacing_mm(),
-                                    options.image.axial_spacing_mm()};
-  result.header.X_PI = CalibrationConfig::FromPose(X_PI_assumed);
-  result.header.pose_time_offset_s = 0;
+  robot_sweep::SetImageCalibration(robot.probe, options.image, faults, &result);
 
   // Image frames: every steps_per_frame steps from the first segment, in recorded segments.
   std::vector<long> image_steps;
@@ -263,46 +218,25 @@ ScanResult SimulateCalibrationScan(const RobotConfig& robot, const CalibrationSe
         "calibration.trajectory.segments: no image falls in a segment with record: true");
   result.frames.resize(image_steps.size());
 
-  // Initial state: at home, at rest.
-  for (int i = 0; i < 6; ++i) d->qpos[i] = plan.q_home[i];
-  mj_forward(m, d);
-  JointVector q_cmd = plan.q_home;
-  const long total_steps = static_cast<long>(std::ceil(t_end / dt));
-  std::vector<JointVector> history;
-  history.reserve(total_steps + 1);
-  history.push_back(plan.q_home);
-  const long state_every =
-      options.state_rate_hz > 0
-          ? std::max(1L, std::lround(robot.physics_rate_hz / options.state_rate_hz))
-          : 0;
-  if (state_every) result.states.push_back({0.0, plan.q_home, X_WT});
-  const double gain = robot.ik_gain_per_s;
+  // The servo loop over the fixed tank: tracking checked during the segments, the images
+  // taken at their steps.
   size_t next_image = 0;
-
-  const auto wall_start = std::chrono::steady_clock::now();
-  for (long step = 1; step <= total_steps; ++step) {
-    const double t_next = step * dt;
-    mj_step1(m, d);
-    const Target target = plan.At(t_next);
-    arm_control::ServoStep(m, d, face_site, target, gain, robot.ik_damping, dt, &q_cmd);
-    mj_step2(m, d);
-    mujoco_support::CheckWarnings(d);
-    JointVector q;
-    for (int i = 0; i < 6; ++i) q[i] = d->qpos[i];
-    history.push_back(q);
-    if (state_every && step % state_every == 0) result.states.push_back({t_next, q, X_WT});
-
+  robot_sweep::ServoLoop<Target> loop = robot_sweep::ServoLoopFor<Target>(
+      m, d, face_site, robot, t_end, options.state_rate_hz, plan.q_home);
+  loop.target_at = [&plan](double t) { return plan.At(t); };
+  loop.servo_of = [](const Target& target) { return static_cast<const arm_control::ServoTarget&>(target); };
+  loop.subject_pose = [&X_WT](double) { return X_WT; };
+  loop.after_step = [&](long step, double t_next, const Target& target) {
     // Tracking during the segments; images at their steps.
     const bool image_now = next_image < image_steps.size() && step == image_steps[next_image];
-    if (target.segment < 0 && !image_now) continue;
+    if (target.segment < 0 && !image_now) return;
     mj_fwdPosition(m, d);
     const Eigen::Isometry3d X_WS = SitePose(d, face_site);
     if (target.segment >= 0) {
       const double e_p = (target.p_W - X_WS.translation()).norm();
       const double e_r = RotationError(target.R_WS, X_WS.linear()).norm();
       result.stats.max_tracking_error_mm = std::max(result.stats.max_tracking_error_mm, e_p * 1e3);
-      result.stats.max_orientation_error_deg =
-          std::max(result.stats.max_orientation_error_deg, e_r / kDeg);
+      result.stats.max_orientation_error_deg = std::max(result.stats.max_orientation_error_deg, e_r / kDeg);
       if (e_p * 1e3 > robot.max_tracking_error_mm) {
         std::ostringstream os;
         os << std::setprecision(4) << "calibration.trajectory: probe tracking error " << e_p * 1e3
@@ -321,31 +255,12 @@ ScanResult SimulateCalibrationScan(const RobotConfig& robot, const CalibrationSe
       f.face_depth_mm = -(X_WT.inverse() * X_WS.translation()).z() * 1e3;
       ++next_image;
     }
-  }
+  };
+  const std::vector<JointVector> history = robot_sweep::RunServoLoop(loop, &result);
   BIFURC_CHECK(next_image == image_steps.size());
-  result.stats.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  result.stats.simulated_time_s = total_steps * dt;
-  result.stats.physics_steps = total_steps;
-  result.stats.warnings = mujoco_support::TakeWarnings();
 
   // Reported poses with the faults, each from its own stream, drawn for every frame in order.
-  std::mt19937_64 jitter_rng = Stream(seed, kJitterStream);
-  std::mt19937_64 encoder_rng = Stream(seed, kEncoderStream);
-  std::mt19937_64 drop_rng = Stream(seed, kDropStream);
-  std::normal_distribution<double> unit_normal(0.0, 1.0);
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  for (ScanFrame& f : result.frames) {
-    const double jitter = unit_normal(jitter_rng);
-    JointVector noise;
-    for (double& n : noise) n = unit_normal(encoder_rng);
-    f.dropped = uniform(drop_rng) < faults.drop_probability;
-    f.pose_time_s = f.image_time_s + (faults.pose_delay_ms + faults.pose_jitter_ms * jitter) * 1e-3;
-    f.q_true_rad = JointsAt(history, dt, f.pose_time_s);
-    for (int i = 0; i < 6; ++i)
-      f.q_measured_rad[i] = f.q_true_rad[i] + faults.encoder_noise_deg * kDeg * noise[i];
-    f.X_WP_reported = Ur3eForwardKinematics(f.q_measured_rad);
-  }
+  robot_sweep::ReportPoses(faults, seed, kCalibrationFaultStreams, history, dt, "calibration run", &result.frames);
   return result;
 }
 

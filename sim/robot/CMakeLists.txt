@@ -8,6 +8,7 @@ target_sources(bifurc_sim PRIVATE
   scan_simulator.cc
   internal/mujoco_support.cc
   internal/arm_control.cc
+  internal/robot_sweep.cc
 )
 target_link_libraries(bifurc_sim PRIVATE mujoco::mujoco)
 bifurc_fuzz_coverage(TARGET bifurc_sim robot_config.cc)

@@ -12,6 +12,7 @@
 #include "pipeline/core/pose.h"
 #include "sim/robot/internal/arm_control.h"
 #include "sim/robot/internal/mujoco_support.h"
+#include "sim/robot/internal/robot_sweep.h"
 
 namespace bifurc {
 
@@ -26,29 +27,16 @@ using arm_control::SolveIk;
 using internal::kDeg;
 using internal::kPi;
 
-Eigen::Vector3d V3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+using robot_sweep::Mm;
+using robot_sweep::Smooth;
+using robot_sweep::SmoothRate;
+using robot_sweep::V3;
 
-std::string Mm(const Eigen::Vector3d& p_in_m) {
-  // Values that round to zero print as 0.0, not -0.0.
-  const Eigen::Vector3d p_m = p_in_m.unaryExpr([](double v) { return std::abs(v) < 5e-5 ? 0.0 : v; });
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(1) << "(" << p_m.x() * 1e3 << ", " << p_m.y() * 1e3
-     << ", " << p_m.z() * 1e3 << ") mm";
-  return os.str();
-}
-
-// Quintic smoothstep on [0, 1] (zero velocity and acceleration at both ends) and its derivative.
-double Smooth(double s) { return s * s * s * (10 + s * (-15 + 6 * s)); }
-double SmoothRate(double s) { return 30 * s * s * (1 - s) * (1 - s); }
 // Integral of Smooth from 0 to s (Smooth as a velocity profile: the distance covered).
 double SmoothIntegral(double s) { return s * s * s * s * (2.5 + s * (-3 + s)); }
 
-// Independent random stream `stream` of a scenario seed.
-std::mt19937_64 Stream(uint64_t seed, uint32_t stream) {
-  std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32), stream};
-  return std::mt19937_64(seq);
-}
-enum : uint32_t { kJitterStream = 11, kEncoderStream = 12, kDropStream = 13 };
+// The random streams of the scan's faults (the calibration run's are 21, 22, 23).
+constexpr robot_sweep::FaultStreams kScanFaultStreams{11, 12, 13};
 
 // The desired face-site motion: a time-parametrised sequence of phases.
 struct Target {
@@ -126,18 +114,6 @@ std::pair<bool, double> ContactBetween(const mjModel* m, const mjData* d, int g1
   return {any, f};
 }
 
-// Interpolated joint angles at time t from the per-step history (time i * dt).
-JointVector JointsAt(const std::vector<JointVector>& history, double dt, double t) {
-  const double x = t / dt;
-  const long i = static_cast<long>(std::floor(x));
-  if (i < 0 || i + 1 >= static_cast<long>(history.size()))
-    throw InputError("scan.faults: pose sample time " + std::to_string(t) +
-                     " s is outside the simulated run (check pose_delay_ms and pose_jitter_ms)");
-  const double s = x - i;
-  JointVector q;
-  for (int j = 0; j < 6; ++j) q[j] = (1 - s) * history[i][j] + s * history[i + 1][j];
-  return q;
-}
 
 }  // namespace
 
@@ -148,12 +124,7 @@ ScanResult SimulateScan(const RobotConfig& robot, const ScanConfig& scan, uint64
 
   // Rates: whole physics steps per image frame.
   const double dt = 1.0 / robot.physics_rate_hz;
-  const double spf_real = robot.physics_rate_hz / scan.frame_rate_hz;
-  const long steps_per_frame = std::lround(spf_real);
-  if (std::abs(spf_real - steps_per_frame) > 1e-9 || steps_per_frame < 1)
-    throw InputError("robot.physics_rate_hz: must be a multiple of scan.frame_rate_hz (got " +
-                     std::to_string(robot.physics_rate_hz) + " and " +
-                     std::to_string(scan.frame_rate_hz) + ")");
+  const long steps_per_frame = robot_sweep::StepsPerFrame(robot.physics_rate_hz, scan.frame_rate_hz);
 
   // Scene.
   result.mjcf = BuildScanSceneMjcf(robot, options.scene);
@@ -238,17 +209,7 @@ ScanResult SimulateScan(const RobotConfig& robot, const ScanConfig& scan, uint64
   }
 
   // Calibration: the assumed X_PI (sweep.yaml) and the true one.
-  const Eigen::Isometry3d X_PI_assumed = NominalImageInProbe(robot.probe, options.image);
-  Eigen::Isometry3d X_err = Eigen::Isometry3d::Identity();
-  X_err.translation() = V3(faults.calibration_translation_mm) * 1e-3;
-  const Eigen::Vector3d rotvec = V3(faults.calibration_rotation_deg) * kDeg;
-  if (rotvec.norm() > 0) X_err.linear() = Eigen::AngleAxisd(rotvec.norm(), rotvec.normalized()).toRotationMatrix();
-  result.X_PI_true = X_PI_assumed * X_err;
-  result.header.image_width_px = options.image.width_px;
-  result.header.image_height_px = options.image.height_px;
-  result.header.pixel_spacing_mm = {options.image.lateral_spacing_mm(), options.image.axial_spacing_mm()};
-  result.header.X_PI = CalibrationConfig::FromPose(X_PI_assumed);
-  result.header.pose_time_offset_s = 0;
+  robot_sweep::SetImageCalibration(robot.probe, options.image, faults, &result);
 
   // Subject motion: displacement of the leg in L, zero at the first image.
   const double t_first_image = plan.t_ramp_up;
@@ -272,47 +233,27 @@ ScanResult SimulateScan(const RobotConfig& robot, const ScanConfig& scan, uint64
     d->mocap_quat[4 * leg_mocap + 3] = q.z();
   };
 
-  // Initial state: at home, at rest.
-  for (int i = 0; i < 6; ++i) d->qpos[i] = plan.q_home[i];
-  set_leg(0);
-  mj_forward(m, d);
-  JointVector q_cmd = plan.q_home;
-
-  const long total_steps = static_cast<long>(std::ceil(t_end / dt));
-  std::vector<JointVector> history;  // joint angles after step i, at time i * dt
-  history.reserve(total_steps + 1);
-  history.push_back(plan.q_home);
-  const long state_every =
-      options.state_rate_hz > 0 ? std::max(1L, std::lround(robot.physics_rate_hz / options.state_rate_hz)) : 0;
-  if (state_every) result.states.push_back({0.0, plan.q_home, leg_pose_at(0)});
+  // The servo loop: the leg moves with the subject; tracking and contact are checked while
+  // sweeping, and the images taken every steps_per_frame steps from the sweep's start.
   result.frames.resize(n_frames);
-  const double gain = robot.ik_gain_per_s;
   double force_sum = 0;
-
-  const auto wall_start = std::chrono::steady_clock::now();
-  for (long step = 1; step <= total_steps; ++step) {
-    const double t_next = step * dt;
-    // Positions, velocities and bias forces of the current state.
-    mj_step1(m, d);
-    const Target target = plan.At(t_next);
+  robot_sweep::ServoLoop<Target> loop = robot_sweep::ServoLoopFor<Target>(
+      m, d, face_site, robot, t_end, options.state_rate_hz, plan.q_home);
+  loop.target_at = [&plan](double t) { return plan.At(t); };
+  loop.servo_of = [&plan](const Target& target) {
     arm_control::ServoTarget servo;
     servo.joint_space = target.joint_space;
     servo.q = target.q;
     servo.p_W = target.p_W;
     servo.v_W = target.v_W;
     servo.R_WS = plan.R_WS;
-    arm_control::ServoStep(m, d, face_site, servo, gain, robot.ik_damping, dt, &q_cmd);
-    set_leg(t_next);
-    mj_step2(m, d);
-    mujoco_support::CheckWarnings(d);
-
-    JointVector q;
-    for (int i = 0; i < 6; ++i) q[i] = d->qpos[i];
-    history.push_back(q);
-    if (state_every && step % state_every == 0) result.states.push_back({t_next, q, leg_pose_at(t_next)});
-
+    return servo;
+  };
+  loop.move_subject = set_leg;
+  loop.subject_pose = leg_pose_at;
+  loop.after_step = [&](long step, double t_next, const Target& target) {
     // Tracking and contact while sweeping (needs the kinematics of the new state).
-    if (!target.sweeping) continue;
+    if (!target.sweeping) return;
     mj_fwdPosition(m, d);
     const Eigen::Isometry3d X_WS = SitePose(d, face_site);
     const double e_p = (target.p_W - X_WS.translation()).norm();
@@ -339,7 +280,7 @@ ScanResult SimulateScan(const RobotConfig& robot, const ScanConfig& scan, uint64
          << " (check scan.contact_depth_mm, scan.direction_in_L and robot.leg.size_mm)";
       throw InputError(os.str());
     }
-    if (!imaging) continue;
+    if (!imaging) return;
     // An image frame: the true image-plane pose (MuJoCo's flange and the true calibration).
     const int k = static_cast<int>(frame_steps / steps_per_frame);
     ScanFrame& f = result.frames[k];
@@ -350,30 +291,12 @@ ScanResult SimulateScan(const RobotConfig& robot, const ScanConfig& scan, uint64
     f.contact_force_n = force;
     f.face_depth_mm = -(X_WL_now.inverse() * X_WS.translation()).z() * 1e3;
     force_sum += force;
-  }
-  result.stats.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  result.stats.simulated_time_s = total_steps * dt;
-  result.stats.physics_steps = total_steps;
+  };
+  const std::vector<JointVector> history = robot_sweep::RunServoLoop(loop, &result);
   result.stats.mean_contact_force_n = force_sum / n_frames;
-  result.stats.warnings = mujoco_support::TakeWarnings();
 
   // Reported poses: each fault from its own stream, drawn for every frame in order.
-  std::mt19937_64 jitter_rng = Stream(seed, kJitterStream);
-  std::mt19937_64 encoder_rng = Stream(seed, kEncoderStream);
-  std::mt19937_64 drop_rng = Stream(seed, kDropStream);
-  std::normal_distribution<double> unit_normal(0.0, 1.0);
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  for (ScanFrame& f : result.frames) {
-    const double jitter = unit_normal(jitter_rng);
-    JointVector noise;
-    for (double& n : noise) n = unit_normal(encoder_rng);
-    f.dropped = uniform(drop_rng) < faults.drop_probability;
-    f.pose_time_s = f.image_time_s + (faults.pose_delay_ms + faults.pose_jitter_ms * jitter) * 1e-3;
-    f.q_true_rad = JointsAt(history, dt, f.pose_time_s);
-    for (int i = 0; i < 6; ++i) f.q_measured_rad[i] = f.q_true_rad[i] + faults.encoder_noise_deg * kDeg * noise[i];
-    f.X_WP_reported = Ur3eForwardKinematics(f.q_measured_rad);
-  }
+  robot_sweep::ReportPoses(faults, seed, kScanFaultStreams, history, dt, "run", &result.frames);
   return result;
 }
 

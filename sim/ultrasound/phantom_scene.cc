@@ -5,7 +5,7 @@
 
 #include "phantoms/scanline_labeller.h"
 #include "pipeline/core/check.h"
-#include "sim/ultrasound/realistic_scene.h"
+#include "sim/ultrasound/frame_deformation.h"
 
 namespace bifurc {
 

@@ -1,5 +1,5 @@
 # Fuzz targets (tests/fuzz/README.md), one per parser the project owns, each with a seed corpus
-# in corpus/<target>/. With BIFURC_FUZZ (the clang sanitizer build, build-asan/; tools/fuzz.sh)
+# in corpus/<target>/. With BIFURC_FUZZ (the clang sanitizer build, build-asan/; tools/scripts/fuzz.sh)
 # they are libFuzzer binaries in fuzz/; otherwise corpus_main.cc runs each corpus once. Either
 # way every corpus is a ctest case (fuzz_corpus.<target>): the inputs that once crashed stay
 # fixed.
@@ -35,9 +35,9 @@ bifurc_add_fuzzer(truth truth_fuzz.cc bifurc::pipeline)
 bifurc_add_fuzzer(scenario scenario_fuzz.cc bifurc::runner)
 set(corpus_of_scenario_parse scenario)
 bifurc_add_fuzzer(scenario_parse scenario_parse_fuzz.cc bifurc::scenario)
-bifurc_add_fuzzer(suite suite_fuzz.cc bifurc::runner)
-bifurc_add_fuzzer(baseline baseline_fuzz.cc bifurc::runner)
-bifurc_add_fuzzer(sweep_spec sweep_spec_fuzz.cc bifurc::runner)
+bifurc_add_fuzzer(suite suite_fuzz.cc bifurc::studies)
+bifurc_add_fuzzer(baseline baseline_fuzz.cc bifurc::studies)
+bifurc_add_fuzzer(sweep_spec sweep_spec_fuzz.cc bifurc::studies)
 bifurc_add_fuzzer(cli cli_fuzz.cc bifurc::cli)
 bifurc_add_fuzzer(plus_sequence plus_sequence_fuzz.cc bifurc::formats)
 bifurc_add_fuzzer(seq_nrrd seq_nrrd_fuzz.cc bifurc::formats)

@@ -1,10 +1,10 @@
-// Suite baselines (tools/suite.h CheckBaseline, CompareWithBaseline, RunRegressions, SuiteJUnit)
+// Suite baselines (tools/studies/suite.h CheckBaseline, CompareWithBaseline, RunRegressions, SuiteJUnit)
 // against the regression suite (scenarios/suites/regression.yaml), whose baseline file seeds the
 // corpus. A baseline that passes CheckBaseline must be usable by everything after the runs.
 #include "pipeline/core/check.h"
 #include "pipeline/core/strict_json.h"
 #include "tests/fuzz/fuzz_check.h"
-#include "tools/suite.h"
+#include "tools/studies/suite.h"
 
 namespace {
 const bifurc::Suite& RegressionSuite() {

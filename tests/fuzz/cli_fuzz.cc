@@ -1,4 +1,4 @@
-// The bifurc command line (tools/cli_app.h MakeApp(parse_only)): CLI11 over the real subcommand
+// The bifurc command line (tools/cli/cli_app.h MakeApp(parse_only)): CLI11 over the real subcommand
 // set; a command line that parses stops with ParsedOnly before any subcommand runs.
 // Input: one argument per line (argv[0] is "bifurc").
 #include <string>
@@ -6,7 +6,7 @@
 
 #include "pipeline/core/check.h"
 #include "tests/fuzz/fuzz_check.h"
-#include "tools/cli_app.h"
+#include "tools/cli/cli_app.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, size_t size) {
   const std::string text = bifurc::fuzz::Text(data, size);

@@ -1,12 +1,12 @@
-// Scenario YAML with --set overrides, the whole scenario (tools/scenario.h ParseScenario,
-// tools/runner.h ValidateForRun). Input: the scenario text; after a line "#--set", one
+// Scenario YAML with --set overrides, the whole scenario (tools/runner/scenario.h ParseScenario,
+// tools/runner/runner.h ValidateForRun). Input: the scenario text; after a line "#--set", one
 // KEY=VALUE override per line. Property: the resolved scenario (scenario.resolved.yaml, which
 // "reproduces the run") loads again and resolves to the same text. The parser alone, many
 // times faster, is `scenario_parse` (same inputs).
 #include "pipeline/core/check.h"
 #include "tests/fuzz/fuzz_check.h"
-#include "tools/runner.h"
-#include "tools/scenario.h"
+#include "tools/runner/runner.h"
+#include "tools/runner/scenario.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, size_t size) {
   using namespace bifurc;

@@ -1,4 +1,4 @@
-// The scenario parser alone (tools/scenario.h ParseScenario: yaml-cpp, --set overrides, the
+// The scenario parser alone (tools/runner/scenario.h ParseScenario: yaml-cpp, --set overrides, the
 // strict reader of every section with its ranges, presets and Validate()s), without what makes
 // `scenario` slow: ValidateForRun (which loads the learned model) and the round trip of the
 // whole resolved scenario (emit, parse and emit again some 20 KB of YAML per accepted input).
@@ -6,7 +6,7 @@
 // with the file name or the --set naming it, as a user sees it.
 #include "pipeline/core/check.h"
 #include "tests/fuzz/fuzz_check.h"
-#include "tools/scenario.h"
+#include "tools/runner/scenario.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, size_t size) {
   using namespace bifurc;

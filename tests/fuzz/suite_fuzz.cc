@@ -1,8 +1,8 @@
-// Suite files (tools/suite.h ParseSuite). Scenario paths resolve against scenarios/suites/ of
+// Suite files (tools/studies/suite.h ParseSuite). Scenario paths resolve against scenarios/suites/ of
 // the source tree, so `../default.yaml` (as in the regression suite) names a real scenario.
 #include "pipeline/core/check.h"
 #include "tests/fuzz/fuzz_check.h"
-#include "tools/suite.h"
+#include "tools/studies/suite.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, size_t size) {
   using namespace bifurc;

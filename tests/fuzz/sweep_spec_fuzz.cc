@@ -1,10 +1,10 @@
-// Sweep parameter specs (tools/sweep_spec.h): `--param KEY=SPEC` as the first line of the input,
+// Sweep parameter specs (tools/studies/sweep_spec.h): `--param KEY=SPEC` as the first line of the input,
 // more --param lines after it. Every accepted spec expands to a bounded, non-empty grid or is a
 // distribution; a Latin hypercube over the accepted specs gives one value per sample and spec,
 // the same for the same seed.
 #include "pipeline/core/check.h"
 #include "tests/fuzz/fuzz_check.h"
-#include "tools/sweep_spec.h"
+#include "tools/studies/sweep_spec.h"
 
 #include <sstream>
 

@@ -1,5 +1,5 @@
 # bifurc::python — the Python package `bifurc` (docs/python.md): the extension `bifurc._bifurc`
-# (pybind11 over the runner library, tools/runner.h, and the detect, suite, sweep and phantom
+# (pybind11 over the runner library, tools/runner/runner.h, and the detect, suite, sweep and phantom
 # calls beside it) and the pure-Python package around it (bifurc/*.py: the public API, the
 # errors, the PyTorch data set), assembled in build/python/bifurc/ so that
 # `PYTHONPATH=build/python /usr/bin/python3 -c "import bifurc"` works. Debian's pybind11-dev and
@@ -29,7 +29,7 @@ set_target_properties(bifurc_python PROPERTIES
   OUTPUT_NAME _bifurc
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/bifurc)
 target_include_directories(bifurc_python PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(bifurc_python PRIVATE bifurc::runner bifurc::scenario bifurc::pipeline bifurc::phantoms
+target_link_libraries(bifurc_python PRIVATE bifurc::runner bifurc::studies bifurc::report bifurc::scenario bifurc::pipeline bifurc::phantoms
   bifurc::sim bifurc::formats nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
 # The project's static libraries inside the module keep their symbols to themselves: a smaller
 # dynamic symbol table (faster import) and no clash with another extension's copies.

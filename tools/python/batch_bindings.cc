@@ -1,13 +1,13 @@
 /// @file
 /// bifurc.suite and bifurc.sweep (docs/python.md): a suite's runs in memory with the metrics
-/// `bifurc suite` keeps (tools/suite.h), and a sweep run into its folder as `bifurc sweep` does
-/// (tools/sweep.h; the Python side reads its tables back).
+/// `bifurc suite` keeps (tools/studies/suite.h), and a sweep run into its folder as `bifurc sweep` does
+/// (tools/studies/sweep.h; the Python side reads its tables back).
 
 #include "pipeline/scoring/scoring.h"
 #include "tools/python/binding.h"
-#include "tools/runner.h"
-#include "tools/suite.h"
-#include "tools/sweep.h"
+#include "tools/runner/runner.h"
+#include "tools/studies/suite.h"
+#include "tools/studies/sweep.h"
 
 namespace bifurc::python {
 

@@ -32,7 +32,7 @@
 #include "pipeline/method/pipeline.h"
 #include "pipeline/core/recorded_sweep.h"
 #include "pipeline/core/yaml_archive.h"
-#include "tools/scenario.h"
+#include "tools/runner/scenario.h"
 
 namespace bifurc::python {
 

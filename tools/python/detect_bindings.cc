@@ -1,7 +1,7 @@
 /// @file
 /// bifurc.detect and bifurc.read_sweep (docs/python.md): BIFURC on a recorded sweep, from a
 /// folder or sequence file as `bifurc detect` reads it, or from arrays in memory; both go through
-/// the same calls (tools/detect_common.h) after the frames are in memory.
+/// the same calls (tools/runner/recorded_detect.h) after the frames are in memory.
 
 #include <chrono>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "pipeline/core/check.h"
 #include "pipeline/formats/sequence_input.h"
 #include "pipeline/method/result_io.h"
-#include "tools/detect_common.h"
+#include "tools/runner/recorded_detect.h"
 #include "tools/python/binding.h"
 
 namespace bifurc::python {
@@ -47,7 +47,7 @@ void CheckRequest(const DetectRequest& q) {
 }
 
 // The frames loaded (masks, or B-mode when the request segments): the pipeline and the score,
-// as RunDetect (tools/cmd_detect.cc) does.
+// as RunDetect (tools/cli/cmd_detect.cc) does.
 void DetectInMemory(const DetectRequest& q, std::vector<cv::Mat> frames, const std::string& source,
                     std::chrono::steady_clock::time_point t0, PyDetectResult* out) {
   const std::optional<SegmentationConfig> segmentation = DetectSegmentationOf(q.sets);

@@ -6,7 +6,7 @@
 
 #include "pipeline/core/check.h"
 #include "tools/python/binding.h"
-#include "tools/runner.h"
+#include "tools/runner/runner.h"
 
 namespace bifurc::python {
 
@@ -88,7 +88,7 @@ PYBIND11_MODULE(_bifurc, m) {
   m.def("with_overrides", &WithOverrides, py::arg("scenario"), py::arg("overrides"));
   m.def("keys", &Keys);
 
-  py::class_<StageCache>(m, "StageCache", "Stage outputs shared between runs (tools/runner.h)")
+  py::class_<StageCache>(m, "StageCache", "Stage outputs shared between runs (tools/runner/runner.h)")
       .def(py::init<size_t>(), py::arg("capacity") = 64);
 
   BindRun(m);

@@ -1,7 +1,7 @@
 /// @file
 /// bifurc.phantom (docs/python.md): the scenario's anatomy as `bifurc phantom` builds it
-/// (tools/cmd_phantom.cc): every vessel tree's mesh over the y_L range the scan images, in
-/// millimetres in frame L, and ground_truth.json's document (tools/anatomy_truth.h).
+/// (tools/cli/cmd_phantom.cc): every vessel tree's mesh over the y_L range the scan images, in
+/// millimetres in frame L, and ground_truth.json's document (tools/runner/anatomy_truth.h).
 
 #include <exception>
 #include <optional>
@@ -10,7 +10,7 @@
 #include "phantoms/femoral_scene.h"
 #include "phantoms/ground_truth.h"
 #include "phantoms/phantom.h"
-#include "tools/anatomy_truth.h"
+#include "tools/runner/anatomy_truth.h"
 #include "tools/python/binding.h"
 
 namespace bifurc::python {

@@ -1,11 +1,11 @@
 /// @file
-/// bifurc.run (docs/python.md): one scenario through the runner (tools/runner.h), and its
-/// result with the same documents `bifurc run` writes (tools/run_report.h) and the arrays.
+/// bifurc.run (docs/python.md): one scenario through the runner (tools/runner/runner.h), and its
+/// result with the same documents `bifurc run` writes (tools/report/run_report.h) and the arrays.
 
 #include "pipeline/core/check.h"
 #include "tools/python/binding.h"
-#include "tools/run_report.h"
-#include "tools/runner.h"
+#include "tools/report/run_report.h"
+#include "tools/runner/runner.h"
 
 namespace bifurc::python {
 

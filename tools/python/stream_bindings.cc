@@ -1,11 +1,11 @@
 /// @file
 /// bifurc.Stream (docs/python.md, "Training stream"): labelled frames from fresh anatomies,
-/// simulated by the runner (tools/runner.h, up to the frames) on background threads while
+/// simulated by the runner (tools/runner/runner.h, up to the frames) on background threads while
 /// Python consumes the previous ones.
 ///
 /// The stream is a list of anatomies by scenario seed: seed_start, seed_start + seed_step, ...
 /// (`count` of them, or unbounded). Anatomy with seed S is the base scenario with `set`, then
-/// the randomised keys drawn by IndependentSample(params, key_seed, S) (tools/sweep_spec.h),
+/// the randomised keys drawn by IndependentSample(params, key_seed, S) (tools/studies/sweep_spec.h),
 /// then `seed=S`, then (straight sweeps) the frame rate that gives frames_per_anatomy frames
 /// over the sweep. So its frames are a function of (base, set, params, key_seed, S,
 /// frames_per_anatomy) only: the same whatever the thread count, the prefetch depth, or which
@@ -25,8 +25,8 @@
 #include "pipeline/core/check.h"
 #include "pipeline/segmentation/segmentation.h"
 #include "tools/python/binding.h"
-#include "tools/runner.h"
-#include "tools/sweep_spec.h"
+#include "tools/runner/runner.h"
+#include "tools/studies/sweep_spec.h"
 
 namespace bifurc::python {
 

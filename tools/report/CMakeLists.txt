@@ -1,5 +1,7 @@
-# bifurc::report — report.html for the output folders of bifurc run, suite and sweep (report.h),
-# and the viewer data a run writes for it (viewer_data.h). Uses the runner's types (tools/runner.h,
+# bifurc::report — what a run, suite or sweep writes for people: a run's result.json, summary and
+# intermediates (run_report.h), its figures (run_figures.h, drawn by gnuplot), its frames in
+# the field's sequence formats (run_formats.h), and report.html for the output folders of bifurc run, suite and sweep (report.h) with the viewer
+# data a run writes for it (viewer_data.h). Uses bifurc::runner and bifurc::studies (runner.h,
 # suite.h, sweep.h) and reads the files the commands write; the commands call it.
 #
 # The pages inline plotly.js's gl3d bundle (run pages: the 3D view) and its cartesian bundle
@@ -59,6 +61,9 @@ if(NOT bifurc_jpeg_soname)
 endif()
 
 add_library(bifurc_report
+  run_report.cc
+  run_figures.cc
+  run_formats.cc
   report.cc
   run_page.cc
   suite_page.cc
@@ -71,5 +76,5 @@ add_library(bifurc::report ALIAS bifurc_report)
 target_include_directories(bifurc_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(bifurc_report PRIVATE $<TARGET_PROPERTY:JPEG::JPEG,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_definitions(bifurc_report PRIVATE BIFURC_LIBJPEG_SONAME="${bifurc_jpeg_soname}")
-target_link_libraries(bifurc_report PUBLIC bifurc::runner nlohmann_json::nlohmann_json
-  PRIVATE opencv_imgproc ${CMAKE_DL_LIBS})
+target_link_libraries(bifurc_report PUBLIC bifurc::runner bifurc::studies nlohmann_json::nlohmann_json
+  PRIVATE bifurc::formats opencv_imgproc ${CMAKE_DL_LIBS})

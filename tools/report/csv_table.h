@@ -2,7 +2,7 @@
 /// @file
 /// The CSV files the commands write (docs/outputs.md, docs/sweeps.md), read back for the report
 /// pages: a header line, then rows of the same width; a cell holding a comma, a quote or a
-/// newline is quoted with doubled quotes (tools/sweep.cc's CsvCell).
+/// newline is quoted with doubled quotes (tools/studies/sweep.cc's CsvCell).
 
 #include <nlohmann/json.hpp>
 #include <string>

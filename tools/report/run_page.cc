@@ -5,7 +5,7 @@
 #include "pipeline/core/check.h"
 #include "tools/report/csv_table.h"
 #include "tools/report/page_data.h"
-#include "tools/runner.h"
+#include "tools/runner/runner.h"
 
 namespace bifurc::report::internal {
 

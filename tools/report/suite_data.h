@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/suite.h"
+#include "tools/studies/suite.h"
 
 namespace bifurc::report {
 

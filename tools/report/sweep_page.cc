@@ -9,7 +9,7 @@
 #include "tools/report/csv_table.h"
 #include "tools/report/page_data.h"
 #include "tools/report/sweep_rank.h"
-#include "tools/sweep.h"
+#include "tools/studies/sweep.h"
 
 namespace bifurc::report {
 

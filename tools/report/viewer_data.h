@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "tools/runner.h"
+#include "tools/runner/runner.h"
 
 namespace bifurc::report {
 

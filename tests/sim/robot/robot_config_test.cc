@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tools/scenario.h"
+#include "tools/runner/scenario.h"
 
 namespace bifurc {
 namespace {

@@ -14,7 +14,7 @@
 #include <regex>
 
 #include "pipeline/core/check.h"
-#include "tests/tools/cli_run.h"
+#include "tests/tools/cli/cli_run.h"
 #include "tools/report/assets.h"
 #include "tools/report/csv_table.h"
 #include "tools/report/jpeg_writer.h"

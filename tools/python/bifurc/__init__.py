@@ -1,6 +1,6 @@
 """bifurc: the BIFURC simulation and test harness from Python (docs/python.md).
 
-The same C++ library as the `bifurc` command (tools/runner.h), over values:
+The same C++ library as the `bifurc` command (tools/runner/runner.h), over values:
 
     import bifurc
     s = bifurc.scenario("scenarios/default.yaml", set={"seed": 3})

@@ -1,4 +1,4 @@
-# The regression suite CI runs (tests/tools/suite_test.cc): every phantom preset with every
+# The regression suite CI runs (tests/tools/studies/suite_test.cc): every phantom preset with every
 # segmentation backend, plus the scoring edge cases (nothing to find, a clipped range) and
 # robot poses. 14 runs on 7 anatomies; stages are shared between runs of one anatomy.
 # Baseline: regression.baseline.json (bifurc suite ... --baseline F --update-baseline).

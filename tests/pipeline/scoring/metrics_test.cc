@@ -1,0 +1,93 @@
+// The metric registry: every run metric computed from a Score, the aggregates against sums
+// worked out by hand, and docs/metrics.md generated from the entries.
+#include "pipeline/scoring/metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace bifurc {
+namespace {
+
+using json = nlohmann::json;
+
+json RunOf(bool covered, bool found, double error_mm, int fps, bool hit, bool range_empty, double iou) {
+  json m;
+  m["target_covered"] = covered;
+  m["target_found"] = found;
+  m["target_bifurcation_error_mm"] = found ? json(error_mm) : json(nullptr);
+  m["false_positives"] = fps;
+  m["success"] = fps == 0 && (found || !covered);
+  m["insertion_range_empty"] = range_empty;
+  m["insertion_range_available"] = !range_empty;
+  m["insertion_hit"] = hit;
+  m["mean_iou"] = iou;
+  return m;
+}
+
+TEST(Metrics, NamesAreUniqueAndEveryRunMetricIsInTheJson) {
+  std::set<std::string> names;
+  for (const RunMetric& m : RunMetricList()) EXPECT_TRUE(names.insert(m.name).second) << m.name;
+  std::set<std::string> aggregates;
+  for (const AggregateMetric& m : AggregateMetricList()) EXPECT_TRUE(aggregates.insert(m.name).second) << m.name;
+  Score s;
+  s.target_covered = s.target_found = true;
+  s.target_error_mm = 3.5;
+  s.false_positives = 2;
+  SegmentationQuality q;
+  q.mean_iou = 0.7;
+  q.mean_dice = 0.8;
+  const json with = RunMetricsJson(s, &q), without = RunMetricsJson(s, nullptr);
+  EXPECT_EQ(with.size(), RunMetricList().size());
+  EXPECT_EQ(with["target_bifurcation_error_mm"].get<double>(), 3.5);
+  EXPECT_EQ(with["false_positives"].get<int>(), 2);
+  EXPECT_EQ(with["mean_dice"].get<double>(), 0.8);
+  EXPECT_FALSE(without.contains("mean_iou"));
+  EXPECT_TRUE(RunMetricsJson(Score{}, nullptr)["target_bifurcation_error_mm"].is_null());
+}
+
+TEST(Metrics, AggregatesEqualTheirHandComputedValues) {
+  // Errors 1, 2, 6 mm (mean 3, sd sqrt(7), median 2, p90 at position 1.8: 2 + 0.8 * 4 = 5.2);
+  // the fourth run is covered but not found, the fifth not covered; one empty range.
+  const std::vector<json> runs = {RunOf(true, true, 1, 0, true, false, 0.9), RunOf(true, true, 2, 1, false, false, 0.8),
+                                  RunOf(true, true, 6, 0, true, true, 0.7), RunOf(true, false, 0, 2, false, false, 0.6),
+                                  RunOf(false, false, 0, 0, false, false, 0.5)};
+  const json a = AggregateRunMetrics(runs);
+  EXPECT_EQ(a["runs"].get<int>(), 5);
+  EXPECT_DOUBLE_EQ(a["target_error_mean_mm"].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(a["target_error_sd_mm"].get<double>(), std::sqrt(7.0));
+  EXPECT_DOUBLE_EQ(a["target_error_median_mm"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(a["target_error_p90_mm"].get<double>(), 5.2);
+  EXPECT_DOUBLE_EQ(a["target_found_rate"].get<double>(), 3.0 / 4);
+  EXPECT_DOUBLE_EQ(a["success_rate"].get<double>(), 3.0 / 5);  // runs 1, 3 and 5
+  EXPECT_DOUBLE_EQ(a["false_positives_per_scan"].get<double>(), 3.0 / 5);
+  // Insertion: covered runs with a range are 1, 2 and 4; run 3's range is empty.
+  EXPECT_EQ(a["runs_insertion_scored"].get<int>(), 3);
+  EXPECT_DOUBLE_EQ(a["insertion_hit_rate"].get<double>(), 1.0 / 3);
+  EXPECT_EQ(a["runs_insertion_range_empty"].get<int>(), 1);
+  EXPECT_DOUBLE_EQ(a["mean_iou"].get<double>(), (0.9 + 0.8 + 0.7 + 0.6 + 0.5) / 5);
+  EXPECT_EQ(a.size(), AggregateMetricList().size());
+  const json none = AggregateRunMetrics({});
+  EXPECT_TRUE(none["success_rate"].is_null());
+  EXPECT_TRUE(none["target_error_mean_mm"].is_null());
+}
+
+TEST(MetricsDoc, IsCurrent) {
+  const char* kDoc = "docs/metrics.md";
+  const std::string doc = MetricsMarkdown();
+  if (std::getenv("BIFURC_UPDATE_DOCS")) {
+    std::ofstream(kDoc) << doc;
+    return;
+  }
+  std::ifstream in(kDoc);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), doc) << kDoc << " is stale: run tools/scripts/update-docs.sh";
+}
+
+}  // namespace
+}  // namespace bifurc

@@ -1,0 +1,262 @@
+// The scenario runner as a library (issue 8): the default scenario end to end, the backends'
+// quality, stage reuse through the cache, and job-count independence.
+#include "pipeline/scoring/score_json.h"
+#include "tools/runner/runner.h"
+#include "tools/report/run_report.h"
+
+#include <gtest/gtest.h>
+
+#include "pipeline/core/check.h"
+#include "tests/test_size.h"
+
+namespace bifurc {
+namespace {
+
+Scenario Load(const std::string& file, const std::vector<std::string>& sets = {}) {
+  return LoadScenario(file, sets);
+}
+
+TEST(Runner, DefaultScenarioWithTheOracleFindsTheTarget) {
+  const RunResult r = RunScenario(Load("scenarios/default.yaml"));
+  const Score& s = r.score;
+  ASSERT_TRUE(s.target_found);
+  RecordProperty("target_error_mm", std::to_string(s.target_error_mm));
+  EXPECT_LT(s.target_error_mm, 3.0);
+  EXPECT_EQ(s.false_positives, 0);
+  ASSERT_TRUE(s.insertion.has_value());
+  EXPECT_TRUE(s.insertion->hit) << s.insertion->distance_to_range_mm << " mm from the range";
+  EXPECT_DOUBLE_EQ(r.segmentation->quality.mean_iou, 1.0);
+  EXPECT_EQ(r.timing.size(), StageNames().size());
+}
+
+TEST(Runner, ClassicalSegmentationIouOnTheDefaultScenario) {
+  const RunResult r = RunScenario(Load("scenarios/default.yaml", {"segmentation.backend=classical"}));
+  RecordProperty("classical_mean_iou", std::to_string(r.segmentation->quality.mean_iou));
+  EXPECT_GT(r.segmentation->quality.mean_iou, 0.7);
+}
+
+TEST(Runner, DegradedReachesItsTargetIouOnThreeAnatomies) {
+  StageCache cache;
+  RunOptions o;
+  o.cache = &cache;
+  // Under the sanitizers (tests/test_size.h) the middle target only, on the three anatomies.
+  const std::vector<double> targets =
+      testing_size::Reduced() ? std::vector<double>{0.75} : std::vector<double>{0.6, 0.75, 0.9};
+  for (const char* file : {"scenarios/default.yaml", "scenarios/pig.yaml", "scenarios/phantom.yaml"}) {
+    for (double target : targets) {
+      const RunResult r = RunScenario(
+          Load(file, {"segmentation.backend=degraded", "segmentation.target_iou=" + std::to_string(target)}), o);
+      EXPECT_NEAR(r.segmentation->quality.mean_iou, target, 0.03) << file << " at " << target;
+    }
+  }
+}
+
+TEST(Runner, PaperProfilesReachTheirIouOnThreeAnatomies) {
+  StageCache cache;
+  RunOptions o;
+  o.cache = &cache;
+  for (const char* profile : {"paper_pigs", "paper_phantom"})
+    for (const char* file : {"scenarios/default.yaml", "scenarios/pig_paper.yaml", "scenarios/phantom.yaml"}) {
+      const RunResult r = RunScenario(Load(file, {"segmentation.backend=degraded", "segmentation.target_iou=0.66",
+                                                  std::string("segmentation.degraded.profile=") + profile}),
+                                      o);
+      EXPECT_NEAR(r.segmentation->quality.mean_iou, 0.66, 0.03) << file << " " << profile;
+      if (testing_size::Reduced()) break;  // one anatomy per profile under the sanitizers
+    }
+}
+
+TEST(Runner, DownstreamKeysReuseUpstreamStages) {
+  StageCache cache;
+  RunOptions o;
+  o.cache = &cache;
+  const std::vector<std::string> shorter = {"scan.length_mm=70"};
+  const RunResult a = RunScenario(Load("scenarios/default.yaml", shorter), o);
+  // A post-detection key: everything up to detection comes from the cache.
+  std::vector<std::string> bd = shorter;
+  bd.push_back("pipeline.delta_bd_mm=6");
+  const RunResult b = RunScenario(Load("scenarios/default.yaml", bd), o);
+  for (const StageTime& t : b.timing)
+    EXPECT_EQ(t.cached, t.stage != "pipeline" && t.stage != "scoring") << t.stage;
+  // ... and gives what a cold run gives.
+  const RunResult cold = RunScenario(Load("scenarios/default.yaml", bd));
+  ASSERT_EQ(b.pipeline.bifurcations.bifurcations.size(), cold.pipeline.bifurcations.bifurcations.size());
+  for (size_t i = 0; i < cold.pipeline.bifurcations.bifurcations.size(); ++i)
+    EXPECT_EQ(b.pipeline.bifurcations.bifurcations[i].position_W, cold.pipeline.bifurcations.bifurcations[i].position_W);
+  EXPECT_EQ(ScoreMetricsJson(b.score).dump(), ScoreMetricsJson(cold.score).dump());
+  // An erosion key: detection is redone, segmentation is not.
+  std::vector<std::string> ds = shorter;
+  ds.push_back("pipeline.delta_s_px=8");
+  const RunResult c = RunScenario(Load("scenarios/default.yaml", ds), o);
+  for (const StageTime& t : c.timing) {
+    if (t.stage == "segmentation") {
+      EXPECT_TRUE(t.cached);
+    } else if (t.stage == "detection") {
+      EXPECT_FALSE(t.cached);
+    }
+  }
+  // A segmentation key: frames are reused, segmentation is redone.
+  std::vector<std::string> seg = shorter;
+  seg.push_back("segmentation.backend=classical");
+  const RunResult d = RunScenario(Load("scenarios/default.yaml", seg), o);
+  EXPECT_TRUE(d.timing[2].cached);   // frames
+  EXPECT_FALSE(d.timing[3].cached);  // segmentation
+  EXPECT_EQ(KeysOf(Load("scenarios/default.yaml", shorter)).frames, KeysOf(Load("scenarios/default.yaml", seg)).frames);
+  EXPECT_NE(KeysOf(Load("scenarios/default.yaml", shorter)).anatomy,
+            KeysOf(Load("scenarios/default.yaml", {"scan.length_mm=70", "seed=2"})).anatomy);
+}
+
+TEST(Runner, ErosionKeyCoversTheErosionRulesButNotTheThresholds) {
+  const std::vector<std::string> base = {"scan.length_mm=30"};
+  const StageKeys k = KeysOf(Load("scenarios/default.yaml", base));
+  auto with = [&](const std::string& set) {
+    std::vector<std::string> sets = base;
+    sets.push_back(set);
+    return KeysOf(Load("scenarios/default.yaml", sets));
+  };
+  // delta_s_px and delta_n_px change the detection, not the erosion trees.
+  for (const char* set : {"pipeline.delta_s_px=9", "pipeline.delta_n_px=2", "pipeline.delta_bd_mm=6"}) {
+    EXPECT_EQ(with(set).erosion, k.erosion) << set;
+    EXPECT_EQ(with(set).segmentation, k.segmentation) << set;
+  }
+  EXPECT_NE(with("pipeline.delta_s_px=9").detection, k.detection);
+  // What erosion reads changes both keys; so does the segmentation.
+  for (const char* set : {"pipeline.max_erosion_iterations=5", "pipeline.erosion_stop=global",
+                          "pipeline.erosion_rule=box_threshold", "segmentation.backend=classical"}) {
+    EXPECT_NE(with(set).erosion, k.erosion) << set;
+    EXPECT_NE(with(set).detection, k.detection) << set;
+  }
+  EXPECT_EQ(ErosionKey(k.segmentation, Load("scenarios/default.yaml", base).pipeline), k.erosion);
+}
+
+// Rows that differ only in delta_s_px / delta_n_px walk the cached erosion trees: each must give
+// what erosion and detection straight from the masks give (no trees), and an erosion key that
+// changes must not be served another's trees.
+TEST(Runner, DeltaSRowsOnSharedErosionTreesEqualColdRuns) {
+  StageCache cache;
+  RunOptions o;
+  o.cache = &cache;
+  const std::vector<std::vector<std::string>> rows = {
+      {"pipeline.delta_s_px=6"},
+      {"pipeline.delta_s_px=8.5"},
+      {"pipeline.delta_s_px=4.25", "pipeline.delta_n_px=2"},
+      {"pipeline.delta_s_px=8.5", "pipeline.max_erosion_iterations=2"},
+      {"pipeline.delta_s_px=5", "pipeline.erosion_stop=global"}, {"pipeline.delta_s_px=11"}};
+  for (const auto& row : rows) {
+    std::vector<std::string> sets = {"scan.length_mm=40"};
+    sets.insert(sets.end(), row.begin(), row.end());
+    const Scenario s = Load("scenarios/default.yaml", sets);
+    const RunResult warm = RunScenario(s, o);
+    const std::vector<FrameDetections> direct =
+        DetectAllFrames(warm.poses->sweep, warm.segmentation->output.masks, s.pipeline);
+    const std::string what = row.back();
+    ASSERT_EQ(warm.pipeline.detections.size(), direct.size()) << what;
+    size_t found = 0;
+    for (size_t f = 0; f < direct.size(); ++f) {
+      const auto &a = warm.pipeline.detections[f], &b = direct[f];
+      found += b.detections.size();
+      EXPECT_EQ(a.segments_before_erosion, b.segments_before_erosion) << what << " frame " << f;
+      EXPECT_EQ(a.dropped_as_noise, b.dropped_as_noise) << what << " frame " << f;
+      ASSERT_EQ(a.detections.size(), b.detections.size()) << what << " frame " << f;
+      for (size_t i = 0; i < a.detections.size(); ++i) {
+        EXPECT_EQ(a.detections[i].u_px, b.detections[i].u_px) << what << " frame " << f;
+        EXPECT_EQ(a.detections[i].v_px, b.detections[i].v_px) << what << " frame " << f;
+        EXPECT_EQ(a.detections[i].radius_px, b.detections[i].radius_px) << what << " frame " << f;
+        EXPECT_EQ(a.detections[i].erosion_iterations, b.detections[i].erosion_iterations) << what;
+        EXPECT_EQ(a.detections[i].converged, b.detections[i].converged) << what;
+        EXPECT_EQ(a.detections[i].label, b.detections[i].label) << what;
+      }
+    }
+    EXPECT_GT(found, 0u) << what;  // vessels were detected
+  }
+}
+
+TEST(Runner, RealismKeysEnterTheFramesKeyOnly) {
+  // Issue 13: a realism key changes the frames (and later) stages, not the anatomy or poses.
+  const StageKeys a = KeysOf(Load("scenarios/default.yaml", {}));
+  for (const std::string set : {"ultrasound.realism.pulsation.heart_rate_bpm=90",
+                                "ultrasound.realism.compression.straight_sweep_force_n=4",
+                                "ultrasound.realism.lookalikes.lymph_nodes=0", "ultrasound.realism.enabled=false"}) {
+    const StageKeys b = KeysOf(Load("scenarios/default.yaml", {set}));
+    EXPECT_EQ(a.anatomy, b.anatomy) << set;
+    EXPECT_EQ(a.poses, b.poses) << set;
+    EXPECT_NE(a.frames, b.frames) << set;
+  }
+}
+
+TEST(Runner, FrameBytesDoNotDependOnTheJobCount) {
+  const Scenario s = Load("scenarios/default.yaml", {"scan.length_mm=15"});
+  RunOptions one, two;
+  one.jobs = 1;
+  two.jobs = 2;
+  one.until = two.until = RunUntil::kFrames;
+  const RunResult a = RunScenario(s, one), b = RunScenario(s, two);
+  ASSERT_EQ(a.frames->bmode.size(), b.frames->bmode.size());
+  for (size_t k = 0; k < a.frames->bmode.size(); ++k) {
+    EXPECT_EQ(cv::countNonZero(a.frames->bmode[k] != b.frames->bmode[k]), 0) << k;
+    EXPECT_EQ(cv::countNonZero(a.frames->labels[k] != b.frames->labels[k]), 0) << k;
+  }
+}
+
+TEST(Runner, HumanInsertionRangeEndsAtTheInguinalLigament) {
+  // A 26 mm CFA: the range 20-50 mm cranial of the carina reaches the ligament plane y_L = 0
+  // (W = L for a straight sweep) and ends there.
+  const RunResult r = RunScenario(Load("scenarios/short_cfa.yaml"));
+  const InsertionRange& range = r.score.insertion_range;
+  EXPECT_EQ(range.clip, InsertionClip::kLigament);
+  ASSERT_TRUE(range.available);
+  EXPECT_TRUE(range.clipped);
+  EXPECT_EQ(range.clipped_by, "ligament");
+  EXPECT_NEAR(range.samples.back().p_W.y(), 0.0, 1e-6);
+  for (size_t k = 0; k + 1 < range.samples.size(); ++k) EXPECT_GT(range.samples[k].p_W.y(), 0.0);
+  EXPECT_LT(range.far_m, 0.05);
+  // The whole range (vessel end only) goes on past the ligament.
+  const RunResult v = RunScenario(Load("scenarios/short_cfa.yaml", {"scoring.insertion_clip=vessel_end"}));
+  EXPECT_FALSE(v.score.insertion_range.clipped);
+  EXPECT_LT(v.score.insertion_range.samples.back().p_W.y(), -0.005);
+}
+
+TEST(Runner, PigInsertionRangeRunsAlongTheScannedParentAndCanBeEmpty) {
+  StageCache cache;
+  RunOptions o;
+  o.cache = &cache;
+  // A sweep that starts 45 mm cranial of the ligament: the pig's range is its parent artery 20
+  // to 50 mm above the carina wherever the sweep imaged it, across the ligament plane.
+  const RunResult r = RunScenario(Load("scenarios/pig.yaml", {"scan.start_in_L_mm=[0,-45,0]", "scan.length_mm=160"}), o);
+  const InsertionRange& range = r.score.insertion_range;
+  EXPECT_EQ(range.clip, InsertionClip::kScanned);
+  ASSERT_TRUE(range.available);
+  const double carina_y = r.truth.bifurcations[0].carina_W.y();
+  const double far_y = range.samples.back().p_W.y();
+  EXPECT_LT(far_y, 0.0) << "the range crosses the ligament plane";
+  // It ends where the sweep begins or at 50 mm, whichever comes first.
+  if (range.clipped) {
+    EXPECT_EQ(range.clipped_by, "sweep");
+    EXPECT_NEAR(far_y, -0.045, 2e-3);
+  } else {
+    EXPECT_NEAR(range.far_m, 0.05, 1e-9);
+  }
+  EXPECT_GT(carina_y - far_y, 0.02);
+  EXPECT_FALSE(ScoreMetricsJson(r.score)["insertion_range_empty"].get<bool>());
+  // A sweep that starts 15 mm cranial of the carina images nothing 20 mm above it: empty.
+  const double start_mm = (carina_y - 0.015) * 1e3;
+  const RunResult e = RunScenario(
+      Load("scenarios/pig.yaml", {"scan.start_in_L_mm=[0," + std::to_string(start_mm) + ",0]", "scan.length_mm=100"}), o);
+  EXPECT_FALSE(e.score.insertion_range_available);
+  EXPECT_TRUE(ScoreMetricsJson(e.score)["insertion_range_empty"].get<bool>());
+  EXPECT_FALSE(ScoreMetricsJson(e.score)["insertion_hit"].get<bool>());
+  EXPECT_NE(RunSummary(e, "pig.yaml").find("the insertion range is empty (insertion_range_empty)"), std::string::npos);
+}
+
+TEST(Runner, FaultsNeedRobotPoses) {
+  try {
+    RunScenario(Load("scenarios/default.yaml", {"scan.faults.pose_delay_ms=10"}));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "scan.faults: faults act on the robot's recording; set scan.poses: robot (got scan.poses: "
+              "straight with a fault set)");
+  }
+}
+
+}  // namespace
+}  // namespace bifurc

@@ -1,0 +1,282 @@
+#include "pipeline/scoring/metrics.h"
+#include "pipeline/scoring/score_json.h"
+#include "tools/report/run_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "pipeline/core/check.h"
+#include "pipeline/core/file_io.h"
+#include "pipeline/core/small_helpers.h"
+#include "pipeline/segmentation/learned_model.h"
+#include "pipeline/core/pose.h"
+#include "pipeline/method/result_io.h"
+#include "tools/runner/anatomy_truth.h"
+#include "tools/runner/image_files.h"
+#include "tools/report/run_figures.h"
+#include "tools/report/run_formats.h"
+
+namespace bifurc {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+std::string FrameName(int k, const char* ext) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%05d.%s", k, ext);
+  return buf;
+}
+
+using internal::PointMmJson;
+
+std::string Fixed(double v, int digits = 1) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << v;
+  return os.str();
+}
+
+std::string SegmentationCsv(const RunResult& r) {
+  std::ostringstream os;
+  os << "frame,time_s,iou,dice\n";
+  const SegmentationQuality& q = r.segmentation->quality;
+  for (size_t k = 0; k < q.iou.size(); ++k)
+    os << r.poses->sweep.frames[k].frame << "," << r.poses->sweep.frames[k].time_s << "," << q.iou[k] << ","
+       << q.dice[k] << "\n";
+  return os.str();
+}
+}  // namespace
+
+
+void WriteRunSweep(const std::string& dir, const RunResult& r, const SweepFiles& files) {
+  BIFURC_CHECK(r.frames != nullptr);
+  BIFURC_CHECK(!files.segmentation || r.segmentation != nullptr);
+  const fs::path d(dir);
+  std::error_code ec;
+  for (const auto& [on, sub] : {std::pair<bool, const char*>{files.images, "images"}, {files.masks, "masks"},
+                                {files.segmentation, "segmentation"}, {files.envelope, "envelope"},
+                                {files.native, "native"}})
+    if (on) {
+      fs::create_directories(d / sub, ec);
+      if (ec) throw InputError((d / sub).string() + ": cannot create directory: " + ec.message());
+    }
+  RecordedSweep sweep = r.poses->sweep;
+  sweep.dir = dir;
+  std::vector<SweepFrame> true_rows;
+  const FrameStage& fr = *r.frames;
+  for (size_t k = 0; k < sweep.frames.size(); ++k) {
+    SweepFrame& row = sweep.frames[k];
+    const int n = row.frame;
+    if (files.images) {
+      row.image = "images/" + FrameName(n, "png");
+      WritePng8((d / row.image).string(), fr.bmode[k]);
+    }
+    if (files.masks) {
+      row.mask = "masks/" + FrameName(n, "png");
+      WritePng16((d / row.mask).string(), fr.labels[k]);
+    }
+    if (files.segmentation) {
+      row.mask = "segmentation/" + FrameName(n, "png");
+      WritePng8((d / row.mask).string(), r.segmentation->output.masks[k]);
+    }
+    if (files.envelope && !fr.envelope.empty())
+      WriteTiffFloat((d / "envelope" / FrameName(n, "tiff")).string(), fr.envelope[k]);
+    if (files.native && !fr.native.empty()) WritePng8((d / "native" / FrameName(n, "png")).string(), fr.native[k]);
+    SweepFrame truth = row;
+    truth.X_WP = r.poses->X_WI[k];
+    true_rows.push_back(truth);
+  }
+  WriteSweep(dir, sweep);
+  WriteFramesCsv((d / "true_poses.csv").string(), true_rows);
+  if (!r.poses->leg_rows.empty()) {
+    std::vector<SweepFrame> legs = r.poses->leg_rows;
+    for (size_t k = 0; k < legs.size() && k < sweep.frames.size(); ++k) {
+      legs[k].image = sweep.frames[k].image;
+      legs[k].mask = sweep.frames[k].mask;
+    }
+    WriteFramesCsv((d / "leg_poses.csv").string(), legs);
+  }
+  WriteFileAtomic((d / "ground_truth.json").string(), RunGroundTruthJson(r).dump(2) + "\n");
+  if (files.plus || files.slicer)
+    WriteRunFormats(dir, r, SequenceContent{files.images, files.masks, files.segmentation},
+                    SequenceFormats{files.plus, files.slicer});
+}
+
+json RunResultJson(const RunResult& r, const std::string& scenario_file) {
+  const Scenario& s = r.scenario;
+  json j;
+  j["command"] = "run";
+  j["bifurc_version"] = "0.1.0";
+  j["scenario_file"] = scenario_file;
+  j["metrics"] = RunMetricsJson(r.score, &r.segmentation->quality);
+  json timing;
+  json cached = json::array();
+  for (const StageTime& t : r.timing) {
+    timing[t.stage] = t.seconds;
+    if (t.cached) cached.push_back(t.stage);
+  }
+  timing["total"] = r.total_seconds;
+  j["timing_s"] = timing;
+  j["cached_stages"] = cached;
+  // Detections: where BIFURC put them, and how they were scored.
+  const json score = ScoreJson(r.score, r.truth, s.scoring);
+  json dets = json::array();
+  const auto& found = r.pipeline.bifurcations.bifurcations;
+  for (size_t i = 0; i < found.size(); ++i) {
+    json d = score["detections"][i];
+    d["position_mm"] = PointMmJson(found[i].position_W);
+    d["time_s"] = found[i].time_s;
+    d["insertion_point_mm"] = found[i].insertion ? PointMmJson(found[i].insertion->point.p_W) : json(nullptr);
+    dets.push_back(d);
+  }
+  j["detections"] = dets;
+  j["score"] = score;
+  j["ground_truth"] = TruthToJson(r.truth);
+  j["segmentation"] = {{"backend", EnumName(s.segmentation.backend)},
+                       {"classes", EnumName(s.segmentation.classes)},
+                       {"target_iou", s.segmentation.backend == SegmentationBackendKind::kDegraded
+                                          ? json(s.segmentation.target_iou)
+                                          : json(nullptr)},
+                       {"degraded_strength", r.segmentation->output.degraded_strength},
+                       {"mean_iou", r.segmentation->quality.mean_iou},
+                       {"mean_dice", r.segmentation->quality.mean_dice},
+                       {"per_frame", "segmentation.csv"}};
+  if (s.segmentation.backend == SegmentationBackendKind::kLearned) {
+    j["segmentation"]["model"] = ModelPathOf(s.segmentation);
+    j["segmentation"]["threshold"] = s.segmentation.threshold;
+  }
+  RunInfo info;
+  info.sweep_dir = "(in memory)";
+  json pipeline = PipelineResultJsonObject(r.poses->sweep, s.pipeline, r.pipeline, info);
+  j["pipeline"] = {{"preset", pipeline["preset"]}, {"counts", pipeline["counts"]},
+                   {"timings_ms", pipeline["timings_ms"]}, {"bifurcations", pipeline["bifurcations"]}};
+  j["frames"] = r.poses->sweep.frames.size();
+  if (!r.poses->scan_stats.is_null()) j["scan"] = r.poses->scan_stats;
+  const StageKeys keys = KeysOf(s);
+  j["stage_keys"] = {{"anatomy", HashHex(keys.anatomy)}, {"poses", HashHex(r.poses->key)},
+                     {"frames", HashHex(r.frames->key)}, {"segmentation", HashHex(r.segmentation->key)},
+                     {"detection", HashHex(r.detection->key)}};
+  j["resolved_scenario"] = ScenarioToYaml(s);
+  return j;
+}
+
+namespace {
+// Why an insertion range is empty, for the summary.
+std::string EmptyRangeReason(const InsertionRange& range) {
+  const std::string near = Fixed(range.requested_m[0] * 1e3, 0) + " mm";
+  if (range.clipped_by == "ligament")
+    return "the " + range.vessel + " reaches the inguinal ligament less than " + near + " above the carina";
+  if (range.clipped_by == "sweep")
+    return "the sweep does not image the " + range.vessel + " " + near + " above the carina (the range is " +
+           "marked on the sweep: scoring.insertion_clip scanned)";
+  return "the " + range.vessel + " ends less than " + near + " above the carina";
+}
+
+// What shortened a range, for the summary ("" when nothing did).
+std::string ClippedNote(const InsertionRange& range) {
+  if (!range.clipped) return "";
+  if (range.clipped_by == "ligament") return " (clipped at the inguinal ligament)";
+  if (range.clipped_by == "sweep") return " (clipped where the sweep begins)";
+  return " (clipped where the " + range.vessel + " ends)";
+}
+}  // namespace
+
+std::string RunSummary(const RunResult& r, const std::string& scenario_file) {
+  const Scenario& s = r.scenario;
+  const Score& sc = r.score;
+  std::ostringstream os;
+  os << "bifurc run " << scenario_file << ": " << EnumName(s.phantom.preset) << " anatomy, seed " << s.seed
+     << "; " << EnumName(s.scan.poses) << " sweep, " << r.poses->sweep.frames.size() << " frames; "
+     << EnumName(s.segmentation.backend) << " segmentation; pipeline " << s.pipeline.preset << "\n";
+  // The target.
+  os << "  target " << r.truth.target << ": ";
+  if (!sc.target_covered) {
+    os << "not covered by the sweep";
+  } else if (sc.target_found) {
+    os << "found, " << Fixed(sc.target_error_mm) << " mm from the carina (" << Fixed(sc.junction_error_mm)
+       << " mm from the centreline junction)";
+  } else {
+    os << "MISSED";
+  }
+  os << "\n";
+  // Detections.
+  os << "  detections: " << sc.detections.size() << " (" << sc.true_positives << " true, "
+     << sc.false_positives << " false positive" << (sc.false_positives == 1 ? "" : "s") << "); missed:";
+  std::string missed, uncovered;
+  for (const TruthOutcome& t : sc.truth) {
+    if (!t.covered) uncovered += " " + t.name;
+    else if (t.detection < 0) missed += " " + t.name;
+  }
+  os << (missed.empty() ? " none" : missed);
+  if (!uncovered.empty()) os << "; not covered by the sweep:" << uncovered;
+  os << "\n";
+  const auto& found = r.pipeline.bifurcations.bifurcations;
+  for (size_t i = 0; i < found.size(); ++i) {
+    const Eigen::Vector3d p = found[i].position_W * 1e3;
+    os << "    " << i << ": (" << Fixed(p.x()) << ", " << Fixed(p.y()) << ", " << Fixed(p.z()) << ") mm, t = "
+       << Fixed(found[i].time_s, 2) << " s: ";
+    const DetectionOutcome& d = sc.detections[i];
+    if (d.truth >= 0)
+      os << r.truth.bifurcations[d.truth].name << ", " << Fixed(d.error_to_carina_mm) << " mm from its carina";
+    else
+      os << "false positive (no true carina within " << Fixed(s.scoring.match_tolerance_mm, 0) << " mm)";
+    os << "\n";
+  }
+  // The insertion point.
+  const InsertionRange& range = sc.insertion_range;
+  os << "  insertion point: ";
+  if (!range.available) {
+    os << "the insertion range is empty (insertion_range_empty): " << EmptyRangeReason(range);
+    if (sc.insertion) os << "; the point lies " << Fixed(sc.insertion->cranial_distance_mm) << " mm cranial";
+  } else if (!sc.insertion) {
+    os << "none (no detection with a cranial track point)";
+  } else {
+    os << (sc.insertion->hit ? "inside" : "OUTSIDE") << " the range " << Fixed(range.requested_m[0] * 1e3, 0)
+       << "-" << Fixed(range.far_m * 1e3, 0) << " mm cranial of the carina" << ClippedNote(range) << "; "
+       << Fixed(sc.insertion->distance_to_centreline_mm) << " mm from its centreline (lumen radius "
+       << Fixed(sc.insertion->lumen_radius_mm) << " mm), " << Fixed(sc.insertion->cranial_distance_mm)
+       << " mm cranial";
+    if (!sc.insertion->hit) os << ", " << Fixed(sc.insertion->distance_to_range_mm) << " mm from the range";
+  }
+  os << "\n";
+  os << "  segmentation: mean IoU " << Fixed(r.segmentation->quality.mean_iou, 3) << ", Dice "
+     << Fixed(r.segmentation->quality.mean_dice, 3);
+  if (s.segmentation.backend == SegmentationBackendKind::kDegraded)
+    os << " (target " << Fixed(s.segmentation.target_iou, 3) << ", strength "
+       << Fixed(r.segmentation->output.degraded_strength, 3) << ")";
+  os << "\n";
+  os << "  success (target found, no false positive): " << (sc.success ? "yes" : "NO") << "\n";
+  os << "  time:";
+  for (const StageTime& t : r.timing)
+    os << " " << t.stage << " " << (t.cached ? std::string("cached") : Fixed(t.seconds, 3) + " s") << ",";
+  os << " total " << Fixed(r.total_seconds, 2) << " s\n";
+  return os.str();
+}
+
+ReportFigures WriteRunReport(const std::string& dir, const RunResult& r, const std::string& scenario_file,
+                             const ReportOptions& options) {
+  PrepareOutputDir(dir);
+  const fs::path d(dir);
+  WriteFileAtomic((d / "scenario.resolved.yaml").string(), ScenarioToYaml(r.scenario));
+  WriteFileAtomic((d / "ground_truth.json").string(), RunGroundTruthJson(r).dump(2) + "\n");
+  WritePipelineIntermediates(dir, r.poses->sweep, r.scenario.pipeline, r.pipeline);
+  WriteFileAtomic((d / "segmentation.csv").string(), SegmentationCsv(r));
+  if (options.save_sweep) WriteRunSweep((d / "sweep").string(), r, options.files);
+  ReportFigures figures;
+  if (options.figures) figures = WriteRunFigures(dir, r);
+  json result = RunResultJson(r, scenario_file);
+  result["figures"] = {{"tracks", figures.tracks.empty() ? json(nullptr) : json(figures.tracks)},
+                       {"frames", figures.frames.empty() ? json(nullptr) : json(figures.frames)}};
+  if (!figures.note.empty()) result["figures"]["note"] = figures.note;
+  std::string summary = RunSummary(r, scenario_file);
+  if (!figures.tracks.empty()) summary += "  figures: " + figures.tracks + ", " + figures.frames + "\n";
+  if (!figures.note.empty()) summary += "  figures: " + figures.note + "\n";
+  WriteFileAtomic((d / "summary.txt").string(), summary);
+  WriteFileAtomic((d / "result.json").string(), result.dump(2) + "\n");  // last
+  return figures;
+}
+
+}  // namespace bifurc

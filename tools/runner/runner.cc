@@ -1,0 +1,536 @@
+#include "tools/runner/runner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <fstream>
+#include <future>
+#include <list>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "pipeline/core/check.h"
+#include "pipeline/segmentation/learned_model.h"
+#include "sim/robot/scan_simulator.h"
+#include "sim/ultrasound/probe_pose.h"
+#include "sim/ultrasound/realistic_scene.h"
+#include "tools/runner/anatomy_truth.h"
+#include "tools/runner/scan_calibration.h"
+#include "tools/runner/scan_summary.h"
+#include "tools/runner/scan_file.h"
+
+namespace bifurc {
+
+namespace {
+
+// Bump when a stage's code changes what it produces, so that caches on disk (bifurc sweep
+// --cache) never serve stale stages.
+constexpr const char* kStageVersion = "stages-v3";  // v3: the truth's ranges are no longer clipped at the ligament
+
+enum StageKind { kAnatomy, kPoses, kFrames, kSegmentation, kDetection, kErosion };
+
+template <typename T>
+std::string YamlOf(const T& value) {
+  return EmitYaml(YamlWriter::Write(value));
+}
+
+double SecondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The erosion and detection keys of the pipeline section: the only ones detection reads.
+std::string DetectionKeysText(const PipelineConfig& p) {
+  return std::string(EnumName(p.erosion_rule)) + "|" + EnumName(p.erosion_stop) + "|" +
+         std::to_string(p.max_erosion_iterations) + "|" + ValidationError::ToText(p.delta_s_px) +
+         "|" + ValidationError::ToText(p.delta_n_px);
+}
+
+// The keys the erosion trees read (delta_s_px and delta_n_px are applied when walking them).
+std::string ErosionKeysText(const PipelineConfig& p) {
+  return std::string(EnumName(p.erosion_rule)) + "|" + EnumName(p.erosion_stop) + "|" +
+         std::to_string(p.max_erosion_iterations);
+}
+
+// The learned backend's stage key includes the model file's bytes (a retrained model in the
+// same place is another segmentation); a missing file hashes as such and fails when loaded.
+std::string ModelKeyText(const SegmentationConfig& c) {
+  if (c.backend != SegmentationBackendKind::kLearned) return "";
+  const std::string path = ModelPathOf(c);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "|model-missing:" + path;
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return "|model:" + HashHex(HashText(bytes));
+}
+
+bool AnyFault(const ScanFaultsConfig& f) {
+  auto nonzero = [](const std::array<double, 3>& a) { return a[0] != 0 || a[1] != 0 || a[2] != 0; };
+  return nonzero(f.calibration_translation_mm) || nonzero(f.calibration_rotation_deg) ||
+         f.pose_delay_ms != 0 || f.pose_jitter_ms != 0 || f.encoder_noise_deg != 0 ||
+         f.subject_motion != SubjectMotion::kNone || f.drop_probability != 0;
+}
+
+std::shared_ptr<const AnatomyStage> MakeAnatomy(const Scenario& s, uint64_t key) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto a = std::make_shared<AnatomyStage>();
+  a->key = key;
+  a->drawn = MakeFemoralScene(s.phantom, s.seed);
+  // The ground truth (analytic, from the scene) in a thread while the trees are meshed.
+  std::exception_ptr truth_error;
+  std::thread truth_thread([&]() {
+    try {
+      a->truth_L = ComputeGroundTruth(
+          a->drawn.scene, {s.phantom.insertion_range_mm[0] * 1e-3, s.phantom.insertion_range_mm[1] * 1e-3},
+          s.phantom.insertion_step_mm * 1e-3);
+    } catch (...) {
+      truth_error = std::current_exception();
+    }
+  });
+  try {
+    // Only the part of each tree the scan can image is meshed (ScanMeshExtent).
+    a->phantom = std::make_unique<const Phantom>(Phantom::Build(a->drawn.scene, s.phantom.mesh, ScanMeshExtent(s)));
+    a->acoustic = std::make_unique<const PhantomAcousticScene>(*a->phantom, s.ultrasound.vessel_wall_mm * 1e-3);
+  } catch (...) {
+    truth_thread.join();
+    throw;
+  }
+  truth_thread.join();
+  if (truth_error) std::rethrow_exception(truth_error);
+  for (const StructureInfo& st : a->phantom->structures())
+    if (st.kind == StructureKind::kVessel && st.vessel_kind == VesselKind::kArtery) a->artery_ids.push_back(st.id);
+  a->seconds = SecondsSince(t0);
+  return a;
+}
+
+std::shared_ptr<const PoseStage> MakePoses(const Scenario& s, uint64_t key) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto p = std::make_shared<PoseStage>();
+  p->key = key;
+  const ProbeGeometry g = MakeProbeGeometry(s.probe);
+  if (s.scan.poses == ScanPoses::kRobot) {
+    ScanOptions options;
+    options.image = ImageGridOf(s.probe);
+    const ScanResult r = SimulateScan(s.robot, s.scan, s.seed, options);
+    p->sweep = ToRecordedSweep(r, "");
+    // calibration.scan_calibration: the X_PI and time offset sweep.yaml declares
+    // (docs/calibration.md).
+    const std::string calibration_note = ApplyScanCalibration(s, &p->sweep.header);
+    p->leg_rows = LegPoseRows(r);
+    for (const ScanFrame& f : r.frames) {
+      if (f.dropped) continue;
+      p->X_LI.push_back(f.X_WL_true.inverse() * f.X_WI_true);
+      p->X_WI.push_back(f.X_WI_true);
+      p->contact_force_n.push_back(f.contact_force_n);
+    }
+    if (!p->leg_rows.empty()) p->X_WL = p->leg_rows.front().X_WP;
+    p->scan_stats = ScanStatsJson(r);
+    if (!calibration_note.empty()) p->scan_stats["declared_calibration"] = calibration_note;
+  } else {
+    // A straight constant-speed transverse sweep on the skin; W = L.
+    const Eigen::Vector3d start(s.scan.start_in_L_mm[0] * 1e-3, s.scan.start_in_L_mm[1] * 1e-3, 0);
+    const Eigen::Vector3d dir_raw(s.scan.direction_in_L[0], s.scan.direction_in_L[1], s.scan.direction_in_L[2]);
+    const Eigen::Vector3d step_dir = Eigen::Vector3d(dir_raw.x(), dir_raw.y(), 0).normalized();
+    const Eigen::Isometry3d X_PI = ImageInProbe(g);
+    const double duration_s = s.scan.length_mm / s.scan.speed_mm_s;
+    const int n = static_cast<int>(std::floor(duration_s * s.scan.frame_rate_hz + 1e-9)) + 1;
+    RecordedSweep& sw = p->sweep;
+    sw.header.image_width_px = g.out_width;
+    sw.header.image_height_px = g.out_height;
+    sw.header.pixel_spacing_mm = {g.pixel_x_m * 1e3, g.pixel_y_m * 1e3};
+    sw.header.X_PI = CalibrationConfig::FromPose(X_PI);
+    sw.header.pose_time_offset_s = 0;
+    for (int k = 0; k < n; ++k) {
+      const double t = k / s.scan.frame_rate_hz;
+      const Eigen::Isometry3d X_LP = TransverseProbePose(start + (s.scan.speed_mm_s * 1e-3 * t) * step_dir, dir_raw);
+      sw.frames.push_back({k, t, X_LP, "", ""});
+      p->X_LI.push_back(X_LP * X_PI);
+      p->X_WI.push_back(X_LP * X_PI);
+    }
+  }
+  if (p->sweep.frames.empty()) throw InputError("scan: the sweep recorded no frame (every frame dropped)");
+  p->seconds = SecondsSince(t0);
+  return p;
+}
+
+std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomyStage& anatomy,
+                                             const PoseStage& poses, const RunOptions& o, uint64_t key) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto fs = std::make_shared<FrameStage>();
+  fs->key = key;
+  const BModeSimulator sim(s.probe, s.ultrasound, s.seed);
+  const int n = static_cast<int>(poses.X_LI.size());
+  fs->bmode.resize(n);
+  fs->labels.resize(n);
+  if (o.keep_envelope) fs->envelope.resize(n);
+  if (o.keep_native) fs->native.resize(n);
+  RenderOptions ro;
+  ro.envelope = o.keep_envelope;
+  ro.mask = true;
+  // Realism: look-alikes once per anatomy, the lumen deformation per frame from its
+  // time and contact force (robot: MuJoCo's; straight sweep: the configured force).
+  const RealismConfig& realism = s.ultrasound.realism;
+  const double wall_m = s.ultrasound.vessel_wall_mm * 1e-3;
+  const Lookalikes lookalikes = realism.enabled
+                                    ? PlaceLookalikes(*anatomy.phantom, realism.lookalikes, wall_m, s.seed)
+                                    : Lookalikes{};
+  auto force_of = [&](int k) {
+    return k < static_cast<int>(poses.contact_force_n.size()) ? poses.contact_force_n[k]
+                                                               : realism.compression.straight_sweep_force_n;
+  };
+  // Frames in parallel: each frame's bytes depend on its pose, time, force and index only.
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = std::max(1, std::min(o.jobs > 0 ? o.jobs : hw, n));
+  std::vector<BModeWorkspace> workspaces(jobs);
+  std::atomic<size_t> rendered{0};
+  auto work = [&](int j) {
+    BModeFrame frame;
+    for (int k = j; k < n; k += jobs) {
+      if (o.cancel && o.cancel->load()) throw RunCancelled();
+      const uint64_t index = static_cast<uint64_t>(poses.sweep.frames[k].frame);
+      if (realism.enabled) {
+        const FrameDeformation def =
+            ComputeFrameDeformation(*anatomy.phantom, realism, poses.X_LI[k], poses.sweep.frames[k].time_s,
+                                    force_of(k), s.probe.aperture_width_mm * 1e-3);
+        const RealisticScene scene(*anatomy.acoustic, lookalikes, def);
+        sim.Render(scene, poses.X_LI[k], index, ro, &workspaces[j], &frame);
+      } else {
+        sim.Render(*anatomy.acoustic, poses.X_LI[k], index, ro, &workspaces[j], &frame);
+      }
+      fs->bmode[k] = frame.bmode.clone();
+      fs->labels[k] = frame.mask.clone();
+      if (o.keep_envelope) fs->envelope[k] = frame.envelope.clone();
+      if (o.keep_native) fs->native[k] = frame.bmode_native.clone();
+      if (o.on_progress) o.on_progress("frames", ++rendered, static_cast<size_t>(n));
+    }
+  };
+  std::vector<std::thread> threads;
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  for (int j = 1; j < jobs; ++j)
+    threads.emplace_back([&, j]() {
+      try {
+        work(j);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+      }
+    });
+  try {
+    work(0);
+  } catch (...) {
+    std::lock_guard<std::mutex> lock(error_mutex);
+    if (!error) error = std::current_exception();
+  }
+  for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+  for (const BModeWorkspace& w : workspaces) {
+    for (int st = 0; st < BModeTimings::kNumStages; ++st) fs->timings.seconds[st] += w.timings.seconds[st];
+    fs->timings.frames += w.timings.frames;
+  }
+  fs->truth_L = anatomy.truth_L;
+  fs->artery_ids = anatomy.artery_ids;
+  fs->label_info = PhantomLabelsJson(*anatomy.phantom);
+  fs->seconds = SecondsSince(t0);
+  return fs;
+}
+
+// Mean distance between consecutive true image planes (0 for fewer than two).
+double MeanFrameSpacing(const std::vector<Eigen::Isometry3d>& X_WI) {
+  if (X_WI.size() < 2) return 0;
+  double sum = 0;
+  for (size_t i = 1; i < X_WI.size(); ++i) sum += (X_WI[i].translation() - X_WI[i - 1].translation()).norm();
+  return sum / static_cast<double>(X_WI.size() - 1);
+}
+
+std::shared_ptr<const SegmentationStage> MakeSegmentation(const Scenario& s, const PoseStage& poses,
+                                                          const FrameStage& frames, uint64_t key,
+                                                          const RunOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto seg = std::make_shared<SegmentationStage>();
+  seg->key = key;
+  SegmentationInput in;
+  in.bmode = frames.bmode;
+  in.labels = frames.labels;
+  in.artery_ids = frames.artery_ids;
+  const ProbeGeometry g = MakeProbeGeometry(s.probe);
+  in.pixel_x_m = g.pixel_x_m;
+  in.pixel_y_m = g.pixel_y_m;
+  in.seed = s.seed;
+  in.frame_spacing_m = MeanFrameSpacing(poses.X_WI);
+  std::function<void(size_t, size_t)> on_frame;
+  if (o.on_progress) on_frame = [&o](size_t done, size_t total) { o.on_progress("segmentation", done, total); };
+  seg->output = Segment(s.segmentation, in, on_frame);
+  std::vector<cv::Mat> exact;
+  exact.reserve(frames.labels.size());
+  for (const cv::Mat& l : frames.labels)
+    exact.push_back(ExactVesselMask(l, s.segmentation.classes, frames.artery_ids));
+  seg->quality = EvaluateSegmentation(seg->output.masks, exact);
+  seg->seconds = SecondsSince(t0);
+  return seg;
+}
+
+}  // namespace
+
+// --- StageCache ---------------------------------------------------------------------------
+
+struct StageCache::Impl {
+  struct Entry {
+    std::shared_future<std::shared_ptr<const void>> value;
+    std::list<uint64_t>::iterator lru;
+  };
+  size_t capacity;
+  std::mutex mutex;
+  std::map<int, std::map<uint64_t, Entry>> entries;
+  std::map<int, std::list<uint64_t>> lru;  // most recent first
+};
+
+StageCache::StageCache(size_t capacity) : impl_(std::make_unique<Impl>()) {
+  impl_->capacity = std::max<size_t>(1, capacity);
+}
+StageCache::~StageCache() = default;
+
+void StageCache::Forget(uint64_t key) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  for (auto& [kind, table] : impl_->entries) {
+    auto it = table.find(key);
+    if (it == table.end()) continue;
+    impl_->lru[kind].erase(it->second.lru);
+    table.erase(it);
+  }
+}
+
+std::shared_ptr<const void> StageCache::GetOrCompute(int kind, uint64_t key,
+                                                     const std::function<std::shared_ptr<const void>()>& make,
+                                                     bool* hit) {
+  std::promise<std::shared_ptr<const void>> promise;
+  std::shared_future<std::shared_ptr<const void>> future;
+  bool mine = false;
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    auto& table = impl_->entries[kind];
+    auto& order = impl_->lru[kind];
+    auto it = table.find(key);
+    if (it != table.end()) {
+      order.erase(it->second.lru);
+      order.push_front(key);
+      it->second.lru = order.begin();
+      future = it->second.value;
+    } else {
+      future = promise.get_future().share();
+      order.push_front(key);
+      table[key] = {future, order.begin()};
+      mine = true;
+      while (table.size() > impl_->capacity) {
+        table.erase(order.back());
+        order.pop_back();
+      }
+    }
+  }
+  if (hit) *hit = !mine;
+  if (mine) {
+    try {
+      promise.set_value(make());
+    } catch (...) {
+      // A failed computation is not cached: the next caller tries again.
+      promise.set_exception(std::current_exception());
+      std::lock_guard<std::mutex> lock(impl_->mutex);
+      auto& table = impl_->entries[kind];
+      auto it = table.find(key);
+      if (it != table.end()) {
+        impl_->lru[kind].erase(it->second.lru);
+        table.erase(it);
+      }
+    }
+  }
+  return future.get();
+}
+
+// --- The run ------------------------------------------------------------------------------
+
+const std::vector<std::string>& StageNames() {
+  static const std::vector<std::string> k = {"anatomy", "poses",    "frames", "segmentation",
+                                             "detection", "pipeline", "scoring"};
+  return k;
+}
+
+StageKeys KeysOf(const Scenario& s, const RunOptions& o) {
+  StageKeys k;
+  const std::string seed = std::to_string(s.seed);
+  const MeshExtent extent = ScanMeshExtent(s);
+  k.anatomy = HashText(std::string(kStageVersion) + "|anatomy|" + seed + "|" + YamlOf(s.phantom) + "|" +
+                       ValidationError::ToText(s.ultrasound.vessel_wall_mm) + "|" +
+                       ValidationError::ToText(extent.y_min_m) + "," + ValidationError::ToText(extent.y_max_m));
+  // The robot section matters only to robot poses; the probe's grid to both.
+  const std::string robot = s.scan.poses == ScanPoses::kRobot ? YamlOf(s.robot) : std::string();
+  k.poses = HashText(std::string(kStageVersion) + "|poses|" + seed + "|" + YamlOf(s.scan) + "|" + robot +
+                     "|" + YamlOf(s.probe) + ScanCalibrationKeyText(s));
+  k.frames = HashText(std::string(kStageVersion) + "|frames|" + HashHex(k.anatomy) + HashHex(k.poses) + "|" +
+                      YamlOf(s.probe) + "|" + YamlOf(s.ultrasound) + "|" + (o.keep_envelope ? "e" : "") +
+                      (o.keep_native ? "n" : ""));
+  k.segmentation = HashText(std::string(kStageVersion) + "|segmentation|" + HashHex(k.frames) + "|" +
+                            YamlOf(s.segmentation) + ModelKeyText(s.segmentation));
+  k.detection = DetectionKey(k.segmentation, s.pipeline);
+  k.erosion = ErosionKey(k.segmentation, s.pipeline);
+  return k;
+}
+
+uint64_t ErosionKey(uint64_t segmentation_key, const PipelineConfig& pipeline) {
+  return HashText(std::string(kStageVersion) + "|erosion|" + HashHex(segmentation_key) + "|" +
+                  ErosionKeysText(pipeline));
+}
+
+uint64_t DetectionKey(uint64_t segmentation_key, const PipelineConfig& pipeline) {
+  return HashText(std::string(kStageVersion) + "|detection|" + HashHex(segmentation_key) + "|" +
+                  DetectionKeysText(pipeline));
+}
+
+void ValidateForRun(const Scenario& s) {
+  if (s.scan.poses == ScanPoses::kStraight && AnyFault(s.scan.faults))
+    throw InputError("scan.faults: faults act on the robot's recording; set scan.poses: robot "
+                     "(got scan.poses: straight with a fault set)");
+  if (s.scan.poses == ScanPoses::kStraight && s.calibration.scan_calibration != ScanCalibration::kAssumed)
+    throw InputError("calibration.scan_calibration: estimated needs scan.poses: robot (the estimate is "
+                     "X_PI in the robot's flange frame; got scan.poses: straight)");
+  // A learned model that does not load fails before anything is simulated.
+  if (s.segmentation.backend == SegmentationBackendKind::kLearned)
+    LearnedSegmenter(ModelPathOf(s.segmentation), s.segmentation.threshold);
+}
+
+RunResult RunScenario(const Scenario& s, const RunOptions& o) { return RunScenario(s, o, KeysOf(s, o)); }
+
+RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& keys) {
+  ValidateForRun(s);
+  const auto t_run = std::chrono::steady_clock::now();
+  StageCache local(1);
+  StageCache* cache = o.cache ? o.cache : &local;
+  RunResult r;
+  r.scenario = s;
+  // A cached stage reports 0 s, unless it was loaded from the disk cache (the load time).
+  auto record = [&](const std::string& name, double seconds, bool cached) {
+    r.timing.push_back({name, seconds, cached});
+    if (o.on_stage) o.on_stage(r.timing.back());
+    if (o.cancel && o.cancel->load()) throw RunCancelled();
+  };
+  bool hit = false;
+
+  // The simulated scan: from memory, else from the disk cache, else anatomy + poses + frames.
+  bool simulated = false, from_disk = false;
+  double anatomy_s = 0, poses_s = 0, load_s = 0;
+  bool anatomy_hit = true, poses_hit = true;
+  std::shared_ptr<const PoseStage> disk_poses;
+  const std::string disk_file =
+      o.disk_cache_dir.empty() ? std::string() : o.disk_cache_dir + "/" + HashHex(keys.frames) + ".scan";
+  r.frames = cache->Get<FrameStage>(
+      kFrames, keys.frames,
+      [&]() -> std::shared_ptr<const FrameStage> {
+        if (!disk_file.empty()) {
+          const auto t0 = std::chrono::steady_clock::now();
+          auto poses = std::make_shared<PoseStage>();
+          auto frames = std::make_shared<FrameStage>();
+          if (LoadScanFile(disk_file, keys.poses, keys.frames, poses.get(), frames.get())) {
+            disk_poses = poses;
+            from_disk = true;
+            load_s = SecondsSince(t0);
+            return frames;
+          }
+        }
+        simulated = true;
+        r.anatomy = cache->Get<AnatomyStage>(kAnatomy, keys.anatomy, [&] { return MakeAnatomy(s, keys.anatomy); },
+                                             &anatomy_hit);
+        anatomy_s = anatomy_hit ? 0 : r.anatomy->seconds;
+        r.poses = cache->Get<PoseStage>(kPoses, keys.poses, [&] { return MakePoses(s, keys.poses); }, &poses_hit);
+        poses_s = poses_hit ? 0 : r.poses->seconds;
+        auto frames = MakeFrames(s, *r.anatomy, *r.poses, o, keys.frames);
+        if (!disk_file.empty()) SaveScanFile(disk_file, *r.poses, *frames);
+        return frames;
+      },
+      &hit);
+  if (!r.poses)
+    r.poses = cache->Get<PoseStage>(
+        kPoses, keys.poses, [&] { return disk_poses ? disk_poses : MakePoses(s, keys.poses); }, &poses_hit);
+  if (!poses_hit && !disk_poses) poses_s = r.poses->seconds;
+  record("anatomy", anatomy_s, !simulated || anatomy_hit);
+  record("poses", from_disk ? 0.0 : poses_s, from_disk || poses_hit);
+  record("frames", from_disk ? load_s : (hit ? 0.0 : r.frames->seconds), hit || from_disk);
+
+  // The truth in W and what the sweep imaged.
+  r.truth = ToSweepTruth(r.frames->truth_L, r.poses->X_WL,
+                         ResolveInsertionClip(s.scoring.insertion_clip, s.phantom.preset));
+  r.extent.X_WI = r.poses->X_WI;
+  // The experts' labels, when the scenario models their uncertainty (scoring.label_*).
+  if (r.extent.X_WI.size() >= 2)
+    r.truth = WithLabelNoise(r.truth, r.extent.X_WI.back().translation() - r.extent.X_WI.front().translation(),
+                             s.scoring, s.seed);
+  const ProbeGeometry g = MakeProbeGeometry(s.probe);
+  r.extent.width_m = (g.out_width - 1) * g.pixel_x_m;
+  r.extent.depth_m = (g.out_height - 1) * g.pixel_y_m;
+  if (o.until == RunUntil::kFrames) {
+    r.total_seconds = SecondsSince(t_run);
+    return r;
+  }
+
+  r.segmentation = cache->Get<SegmentationStage>(
+      kSegmentation, keys.segmentation, [&] { return MakeSegmentation(s, *r.poses, *r.frames, keys.segmentation, o); }, &hit);
+  record("segmentation", hit ? 0.0 : r.segmentation->seconds, hit);
+  // Detection walks the frames' erosion trees, which rows that differ only in delta_s_px or
+  // delta_n_px share; its time includes building them when they were not cached.
+  r.detection = cache->Get<DetectionStage>(
+      kDetection, keys.detection,
+      [&] {
+        const auto t0 = std::chrono::steady_clock::now();
+        bool erosion_hit = false;
+        const auto erosion = cache->Get<ErosionStage>(
+            kErosion, keys.erosion,
+            [&] {
+              const auto t1 = std::chrono::steady_clock::now();
+              auto e = std::make_shared<ErosionStage>();
+              e->key = keys.erosion;
+              e->trees = BuildErosionTrees(r.poses->sweep, r.segmentation->output.masks, s.pipeline);
+              e->seconds = SecondsSince(t1);
+              return std::shared_ptr<const ErosionStage>(e);
+            },
+            &erosion_hit);
+        auto d = std::make_shared<DetectionStage>();
+        d->key = keys.detection;
+        d->detections = DetectAllFrames(erosion->trees, s.pipeline);
+        d->seconds = SecondsSince(t0);
+        return std::shared_ptr<const DetectionStage>(d);
+      },
+      &hit);
+  record("detection", hit ? 0.0 : r.detection->seconds, hit);
+
+  auto t0 = std::chrono::steady_clock::now();
+  r.pipeline = RunPipelineOnDetections(r.poses->sweep, r.detection->detections, s.pipeline,
+                                       hit ? 0.0 : r.detection->seconds * 1e3);
+  record("pipeline", SecondsSince(t0), false);
+  t0 = std::chrono::steady_clock::now();
+  r.score = ScoreDetections(r.pipeline.bifurcations.bifurcations, r.truth, &r.extent, s.scoring);
+  record("scoring", SecondsSince(t0), false);
+  r.total_seconds = SecondsSince(t_run);
+  return r;
+}
+
+nlohmann::json RunGroundTruthJson(const RunResult& r) {
+  nlohmann::json truth = GroundTruthJson(r.frames->truth_L, r.poses->X_WL, r.frames->label_info,
+                               ResolveInsertionClip(r.scenario.scoring.insertion_clip, r.scenario.phantom.preset));
+  truth["poses"] = std::string(EnumName(r.scenario.scan.poses));
+  truth["seed"] = r.scenario.seed;
+  truth["preset"] = EnumName(r.scenario.phantom.preset);
+  truth["frames"] = r.poses->sweep.frames.size();
+  truth["true_poses"] = "true_poses.csv: true image-plane poses X_WI (columns of frames.csv)";
+  const ProbeGeometry g = MakeProbeGeometry(r.scenario.probe);
+  nlohmann::json grid;
+  grid["output_px"] = {g.out_width, g.out_height};
+  grid["output_spacing_mm"] = {g.pixel_x_m * 1e3, g.pixel_y_m * 1e3};
+  grid["native_lines_samples"] = {g.num_lines, g.num_samples};
+  grid["native_spacing_mm"] = {g.line_spacing_m * 1e3, g.sample_spacing_m * 1e3};
+  grid["resolution_fwhm_mm"] = {{"axial", g.axial_fwhm_m * 1e3},
+                                {"lateral", g.lateral_fwhm_m * 1e3},
+                                {"elevation", g.elevation_fwhm_m * 1e3}};
+  truth["image_grid"] = grid;
+  return truth;
+}
+
+}  // namespace bifurc

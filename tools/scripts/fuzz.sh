@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (tests/fuzz/README.md) into build-asan/ (clang-14, ASan + UBSan;
+# the same folder as tools/test.sh --asan) and fuzzes each for a bounded time, starting from its
+# seed corpus in tests/fuzz/corpus/<target>/. New inputs go to build-asan/fuzz-corpus/<target>/,
+# crashes, leaks and hangs to build-asan/fuzz-artifacts/<target>/ (and fail the run).
+#
+#   tools/scripts/fuzz.sh                        every target for 30 s (the CI smoke run)
+#   tools/scripts/fuzz.sh --seconds 3600         every target for an hour
+#   tools/scripts/fuzz.sh --seconds 600 scenario cli    some targets
+#   tools/scripts/fuzz.sh --jobs 1 ...           targets at a time (default: the number of cores)
+#
+# Prints one line per target: seconds, coverage (libFuzzer's cov: and ft:), executions, corpus
+# size, and the result.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+
+seconds=30
+jobs=$(nproc 2>/dev/null || echo 2)
+targets=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --seconds) seconds="$2"; shift ;;
+    --jobs) jobs="$2"; shift ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    *) targets+=("$1") ;;
+  esac
+  shift
+done
+all=(sweep_yaml frames_csv truth scenario scenario_parse suite baseline sweep_spec cli plus_sequence seq_nrrd)
+[ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
+
+tools/setup.sh --packages-only --sanitizers
+build=build-asan
+if [ ! -f $build/CMakeCache.txt ]; then
+  mkdir -p $build
+  CC=clang-14 CXX=clang++-14 cmake -S . -B $build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" \
+    -DBIFURC_SANITIZE=ON -DBIFURC_BENCH=OFF > $build/configure.log 2>&1 || {
+    cat $build/configure.log; rm -f $build/CMakeCache.txt; echo "fuzz: configure failed"; exit 1; }
+fi
+grep -q '^BIFURC_FUZZ:BOOL=ON' $build/CMakeCache.txt || { echo "fuzz: $build is not a clang BIFURC_FUZZ build"; exit 1; }
+echo "fuzz: building the fuzz targets into $build/fuzz/ (log: $build/fuzz-build.log)"
+if ! cmake --build $build -j "$jobs" --target bifurc_fuzzers > $build/fuzz-build.log 2>&1; then
+  grep -E -B2 -A6 'error|Error' $build/fuzz-build.log | head -60
+  echo "fuzz: build failed (full log: $build/fuzz-build.log)"
+  exit 1
+fi
+
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1:print_suppressions=0"
+export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
+run_one() {
+  local t=$1
+  local work=$build/fuzz-corpus/$t art=$build/fuzz-artifacts/$t log=$build/fuzz-logs/$t.log
+  mkdir -p "$work" "$art" "$(dirname "$log")"
+  local dict=()
+  [ -f tests/fuzz/$t.dict ] && dict=(-dict=tests/fuzz/$t.dict)
+  # scenario_parse starts from scenario's seed corpus (the same inputs).
+  local seed=tests/fuzz/corpus/$t
+  [ -d "$seed" ] || seed=tests/fuzz/corpus/${t%_parse}
+  local rc=0
+  # -timeout: an input that takes more than 10 s is a hang; -rss_limit_mb: memory is a finding too.
+  $build/fuzz/fuzz_$t -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 -max_len=16384 \
+    -print_final_stats=1 -artifact_prefix="$art/" ${dict[@]+"${dict[@]}"} "$work" "$seed" \
+    > "$log" 2>&1 || rc=$?
+  local stats execs
+  stats=$(grep -E '^#[0-9]+.*cov:' "$log" | tail -1 | sed -E 's/^#[0-9]+[[:space:]]+[A-Z]+[[:space:]]+//')
+  execs=$(grep -E '^stat::number_of_executed_units:' "$log" | awk '{print $2}')
+  if [ "$rc" -eq 0 ]; then
+    printf 'fuzz: %-11s %5s s  %s  execs %s  ok\n' "$t" "$seconds" "$stats" "${execs:-?}"
+  else
+    printf 'fuzz: %-11s %5s s  %s  FAILED (exit %s): %s\n' "$t" "$seconds" "$stats" "$rc" \
+      "$(ls "$art" | head -3 | tr '\n' ' ')"
+    grep -E 'ERROR|SUMMARY|FUZZ_CHECK|terminate|what\(\)' "$log" | head -8 | sed 's/^/fuzz:   /'
+    echo "fuzz:   log: $log"
+  fi
+  return "$rc"
+}
+export -f run_one
+export build seconds
+failed=0
+printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}' || failed=1
+[ "$failed" -eq 0 ] || { echo "fuzz: a target failed (inputs in $build/fuzz-artifacts/)"; exit 1; }
+echo "fuzz: ${#targets[@]} targets, ${seconds} s each: no crash, leak or hang"

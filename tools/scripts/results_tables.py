@@ -1,0 +1,248 @@
+#!/usr/bin/env python3
+"""Markdown tables of docs/results.md from `bifurc sweep` output folders.
+
+    tools/scripts/results_tables.py [--bootstrap] SWEEP_DIR [SWEEP_DIR ...]
+    tools/scripts/results_tables.py --brief SWEEP_DIR@KEY=V[,KEY=V...] [...]
+    tools/scripts/results_tables.py --paired KEY=A,B SWEEP_DIR [...]
+
+For each folder, one table: a row per configuration of aggregate.csv (the swept values, then
+runs, mean IoU, target error mean +- sd / median / p90, target found, success, false positives
+per scan, insertion hits). With a cv.csv (--cv leave-one-out), the held-out summary below it.
+The numbers are copied from aggregate.csv, never recomputed.
+
+--paired KEY=A,B: the same anatomies under two values of KEY, per value of the other swept keys:
+successes under each, anatomies that succeed under one only, the exact two-sided sign test over
+those, and false positives per scan under each (a paired comparison, for a default's choice).
+
+--brief (for grids such as delta_bd x delta_t): one table with two rows per folder, the
+configuration named after `@` (e.g. the paper's thresholds) and the best configuration by success
+rate (ties: fewer false positives, then smaller mean error), and the leave-one-out summary of
+each folder below it.
+
+--bootstrap: a second table per folder with 95 % percentile-bootstrap intervals of the success
+rate, false positives per scan, insertion-hit rate (over runs with a covered target and a
+non-empty range) and mean target error, from results.csv: 2000 resamples of the anatomies with
+replacement (random.Random(2022), so the same files give the same intervals). Only the
+standard library.
+"""
+import csv
+import math
+import os
+import random
+import sys
+
+METRICS = [
+    ("runs", "runs", "{:.0f}"),
+    ("mean_iou", "IoU", "{:.3f}"),
+    ("target_error_mean_mm", "error mean", "{:.2f}"),
+    ("target_error_sd_mm", "sd", "{:.2f}"),
+    ("target_error_median_mm", "median", "{:.2f}"),
+    ("target_error_p90_mm", "p90", "{:.2f}"),
+    ("target_found_rate", "found", "{:.2f}"),
+    ("success_rate", "success", "{:.2f}"),
+    ("false_positives_per_scan", "FP/scan", "{:.2f}"),
+    ("insertion_hit_rate", "insertion hits", "{:.2f}"),
+]
+
+
+def fmt(spec, value):
+    try:
+        return spec.format(float(value))
+    except ValueError:
+        return value or "-"
+
+
+def table(folder):
+    path = os.path.join(folder, "aggregate.csv")
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        sys.exit(f"results_tables: {path}: no configurations")
+    swept = _swept(rows)
+    head = swept + [m[1] for m in METRICS]
+    out = [f"`{folder}`", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in rows:
+        cells = [r[k] for k in swept] + [fmt(spec, r.get(key, "")) for key, _, spec in METRICS]
+        out.append("| " + " | ".join(cells) + " |")
+    cv = os.path.join(folder, "cv.csv")
+    if os.path.exists(cv):
+        with open(cv, newline="") as f:
+            folds = list(csv.DictReader(f))
+        if folds:
+            ins = sum(float(x["in_sample_success_rate"]) for x in folds) / len(folds)
+            held = sum(float(x["held_out_success"]) for x in folds) / len(folds)
+            picks = {}
+            for x in folds:
+                key = " ".join(f"{k}={x[k]}" for k in swept)
+                picks[key] = picks.get(key, 0) + 1
+            chosen = ", ".join(f"{k} ({n} folds)" for k, n in sorted(picks.items(), key=lambda kv: -kv[1]))
+            out += ["", f"Leave-one-out over {len(folds)} anatomies: mean in-sample success "
+                    f"{ins:.2f}, held-out success {held:.2f}; chosen: {chosen}."]
+    return "\n".join(out)
+
+
+def paired_table(spec, folders):
+    """KEY=A,B: per folder and per value of the other swept keys, the same anatomies under A and
+    under B: how many succeed under each, how many change (A only / B only), the exact two-sided
+    sign test over the changed ones, and the false positives per scan under each."""
+    key, _, vals = spec.partition("=")
+    a, _, b = vals.partition(",")
+    if not key or not a or not b:
+        sys.exit(f"results_tables: --paired {spec}: expected KEY=A,B")
+    head = ["folder", "other keys", "anatomies", f"success {a}", f"success {b}", f"{a} only",
+            f"{b} only", "sign test p", f"FP/scan {a}", f"FP/scan {b}"]
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for folder in folders:
+        with open(os.path.join(folder, "results.csv"), newline="") as f:
+            rows = list(csv.DictReader(f))
+        if not rows or key not in rows[0]:
+            sys.exit(f"results_tables: {folder}/results.csv: no column {key}")
+        others = [k for k in rows[0] if "." in k and k != key]
+        groups = {}
+        for r in rows:
+            g = tuple(r[k] for k in others)
+            groups.setdefault(g, {}).setdefault(r[key], {})[r["seed"]] = r
+        for g, by in groups.items():
+            if a not in by or b not in by:
+                continue
+            seeds = sorted(set(by[a]) & set(by[b]))
+            sa = [by[a][x]["success"] == "1" for x in seeds]
+            sb = [by[b][x]["success"] == "1" for x in seeds]
+            only_a = sum(x and not y for x, y in zip(sa, sb))
+            only_b = sum(y and not x for x, y in zip(sa, sb))
+            n = only_a + only_b
+            k = min(only_a, only_b)
+            p = min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n) if n else 1.0
+            fa = sum(float(by[a][x]["false_positives"]) for x in seeds) / len(seeds)
+            fb = sum(float(by[b][x]["false_positives"]) for x in seeds) / len(seeds)
+            other = ", ".join(f"{k2.split('.')[-1]}={v}" for k2, v in zip(others, g)) or "-"
+            out.append("| " + " | ".join([f"`{os.path.basename(folder)}`", other, str(len(seeds)),
+                                          str(sum(sa)), str(sum(sb)), str(only_a), str(only_b),
+                                          f"{p:.3f}", f"{fa:.2f}", f"{fb:.2f}"]) + " |")
+    return "\n".join(out)
+
+
+def _swept(rows):
+    known = {m[0] for m in METRICS} | {"config"}
+    return [k for k in rows[0] if k not in known and "." in k]
+
+
+def _same(a, b):
+    try:
+        return abs(float(a) - float(b)) < 1e-9
+    except ValueError:
+        return a == b
+
+
+def brief_table(specs):
+    """Rows at the named configuration and the best one, per folder (see --brief)."""
+    head = ["folder", "row", "configuration"] + [m[1] for m in METRICS if m[0] != "runs"]
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    notes = []
+    for spec in specs:
+        folder, _, at = spec.partition("@")
+        with open(os.path.join(folder, "aggregate.csv"), newline="") as f:
+            rows = list(csv.DictReader(f))
+        if not rows:
+            sys.exit(f"results_tables: {folder}/aggregate.csv: no configurations")
+        swept = _swept(rows)
+        want = dict(kv.split("=", 1) for kv in at.split(",") if kv)
+        for k in want:
+            if k not in swept:
+                sys.exit(f"results_tables: {spec}: {k} is not a swept key of {folder} ({', '.join(swept)})")
+        named = [r for r in rows if all(_same(r[k], v) for k, v in want.items())]
+        if want and not named:
+            sys.exit(f"results_tables: {spec}: no configuration of {folder} has {at}")
+
+        def rank(r):
+            err = _num(r.get("target_error_mean_mm", ""))
+            return (-float(r["success_rate"]), float(r["false_positives_per_scan"]),
+                    err if err is not None else 1e9)
+        best = min(rows, key=rank)
+        picks = ([("given", named[0])] if named else []) + [("best", best)]
+        for label, r in picks:
+            conf = ", ".join(f"{k.split('.')[-1]}={r[k]}" for k in swept)
+            cells = [fmt(sp, r.get(key, "")) for key, _, sp in METRICS if key != "runs"]
+            out.append("| " + " | ".join([f"`{os.path.basename(folder)}`", label, conf] + cells) + " |")
+        loo = table(folder).split("\n")[-1]
+        if loo.startswith("Leave-one-out"):
+            notes.append(f"`{os.path.basename(folder)}`: {loo}")
+    return "\n".join(out + [""] + ["- " + n for n in notes])
+
+
+def _num(x):
+    return float(x) if x not in ("", None) else None
+
+
+def _stats(rows):
+    """success rate, FP per scan, insertion-hit rate, mean error of a list of results.csv rows."""
+    n = len(rows)
+    success = sum(_num(r["success"]) for r in rows) / n
+    fps = sum(_num(r["false_positives"]) for r in rows) / n
+    scored = [r for r in rows if r["target_covered"] == "1" and r.get("insertion_range_empty", "0") != "1"]
+    hits = sum(_num(r["insertion_hit"]) for r in scored) / len(scored) if scored else None
+    errors = [_num(r["target_bifurcation_error_mm"]) for r in rows if r["target_bifurcation_error_mm"] != ""]
+    error = sum(errors) / len(errors) if errors else None
+    return [success, fps, hits, error]
+
+
+def bootstrap_table(folder, resamples=2000):
+    path = os.path.join(folder, "results.csv")
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    with open(os.path.join(folder, "aggregate.csv"), newline="") as f:
+        agg = list(csv.DictReader(f))
+    known = {m[0] for m in METRICS} | {"config"}
+    swept = [k for k in agg[0] if k not in known and "." in k]
+    names = ["success", "FP/scan", "insertion hits", "error mean (mm)"]
+    head = swept + ["runs"] + [f"{n} [95 % CI]" for n in names]
+    out = [f"`{folder}` (bootstrap over anatomies, {resamples} resamples)", "",
+           "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for a in agg:
+        mine = [r for r in rows if r["config"] == a["config"]]
+        point = _stats(mine)
+        rng = random.Random(2022)
+        draws = [[] for _ in names]
+        for _ in range(resamples):
+            sample = [mine[rng.randrange(len(mine))] for _ in mine]
+            for k, v in enumerate(_stats(sample)):
+                if v is not None:
+                    draws[k].append(v)
+        cells = []
+        for k, p in enumerate(point):
+            d = sorted(draws[k])
+            if p is None or not d:
+                cells.append("-")
+                continue
+            lo, hi = d[int(0.025 * (len(d) - 1))], d[int(0.975 * (len(d) - 1))]
+            digits = 2
+            cells.append(f"{p:.{digits}f} [{lo:.{digits}f}, {hi:.{digits}f}]")
+        out.append("| " + " | ".join([a[k] for k in swept] + [str(len(mine))] + cells) + " |")
+    return "\n".join(out)
+
+
+def main(argv):
+    args = argv[1:]
+    boot = "--bootstrap" in args
+    brief = "--brief" in args
+    args = [a for a in args if a not in ("--bootstrap", "--brief")]
+    if not args:
+        sys.exit(__doc__.strip())
+    if args[0] == "--paired":
+        if len(args) < 3:
+            sys.exit(__doc__.strip())
+        print(paired_table(args[1], args[2:]))
+        return
+    if brief:
+        print(brief_table(args))
+        return
+    parts = []
+    for d in args:
+        parts.append(table(d))
+        if boot:
+            parts.append(bootstrap_table(d))
+    print("\n\n".join(parts))
+
+
+if __name__ == "__main__":
+    main(sys.argv)
