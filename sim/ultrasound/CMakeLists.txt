@@ -3,6 +3,8 @@ target_sources(bifurc_sim PRIVATE
   acoustic_scene.cc
   analytic_scene.cc
   bmode_simulator.cc
+  doppler.cc
+  flow_model.cc
   probe_pose.cc
   realism.cc
   ultrasound_config.cc
@@ -14,6 +16,6 @@ bifurc_fuzz_coverage(TARGET bifurc_sim ultrasound_config.cc)
 
 # The phantom adapter is a separate target so that bifurc::sim does not depend on the CGAL
 # phantoms library; the CLI links it.
-add_library(bifurc_ultrasound_phantom phantom_scene.cc realistic_scene.cc)
+add_library(bifurc_ultrasound_phantom phantom_flow.cc phantom_scene.cc realistic_scene.cc)
 add_library(bifurc::ultrasound_phantom ALIAS bifurc_ultrasound_phantom)
 target_link_libraries(bifurc_ultrasound_phantom PUBLIC bifurc::sim bifurc::phantoms)

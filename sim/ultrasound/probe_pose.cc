@@ -31,4 +31,11 @@ Eigen::Isometry3d TransverseProbePose(const Eigen::Vector3d& face_centre_L,
   return X_LP;
 }
 
+Eigen::Isometry3d TransverseProbePose(const Eigen::Vector3d& face_centre_L, const Eigen::Vector3d& sweep_direction_L,
+                                      double tilt_rad) {
+  Eigen::Isometry3d X_LP = TransverseProbePose(face_centre_L, sweep_direction_L);
+  if (tilt_rad != 0) X_LP.linear() = X_LP.linear() * Eigen::AngleAxisd(tilt_rad, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  return X_LP;
+}
+
 }  // namespace bifurc

@@ -21,4 +21,13 @@ Eigen::Isometry3d ImageInProbe(const ProbeGeometry& geometry);
 Eigen::Isometry3d TransverseProbePose(const Eigen::Vector3d& face_centre_L,
                                       const Eigen::Vector3d& sweep_direction_L);
 
+/// The transverse pose above tilted heel-toe by `tilt_rad` about its lateral axis x_P (the
+/// robot sweep's `scan.tilt_deg`, sim/robot/scan_simulator.cc): + turns the beam y_P toward the
+/// sweep direction z_P, so the beam is cos(tilt) y_P + sin(tilt) z_P and makes the angle
+/// 90 deg - tilt with a vessel along the sweep (colour Doppler needs tilt != 0). tilt_rad = 0
+/// is the plain transverse pose, bit for bit.
+/// @throws InputError as TransverseProbePose.
+Eigen::Isometry3d TransverseProbePose(const Eigen::Vector3d& face_centre_L, const Eigen::Vector3d& sweep_direction_L,
+                                      double tilt_rad);
+
 }  // namespace bifurc

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "pipeline/yaml_archive.h"
+#include "sim/ultrasound/doppler_config.h"
 #include "sim/ultrasound/realism_config.h"
 
 namespace bifurc {
@@ -172,6 +173,7 @@ struct UltrasoundConfig {
   double speckle_cell_mm = 0.1;       ///< in-plane scatterer lattice spacing in L
   double vessel_wall_mm = 0.6;        ///< wall added outside phantom lumens (phantom_scene.h)
   RealismConfig realism;              ///< pulsation, compression, look-alikes, artefacts
+  DopplerConfig doppler;              ///< colour-flow Doppler (off by default; doppler.h)
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -198,6 +200,7 @@ struct UltrasoundConfig {
     a->Visit("vessel_wall_mm", &vessel_wall_mm, "vessel wall thickness added outside each phantom lumen (mm)",
              Range::Closed(0, 5).Because("femoral walls are about 1 mm"));
     a->Visit("realism", &realism, "what real scans show: pulsation, compression, look-alikes, artefacts");
+    a->Visit("doppler", &doppler, "colour-flow Doppler: scanner settings and the phantom's blood flow");
   }
 };
 

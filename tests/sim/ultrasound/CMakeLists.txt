@@ -4,3 +4,5 @@ bifurc_add_test(bmode_simulator_test bmode_simulator_test.cc bifurc::sim opencv_
 bifurc_add_test(phantom_scene_test phantom_scene_test.cc bifurc::ultrasound_phantom opencv_imgproc)
 bifurc_add_test(realism_test realism_test.cc bifurc::sim opencv_imgproc)
 bifurc_add_test(realistic_scene_test realistic_scene_test.cc bifurc::ultrasound_phantom opencv_imgproc)
+bifurc_add_test(doppler_test doppler_test.cc bifurc::sim)
+bifurc_add_test(phantom_flow_test phantom_flow_test.cc bifurc::ultrasound_phantom)

@@ -1,0 +1,72 @@
+// The phantom's flow field (issue 25): arteries flow proximal -> distal along their centreline,
+// veins the other way, with the profile across the elliptical lumen; against closed forms on a
+// hand-built scene (two straight vessels, one tree each; no meshing needed).
+
+#include "sim/ultrasound/phantom_flow.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace bifurc {
+namespace {
+
+Vessel Straight(int id, VesselKind kind, double x, double depth, double aw, double ah, double slope) {
+  Vessel v;
+  v.id = id;
+  v.kind = kind;
+  v.name = kind == VesselKind::kArtery ? "A" : "V";
+  for (int i = 0; i <= 4; ++i) {
+    const double y = 0.02 * i;
+    v.nodes.push_back({Eigen::Vector3d(x + slope * y, y, -depth), aw, ah});
+  }
+  return v;
+}
+
+PhantomScene Scene() {
+  PhantomScene s;
+  VesselTree a, v;
+  a.vessels.push_back(Straight(1, VesselKind::kArtery, 0, 0.015, 3e-3, 2e-3, 0.2));
+  v.vessels.push_back(Straight(2, VesselKind::kVein, -0.01, 0.015, 4e-3, 4e-3, 0));
+  s.trees = {a, v};
+  return s;
+}
+
+TEST(TreeFlowFieldTest, DirectionSpeedAndProfileFollowTheCentrelines) {
+  FlowConfig flow;
+  flow.profile_exponent = 2;
+  PulsationConfig pulse;
+  pulse.heart_rate_bpm = 60;
+  pulse.phase_at_start = 0;
+  const TreeFlowField field(Scene(), flow, pulse, false);
+  // Systolic peak at t = systole_fraction / 2 (1 s cycle): PSV along the artery's tangent.
+  const double t_peak = pulse.systole_fraction / 2;
+  const Eigen::Vector3d tangent = Eigen::Vector3d(0.2, 1, 0).normalized();
+  const Eigen::Vector3d on_axis(0.2 * 0.03, 0.03, -0.015);
+  const Eigen::Vector3d v0 = field.VelocityAt(on_axis, 1, t_peak);
+  EXPECT_NEAR((v0 - flow.arterial_psv_cm_s * 1e-2 * tangent).norm(), 0, 1e-9);
+  // Halfway to the wall along the semi-height (h, about z_L): rho = 1/2, factor 3/4.
+  const Eigen::Vector3d w = tangent.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d h = w.cross(tangent);
+  EXPECT_NEAR(field.VelocityAt(on_axis + 1e-3 * h, 1, t_peak).norm(), 0.75 * v0.norm(), 1e-9);
+  // Along the semi-width (3 mm): 1.5 mm is rho = 1/2 too.
+  EXPECT_NEAR(field.VelocityAt(on_axis + 1.5e-3 * w, 1, t_peak).norm(), 0.75 * v0.norm(), 1e-9);
+  // The vein flows toward the heart (-y_L) at the venous speed.
+  const Eigen::Vector3d vv = field.VelocityAt(Eigen::Vector3d(-0.01, 0.05, -0.015), 2, 1.0);
+  EXPECT_NEAR((vv - Eigen::Vector3d(0, -VenousSpeed(flow, 1.0), 0)).norm(), 0, 1e-12);
+  EXPECT_NEAR(VenousSpeed(flow, 1.0), flow.venous_mean_cm_s * 1e-2 * (1 + flow.venous_phasic_fraction), 1e-12);
+  // Unknown labels carry no flow; kinds are reported.
+  EXPECT_EQ(field.VelocityAt(on_axis, 7, t_peak).norm(), 0);
+  VesselKind kind;
+  ASSERT_TRUE(field.KindOf(2, &kind));
+  EXPECT_EQ(kind, VesselKind::kVein);
+  EXPECT_FALSE(field.KindOf(3, &kind));
+  // Pulsating lumen: in systole the profile is stretched by the diameter factor.
+  pulse.diameter_change_percent = 10;
+  const TreeFlowField pulsing(Scene(), flow, pulse, true);
+  const double rho = 0.5 / 1.1;
+  EXPECT_NEAR(pulsing.VelocityAt(on_axis + 1e-3 * h, 1, t_peak).norm(), (1 - rho * rho) * v0.norm(), 1e-9);
+}
+
+}  // namespace
+}  // namespace bifurc
