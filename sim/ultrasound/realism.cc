@@ -17,6 +17,12 @@ double ArterialDiameterFactor(const PulsationConfig& c, double t_s) {
   return 1 + c.diameter_change_percent / 100 * CardiacWaveform(phase, c.systole_fraction);
 }
 
+double StraightSweepForce(const CompressionConfig& c, double t_s) {
+  if (c.force_modulation_n == 0) return c.straight_sweep_force_n;
+  return c.straight_sweep_force_n +
+         c.force_modulation_n * 0.5 * (1 - std::cos(2 * M_PI * t_s / c.force_modulation_period_s));
+}
+
 double StripLoadStress(double p_pa, double b_m, double z_m) {
   if (z_m <= 0) return p_pa;
   const double alpha = std::atan(b_m / z_m);

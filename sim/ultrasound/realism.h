@@ -20,6 +20,12 @@ double CardiacWaveform(double phase, double systole_fraction);
 /// 100) * CardiacWaveform(phase_at_start + t_s * heart_rate_bpm / 60). 1 when disabled.
 double ArterialDiameterFactor(const PulsationConfig& c, double t_s);
 
+/// Contact force (N) of a straight sweep at time t_s: straight_sweep_force_n +
+/// force_modulation_n (1 - cos(2 pi t_s / force_modulation_period_s)) / 2, a smooth press and
+/// release starting at the base force. Exactly straight_sweep_force_n when force_modulation_n
+/// is 0.
+double StraightSweepForce(const CompressionConfig& c, double t_s);
+
 /// Vertical normal stress (Pa) at depth z_m below the centre of a uniform strip load of
 /// pressure p_pa and half-width b_m on an elastic half-space (Flamant's solution integrated
 /// over the strip): sigma_z = (p / pi) (2 alpha + sin 2 alpha), alpha = atan(b / z); p at z = 0.

@@ -40,6 +40,11 @@ struct PulsationConfig {
 struct CompressionConfig {
   bool enabled = true;
   double straight_sweep_force_n = 2;    ///< contact force of a straight sweep (robot: MuJoCo)
+  /// Compression manoeuvre of a straight sweep (issue 25, the paper's "pressure sensing"): the
+  /// force swings between straight_sweep_force_n and straight_sweep_force_n + this (N), so veins
+  /// flatten and recover while arteries keep their section. 0: a constant force.
+  double force_modulation_n = 0;
+  double force_modulation_period_s = 1;  ///< period of the swing (s)
   double footprint_mm = 10;             ///< probe face extent along the leg (elevation)
   double venous_pressure_mmhg = 10;     ///< intraluminal pressure of the femoral veins, supine
   double collapse_pressure_mmhg = 30;   ///< transmural pressure that flattens a vein fully
@@ -51,6 +56,10 @@ struct CompressionConfig {
     a->Visit("enabled", &enabled, "veins flatten under the probe's contact pressure");
     a->Visit("straight_sweep_force_n", &straight_sweep_force_n, "probe contact force of a straight sweep (N); robot poses use MuJoCo's contact force",
              Range::Closed(0, 50).Because("sweeps press 1-20 N; the UR3e carries 30 N"));
+    a->Visit("force_modulation_n", &force_modulation_n, "straight sweep: extra force at the peak of a compression swing (N); 0 keeps the force constant",
+             Range::Closed(0, 50).Because("sweeps press 1-20 N; the UR3e carries 30 N"));
+    a->Visit("force_modulation_period_s", &force_modulation_period_s, "straight sweep: period of the compression swing (s)",
+             Range::Closed(0.1, 60).Because("a press-release takes a fraction of a second to seconds"));
     a->Visit("footprint_mm", &footprint_mm, "probe face extent along the leg (elevation, mm)",
              Range::LeftOpen(0, 100).Because("a probe face is 1-2 cm thick"));
     a->Visit("venous_pressure_mmhg", &venous_pressure_mmhg, "femoral venous pressure, supine (mmHg)",

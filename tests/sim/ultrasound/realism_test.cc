@@ -58,6 +58,27 @@ TEST(StripLoadTest, MatchesIntegratedFlamantLineLoad) {
   EXPECT_NEAR(StripLoadStress(p, b, 1.0), 4 * p * b / (M_PI * 1.0), 1e-3);
 }
 
+TEST(VeinCompressionTest, ModulatedStraightSweepForceFlattensAndReleasesTheVein) {
+  CompressionConfig c;
+  EXPECT_DOUBLE_EQ(StraightSweepForce(c, 0.37), c.straight_sweep_force_n);  // off: constant
+  c.straight_sweep_force_n = 1;
+  c.force_modulation_n = 12;
+  c.force_modulation_period_s = 2;
+  EXPECT_NEAR(StraightSweepForce(c, 0), 1, 1e-12);
+  EXPECT_NEAR(StraightSweepForce(c, 1), 13, 1e-12);   // the peak at half a period
+  EXPECT_NEAR(StraightSweepForce(c, 0.5), 7, 1e-12);  // (1 - cos(pi / 2)) / 2 = 1/2
+  EXPECT_NEAR(StraightSweepForce(c, 2), 1, 1e-12);
+  // A vein 15 mm deep under a 38 mm face: nearly round at the base force, flattened at the
+  // peak, round again a period later.
+  const double aperture = 0.038, depth = 0.015;
+  const VeinShape low = VeinCompression(c, StraightSweepForce(c, 0), aperture, depth);
+  const VeinShape high = VeinCompression(c, StraightSweepForce(c, 1), aperture, depth);
+  const VeinShape again = VeinCompression(c, StraightSweepForce(c, 2), aperture, depth);
+  EXPECT_GT(low.height_factor, 0.9);
+  EXPECT_LT(high.height_factor, 0.5 * low.height_factor);
+  EXPECT_DOUBLE_EQ(again.height_factor, low.height_factor);
+}
+
 TEST(VeinCompressionTest, HeightFallsMonotonicallyAndClosesAtTheDocumentedForce) {
   CompressionConfig c;
   const double aperture = 38e-3, depth = 20e-3;
