@@ -5,7 +5,7 @@
 #include <limits>
 #include <vector>
 
-#include "pipeline/check.h"
+#include "pipeline/core/check.h"
 
 namespace bifurc {
 

@@ -5,7 +5,7 @@
 /// flow closed forms are in flow_model.h, the colour measurement in doppler.h. Model, numbers
 /// and sources: docs/ultrasound.md ("Colour Doppler").
 
-#include "pipeline/yaml_archive.h"
+#include "pipeline/core/yaml_archive.h"
 
 namespace bifurc {
 

@@ -13,7 +13,7 @@
 #include <cstring>
 #include <vector>
 
-#include "pipeline/yaml_archive.h"
+#include "pipeline/core/yaml_archive.h"
 #include "sim/ultrasound/probe_pose.h"
 #include "sim/ultrasound/realism.h"
 
