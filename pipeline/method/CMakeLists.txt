@@ -15,6 +15,7 @@ add_library(bifurc_method
   line_fit.cc
   merging.cc
   bifurcation.cc
+  vessel_typing.cc
   pipeline.cc
   result_io.cc
 )

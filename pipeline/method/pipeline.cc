@@ -66,6 +66,12 @@ PipelineResult RunPipeline(const RecordedSweep& sweep, const std::vector<cv::Mat
 PipelineResult RunPipelineOnDetections(const RecordedSweep& sweep,
                                        std::vector<FrameDetections> detections,
                                        const PipelineConfig& config, double detection_ms) {
+  return RunPipelineOnDetections(sweep, std::move(detections), config, TypingEvidence{}, detection_ms);
+}
+
+PipelineResult RunPipelineOnDetections(const RecordedSweep& sweep, std::vector<FrameDetections> detections,
+                                       const PipelineConfig& config, const TypingEvidence& evidence,
+                                       double detection_ms) {
   BIFURC_CHECK(detections.size() == sweep.frames.size());
   PipelineResult r;
   Stopwatch watch;
@@ -86,6 +92,15 @@ PipelineResult RunPipelineOnDetections(const RecordedSweep& sweep,
   frame_times.reserve(sweep.frames.size());
   for (const auto& f : sweep.frames) frame_times.push_back(f.time_s);
   for (Track& t : r.tracks) InterpolateGaps(&t, frame_times);
+  // Vessel typing (issue 25): typed veins leave before merging, so only arterial (and
+  // untyped) tracks can pair.
+  if (config.vessel_typing != VesselTypingMode::kNone) {
+    r.typing = TypeTracks(r.tracks, evidence, config);
+    r.typing_score = ScoreTyping(r.typing);
+    for (size_t i = 0; i < r.tracks.size(); ++i)
+      if (r.typing[i].type == VesselType::kVein) r.vein_tracks.push_back(r.tracks[i]);
+    r.tracks = NonVenousTracks(r.tracks, r.typing);
+  }
   r.timings.line_fit_ms = watch.LapMs();
 
   r.merging = MergeTracks(r.tracks, config);

@@ -15,6 +15,7 @@
 #include "pipeline/method/pipeline_config.h"
 #include "pipeline/core/recorded_sweep.h"
 #include "pipeline/method/tracking.h"
+#include "pipeline/method/vessel_typing.h"
 
 namespace bifurc {
 
@@ -39,6 +40,10 @@ struct PipelineResult {
   std::vector<Track> raw_tracks;                    ///< straight from tracking
   TrackingStats tracking;
   std::vector<Track> tracks;                        ///< kept, denoised, gaps interpolated
+                                                    ///< (with vessel typing: not typed vein)
+  std::vector<TrackTyping> typing;                  ///< per denoised track, if vessel_typing != none
+  std::vector<Track> vein_tracks;                   ///< tracks typed vein, left out of merging
+  TypingScore typing_score;                         ///< typing against the evidence's truth
   MergeResult merging;
   BifurcationResult bifurcations;
   StageTimings timings;
@@ -74,5 +79,12 @@ std::vector<FrameDetections> DetectAllFrames(const std::vector<ErosionTree>& tre
 PipelineResult RunPipelineOnDetections(const RecordedSweep& sweep,
                                        std::vector<FrameDetections> detections,
                                        const PipelineConfig& config, double detection_ms = 0);
+
+/// The same with vessel typing evidence (vessel_typing.h): when `config.vessel_typing` is not
+/// none, the denoised tracks are typed after gap interpolation and those typed vein are left out
+/// of merging and bifurcations (the pair rule). With none it equals the overload above.
+PipelineResult RunPipelineOnDetections(const RecordedSweep& sweep, std::vector<FrameDetections> detections,
+                                       const PipelineConfig& config, const TypingEvidence& evidence,
+                                       double detection_ms = 0);
 
 }  // namespace bifurc

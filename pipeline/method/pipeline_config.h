@@ -98,6 +98,20 @@ enum class CranialDirection {
 BIFURC_ENUM_NAMES(CranialDirection, {CranialDirection::kEarlier, "earlier"},
                   {CranialDirection::kLater, "later"});
 
+/// Vessel typing before merging (issue 25; pipeline/method/vessel_typing.h): none is the
+/// paper (one vessel class); otherwise tracks typed vein are left out of merging and
+/// bifurcations, so that pairs are sought among arterial (and untyped) tracks only.
+enum class VesselTypingMode {
+  kNone,         ///< the paper: no typing
+  kDoppler,      ///< from the colour Doppler inside each detection (flow direction vs the tilt)
+  kCompression,  ///< from the area ratio under low and high force (not implemented yet: no typing)
+  kBoth,         ///< Doppler and compression (today: Doppler)
+  kOracle,       ///< from the truth labels (an upper bound no real scan has)
+};
+BIFURC_ENUM_NAMES(VesselTypingMode, {VesselTypingMode::kNone, "none"}, {VesselTypingMode::kDoppler, "doppler"},
+                  {VesselTypingMode::kCompression, "compression"}, {VesselTypingMode::kBoth, "both"},
+                  {VesselTypingMode::kOracle, "oracle"});
+
 /// The whole pipeline's configuration. Defaults are the `pigs` preset.
 struct PipelineConfig {
   /// Preset the other values started from: pigs | phantom | pig4 (see ApplyPreset).
@@ -137,6 +151,9 @@ struct PipelineConfig {
   BifurcationPairs bifurcation_pairs = BifurcationPairs::kBranchStart;
   double insertion_offset_mm = 20;
   CranialDirection cranial = CranialDirection::kEarlier;
+  VesselTypingMode vessel_typing = VesselTypingMode::kNone;
+  int typing_min_colour_frames = 3;    ///< coloured frames a track needs to be typed by Doppler
+  double typing_min_tilt_deg = 2;      ///< frames whose beam is squarer to the sweep give no evidence
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -190,6 +207,13 @@ struct PipelineConfig {
     a->Visit("insertion_offset_mm", &insertion_offset_mm, "insertion point distance cranial of the bifurcation",
              Range::Closed(0, 500).Because("within phantom.insertion_range_mm's bounds; the paper uses 20"));
     a->Visit("cranial", &cranial, "earlier (proximal-to-distal scan, paper) | later");
+    a->Visit("vessel_typing", &vessel_typing,
+             "none (paper) | doppler | compression (not implemented: no typing) | both | oracle (truth); "
+             "typed veins are left out of merging and bifurcations");
+    a->Visit("typing_min_colour_frames", &typing_min_colour_frames, "coloured frames a track needs to be typed by Doppler",
+             Range::Closed(1, 100000).Because("at most every frame of the longest sweep"));
+    a->Visit("typing_min_tilt_deg", &typing_min_tilt_deg, "frames with a heel-toe tilt below this give no Doppler evidence (deg)",
+             Range::Closed(0, 30).Because("scan.tilt_deg is at most 30 deg"));
   }
 
   /// Cross-field checks; throws ValidationError.

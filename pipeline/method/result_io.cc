@@ -159,6 +159,28 @@ json PipelineResultJsonObject(const RecordedSweep& sweep, const PipelineConfig& 
                  {"merged_tracks", r.merging.merged.size()},
                  {"bifurcation_pairs", r.bifurcations.pairs.size()},
                  {"bifurcations", r.bifurcations.bifurcations.size()}};
+  // Vessel typing (issue 25): only when it is on, so that `none` (the paper) writes what it did.
+  if (config.vessel_typing != VesselTypingMode::kNone) {
+    json tracks = json::array();
+    for (const TrackTyping& ty : r.typing)
+      tracks.push_back({{"track", ty.track_id},
+                        {"type", EnumName(ty.type)},
+                        {"truth", EnumName(ty.truth)},
+                        {"confidence", ty.confidence},
+                        {"frames_with_colour", ty.frames_with_colour},
+                        {"colour_fraction", ty.colour_fraction},
+                        {"downstream_velocity_m_s", ty.downstream_velocity_m_s},
+                        {"pulsatility", ty.pulsatility}});
+    const TypingScore& ts = r.typing_score;
+    j["vessel_typing"] = {{"mode", EnumName(config.vessel_typing)},
+                          {"tracks_with_truth", ts.tracks},
+                          {"typed", ts.typed},
+                          {"correct", ts.correct},
+                          {"accuracy", ts.accuracy},
+                          {"coverage", ts.coverage},
+                          {"vein_tracks_left_out", r.vein_tracks.size()},
+                          {"tracks", tracks}};
+  }
   const StageTimings& t = r.timings;
   j["timings_ms"] = {{"load", info.load_ms},         {"detection", t.detection_ms},
                      {"lifting", t.lifting_ms},       {"tracking", t.tracking_ms},
