@@ -66,7 +66,21 @@ void RunDetect(const DetectOptions& o) {
   info.sweep_dir = o.sweep_dir;
   info.load_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  const PipelineResult result = RunPipeline(sweep, masks, config);
+  // Vessel typing from the sweep's Doppler column (issue 25), when asked and present.
+  PipelineResult result;
+  if (config.vessel_typing == VesselTypingMode::kDoppler || config.vessel_typing == VesselTypingMode::kBoth) {
+    std::vector<FrameDetections> detections = DetectAllFrames(sweep, masks, config);
+    TypingEvidence evidence;
+    evidence.beam_along_sweep = BeamAlongSweep(sweep);
+    for (size_t k = 0; k < sweep.frames.size(); ++k) {
+      const std::string& file = sweep.frames[k].doppler;
+      const cv::Mat velocity = file.empty() ? cv::Mat() : ReadFloatTiff((std::filesystem::path(sweep.dir) / file).string());
+      evidence.flow.push_back(SampleDetectionFlow(velocity, detections[k]));
+    }
+    result = RunPipelineOnDetections(sweep, std::move(detections), config, evidence);
+  } else {
+    result = RunPipeline(sweep, masks, config);
+  }
   nlohmann::json score;
   if (!o.truth.empty()) {
     score = ScoreRecordedSweep(sweep, result.bifurcations.bifurcations, truth, o.match_mm, o.matching);

@@ -42,14 +42,16 @@ void Execute(const RunCommandOptions& o) {
   if (!o.save.empty()) {
     report.save_sweep = true;
     report.files = SweepFiles{false, false, false, false, false};
+    report.files.doppler = false;
     for (const std::string& what : o.save) {
       if (what == "images") report.files.images = true;
       else if (what == "masks") report.files.masks = true;
       else if (what == "segmentation") report.files.segmentation = true;
       else if (what == "plus") report.files.plus = true;
       else if (what == "slicer") report.files.slicer = true;
+      else if (what == "doppler") report.files.doppler = true;
       else
-        throw InputError("--save " + what + ": must be a list of images | masks | segmentation | plus | slicer");
+        throw InputError("--save " + what + ": must be a list of images | masks | segmentation | plus | slicer | doppler");
     }
     if (!report.files.masks && !report.files.segmentation) report.files.masks = true;  // detect needs masks
   }
@@ -102,7 +104,8 @@ void AddRunCommand(CLI::App* app) {
   cmd->add_option("--save", o->save,
                   "also write the frames as a recorded sweep in OUT/sweep: images,masks,segmentation; with\n"
                   "plus and/or slicer also as PLUS (sweep/plus/*.mha) and 3D Slicer files (sweep/slicer/:\n"
-                  "*.seq.nrrd, ground truth and detections as .mrk.json, meshes; docs/file-formats.md)")
+                  "*.seq.nrrd, ground truth and detections as .mrk.json, meshes; docs/file-formats.md); doppler:\n"
+                  "colour Doppler velocity TIFFs and overlays (needs ultrasound.doppler.enabled)")
       ->delimiter(',')
       ->allow_extra_args(false);
   AddJobsOption(cmd, &o->jobs, "frame-rendering threads (default: all cores; results do not depend on it)");

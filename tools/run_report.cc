@@ -8,6 +8,7 @@
 
 #include "pipeline/core/check.h"
 #include "pipeline/core/file_io.h"
+#include "sim/ultrasound/doppler.h"
 #include "pipeline/core/small_helpers.h"
 #include "pipeline/segmentation/learned_model.h"
 #include "pipeline/core/pose.h"
@@ -76,7 +77,7 @@ void WriteRunSweep(const std::string& dir, const RunResult& r, const SweepFiles&
   std::error_code ec;
   for (const auto& [on, sub] : {std::pair<bool, const char*>{files.images, "images"}, {files.masks, "masks"},
                                 {files.segmentation, "segmentation"}, {files.envelope, "envelope"},
-                                {files.native, "native"}})
+                                {files.native, "native"}, {files.doppler && !r.frames->doppler.empty(), "doppler"}})
     if (on) {
       fs::create_directories(d / sub, ec);
       if (ec) throw InputError((d / sub).string() + ": cannot create directory: " + ec.message());
@@ -103,6 +104,13 @@ void WriteRunSweep(const std::string& dir, const RunResult& r, const SweepFiles&
     if (files.envelope && !fr.envelope.empty())
       WriteTiffFloat((d / "envelope" / FrameName(n, "tiff")).string(), fr.envelope[k]);
     if (files.native && !fr.native.empty()) WritePng8((d / "native" / FrameName(n, "png")).string(), fr.native[k]);
+    if (files.doppler && !fr.doppler.empty()) {
+      row.doppler = "doppler/" + FrameName(n, "tiff");
+      WriteTiffFloat((d / row.doppler).string(), fr.doppler[k]);
+      const ProbeGeometry g = MakeProbeGeometry(r.scenario.probe);
+      WritePng8((d / "doppler" / (FrameName(n, "") + "overlay.png")).string(),
+                DopplerOverlay(fr.bmode[k], fr.doppler[k], NyquistVelocity(r.scenario.ultrasound.doppler, g)));
+    }
     SweepFrame truth = row;
     truth.X_WP = r.poses->X_WI[k];
     true_rows.push_back(truth);
@@ -174,6 +182,11 @@ json RunResultJson(const RunResult& r, const std::string& scenario_file) {
   json pipeline = PipelineResultJsonObject(r.poses->sweep, s.pipeline, r.pipeline, info);
   j["pipeline"] = {{"preset", pipeline["preset"]}, {"counts", pipeline["counts"]},
                    {"timings_ms", pipeline["timings_ms"]}, {"bifurcations", pipeline["bifurcations"]}};
+  // Vessel typing (issue 25): only when pipeline.vessel_typing is on.
+  if (pipeline.contains("vessel_typing")) {
+    j["pipeline"]["vessel_typing"] = pipeline["vessel_typing"];
+    j["metrics"]["typing_accuracy"] = pipeline["vessel_typing"]["accuracy"];
+  }
   j["frames"] = r.poses->sweep.frames.size();
   if (!r.poses->scan_stats.is_null()) j["scan"] = r.poses->scan_stats;
   const StageKeys keys = KeysOf(s);

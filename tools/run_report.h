@@ -19,6 +19,10 @@ struct SweepFiles {
   bool segmentation = false;  ///< segmentation/NNNNN.png: the backend's binary mask
   bool envelope = false;      ///< envelope/NNNNN.tiff: 32-bit float native envelope
   bool native = false;        ///< native/NNNNN.png: 8-bit native-grid B-mode
+  /// doppler/NNNNN.tiff: 32-bit float velocity (m/s, + toward the probe, NaN no colour) and
+  /// doppler/NNNNN_overlay.png: the colour overlay (red toward, blue away); needs
+  /// ultrasound.doppler.enabled. frames.csv gains the doppler column.
+  bool doppler = false;
   bool plus = false;          ///< plus/*.mha: the written sequences as PLUS files (tools/run_formats.h)
   bool slicer = false;        ///< slicer/: the same as 3D Slicer files, markups and meshes
 };

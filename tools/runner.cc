@@ -15,7 +15,10 @@
 #include "pipeline/core/check.h"
 #include "pipeline/segmentation/learned_model.h"
 #include "sim/robot/scan_simulator.h"
+#include "sim/ultrasound/doppler.h"
+#include "sim/ultrasound/phantom_flow.h"
 #include "sim/ultrasound/probe_pose.h"
+#include "sim/ultrasound/realism.h"
 #include "sim/ultrasound/realistic_scene.h"
 #include "tools/anatomy_truth.h"
 #include "tools/calibration_common.h"
@@ -143,7 +146,9 @@ std::shared_ptr<const PoseStage> MakePoses(const Scenario& s, uint64_t key) {
     sw.header.pose_time_offset_s = 0;
     for (int k = 0; k < n; ++k) {
       const double t = k / s.scan.frame_rate_hz;
-      const Eigen::Isometry3d X_LP = TransverseProbePose(start + (s.scan.speed_mm_s * 1e-3 * t) * step_dir, dir_raw);
+      // scan.tilt_deg: heel-toe tilt about the probe's lateral axis (0: the plain pose, bit for bit).
+      const Eigen::Isometry3d X_LP = TransverseProbePose(start + (s.scan.speed_mm_s * 1e-3 * t) * step_dir, dir_raw,
+                                                         s.scan.tilt_deg * M_PI / 180);
       sw.frames.push_back({k, t, X_LP, "", ""});
       p->X_LI.push_back(X_LP * X_PI);
       p->X_WI.push_back(X_LP * X_PI);
@@ -176,9 +181,19 @@ std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomySta
                                     ? PlaceLookalikes(*anatomy.phantom, realism.lookalikes, wall_m, s.seed)
                                     : Lookalikes{};
   auto force_of = [&](int k) {
-    return k < static_cast<int>(poses.contact_force_n.size()) ? poses.contact_force_n[k]
-                                                               : realism.compression.straight_sweep_force_n;
+    return k < static_cast<int>(poses.contact_force_n.size())
+               ? poses.contact_force_n[k]
+               : StraightSweepForce(realism.compression, poses.sweep.frames[k].time_s);
   };
+  // Colour Doppler (ultrasound.doppler): the flow of the anatomy's trees, per frame from its
+  // label mask, pose and time; the B-mode is not touched.
+  const DopplerConfig& doppler = s.ultrasound.doppler;
+  std::unique_ptr<const TreeFlowField> flow;
+  if (doppler.enabled) {
+    flow = std::make_unique<const TreeFlowField>(anatomy.drawn.scene, doppler.flow, realism.pulsation,
+                                                 realism.enabled && realism.pulsation.enabled);
+    fs->doppler.resize(n);
+  }
   // Frames in parallel: each frame's bytes depend on its pose, time, force and index only.
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = std::max(1, std::min(o.jobs > 0 ? o.jobs : hw, n));
@@ -200,6 +215,10 @@ std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomySta
       }
       fs->bmode[k] = frame.bmode.clone();
       fs->labels[k] = frame.mask.clone();
+      if (flow)
+        fs->doppler[k] = SimulateDoppler(doppler, sim.geometry(), fs->labels[k], poses.X_LI[k], *flow,
+                                         poses.sweep.frames[k].time_s, s.seed, index)
+                             .velocity;
       if (o.keep_envelope) fs->envelope[k] = frame.envelope.clone();
       if (o.keep_native) fs->native[k] = frame.bmode_native.clone();
       if (o.on_progress) o.on_progress("frames", ++rendered, static_cast<size_t>(n));
@@ -234,6 +253,29 @@ std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomySta
   fs->label_info = PhantomLabelsJson(*anatomy.phantom);
   fs->seconds = SecondsSince(t0);
   return fs;
+}
+
+// Vessel typing evidence (pipeline.vessel_typing): each detection's colour, the beam along the
+// sweep, and the truth type under each detection centre (oracle and scoring). Empty for none.
+TypingEvidence TypingEvidenceOf(const PipelineConfig& p, const RecordedSweep& sweep, const FrameStage& frames,
+                                const std::vector<FrameDetections>& detections) {
+  TypingEvidence e;
+  if (p.vessel_typing == VesselTypingMode::kNone) return e;
+  e.beam_along_sweep = BeamAlongSweep(sweep);
+  for (size_t k = 0; k < detections.size(); ++k) {
+    e.flow.push_back(SampleDetectionFlow(k < frames.doppler.size() ? frames.doppler[k] : cv::Mat(), detections[k]));
+    std::vector<VesselType> truth;
+    for (const Detection& d : detections[k].detections) {
+      const cv::Mat& labels = frames.labels[k];
+      const int u = std::clamp(static_cast<int>(std::lround(d.u_px)), 0, labels.cols - 1);
+      const int v = std::clamp(static_cast<int>(std::lround(d.v_px)), 0, labels.rows - 1);
+      const int label = labels.at<uint16_t>(v, u);
+      const bool artery = std::find(frames.artery_ids.begin(), frames.artery_ids.end(), label) != frames.artery_ids.end();
+      truth.push_back(label == 0 ? VesselType::kUnknown : artery ? VesselType::kArtery : VesselType::kVein);
+    }
+    e.truth.push_back(truth);
+  }
+  return e;
 }
 
 // Mean distance between consecutive true image planes (0 for fewer than two).
@@ -420,8 +462,10 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
   double anatomy_s = 0, poses_s = 0, load_s = 0;
   bool anatomy_hit = true, poses_hit = true;
   std::shared_ptr<const PoseStage> disk_poses;
-  const std::string disk_file =
-      o.disk_cache_dir.empty() ? std::string() : o.disk_cache_dir + "/" + HashHex(keys.frames) + ".scan";
+  // The .scan disk cache does not hold Doppler frames: a scan with colour is not cached on disk.
+  const std::string disk_file = o.disk_cache_dir.empty() || s.ultrasound.doppler.enabled
+                                    ? std::string()
+                                    : o.disk_cache_dir + "/" + HashHex(keys.frames) + ".scan";
   r.frames = cache->Get<FrameStage>(
       kFrames, keys.frames,
       [&]() -> std::shared_ptr<const FrameStage> {
@@ -502,7 +546,8 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
   record("detection", hit ? 0.0 : r.detection->seconds, hit);
 
   auto t0 = std::chrono::steady_clock::now();
-  r.pipeline = RunPipelineOnDetections(r.poses->sweep, r.detection->detections, s.pipeline,
+  const TypingEvidence evidence = TypingEvidenceOf(s.pipeline, r.poses->sweep, *r.frames, r.detection->detections);
+  r.pipeline = RunPipelineOnDetections(r.poses->sweep, r.detection->detections, s.pipeline, evidence,
                                        hit ? 0.0 : r.detection->seconds * 1e3);
   record("pipeline", SecondsSince(t0), false);
   t0 = std::chrono::steady_clock::now();

@@ -68,6 +68,9 @@ struct FrameStage {
   std::vector<cv::Mat> labels;    ///< CV_16UC1 vessel ids per kept frame
   std::vector<cv::Mat> envelope;  ///< CV_32FC1 native envelopes (only if requested)
   std::vector<cv::Mat> native;    ///< CV_8UC1 native-grid B-mode (only if requested)
+  /// CV_32FC1 colour Doppler velocity (m/s along the beam, + toward the probe, NaN: no colour)
+  /// per kept frame when ultrasound.doppler.enabled (sim/ultrasound/doppler.h); else empty.
+  std::vector<cv::Mat> doppler;
   BModeTimings timings;           ///< summed over the rendering threads
   // What later stages need of the anatomy, so that a scan loaded from a disk cache
   // (RunOptions::disk_cache_dir) needs no phantom.

@@ -255,6 +255,9 @@ SuiteRunResult SuiteRunResultOf(const SuiteRun& run, const RunResult& result) {
   x.metrics = ScoreMetricsJson(result.score);
   x.metrics["mean_iou"] = result.segmentation->quality.mean_iou;
   x.metrics["mean_dice"] = result.segmentation->quality.mean_dice;
+  // Vessel typing (issue 25): per-track accuracy, only when pipeline.vessel_typing is on.
+  if (result.scenario.pipeline.vessel_typing != VesselTypingMode::kNone)
+    x.metrics["typing_accuracy"] = result.pipeline.typing_score.accuracy;
   x.seconds = result.total_seconds;
   return x;
 }
@@ -262,9 +265,11 @@ SuiteRunResult SuiteRunResultOf(const SuiteRun& run, const RunResult& result) {
 json AggregateMetrics(const std::vector<SuiteRunResult>& runs) {
   std::vector<double> errors;
   int covered = 0, found = 0, success = 0, fps = 0, ranged = 0, hits = 0, empty = 0;
-  double iou = 0;
+  double iou = 0, typing = 0;
+  int typed_runs = 0;
   for (const SuiteRunResult& r : runs) {
     const json& m = r.metrics;
+    if (m.contains("typing_accuracy")) typing += m["typing_accuracy"].get<double>(), ++typed_runs;
     if (m["target_covered"].get<bool>()) {
       ++covered;
       if (m["target_found"].get<bool>()) ++found;
@@ -303,6 +308,8 @@ json AggregateMetrics(const std::vector<SuiteRunResult>& runs) {
   a["runs_insertion_scored"] = ranged;
   a["runs_insertion_range_empty"] = empty;
   a["mean_iou"] = runs.empty() ? json(nullptr) : json(iou / n);
+  // Only in suites whose runs type vessels, so that other suites' aggregates keep their keys.
+  if (typed_runs > 0) a["typing_accuracy_mean"] = typing / typed_runs;
   return a;
 }
 

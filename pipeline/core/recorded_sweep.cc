@@ -2,8 +2,8 @@
 
 #include <sys/mman.h>
 
-#include <cctype>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
@@ -26,6 +26,8 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr const char* kFramesHeader = "frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image";
+// The same with the optional colour Doppler column (issue 25).
+constexpr const char* kFramesHeaderDoppler = "frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image,doppler";
 
 std::vector<std::string> SplitCsvLine(const std::string& line) {
   std::vector<std::string> out;
@@ -122,10 +124,11 @@ std::vector<SweepFrame> ParseFramesCsv(const std::string& text, const std::strin
   std::string line;
   if (!std::getline(in, line)) throw InputError(csv_path + ": empty file (expected header)");
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != kFramesHeader)
+  const bool with_doppler = line == kFramesHeaderDoppler;
+  if (line != kFramesHeader && !with_doppler)
     throw InputError(csv_path + ":1: header must be '" + std::string(kFramesHeader) + "' (got '" +
                      Printable(line) + "')");
-  const std::vector<std::string> names = SplitCsvLine(kFramesHeader);
+  const std::vector<std::string> names = SplitCsvLine(with_doppler ? kFramesHeaderDoppler : kFramesHeader);
   std::vector<SweepFrame> frames;
   int row = 1;
   while (std::getline(in, line)) {
@@ -161,6 +164,7 @@ std::vector<SweepFrame> ParseFramesCsv(const std::string& text, const std::strin
     f.X_WP = MakePose(Eigen::Vector3d(v[2], v[3], v[4]) * 1e-3, q);
     f.mask = cells[9];
     f.image = cells[10];
+    if (with_doppler) f.doppler = cells[11];
     if (f.mask.empty()) throw InputError(where + ": mask: empty (every frame needs a mask)");
     if (!frames.empty()) {
       const SweepFrame& prev = frames.back();
@@ -277,14 +281,19 @@ std::vector<cv::Mat> LoadSweepMasks(const RecordedSweep& sweep) {
 
 std::string FramesCsvText(const std::vector<SweepFrame>& rows) {
   std::ostringstream os;
-  os << kFramesHeader << "\n";
+  // The Doppler column only when some frame has a Doppler file: other sweeps keep their bytes.
+  const bool with_doppler =
+      std::any_of(rows.begin(), rows.end(), [](const SweepFrame& f) { return !f.doppler.empty(); });
+  os << (with_doppler ? kFramesHeaderDoppler : kFramesHeader) << "\n";
   for (const SweepFrame& f : rows) {
     const Eigen::Vector3d p = f.X_WP.translation() * 1e3;
     const Eigen::Quaterniond q = CanonicalQuaternion(f.X_WP);
     os << f.frame << "," << ShortestDouble(f.time_s) << "," << ShortestDouble(p.x()) << ","
        << ShortestDouble(p.y()) << "," << ShortestDouble(p.z()) << "," << ShortestDouble(q.w())
        << "," << ShortestDouble(q.x()) << "," << ShortestDouble(q.y()) << ","
-       << ShortestDouble(q.z()) << "," << f.mask << "," << f.image << "\n";
+       << ShortestDouble(q.z()) << "," << f.mask << "," << f.image;
+    if (with_doppler) os << "," << f.doppler;
+    os << "\n";
   }
   return os.str();
 }
