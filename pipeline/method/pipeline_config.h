@@ -154,6 +154,7 @@ struct PipelineConfig {
   VesselTypingMode vessel_typing = VesselTypingMode::kNone;
   int typing_min_colour_frames = 3;    ///< coloured frames a track needs to be typed by Doppler
   double typing_min_tilt_deg = 2;      ///< frames whose beam is squarer to the sweep give no evidence
+  double typing_min_confidence = 0.6;  ///< a Doppler type below this agreement stays unknown
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -214,6 +215,9 @@ struct PipelineConfig {
              Range::Closed(1, 100000).Because("at most every frame of the longest sweep"));
     a->Visit("typing_min_tilt_deg", &typing_min_tilt_deg, "frames with a heel-toe tilt below this give no Doppler evidence (deg)",
              Range::Closed(0, 30).Because("scan.tilt_deg is at most 30 deg"));
+    a->Visit("typing_min_confidence", &typing_min_confidence,
+             "a Doppler type whose frames agree less than this (|sum sign| / n) stays unknown (and is kept)",
+             Range::Closed(0, 1).Because("an agreement fraction"));
   }
 
   /// Cross-field checks; throws ValidationError.

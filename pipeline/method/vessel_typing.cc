@@ -97,9 +97,11 @@ void TypeByDoppler(const Track& t, const TypingEvidence& e, const PipelineConfig
   out->downstream_velocity_m_s = mean;
   const auto [lo, hi] = std::minmax_element(w.begin(), w.end());
   out->pulsatility = std::abs(mean) > 0 ? (*hi - *lo) / std::abs(mean) : 0;
-  if (out->frames_with_colour < config.typing_min_colour_frames || mean == 0) return;
-  out->type = mean > 0 ? VesselType::kArtery : VesselType::kVein;
   out->confidence = std::abs(signs) / w.size();
+  if (out->frames_with_colour < config.typing_min_colour_frames || mean == 0 ||
+      out->confidence < config.typing_min_confidence)
+    return;
+  out->type = mean > 0 ? VesselType::kArtery : VesselType::kVein;
 }
 
 }  // namespace

@@ -13,7 +13,9 @@
 /// positive toward the probe), so the flow speed along d is w = -v_a / (b . d): positive for an
 /// artery, negative for a vein, whatever the sign of the heel-toe tilt; with the probe square
 /// (b . d = 0) there is no evidence. A track's type is the sign of the mean of its per-frame w,
-/// its confidence the agreement |sum sign(w)| / n over its n coloured frames.
+/// its confidence the agreement |sum sign(w)| / n over its n coloured frames; below
+/// `typing_min_confidence` the track stays unknown (kept: an artery's reversal frames lower its
+/// agreement, noise-only colour gives about 0, a vein's steady flow about 1).
 ///
 /// Stages over value types; the pipeline (pipeline.h) runs them between gap interpolation and
 /// merging when evidence is given.

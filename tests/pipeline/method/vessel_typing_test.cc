@@ -66,6 +66,7 @@ TEST(VesselTypingTest, DopplerSignRuleTypesArteryAndVeinForEitherTilt) {
   PipelineConfig c;
   c.vessel_typing = VesselTypingMode::kDoppler;
   c.typing_min_colour_frames = 3;
+  c.typing_min_confidence = 0.5;
   const std::vector<Track> tracks = {MakeTrack(0, 0, 8), MakeTrack(1, 1, 8)};
   for (double along : {0.25, -0.25}) {
     // Artery: blood along the sweep, v_a = -v (b . d) with v > 0; vein: v < 0.
@@ -90,6 +91,11 @@ TEST(VesselTypingTest, DopplerSignRuleTypesArteryAndVeinForEitherTilt) {
     EXPECT_EQ(s.tracks, 2);
     EXPECT_EQ(s.correct, 2);
     EXPECT_DOUBLE_EQ(s.accuracy, 1);
+    // Demanding more agreement than the artery's 0.5 leaves it unknown (and kept).
+    PipelineConfig strict = c;
+    strict.typing_min_confidence = 0.75;
+    EXPECT_EQ(TypeTracks(tracks, e, strict)[0].type, VesselType::kUnknown);
+    EXPECT_EQ(TypeTracks(tracks, e, strict)[1].type, VesselType::kVein);
     // The pair rule keeps the artery only.
     const std::vector<Track> kept = NonVenousTracks(tracks, t);
     ASSERT_EQ(kept.size(), 1u);
