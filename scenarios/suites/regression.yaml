@@ -1,7 +1,7 @@
 # The regression suite CI runs (tests/tools/suite_test.cc): every phantom preset with every
 # segmentation backend, the paper-like pig (scenarios/pig_paper.yaml) with the paper_pigs
 # profile, plus the scoring edge cases (nothing to find, a clipped range) and robot poses.
-# 20 runs on 8 anatomies; stages are shared between runs of one anatomy.
+# 21 runs on 8 anatomies; stages are shared between runs of one anatomy.
 # The learned runs use the shipped model (pipeline/segmentation/models/, trained on seeds 11..34): a
 # change to the image model that leaves the model behind shows as their IoU and metrics
 # falling against the baseline (then retrain: docs/segmentation.md, "Model card").
@@ -19,6 +19,9 @@ runs:
      set: {segmentation.backend: degraded, segmentation.target_iou: 0.66}}
   - {scenario: ../pig.yaml, seeds: 1, label: pig-classical, set: {segmentation.backend: classical}}
   - {scenario: ../pig.yaml, seeds: 1, label: pig-learned, set: {segmentation.backend: learned}}
+  # Issue 25: colour Doppler with a 15 deg heel-toe tilt, vessel typing from it (exact masks).
+  - {scenario: ../pig.yaml, seeds: 1, label: pig-doppler,
+     set: {scan.tilt_deg: 15, ultrasound.doppler.enabled: true, pipeline.vessel_typing: doppler}}
   - {scenario: ../pig_paper.yaml, seeds: 1, label: pig_paper-oracle}
   - {scenario: ../pig_paper.yaml, seeds: 1, label: pig_paper-degraded,
      set: {segmentation.backend: degraded, segmentation.degraded.profile: paper_pigs,

@@ -1,0 +1,66 @@
+#!/usr/bin/env python3
+"""Issue 25 measurement (docs/results.md, "Vessel typing"): default pig (vein open), FP/scan,
+success, target found and typing accuracy for pipeline.vessel_typing none / doppler / oracle,
+and a tilt x PRF sweep. Usage (from the repository, after a build):
+  tools/studies/vessel_typing.py compare 10 oracle|degraded|learned
+  tools/studies/vessel_typing.py sweep 5
+  tools/studies/vessel_typing_figure.py out/studies/vessel_typing/sweep.json docs/figures/doppler_tilt_prf.png
+Runs go to out/studies/vessel_typing/runs (a finished run is not redone)."""
+import itertools, json, os, subprocess, sys
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BIFURC = os.path.join(ROOT, "build/bin/bifurc")
+SCEN = os.path.join(ROOT, "scenarios/pig.yaml")
+OUT = os.path.join(ROOT, "out/studies/vessel_typing/runs")
+
+def run(name, sets):
+    d = os.path.join(OUT, name)
+    if not os.path.exists(os.path.join(d, "result.json")):
+        args = ["nice", "-n", "10", BIFURC, "run", SCEN, "--out", d, "--quiet", "--no-figures", "--jobs", "2"]
+        for s in sets: args += ["--set", s]
+        r = subprocess.run(args, capture_output=True, text=True)
+        if r.returncode != 0:
+            print(name, r.stderr.strip()[:400], file=sys.stderr); return None
+    j = json.load(open(os.path.join(d, "result.json")))
+    m = j["metrics"]
+    vt = j["pipeline"].get("vessel_typing")
+    return dict(fp=m["false_positives"], success=m["success"], found=m["target_found"],
+                covered=m["target_covered"], acc=(vt or {}).get("accuracy"), cov=(vt or {}).get("coverage"),
+                frames_s=j["timing_s"].get("frames"), nframes=j["frames"])
+
+def summary(rows):
+    rows = [r for r in rows if r]
+    n = len(rows)
+    out = dict(n=n, fp=sum(r["fp"] for r in rows)/n, success=sum(r["success"] for r in rows)/n,
+               found=sum(r["found"] for r in rows)/max(1, sum(r["covered"] for r in rows)))
+    accs = [r["acc"] for r in rows if r["acc"] is not None]
+    if accs: out["acc"] = sum(accs)/len(accs)
+    covs = [r["cov"] for r in rows if r["cov"] is not None]
+    if covs: out["cov"] = sum(covs)/len(covs)
+    return out
+
+if __name__ == "__main__":
+    what = sys.argv[1]
+    seeds = range(1, int(sys.argv[2]) + 1) if len(sys.argv) > 2 else range(1, 11)
+    backend = sys.argv[3] if len(sys.argv) > 3 else "oracle"
+    base = ["segmentation.backend=" + backend] if backend != "oracle" else []
+    if what == "compare":
+        configs = {
+            "none_tilt0": ["pipeline.vessel_typing=none"],
+            "none_tilt15": ["pipeline.vessel_typing=none", "scan.tilt_deg=15", "ultrasound.doppler.enabled=true"],
+            "doppler_tilt15": ["pipeline.vessel_typing=doppler", "scan.tilt_deg=15", "ultrasound.doppler.enabled=true"],
+            "oracle_tilt15": ["pipeline.vessel_typing=oracle", "scan.tilt_deg=15", "ultrasound.doppler.enabled=true"],
+        }
+        res = {}
+        for c, sets in configs.items():
+            rows = [run(f"{backend}_{c}_s{s}", base + sets + [f"seed={s}"]) for s in seeds]
+            res[c] = summary(rows)
+            print(c, json.dumps(res[c]), flush=True)
+        json.dump(res, open(os.path.join(OUT, "..", f"compare_{backend}.json"), "w"), indent=1)
+    elif what == "sweep":
+        res = {}
+        for tilt, prf in itertools.product([0, 5, 10, 15, 20, 25], [2000, 3500, 5000, 8000]):
+            rows = [run(f"sweep_t{tilt}_p{prf}_s{s}", ["pipeline.vessel_typing=doppler", f"scan.tilt_deg={tilt}",
+                        "ultrasound.doppler.enabled=true", f"ultrasound.doppler.prf_hz={prf}", f"seed={s}"]) for s in seeds]
+            res[f"{tilt},{prf}"] = summary(rows)
+            print(tilt, prf, json.dumps(res[f"{tilt},{prf}"]), flush=True)
+        json.dump(res, open(os.path.join(OUT, "..", "sweep.json"), "w"), indent=1)
