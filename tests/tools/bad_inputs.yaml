@@ -649,7 +649,7 @@ cases:
     case: an unknown --save item
     run: run scenarios/default.yaml --save images,videos --out {dir}/out
     names: ["--save videos"]
-    expect: "bifurc: --save videos: must be a list of images | masks | segmentation | plus | slicer"
+    expect: "bifurc: --save videos: must be a list of images | masks | segmentation | plus | slicer | doppler"
   - id: run-faults-without-robot
     area: bifurc run
     case: robot faults on a straight sweep

@@ -78,6 +78,23 @@ TEST_F(SweepFiles, RoundTripsHeaderAndPoses) {
   fs::remove_all(again);
 }
 
+TEST_F(SweepFiles, OptionalDopplerColumnRoundTripsAndIsOmittedWhenUnused) {
+  // Without Doppler files the header stays the 11-column one (old sweeps keep their bytes).
+  const std::string plain = Read("frames.csv");
+  EXPECT_EQ(plain.substr(0, plain.find('\n')), "frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image");
+  RecordedSweep s = ReadSweep(dir_);
+  for (const SweepFrame& f : s.frames) EXPECT_TRUE(f.doppler.empty());
+  s.frames[1].doppler = "doppler/00001.tiff";
+  const std::string text = FramesCsvText(s.frames);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image,doppler");
+  Write("frames.csv", text);
+  const RecordedSweep back = ReadSweep(dir_);
+  ASSERT_EQ(back.frames.size(), 4u);
+  EXPECT_EQ(back.frames[0].doppler, "");
+  EXPECT_EQ(back.frames[1].doppler, "doppler/00001.tiff");
+  EXPECT_EQ(FramesCsvText(back.frames), text);
+}
+
 TEST_F(SweepFiles, MissingMask) {
   fs::remove(fs::path(dir_) / "masks/0002.png");
   EXPECT_EQ(LoadError(), dir_ + "/masks/0002.png (frame 2): mask file missing");
