@@ -125,6 +125,15 @@ const std::vector<RunMetric>& RunMetricList() {
     add({"mean_dice", MetricType::kNumber, "", Better::kHigher, true,
          [](const Score&, const SegmentationQuality* q) { return json(q->mean_dice); }, false, "", 0,
          "the same as Dice"});
+    RunMetric* typing = add({"typing_accuracy", MetricType::kNumber, "", Better::kHigher, false,
+                             [](const Score& s, const SegmentationQuality*) {
+                               return s.typing_accuracy ? json(*s.typing_accuracy) : json(nullptr);
+                             },
+                             false, "", 0,
+                             "tracks typed right (artery or vein) / tracks, untyped counted wrong; only when "
+                             "`pipeline.vessel_typing` is on (docs/pipeline.md)"});
+    typing->omit_when_null = true;
+    typing->sweep_column = false;
     return m;
   }();
   return k;
@@ -187,6 +196,18 @@ const std::vector<AggregateMetric>& AggregateMetricList() {
     add({"mean_iou", "", Better::kHigher,
          FromCounts([](const Counts& c, const Runs& r) { return r.empty() ? json(nullptr) : json(c.iou / c.n); }),
          0.01, true, true, "mean of the runs' mean IoU"});
+    AggregateMetric typing{"typing_accuracy_mean", "", Better::kHigher,
+                           [](const Runs& runs) {
+                             double sum = 0;
+                             int n = 0;
+                             for (const json& m : runs)
+                               if (m.contains("typing_accuracy")) sum += m["typing_accuracy"].get<double>(), ++n;
+                             return n > 0 ? json(sum / n) : json(nullptr);
+                           },
+                           std::nullopt, false, false,
+                           "mean typing accuracy over the runs that type vessels; only in suites that do"};
+    typing.omit_when_null = true;
+    add(typing);
     return m;
   }();
   return k;
@@ -194,14 +215,20 @@ const std::vector<AggregateMetric>& AggregateMetricList() {
 
 json RunMetricsJson(const Score& score, const SegmentationQuality* segmentation) {
   json m;
-  for (const RunMetric& x : RunMetricList())
-    if (!x.needs_segmentation || segmentation) m[x.name] = x.compute(score, segmentation);
+  for (const RunMetric& x : RunMetricList()) {
+    if (x.needs_segmentation && !segmentation) continue;
+    json v = x.compute(score, segmentation);
+    if (!(x.omit_when_null && v.is_null())) m[x.name] = std::move(v);
+  }
   return m;
 }
 
 json AggregateRunMetrics(const std::vector<json>& runs) {
   json a;
-  for (const AggregateMetric& x : AggregateMetricList()) a[x.name] = x.aggregate(runs);
+  for (const AggregateMetric& x : AggregateMetricList()) {
+    json v = x.aggregate(runs);
+    if (!(x.omit_when_null && v.is_null())) a[x.name] = std::move(v);
+  }
   return a;
 }
 

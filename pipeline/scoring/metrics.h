@@ -40,6 +40,11 @@ struct RunMetric {
   std::string run_tolerance_key;
   double run_tolerance = 0;
   std::string doc;
+  /// Left out of the metrics (not written as null) when it has no value: a metric only some
+  /// runs have, whose absence keeps the other runs' outputs as they were.
+  bool omit_when_null = false;
+  /// A column of a sweep's results.csv.
+  bool sweep_column = true;
 };
 
 /// An aggregate over the runs of a suite or a sweep configuration.
@@ -55,6 +60,7 @@ struct AggregateMetric {
   bool sweep_column = false;
   bool objective = false;
   std::string doc;
+  bool omit_when_null = false;  ///< as RunMetric::omit_when_null
 };
 
 /// The per-run metrics in their column order (results.csv).

@@ -143,6 +143,9 @@ struct Score {
   std::optional<InsertionScore> insertion_vs_junction_range;
   std::vector<TruthOutcome> truth;
   std::vector<DetectionOutcome> detections;
+  /// Per-track vessel typing accuracy against the truth (pipeline/method/vessel_typing.h), set
+  /// by the runner when pipeline.vessel_typing is on; absent otherwise.
+  std::optional<double> typing_accuracy;
 };
 
 /// Matches `found` (ordered as the pipeline reports them, earliest first) to `truth`.

@@ -41,7 +41,8 @@ constexpr const char* kSweepVersion = "sweep-v2";  // v2: insertion_range_empty 
 const std::vector<std::pair<std::string, MetricType>>& MetricColumns() {
   static const std::vector<std::pair<std::string, MetricType>> k = [] {
     std::vector<std::pair<std::string, MetricType>> v;
-    for (const RunMetric& m : RunMetricList()) v.emplace_back(m.name, m.type);
+    for (const RunMetric& m : RunMetricList())
+      if (m.sweep_column) v.emplace_back(m.name, m.type);
     return v;
   }();
   return k;

@@ -42,7 +42,10 @@ TEST(Metrics, NamesAreUniqueAndEveryRunMetricIsInTheJson) {
   q.mean_iou = 0.7;
   q.mean_dice = 0.8;
   const json with = RunMetricsJson(s, &q), without = RunMetricsJson(s, nullptr);
-  EXPECT_EQ(with.size(), RunMetricList().size());
+  EXPECT_EQ(with.size(), RunMetricList().size() - 1);  // typing_accuracy only when typing is on
+  EXPECT_FALSE(with.contains("typing_accuracy"));
+  s.typing_accuracy = 0.75;
+  EXPECT_EQ(RunMetricsJson(s, &q)["typing_accuracy"].get<double>(), 0.75);
   EXPECT_EQ(with["target_bifurcation_error_mm"].get<double>(), 3.5);
   EXPECT_EQ(with["false_positives"].get<int>(), 2);
   EXPECT_EQ(with["mean_dice"].get<double>(), 0.8);
@@ -70,7 +73,12 @@ TEST(Metrics, AggregatesEqualTheirHandComputedValues) {
   EXPECT_DOUBLE_EQ(a["insertion_hit_rate"].get<double>(), 1.0 / 3);
   EXPECT_EQ(a["runs_insertion_range_empty"].get<int>(), 1);
   EXPECT_DOUBLE_EQ(a["mean_iou"].get<double>(), (0.9 + 0.8 + 0.7 + 0.6 + 0.5) / 5);
-  EXPECT_EQ(a.size(), AggregateMetricList().size());
+  EXPECT_EQ(a.size(), AggregateMetricList().size() - 1);  // no run typed vessels
+  EXPECT_FALSE(a.contains("typing_accuracy_mean"));
+  std::vector<json> typed = runs;
+  typed[0]["typing_accuracy"] = 0.5;
+  typed[2]["typing_accuracy"] = 1.0;
+  EXPECT_DOUBLE_EQ(AggregateRunMetrics(typed)["typing_accuracy_mean"].get<double>(), 0.75);
   const json none = AggregateRunMetrics({});
   EXPECT_TRUE(none["success_rate"].is_null());
   EXPECT_TRUE(none["target_error_mean_mm"].is_null());
