@@ -68,42 +68,61 @@ Eigen::Isometry3d NominalImageInProbe(const ProbeBodyConfig& probe, const ScanIm
   return FaceSiteInFlange(probe) * Eigen::Translation3d(-half_span_m, 0, 0);
 }
 
-std::string BuildScanSceneMjcf(const RobotConfig& robot, const SceneOptions& options) {
+namespace {
+
+// Servo and drive parameters per joint: PD servo position gain (N m/rad) and velocity gain
+// (N m s/rad), joint friction-like damping (N m s/rad), reflected rotor inertia (kg m^2).
+constexpr double kServoKp[6] = {2000, 2000, 1000, 300, 300, 300};
+constexpr double kServoKv[6] = {50, 50, 25, 5, 5, 5};
+constexpr double kJointDamping[6] = {1, 1, 0.5, 0.1, 0.1, 0.1};
+constexpr double kJointArmature[6] = {0.1, 0.1, 0.05, 0.02, 0.02, 0.02};
+
+// The scene's dimensions (metres), from the UR3e's DH table, the probe and the leg.
+struct SceneDimensions {
+  double d1, a2, a3, d4, d5, d6;
+  double shoulder_offset, elbow_offset, wrist1_offset;
+  double L, A, T, r_lens;
+  double leg_w, leg_l, leg_h, cx, cy, table_t;
+  int condim;
+  Eigen::Vector3d p_WL;
+  Eigen::Quaterniond q_WL;
+  Eigen::Vector3d p_W_table_top;
+};
+
+SceneDimensions DimensionsOf(const RobotConfig& robot) {
   const auto& joints = Ur3eJoints();
-  // Kinematic constants from the DH table (metres). The MJCF below places the links in the
-  // zero configuration, all body frames aligned with W: the arm stretches along -x, joint 1
-  // and wrist 2 turn about z, the others about y (see docs/robot.md for the derivation).
-  const double d1 = joints[0].dh.d_m, a2 = joints[1].dh.a_m, a3 = joints[2].dh.a_m;
-  const double d4 = joints[3].dh.d_m, d5 = joints[4].dh.d_m, d6 = joints[5].dh.d_m;
+  SceneDimensions g;
+  // Kinematic constants from the DH table (metres). The MJCF places the links in the zero
+  // configuration, all body frames aligned with W: the arm stretches along -x, joint 1 and
+  // wrist 2 turn about z, the others about y (see docs/robot.md for the derivation).
+  g.d1 = joints[0].dh.d_m, g.a2 = joints[1].dh.a_m, g.a3 = joints[2].dh.a_m;
+  g.d4 = joints[3].dh.d_m, g.d5 = joints[4].dh.d_m, g.d6 = joints[5].dh.d_m;
   // Lateral offsets of the real links (ROS description): shoulder 0.120, elbow 0.093; the wrist
   // 1 offset closes the sum to d4. They move links along their joint axes only.
-  const double shoulder_offset = 0.120, elbow_offset = 0.093;
-  const double wrist1_offset = d4 - shoulder_offset + elbow_offset;
-
-  // Servo and drive parameters per joint: PD servo position gain (N m/rad) and velocity gain
-  // (N m s/rad), joint friction-like damping (N m s/rad), reflected rotor inertia (kg m^2).
-  const double kp[6] = {2000, 2000, 1000, 300, 300, 300};
-  const double kv[6] = {50, 50, 25, 5, 5, 5};
-  const double damping[6] = {1, 1, 0.5, 0.1, 0.1, 0.1};
-  const double armature[6] = {0.1, 0.1, 0.05, 0.02, 0.02, 0.02};
-
+  g.shoulder_offset = 0.120, g.elbow_offset = 0.093;
+  g.wrist1_offset = g.d4 - g.shoulder_offset + g.elbow_offset;
   const ProbeBodyConfig& p = robot.probe;
-  const double L = p.length_mm * 1e-3, A = p.aperture_mm * 1e-3, T = p.thickness_mm * 1e-3;
-  const double r_lens = p.lens_radius_mm * 1e-3;
+  g.L = p.length_mm * 1e-3, g.A = p.aperture_mm * 1e-3, g.T = p.thickness_mm * 1e-3;
+  g.r_lens = p.lens_radius_mm * 1e-3;
   const LegConfig& leg = robot.leg;
   const Eigen::Isometry3d X_WL = LegPoseInBase(leg);
-  const double leg_w = leg.size_mm[0] * 1e-3, leg_l = leg.size_mm[1] * 1e-3,
-               leg_h = leg.size_mm[2] * 1e-3;
-  const double cx = leg.top_centre_in_L_mm[0] * 1e-3, cy = leg.top_centre_in_L_mm[1] * 1e-3;
-  const double table_t = leg.table_thickness_mm * 1e-3;
+  g.leg_w = leg.size_mm[0] * 1e-3, g.leg_l = leg.size_mm[1] * 1e-3, g.leg_h = leg.size_mm[2] * 1e-3;
+  g.cx = leg.top_centre_in_L_mm[0] * 1e-3, g.cy = leg.top_centre_in_L_mm[1] * 1e-3;
+  g.table_t = leg.table_thickness_mm * 1e-3;
   // Frictionless (gel) contact when friction is 0: normal force only.
-  const int condim = leg.friction > 0 ? 3 : 1;
-  const Eigen::Vector3d p_WL = X_WL.translation();
-  const Eigen::Quaterniond q_WL(X_WL.linear());
+  g.condim = leg.friction > 0 ? 3 : 1;
+  g.p_WL = X_WL.translation();
+  g.q_WL = Eigen::Quaterniond(X_WL.linear());
   // Table top (under the leg) height in W, for the pedestal under the robot.
-  const Eigen::Vector3d p_W_table_top = X_WL * Eigen::Vector3d(cx, cy, -leg_h);
+  g.p_W_table_top = X_WL * Eigen::Vector3d(g.cx, g.cy, -g.leg_h);
+  return g;
+}
 
-  std::ostringstream x;
+// The model's options, visual settings and assets (the leg's visual meshes), and the floor.
+void WriteHeader(std::ostringstream& x, const RobotConfig& robot, const SceneOptions& options,
+                 const SceneDimensions& g) {
+  const Eigen::Vector3d p_W_table_top = g.p_W_table_top;
+  const double table_t = g.table_t;
   x << "<mujoco model=\"bifurc_ur3e_scan\">\n"
     << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
     << "  <option timestep=\"" << Num(1.0 / robot.physics_rate_hz)
@@ -137,7 +156,16 @@ std::string BuildScanSceneMjcf(const RobotConfig& robot, const SceneOptions& opt
     << "    <geom name=\"floor\" type=\"plane\" group=\"0\" material=\"floor\" size=\"3 3 0.1\" "
        "pos=\"0 0 "
     << Num(p_W_table_top.z() - table_t - 0.75) << "\"/>\n";
+}
 
+// The table under the leg (visual only), a pedestal to the robot base, and the leg.
+void WriteTableAndLeg(std::ostringstream& x, const RobotConfig& robot, const SceneOptions& options,
+                      const SceneDimensions& g) {
+  const LegConfig& leg = robot.leg;
+  const Eigen::Vector3d p_WL = g.p_WL, p_W_table_top = g.p_W_table_top;
+  const Eigen::Quaterniond q_WL = g.q_WL;
+  const double cx = g.cx, cy = g.cy, leg_w = g.leg_w, leg_l = g.leg_l, leg_h = g.leg_h, table_t = g.table_t;
+  const int condim = g.condim;
   // Table under the leg (visual only), and a pedestal from the table top to the robot base.
   x << "    <body name=\"table\" pos=\"" << Vec(p_WL) << "\" quat=\"" << Quat(q_WL) << "\">\n"
     << "      <geom name=\"table_top\" type=\"box\" group=\"0\" rgba=\"0.55 0.45 0.35 1\" pos=\""
@@ -164,7 +192,15 @@ std::string BuildScanSceneMjcf(const RobotConfig& robot, const SceneOptions& opt
       << "\" group=\"3\" rgba=\""
       << Vec({m.rgba[0], m.rgba[1], m.rgba[2], m.rgba[3]}) << "\"/>\n";
   x << "    </body>\n";
+}
 
+// The UR3e from its base to the flange site (the bodies stay open: the probe goes inside).
+void WriteArm(std::ostringstream& x, const SceneDimensions& g) {
+  const auto& joints = Ur3eJoints();
+  const double* damping = kJointDamping;
+  const double* armature = kJointArmature;
+  const double d1 = g.d1, a2 = g.a2, a3 = g.a3, d5 = g.d5, d6 = g.d6;
+  const double shoulder_offset = g.shoulder_offset, elbow_offset = g.elbow_offset, wrist1_offset = g.wrist1_offset;
   // The UR3e. Each link: a body at its joint, an explicit inertial (link mass from the UR
   // table, inertia of a cylinder of the link's size), visual capsules/cylinders.
   auto joint = [&](int i, const char* axis) {
@@ -231,7 +267,14 @@ std::string BuildScanSceneMjcf(const RobotConfig& robot, const SceneOptions& opt
     // The flange frame F = DH frame 6: x_F = x, y_F = z, z_F = -y at zero (Rx(+90 deg)).
     << "                  <site name=\"" << scene_names::kFlangeSite << "\" quat=\""
     << Quat(FaceRotationInFlange()) << "\" size=\"0.005\"/>\n";
+}
 
+// The probe in the flange frame, then the arm's bodies closed.
+void WriteProbe(std::ostringstream& x, const RobotConfig& robot, const SceneDimensions& g) {
+  const ProbeBodyConfig& p = robot.probe;
+  const LegConfig& leg = robot.leg;
+  const double L = g.L, A = g.A, T = g.T, r_lens = g.r_lens;
+  const int condim = g.condim;
   // The probe, in F: a holder, the housing and the cylindrical lens whose lowest line is the
   // transducer face; the face-centre site S (axes x_F, z_F, -y_F). MuJoCo combines the friction
   // of two geoms by their maximum: the lens carries the skin's value too.
@@ -260,7 +303,13 @@ std::string BuildScanSceneMjcf(const RobotConfig& robot, const SceneOptions& opt
     << "                </body>\n              </body>\n            </body>\n"
     << "          </body>\n        </body>\n      </body>\n    </body>\n"
     << "  </worldbody>\n";
+}
 
+// The joints' PD servos.
+void WriteActuators(std::ostringstream& x) {
+  const auto& joints = Ur3eJoints();
+  const double* kp = kServoKp;
+  const double* kv = kServoKv;
   // PD servos: position actuators (ctrl 0-5: target angle) with the UR3e's torque limits and
   // velocity actuators (ctrl 6-11: target joint velocity, the controller's feedforward).
   x << "  <actuator>\n";
@@ -275,6 +324,18 @@ std::string BuildScanSceneMjcf(const RobotConfig& robot, const SceneOptions& opt
       << scene_names::kJoints[i] << "\" kv=\"" << Num(kv[i]) << "\" forcelimited=\"true\" forcerange=\""
       << Num(-joints[i].max_torque_nm) << " " << Num(joints[i].max_torque_nm) << "\"/>\n";
   x << "  </actuator>\n</mujoco>\n";
+}
+
+}  // namespace
+
+std::string BuildScanSceneMjcf(const RobotConfig& robot, const SceneOptions& options) {
+  const SceneDimensions g = DimensionsOf(robot);
+  std::ostringstream x;
+  WriteHeader(x, robot, options, g);
+  WriteTableAndLeg(x, robot, options, g);
+  WriteArm(x, g);
+  WriteProbe(x, robot, g);
+  WriteActuators(x);
   return x.str();
 }
 
