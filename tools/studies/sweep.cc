@@ -714,6 +714,35 @@ void ValidateSweepOptions(const SweepOptions& o) {
   }
 }
 
+namespace {
+
+// A row of a sweep whose keys all lie in the pipeline and scoring sections: the member's
+// scenario with those two sections read again from its file (`root`, read under `yaml_mutex`)
+// and the row's overrides, and the member's upstream stage keys with the detection and
+// erosion keys of the new pipeline section.
+void DownstreamRow(const Scenario& base, const StageKeys& base_keys, const YAML::Node& root, const std::string& file,
+                   const std::vector<std::string>& overrides, std::mutex* yaml_mutex, Scenario* s, StageKeys* keys) {
+  *s = base;
+  YAML::Node mini(YAML::NodeType::Map);
+  {
+    std::lock_guard<std::mutex> lock(*yaml_mutex);
+    for (const char* section : {"pipeline", "scoring"})
+      if (root.IsMap() && root[section]) mini[section] = YAML::Clone(root[section]);
+  }
+  YamlSource source{file, {}, {}};
+  for (const std::string& a : overrides) {
+    const std::string section = a.substr(0, a.find('.'));
+    if (section == "pipeline" || section == "scoring") ApplyOverride(&mini, a, &source);
+  }
+  s->pipeline = ReadPipelineConfig(mini["pipeline"], "pipeline", "pigs", &source);
+  ReadConfig(mini["scoring"], "scoring", &source, &s->scoring);
+  *keys = base_keys;
+  keys->detection = DetectionKey(keys->segmentation, s->pipeline);
+  keys->erosion = ErosionKey(keys->segmentation, s->pipeline);
+}
+
+}  // namespace
+
 void RunSweep(const SweepPlan& plan, const std::string& dir_text, const SweepOptions& o) {
   ValidateSweepOptions(o);
   const fs::path dir(dir_text);
@@ -793,24 +822,7 @@ void RunSweep(const SweepPlan& plan, const std::string& dir_text, const SweepOpt
         Scenario s;
         StageKeys keys;
         if (downstream_only) {
-          s = bases[mi].scenario;
-          YAML::Node mini(YAML::NodeType::Map);
-          {
-            std::lock_guard<std::mutex> lock(yaml_mutex);
-            const YAML::Node& root = files.at(m.file);
-            for (const char* section : {"pipeline", "scoring"})
-              if (root.IsMap() && root[section]) mini[section] = YAML::Clone(root[section]);
-          }
-          YamlSource source{m.file, {}, {}};
-          for (const std::string& a : ov) {
-            const std::string section = a.substr(0, a.find('.'));
-            if (section == "pipeline" || section == "scoring") ApplyOverride(&mini, a, &source);
-          }
-          s.pipeline = ReadPipelineConfig(mini["pipeline"], "pipeline", "pigs", &source);
-          ReadConfig(mini["scoring"], "scoring", &source, &s.scoring);
-          keys = bases[mi].keys;
-          keys.detection = DetectionKey(keys.segmentation, s.pipeline);
-          keys.erosion = ErosionKey(keys.segmentation, s.pipeline);
+          DownstreamRow(bases[mi].scenario, bases[mi].keys, files.at(m.file), m.file, ov, &yaml_mutex, &s, &keys);
         } else {
           YAML::Node root;
           {
