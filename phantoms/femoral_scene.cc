@@ -152,6 +152,81 @@ bool HasRandomParameters(const PhantomConfig& config) {
   return any;
 }
 
+namespace {
+
+// The venous tree: CFV parallel to the CFA, medial (-x_L) and deeper; FV continues it past the
+// saphenofemoral junction S; the GSV leaves S anteromedially and levels off subcutaneously.
+// `p_lig` is the CFA at the ligament, `t_cfa` its direction, `junction` the arterial junction.
+VesselTree VenousTree(const PhantomConfig& c, const Eigen::Vector3d& p_lig, const Eigen::Vector3d& t_cfa,
+                      const Eigen::Vector3d& junction, double y0, double y1, double step) {
+  const VeinConfig& vc = c.vein;
+  const GeometryConfig& gc = c.geometry;
+  const double vw = 0.5 * vc.cfv_width_mm.mean * kMm;
+  const double vh = vw * vc.aspect_ratio.mean;
+  const Eigen::Vector3d v_lig =
+      p_lig + Eigen::Vector3d(-vc.medial_offset_mm.mean * kMm, 0, -vc.depth_offset_mm.mean * kMm);
+  const Eigen::Vector3d cfv_start = v_lig + t_cfa * (y0 / t_cfa.y());
+  const double sfj_y = junction.y() + vc.sfj_offset_mm.mean * kMm;
+  if (sfj_y <= y0 + 10 * kMm || sfj_y >= y1 - 10 * kMm)
+    throw InputError("phantom.vein.sfj_offset_mm: the saphenofemoral junction must lie at "
+                     "least 10 mm inside the scene's y_L range (got " +
+                     ValidationError::ToText(vc.sfj_offset_mm.mean) + ")");
+  const Eigen::Vector3d sfj = v_lig + t_cfa * (sfj_y / t_cfa.y());
+  const Eigen::Vector3d fv_end = v_lig + t_cfa * (y1 / t_cfa.y());
+  const std::string& vmat = c.tissue.vein_material;
+  VesselTree veins{"venous_tree", {}, {}, gc.junction_blend_mm * kMm};
+  veins.vessels.push_back(StraightVessel(kCfvId, "CFV", VesselKind::kVein, vmat, 0, cfv_start,
+                                         sfj, vw, vh, step));
+  const double fr = vc.fv_width_ratio.mean, gr = vc.gsv_width_ratio.mean;
+  veins.vessels.push_back(StraightVessel(kFvId, "FV", VesselKind::kVein, vmat, kCfvId, sfj,
+                                         fv_end, vw * fr, vh * fr, step));
+  // GSV: a rising segment to gsv_depth, then along +y_L to the distal end.
+  const Eigen::Vector3d t_gsv =
+      Branch(t_cfa, vc.gsv_angle_deg.mean * kDeg, vc.gsv_azimuth_deg.mean * kDeg);
+  const double level_z = -vc.gsv_depth_mm.mean * kMm;
+  if (t_gsv.z() <= 0.01 || sfj.z() >= level_z)
+    throw InputError("phantom.vein.gsv_azimuth_deg: the great saphenous vein must rise from "
+                     "the junction toward the skin (got " +
+                     ValidationError::ToText(vc.gsv_azimuth_deg.mean) + ")");
+  double rise_len = (level_z - sfj.z()) / t_gsv.z();
+  rise_len = std::min(rise_len, (y1 - sfj.y()) / t_gsv.y());
+  const Eigen::Vector3d bend = sfj + rise_len * t_gsv;
+  Vessel gsv = StraightVessel(kGsvId, "GSV", VesselKind::kVein, vmat, kCfvId, sfj, bend,
+                              vw * gr, vh * gr, step);
+  if (bend.y() < y1 - step) {
+    const Vessel tail = StraightVessel(0, "", VesselKind::kVein, vmat, 0, bend,
+                                       Eigen::Vector3d(bend.x(), y1, bend.z()), vw * gr, vh * gr,
+                                       step);
+    gsv.nodes.insert(gsv.nodes.end(), tail.nodes.begin() + 1, tail.nodes.end());
+  }
+  veins.vessels.push_back(gsv);
+  veins.junctions.push_back({"saphenofemoral_junction", kCfvId, {kFvId, kGsvId}});
+  return veins;
+}
+
+// Tortuosity: one smooth displacement field of y_L applied to every node (zero at y_L = 0, so
+// the frame-L origin stays above the CFA centreline).
+struct Tortuosity {
+  double amp = 0, lambda = 1;
+  Eigen::Vector3d operator()(const Eigen::Vector3d& p) const {
+    return Eigen::Vector3d(p.x() + amp * std::sin(2 * M_PI * p.y() / lambda), p.y(),
+                           p.z() + 0.5 * amp * std::sin(2 * M_PI * p.y() / (1.6 * lambda)));
+  }
+};
+
+Tortuosity TortuosityOf(const GeometryConfig& gc) {
+  return {gc.tortuosity_mm.mean * kMm, gc.tortuosity_wavelength_mm * kMm};
+}
+
+void ApplyTortuosity(const Tortuosity& displace, PhantomScene* scene) {
+  if (displace.amp > 0)
+    for (VesselTree& tree : scene->trees)
+      for (Vessel& v : tree.vessels)
+        for (CentrelineNode& n : v.nodes) n.p_L = displace(n.p_L);
+}
+
+}  // namespace
+
 PhantomScene BuildFemoralScene(const PhantomConfig& c) {
   const ArteryConfig& ac = c.artery;
   const VeinConfig& vc = c.vein;
@@ -198,64 +273,10 @@ PhantomScene BuildFemoralScene(const PhantomConfig& c) {
   arteries.junctions.push_back({"femoral_bifurcation", kCfaId, {kSfaId, kPfaId}});
   scene.trees.push_back(arteries);
 
-  // Venous tree: CFV parallel to the CFA, medial (-x_L) and deeper; FV continues it past the
-  // saphenofemoral junction S; the GSV leaves S anteromedially and levels off subcutaneously.
-  if (vc.enabled) {
-    const double vw = 0.5 * vc.cfv_width_mm.mean * kMm;
-    const double vh = vw * vc.aspect_ratio.mean;
-    const Eigen::Vector3d v_lig =
-        p_lig + Eigen::Vector3d(-vc.medial_offset_mm.mean * kMm, 0, -vc.depth_offset_mm.mean * kMm);
-    const Eigen::Vector3d cfv_start = v_lig + t_cfa * (y0 / t_cfa.y());
-    const double sfj_y = junction.y() + vc.sfj_offset_mm.mean * kMm;
-    if (sfj_y <= y0 + 10 * kMm || sfj_y >= y1 - 10 * kMm)
-      throw InputError("phantom.vein.sfj_offset_mm: the saphenofemoral junction must lie at "
-                       "least 10 mm inside the scene's y_L range (got " +
-                       ValidationError::ToText(vc.sfj_offset_mm.mean) + ")");
-    const Eigen::Vector3d sfj = v_lig + t_cfa * (sfj_y / t_cfa.y());
-    const Eigen::Vector3d fv_end = v_lig + t_cfa * (y1 / t_cfa.y());
-    const std::string& vmat = c.tissue.vein_material;
-    VesselTree veins{"venous_tree", {}, {}, gc.junction_blend_mm * kMm};
-    veins.vessels.push_back(StraightVessel(kCfvId, "CFV", VesselKind::kVein, vmat, 0, cfv_start,
-                                           sfj, vw, vh, step));
-    const double fr = vc.fv_width_ratio.mean, gr = vc.gsv_width_ratio.mean;
-    veins.vessels.push_back(StraightVessel(kFvId, "FV", VesselKind::kVein, vmat, kCfvId, sfj,
-                                           fv_end, vw * fr, vh * fr, step));
-    // GSV: a rising segment to gsv_depth, then along +y_L to the distal end.
-    const Eigen::Vector3d t_gsv =
-        Branch(t_cfa, vc.gsv_angle_deg.mean * kDeg, vc.gsv_azimuth_deg.mean * kDeg);
-    const double level_z = -vc.gsv_depth_mm.mean * kMm;
-    if (t_gsv.z() <= 0.01 || sfj.z() >= level_z)
-      throw InputError("phantom.vein.gsv_azimuth_deg: the great saphenous vein must rise from "
-                       "the junction toward the skin (got " +
-                       ValidationError::ToText(vc.gsv_azimuth_deg.mean) + ")");
-    double rise_len = (level_z - sfj.z()) / t_gsv.z();
-    rise_len = std::min(rise_len, (y1 - sfj.y()) / t_gsv.y());
-    const Eigen::Vector3d bend = sfj + rise_len * t_gsv;
-    Vessel gsv = StraightVessel(kGsvId, "GSV", VesselKind::kVein, vmat, kCfvId, sfj, bend,
-                                vw * gr, vh * gr, step);
-    if (bend.y() < y1 - step) {
-      const Vessel tail = StraightVessel(0, "", VesselKind::kVein, vmat, 0, bend,
-                                         Eigen::Vector3d(bend.x(), y1, bend.z()), vw * gr, vh * gr,
-                                         step);
-      gsv.nodes.insert(gsv.nodes.end(), tail.nodes.begin() + 1, tail.nodes.end());
-    }
-    veins.vessels.push_back(gsv);
-    veins.junctions.push_back({"saphenofemoral_junction", kCfvId, {kFvId, kGsvId}});
-    scene.trees.push_back(veins);
-  }
+  if (vc.enabled) scene.trees.push_back(VenousTree(c, p_lig, t_cfa, junction, y0, y1, step));
 
-  // Tortuosity: one smooth displacement field of y_L applied to every node (zero at y_L = 0,
-  // so the frame-L origin stays above the CFA centreline).
-  const double amp = gc.tortuosity_mm.mean * kMm;
-  const double lambda = gc.tortuosity_wavelength_mm * kMm;
-  auto displace = [&](const Eigen::Vector3d& p) {
-    return Eigen::Vector3d(p.x() + amp * std::sin(2 * M_PI * p.y() / lambda), p.y(),
-                           p.z() + 0.5 * amp * std::sin(2 * M_PI * p.y() / (1.6 * lambda)));
-  };
-  if (amp > 0)
-    for (VesselTree& tree : scene.trees)
-      for (Vessel& v : tree.vessels)
-        for (CentrelineNode& n : v.nodes) n.p_L = displace(n.p_L);
+  const Tortuosity displace = TortuosityOf(gc);
+  ApplyTortuosity(displace, &scene);
 
   // Tissue layers.
   const double skin = c.tissue.skin_thickness_mm.mean * kMm;
