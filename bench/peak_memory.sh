@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Peak resident memory (issue 23) of `bifurc run`, `sweep`, `dataset` and `suite`, each at two
+# Peak resident memory of `bifurc run`, `sweep`, `dataset` and `suite`, each at two
 # sizes, so that what grows with the number of frames, configurations, anatomies or runs shows:
 #   run      the default scenario, 73 and 289 frames (scan.length_mm 120 and 480)
 #   sweep    1 000 and 10 000 configurations: a delta_td_mm x delta_bd_mm grid on one anatomy,

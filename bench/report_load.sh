@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Weight and load time of the report pages (issue 28), measured in headless Chromium:
+# Weight and load time of the report pages, measured in headless Chromium:
 #   bench/report_load.sh [BIFURC] [WORK_DIR]
 # Writes a 120-frame run (the default scenario at 30 mm/s over 119 mm, with its frames saved),
 # the CI regression suite (17 runs) and a 2000-row sweep (20 anatomies x 100 values of

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Pipeline-only sweep throughput (issue 9): evaluations per minute of `bifurc sweep` on one
+# Pipeline-only sweep throughput: evaluations per minute of `bifurc sweep` on one
 # 120-frame scan of the default scenario, with 2 jobs, when only a post-detection key varies
 # (delta_bd_mm: every row reuses the erosion and detection) and when delta_s_px varies (every
 # row erodes and detects again). The one-time simulation and process start are removed by

@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr const char* kFramesHeader = "frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image";
-// The same with the optional colour Doppler column (issue 25).
+// The same with the optional colour Doppler column.
 constexpr const char* kFramesHeaderDoppler = "frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image,doppler";
 
 std::vector<std::string> SplitCsvLine(const std::string& line) {

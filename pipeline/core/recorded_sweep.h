@@ -50,7 +50,7 @@ struct SweepFrame {
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();  ///< probe pose in W, metres
   std::string mask;   ///< path relative to the sweep folder
   std::string image;  ///< path relative to the sweep folder, may be empty
-  /// Optional colour Doppler frame (issue 25): path of a 32-bit float TIFF, velocity along the
+  /// Optional colour Doppler frame: path of a 32-bit float TIFF, velocity along the
   /// beam in m/s, + toward the probe, NaN where no colour (docs/recorded-sweep-format.md).
   /// Empty when the sweep has no Doppler column or the frame has none.
   std::string doppler;

@@ -92,7 +92,7 @@ PipelineResult RunPipelineOnDetections(const RecordedSweep& sweep, std::vector<F
   frame_times.reserve(sweep.frames.size());
   for (const auto& f : sweep.frames) frame_times.push_back(f.time_s);
   for (Track& t : r.tracks) InterpolateGaps(&t, frame_times);
-  // Vessel typing (issue 25): typed veins leave before merging, so only arterial (and
+  // Vessel typing: typed veins leave before merging, so only arterial (and
   // untyped) tracks can pair.
   if (config.vessel_typing != VesselTypingMode::kNone) {
     r.typing = TypeTracks(r.tracks, evidence, config);

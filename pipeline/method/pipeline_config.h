@@ -98,7 +98,7 @@ enum class CranialDirection {
 BIFURC_ENUM_NAMES(CranialDirection, {CranialDirection::kEarlier, "earlier"},
                   {CranialDirection::kLater, "later"});
 
-/// Vessel typing before merging (issue 25; pipeline/method/vessel_typing.h): none is the
+/// Vessel typing before merging (pipeline/method/vessel_typing.h): none is the
 /// paper (one vessel class); otherwise tracks typed vein are left out of merging and
 /// bifurcations, so that pairs are sought among arterial (and untyped) tracks only.
 enum class VesselTypingMode {

@@ -159,7 +159,7 @@ json PipelineResultJsonObject(const RecordedSweep& sweep, const PipelineConfig& 
                  {"merged_tracks", r.merging.merged.size()},
                  {"bifurcation_pairs", r.bifurcations.pairs.size()},
                  {"bifurcations", r.bifurcations.bifurcations.size()}};
-  // Vessel typing (issue 25): only when it is on, so that `none` (the paper) writes what it did.
+  // Vessel typing: only when it is on, so that `none` (the paper) writes what it did.
   if (config.vessel_typing != VesselTypingMode::kNone) {
     json tracks = json::array();
     for (const TrackTyping& ty : r.typing)

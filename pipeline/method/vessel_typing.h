@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Vessel typing (issue 25): labels each track artery or vein, so that bifurcation pairs are
+/// Vessel typing: labels each track artery or vein, so that bifurcation pairs are
 /// sought among arterial tracks only. The paper segments one class ("vessels") and names this
 /// as its limitation: "differentiation between the arteries and veins [is] a complex task. We
 /// recommend using Doppler US and pressure sensing"; `pipeline.vessel_typing: none` is the

@@ -40,7 +40,7 @@ struct PulsationConfig {
 struct CompressionConfig {
   bool enabled = true;
   double straight_sweep_force_n = 2;    ///< contact force of a straight sweep (robot: MuJoCo)
-  /// Compression manoeuvre of a straight sweep (issue 25, the paper's "pressure sensing"): the
+  /// Compression manoeuvre of a straight sweep (the paper's "pressure sensing"): the
   /// force swings between straight_sweep_force_n and straight_sweep_force_n + this (N), so veins
   /// flatten and recover while arteries keep their section. 0: a constant force.
   double force_modulation_n = 0;

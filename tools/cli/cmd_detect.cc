@@ -66,7 +66,7 @@ void RunDetect(const DetectOptions& o) {
   info.sweep_dir = o.sweep_dir;
   info.load_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  // Vessel typing from the sweep's Doppler column (issue 25), when asked and present.
+  // Vessel typing from the sweep's Doppler column, when asked and present.
   PipelineResult result;
   if (config.vessel_typing == VesselTypingMode::kDoppler || config.vessel_typing == VesselTypingMode::kBoth) {
     std::vector<FrameDetections> detections = DetectAllFrames(sweep, masks, config);

@@ -161,7 +161,7 @@ json RunResultJson(const RunResult& r, const std::string& scenario_file) {
   json pipeline = PipelineResultJsonObject(r.poses->sweep, s.pipeline, r.pipeline, info);
   j["pipeline"] = {{"preset", pipeline["preset"]}, {"counts", pipeline["counts"]},
                    {"timings_ms", pipeline["timings_ms"]}, {"bifurcations", pipeline["bifurcations"]}};
-  // Vessel typing (issue 25): only when pipeline.vessel_typing is on.
+  // Vessel typing: only when pipeline.vessel_typing is on.
   if (pipeline.contains("vessel_typing")) {
     j["pipeline"]["vessel_typing"] = pipeline["vessel_typing"];
   }

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Progress lines of long stages on a terminal (issue 23): `bifurc sweep`'s rows, `bifurc run`'s
+/// Progress lines of long stages on a terminal: `bifurc sweep`'s rows, `bifurc run`'s
 /// frame synthesis and segmentation, `bifurc suite`'s runs, `bifurc dataset`'s anatomies.
 ///
 ///   bifurc run: frames 118/240, 3.1 s elapsed, 3.2 s left

@@ -1,4 +1,4 @@
-// Bifurcation pairs and their grouping (issue 15): vessels that run close together must not
+// Bifurcation pairs and their grouping: vessels that run close together must not
 // swallow a real bifurcation, and no rule but single_linkage may make one bifurcation out of
 // pairs farther apart than bifurcation_group_mm.
 #include "pipeline/method/bifurcation.h"

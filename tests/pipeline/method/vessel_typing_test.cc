@@ -1,4 +1,4 @@
-// Vessel typing (issue 25): detection colour sampling, the sweep's beam direction, Doppler and
+// Vessel typing: detection colour sampling, the sweep's beam direction, Doppler and
 // oracle typing of hand-made tracks against the sign rule worked out by hand, the pair rule,
 // and the typing score.
 

@@ -1,4 +1,4 @@
-// Scoring against constructed detections and truth (issue 8): one-to-one matching, truth the
+// Scoring against constructed detections and truth: one-to-one matching, truth the
 // sweep did not cover, the insertion range's lumen edge and ends, the truth file.
 #include "pipeline/scoring/score_json.h"
 #include "pipeline/scoring/scoring.h"

@@ -1,4 +1,4 @@
-// Done-means of issue 16: the simulated calibration (robot trajectory over the wire tank,
+// The simulated calibration end to end (robot trajectory over the wire tank,
 // B-mode images, Gaussian-fitted echoes, solve) recovers injected calibration and delay errors,
 // and a constant-speed pass reports the delay unobservable. Truth: the scenario's injected
 // faults (independent of the estimator).

@@ -1,4 +1,4 @@
-// Physical checks of the B-mode synthesizer (issue 5), each against a closed form with its
+// Physical checks of the B-mode synthesizer, each against a closed form with its
 // tolerance stated here. Scenes are analytic (analytic_scene.h) so that the expected values
 // follow from geometry and the tissue table alone.
 

@@ -1,4 +1,4 @@
-// Colour Doppler against closed forms (issue 25): the mean velocity estimate in a straight tube
+// Colour Doppler against closed forms: the mean velocity estimate in a straight tube
 // at a known tilt equals v cos(theta) within the estimator noise, the noise falls as
 // 1 / sqrt(ensemble), aliasing wraps at c PRF / (4 f0), a tube square to the beam shows almost no
 // colour, and the arterial velocity follows the pulsation's period and phase. The label masks

@@ -1,4 +1,4 @@
-// The phantom's flow field (issue 25): arteries flow proximal -> distal along their centreline,
+// The phantom's flow field: arteries flow proximal -> distal along their centreline,
 // veins the other way, with the profile across the elliptical lumen; against closed forms on a
 // hand-built scene (two straight vessels, one tree each; no meshing needed).
 

@@ -1,4 +1,4 @@
-// Realism closed forms (issue 13): the cardiac waveform, the strip-load stress against a
+// Realism closed forms: the cardiac waveform, the strip-load stress against a
 // numerical integral of Flamant's line load, the vein tube law, and the edge (refraction)
 // shadow beside a steep vessel wall in an analytic scene.
 

@@ -1,4 +1,4 @@
-// Realism on a meshed phantom (issue 13): pulsation period and amplitude measured from the
+// Realism on a meshed phantom: pulsation period and amplitude measured from the
 // label masks, vein flattening versus contact force, collapse at the closed-form force,
 // arteries unchanged by the probe, images following the masks, and a lymph node that is dark
 // in the envelope and absent from the vessel masks.

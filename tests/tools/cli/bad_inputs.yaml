@@ -1,4 +1,4 @@
-# The bad-input catalogue (issue 12). docs/bad-inputs.md is generated from this file
+# The bad-input catalogue. docs/bad-inputs.md is generated from this file
 # (tools/scripts/update-docs.sh); tests/tools/cli/bad_inputs_test.cc runs every case.
 #
 # Each case: id, area (what reads the input), case (the bad input in words), sweep (start from a

@@ -1,4 +1,4 @@
-// The bad-input catalogue (issue 12): every row of tests/tools/cli/bad_inputs.yaml is a bad input to a
+// The bad-input catalogue: every row of tests/tools/cli/bad_inputs.yaml is a bad input to a
 // reader or a command, run through the bifurc CLI as a user runs it. Each must exit with code 2,
 // print exactly one line on stderr — the row's line, naming the file, key and value — and leave
 // no result.json in --out (a stale one from an earlier run is removed). docs/bad-inputs.md is

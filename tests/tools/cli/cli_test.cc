@@ -278,7 +278,7 @@ TEST_F(CliTest, HelpExplainsEveryOption) {
   EXPECT_NE(top.out.find("detect"), std::string::npos);
 }
 
-// Issue 15: on pig seed 12 the femoral vein runs 7.6-8.5 mm beside the artery for the whole
+// On pig seed 12 the femoral vein runs 7.6-8.5 mm beside the artery for the whole
 // sweep (closer than delta_bd_mm), and single-linkage grouping chained every pair into one
 // false bifurcation at t = 0. The per-source-pair runs find the arterial carina.
 TEST(CliIssue15, PigSeed12FindsTheArterialCarina) {

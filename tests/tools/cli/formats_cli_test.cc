@@ -1,4 +1,4 @@
-// The field's file formats as a user meets them (issue 26, docs/file-formats.md): export and
+// The field's file formats as a user meets them: export and
 // run write PLUS and 3D Slicer files that an independent reader (tests/tools/cli/formats_reader.py,
 // VTK) opens; detect gives the same detections on them as on the folder; a hand-made PLUS file
 // (another program's) is read, its invalid frame skipped, and detected; bad files are one line,

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Independent reader of the files `bifurc export --format plus,slicer` writes (issue 26).
+"""Independent reader of the files `bifurc export --format plus,slicer` writes.
 
 Not the project's parser: the pixels of every .mha come from VTK's vtkMetaImageReader (Debian's
 python3-vtk9), the PNGs of the recorded-sweep folder from vtkPNGReader, the meshes from

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A full disk (issue 23): `bifurc run` and `bifurc dataset` with --out on a small tmpfs that
+# A full disk: `bifurc run` and `bifurc dataset` with --out on a small tmpfs that
 # fills up must print one line on stderr naming the file that could not be written, exit 2,
 # and leave no result.json. The tmpfs is mounted in a user + mount namespace (unshare -rm), so
 # no root is needed; where the kernel forbids user namespaces the test is skipped (exit 77,

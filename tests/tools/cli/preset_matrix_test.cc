@@ -1,4 +1,4 @@
-// Every phantom preset through every command that takes a scenario (issue 14): exit code 0 and
+// Every phantom preset through every command that takes a scenario: exit code 0 and
 // non-empty outputs. Presets come from the PhantomPreset enum, so a preset added later is
 // covered; a command added later is one more row of kCommands.
 #include <gtest/gtest.h>

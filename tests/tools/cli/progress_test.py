@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Progress lines (tools/runner/progress.h, issue 23): on a terminal, `bifurc run`, `suite`, `dataset`
+"""Progress lines (tools/runner/progress.h): on a terminal, `bifurc run`, `suite`, `dataset`
 and `sweep` print their long stages' progress on stderr (done/total, elapsed, time left); with
 --quiet, or when stderr is a pipe, nothing. stderr is a pty here (python's pty module) and stdout
 a pipe; BIFURC_PROGRESS_INTERVAL_S=0 prints every update, so short runs suffice.

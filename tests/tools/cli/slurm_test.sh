@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# ctest SlurmShardedSweep (issue 9): a one-node Slurm cluster on the loopback address (Debian's
+# ctest SlurmShardedSweep: a one-node Slurm cluster on the loopback address (Debian's
 # slurm-wlm and munge, as root, with its own config and state under a temporary folder) runs a
 # 3-shard sweep through tools/scripts/slurm/submit.sh and the dependent merge job; the merged results
 # must equal the unsharded sweep byte for byte. The daemons are stopped by their pids at the end.

@@ -1,4 +1,4 @@
-# tests for tools/report/ (report.html, issue 28): the C++ parts with GoogleTest, and the pages
+# tests for tools/report/ (report.html): the C++ parts with GoogleTest, and the pages
 # themselves in headless Chromium through the DevTools protocol (report_pages_test.mjs, Node's
 # standard library only; chromium and node from Debian, tools/setup.sh). The browser tests are
 # not repeated under the sanitizers: they test the pages, which the sanitized build writes with

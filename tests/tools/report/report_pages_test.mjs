@@ -1,4 +1,4 @@
-// The report pages in a real browser (issue 28): bifurc writes a run, a suite and a sweep, and
+// The report pages in a real browser: bifurc writes a run, a suite and a sweep, and
 // headless Chromium (cdp.mjs) opens each report.html from the file system. Checked against the
 // folders' own files, read here independently of the page: no console error and no failed
 // request; the verdict and every metric shown equal result.json; the frame slider and keys reach

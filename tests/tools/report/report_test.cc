@@ -1,4 +1,4 @@
-// tools/report/ (issue 28) without a browser: the CSV reader, lumen outlines against the masks
+// tools/report/ without a browser: the CSV reader, lumen outlines against the masks
 // they outline (filled back by OpenCV), the JPEG writer against OpenCV's decoder, the ranking of
 // sweep configurations against hand-ranked tables, the page data of a real run against its
 // files, `bifurc report` redrawing the page a run wrote, and its one-line errors with exit 2.

@@ -1,4 +1,4 @@
-// Every numeric scenario key has a stated, finite range (issue 23): for each key of the
+// Every numeric scenario key has a stated, finite range: for each key of the
 // registry (KeyDocWriter over Scenario, the list `bifurc keys` prints), a value just past each
 // bound is refused with the one-line error naming the key, the value and the bound, and a
 // value just inside loads.

@@ -1,4 +1,4 @@
-// The scenario runner as a library (issue 8): the default scenario end to end, the backends'
+// The scenario runner as a library: the default scenario end to end, the backends'
 // quality, stage reuse through the cache, and job-count independence.
 #include "pipeline/scoring/score_json.h"
 #include "tools/runner/runner.h"

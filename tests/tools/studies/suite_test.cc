@@ -1,4 +1,4 @@
-// Suites (issue 8): the file format's strictness, baselines, and the regression suite as CI
+// Suites: the file format's strictness, baselines, and the regression suite as CI
 // runs it, including a deliberately wrong threshold that must make it fail.
 #include "tools/studies/suite.h"
 
@@ -165,7 +165,7 @@ TEST_F(RegressionSuite, AWrongThresholdFailsIt) {
 }
 
 TEST_F(RegressionSuite, ARunThatRegressesFailsItWhileTheAggregateImproves) {
-  // One verdict (issue 23): the exit code is 1 exactly when the JUnit report has a failure.
+  // One verdict: the exit code is 1 exactly when the JUnit report has a failure.
   const fs::path out = Dir("onerun");
   fs::create_directories(out);
   const std::string suite = (out / "two.yaml").string(), baseline = (out / "two.baseline.json").string();

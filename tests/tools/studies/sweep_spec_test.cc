@@ -1,4 +1,4 @@
-// Sweep specs (issue 9): expansion as documented, one-line errors, the Latin hypercube's strata.
+// Sweep specs: expansion as documented, one-line errors, the Latin hypercube's strata.
 #include "tools/studies/sweep_spec.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// bifurc sweep as a user and a cluster run it (issue 9): the same bytes with 1 and 2 jobs, a
+// bifurc sweep as a user and a cluster run it: the same bytes with 1 and 2 jobs, a
 // sweep killed at a random row and resumed equals an uninterrupted one, shards merged equal
 // the unsharded sweep, a disk-cache hit gives the rows of a cold run, bad specs and keys.
 #include <gtest/gtest.h>
