@@ -31,3 +31,15 @@ function(bifurc_add_test name source)
   target_sources(${BIFURC_TEST_TARGET} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${source})
   target_link_libraries(${BIFURC_TEST_TARGET} PRIVATE ${ARGN})
 endfunction()
+
+# bifurc_soname_of(TARGET OUT_VAR): the SONAME of an imported library target (read with objdump),
+# for the libraries the project dlopens by name on first use instead of linking them.
+function(bifurc_soname_of target out_var)
+  get_target_property(library ${target} LOCATION)
+  execute_process(COMMAND ${CMAKE_OBJDUMP} -p "${library}" OUTPUT_VARIABLE dynamic)
+  string(REGEX MATCH "SONAME +([^ \n]+)" match "${dynamic}")
+  if(NOT CMAKE_MATCH_1)
+    message(FATAL_ERROR "cannot read the SONAME of ${library} (objdump: ${CMAKE_OBJDUMP})")
+  endif()
+  set(${out_var} "${CMAKE_MATCH_1}" PARENT_SCOPE)
+endfunction()

@@ -7,13 +7,7 @@
 # and its codecs do not load with every command.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
-get_target_property(bifurc_tiff_library TIFF::TIFF LOCATION)
-execute_process(COMMAND ${CMAKE_OBJDUMP} -p "${bifurc_tiff_library}" OUTPUT_VARIABLE bifurc_tiff_dynamic)
-string(REGEX MATCH "SONAME +([^ \n]+)" bifurc_tiff_match "${bifurc_tiff_dynamic}")
-set(bifurc_tiff_soname "${CMAKE_MATCH_1}")
-if(NOT bifurc_tiff_soname)
-  message(FATAL_ERROR "cannot read the SONAME of ${bifurc_tiff_library} (objdump: ${CMAKE_OBJDUMP})")
-endif()
+bifurc_soname_of(TIFF::TIFF bifurc_tiff_soname)
 
 add_library(bifurc_core
   check.cc

@@ -18,20 +18,9 @@ namespace bifurc {
 
 namespace {
 
-using mujoco_support::DataPtr;
-using mujoco_support::ModelPtr;
-using arm_control::RotationError;
-using arm_control::SitePose;
-using arm_control::SolveIk;
-
+using namespace robot_sweep;  // the shared sweep helpers (robot_sweep.h)
 using internal::kDeg;
 using internal::kPi;
-
-using robot_sweep::ExpRot;
-using robot_sweep::Mm;
-using robot_sweep::Smooth;
-using robot_sweep::SmoothRate;
-using robot_sweep::V3;
 
 // Random streams of the calibration recording's faults: distinct from the anatomy scan's
 // (11, 12, 13), so a calibration and a scan of one scenario draw independent noise.
@@ -40,7 +29,6 @@ Eigen::Vector3d LogRot(const Eigen::Matrix3d& R) {
   const Eigen::AngleAxisd aa(R);
   return aa.angle() * aa.axis();
 }
-
 
 // A face pose of the plan.
 struct Waypoint {

@@ -18,19 +18,9 @@ namespace bifurc {
 
 namespace {
 
-using mujoco_support::DataPtr;
-using mujoco_support::ModelPtr;
-using arm_control::RotationError;
-using arm_control::SitePose;
-using arm_control::SolveIk;
-
+using namespace robot_sweep;  // the shared sweep helpers (robot_sweep.h)
 using internal::kDeg;
 using internal::kPi;
-
-using robot_sweep::Mm;
-using robot_sweep::Smooth;
-using robot_sweep::SmoothRate;
-using robot_sweep::V3;
 
 // Integral of Smooth from 0 to s (Smooth as a velocity profile: the distance covered).
 double SmoothIntegral(double s) { return s * s * s * s * (2.5 + s * (-3 + s)); }
@@ -113,7 +103,6 @@ std::pair<bool, double> ContactBetween(const mjModel* m, const mjData* d, int g1
   }
   return {any, f};
 }
-
 
 }  // namespace
 

@@ -52,13 +52,7 @@ set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/report_assets.cc PROPERT
 
 # libjpeg for the frame images, dlopen'ed by its soname on first use (jpeg_writer.h).
 find_package(JPEG REQUIRED)
-get_target_property(bifurc_jpeg_library JPEG::JPEG LOCATION)
-execute_process(COMMAND ${CMAKE_OBJDUMP} -p "${bifurc_jpeg_library}" OUTPUT_VARIABLE bifurc_jpeg_dynamic)
-string(REGEX MATCH "SONAME +([^ \n]+)" bifurc_jpeg_match "${bifurc_jpeg_dynamic}")
-set(bifurc_jpeg_soname "${CMAKE_MATCH_1}")
-if(NOT bifurc_jpeg_soname)
-  message(FATAL_ERROR "cannot read the SONAME of ${bifurc_jpeg_library} (objdump: ${CMAKE_OBJDUMP})")
-endif()
+bifurc_soname_of(JPEG::JPEG bifurc_jpeg_soname)
 
 add_library(bifurc_report
   run_report.cc

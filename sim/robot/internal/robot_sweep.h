@@ -27,6 +27,13 @@
 
 namespace bifurc::robot_sweep {
 
+// What a sweep's code uses of the MuJoCo and arm-control helpers (`using namespace robot_sweep`).
+using arm_control::RotationError;
+using arm_control::SitePose;
+using arm_control::SolveIk;
+using mujoco_support::DataPtr;
+using mujoco_support::ModelPtr;
+
 Eigen::Vector3d V3(const std::array<double, 3>& a);
 
 /// "(x, y, z) mm" with one decimal, values that round to zero as 0.0.
