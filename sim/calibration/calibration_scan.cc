@@ -121,13 +121,11 @@ ScanResult SimulateCalibrationScan(const RobotConfig& robot, const CalibrationSe
   scene_robot.leg.top_centre_in_L_mm = {0, 0};
   scene_robot.leg.size_mm = {200, 200, 40};
   result.mjcf = BuildScanSceneMjcf(scene_robot, options.scene);
-  ModelPtr model = mujoco_support::LoadModelFromString(result.mjcf);
-  const mjModel* m = model.get();
-  DataPtr data = mujoco_support::MakeData(m);
-  mjData* d = data.get();
-  DataPtr scratch = mujoco_support::MakeData(m);
-  const int face_site = mujoco_support::RequireId(m, mjOBJ_SITE, scene_names::kFaceSite);
-  const int flange_site = mujoco_support::RequireId(m, mjOBJ_SITE, scene_names::kFlangeSite);
+  const SweepModel sim = LoadSweepModel(result.mjcf);
+  const mjModel* m = sim.model.get();
+  mjData* d = sim.data.get();
+  mjData* scratch = sim.scratch.get();
+  const int face_site = sim.face_site, flange_site = sim.flange_site;
   BIFURC_CHECK(m->nq == 6 && m->nv == 6 && m->nu == 12);
   result.X_WL_nominal = X_WT;
 
@@ -168,7 +166,7 @@ ScanResult SimulateCalibrationScan(const RobotConfig& robot, const CalibrationSe
   {
     JointVector q = plan.q_home;
     auto reach = [&](const Eigen::Vector3d& p, const Eigen::Matrix3d& R, const std::string& what) {
-      const auto [ep, er] = SolveIk(m, scratch.get(), face_site, p, R, &q);
+      const auto [ep, er] = SolveIk(m, scratch, face_site, p, R, &q);
       if (ep > 0.5e-3 || er > 0.5 * kDeg) {
         std::ostringstream os;
         os << std::setprecision(3) << "calibration.trajectory: the UR3e cannot reach the " << what

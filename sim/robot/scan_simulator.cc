@@ -117,13 +117,11 @@ ScanResult SimulateScan(const RobotConfig& robot, const ScanConfig& scan, uint64
 
   // Scene.
   result.mjcf = BuildScanSceneMjcf(robot, options.scene);
-  ModelPtr model = mujoco_support::LoadModelFromString(result.mjcf);
-  const mjModel* m = model.get();
-  DataPtr data = mujoco_support::MakeData(m);
-  mjData* d = data.get();
-  DataPtr scratch = mujoco_support::MakeData(m);
-  const int face_site = mujoco_support::RequireId(m, mjOBJ_SITE, scene_names::kFaceSite);
-  const int flange_site = mujoco_support::RequireId(m, mjOBJ_SITE, scene_names::kFlangeSite);
+  const SweepModel sim = LoadSweepModel(result.mjcf);
+  const mjModel* m = sim.model.get();
+  mjData* d = sim.data.get();
+  mjData* scratch = sim.scratch.get();
+  const int face_site = sim.face_site, flange_site = sim.flange_site;
   const int lens_geom = mujoco_support::RequireId(m, mjOBJ_GEOM, scene_names::kLensGeom);
   const int leg_geom = mujoco_support::RequireId(m, mjOBJ_GEOM, scene_names::kLegGeom);
   const int leg_body = mujoco_support::RequireId(m, mjOBJ_BODY, scene_names::kLegBody);
@@ -178,7 +176,7 @@ ScanResult SimulateScan(const RobotConfig& robot, const ScanConfig& scan, uint64
   {
     JointVector q = plan.q_home;
     auto reach = [&](const Eigen::Vector3d& p, const char* what) {
-      const auto [ep, er] = SolveIk(m, scratch.get(), face_site, p, plan.R_WS, &q);
+      const auto [ep, er] = SolveIk(m, scratch, face_site, p, plan.R_WS, &q);
       if (ep > 0.5e-3 || er > 0.5 * kDeg) {
         std::ostringstream os;
         os << std::setprecision(3) << "scan: the UR3e cannot reach the " << what

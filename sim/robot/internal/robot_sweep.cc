@@ -12,6 +12,16 @@ namespace bifurc::robot_sweep {
 
 using internal::kDeg;
 
+SweepModel LoadSweepModel(const std::string& mjcf) {
+  SweepModel s;
+  s.model = mujoco_support::LoadModelFromString(mjcf);
+  s.data = mujoco_support::MakeData(s.model.get());
+  s.scratch = mujoco_support::MakeData(s.model.get());
+  s.face_site = mujoco_support::RequireId(s.model.get(), mjOBJ_SITE, scene_names::kFaceSite);
+  s.flange_site = mujoco_support::RequireId(s.model.get(), mjOBJ_SITE, scene_names::kFlangeSite);
+  return s;
+}
+
 Eigen::Vector3d V3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
 std::string Mm(const Eigen::Vector3d& p_m) {

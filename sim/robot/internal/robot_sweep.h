@@ -34,6 +34,15 @@ using arm_control::SolveIk;
 using mujoco_support::DataPtr;
 using mujoco_support::ModelPtr;
 
+/// A sweep's MuJoCo model of its scene (BuildScanSceneMjcf), its state, a scratch state for IK
+/// and the probe's face and flange sites.
+struct SweepModel {
+  ModelPtr model;
+  DataPtr data, scratch;
+  int face_site = -1, flange_site = -1;
+};
+SweepModel LoadSweepModel(const std::string& mjcf);
+
 Eigen::Vector3d V3(const std::array<double, 3>& a);
 
 /// "(x, y, z) mm" with one decimal, values that round to zero as 0.0.
