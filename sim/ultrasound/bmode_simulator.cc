@@ -469,6 +469,10 @@ void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d
   }
 }
 
+// The synthesizer's kernel: every stage of one frame in order (ray cast, speckle, attenuation,
+// PSFs, envelope, compression, resampling) over the workspace's per-line buffers, kept as one
+// function so that those buffers stay local to one pass (the per-stage times in BModeTimings
+// are taken here).
 void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d& X_LI,
                             uint64_t frame_index, const RenderOptions& options,
                             BModeWorkspace* ws, BModeFrame* out) const {
