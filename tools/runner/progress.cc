@@ -1,5 +1,6 @@
 #include "tools/runner/progress.h"
 
+#include <algorithm>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -47,7 +48,9 @@ void Progress::Print(bool final_line) {
 void Progress::Update(size_t done) {
   if (!enabled_) return;
   std::lock_guard<std::mutex> lock(mutex_);
-  done_ = done;
+  // Several threads report counts they took in order but may deliver out of order (frame 12
+  // before 11): the count shown only grows.
+  done_ = std::max(done_, done);
   const auto now = std::chrono::steady_clock::now();
   if (std::chrono::duration<double>(now - last_).count() >= interval_s_) Print(false);
 }
