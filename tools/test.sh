@@ -69,6 +69,26 @@ if [ "$asan" -eq 1 ]; then
   (cd build-asan && UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j "$jobs" ${ctest_args[@]+"${ctest_args[@]}"}) || status=$?
   # A report in a child process (the CLI a test runs) whose exit code the test ignores still
   # fails the run: every report is also a file here.
+  # LeakSanitizer's own stop-the-world tracer sometimes crashes at a process's exit ("Tracer
+  # caught signal 11 ... LeakSanitizer has encountered a fatal error": google/sanitizers#1353,
+  # intermittent, no leak report). When every log is that and nothing else, the failed cases run
+  # once more; a second crash, any other report or a real failure still fails the run.
+  tracer_only() {
+    local f
+    compgen -G "build-asan/sanitizer-logs/*" > /dev/null || return 1
+    for f in build-asan/sanitizer-logs/*; do
+      grep -q "LeakSanitizer has encountered a fatal error" "$f" || return 1
+      grep -q -E "ERROR: (AddressSanitizer|LeakSanitizer: detected)|runtime error:" "$f" && return 1
+    done
+    return 0
+  }
+  if tracer_only; then
+    echo "test.sh: LeakSanitizer's tracer crashed (not a report); the failed cases run again:"
+    for f in build-asan/sanitizer-logs/*; do echo "== $f"; head -5 "$f"; done
+    mkdir -p build-asan/sanitizer-logs-tracer && mv build-asan/sanitizer-logs/* build-asan/sanitizer-logs-tracer/
+    status=0
+    (cd build-asan && UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure --rerun-failed -j "$jobs") || status=$?
+  fi
   if compgen -G "build-asan/sanitizer-logs/*" > /dev/null; then
     echo "test.sh: sanitizer reports:"
     for f in build-asan/sanitizer-logs/*; do echo "== $f"; head -60 "$f"; done
