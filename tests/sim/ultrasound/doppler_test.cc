@@ -4,6 +4,7 @@
 // colour, and the arterial velocity follows the pulsation's period and phase. The label masks
 // and the expected velocities are computed here from the geometry, not by the code under test.
 
+#include "tests/sim/ultrasound/test_util.h"
 #include "sim/ultrasound/doppler.h"
 
 #include <gtest/gtest.h>
@@ -322,14 +323,7 @@ TEST(DopplerTest, NoColourOutsideTheColourBox) {
   EXPECT_GT(inside, 1000);
 }
 
-template <typename T>
-T Load(const std::string& text, const std::string& section) {
-  YamlSource source{"t.yaml", {}, {}};
-  const YAML::Node root = ParseYamlText(text, "t.yaml");
-  T value;
-  ReadConfig(root[section], section, &source, &value);
-  return value;
-}
+using testing::Load;
 
 TEST(DopplerConfigTest, LoadSaveLoadRoundTripAndErrorsNameFileKeyAndValue) {
   const auto a = Load<UltrasoundConfig>(
@@ -338,18 +332,8 @@ TEST(DopplerConfigTest, LoadSaveLoadRoundTripAndErrorsNameFileKeyAndValue) {
   EXPECT_EQ(a.doppler.prf_hz, 3500);
   EXPECT_EQ(a.doppler.flow.arterial_psv_cm_s, 80);
   EXPECT_EQ(a.doppler.ensemble_length, 10);  // default kept
-  YAML::Node saved;
-  saved["ultrasound"] = YamlWriter::Write(a);
-  const auto b = Load<UltrasoundConfig>(EmitYaml(saved), "ultrasound");
-  EXPECT_EQ(EmitYaml(YamlWriter::Write(a)), EmitYaml(YamlWriter::Write(b)));
-  auto message = [](const std::string& t) {
-    try {
-      Load<UltrasoundConfig>(t, "ultrasound");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  EXPECT_EQ(EmitYaml(YamlWriter::Write(a)), testing::UltrasoundRoundTripYaml(a));
+  auto message = testing::UltrasoundLoadError;
   EXPECT_EQ(message("ultrasound:\n  doppler: {prf_hz: 60000}\n"),
             "t.yaml:2:21: ultrasound.doppler.prf_hz: must be in [100, 50000] (got 60000)");
 }

@@ -4,6 +4,10 @@
 #include <cmath>
 #include <opencv2/core.hpp>
 
+#include <string>
+
+#include "pipeline/core/check.h"
+#include "pipeline/core/yaml_archive.h"
 #include "sim/ultrasound/bmode_simulator.h"
 #include "sim/ultrasound/probe_pose.h"
 
@@ -36,6 +40,34 @@ inline int SampleAt(const ProbeGeometry& g, double depth_m) {
 /// 8-bit image back to dB with the display mapping of `c`.
 inline double GrayToDb(const UltrasoundConfig& c, double gray) {
   return c.display_max_db - c.dynamic_range_db + gray * c.dynamic_range_db / 255.0;
+}
+
+/// A config section `section` read from YAML text (errors name file "t.yaml").
+template <typename T>
+T Load(const std::string& text, const std::string& section) {
+  YamlSource source{"t.yaml", {}, {}};
+  const YAML::Node root = ParseYamlText(text, "t.yaml");
+  T value;
+  ReadConfig(root[section], section, &source, &value);
+  return value;
+}
+
+/// `a` written as the `ultrasound` section, read back and written again (equal to a's YAML when
+/// the round trip loses nothing).
+inline std::string UltrasoundRoundTripYaml(const UltrasoundConfig& a) {
+  YAML::Node saved;
+  saved["ultrasound"] = YamlWriter::Write(a);
+  return EmitYaml(YamlWriter::Write(Load<UltrasoundConfig>(EmitYaml(saved), "ultrasound")));
+}
+
+/// The error of loading `text`'s ultrasound section, or "no error".
+inline std::string UltrasoundLoadError(const std::string& text) {
+  try {
+    Load<UltrasoundConfig>(text, "ultrasound");
+  } catch (const InputError& e) {
+    return std::string(e.what());
+  }
+  return std::string("no error");
 }
 
 }  // namespace bifurc::testing

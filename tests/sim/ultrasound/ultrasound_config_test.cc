@@ -1,3 +1,4 @@
+#include "tests/sim/ultrasound/test_util.h"
 #include "sim/ultrasound/ultrasound_config.h"
 
 #include <gtest/gtest.h>
@@ -7,14 +8,7 @@
 namespace bifurc {
 namespace {
 
-template <typename T>
-T Load(const std::string& text, const std::string& section) {
-  YamlSource source{"t.yaml", {}, {}};
-  const YAML::Node root = ParseYamlText(text, "t.yaml");
-  T value;
-  ReadConfig(root[section], section, &source, &value);
-  return value;
-}
+using testing::Load;
 
 TEST(UltrasoundConfig, LoadSaveLoadRoundTrip) {
   const std::string text = R"(
@@ -55,18 +49,8 @@ ultrasound:
   EXPECT_EQ(a.realism.lookalikes.lymph_nodes, 3);
   EXPECT_EQ(a.realism.artefacts.edge_shadow, 0);
   EXPECT_TRUE(a.realism.enabled);
-  YAML::Node saved;
-  saved["ultrasound"] = YamlWriter::Write(a);
-  const auto b = Load<UltrasoundConfig>(EmitYaml(saved), "ultrasound");
-  EXPECT_EQ(EmitYaml(YamlWriter::Write(a)), EmitYaml(YamlWriter::Write(b)));
-  auto message = [](const std::string& t) {
-    try {
-      Load<UltrasoundConfig>(t, "ultrasound");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  EXPECT_EQ(EmitYaml(YamlWriter::Write(a)), testing::UltrasoundRoundTripYaml(a));
+  auto message = testing::UltrasoundLoadError;
   EXPECT_EQ(message("ultrasound:\n  realism:\n    pulsation: {heart_rate_bpm: 500}\n"),
             "t.yaml:3:33: ultrasound.realism.pulsation.heart_rate_bpm: must be in [20, 240] (got 500)");
   EXPECT_EQ(message("ultrasound:\n  realism:\n    artefacts: {edge_shadow: 1.5}\n"),
