@@ -388,6 +388,52 @@ bool WireCrossingPx(const Wire& w, const Eigen::Isometry3d& X_WI,
   return Crossing(w.a_W, w.b_W, X_WI, spacing_mm[0] * 1e-3, spacing_mm[1] * 1e-3, uv_px);
 }
 
+namespace {
+
+// Each parameter's value, standard deviation, whether it was held at the prior or is
+// unobservable, and the parameters it correlates with (|rho| >= 0.95 in the full covariance).
+void DescribeParams(const Vec7& d, const std::vector<int>& free, const std::vector<int>& held,
+                    const Covariance& full, WireCalibrationResult* out) {
+  WireCalibrationResult& r = *out;
+  for (int i = 0; i < kNumCalibrationParams; ++i) {
+    CalibrationParam& q = r.params[i];
+    q.name = CalibrationParamNames()[i];
+    q.unit = CalibrationParamUnits()[i];
+    q.value = d[i];
+    const bool estimated = std::find(free.begin(), free.end(), i) != free.end();
+    q.held = !estimated || std::find(held.begin(), held.end(), i) != held.end();
+    q.observable = !estimated || std::find(held.begin(), held.end(), i) == held.end();
+    q.std = estimated ? std::sqrt(std::max(0.0, r.covariance(i, i))) : 0.0;
+    if (estimated)
+      for (int j : free) {
+        if (j == i) continue;
+        const double rho = full.cov(i, j) / std::sqrt(full.cov(i, i) * full.cov(j, j));
+        if (std::abs(rho) >= 0.95) q.correlated_with.push_back(CalibrationParamNames()[j]);
+      }
+    if (!q.observable) r.all_observable = false;
+  }
+}
+
+// The largest residual and each wire's RMS and count over the used observations (NaN RMS for a
+// wire without any).
+void SummariseResidualsPerWire(const std::vector<WireObservation>& obs, size_t n_wires,
+                               WireCalibrationResult* out) {
+  WireCalibrationResult& r = *out;
+  r.wire_rms_mm.assign(n_wires, 0);
+  r.wire_observations.assign(n_wires, 0);
+  for (const auto& o : obs) {
+    if (!o.used) continue;
+    r.max_mm = std::max(r.max_mm, o.residual_mm);
+    r.wire_rms_mm[o.wire] += o.residual_mm * o.residual_mm;
+    ++r.wire_observations[o.wire];
+  }
+  for (size_t w = 0; w < n_wires; ++w)
+    r.wire_rms_mm[w] = r.wire_observations[w] ? std::sqrt(r.wire_rms_mm[w] / r.wire_observations[w])
+                                              : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
 WireCalibrationResult SolveWireCalibration(const WireCalibrationInput& input,
                                            const std::vector<Wire>& wires,
                                            const std::vector<std::vector<WireEcho>>& echoes,
@@ -505,36 +551,10 @@ WireCalibrationResult SolveWireCalibration(const WireCalibrationInput& input,
       r.covariance(j, i) = full.cov(j, i);
     }
   r.condition_number = full.condition;
-  for (int i = 0; i < kNumCalibrationParams; ++i) {
-    CalibrationParam& q = r.params[i];
-    q.name = CalibrationParamNames()[i];
-    q.unit = CalibrationParamUnits()[i];
-    q.value = d[i];
-    const bool estimated = std::find(free.begin(), free.end(), i) != free.end();
-    q.held = !estimated || std::find(held.begin(), held.end(), i) != held.end();
-    q.observable = !estimated || std::find(held.begin(), held.end(), i) == held.end();
-    q.std = estimated ? std::sqrt(std::max(0.0, r.covariance(i, i))) : 0.0;
-    if (estimated)
-      for (int j : free) {
-        if (j == i) continue;
-        const double rho = full.cov(i, j) / std::sqrt(full.cov(i, i) * full.cov(j, j));
-        if (std::abs(rho) >= 0.95) q.correlated_with.push_back(CalibrationParamNames()[j]);
-      }
-    if (!q.observable) r.all_observable = false;
-  }
+  DescribeParams(d, free, held, full, &r);
   UpdateResiduals(p, d, &obs);
   r.rms_mm = Rms(obs);
-  r.wire_rms_mm.assign(wires.size(), 0);
-  r.wire_observations.assign(wires.size(), 0);
-  for (const auto& o : obs) {
-    if (!o.used) continue;
-    r.max_mm = std::max(r.max_mm, o.residual_mm);
-    r.wire_rms_mm[o.wire] += o.residual_mm * o.residual_mm;
-    ++r.wire_observations[o.wire];
-  }
-  for (size_t w = 0; w < wires.size(); ++w)
-    r.wire_rms_mm[w] = r.wire_observations[w] ? std::sqrt(r.wire_rms_mm[w] / r.wire_observations[w])
-                                              : std::numeric_limits<double>::quiet_NaN();
+  SummariseResidualsPerWire(obs, wires.size(), &r);
   r.observations = std::move(obs);
   r.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

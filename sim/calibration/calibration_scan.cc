@@ -54,22 +54,9 @@ struct Plan {
   Target At(double t) const {
     Target x;
     x.R_WS = start.R_WS;
-    if (t <= t_approach) {
-      const double s = Smooth(std::clamp(t / t_approach, 0.0, 1.0));
-      x.joint_space = true;
-      for (int i = 0; i < 6; ++i) x.q[i] = q_home[i] + s * (q_above[i] - q_home[i]);
+    if (robot_sweep::ApproachAndDescend(t, q_home, q_above, t_approach, t_hold, t_descend, above.p_W,
+                                        start.p_W, &x))
       return x;
-    }
-    if (t <= t_hold) {
-      x.p_W = above.p_W;
-      return x;
-    }
-    if (t <= t_descend) {
-      const double T = t_descend - t_hold, s = (t - t_hold) / T;
-      x.p_W = above.p_W + Smooth(s) * (start.p_W - above.p_W);
-      x.v_W = SmoothRate(s) / T * (start.p_W - above.p_W);
-      return x;
-    }
     if (t < t_segments) {
       x.p_W = start.p_W;
       return x;

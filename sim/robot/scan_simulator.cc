@@ -46,22 +46,16 @@ struct Plan {
   // Phase end times (s).
   double t_approach = 0, t_hold = 0, t_descend = 0, t_settle = 0, t_ramp_up = 0, t_sweep = 0,
          t_ramp_down = 0, t_lift = 0;
+  int n_frames = 0;             // images of the constant-speed part
+  long sweep_start_step = 0;    // the physics step of the first image
+  double t_end = 0;             // the servo loop's end (s)
 
   Target At(double t) const {
     Target x;
-    if (t <= t_approach) {
-      const double s = Smooth(std::clamp(t / t_approach, 0.0, 1.0));
-      x.joint_space = true;
-      for (int i = 0; i < 6; ++i) x.q[i] = q_home[i] + s * (q_above[i] - q_home[i]);
+    if (robot_sweep::ApproachAndDescend(t, q_home, q_above, t_approach, t_hold, t_descend, p_above,
+                                        p_contact, &x))
       return x;
-    }
-    if (t <= t_hold) {
-      x.p_W = p_above;
-    } else if (t <= t_descend) {
-      const double T = t_descend - t_hold, s = (t - t_hold) / T;
-      x.p_W = p_above + Smooth(s) * (p_contact - p_above);
-      x.v_W = SmoothRate(s) / T * (p_contact - p_above);
-    } else if (t <= t_settle) {
+    if (t <= t_settle) {
       x.p_W = p_contact;
     } else if (t <= t_ramp_up) {
       // Smooth acceleration: v = speed * Smooth(tau / T), covering ramp_dist = speed T / 2.
@@ -104,6 +98,77 @@ std::pair<bool, double> ContactBetween(const mjModel* m, const mjData* d, int g1
   return {any, f};
 }
 
+// The sweep's plan in W, through the nominal leg pose X_WL (the robot does not see subject
+// motion): the face orientation (x_S lateral, y_S into the skin, z_S along the sweep, tilted
+// about x_S), the waypoints and the phase times; q_above is left to CheckReachable.
+Plan PlanSweep(const RobotConfig& robot, const ScanConfig& scan, const Eigen::Isometry3d& X_WL,
+               double dt) {
+  const Eigen::Vector3d dir_L = V3(scan.direction_in_L).normalized();
+  Eigen::Matrix3d R_LS;
+  R_LS.col(2) = dir_L;
+  R_LS.col(1) = -Eigen::Vector3d::UnitZ();
+  R_LS.col(0) = R_LS.col(1).cross(R_LS.col(2));
+  R_LS = R_LS * Eigen::AngleAxisd(scan.tilt_deg * kDeg, Eigen::Vector3d::UnitX());
+
+  Plan plan;
+  for (int i = 0; i < 6; ++i) plan.q_home[i] = robot.home_joints_deg[i] * kDeg;
+  plan.R_WS = X_WL.linear() * R_LS;
+  plan.dir_W = X_WL.linear() * dir_L;
+  plan.up_W = X_WL.linear() * Eigen::Vector3d::UnitZ();
+  plan.speed = scan.speed_mm_s * 1e-3;
+  plan.length = scan.length_mm * 1e-3;
+  plan.lift = (scan.lift_height_mm + scan.contact_depth_mm) * 1e-3;
+  const double ramp_time = std::ceil(scan.ramp_time_s / dt - 1e-9) * dt;
+  plan.ramp_dist = 0.5 * plan.speed * ramp_time;
+  const Eigen::Vector3d p_start_W = X_WL * Eigen::Vector3d(V3(scan.start_in_L_mm) * 1e-3);  // on the skin plane
+  const Eigen::Vector3d p_start_contact = p_start_W - plan.up_W * scan.contact_depth_mm * 1e-3;
+  plan.p_contact = p_start_contact - plan.dir_W * plan.ramp_dist;
+  plan.p_above = plan.p_contact + plan.up_W * (scan.approach_height_mm + scan.contact_depth_mm) * 1e-3;
+  const double descend = (scan.approach_height_mm + scan.contact_depth_mm) * 1e-3;
+  const double descend_v = scan.descend_speed_mm_s * 1e-3;
+  plan.t_approach = scan.approach_time_s;
+  plan.t_hold = plan.t_approach + 0.2;
+  plan.t_descend = plan.t_hold + 1.875 * descend / descend_v;  // quintic peak speed = descend_v
+  // The constant-speed part starts on a whole step, so that every image is on a step.
+  const double t_ramp_up_raw = plan.t_descend + scan.settle_time_s + ramp_time;
+  plan.sweep_start_step = static_cast<long>(std::ceil(t_ramp_up_raw / dt - 1e-9));
+  plan.t_ramp_up = plan.sweep_start_step * dt;
+  plan.t_settle = plan.t_ramp_up - ramp_time;
+  plan.n_frames =
+      static_cast<int>(std::floor(scan.length_mm / scan.speed_mm_s * scan.frame_rate_hz + 1e-9)) + 1;
+  plan.length = (plan.n_frames - 1) / scan.frame_rate_hz * plan.speed;  // the imaged length
+  plan.t_sweep = plan.t_ramp_up + plan.length / plan.speed;
+  plan.t_ramp_down = plan.t_sweep + ramp_time;
+  plan.t_lift = plan.t_ramp_down + 1.875 * plan.lift / descend_v;
+  plan.t_end = plan.t_lift + 0.1;
+  return plan;
+}
+
+// Reachability: IK through the waypoints (from home), each within 0.5 mm and 0.5 deg; sets
+// plan->q_above. InputError naming the pose the UR3e cannot reach.
+void CheckReachable(const mjModel* m, mjData* scratch, int face_site, const Eigen::Isometry3d& X_WL,
+                    Plan* plan) {
+  JointVector q = plan->q_home;
+  auto reach = [&](const Eigen::Vector3d& p, const char* what) {
+    const auto [ep, er] = SolveIk(m, scratch, face_site, p, plan->R_WS, &q);
+    if (ep > 0.5e-3 || er > 0.5 * kDeg) {
+      std::ostringstream os;
+      os << std::setprecision(3) << "scan: the UR3e cannot reach the " << what
+         << " pose: face centre at p_W = " << Mm(p) << ", p_L = " << Mm(X_WL.inverse() * p)
+         << " (IK residual " << ep * 1e3 << " mm, " << er / kDeg
+         << " deg); move robot.leg.origin_in_base_mm or scan.start_in_L_mm";
+      throw InputError(os.str());
+    }
+  };
+  reach(plan->p_above, "approach (above the start)");
+  plan->q_above = q;
+  reach(plan->p_contact, "contact (start of the lead-in)");
+  const double total = 2 * plan->ramp_dist + plan->length;
+  for (double s = 0.005; s < total; s += 0.005) reach(plan->p_contact + plan->dir_W * s, "sweep");
+  reach(plan->p_contact + plan->dir_W * total, "sweep end");
+  reach(plan->p_contact + plan->dir_W * total + plan->up_W * plan->lift, "lift-off");
+}
+
 }  // namespace
 
 ScanResult SimulateScan(const RobotConfig& robot, const ScanConfig& scan, uint64_t seed,
@@ -128,72 +193,13 @@ ScanResult SimulateScan(const RobotConfig& robot, const ScanConfig& scan, uint64
   const int leg_mocap = m->body_mocapid[leg_body];
   BIFURC_CHECK(m->nq == 6 && m->nv == 6 && m->nu == 12 && leg_mocap >= 0);
 
-  // Frames: L nominal, the face orientation (x_S lateral, y_S into the skin, z_S along the
-  // sweep), tilted about x_S.
   const Eigen::Isometry3d X_WL = LegPoseInBase(robot.leg);
   result.X_WL_nominal = X_WL;
-  const Eigen::Vector3d dir_L = V3(scan.direction_in_L).normalized();
-  Eigen::Matrix3d R_LS;
-  R_LS.col(2) = dir_L;
-  R_LS.col(1) = -Eigen::Vector3d::UnitZ();
-  R_LS.col(0) = R_LS.col(1).cross(R_LS.col(2));
-  R_LS = R_LS * Eigen::AngleAxisd(scan.tilt_deg * kDeg, Eigen::Vector3d::UnitX());
-
-  // The plan (all in W, through the nominal leg pose: the robot does not see subject motion).
-  Plan plan;
-  for (int i = 0; i < 6; ++i) plan.q_home[i] = robot.home_joints_deg[i] * kDeg;
-  plan.R_WS = X_WL.linear() * R_LS;
-  plan.dir_W = X_WL.linear() * dir_L;
-  plan.up_W = X_WL.linear() * Eigen::Vector3d::UnitZ();
-  plan.speed = scan.speed_mm_s * 1e-3;
-  plan.length = scan.length_mm * 1e-3;
-  plan.lift = (scan.lift_height_mm + scan.contact_depth_mm) * 1e-3;
-  const double ramp_time = std::ceil(scan.ramp_time_s / dt - 1e-9) * dt;
-  plan.ramp_dist = 0.5 * plan.speed * ramp_time;
-  const Eigen::Vector3d p_start_W = X_WL * Eigen::Vector3d(V3(scan.start_in_L_mm) * 1e-3);  // on the skin plane
-  const Eigen::Vector3d p_start_contact = p_start_W - plan.up_W * scan.contact_depth_mm * 1e-3;
-  plan.p_contact = p_start_contact - plan.dir_W * plan.ramp_dist;
-  plan.p_above = plan.p_contact + plan.up_W * (scan.approach_height_mm + scan.contact_depth_mm) * 1e-3;
-  const double descend = (scan.approach_height_mm + scan.contact_depth_mm) * 1e-3;
-  const double descend_v = scan.descend_speed_mm_s * 1e-3;
-  plan.t_approach = scan.approach_time_s;
-  plan.t_hold = plan.t_approach + 0.2;
-  plan.t_descend = plan.t_hold + 1.875 * descend / descend_v;  // quintic peak speed = descend_v
-  // The constant-speed part starts on a whole step, so that every image is on a step.
-  const double t_ramp_up_raw = plan.t_descend + scan.settle_time_s + ramp_time;
-  const long sweep_start_step = static_cast<long>(std::ceil(t_ramp_up_raw / dt - 1e-9));
-  plan.t_ramp_up = sweep_start_step * dt;
-  plan.t_settle = plan.t_ramp_up - ramp_time;
-  const int n_frames =
-      static_cast<int>(std::floor(scan.length_mm / scan.speed_mm_s * scan.frame_rate_hz + 1e-9)) + 1;
-  plan.length = (n_frames - 1) / scan.frame_rate_hz * plan.speed;  // the imaged length
-  plan.t_sweep = plan.t_ramp_up + plan.length / plan.speed;
-  plan.t_ramp_down = plan.t_sweep + ramp_time;
-  plan.t_lift = plan.t_ramp_down + 1.875 * plan.lift / descend_v;
-  const double t_end = plan.t_lift + 0.1;
-
-  // Reachability: IK through the waypoints (from home), each within 0.5 mm and 0.5 deg.
-  {
-    JointVector q = plan.q_home;
-    auto reach = [&](const Eigen::Vector3d& p, const char* what) {
-      const auto [ep, er] = SolveIk(m, scratch, face_site, p, plan.R_WS, &q);
-      if (ep > 0.5e-3 || er > 0.5 * kDeg) {
-        std::ostringstream os;
-        os << std::setprecision(3) << "scan: the UR3e cannot reach the " << what
-           << " pose: face centre at p_W = " << Mm(p) << ", p_L = " << Mm(X_WL.inverse() * p)
-           << " (IK residual " << ep * 1e3 << " mm, " << er / kDeg
-           << " deg); move robot.leg.origin_in_base_mm or scan.start_in_L_mm";
-        throw InputError(os.str());
-      }
-    };
-    reach(plan.p_above, "approach (above the start)");
-    plan.q_above = q;
-    reach(plan.p_contact, "contact (start of the lead-in)");
-    const double total = 2 * plan.ramp_dist + plan.length;
-    for (double s = 0.005; s < total; s += 0.005) reach(plan.p_contact + plan.dir_W * s, "sweep");
-    reach(plan.p_contact + plan.dir_W * total, "sweep end");
-    reach(plan.p_contact + plan.dir_W * total + plan.up_W * plan.lift, "lift-off");
-  }
+  Plan plan = PlanSweep(robot, scan, X_WL, dt);
+  CheckReachable(m, scratch, face_site, X_WL, &plan);
+  const int n_frames = plan.n_frames;
+  const long sweep_start_step = plan.sweep_start_step;
+  const double t_end = plan.t_end;
 
   // Calibration: the assumed X_PI (sweep.yaml) and the true one.
   robot_sweep::SetImageCalibration(robot.probe, options.image, faults, &result);

@@ -6,6 +6,8 @@
 /// escapes (libFuzzer reports it as a crash), a sanitizer report, a hang, or a FUZZ_CHECK that
 /// fails (a broken round trip).
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -26,6 +28,21 @@ namespace bifurc::fuzz {
 inline std::string Text(const unsigned char* data, size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);
 }
+
+/// A file of this process under $TMPDIR (else /tmp), for readers that take a path: removed when
+/// the process exits (a target holds it in a function-local static).
+class ScratchFile {
+ public:
+  ScratchFile(const std::string& stem, const std::string& extension) {
+    const char* dir = std::getenv("TMPDIR");
+    path = std::string(dir && *dir ? dir : "/tmp") + "/bifurc_fuzz_" + stem + "_" + std::to_string(::getpid()) +
+           extension;
+  }
+  ~ScratchFile() { std::remove(path.c_str()); }
+  ScratchFile(const ScratchFile&) = delete;
+  ScratchFile& operator=(const ScratchFile&) = delete;
+  std::string path;
+};
 
 /// A scenario input (targets `scenario`, `scenario_parse`): the YAML text, then after a line
 /// "#--set" one KEY=VALUE override per line (at most 16). Returns the text; fills `sets`.

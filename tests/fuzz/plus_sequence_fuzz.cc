@@ -14,8 +14,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, size_t size) {
   using namespace bifurc;
   using namespace bifurc::formats;
-  static const std::string path = "/tmp/bifurc_fuzz_plus_" + std::to_string(::getpid()) + ".mha";
-  static const std::string back_path = "/tmp/bifurc_fuzz_plus_back_" + std::to_string(::getpid()) + ".mha";
+  static const fuzz::ScratchFile input("plus", ".mha"), back("plus_back", ".mha");
+  const std::string& path = input.path;
+  const std::string& back_path = back.path;
   std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   PlusSequence s;
   try {

@@ -12,8 +12,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, size_t size) {
   using namespace bifurc;
   using namespace bifurc::formats;
-  static const std::string path = "/tmp/bifurc_fuzz_nrrd_" + std::to_string(::getpid()) + ".seq.nrrd";
-  static const std::string back_path = "/tmp/bifurc_fuzz_nrrd_back_" + std::to_string(::getpid()) + ".seq.nrrd";
+  static const fuzz::ScratchFile input("nrrd", ".seq.nrrd"), back("nrrd_back", ".seq.nrrd");
+  const std::string& path = input.path;
+  const std::string& back_path = back.path;
   std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   ImportedSweep s;
   try {

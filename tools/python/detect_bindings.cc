@@ -127,6 +127,17 @@ py::object PipelineJson(const PyDetectResult& d) {
   return JsonToPython(PipelineResultJsonObject(d.sweep, d.config, d.result, d.info));
 }
 
+// A PLUS or Slicer sequence file as a sweep, with the pose and calibration options of `detect`
+// (an empty string keeps the reader's default).
+formats::ImportedSweep ReadSequence(const std::string& path, const std::string& probe_to_world,
+                                    const std::string& image_to_probe, const std::string& calibration) {
+  formats::SequenceInputOptions so;
+  if (!probe_to_world.empty()) so.probe_to_world = probe_to_world;
+  if (!image_to_probe.empty()) so.image_to_probe = image_to_probe;
+  so.calibration_file = calibration;
+  return formats::ReadSequenceSweep(path, so);
+}
+
 }  // namespace
 
 void BindDetect(py::module_& m) {
@@ -159,11 +170,7 @@ void BindDetect(py::module_& m) {
           const bool segmenting = DetectSegmentationOf(q.sets).has_value();
           std::vector<cv::Mat> frames;
           if (formats::IsSequenceFile(path)) {
-            formats::SequenceInputOptions so;
-            if (!probe_to_world.empty()) so.probe_to_world = probe_to_world;
-            if (!image_to_probe.empty()) so.image_to_probe = image_to_probe;
-            so.calibration_file = calibration;
-            formats::ImportedSweep imported = formats::ReadSequenceSweep(path, so);
+            formats::ImportedSweep imported = ReadSequence(path, probe_to_world, image_to_probe, calibration);
             d.sweep = imported.sweep;
             d.warning = imported.warning;
             frames = std::move(imported.images);
@@ -224,11 +231,7 @@ void BindDetect(py::module_& m) {
         {
           py::gil_scoped_release release;
           if (formats::IsSequenceFile(path)) {
-            formats::SequenceInputOptions so;
-            if (!probe_to_world.empty()) so.probe_to_world = probe_to_world;
-            if (!image_to_probe.empty()) so.image_to_probe = image_to_probe;
-            so.calibration_file = calibration;
-            formats::ImportedSweep imported = formats::ReadSequenceSweep(path, so);
+            formats::ImportedSweep imported = ReadSequence(path, probe_to_world, image_to_probe, calibration);
             sweep = imported.sweep;
             warning = imported.warning;
             (imported.images.empty() || imported.images.front().type() == CV_8UC1 ? bmode : masks) =

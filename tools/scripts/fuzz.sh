@@ -8,6 +8,8 @@
 #   tools/scripts/fuzz.sh --seconds 3600         every target for an hour
 #   tools/scripts/fuzz.sh --seconds 600 scenario cli    some targets
 #   tools/scripts/fuzz.sh --jobs 1 ...           targets at a time (default: the number of cores)
+#   tools/scripts/fuzz.sh --ledger FILE ...      also append one tab-separated row per target to FILE
+#                                                (date, target, seconds, executions, cov, ft, result)
 #
 # Prints one line per target: seconds, coverage (libFuzzer's cov: and ft:), executions, corpus
 # size, and the result.
@@ -17,11 +19,13 @@ cd "$(dirname "$0")/../.."
 seconds=30
 jobs=$(nproc 2>/dev/null || echo 2)
 targets=()
+ledger=
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) seconds="$2"; shift ;;
     --jobs) jobs="$2"; shift ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    --ledger) ledger="$2"; shift ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) targets+=("$1") ;;
   esac
   shift
@@ -64,6 +68,14 @@ run_one() {
   local stats execs
   stats=$(grep -E '^#[0-9]+.*cov:' "$log" | tail -1 | sed -E 's/^#[0-9]+[[:space:]]+[A-Z]+[[:space:]]+//')
   execs=$(grep -E '^stat::number_of_executed_units:' "$log" | awk '{print $2}')
+  if [ -n "$ledger" ]; then
+    local cov ft result=ok
+    cov=$(sed -nE 's/.*cov: ([0-9]+).*/\1/p' <<< "$stats")
+    ft=$(sed -nE 's/.*ft: ([0-9]+).*/\1/p' <<< "$stats")
+    [ "$rc" -eq 0 ] || result="FAILED exit $rc: $(ls "$art" | head -3 | tr '\n' ' ')"
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%Y-%m-%dT%H:%M:%SZ)" "$t" "$seconds" \
+      "${execs:-0}" "${cov:-0}" "${ft:-0}" "$result" >> "$ledger"
+  fi
   if [ "$rc" -eq 0 ]; then
     printf 'fuzz: %-11s %5s s  %s  execs %s  ok\n' "$t" "$seconds" "$stats" "${execs:-?}"
   else
@@ -75,7 +87,7 @@ run_one() {
   return "$rc"
 }
 export -f run_one
-export build seconds
+export build seconds ledger
 failed=0
 printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}' || failed=1
 [ "$failed" -eq 0 ] || { echo "fuzz: a target failed (inputs in $build/fuzz-artifacts/)"; exit 1; }

@@ -52,6 +52,29 @@ std::string Mm(const Eigen::Vector3d& p_m);
 inline double Smooth(double s) { return s * s * s * (10 + s * (-15 + 6 * s)); }
 inline double SmoothRate(double s) { return 30 * s * s * (1 - s) * (1 - s); }
 
+/// The phases every robot trajectory opens with, into `x` (a Target with joint_space, q, p_W and
+/// v_W): joint space from `q_home` to `q_above` until `t_approach`, holding `p_above` until
+/// `t_hold`, then a smooth descent to `p_contact` until `t_descend`. False after `t_descend`.
+template <typename Target>
+bool ApproachAndDescend(double t, const JointVector& q_home, const JointVector& q_above,
+                        double t_approach, double t_hold, double t_descend,
+                        const Eigen::Vector3d& p_above, const Eigen::Vector3d& p_contact, Target* x) {
+  if (t <= t_approach) {
+    const double s = Smooth(std::clamp(t / t_approach, 0.0, 1.0));
+    x->joint_space = true;
+    for (int i = 0; i < 6; ++i) x->q[i] = q_home[i] + s * (q_above[i] - q_home[i]);
+  } else if (t <= t_hold) {
+    x->p_W = p_above;
+  } else if (t <= t_descend) {
+    const double T = t_descend - t_hold, s = (t - t_hold) / T;
+    x->p_W = p_above + Smooth(s) * (p_contact - p_above);
+    x->v_W = SmoothRate(s) / T * (p_contact - p_above);
+  } else {
+    return false;
+  }
+  return true;
+}
+
 /// The rotation exp([w]x) (identity for |w| below 1e-15 rad).
 Eigen::Matrix3d ExpRot(const Eigen::Vector3d& w);
 

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# A long fuzz campaign that survives interruptions: it fuzzes the target with the least time in
+# the ledger for one chunk at a time (tools/scripts/fuzz.sh, one target at a time, the corpora
+# kept in build-asan/fuzz-corpus/ between chunks), appends each chunk's row to the ledger and
+# stops when every target has its goal or a chunk finds something. Run it again to go on.
+#
+#   tools/scripts/fuzz_campaign.sh                    an hour per target, 20-minute chunks
+#   tools/scripts/fuzz_campaign.sh --goal 7200 --chunk 600 --ledger FILE
+#   tools/scripts/fuzz_campaign.sh --summary          the ledger's totals per target, then exit
+#
+# The ledger (default tests/fuzz/campaign.tsv, committed) holds one row per chunk: date, target,
+# seconds, executions, final cov and ft, result. A chunk that is killed writes no row.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+goal=3600 chunk=1200 ledger=tests/fuzz/campaign.tsv summary=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --goal) goal="$2"; shift ;;
+    --chunk) chunk="$2"; shift ;;
+    --ledger) ledger="$2"; shift ;;
+    --summary) summary=1 ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    *) echo "fuzz_campaign: unknown argument '$1' (see --help)"; exit 2 ;;
+  esac
+  shift
+done
+all=(sweep_yaml frames_csv truth scenario scenario_parse suite baseline sweep_spec cli plus_sequence seq_nrrd)
+[ -f "$ledger" ] || printf 'date\ttarget\tseconds\texecutions\tcov\tft\tresult\n' > "$ledger"
+
+totals() {  # target seconds executions max_cov max_ft findings, one line per target
+  awk -F'\t' -v list="${all[*]}" 'NR > 1 { s[$2] += $3; e[$2] += $4; if ($5 > c[$2]) c[$2] = $5;
+      if ($6 > f[$2]) f[$2] = $6; if ($7 != "ok") bad[$2]++ }
+    END { n = split(list, t, " "); for (i = 1; i <= n; i++)
+      printf "%s %d %d %d %d %d\n", t[i], s[t[i]], e[t[i]], c[t[i]], f[t[i]], bad[t[i]] }' "$ledger"
+}
+if [ "$summary" -eq 1 ]; then
+  printf '%-15s %8s %14s %6s %7s %s\n' target hours executions cov ft findings
+  totals | awk '{ printf "%-15s %8.2f %14d %6d %7d %d\n", $1, $2 / 3600, $3, $4, $5, $6 }'
+  exit 0
+fi
+while :; do
+  next=$(totals | awk -v goal="$goal" '$2 < goal' | sort -k2,2n | head -1 | cut -d' ' -f1)
+  [ -n "$next" ] || { echo "fuzz_campaign: every target has ${goal} s"; break; }
+  echo "fuzz_campaign: $(date -u +%H:%M:%S) $next for ${chunk} s"
+  tools/scripts/fuzz.sh --seconds "$chunk" --jobs 1 --ledger "$ledger" "$next" || {
+    echo "fuzz_campaign: $next found something; fix it, put the input in its corpus, run again"; exit 1; }
+done
