@@ -9,10 +9,11 @@
 #   tools/scripts/fuzz.sh --seconds 600 scenario cli    some targets
 #   tools/scripts/fuzz.sh --jobs 1 ...           targets at a time (default: the number of cores)
 #   tools/scripts/fuzz.sh --ledger FILE ...      also append one tab-separated row per target to FILE
-#                                                (date, target, seconds, executions, cov, ft, result)
+#                                                (date, target, seconds, executions, cov, ft, result, commit)
+#   tools/scripts/fuzz.sh --no-build ...         fuzz the targets as last built (build-asan/fuzz/BUILT_FROM)
 #
 # Prints one line per target: seconds, coverage (libFuzzer's cov: and ft:), executions, corpus
-# size, and the result.
+# size, and the result. Exit 1: a target found something; 3: the targets did not build.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
@@ -20,12 +21,14 @@ seconds=30
 jobs=$(nproc 2>/dev/null || echo 2)
 targets=()
 ledger=
+build_targets=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) seconds="$2"; shift ;;
     --jobs) jobs="$2"; shift ;;
     --ledger) ledger="$2"; shift ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    --no-build) build_targets=0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     *) targets+=("$1") ;;
   esac
   shift
@@ -33,21 +36,29 @@ done
 all=(sweep_yaml frames_csv truth scenario scenario_parse suite baseline sweep_spec cli plus_sequence seq_nrrd)
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
 
-tools/setup.sh --packages-only --sanitizers
 build=build-asan
+if [ "$build_targets" -eq 1 ]; then
+tools/setup.sh --packages-only --sanitizers
 if [ ! -f $build/CMakeCache.txt ]; then
   mkdir -p $build
   CC=clang-14 CXX=clang++-14 cmake -S . -B $build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" \
     -DBIFURC_SANITIZE=ON -DBIFURC_BENCH=OFF > $build/configure.log 2>&1 || {
-    cat $build/configure.log; rm -f $build/CMakeCache.txt; echo "fuzz: configure failed"; exit 1; }
+    cat $build/configure.log; rm -f $build/CMakeCache.txt; echo "fuzz: configure failed"; exit 3; }
 fi
-grep -q '^BIFURC_FUZZ:BOOL=ON' $build/CMakeCache.txt || { echo "fuzz: $build is not a clang BIFURC_FUZZ build"; exit 1; }
+grep -q '^BIFURC_FUZZ:BOOL=ON' $build/CMakeCache.txt || { echo "fuzz: $build is not a clang BIFURC_FUZZ build"; exit 3; }
 echo "fuzz: building the fuzz targets into $build/fuzz/ (log: $build/fuzz-build.log)"
+# What the targets are built from: the commit, "+changes" when the tree differs from it.
+built_from=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+[ -z "$(git status --porcelain --untracked-files=no 2>/dev/null)" ] || built_from="$built_from+changes"
 if ! cmake --build $build -j "$jobs" --target bifurc_fuzzers > $build/fuzz-build.log 2>&1; then
   grep -E -B2 -A6 'error|Error' $build/fuzz-build.log | head -60
   echo "fuzz: build failed (full log: $build/fuzz-build.log)"
-  exit 1
+  exit 3
 fi
+echo "$built_from" > $build/fuzz/BUILT_FROM
+fi
+[ -f $build/fuzz/BUILT_FROM ] || { echo "fuzz: no fuzz targets in $build/fuzz/ (run without --no-build)"; exit 3; }
+built_from=$(cat $build/fuzz/BUILT_FROM)
 
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
@@ -73,8 +84,8 @@ run_one() {
     cov=$(sed -nE 's/.*cov: ([0-9]+).*/\1/p' <<< "$stats")
     ft=$(sed -nE 's/.*ft: ([0-9]+).*/\1/p' <<< "$stats")
     [ "$rc" -eq 0 ] || result="FAILED exit $rc: $(ls "$art" | head -3 | tr '\n' ' ')"
-    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%Y-%m-%dT%H:%M:%SZ)" "$t" "$seconds" \
-      "${execs:-0}" "${cov:-0}" "${ft:-0}" "$result" >> "$ledger"
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%Y-%m-%dT%H:%M:%SZ)" "$t" "$seconds" \
+      "${execs:-0}" "${cov:-0}" "${ft:-0}" "$result" "$built_from" >> "$ledger"
   fi
   if [ "$rc" -eq 0 ]; then
     printf 'fuzz: %-11s %5s s  %s  execs %s  ok\n' "$t" "$seconds" "$stats" "${execs:-?}"
@@ -87,7 +98,7 @@ run_one() {
   return "$rc"
 }
 export -f run_one
-export build seconds ledger
+export build seconds ledger built_from
 failed=0
 printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}' || failed=1
 [ "$failed" -eq 0 ] || { echo "fuzz: a target failed (inputs in $build/fuzz-artifacts/)"; exit 1; }

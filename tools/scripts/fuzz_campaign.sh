@@ -7,25 +7,28 @@
 #   tools/scripts/fuzz_campaign.sh                    an hour per target, 20-minute chunks
 #   tools/scripts/fuzz_campaign.sh --goal 7200 --chunk 600 --ledger FILE
 #   tools/scripts/fuzz_campaign.sh --summary          the ledger's totals per target, then exit
+#   tools/scripts/fuzz_campaign.sh --no-build         fuzz the targets as last built (the tree may be mid-edit)
 #
 # The ledger (default tests/fuzz/campaign.tsv, committed) holds one row per chunk: date, target,
-# seconds, executions, final cov and ft, result. A chunk that is killed writes no row.
+# seconds, executions, final cov and ft, result, and the commit the targets were built from. A
+# chunk that is killed writes no row.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-goal=3600 chunk=1200 ledger=tests/fuzz/campaign.tsv summary=0
+goal=3600 chunk=1200 ledger=tests/fuzz/campaign.tsv summary=0 build_flag=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --goal) goal="$2"; shift ;;
     --chunk) chunk="$2"; shift ;;
     --ledger) ledger="$2"; shift ;;
     --summary) summary=1 ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    --no-build) build_flag=(--no-build) ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "fuzz_campaign: unknown argument '$1' (see --help)"; exit 2 ;;
   esac
   shift
 done
 all=(sweep_yaml frames_csv truth scenario scenario_parse suite baseline sweep_spec cli plus_sequence seq_nrrd)
-[ -f "$ledger" ] || printf 'date\ttarget\tseconds\texecutions\tcov\tft\tresult\n' > "$ledger"
+[ -f "$ledger" ] || printf 'date\ttarget\tseconds\texecutions\tcov\tft\tresult\tcommit\n' > "$ledger"
 
 totals() {  # target seconds executions max_cov max_ft findings, one line per target
   awk -F'\t' -v list="${all[*]}" 'NR > 1 { s[$2] += $3; e[$2] += $4; if ($5 > c[$2]) c[$2] = $5;
@@ -42,6 +45,8 @@ while :; do
   next=$(totals | awk -v goal="$goal" '$2 < goal' | sort -k2,2n | head -1 | cut -d' ' -f1)
   [ -n "$next" ] || { echo "fuzz_campaign: every target has ${goal} s"; break; }
   echo "fuzz_campaign: $(date -u +%H:%M:%S) $next for ${chunk} s"
-  tools/scripts/fuzz.sh --seconds "$chunk" --jobs 1 --ledger "$ledger" "$next" || {
-    echo "fuzz_campaign: $next found something; fix it, put the input in its corpus, run again"; exit 1; }
+  rc=0
+  tools/scripts/fuzz.sh ${build_flag[@]+"${build_flag[@]}"} --seconds "$chunk" --jobs 1 --ledger "$ledger" "$next" || rc=$?
+  [ "$rc" -ne 3 ] || { echo "fuzz_campaign: the fuzz targets did not build; fix the build, run again"; exit 3; }
+  [ "$rc" -eq 0 ] || { echo "fuzz_campaign: $next found something; fix it, put the input in its corpus, run again"; exit 1; }
 done
