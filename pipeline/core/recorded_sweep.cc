@@ -27,7 +27,9 @@ namespace fs = std::filesystem;
 namespace {
 constexpr const char* kFramesHeader = "frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image";
 // The same with the optional colour Doppler column.
-constexpr const char* kFramesHeaderDoppler = "frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image,doppler";
+// The optional columns, in this order after the fixed ones.
+constexpr const char* kDopplerColumn = "doppler";
+constexpr const char* kForceColumn = "force_n";
 
 std::vector<std::string> SplitCsvLine(const std::string& line) {
   std::vector<std::string> out;
@@ -118,17 +120,35 @@ SweepHeader ParseSweepHeader(const std::string& text, const std::string& name) {
   return header;
 }
 
+namespace {
+// A force_n cell: empty (not measured: NaN) or a finite number >= 0 (N).
+double ParseForce(const std::string& cell, const std::string& where) {
+  if (cell.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const char* begin = cell.c_str();
+  char* end = nullptr;
+  const double v = std::isspace(static_cast<unsigned char>(cell[0])) ? 0 : std::strtod(begin, &end);
+  if (end != begin + cell.size() || !std::isfinite(v) || v < 0)
+    throw InputError(where + ": " + kForceColumn + ": must be empty or a finite number >= 0 (N) (got '" +
+                     Printable(cell) + "')");
+  return v;
+}
+}  // namespace
+
 std::vector<SweepFrame> ParseFramesCsv(const std::string& text, const std::string& csv_path) {
   // Strict header, one row per frame, monotonic times and frame numbers, finite poses.
   std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line)) throw InputError(csv_path + ": empty file (expected header)");
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  const bool with_doppler = line == kFramesHeaderDoppler;
-  if (line != kFramesHeader && !with_doppler)
-    throw InputError(csv_path + ":1: header must be '" + std::string(kFramesHeader) + "' (got '" +
-                     Printable(line) + "')");
-  const std::vector<std::string> names = SplitCsvLine(with_doppler ? kFramesHeaderDoppler : kFramesHeader);
+  const std::string fixed = kFramesHeader;
+  const std::string extra = line.compare(0, fixed.size(), fixed) == 0 ? line.substr(fixed.size()) : "?";
+  const std::string doppler = std::string(",") + kDopplerColumn, force = std::string(",") + kForceColumn;
+  if (extra != "" && extra != doppler && extra != force && extra != doppler + force)
+    throw InputError(csv_path + ":1: header must be '" + fixed + "', optionally followed by '" + doppler +
+                     "' and/or '" + force + "' (got '" + Printable(line) + "')");
+  const bool with_doppler = extra.compare(0, doppler.size(), doppler) == 0;
+  const bool with_force = extra.size() >= force.size() && extra.compare(extra.size() - force.size(), force.size(), force) == 0;
+  const std::vector<std::string> names = SplitCsvLine(line);
   std::vector<SweepFrame> frames;
   int row = 1;
   while (std::getline(in, line)) {
@@ -165,6 +185,7 @@ std::vector<SweepFrame> ParseFramesCsv(const std::string& text, const std::strin
     f.mask = cells[9];
     f.image = cells[10];
     if (with_doppler) f.doppler = cells[11];
+    if (with_force) f.force_n = ParseForce(cells.back(), where);
     if (f.mask.empty()) throw InputError(where + ": mask: empty (every frame needs a mask)");
     if (!frames.empty()) {
       const SweepFrame& prev = frames.back();
@@ -281,10 +302,13 @@ std::vector<cv::Mat> LoadSweepMasks(const RecordedSweep& sweep) {
 
 std::string FramesCsvText(const std::vector<SweepFrame>& rows) {
   std::ostringstream os;
-  // The Doppler column only when some frame has a Doppler file: other sweeps keep their bytes.
+  // The optional columns only when some frame has a value: other sweeps keep their bytes.
   const bool with_doppler =
       std::any_of(rows.begin(), rows.end(), [](const SweepFrame& f) { return !f.doppler.empty(); });
-  os << (with_doppler ? kFramesHeaderDoppler : kFramesHeader) << "\n";
+  const bool with_force =
+      std::any_of(rows.begin(), rows.end(), [](const SweepFrame& f) { return !std::isnan(f.force_n); });
+  os << kFramesHeader << (with_doppler ? std::string(",") + kDopplerColumn : "")
+     << (with_force ? std::string(",") + kForceColumn : "") << "\n";
   for (const SweepFrame& f : rows) {
     const Eigen::Vector3d p = f.X_WP.translation() * 1e3;
     const Eigen::Quaterniond q = CanonicalQuaternion(f.X_WP);
@@ -293,6 +317,7 @@ std::string FramesCsvText(const std::vector<SweepFrame>& rows) {
        << "," << ShortestDouble(q.x()) << "," << ShortestDouble(q.y()) << ","
        << ShortestDouble(q.z()) << "," << f.mask << "," << f.image;
     if (with_doppler) os << "," << f.doppler;
+    if (with_force) os << "," << (std::isnan(f.force_n) ? "" : ShortestDouble(f.force_n));
     os << "\n";
   }
   return os.str();

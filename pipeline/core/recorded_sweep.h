@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <opencv2/core.hpp>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,9 @@ struct SweepFrame {
   /// beam in m/s, + toward the probe, NaN where no colour (docs/recorded-sweep-format.md).
   /// Empty when the sweep has no Doppler column or the frame has none.
   std::string doppler;
+  /// Optional probe contact force at the frame (N), NaN where not measured; a sweep whose
+  /// frames all have NaN has no force_n column. Compression typing reads it.
+  double force_n = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// A recorded sweep: the header, the frame rows, and the folder they were read from.

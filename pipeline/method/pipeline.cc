@@ -95,7 +95,10 @@ PipelineResult RunPipelineOnDetections(const RecordedSweep& sweep, std::vector<F
   // Vessel typing: typed veins leave before merging, so only arterial (and
   // untyped) tracks can pair.
   if (config.vessel_typing != VesselTypingMode::kNone) {
+    std::vector<int> split_from;
+    r.tracks = SplitMixedTracks(r.tracks, evidence, config, &split_from);
     r.typing = TypeTracks(r.tracks, evidence, config);
+    for (size_t i = 0; i < r.typing.size(); ++i) r.typing[i].split_from = split_from[i];
     r.typing_score = ScoreTyping(r.typing);
     for (size_t i = 0; i < r.tracks.size(); ++i)
       if (r.typing[i].type == VesselType::kVein) r.vein_tracks.push_back(r.tracks[i]);

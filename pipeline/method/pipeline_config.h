@@ -103,9 +103,9 @@ BIFURC_ENUM_NAMES(CranialDirection, {CranialDirection::kEarlier, "earlier"},
 /// bifurcations, so that pairs are sought among arterial (and untyped) tracks only.
 enum class VesselTypingMode {
   kNone,         ///< the paper: no typing
-  kDoppler,      ///< from the colour Doppler inside each detection (flow direction vs the tilt)
-  kCompression,  ///< from the area ratio under low and high force (not implemented yet: no typing)
-  kBoth,         ///< Doppler and compression (today: Doppler)
+  kDoppler,      ///< from the colour Doppler inside each detection (pulsatile or steady flow)
+  kCompression,  ///< from the segment area ratio under high and low probe force
+  kBoth,         ///< Doppler and compression: agreement, or the one that has a verdict
   kOracle,       ///< from the truth labels (an upper bound no real scan has)
 };
 BIFURC_ENUM_NAMES(VesselTypingMode, {VesselTypingMode::kNone, "none"}, {VesselTypingMode::kDoppler, "doppler"},
@@ -154,7 +154,12 @@ struct PipelineConfig {
   VesselTypingMode vessel_typing = VesselTypingMode::kNone;
   int typing_min_colour_frames = 3;    ///< coloured frames a track needs to be typed by Doppler
   double typing_min_tilt_deg = 2;      ///< frames whose beam is squarer to the sweep give no evidence
-  double typing_min_confidence = 0.6;  ///< a Doppler type below this agreement stays unknown
+  double typing_min_confidence = 0.6;  ///< a verdict below this confidence stays unknown
+  double typing_pulsation_m_s = 0.13;  ///< sd of the along-sweep flow speed: artery at or above, vein below
+  int typing_steady_forward_frames = 12;  ///< steady flow along the arterial direction needs this many frames to be a vein
+  int typing_split_min_frames = 8;     ///< coloured frames each side of a pulsatile/steady split needs (0: no splits)
+  double typing_compression_ratio = 0.7;  ///< area at high / low force: vein at or below, artery above
+  double typing_min_force_swing_n = 2;    ///< force range a track's frames need for compression typing (N)
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -209,15 +214,33 @@ struct PipelineConfig {
              Range::Closed(0, 500).Because("within phantom.insertion_range_mm's bounds; the paper uses 20"));
     a->Visit("cranial", &cranial, "earlier (proximal-to-distal scan, paper) | later");
     a->Visit("vessel_typing", &vessel_typing,
-             "none (paper) | doppler | compression (not implemented: no typing) | both | oracle (truth); "
+             "none (paper) | doppler | compression | both | oracle (truth); "
              "typed veins are left out of merging and bifurcations");
     a->Visit("typing_min_colour_frames", &typing_min_colour_frames, "coloured frames a track needs to be typed by Doppler",
              Range::Closed(1, 100000).Because("at most every frame of the longest sweep"));
     a->Visit("typing_min_tilt_deg", &typing_min_tilt_deg, "frames with a heel-toe tilt below this give no Doppler evidence (deg)",
              Range::Closed(0, 30).Because("scan.tilt_deg is at most 30 deg"));
     a->Visit("typing_min_confidence", &typing_min_confidence,
-             "a Doppler type whose frames agree less than this (|sum sign| / n) stays unknown (and is kept)",
-             Range::Closed(0, 1).Because("an agreement fraction"));
+             "a Doppler or compression verdict with a confidence below this stays unknown (and is kept)",
+             Range::Closed(0, 1).Because("a confidence"));
+    a->Visit("typing_pulsation_m_s", &typing_pulsation_m_s,
+             "standard deviation of a track's along-sweep flow speed over its coloured frames at or above which it is "
+             "pulsatile (artery), below which steady (vein) (m/s)",
+             Range::LeftOpen(0, 10).Because("blood speeds are below a few m/s"));
+    a->Visit("typing_steady_forward_frames", &typing_steady_forward_frames,
+             "coloured frames a steady track flowing in the arterial direction needs to be typed vein (an artery's diastole "
+             "is steady for a few frames)",
+             Range::Closed(1, 100000).Because("at most every frame of the longest sweep"));
+    a->Visit("typing_split_min_frames", &typing_split_min_frames,
+             "coloured frames each side needs when a track is split where its flow turns between pulsatile and steady "
+             "(0: never split)",
+             Range::Closed(0, 100000).Because("at most every frame of the longest sweep"));
+    a->Visit("typing_compression_ratio", &typing_compression_ratio,
+             "a track's segment area at high force over that at low force at or below which it is a vein (compressible)",
+             Range::LeftOpen(0, 1).Because("an area ratio below 1"));
+    a->Visit("typing_min_force_swing_n", &typing_min_force_swing_n,
+             "probe force range a track's frames need for compression typing (N)",
+             Range::Closed(0, 100).Because("sweeps press 1-20 N; the UR3e carries 30 N"));
   }
 
   /// Cross-field checks; throws ValidationError.

@@ -170,7 +170,13 @@ json PipelineResultJsonObject(const RecordedSweep& sweep, const PipelineConfig& 
                         {"frames_with_colour", ty.frames_with_colour},
                         {"colour_fraction", ty.colour_fraction},
                         {"downstream_velocity_m_s", ty.downstream_velocity_m_s},
-                        {"pulsatility", ty.pulsatility}});
+                        {"pulsation_m_s", ty.pulsation_m_s},
+                        {"pulsatility", ty.pulsatility},
+                        {"doppler", EnumName(ty.doppler)},
+                        {"compression_ratio", ty.compression_ratio},
+                        {"force_swing_n", ty.force_swing_n},
+                        {"compression", EnumName(ty.compression)},
+                        {"split_from", ty.split_from < 0 ? json(nullptr) : json(ty.split_from)}});
     const TypingScore& ts = r.typing_score;
     j["vessel_typing"] = {{"mode", EnumName(config.vessel_typing)},
                           {"tracks_with_truth", ts.tracks},

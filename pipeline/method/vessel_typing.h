@@ -7,19 +7,29 @@
 /// paper and changes nothing.
 ///
 /// Doppler typing reads each detection's colour (SampleDetectionFlow) and the sweep's geometry:
-/// the scan runs proximal -> distal (the paper's sweep), so arterial blood flows along the sweep
-/// direction d and venous blood against it (`pipeline.cranial: later`, a distal-to-proximal
-/// scan, swaps them). A colour pixel shows v_a = -v . b (b the beam,
-/// positive toward the probe), so the flow speed along d is w = -v_a / (b . d): positive for an
-/// artery, negative for a vein, whatever the sign of the heel-toe tilt; with the probe square
-/// (b . d = 0) there is no evidence. A track's type is the sign of the mean of its per-frame w,
-/// its confidence the agreement |sum sign(w)| / n over its n coloured frames; below
-/// `typing_min_confidence` the track stays unknown (kept: an artery's reversal frames lower its
-/// agreement, noise-only colour gives about 0, a vein's steady flow about 1).
+/// a colour pixel shows v_a = -v . b (b the beam, positive toward the probe), so the flow speed
+/// along the sweep direction d is w = -v_a / (b . d), whatever the sign of the heel-toe tilt;
+/// with the probe square (b . d = 0) there is no evidence. Arterial flow is **pulsatile** (the
+/// cardiac cycle swings w from its systolic peak through early-diastolic reversal), venous flow
+/// **steady**: a track whose w has a standard deviation over its coloured frames of at least
+/// `typing_pulsation_m_s` is an artery, below it a vein, with a confidence from the ratio (a
+/// factor 2 from the threshold is full confidence). Direction is a second clue, not a rule
+/// (tributaries drain both ways): steady flow along the arterial direction (along the sweep in a
+/// proximal-to-distal scan, `pipeline.cranial: earlier`) is also what an artery's diastole looks
+/// like for a few frames, so such a track needs `typing_steady_forward_frames` coloured frames
+/// to be typed vein. A track the tracker joined across an artery and a vein is split where its
+/// flow changes between pulsatile and steady (SplitMixedTracks) before it is typed.
 ///
-/// Stages over value types; the pipeline (pipeline.h) runs them between gap interpolation and
-/// merging when evidence is given.
-
+/// Compression typing reads each detection's segment area (SampleDetectionArea) and the probe
+/// force per frame (frames.csv `force_n`): veins flatten under the probe and recover, arteries
+/// keep their section. A track's ratio is its mean area over its high-force frames (the top
+/// third of the force range its frames saw) to that over its low-force frames (the bottom third),
+/// a frame where the track has no detection counting as area 0 (a closed lumen); at most
+/// `typing_compression_ratio` is a vein, above it an artery (confidence as for Doppler but a factor
+/// sqrt 2 from the threshold is certain: an artery's ratio is about 1), given a
+/// force swing of at least `typing_min_force_swing_n` over the track. `both`: the two agree or
+/// one is unknown; where they disagree the track stays unknown.
+///
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -51,10 +61,16 @@ std::vector<DetectionFlow> SampleDetectionFlow(const cv::Mat& velocity, const Fr
 /// sweep with fewer than two frames or no motion.
 std::vector<double> BeamAlongSweep(const RecordedSweep& sweep);
 
-/// The typing evidence of a sweep, per frame and detection (either part may be empty).
+/// The pixel area of the mask segment (8-connected non-zero pixels) under each detection's
+/// centre, 0 where the centre pixel is background; one entry per detection, in order.
+std::vector<double> SampleDetectionArea(const cv::Mat& mask, const FrameDetections& detections);
+
+/// The typing evidence of a sweep, per frame and detection (any part may be empty).
 struct TypingEvidence {
   std::vector<std::vector<DetectionFlow>> flow;   ///< from Doppler frames
   std::vector<double> beam_along_sweep;           ///< BeamAlongSweep
+  std::vector<std::vector<double>> area_px;       ///< SampleDetectionArea (compression)
+  std::vector<double> force_n;                    ///< probe force per frame, NaN unknown (compression)
   std::vector<std::vector<VesselType>> truth;     ///< the truth's type of each detection (oracle, scoring)
 };
 
@@ -66,16 +82,35 @@ struct TrackTyping {
   int frames_with_colour = 0;        ///< measured points whose disc had colour (and a usable tilt)
   double colour_fraction = 0;        ///< coloured / disc pixels over the track's measured points
   double downstream_velocity_m_s = 0;  ///< mean w (+ along the sweep: arterial)
+  double pulsation_m_s = 0;          ///< standard deviation of w over the coloured frames
   double pulsatility = 0;            ///< (max w - min w) / |mean w| over the coloured frames
+  VesselType doppler = VesselType::kUnknown;      ///< the Doppler rule's verdict
+  double compression_ratio = 0;      ///< mean area at high force / at low force (0: not measured)
+  double force_swing_n = 0;          ///< force range over the track's frames
+  VesselType compression = VesselType::kUnknown;  ///< the compression rule's verdict
+  int split_from = -1;               ///< the track it was split from (SplitMixedTracks), else -1
   VesselType truth = VesselType::kUnknown;  ///< majority truth type of its detections (if given)
 };
 
-/// Types every track (measured points only) by `config.vessel_typing`: doppler from
-/// evidence.flow and evidence.beam_along_sweep, oracle from evidence.truth (the majority type
-/// of the track's detections, confidence the majority's share); none, and compression (not
-/// simulated yet), give unknown. `both` is doppler. A track needs
-/// `typing_min_colour_frames` coloured frames with |b . d| >= sin(typing_min_tilt_deg) to be
-/// typed by Doppler. Evidence indexed by frame position and detection index of each point.
+/// Splits each track where its along-sweep flow w changes between pulsatile and steady (an
+/// artery and a vein joined by the tracker): the split maximising the gain in Gaussian
+/// log-likelihood of two segments (each its own mean and variance, the variance floored at
+/// (1 cm/s)^2) over one, accepted when the gain exceeds 3 ln n, each side has at least
+/// `typing_split_min_frames` coloured frames and the two sides' pulsations fall on either side
+/// of `typing_pulsation_m_s`; then again within each side. Points before the first frame of the
+/// second segment stay with the first. New tracks get ids after the largest one; their
+/// `split_from` is in `split_from` (same order as the result, -1 for unsplit tracks). Returns
+/// the tracks unchanged unless the mode reads Doppler and `typing_split_min_frames` > 0.
+std::vector<Track> SplitMixedTracks(const std::vector<Track>& tracks, const TypingEvidence& evidence,
+                                    const PipelineConfig& config, std::vector<int>* split_from);
+
+/// Types every track by `config.vessel_typing`: doppler from evidence.flow and
+/// evidence.beam_along_sweep (measured points only; a track needs `typing_min_colour_frames`
+/// coloured frames with |b . d| >= sin(typing_min_tilt_deg)), compression from evidence.area_px
+/// and evidence.force_n, both from the two, oracle from evidence.truth (the majority type of the
+/// track's detections, confidence the majority's share); none gives unknown. A verdict whose
+/// confidence is below `typing_min_confidence` stays unknown. Evidence indexed by frame
+/// position and detection index of each point.
 std::vector<TrackTyping> TypeTracks(const std::vector<Track>& tracks, const TypingEvidence& evidence,
                                     const PipelineConfig& config);
 

@@ -66,9 +66,10 @@ void RunDetect(const DetectOptions& o) {
   info.sweep_dir = o.sweep_dir;
   info.load_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  // Vessel typing from the sweep's Doppler column, when asked and present.
+  // Vessel typing from the sweep's Doppler and force_n columns, when asked and present.
   PipelineResult result;
-  if (config.vessel_typing == VesselTypingMode::kDoppler || config.vessel_typing == VesselTypingMode::kBoth) {
+  const VesselTypingMode mode = config.vessel_typing;
+  if (mode == VesselTypingMode::kDoppler || mode == VesselTypingMode::kCompression || mode == VesselTypingMode::kBoth) {
     std::vector<FrameDetections> detections = DetectAllFrames(sweep, masks, config);
     TypingEvidence evidence;
     evidence.beam_along_sweep = BeamAlongSweep(sweep);
@@ -76,6 +77,10 @@ void RunDetect(const DetectOptions& o) {
       const std::string& file = sweep.frames[k].doppler;
       const cv::Mat velocity = file.empty() ? cv::Mat() : ReadFloatTiff((std::filesystem::path(sweep.dir) / file).string());
       evidence.flow.push_back(SampleDetectionFlow(velocity, detections[k]));
+      if (mode != VesselTypingMode::kDoppler) {
+        evidence.area_px.push_back(SampleDetectionArea(masks[k], detections[k]));
+        evidence.force_n.push_back(sweep.frames[k].force_n);
+      }
     }
     result = RunPipelineOnDetections(sweep, std::move(detections), config, evidence);
   } else {

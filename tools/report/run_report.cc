@@ -68,8 +68,10 @@ void WriteRunSweep(const std::string& dir, const RunResult& r, const SweepFiles&
   sweep.dir = dir;
   std::vector<SweepFrame> true_rows;
   const FrameStage& fr = *r.frames;
+  const std::vector<double> forces = RecordedForces(r.scenario, *r.poses);
   for (size_t k = 0; k < sweep.frames.size(); ++k) {
     SweepFrame& row = sweep.frames[k];
+    if (k < forces.size()) row.force_n = forces[k];
     const int n = row.frame;
     if (files.images) {
       row.image = "images/" + FrameName(n, "png");

@@ -255,15 +255,20 @@ std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomySta
   return fs;
 }
 
-// Vessel typing evidence (pipeline.vessel_typing): each detection's colour, the beam along the
-// sweep, and the truth type under each detection centre (oracle and scoring). Empty for none.
-TypingEvidence TypingEvidenceOf(const PipelineConfig& p, const RecordedSweep& sweep, const FrameStage& frames,
-                                const std::vector<FrameDetections>& detections) {
+// Vessel typing evidence (pipeline.vessel_typing): each detection's colour and segment area,
+// the beam along the sweep, the recorded force per frame, and the truth type under each
+// detection centre (oracle and scoring). Empty for none.
+TypingEvidence TypingEvidenceOf(const Scenario& s, const PoseStage& poses, const FrameStage& frames,
+                                const std::vector<cv::Mat>& masks, const std::vector<FrameDetections>& detections) {
+  const PipelineConfig& p = s.pipeline;
   TypingEvidence e;
   if (p.vessel_typing == VesselTypingMode::kNone) return e;
-  e.beam_along_sweep = BeamAlongSweep(sweep);
+  e.beam_along_sweep = BeamAlongSweep(poses.sweep);
+  const bool compression = p.vessel_typing == VesselTypingMode::kCompression || p.vessel_typing == VesselTypingMode::kBoth;
+  if (compression) e.force_n = RecordedForces(s, poses);
   for (size_t k = 0; k < detections.size(); ++k) {
     e.flow.push_back(SampleDetectionFlow(k < frames.doppler.size() ? frames.doppler[k] : cv::Mat(), detections[k]));
+    if (compression) e.area_px.push_back(SampleDetectionArea(masks[k], detections[k]));
     std::vector<VesselType> truth;
     for (const Detection& d : detections[k].detections) {
       const cv::Mat& labels = frames.labels[k];
@@ -314,6 +319,15 @@ std::shared_ptr<const SegmentationStage> MakeSegmentation(const Scenario& s, con
 }
 
 }  // namespace
+
+std::vector<double> RecordedForces(const Scenario& s, const PoseStage& poses) {
+  if (s.scan.poses == ScanPoses::kRobot) return poses.contact_force_n;
+  const CompressionConfig& c = s.ultrasound.realism.compression;
+  if (!s.ultrasound.realism.enabled || c.force_modulation_n == 0) return {};
+  std::vector<double> out;
+  for (const SweepFrame& f : poses.sweep.frames) out.push_back(StraightSweepForce(c, f.time_s));
+  return out;
+}
 
 // --- StageCache ---------------------------------------------------------------------------
 
@@ -546,7 +560,8 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
   record("detection", hit ? 0.0 : r.detection->seconds, hit);
 
   auto t0 = std::chrono::steady_clock::now();
-  const TypingEvidence evidence = TypingEvidenceOf(s.pipeline, r.poses->sweep, *r.frames, r.detection->detections);
+  const TypingEvidence evidence =
+      TypingEvidenceOf(s, *r.poses, *r.frames, r.segmentation->output.masks, r.detection->detections);
   r.pipeline = RunPipelineOnDetections(r.poses->sweep, r.detection->detections, s.pipeline, evidence,
                                        hit ? 0.0 : r.detection->seconds * 1e3);
   record("pipeline", SecondsSince(t0), false);

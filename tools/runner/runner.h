@@ -142,6 +142,12 @@ uint64_t DetectionKey(uint64_t segmentation_key, const PipelineConfig& pipeline)
 /// it reads only erosion_rule, erosion_stop and max_erosion_iterations.
 uint64_t ErosionKey(uint64_t segmentation_key, const PipelineConfig& pipeline);
 
+/// The probe force each kept frame recorded (N), for frames.csv's force_n and compression
+/// typing: a robot sweep's MuJoCo contact force; a straight sweep's configured force when
+/// ultrasound.realism.compression modulates it (force_modulation_n > 0); else empty (not
+/// recorded, as a scanner without a force sensor).
+std::vector<double> RecordedForces(const Scenario& scenario, const PoseStage& poses);
+
 /// Checks what the runner needs beyond each section's own validation (e.g. faults need robot
 /// poses; a learned model must load and have the right shapes). Throws InputError naming the
 /// key and value.

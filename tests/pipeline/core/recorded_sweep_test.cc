@@ -95,6 +95,50 @@ TEST_F(SweepFiles, OptionalDopplerColumnRoundTripsAndIsOmittedWhenUnused) {
   EXPECT_EQ(FramesCsvText(back.frames), text);
 }
 
+TEST_F(SweepFiles, OptionalForceColumnRoundTripsBesideDopplerAndRejectsBadForces) {
+  RecordedSweep s = ReadSweep(dir_);
+  for (const SweepFrame& f : s.frames) EXPECT_TRUE(std::isnan(f.force_n));
+  s.frames[0].force_n = 2;
+  s.frames[2].force_n = 7.25;  // frames 1 and 3: not measured (empty cells)
+  std::string text = FramesCsvText(s.frames);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image,force_n");
+  Write("frames.csv", text);
+  RecordedSweep back = ReadSweep(dir_);
+  EXPECT_EQ(back.frames[0].force_n, 2);
+  EXPECT_TRUE(std::isnan(back.frames[1].force_n));
+  EXPECT_EQ(back.frames[2].force_n, 7.25);
+  EXPECT_EQ(FramesCsvText(back.frames), text);
+  // With Doppler too: doppler, then force_n.
+  s.frames[1].doppler = "doppler/00001.tiff";
+  text = FramesCsvText(s.frames);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image,doppler,force_n");
+  Write("frames.csv", text);
+  back = ReadSweep(dir_);
+  EXPECT_EQ(back.frames[1].doppler, "doppler/00001.tiff");
+  EXPECT_EQ(back.frames[2].force_n, 7.25);
+  EXPECT_EQ(FramesCsvText(back.frames), text);
+  // A negative, non-numeric or infinite force is one line naming the row and column; so is a
+  // header with the optional columns in the other order.
+  const std::string header = "frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image,force_n\n";
+  for (const std::string& bad : {"-1", "2N", "inf", " 3"}) {
+    try {
+      ParseFramesCsv(header + "0,0,0,0,0,1,0,0,0,m.png,," + bad + "\n", "f.csv");
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), "f.csv:2: force_n: must be empty or a finite number >= 0 (N) (got '" + bad + "')");
+    }
+  }
+  try {
+    ParseFramesCsv("frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image,force_n,doppler\n", "f.csv");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("f.csv:1: header must be 'frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image', "
+                                         "optionally followed by ',doppler' and/or ',force_n'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(SweepFiles, MissingMask) {
   fs::remove(fs::path(dir_) / "masks/0002.png");
   EXPECT_EQ(LoadError(), dir_ + "/masks/0002.png (frame 2): mask file missing");

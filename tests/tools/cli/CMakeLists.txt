@@ -16,6 +16,8 @@ bifurc_add_test(front_test front_test.cc)
 # The field's file formats: PLUS, 3D Slicer, nnU-Net, MONAI (docs/file-formats.md); runs
 # formats_reader.py (Debian's python3-vtk9) as the independent reader.
 bifurc_add_test(formats_cli_test formats_cli_test.cc bifurc::formats bifurc::sim nlohmann_json::nlohmann_json)
+# Vessel typing end to end: run types the vein out, detect on the saved sweep agrees.
+bifurc_add_test(vessel_typing_cli_test vessel_typing_cli_test.cc nlohmann_json::nlohmann_json)
 # Whole-process behaviour, in the plain build only: under the sanitizers the dozen short runs
 # would cost a minute of CI for no memory-safety coverage the other tests lack.
 if(NOT BIFURC_SANITIZE)
