@@ -39,6 +39,9 @@ void ScanConfig::Validate() const {
                           direction_in_L[2]);
   if (approach_height_mm <= contact_depth_mm)
     throw ValidationError("approach_height_mm", "must be above the skin", approach_height_mm);
+  if (contact_depth_mm + press_depth_mm > 20)
+    throw ValidationError("press_depth_mm", "contact_depth_mm + press_depth_mm must be at most 20 mm (a sweep's skin indentation)",
+                          press_depth_mm);
 }
 
 }  // namespace bifurc

@@ -199,6 +199,8 @@ struct ScanConfig {
   double settle_time_s = 0.5;     ///< dwell in contact before the sweep
   double ramp_time_s = 0.3;       ///< smooth acceleration to sweep speed, ends at the start
   double lift_height_mm = 40;
+  double press_depth_mm = 0;      ///< robot: extra face depth at the peak of a press-and-release swing
+  double press_period_s = 1.5;    ///< robot: period of the swing
   ScanFaultsConfig faults;
 
   template <typename Archive>
@@ -231,6 +233,12 @@ struct ScanConfig {
              Range::LeftOpen(0, 60).Because("a dwell longer than a minute is a stalled scan"));
     a->Visit("lift_height_mm", &lift_height_mm, "lift-off height after the sweep (mm)",
              Range::LeftOpen(0, 500).Because("UR3e reach 500 mm"));
+    a->Visit("press_depth_mm", &press_depth_mm,
+             "robot: extra face depth at the peak of a press-and-release swing from the first image to the end of the "
+             "sweep, so that veins flatten and recover under MuJoCo's contact force (mm); 0 holds the contact depth",
+             Range::Closed(0, 20).Because("skin indentation of a sweep, a few mm"));
+    a->Visit("press_period_s", &press_period_s, "robot: period of the press-and-release swing (s)",
+             Range::Closed(0.1, 60).Because("a press-release takes a fraction of a second to seconds"));
     a->Visit("faults", &faults, "faults and realism of the recording");
   }
   void Validate() const;

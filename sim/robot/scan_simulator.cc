@@ -46,6 +46,7 @@ struct Plan {
   // Phase end times (s).
   double t_approach = 0, t_hold = 0, t_descend = 0, t_settle = 0, t_ramp_up = 0, t_sweep = 0,
          t_ramp_down = 0, t_lift = 0;
+  double press_depth = 0, press_period = 1;  // the press-and-release swing (m, s)
   int n_frames = 0;             // images of the constant-speed part
   long sweep_start_step = 0;    // the physics step of the first image
   double t_end = 0;             // the servo loop's end (s)
@@ -78,7 +79,22 @@ struct Plan {
       x.p_W = p_end + Smooth(s) * lift * up_W;
       x.v_W = Eigen::Vector3d(SmoothRate(s) / T * lift * up_W);
     }
+    if (press_depth > 0 && t > t_ramp_up && t < t_ramp_down) AddPress(t, &x);
     return x;
+  }
+
+  // The press-and-release swing, from the first image (t_ramp_up) on: d (1 - cos(2 pi tau / P)) / 2
+  // into the skin, tapered out over the ramp-down so that the lift starts where it did.
+  void AddPress(double t, Target* x) const {
+    const double w = 2 * kPi / press_period, tau = t - t_ramp_up;
+    double g = press_depth * 0.5 * (1 - std::cos(w * tau)), g_rate = press_depth * 0.5 * w * std::sin(w * tau);
+    if (t > t_sweep) {
+      const double T = t_ramp_down - t_sweep, s = (t - t_sweep) / T;
+      g_rate = g_rate * (1 - Smooth(s)) - g * SmoothRate(s) / T;
+      g *= 1 - Smooth(s);
+    }
+    x->p_W -= up_W * g;
+    x->v_W -= up_W * g_rate;
   }
 };
 
@@ -141,6 +157,8 @@ Plan PlanSweep(const RobotConfig& robot, const ScanConfig& scan, const Eigen::Is
   plan.t_ramp_down = plan.t_sweep + ramp_time;
   plan.t_lift = plan.t_ramp_down + 1.875 * plan.lift / descend_v;
   plan.t_end = plan.t_lift + 0.1;
+  plan.press_depth = scan.press_depth_mm * 1e-3;
+  plan.press_period = scan.press_period_s;
   return plan;
 }
 
@@ -165,6 +183,10 @@ void CheckReachable(const mjModel* m, mjData* scratch, int face_site, const Eige
   reach(plan->p_contact, "contact (start of the lead-in)");
   const double total = 2 * plan->ramp_dist + plan->length;
   for (double s = 0.005; s < total; s += 0.005) reach(plan->p_contact + plan->dir_W * s, "sweep");
+  // scan.press_depth_mm: the swing's deepest face positions too.
+  if (plan->press_depth > 0)
+    for (double s = 0.005; s < total; s += 0.02)
+      reach(plan->p_contact + plan->dir_W * s - plan->up_W * plan->press_depth, "pressed (scan.press_depth_mm)");
   reach(plan->p_contact + plan->dir_W * total, "sweep end");
   reach(plan->p_contact + plan->dir_W * total + plan->up_W * plan->lift, "lift-off");
 }

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates docs/scenario-keys.md from the config structs and docs/bad-inputs.md from
 # tests/tools/cli/bad_inputs.yaml, and docs/metrics.md from the metric registry
-# (pipeline/scoring/metrics.h) (needs a build: tools/setup.sh).
+# (pipeline/scoring/metrics.h) (needs a build: tools/setup.sh; BIFURC_BUILD=DIR reads another build folder).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 {
@@ -19,10 +19,10 @@ cd "$(dirname "$0")/../.."
   echo "image_height_px, 4 bytes a pixel) fit in 2 GiB (tools/runner/scenario.h). A test fails when this"
   echo "file is stale."
   echo
-  build/bin/bifurc keys
+  "${BIFURC_BUILD:-build}"/bin/bifurc keys
 } > docs/scenario-keys.md
 echo "wrote docs/scenario-keys.md"
-BIFURC_UPDATE_DOCS=1 build/tests/tools_tests --gtest_filter=BadInputsDoc.IsCurrent > /dev/null
+BIFURC_UPDATE_DOCS=1 "${BIFURC_BUILD:-build}"/tests/tools_tests --gtest_filter=BadInputsDoc.IsCurrent > /dev/null
 echo "wrote docs/bad-inputs.md"
-BIFURC_UPDATE_DOCS=1 build/tests/pipeline_tests --gtest_filter=MetricsDoc.IsCurrent > /dev/null
+BIFURC_UPDATE_DOCS=1 "${BIFURC_BUILD:-build}"/tests/pipeline_tests --gtest_filter=MetricsDoc.IsCurrent > /dev/null
 echo "wrote docs/metrics.md"

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Issue 25 measurement (docs/results.md, "Vessel typing"): default pig (vein open), FP/scan,
 success, target found and typing accuracy for pipeline.vessel_typing none / doppler / oracle,
-and a tilt x PRF sweep. Usage (from the repository, after a build):
-  tools/scripts/vessel_typing.py compare 10 oracle|degraded|learned
-  tools/scripts/vessel_typing.py sweep 5
+compression and both, and a tilt x PRF sweep. The typing thresholds were read off seeds 1-12;
+FIRST (default 13) starts the evaluated seeds past them. Usage (from the repository, after a build):
+  tools/scripts/vessel_typing.py compare N oracle|degraded|learned [FIRST]
+  tools/scripts/vessel_typing.py sweep N [FIRST]
   tools/scripts/vessel_typing_figure.py out/studies/vessel_typing/sweep.json docs/figures/doppler_tilt_prf.png
 Runs go to out/studies/vessel_typing/runs (a finished run is not redone)."""
 import itertools, json, os, subprocess, sys
@@ -11,6 +12,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 BIFURC = os.path.join(ROOT, "build/bin/bifurc")
 SCEN = os.path.join(ROOT, "scenarios/pig.yaml")
 OUT = os.path.join(ROOT, "out/studies/vessel_typing/runs")
+
+PRESS = ["ultrasound.realism.compression.force_modulation_n=10",
+         "ultrasound.realism.compression.force_modulation_period_s=1.5"]
 
 def run(name, sets):
     d = os.path.join(OUT, name)
@@ -40,8 +44,11 @@ def summary(rows):
 
 if __name__ == "__main__":
     what = sys.argv[1]
-    seeds = range(1, int(sys.argv[2]) + 1) if len(sys.argv) > 2 else range(1, 11)
-    backend = sys.argv[3] if len(sys.argv) > 3 else "oracle"
+    n = int(sys.argv[2]) if len(sys.argv) > 2 else 10
+    first = int(sys.argv[4] if what == "compare" and len(sys.argv) > 4 else
+                sys.argv[3] if what == "sweep" and len(sys.argv) > 3 else 13)
+    seeds = range(first, first + n)
+    backend = sys.argv[3] if what == "compare" and len(sys.argv) > 3 else "oracle"
     base = ["segmentation.backend=" + backend] if backend != "oracle" else []
     if what == "compare":
         configs = {
@@ -49,13 +56,17 @@ if __name__ == "__main__":
             "none_tilt15": ["pipeline.vessel_typing=none", "scan.tilt_deg=15", "ultrasound.doppler.enabled=true"],
             "doppler_tilt15": ["pipeline.vessel_typing=doppler", "scan.tilt_deg=15", "ultrasound.doppler.enabled=true"],
             "oracle_tilt15": ["pipeline.vessel_typing=oracle", "scan.tilt_deg=15", "ultrasound.doppler.enabled=true"],
+            # Compression: the straight sweep's force swings by 10 N every 1.5 s (press and release).
+            "none_press10": ["pipeline.vessel_typing=none"] + PRESS,
+            "compression_press10": ["pipeline.vessel_typing=compression"] + PRESS,
+            "both_tilt15_press10": ["pipeline.vessel_typing=both", "scan.tilt_deg=15", "ultrasound.doppler.enabled=true"] + PRESS,
         }
         res = {}
         for c, sets in configs.items():
             rows = [run(f"{backend}_{c}_s{s}", base + sets + [f"seed={s}"]) for s in seeds]
             res[c] = summary(rows)
             print(c, json.dumps(res[c]), flush=True)
-        json.dump(res, open(os.path.join(OUT, "..", f"compare_{backend}.json"), "w"), indent=1)
+        json.dump(res, open(os.path.join(OUT, "..", f"compare_{backend}_{first}-{first + n - 1}.json"), "w"), indent=1)
     elif what == "sweep":
         res = {}
         for tilt, prf in itertools.product([0, 5, 10, 15, 20, 25], [2000, 3500, 5000, 8000]):
@@ -63,4 +74,4 @@ if __name__ == "__main__":
                         "ultrasound.doppler.enabled=true", f"ultrasound.doppler.prf_hz={prf}", f"seed={s}"]) for s in seeds]
             res[f"{tilt},{prf}"] = summary(rows)
             print(tilt, prf, json.dumps(res[f"{tilt},{prf}"]), flush=True)
-        json.dump(res, open(os.path.join(OUT, "..", "sweep.json"), "w"), indent=1)
+        json.dump(res, open(os.path.join(OUT, "..", f"sweep_{first}-{first + n - 1}.json"), "w"), indent=1)

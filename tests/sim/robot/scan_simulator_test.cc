@@ -237,6 +237,34 @@ TEST_F(ScanSimulatorTest, SameSeedSameResult) {
 
 // L 900 mm from the base; the approach pose is 15 mm above the lead-in start, 7.5 mm (half the
 // 0.3 s smooth ramp at 50 mm/s) before the start along y_L = +x_W (yaw -90 deg).
+// scan.press_depth_mm: the face goes d (1 - cos(2 pi tau / P)) / 2 deeper (tau from the first
+// image) and the contact force swings with it; without it both stay put. The force follows the
+// press loosely (the servo against the soft skin contact, solref 0.2 s): measured 0 to 19 N over
+// this swing, against 4.67-4.72 N without it.
+TEST_F(ScanSimulatorTest, PressAndReleaseSwingsTheFaceDepthAndTheContactForce) {
+  ScanConfig scan = ShortScan();
+  scan.press_depth_mm = 3;
+  scan.press_period_s = 0.8;  // one swing over the 0.8 s sweep
+  const ScanResult pressed = SimulateScan(RobotConfig{}, scan, 7);
+  const ScanResult& still = *short_;
+  ASSERT_EQ(pressed.frames.size(), still.frames.size());
+  double f_lo = 1e9, f_hi = 0, still_lo = 1e9, still_hi = 0;
+  for (size_t k = 0; k < pressed.frames.size(); ++k) {
+    const double tau = pressed.frames[k].image_time_s - pressed.frames[0].image_time_s;
+    const double extra = 3 * 0.5 * (1 - std::cos(2 * M_PI * tau / 0.8));
+    // The servo follows the press within 1 mm (measured: up to 0.74 mm past it at the peak).
+    EXPECT_NEAR(pressed.frames[k].face_depth_mm - still.frames[k].face_depth_mm, extra, 1.0) << "frame " << k;
+    f_lo = std::min(f_lo, pressed.frames[k].contact_force_n);
+    f_hi = std::max(f_hi, pressed.frames[k].contact_force_n);
+    still_lo = std::min(still_lo, still.frames[k].contact_force_n);
+    still_hi = std::max(still_hi, still.frames[k].contact_force_n);
+  }
+  std::printf("press: force %.2f..%.2f N, still %.2f..%.2f N\n", f_lo, f_hi, still_lo, still_hi);
+  EXPECT_GT(f_hi - f_lo, 4.0);
+  EXPECT_LT(still_hi - still_lo, 1.0);
+  EXPECT_GT(f_hi, still_hi + 3.0);
+}
+
 TEST(ScanSimulatorErrorsTest, UnreachableTargetNamesThePose) {
   RobotConfig robot;
   robot.leg.origin_in_base_mm = {-900, 0, 0};
