@@ -11,6 +11,8 @@
 #include "phantoms/femoral_scene.h"
 #include "sim/ultrasound/analytic_scene.h"
 #include "sim/ultrasound/bmode_simulator.h"
+#include "sim/ultrasound/doppler.h"
+#include "sim/ultrasound/phantom_flow.h"
 #include "sim/ultrasound/phantom_scene.h"
 #include "sim/ultrasound/probe_pose.h"
 
@@ -86,13 +88,19 @@ BENCHMARK(BM_PhantomAllPhysics)->Unit(benchmark::kMillisecond);
 
 // A straight sweep over the same phantom as `bifurc run` renders it on one thread: one
 // workspace, the probe 1.667 mm further along y_L each frame (0.05 m/s at 30 Hz), wrapping over
-// the scan range.
-void BM_PhantomStraightSweep(benchmark::State& state) {
+// the scan range. With `doppler`, each frame also gets its colour Doppler frame (default
+// ultrasound.doppler, the probe tilted 15 deg heel-toe, the phantom's flow), as `bifurc run`
+// does with ultrasound.doppler.enabled.
+void StraightSweep(benchmark::State& state, bool doppler) {
   const DrawnScene drawn = MakeFemoralScene(PhantomConfig{}, 3);
   const Phantom phantom = Phantom::Build(drawn.scene, PhantomConfig{}.mesh);
   const PhantomAcousticScene scene(phantom, 0.6e-3);
   ProbeConfig probe;
-  const BModeSimulator sim(probe, UltrasoundConfig{}, 1);
+  UltrasoundConfig us;
+  us.doppler.enabled = doppler;
+  const BModeSimulator sim(probe, us, 1);
+  const TreeFlowField flow(drawn.scene, us.doppler.flow, us.realism.pulsation, false);
+  const double tilt = doppler ? 15 * M_PI / 180 : 0;
   BModeWorkspace ws;
   BModeFrame frame;
   const double y0 = drawn.scene.scan_y_min_m, length = drawn.scene.scan_y_max_m - y0;
@@ -100,15 +108,23 @@ void BM_PhantomStraightSweep(benchmark::State& state) {
   for (auto _ : state) {
     const double y = y0 + std::fmod(k * 0.05 / 30, length);
     const Eigen::Isometry3d X_LI =
-        TransverseProbePose({0, y, 0}, Eigen::Vector3d::UnitY()) * ImageInProbe(sim.geometry());
-    sim.Render(scene, X_LI, k++, RenderOptions{}, &ws, &frame);
+        TransverseProbePose({0, y, 0}, Eigen::Vector3d::UnitY(), tilt) * ImageInProbe(sim.geometry());
+    sim.Render(scene, X_LI, k, RenderOptions{}, &ws, &frame);
     benchmark::DoNotOptimize(frame.bmode.data);
+    if (doppler) {
+      const DopplerFrame colour = SimulateDoppler(us.doppler, sim.geometry(), frame.mask, X_LI, flow, k / 30.0, 1, k);
+      benchmark::DoNotOptimize(colour.velocity.data);
+    }
+    ++k;
   }
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   for (int s = 0; s < BModeTimings::kNumStages; ++s)
     state.counters[std::string("ms_") + BModeTimings::Name(s)] = 1e3 * ws.timings.seconds[s] / ws.timings.frames;
 }
+void BM_PhantomStraightSweep(benchmark::State& state) { StraightSweep(state, false); }
 BENCHMARK(BM_PhantomStraightSweep)->Unit(benchmark::kMillisecond);
+void BM_PhantomStraightSweepDoppler(benchmark::State& state) { StraightSweep(state, true); }
+BENCHMARK(BM_PhantomStraightSweepDoppler)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace bifurc

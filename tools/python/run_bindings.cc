@@ -134,6 +134,11 @@ void BindRun(py::module_& m) {
       .def("segmentation", [](const PyRunResult& p) { return StackFrames(SegmentationOf(p).output.masks, CV_8UC1); })
       .def("envelope", [](const PyRunResult& p) { return StackFrames(p.r->frames->envelope, CV_32FC1); })
       .def("native", [](const PyRunResult& p) { return StackFrames(p.r->frames->native, CV_8UC1); })
+      .def("doppler",
+           [](const PyRunResult& p) -> py::object {
+             if (p.r->frames->doppler.empty()) return py::none();
+             return StackFrames(p.r->frames->doppler, CV_32FC1);
+           })
       .def("iou", [](const PyRunResult& p) { return ArrayOf(SegmentationOf(p).quality.iou); })
       .def("dice", [](const PyRunResult& p) { return ArrayOf(SegmentationOf(p).quality.dice); })
       .def("poses_reported", [](py::object self) { return ReportedPoses(Self(self).r->poses->sweep, self); })

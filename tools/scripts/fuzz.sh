@@ -76,6 +76,26 @@ run_one() {
   $build/fuzz/fuzz_$t -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 -max_len=16384 \
     -print_final_stats=1 -artifact_prefix="$art/" ${dict[@]+"${dict[@]}"} "$work" "$seed" \
     > "$log" 2>&1 || rc=$?
+  # A timeout on a loaded machine (the campaign runs at low priority beside other work) is a
+  # finding only if its input is slow again on its own: rerun each timeout/slow-unit input
+  # twice in a fresh process (the second run excludes start-up); if both finish, the chunk
+  # passes and the inputs move to fuzz-artifacts/<target>/not-reproduced/.
+  local note=""
+  rm -f "$log.rerun"
+  if [ "$rc" -ne 0 ] && grep -q 'ERROR: libFuzzer: timeout' "$log" &&
+     ! ls "$art" | grep -qvE '^(timeout|slow-unit)-|^not-reproduced$'; then
+    local again=0 f
+    for f in "$art"/timeout-* "$art"/slow-unit-*; do
+      [ -f "$f" ] || continue
+      $build/fuzz/fuzz_$t -timeout=10 -rss_limit_mb=2560 "$f" "$f" >> "$log.rerun" 2>&1 || again=1
+    done
+    if [ "$again" -eq 0 ]; then
+      mkdir -p "$art/not-reproduced"
+      mv "$art"/timeout-* "$art"/slow-unit-* "$art/not-reproduced/" 2>/dev/null || true
+      note=" (a timeout under load, not reproduced alone: $(grep -E '^Executed' "$log.rerun" | tail -1 | sed -E 's/.* in //'))"
+      rc=0
+    fi
+  fi
   local stats execs
   stats=$(grep -E '^#[0-9]+.*cov:' "$log" | tail -1 | sed -E 's/^#[0-9]+[[:space:]]+[A-Z]+[[:space:]]+//')
   execs=$(grep -E '^stat::number_of_executed_units:' "$log" | awk '{print $2}')
@@ -83,12 +103,13 @@ run_one() {
     local cov ft result=ok
     cov=$(sed -nE 's/.*cov: ([0-9]+).*/\1/p' <<< "$stats")
     ft=$(sed -nE 's/.*ft: ([0-9]+).*/\1/p' <<< "$stats")
-    [ "$rc" -eq 0 ] || result="FAILED exit $rc: $(ls "$art" | head -3 | tr '\n' ' ')"
+    [ "$rc" -eq 0 ] || result="FAILED exit $rc: $(ls "$art" | grep -v not-reproduced | head -3 | tr '\n' ' ')"
+    result="$result$note"
     printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%Y-%m-%dT%H:%M:%SZ)" "$t" "$seconds" \
       "${execs:-0}" "${cov:-0}" "${ft:-0}" "$result" "$built_from" >> "$ledger"
   fi
   if [ "$rc" -eq 0 ]; then
-    printf 'fuzz: %-11s %5s s  %s  execs %s  ok\n' "$t" "$seconds" "$stats" "${execs:-?}"
+    printf 'fuzz: %-11s %5s s  %s  execs %s  ok%s\n' "$t" "$seconds" "$stats" "${execs:-?}" "$note"
   else
     printf 'fuzz: %-11s %5s s  %s  FAILED (exit %s): %s\n' "$t" "$seconds" "$stats" "$rc" \
       "$(ls "$art" | head -3 | tr '\n' ' ')"

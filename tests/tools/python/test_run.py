@@ -192,3 +192,17 @@ def test_two_threads_give_the_results_of_one(bifurc, py_run):
         assert stripped(together[s].result) == stripped(alone[s].result)
         assert np.array_equal(together[s].frames(), alone[s].frames())
     assert not np.array_equal(together[1].frames()[:1], together[2].frames()[:1])
+
+
+def test_doppler_is_none_without_it_and_equals_the_saved_tiffs_with_it(bifurc, py_run, tmp_path):
+    assert py_run.doppler() is None
+    sets = list(SHORT_SET) + ["scan.tilt_deg=15", "ultrasound.doppler.enabled=true"]
+    cli("run", DEFAULT, *sum((["--set", s] for s in sets), []), "--out", str(tmp_path), "--save", "doppler",
+        "--no-figures", "--quiet", "--jobs", "2")
+    doppler = bifurc.run(DEFAULT, set=sets, jobs=2).doppler()
+    names = sorted(n for n in os.listdir(tmp_path / "sweep/doppler") if n.endswith(".tiff"))
+    saved = np.stack([np.asarray(Image.open(tmp_path / "sweep/doppler" / n), dtype=np.float32) for n in names])
+    assert doppler.dtype == np.float32 and doppler.shape == saved.shape
+    assert np.array_equal(doppler, saved, equal_nan=True)
+    coloured = ~np.isnan(doppler)
+    assert coloured.any() and np.all(np.abs(doppler[coloured]) < 2.0)  # m/s along the beam

@@ -147,6 +147,11 @@ class RunResult:
         """Native-grid B-mode, uint8 N x samples x scanlines (run(..., native=True))."""
         return self._r.native()
 
+    def doppler(self):
+        """Colour Doppler velocity along the beam, float32 N x H x W (m/s, + toward the probe,
+        NaN where no colour), or None unless ultrasound.doppler.enabled."""
+        return self._r.doppler()
+
     def iou(self):
         """Per-frame IoU of the segmentation against the exact mask (float64 N)."""
         return self._r.iou()
