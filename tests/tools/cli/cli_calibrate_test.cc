@@ -27,19 +27,7 @@ nlohmann::json Json(const fs::path& p) {
   return nlohmann::json::parse(in);
 }
 
-class CliCalibrate : public ::testing::Test {
- protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("bifurc_calcli_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-  std::string P(const std::string& name) const { return (root_ / name).string(); }
-  fs::path root_;
-};
+class CliCalibrate : public CliTempDir {};
 
 constexpr const char* kFaults =
     " --set scan.faults.calibration_translation_mm=[3,-3,2.236]"

@@ -3,6 +3,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
@@ -37,6 +39,22 @@ inline CliRun Cli(const std::string& args) {
   std::filesystem::remove(err_file);
   return r;
 }
+
+/// A test fixture with a fresh folder per test under the temp directory, removed after it:
+/// P("name") is a path in it.
+class CliTempDir : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
+    root_ = std::filesystem::temp_directory_path() /
+            ("bifurc_" + std::string(t->test_suite_name()) + "_" + std::to_string(::getpid()) + "_" + t->name());
+    std::filesystem::remove_all(root_);
+    std::filesystem::create_directories(root_);
+  }
+  void TearDown() override { std::filesystem::remove_all(root_); }
+  std::string P(const std::string& name) const { return (root_ / name).string(); }
+  std::filesystem::path root_;
+};
 
 /// Number of lines of `s`.
 inline int Lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }

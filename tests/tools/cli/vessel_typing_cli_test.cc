@@ -18,18 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-class CliVesselTyping : public ::testing::Test {
- protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() / ("bifurc_typing_cli_" + std::to_string(::getpid()) + "_" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-  std::string P(const std::string& name) const { return (root_ / name).string(); }
-  fs::path root_;
-};
+class CliVesselTyping : public CliTempDir {};
 
 json TypingJson(const std::string& path) {
   std::ifstream in(path);
