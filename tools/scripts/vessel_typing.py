@@ -3,13 +3,14 @@
 success, target found and typing accuracy for pipeline.vessel_typing none / doppler / oracle,
 compression and both, and a tilt x PRF sweep. The typing thresholds were read off seeds 1-12;
 FIRST (default 13) starts the evaluated seeds past them. Usage (from the repository, after a build):
-  tools/scripts/vessel_typing.py compare N oracle|degraded|learned [FIRST]
+  tools/scripts/vessel_typing.py compare N oracle|degraded|learned|robot [FIRST]
+    (robot: the MuJoCo sweep with exact masks, pressing 3 mm every 1.5 s for compression)
   tools/scripts/vessel_typing.py sweep N [FIRST]
   tools/scripts/vessel_typing_figure.py out/studies/vessel_typing/sweep.json docs/figures/doppler_tilt_prf.png
 Runs go to out/studies/vessel_typing/runs (a finished run is not redone)."""
 import itertools, json, os, subprocess, sys
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-BIFURC = os.path.join(ROOT, "build/bin/bifurc")
+BIFURC = os.environ.get("BIFURC", os.path.join(ROOT, "build/bin/bifurc"))  # BIFURC=path: another build
 SCEN = os.path.join(ROOT, "scenarios/pig.yaml")
 OUT = os.path.join(ROOT, "out/studies/vessel_typing/runs")
 
@@ -28,6 +29,7 @@ def run(name, sets):
     m = j["metrics"]
     vt = j["pipeline"].get("vessel_typing")
     return dict(fp=m["false_positives"], success=m["success"], found=m["target_found"],
+                found5=m["target_found"] and m["target_bifurcation_error_mm"] <= 5,
                 covered=m["target_covered"], acc=(vt or {}).get("accuracy"), cov=(vt or {}).get("coverage"),
                 frames_s=j["timing_s"].get("frames"), nframes=j["frames"])
 
@@ -35,7 +37,8 @@ def summary(rows):
     rows = [r for r in rows if r]
     n = len(rows)
     out = dict(n=n, fp=sum(r["fp"] for r in rows)/n, success=sum(r["success"] for r in rows)/n,
-               found=sum(r["found"] for r in rows)/max(1, sum(r["covered"] for r in rows)))
+               found=sum(r["found"] for r in rows)/max(1, sum(r["covered"] for r in rows)),
+               found5=sum(r["found5"] for r in rows)/max(1, sum(r["covered"] for r in rows)))
     accs = [r["acc"] for r in rows if r["acc"] is not None]
     if accs: out["acc"] = sum(accs)/len(accs)
     covs = [r["cov"] for r in rows if r["cov"] is not None]
@@ -49,7 +52,7 @@ if __name__ == "__main__":
                 sys.argv[3] if what == "sweep" and len(sys.argv) > 3 else 13)
     seeds = range(first, first + n)
     backend = sys.argv[3] if what == "compare" and len(sys.argv) > 3 else "oracle"
-    base = ["segmentation.backend=" + backend] if backend != "oracle" else []
+    base = ["segmentation.backend=" + backend] if backend not in ("oracle", "robot") else []
     if what == "compare":
         configs = {
             "none_tilt0": ["pipeline.vessel_typing=none"],
@@ -61,6 +64,17 @@ if __name__ == "__main__":
             "compression_press10": ["pipeline.vessel_typing=compression"] + PRESS,
             "both_tilt15_press10": ["pipeline.vessel_typing=both", "scan.tilt_deg=15", "ultrasound.doppler.enabled=true"] + PRESS,
         }
+        if backend == "robot":
+            press = ["scan.press_depth_mm=3", "scan.press_period_s=1.5"]
+            base = ["scan.poses=robot"]
+            configs = {
+                "none": ["pipeline.vessel_typing=none"],
+                "none_press3": ["pipeline.vessel_typing=none"] + press,
+                "compression_press3": ["pipeline.vessel_typing=compression"] + press,
+                "doppler_tilt15": ["pipeline.vessel_typing=doppler", "scan.tilt_deg=15", "ultrasound.doppler.enabled=true"],
+                "both_tilt15_press3": ["pipeline.vessel_typing=both", "scan.tilt_deg=15",
+                                       "ultrasound.doppler.enabled=true"] + press,
+            }
         res = {}
         for c, sets in configs.items():
             rows = [run(f"{backend}_{c}_s{s}", base + sets + [f"seed={s}"]) for s in seeds]

@@ -3,9 +3,9 @@
 gnuplot (Debian's gnuplot-nox, as the run figures): success rate, typing accuracy (unknown counted
 wrong) and accuracy among the typed tracks, each cell labelled with its value.
 Usage: tools/scripts/vessel_typing_figure.py SWEEP.json OUT.png
-SWEEP.json is what `tools/scripts/vessel_typing.py sweep N` writes (docs/figures/doppler_tilt_prf.json
-holds the one the docs show)."""
-import json, os, subprocess, sys, tempfile
+SWEEP.json is what `tools/scripts/vessel_typing.py sweep N [FIRST]` writes, sweep_FIRST-LAST.json
+(docs/figures/doppler_tilt_prf.json holds the one the docs show); the title names its seeds."""
+import json, os, re, subprocess, sys, tempfile
 
 TILTS = [0, 5, 10, 15, 20, 25]
 PRFS = [2000, 3500, 5000, 8000]
@@ -17,10 +17,12 @@ PANELS = [("success rate", lambda r: r["success"]),
 def main():
     res = json.load(open(sys.argv[1]))
     out = os.path.abspath(sys.argv[2])
+    m = re.search(r"(\d+)-(\d+)\.json$", sys.argv[1])
+    seeds = f"seeds {m.group(1)}-{m.group(2)}" if m else f"{next(iter(res.values()))['n']} seeds"
     with tempfile.TemporaryDirectory() as tmp:
         gp = ["set terminal pngcairo size 1500,520 font 'DejaVu Sans,11'",
               f"set output '{out}'",
-              "set multiplot layout 1,3 title 'Doppler vessel typing over probe tilt and PRF (default pig, seeds 1-5, exact masks)'",
+              "set multiplot layout 1,3 title 'Doppler vessel typing over probe tilt and PRF (default pig, " + seeds + ", exact masks)'",
               "set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', 0.75 '#5ec962', 1 '#fde725')",
               "set cbrange [0:1]", "unset key",
               "set xlabel 'PRF (kHz)'", "set ylabel 'heel-toe tilt (deg)'",
