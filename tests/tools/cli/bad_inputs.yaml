@@ -175,7 +175,7 @@ cases:
     edit: [{file: "{dir}/sweep/frames.csv", line: 1, replace: ["time_s", "t"]}]
     run: detect {dir}/sweep --out {dir}/out
     names: ["{dir}/sweep/frames.csv:1", "frame,t,px_mm"]
-    expect: "bifurc: {dir}/sweep/frames.csv:1: header must be 'frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image' (got 'frame,t,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image')"
+    expect: "bifurc: {dir}/sweep/frames.csv:1: header must be 'frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image', optionally followed by ',doppler' and/or ',force_n' (got 'frame,t,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image')"
   - id: frames-folder
     area: frames.csv
     case: frames.csv is a folder

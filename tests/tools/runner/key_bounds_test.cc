@@ -137,6 +137,7 @@ TEST(KeyBounds, JustInsideEachBoundLoads) {
       "robot.probe.lens_radius_mm",
       "robot.leg.solimp",                                         // 0 < dmin <= dmax < 1
       "scan.approach_height_mm",                                  // above the contact depth
+      "scan.press_depth_mm",                                      // with contact_depth_mm <= 20
       "segmentation.classical.min_area_mm2", "segmentation.classical.max_area_mm2",  // min < max
       "segmentation.classical.min_depth_mm", "segmentation.classical.max_depth_mm",
       "calibration.phantom.water_depth_mm",                       // below the wires
