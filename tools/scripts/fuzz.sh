@@ -99,6 +99,12 @@ run_one() {
   local stats execs
   stats=$(grep -E '^#[0-9]+.*cov:' "$log" | tail -1 | sed -E 's/^#[0-9]+[[:space:]]+[A-Z]+[[:space:]]+//')
   execs=$(grep -E '^stat::number_of_executed_units:' "$log" | awk '{print $2}')
+  # Interrupted from outside (a signal, not a finding): no ledger row, the campaign retries.
+  if [ "$rc" -ne 0 ] && grep -q 'libFuzzer: run interrupted' "$log"; then
+    printf 'fuzz: %-11s interrupted from outside after %s executions (no ledger row)\n' "$t" \
+      "$(grep -E '^stat::number_of_executed_units:' "$log" | awk '{print $2}')"
+    return "$rc"
+  fi
   if [ -n "$ledger" ]; then
     local cov ft result=ok
     cov=$(sed -nE 's/.*cov: ([0-9]+).*/\1/p' <<< "$stats")

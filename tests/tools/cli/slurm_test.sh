@@ -14,14 +14,18 @@ for c in munged mungekey munge unmunge slurmctld slurmd sbatch sinfo squeue; do
 done
 tmp="$(mktemp -d /tmp/bifurc-slurm.XXXXXX)"
 chmod 755 "$tmp"
+# A pid file may outlive its daemon (a daemon that forks writes its parent's pid, or exits early),
+# and the pid may by then belong to another program: signal it only while it is that daemon.
+signal_daemon() {  # SIGNAL NAME
+  local f="$tmp/$2.pid" pid
+  [ -f "$f" ] || return 0
+  pid="$(cat "$f")"
+  [ "$(cat "/proc/$pid/comm" 2>/dev/null)" = "$2" ] && kill "$1" "$pid" 2>/dev/null || true
+}
 stop() {
-  for f in "$tmp"/slurmd.pid "$tmp"/slurmctld.pid "$tmp"/munged.pid; do
-    [ -f "$f" ] && kill "$(cat "$f")" 2>/dev/null || true
-  done
+  for d in slurmd slurmctld munged; do signal_daemon -TERM "$d"; done
   sleep 1
-  for f in "$tmp"/slurmd.pid "$tmp"/slurmctld.pid "$tmp"/munged.pid; do
-    [ -f "$f" ] && kill -9 "$(cat "$f")" 2>/dev/null || true
-  done
+  for d in slurmd slurmctld munged; do signal_daemon -KILL "$d"; done
   rm -rf "$tmp"
 }
 trap stop EXIT
