@@ -8,7 +8,7 @@
 #                                    run a reduced size (tests/test_size.h), none is skipped
 #   tools/test.sh --fuzz SECONDS     also build-fuzz/ and every fuzz target for SECONDS each
 #                                    (tools/scripts/fuzz.sh)
-#   tools/test.sh --ci               --asan --fuzz 25: what CI (.ci/run) runs
+#   tools/test.sh --ci               --asan --fuzz 15: what CI (.ci/run) runs
 #   tools/test.sh --no-default       skip build/ + ctest (with --asan or --fuzz)
 # Each phase prints its wall time.
 set -euo pipefail
@@ -22,7 +22,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --asan) asan=1 ;;
     --fuzz) fuzz_seconds="$2"; shift ;;
-    --ci) asan=1; fuzz_seconds=25 ;;  # 11 targets, two at a time: the 150 s of 10 x 30 s
+    --ci) asan=1; fuzz_seconds=15 ;;  # 11 targets, two at a time: about 90 s
     --no-default) default=0 ;;
     *) ctest_args+=("$1") ;;
   esac

@@ -32,7 +32,7 @@ all=(sweep_yaml frames_csv truth scenario scenario_parse suite baseline sweep_sp
 
 totals() {  # target seconds executions max_cov max_ft findings, one line per target
   awk -F'\t' -v list="${all[*]}" 'NR > 1 { s[$2] += $3; e[$2] += $4; if ($5 > c[$2]) c[$2] = $5;
-      if ($6 > f[$2]) f[$2] = $6; if ($7 != "ok") bad[$2]++ }
+      if ($6 > f[$2]) f[$2] = $6; if ($7 !~ /^ok/) bad[$2]++ }
     END { n = split(list, t, " "); for (i = 1; i <= n; i++)
       printf "%s %d %d %d %d %d\n", t[i], s[t[i]], e[t[i]], c[t[i]], f[t[i]], bad[t[i]] }' "$ledger"
 }

@@ -88,8 +88,8 @@ TEST_F(CliVesselTyping, ModulatedForceIsRecordedAndCompressionTypingReadsItBack)
   std::ifstream csv2(P("still/sweep/frames.csv"));
   std::getline(csv2, header);
   EXPECT_EQ(header, "frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image");
-  for (const json& t : TypingJson(P("still/result.json"))["pipeline"]["vessel_typing"]["tracks"])
-    EXPECT_EQ(t["type"], "unknown");
+  const json still_result = TypingJson(P("still/result.json"));  // kept: the loop reads into it
+  for (const json& t : still_result["pipeline"]["vessel_typing"]["tracks"]) EXPECT_EQ(t["type"], "unknown");
 }
 
 }  // namespace
