@@ -129,6 +129,9 @@ class RegressionSuite : public ::testing::Test {
 };
 
 TEST_F(RegressionSuite, PassesAgainstItsBaseline) {
+  // Under the sanitizers the suite code runs in the small-suite tests below; the 22 runs of the
+  // full suite (108 s under ASan) add no memory-safety coverage the runner tests lack.
+  if (testing_size::Reduced()) GTEST_SKIP() << "the full regression suite is run by the plain build only";
   const fs::path out = Dir("ok");
   const CliRun r = Cli("suite scenarios/suites/regression.yaml --baseline scenarios/suites/regression.baseline.json "
                        "--junit " + (out / "junit.xml").string() + " --out " + out.string());
