@@ -196,6 +196,42 @@ std::string ExactText(double value) {
   return buf;
 }
 
+namespace {
+// The compressed pixel data of a MetaImage, `present` bytes at `offset` of `data_path`, inflated
+// by zlib in bounded steps: InputError unless it is one complete stream of exactly `expected`
+// bytes.
+void CheckCompressedPixels(const std::string& path, const std::string& data_path, uintmax_t offset,
+                           uintmax_t present, uintmax_t expected) {
+  std::ifstream in(data_path, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(offset));
+  std::vector<unsigned char> packed(static_cast<size_t>(present));
+  if (!in.read(reinterpret_cast<char*>(packed.data()), static_cast<std::streamsize>(packed.size())))
+    throw InputError(data_path + ": cannot read " + std::to_string(present) + " bytes of compressed pixel data");
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK) throw InputError(path + ": ElementDataFile: zlib could not start");
+  z.next_in = packed.data();
+  z.avail_in = static_cast<uInt>(packed.size());
+  std::vector<unsigned char> chunk(1 << 16);
+  uintmax_t out = 0;
+  int rc = Z_OK;
+  while (rc == Z_OK && out <= expected) {
+    z.next_out = chunk.data();
+    z.avail_out = static_cast<uInt>(chunk.size());
+    rc = inflate(&z, Z_NO_FLUSH);
+    out += chunk.size() - z.avail_out;
+    if (rc == Z_OK && z.avail_out == chunk.size() && z.avail_in == 0) rc = Z_BUF_ERROR;  // no progress
+  }
+  const std::string message = z.msg ? std::string(z.msg) : std::string();
+  inflateEnd(&z);
+  if (rc != Z_STREAM_END || out != expected)
+    throw InputError(path + ": ElementDataFile: the compressed pixel data " +
+                     (rc == Z_STREAM_END ? "inflates to " + std::to_string(out) + " bytes"
+                                         : "is not a complete zlib stream" +
+                                               (message.empty() ? std::string() : " (zlib: " + Printable(message) + ")")) +
+                     ", DimSize and ElementType need " + std::to_string(expected) + " bytes");
+}
+}  // namespace
+
 MetaImageFile ReadMetaImage(const std::string& path) {
   if (fs::is_directory(path)) throw InputError(path + ": is a directory, not a MetaImage file");
   const MetaHeaderText header = ScanMetaHeader(path);
@@ -265,6 +301,9 @@ MetaImageFile ReadMetaImage(const std::string& path) {
     if (!csize.empty() && csize != std::to_string(present))
       throw InputError(path + ": CompressedDataSize: " + Printable(csize) + " but " + std::to_string(present) +
                        " bytes of compressed data follow");
+    // ITK 5.2's MetaIO loops for ever in inflate() on some malformed streams (a fuzz finding):
+    // the stream must inflate to exactly the pixel bytes here first.
+    CheckCompressedPixels(path, data_path, data_offset, present, static_cast<uintmax_t>(expected));
   }
   // Now the pixels.
   MetaImage full;

@@ -164,6 +164,15 @@ TEST(PlusSequence, BadFilesAreOneLineNamingTheFileAndField) {
   EXPECT_EQ(error_of(replace(good, "ElementDataFile = LOCAL", "ElementDataFile = gone.raw")),
             p + ": ElementDataFile: gone.raw: file missing");
   EXPECT_EQ(error_of(""), p + ": empty file (not a MetaImage)");
+  // Compressed pixels that are not one zlib stream of the pixel bytes (ITK 5.2's MetaIO loops for
+  // ever in inflate() on some: corpus/plus_sequence/regression-compressed-data-that-loops-metaio.mha).
+  {
+    const std::string header_end = "ElementDataFile = LOCAL\n";
+    const std::string head = replace(good.substr(0, good.find(header_end)), "CompressedData = False", "CompressedData = True");
+    EXPECT_EQ(error_of(head + header_end + std::string(36, 'z')),
+              p + ": ElementDataFile: the compressed pixel data is not a complete zlib stream (zlib: incorrect header "
+                  "check), DimSize and ElementType need 36 bytes");
+  }
   EXPECT_EQ(error_of("ObjectType = Image\nNDims = 3\n" + std::string(20000, 'x') + "\n"),
             p + ":3: header line of 20000 characters (at most 10000)");
   EXPECT_EQ(error_of(replace(good, "Seq_Frame0001_ProbeToTrackerTransform", "Seq_Frame0009_ProbeToTrackerTransform")),
