@@ -74,9 +74,13 @@ void RunDetect(const DetectOptions& o) {
     TypingEvidence evidence;
     evidence.beam_along_sweep = BeamAlongSweep(sweep);
     for (size_t k = 0; k < sweep.frames.size(); ++k) {
-      const std::string& file = sweep.frames[k].doppler;
-      const cv::Mat velocity = file.empty() ? cv::Mat() : ReadFloatTiff((std::filesystem::path(sweep.dir) / file).string());
-      evidence.flow.push_back(SampleDetectionFlow(velocity, detections[k]));
+      // Each column is read only by the rule that uses it (compression never opens the TIFFs).
+      if (mode != VesselTypingMode::kCompression) {
+        const std::string& file = sweep.frames[k].doppler;
+        const cv::Mat velocity =
+            file.empty() ? cv::Mat() : ReadFloatTiff((std::filesystem::path(sweep.dir) / file).string());
+        evidence.flow.push_back(SampleDetectionFlow(velocity, detections[k]));
+      }
       if (mode != VesselTypingMode::kDoppler) {
         evidence.area_px.push_back(SampleDetectionArea(masks[k], detections[k]));
         evidence.force_n.push_back(sweep.frames[k].force_n);
