@@ -172,8 +172,9 @@ TEST_F(RegressionSuite, ARunThatRegressesFailsItWhileTheAggregateImproves) {
   const fs::path out = Dir("onerun");
   fs::create_directories(out);
   const std::string suite = (out / "two.yaml").string(), baseline = (out / "two.baseline.json").string();
+  // Under the sanitizers one seed (the aggregate still improves against the edited baseline).
   std::ofstream(suite) << "name: two\nruns:\n  - {scenario: " << fs::absolute("scenarios/default.yaml").string()
-                       << ", seeds: 1..2, set: {scan.length_mm: 80}}\n";
+                       << ", seeds: " << (testing_size::Reduced() ? "1" : "1..2") << ", set: {scan.length_mm: 80}}\n";
   const CliRun w = Cli("suite " + suite + " --baseline " + baseline + " --update-baseline --out " + (out / "ref").string());
   ASSERT_EQ(w.code, 0) << w.out << w.err;
   // The baseline as if the aggregate had been much worse, but run seed1's error 5 mm smaller.
