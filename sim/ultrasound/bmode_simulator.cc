@@ -84,21 +84,81 @@ constexpr int kWeightBins = 64;  // quantisation of the node fraction along y_L
 // contraction, so both versions give bit-identical results.
 #define BIFURC_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
 
-// out[j] += h * in[j - k] for complex h and in, j in [j0, j1).
-BIFURC_SIMD_CLONES void AxialTap(float hr, float hi, const float* __restrict ir, const float* __restrict ii,
-                                 float* __restrict orr, float* __restrict oi, int j0, int j1, int k) {
-  for (int j = j0; j < j1; ++j) {
-    orr[j] += hr * ir[j - k] - hi * ii[j - k];
-    oi[j] += hr * ii[j - k] + hi * ir[j - k];
+// The convolutions keep the sums of a block of kConvBlock samples in registers while the taps
+// run over it: two 8-float vectors (GCC vector extension; split on targets without AVX),
+// loaded and stored at any float alignment through Float8At.
+typedef float Float8 __attribute__((vector_size(8 * sizeof(float))));
+typedef float Float8Unaligned __attribute__((vector_size(8 * sizeof(float)), aligned(4), may_alias));
+constexpr int kConvBlock = 16;
+inline Float8Unaligned& At8(float* p) { return *reinterpret_cast<Float8Unaligned*>(p); }
+inline const Float8Unaligned& At8(const float* p) { return *reinterpret_cast<const Float8Unaligned*>(p); }
+
+// One scanline through the complex axial kernel: out[j] = sum over k = -h..h, in that order,
+// of c_k in[j - k] (c_k = cr[k + h] + i ci[k + h]), terms with j - k outside [0, n) left out;
+// every sum starts from +0.
+BIFURC_SIMD_CLONES void AxialLine(const float* __restrict cr, const float* __restrict ci, int h,
+                                  const float* __restrict ir, const float* __restrict ii,
+                                  float* __restrict orr, float* __restrict oi, int n) {
+  // Near the ends: the taps that stay inside the line.
+  auto edge = [&](int j) {
+    float ar = 0.f, ai = 0.f;
+    for (int k = -h; k <= h; ++k) {
+      if (j - k < 0 || j - k >= n) continue;
+      ar += cr[k + h] * ir[j - k] - ci[k + h] * ii[j - k];
+      ai += cr[k + h] * ii[j - k] + ci[k + h] * ir[j - k];
+    }
+    orr[j] = ar;
+    oi[j] = ai;
+  };
+  int j = 0;
+  for (; j < std::min(h, n); ++j) edge(j);
+  // Inside: every tap, kConvBlock samples at a time.
+  for (; j + kConvBlock <= n - h; j += kConvBlock) {
+    Float8 ar0 = {}, ai0 = {}, ar1 = {}, ai1 = {};
+    for (int k = -h; k <= h; ++k) {
+      const float hr = cr[k + h], hi = ci[k + h];
+      const Float8 sr0 = At8(ir + j - k), si0 = At8(ii + j - k);
+      const Float8 sr1 = At8(ir + j + 8 - k), si1 = At8(ii + j + 8 - k);
+      ar0 += hr * sr0 - hi * si0;
+      ai0 += hr * si0 + hi * sr0;
+      ar1 += hr * sr1 - hi * si1;
+      ai1 += hr * si1 + hi * sr1;
+    }
+    At8(orr + j) = ar0;
+    At8(oi + j) = ai0;
+    At8(orr + j + 8) = ar1;
+    At8(oi + j + 8) = ai1;
   }
+  for (; j < n; ++j) edge(j);
 }
 
-// out[j] += h * in[j] for real h and complex in.
-BIFURC_SIMD_CLONES void LateralTap(float h, const float* __restrict ir, const float* __restrict ii,
-                                   float* __restrict orr, float* __restrict oi, int n) {
-  for (int j = 0; j < n; ++j) {
-    orr[j] += h * ir[j];
-    oi[j] += h * ii[j];
+// out[j] = sum over m in [0, taps), in that order, of w[m] in_m[j] for real w and complex
+// in_m = (src_re[m], src_im[m]); every sum starts from +0.
+BIFURC_SIMD_CLONES void LateralLine(const float* __restrict w, const float* const* src_re,
+                                    const float* const* src_im, int taps, float* __restrict orr,
+                                    float* __restrict oi, int n) {
+  int j = 0;
+  for (; j + kConvBlock <= n; j += kConvBlock) {
+    Float8 ar0 = {}, ai0 = {}, ar1 = {}, ai1 = {};
+    for (int m = 0; m < taps; ++m) {
+      ar0 += w[m] * At8(src_re[m] + j);
+      ai0 += w[m] * At8(src_im[m] + j);
+      ar1 += w[m] * At8(src_re[m] + j + 8);
+      ai1 += w[m] * At8(src_im[m] + j + 8);
+    }
+    At8(orr + j) = ar0;
+    At8(oi + j) = ai0;
+    At8(orr + j + 8) = ar1;
+    At8(oi + j + 8) = ai1;
+  }
+  for (; j < n; ++j) {
+    float ar = 0.f, ai = 0.f;
+    for (int m = 0; m < taps; ++m) {
+      ar += w[m] * src_re[m][j];
+      ai += w[m] * src_im[m][j];
+    }
+    orr[j] = ar;
+    oi[j] = ai;
   }
 }
 
@@ -551,31 +611,30 @@ void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d&
 
   // Axial PSF: complex convolution along each scanline (re, im -> tmp).
   t0 = Clock::now();
-  std::fill(ws->tmp_re.begin(), ws->tmp_re.end(), 0.f);
-  std::fill(ws->tmp_im.begin(), ws->tmp_im.end(), 0.f);
   for (int i = 0; i < nl; ++i) {
-    const float* __restrict ir = ws->re.data() + static_cast<size_t>(i) * ns;
-    const float* __restrict ii = ws->im.data() + static_cast<size_t>(i) * ns;
-    float* __restrict orr = ws->tmp_re.data() + static_cast<size_t>(i) * ns;
-    float* __restrict oi = ws->tmp_im.data() + static_cast<size_t>(i) * ns;
-    for (int k = -ha_; k <= ha_; ++k)
-      AxialTap(axial_re_[k + ha_], axial_im_[k + ha_], ir, ii, orr, oi, std::max(0, k), std::min(ns, ns + k), k);
+    const size_t base = static_cast<size_t>(i) * ns;
+    AxialLine(axial_re_.data(), axial_im_.data(), ha_, ws->re.data() + base, ws->im.data() + base,
+              ws->tmp_re.data() + base, ws->tmp_im.data() + base, ns);
   }
   sec[BModeTimings::kPsfAxial] += Since(t0);
 
-  // Lateral PSF: real Gaussian across scanlines (tmp -> re, im).
+  // Lateral PSF: real Gaussian across scanlines (tmp -> re, im), taps -hl..hl in that order,
+  // those whose source line lies outside the image left out.
   t0 = Clock::now();
+  std::vector<float> taps(2 * hl_ + 1);
+  std::vector<const float*> src_re(2 * hl_ + 1), src_im(2 * hl_ + 1);
   for (int i = 0; i < nl; ++i) {
-    float* __restrict orr = ws->re.data() + static_cast<size_t>(i) * ns;
-    float* __restrict oi = ws->im.data() + static_cast<size_t>(i) * ns;
-    std::fill(orr, orr + ns, 0.f);
-    std::fill(oi, oi + ns, 0.f);
+    int m = 0;
     for (int k = -hl_; k <= hl_; ++k) {
       const int src = i - k;
       if (src < 0 || src >= nl) continue;
-      LateralTap(lateral_[k + hl_], ws->tmp_re.data() + static_cast<size_t>(src) * ns,
-                 ws->tmp_im.data() + static_cast<size_t>(src) * ns, orr, oi, ns);
+      taps[m] = lateral_[k + hl_];
+      src_re[m] = ws->tmp_re.data() + static_cast<size_t>(src) * ns;
+      src_im[m] = ws->tmp_im.data() + static_cast<size_t>(src) * ns;
+      ++m;
     }
+    const size_t base = static_cast<size_t>(i) * ns;
+    LateralLine(taps.data(), src_re.data(), src_im.data(), m, ws->re.data() + base, ws->im.data() + base, ns);
   }
   sec[BModeTimings::kPsfLateral] += Since(t0);
 
