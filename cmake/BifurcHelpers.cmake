@@ -13,6 +13,10 @@ function(bifurc_test_executable name)
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
   # BIFURC_CLI: the `bifurc` the CLI tests run.
   target_compile_definitions(${name} PRIVATE BIFURC_CLI="$<TARGET_FILE:bifurc>")
+  # The anatomy cache of the tests, in the build tree (tests/test_environment.cc).
+  target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_environment.cc)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/tests/test_environment.cc PROPERTIES
+    COMPILE_DEFINITIONS BIFURC_TEST_CACHE_DIR="${CMAKE_BINARY_DIR}/test-cache" SKIP_UNITY_BUILD_INCLUSION ON)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 120

@@ -225,6 +225,27 @@ TriangleMesh MeshTree(const VesselTree& tree, const TreeField& full_field, const
 bool MeshExtent::IsWhole() const { return !std::isfinite(y_min_m) && !std::isfinite(y_max_m); }
 
 Phantom Phantom::Build(const PhantomScene& scene, const MeshConfig& mesh, const MeshExtent& extent) {
+  return Assemble(scene, extent, [&](int ti, const TreeField& field) {
+    return MeshTree(scene.trees[ti], field, mesh, extent);
+  });
+}
+
+Phantom Phantom::FromMeshes(const PhantomScene& scene, const MeshExtent& extent,
+                            std::vector<TriangleMesh> tree_meshes) {
+  BIFURC_CHECK_MSG(tree_meshes.size() == scene.trees.size(),
+                   tree_meshes.size() << " meshes for " << scene.trees.size() << " vessel trees");
+  for (const TriangleMesh& m : tree_meshes) {
+    BIFURC_CHECK_MSG(!m.vertices.empty() && !m.faces.empty(), "an empty tree mesh");
+    for (const auto& f : m.faces)
+      for (int v : f)
+        BIFURC_CHECK_MSG(v >= 0 && static_cast<size_t>(v) < m.vertices.size(),
+                         "face vertex " << v << " of a mesh with " << m.vertices.size() << " vertices");
+  }
+  return Assemble(scene, extent, [&](int ti, const TreeField&) { return std::move(tree_meshes[ti]); });
+}
+
+Phantom Phantom::Assemble(const PhantomScene& scene, const MeshExtent& extent,
+                          const std::function<TriangleMesh(int, const TreeField&)>& mesh_tree) {
   BIFURC_CHECK_MSG(!(extent.y_min_m >= extent.y_max_m),
                    "empty mesh extent [" << extent.y_min_m << ", " << extent.y_max_m << "]");
   auto impl = std::make_unique<Impl>();
@@ -242,7 +263,7 @@ Phantom Phantom::Build(const PhantomScene& scene, const MeshConfig& mesh, const 
   auto build_tree = [&](int ti) {
     const VesselTree& tree = scene.trees[ti];
     auto td = std::make_unique<Impl::TreeData>();
-    td->mesh = MeshTree(tree, *fields[ti], mesh, extent);
+    td->mesh = mesh_tree(ti, *fields[ti]);
     td->field = std::move(fields[ti]);
     const TreeField& field = *td->field;
     const Vessel& root = tree.vessels.front();

@@ -13,6 +13,7 @@
 /// CastRay enters and leaves a lumen exactly where LabelMask switches labels.
 
 #include <Eigen/Geometry>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <opencv2/core.hpp>
@@ -24,6 +25,8 @@
 #include "phantoms/triangle_mesh.h"
 
 namespace bifurc {
+
+class TreeField;  // phantoms/vessel_tree.h
 
 /// What kind of thing a structure id names.
 enum class StructureKind { kVessel, kLayer, kBone, kPlaque };
@@ -95,6 +98,15 @@ class Phantom {
   static Phantom Build(const PhantomScene& scene, const MeshConfig& mesh,
                        const MeshExtent& extent = MeshExtent{});
 
+  /// The phantom Build makes, from the tree meshes a Build of the same scene, mesh settings and
+  /// extent made before (tree_mesh(i) for each tree, e.g. kept in an on-disk cache): the query
+  /// structures are built over them and no tree is meshed. Given Build's meshes, every query
+  /// answers as on the phantom Build returned, bit for bit.
+  /// @throws std::logic_error if the count does not match the scene's trees, a mesh is empty or
+  /// a face names a vertex the mesh lacks.
+  static Phantom FromMeshes(const PhantomScene& scene, const MeshExtent& extent,
+                            std::vector<TriangleMesh> tree_meshes);
+
   Phantom(Phantom&&) noexcept;
   Phantom& operator=(Phantom&&) noexcept;
   ~Phantom();
@@ -151,6 +163,9 @@ class Phantom {
  private:
   struct Impl;
   explicit Phantom(std::unique_ptr<Impl> impl);
+  // Build and FromMeshes: tree ti's mesh from mesh_tree(ti, its field), then the query structures.
+  static Phantom Assemble(const PhantomScene& scene, const MeshExtent& extent,
+                          const std::function<TriangleMesh(int, const TreeField&)>& mesh_tree);
   std::unique_ptr<Impl> impl_;
 };
 

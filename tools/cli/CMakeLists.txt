@@ -8,6 +8,7 @@ add_library(bifurc_cli STATIC
   cli_common.cc
   cmd_detect.cc
   cmd_tubes.cc
+  cmd_cache.cc
   cmd_keys.cc
   cmd_export.cc
   cmd_phantom.cc

@@ -7,18 +7,16 @@
 /// `phantom_parameters.yaml` (the drawn values), `scenario.resolved.yaml`, and last
 /// `result.json` (the completion marker).
 
-#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <optional>
-#include <thread>
 
 #include "phantoms/femoral_scene.h"
 #include "phantoms/ground_truth.h"
 #include "phantoms/phantom.h"
 #include "pipeline/core/check.h"
 #include "pipeline/core/small_helpers.h"
+#include "tools/runner/anatomy_cache.h"
 #include "tools/runner/anatomy_truth.h"
 #include "tools/cli/cli_common.h"
 #include "tools/cli/commands.h"
@@ -40,31 +38,13 @@ void RunPhantom(const PhantomOptions& o) {
   // First: a failed run never leaves an older result.json that looks like its own.
   PrepareOutputDir(o.out);
   const Scenario s = LoadScenario(o.scenario, o.overrides);
-  const DrawnScene drawn = MakeFemoralScene(s.phantom, s.seed);
-  // Only what the scan can image is meshed (ScanMeshExtent); the ground truth is analytic.
-  const MeshExtent extent = ScanMeshExtent(s);
-  // The ground truth (analytic, from the scene) in a thread while the trees are meshed.
-  GroundTruth gt;
-  std::exception_ptr truth_error;
-  std::thread truth_thread([&]() {
-    try {
-      gt = ComputeGroundTruth(drawn.scene,
-                              {s.phantom.insertion_range_mm[0] * 1e-3, s.phantom.insertion_range_mm[1] * 1e-3},
-                              s.phantom.insertion_step_mm * 1e-3);
-    } catch (...) {
-      truth_error = std::current_exception();
-    }
-  });
-  std::optional<Phantom> built;
-  try {
-    built.emplace(Phantom::Build(drawn.scene, s.phantom.mesh, extent));
-  } catch (...) {
-    truth_thread.join();
-    throw;
-  }
-  truth_thread.join();
-  if (truth_error) std::rethrow_exception(truth_error);
-  const Phantom& phantom = *built;
+  // Only what the scan can image is meshed (ScanMeshExtent); from the anatomy cache when it
+  // holds it (tools/runner/anatomy_cache.h).
+  const MeshedAnatomy anatomy = LoadOrBuildAnatomy(s, AnatomyCacheSettings::FromEnvironment());
+  const DrawnScene& drawn = anatomy.drawn;
+  const MeshExtent& extent = anatomy.extent;
+  const GroundTruth& gt = anatomy.truth_L;
+  const Phantom& phantom = *anatomy.phantom;
   const std::filesystem::path dir(o.out);
 
   nlohmann::json truth = PhantomGroundTruthJson(s, drawn, phantom, gt, extent);

@@ -21,5 +21,6 @@ void AddDatasetCommand(CLI::App* app); ///< bifurc dataset SCENARIO_OR_SUITE --o
 void AddSweepCommand(CLI::App* app);   ///< bifurc sweep BASE --param K=SPEC --out DIR
 void AddMergeCommand(CLI::App* app);   ///< bifurc merge SHARD_DIR... --out DIR
 void AddReportCommand(CLI::App* app);  ///< bifurc report DIR (report.html of an output folder)
+void AddCacheCommand(CLI::App* app);   ///< bifurc cache [--clear] (the on-disk anatomy cache)
 
 }  // namespace bifurc::cli

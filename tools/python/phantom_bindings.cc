@@ -3,13 +3,12 @@
 /// (tools/cli/cmd_phantom.cc): every vessel tree's mesh over the y_L range the scan images, in
 /// millimetres in frame L, and ground_truth.json's document (tools/runner/anatomy_truth.h).
 
-#include <exception>
-#include <optional>
-#include <thread>
+#include <memory>
 
 #include "phantoms/femoral_scene.h"
 #include "phantoms/ground_truth.h"
 #include "phantoms/phantom.h"
+#include "tools/runner/anatomy_cache.h"
 #include "tools/runner/anatomy_truth.h"
 #include "tools/python/binding.h"
 
@@ -20,34 +19,19 @@ namespace {
 // What the worker builds, before anything becomes a Python object.
 struct BuiltPhantom {
   DrawnScene drawn;
-  std::optional<Phantom> phantom;
+  std::unique_ptr<const Phantom> phantom;
   GroundTruth truth_L;
   MeshExtent extent;
 };
 
 BuiltPhantom Build(const Scenario& s) {
+  // As the command: from the anatomy cache when it holds it (tools/runner/anatomy_cache.h).
+  MeshedAnatomy a = LoadOrBuildAnatomy(s, AnatomyCacheSettings::FromEnvironment());
   BuiltPhantom b;
-  b.drawn = MakeFemoralScene(s.phantom, s.seed);
-  b.extent = ScanMeshExtent(s);
-  // The ground truth (analytic) in a thread while the trees are meshed, as the command does.
-  std::exception_ptr truth_error;
-  std::thread truth_thread([&]() {
-    try {
-      b.truth_L = ComputeGroundTruth(b.drawn.scene,
-                                     {s.phantom.insertion_range_mm[0] * 1e-3, s.phantom.insertion_range_mm[1] * 1e-3},
-                                     s.phantom.insertion_step_mm * 1e-3);
-    } catch (...) {
-      truth_error = std::current_exception();
-    }
-  });
-  try {
-    b.phantom.emplace(Phantom::Build(b.drawn.scene, s.phantom.mesh, b.extent));
-  } catch (...) {
-    truth_thread.join();
-    throw;
-  }
-  truth_thread.join();
-  if (truth_error) std::rethrow_exception(truth_error);
+  b.drawn = std::move(a.drawn);
+  b.truth_L = std::move(a.truth_L);
+  b.extent = a.extent;
+  b.phantom = std::move(a.phantom);
   return b;
 }
 

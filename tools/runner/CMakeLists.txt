@@ -9,11 +9,12 @@ bifurc_fuzz_coverage_target(bifurc_scenario)
 
 # bifurc::runner: anatomy -> poses -> frames -> segmentation -> BIFURC -> score as calls over
 # values (runner.h, its stages in stages.h), the stage cache and its scan files (scan_file.h),
-# the anatomy truth of a run (anatomy_truth.h), the scan's calibration and summary
+# the on-disk anatomy cache (anatomy_cache.h), the anatomy truth of a run (anatomy_truth.h), the scan's calibration and summary
 # (scan_calibration.h, scan_summary.h), detection on recorded sweeps (recorded_detect.h),
 # image files (image_files.h), progress lines (progress.h) and text helpers (text_helpers.h).
 # Uses pipeline/, phantoms/, sim/ and bifurc::scenario.
 add_library(bifurc_runner
+  anatomy_cache.cc
   anatomy_truth.cc
   runner.cc
   image_files.cc
@@ -26,5 +27,5 @@ add_library(bifurc_runner
 add_library(bifurc::runner ALIAS bifurc_runner)
 target_include_directories(bifurc_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bifurc_runner PUBLIC bifurc::scenario bifurc::ultrasound_phantom bifurc::phantoms
-  bifurc::pipeline bifurc::sim bifurc::formats PRIVATE opencv_imgproc Threads::Threads)
+  bifurc::pipeline bifurc::sim bifurc::formats PRIVATE opencv_imgproc Threads::Threads ${CMAKE_DL_LIBS})
 bifurc_fuzz_coverage_target(bifurc_runner)

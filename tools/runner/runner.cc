@@ -20,6 +20,7 @@
 #include "sim/ultrasound/probe_pose.h"
 #include "sim/ultrasound/realism.h"
 #include "sim/ultrasound/realistic_scene.h"
+#include "tools/runner/anatomy_cache.h"
 #include "tools/runner/anatomy_truth.h"
 #include "tools/runner/scan_calibration.h"
 #include "tools/runner/scan_summary.h"
@@ -79,28 +80,14 @@ std::shared_ptr<const AnatomyStage> MakeAnatomy(const Scenario& s, uint64_t key)
   const auto t0 = std::chrono::steady_clock::now();
   auto a = std::make_shared<AnatomyStage>();
   a->key = key;
-  a->drawn = MakeFemoralScene(s.phantom, s.seed);
-  // The ground truth (analytic, from the scene) in a thread while the trees are meshed.
-  std::exception_ptr truth_error;
-  std::thread truth_thread([&]() {
-    try {
-      a->truth_L = ComputeGroundTruth(
-          a->drawn.scene, {s.phantom.insertion_range_mm[0] * 1e-3, s.phantom.insertion_range_mm[1] * 1e-3},
-          s.phantom.insertion_step_mm * 1e-3);
-    } catch (...) {
-      truth_error = std::current_exception();
-    }
-  });
-  try {
-    // Only the part of each tree the scan can image is meshed (ScanMeshExtent).
-    a->phantom = std::make_unique<const Phantom>(Phantom::Build(a->drawn.scene, s.phantom.mesh, ScanMeshExtent(s)));
-    a->acoustic = std::make_unique<const PhantomAcousticScene>(*a->phantom, s.ultrasound.vessel_wall_mm * 1e-3);
-  } catch (...) {
-    truth_thread.join();
-    throw;
-  }
-  truth_thread.join();
-  if (truth_error) std::rethrow_exception(truth_error);
+  // Only the part of each tree the scan can image is meshed (ScanMeshExtent); from the on-disk
+  // anatomy cache when it holds it.
+  MeshedAnatomy m = LoadOrBuildAnatomy(s, AnatomyCacheSettings::FromEnvironment());
+  a->drawn = std::move(m.drawn);
+  a->phantom = std::move(m.phantom);
+  a->truth_L = std::move(m.truth_L);
+  a->loaded = m.source == AnatomySource::kCache;
+  a->acoustic = std::make_unique<const PhantomAcousticScene>(*a->phantom, s.ultrasound.vessel_wall_mm * 1e-3);
   for (const StructureInfo& st : a->phantom->structures())
     if (st.kind == StructureKind::kVessel && st.vessel_kind == VesselKind::kArtery) a->artery_ids.push_back(st.id);
   a->seconds = SecondsSince(t0);
@@ -149,7 +136,7 @@ std::shared_ptr<const PoseStage> MakePoses(const Scenario& s, uint64_t key) {
       // scan.tilt_deg: heel-toe tilt about the probe's lateral axis (0: the plain pose, bit for bit).
       const Eigen::Isometry3d X_LP = TransverseProbePose(start + (s.scan.speed_mm_s * 1e-3 * t) * step_dir, dir_raw,
                                                          s.scan.tilt_deg * M_PI / 180);
-      sw.frames.push_back({k, t, X_LP, "", ""});
+      sw.frames.push_back({k, t, X_LP, "", "", ""});
       p->X_LI.push_back(X_LP * X_PI);
       p->X_WI.push_back(X_LP * X_PI);
     }
@@ -498,6 +485,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
         r.anatomy = cache->Get<AnatomyStage>(kAnatomy, keys.anatomy, [&] { return MakeAnatomy(s, keys.anatomy); },
                                              &anatomy_hit);
         anatomy_s = anatomy_hit ? 0 : r.anatomy->seconds;
+        anatomy_hit = anatomy_hit || r.anatomy->loaded;  // reported as cached, with its load time
         r.poses = cache->Get<PoseStage>(kPoses, keys.poses, [&] { return MakePoses(s, keys.poses); }, &poses_hit);
         poses_s = poses_hit ? 0 : r.poses->seconds;
         auto frames = MakeFrames(s, *r.anatomy, *r.poses, o, keys.frames);

@@ -40,7 +40,7 @@ json Rows(const std::vector<SweepFrame>& rows) {
 }
 std::vector<SweepFrame> RowsFrom(const json& a) {
   std::vector<SweepFrame> rows;
-  for (const json& r : a) rows.push_back({r.at(0).get<int>(), r.at(1).get<double>(), PoseFrom(r.at(2)), "", ""});
+  for (const json& r : a) rows.push_back({r.at(0).get<int>(), r.at(1).get<double>(), PoseFrom(r.at(2)), "", "", ""});
   return rows;
 }
 
@@ -65,6 +65,27 @@ InsertionRangeTruth RangeFrom(const json& j) {
 }
 }  // namespace
 
+json TruthToJson(const GroundTruth& truth_L) {
+  json bif = json::array();
+  for (const BifurcationTruth& b : truth_L.bifurcations)
+    bif.push_back({{"name", b.name}, {"tree", b.tree}, {"parent", b.parent}, {"branches", b.branches},
+                   {"junction", Vec(b.junction_L)}, {"carina", Vec(b.carina_L)}, {"offset", b.carina_offset_m}});
+  return {{"bifurcations", bif}, {"vessel", truth_L.insertion_vessel}, {"insertion", RangeJson(truth_L.insertion)},
+          {"insertion_from_junction", RangeJson(truth_L.insertion_from_junction)}};
+}
+
+GroundTruth TruthFromJson(const json& t) {
+  GroundTruth truth;
+  for (const json& b : t.at("bifurcations"))
+    truth.bifurcations.push_back({b.at("name").get<std::string>(), b.at("tree").get<std::string>(),
+                                  b.at("parent").get<std::string>(), b.at("branches").get<std::array<std::string, 2>>(),
+                                  VecFrom(b.at("junction")), VecFrom(b.at("carina")), b.at("offset").get<double>()});
+  truth.insertion_vessel = t.at("vessel").get<std::string>();
+  truth.insertion = RangeFrom(t.at("insertion"));
+  truth.insertion_from_junction = RangeFrom(t.at("insertion_from_junction"));
+  return truth;
+}
+
 void SaveScanFile(const std::string& path, const PoseStage& poses, const FrameStage& frames) {
   if (!frames.envelope.empty() || !frames.native.empty() || frames.bmode.empty()) return;
   json h;
@@ -84,13 +105,7 @@ void SaveScanFile(const std::string& path, const PoseStage& poses, const FrameSt
   h["leg_rows"] = Rows(poses.leg_rows);
   h["X_WL"] = Pose(poses.X_WL);
   h["scan_stats"] = poses.scan_stats;
-  json bif = json::array();
-  for (const BifurcationTruth& b : frames.truth_L.bifurcations)
-    bif.push_back({{"name", b.name}, {"tree", b.tree}, {"parent", b.parent}, {"branches", b.branches},
-                   {"junction", Vec(b.junction_L)}, {"carina", Vec(b.carina_L)}, {"offset", b.carina_offset_m}});
-  h["truth"] = {{"bifurcations", bif}, {"vessel", frames.truth_L.insertion_vessel},
-                {"insertion", RangeJson(frames.truth_L.insertion)},
-                {"insertion_from_junction", RangeJson(frames.truth_L.insertion_from_junction)}};
+  h["truth"] = TruthToJson(frames.truth_L);
   h["artery_ids"] = frames.artery_ids;
   h["label_info"] = frames.label_info;
   h["timings"] = {{"seconds", frames.timings.seconds}, {"frames", frames.timings.frames}};
@@ -175,15 +190,7 @@ bool LoadScanFile(const std::string& path, uint64_t poses_key, uint64_t frames_k
     if (p.X_LI.size() != n || p.X_WI.size() != n || p.sweep.frames.size() != n) return false;
     FrameStage f;
     f.key = frames_key;
-    const json& t = h.at("truth");
-    for (const json& b : t.at("bifurcations"))
-      f.truth_L.bifurcations.push_back({b.at("name").get<std::string>(), b.at("tree").get<std::string>(),
-                                        b.at("parent").get<std::string>(),
-                                        b.at("branches").get<std::array<std::string, 2>>(), VecFrom(b.at("junction")),
-                                        VecFrom(b.at("carina")), b.at("offset").get<double>()});
-    f.truth_L.insertion_vessel = t.at("vessel").get<std::string>();
-    f.truth_L.insertion = RangeFrom(t.at("insertion"));
-    f.truth_L.insertion_from_junction = RangeFrom(t.at("insertion_from_junction"));
+    f.truth_L = TruthFromJson(h.at("truth"));
     f.artery_ids = h.at("artery_ids").get<std::vector<int>>();
     f.label_info = h.at("label_info");
     f.timings.seconds = h.at("timings").at("seconds").get<std::array<double, BModeTimings::kNumStages>>();

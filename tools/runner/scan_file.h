@@ -13,6 +13,12 @@
 
 namespace bifurc {
 
+/// The ground truth in L as JSON that round-trips exactly (doubles keep every bit): the form
+/// the scan files and the anatomy cache (anatomy_cache.h) store. TruthFromJson throws
+/// nlohmann::json's exceptions on a missing key or a wrong type.
+nlohmann::json TruthToJson(const GroundTruth& truth_L);
+GroundTruth TruthFromJson(const nlohmann::json& truth_json);
+
 /// Writes `poses` and `frames` to `path` atomically (a temporary file and a rename). Frames with
 /// envelopes or native images are not cached (nothing is written).
 void SaveScanFile(const std::string& path, const PoseStage& poses, const FrameStage& frames);

@@ -30,6 +30,7 @@ struct AnatomyStage {
   std::unique_ptr<const PhantomAcousticScene> acoustic;  ///< refers to *phantom
   GroundTruth truth_L;
   std::vector<int> artery_ids;  ///< label ids of arterial vessels
+  bool loaded = false;          ///< read from the on-disk anatomy cache (anatomy_cache.h)
   double seconds = 0;
 };
 

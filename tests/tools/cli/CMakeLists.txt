@@ -20,7 +20,7 @@ bifurc_add_test(front_test front_test.cc)
 # A one-node Slurm cluster on loopback runs tools/scripts/slurm/submit.sh (needs root and slurm-wlm).
 add_test(NAME SlurmShardedSweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:bifurc>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(SlurmShardedSweep PROPERTIES TIMEOUT 900 COST 24)  # COST: tests/test_costs.cmake
+set_tests_properties(SlurmShardedSweep PROPERTIES TIMEOUT 900 COST 24 ENVIRONMENT "${BIFURC_TEST_CACHE_ENVIRONMENT}")  # COST: tests/test_costs.cmake
 # Vessel typing end to end: run types the vein out, detect on the saved sweep agrees (the
 # typing code itself runs under the sanitizers in tests/pipeline/method/vessel_typing_test.cc).
 bifurc_add_test(vessel_typing_cli_test vessel_typing_cli_test.cc nlohmann_json::nlohmann_json)
@@ -28,9 +28,9 @@ bifurc_add_test(vessel_typing_cli_test vessel_typing_cli_test.cc nlohmann_json::
 # (a user + mount namespace, skipped where the kernel forbids them).
 add_test(NAME FullDisk COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_test.sh $<TARGET_FILE:bifurc>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(FullDisk PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+set_tests_properties(FullDisk PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 ENVIRONMENT "${BIFURC_TEST_CACHE_ENVIRONMENT}")
 # Progress lines on a terminal (a pty), none with --quiet or a pipe.
 add_test(NAME ProgressLines COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.py $<TARGET_FILE:bifurc>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(ProgressLines PROPERTIES TIMEOUT 120)
+set_tests_properties(ProgressLines PROPERTIES TIMEOUT 120 ENVIRONMENT "${BIFURC_TEST_CACHE_ENVIRONMENT}")
 endif()

@@ -905,7 +905,7 @@ cases:
     stale: false
     run: analyse {dir}/sweep
     names: [analyse]
-    expect: "bifurc: analyse: unknown command (commands: detect, tubes, keys, export, phantom, scan, render, run, calibrate, suite, dataset, sweep, merge, report)"
+    expect: "bifurc: analyse: unknown command (commands: detect, tubes, keys, export, phantom, scan, render, run, calibrate, suite, dataset, sweep, merge, report, cache)"
   - id: cli-missing-out
     area: command line
     case: --out missing

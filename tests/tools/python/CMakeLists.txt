@@ -12,7 +12,7 @@ foreach(pair run:12 detect:6 stream:12 phantom:3 batch:8)
       COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py
       WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
     set_tests_properties(python_${name} PROPERTIES TIMEOUT 300 COST ${cost}
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;BIFURC=$<TARGET_FILE:bifurc>;BIFURC_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;BIFURC=$<TARGET_FILE:bifurc>;BIFURC_SOURCE_DIR=${CMAKE_SOURCE_DIR};${BIFURC_TEST_CACHE_ENVIRONMENT}")
   else()
     # The sanitizer build (tools/test.sh --asan) does not build the module (CMakeLists.txt,
     # BIFURC_PYTHON): the test states why and is reported as skipped.

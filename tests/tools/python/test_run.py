@@ -13,9 +13,9 @@ from PIL import Image
 
 from conftest import DEFAULT, SHORT, SHORT_SET, cli, load_json
 
-# result.json keys that differ between two identical runs (wall-clock times) or that only the
-# command's files have (figures).
-VOLATILE = ("timing_s", "timings_ms", "figures")
+# result.json keys that differ between two identical runs (wall-clock times; which stages came
+# from a cache, e.g. the on-disk anatomy cache) or that only the command's files have (figures).
+VOLATILE = ("timing_s", "timings_ms", "figures", "cached_stages")
 
 
 @pytest.fixture(scope="module")

@@ -10,7 +10,7 @@ if(NOT BIFURC_SANITIZE)
     add_test(NAME ReportPages.${case}
       COMMAND ${BIFURC_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/report_pages_test.mjs ${case} --bifurc $<TARGET_FILE:bifurc>
       WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-    set_tests_properties(ReportPages.${case} PROPERTIES TIMEOUT 300)
+    set_tests_properties(ReportPages.${case} PROPERTIES TIMEOUT 300 ENVIRONMENT "${BIFURC_TEST_CACHE_ENVIRONMENT}")
   endforeach()
   # Seconds measured on the loaded 2-core machine: the slowest start first (tests/test_costs.cmake).
   set_tests_properties(ReportPages.run PROPERTIES COST 30)
