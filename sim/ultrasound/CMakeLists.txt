@@ -9,8 +9,11 @@ target_sources(bifurc_sim PRIVATE
   realism.cc
   ultrasound_config.cc
 )
-# The inner loops (hashing, convolutions) are written to auto-vectorise; -O2 does not try.
-set_source_files_properties(bmode_simulator.cc TARGET_DIRECTORY bifurc_sim PROPERTIES COMPILE_OPTIONS "-O3")
+# The inner loops (hashing, convolutions) are written to auto-vectorise; -O2 does not try. They
+# are compiled for several instruction sets (bmode_simulator.cc, BIFURC_SIMD_CLONES), and the
+# images must not depend on which one runs: no contraction of a*b+c into FMA (GCC contracts in
+# C++ by default wherever the target has FMA).
+set_source_files_properties(bmode_simulator.cc TARGET_DIRECTORY bifurc_sim PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off")
 target_link_libraries(bifurc_sim PUBLIC opencv_core Eigen3::Eigen PRIVATE opencv_imgproc)
 bifurc_fuzz_coverage(TARGET bifurc_sim ultrasound_config.cc)
 

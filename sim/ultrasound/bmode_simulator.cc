@@ -55,10 +55,11 @@ inline uint32_t Mix32(uint32_t x) {
   return x;
 }
 
-// floor(x) for |x| < 2^30 through truncation of a shifted positive value (no libm call).
+// floor(x) for |x| < 2^30 through truncation of a shifted positive value below 2^31 (no libm
+// call; a 32-bit conversion, so that loops over it vectorise).
 inline int32_t FastFloor(double x) {
   constexpr double kShift = 1073741824.0;  // 2^30
-  return static_cast<int32_t>(static_cast<int64_t>(x + kShift) - static_cast<int64_t>(kShift));
+  return static_cast<int32_t>(x + kShift) - (1 << 30);
 }
 
 constexpr uint32_t kColumnStride = 0x9e3779b1U;  // odd: iy * stride permutes the table
@@ -79,14 +80,14 @@ inline float FastLog2(float x) {
 
 constexpr int kWeightBins = 64;  // quantisation of the node fraction along y_L
 
-// The hot loops are compiled twice, for AVX2 and for the baseline, and picked at run time.
-// They vectorise over samples and never reorder a sum, and -std=c++17 disables FMA
-// contraction, so both versions give bit-identical results.
-#define BIFURC_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+// The hot loops are compiled three times, for x86-64-v4 (AVX-512), AVX2 and the baseline, and
+// picked at run time. They vectorise over samples and never reorder a sum, and this file is
+// compiled with -ffp-contract=off (CMakeLists.txt), so all versions give bit-identical results.
+#define BIFURC_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 
 // The convolutions keep the sums of a block of kConvBlock samples in registers while the taps
 // run over it: two 8-float vectors (GCC vector extension; split on targets without AVX),
-// loaded and stored at any float alignment through Float8At.
+// loaded and stored at any float alignment through At8.
 typedef float Float8 __attribute__((vector_size(8 * sizeof(float))));
 typedef float Float8Unaligned __attribute__((vector_size(8 * sizeof(float)), aligned(4), may_alias));
 constexpr int kConvBlock = 16;
@@ -159,6 +160,114 @@ BIFURC_SIMD_CLONES void LateralLine(const float* __restrict w, const float* cons
     }
     orr[j] = ar;
     oi[j] = ai;
+  }
+}
+
+// w[j] = a[j] * amp.
+BIFURC_SIMD_CLONES void ScaleSpan(const float* __restrict a, float amp, float* __restrict w, int n) {
+  for (int j = 0; j < n; ++j) w[j] = a[j] * amp;
+}
+
+// Whether some j has a[j] * amp != 0 and a NaN factor[j] (a texture factor not computed yet).
+BIFURC_SIMD_CLONES bool AnyFactorMissing(const float* __restrict a, float amp, const float* __restrict factor, int n) {
+  int missing = 0;
+  for (int j = 0; j < n; ++j) missing |= (a[j] * amp != 0.f) & std::isnan(factor[j]);
+  return missing != 0;
+}
+
+// w[j] = (a[j] * amp) * factor[j], 0 where a[j] * amp is 0 (whatever factor[j] holds there).
+BIFURC_SIMD_CLONES void TexturedSpan(const float* __restrict a, float amp, const float* __restrict factor,
+                                     float* __restrict w, int n) {
+  for (int j = 0; j < n; ++j) {
+    const float wa = a[j] * amp, f = factor[j];
+    w[j] = wa != 0.f ? wa * f : 0.f;
+  }
+}
+
+// The speckle lattice seen along one scanline: sample j lies at lattice coordinates
+// (gx0 + j gdx, gy0 + j gdy, gz0 + j gdz) (x, z rounded to the nearest node by the caller's
+// + 0.5; y the column coordinate).
+struct SpeckleRay {
+  double gx0, gdx, gy0, gdy, gz0, gdz;
+  uint32_t seed32;
+};
+
+// Column hash of lattice node (ix, iz) (BModeSimulator::ColumnHash).
+inline uint32_t ColumnHashOf(int32_t ix, int32_t iz, uint32_t seed32) {
+  return Mix32(static_cast<uint32_t>(ix) * 0x8da6b343U ^ static_cast<uint32_t>(iz) * 0xd8163841U ^ seed32);
+}
+
+// re[j] += w[j] s_j, im likewise, where s_j is the scatterer sum of sample j: with `columns`,
+// the four nodes iy0 - 1 .. iy0 + 2 of its y column weighted by wtable[q] (q the fraction of
+// gy past iy0 in kWeightBins bins) and summed in that order, else the node at floor(gy).
+// `table` holds the scatterer table interleaved (re, im). A zero w[j] adds an exact +-0.
+BIFURC_SIMD_CLONES void SpeckleSum(const SpeckleRay& g, bool columns, const float* __restrict table,
+                                   const float* __restrict wtable, const float* __restrict w,
+                                   float* __restrict re, float* __restrict im, int n) {
+  constexpr uint32_t kMask = (1u << 15) - 1;
+  if (columns && g.gdy == 0) {
+    // A scanline at constant y_L (an untilted transverse probe): one column offset and one set
+    // of weights for the whole line (gy0 + j gdy is exactly gy0).
+    const double gy = g.gy0;
+    const int32_t iy0 = FastFloor(gy);
+    const int q = 4 * std::min(kWeightBins - 1, static_cast<int>((gy - iy0) * kWeightBins));
+    const float w0 = wtable[q], w1 = wtable[q + 1], w2 = wtable[q + 2], w3 = wtable[q + 3];
+    const uint32_t dk = static_cast<uint32_t>(iy0 - 1) * kColumnStride;
+    for (int j = 0; j < n; ++j) {
+      const uint32_t h = ColumnHashOf(FastFloor(g.gx0 + j * g.gdx), FastFloor(g.gz0 + j * g.gdz), g.seed32);
+      const uint32_t k0 = (h + dk) & kMask;
+      const uint32_t k1 = (k0 + kColumnStride) & kMask, k2 = (k0 + 2 * kColumnStride) & kMask,
+                     k3 = (k0 + 3 * kColumnStride) & kMask;
+      const float sr = w0 * table[2 * k0] + w1 * table[2 * k1] + w2 * table[2 * k2] + w3 * table[2 * k3];
+      const float si = w0 * table[2 * k0 + 1] + w1 * table[2 * k1 + 1] + w2 * table[2 * k2 + 1] + w3 * table[2 * k3 + 1];
+      re[j] += w[j] * sr;
+      im[j] += w[j] * si;
+    }
+  } else if (columns) {
+    for (int j = 0; j < n; ++j) {
+      const uint32_t h = ColumnHashOf(FastFloor(g.gx0 + j * g.gdx), FastFloor(g.gz0 + j * g.gdz), g.seed32);
+      const double gy = g.gy0 + j * g.gdy;
+      const int32_t iy0 = FastFloor(gy);
+      const int q = 4 * std::min(kWeightBins - 1, static_cast<int>((gy - iy0) * kWeightBins));
+      const float w0 = wtable[q], w1 = wtable[q + 1], w2 = wtable[q + 2], w3 = wtable[q + 3];
+      const uint32_t k0 = (h + static_cast<uint32_t>(iy0 - 1) * kColumnStride) & kMask;
+      const uint32_t k1 = (k0 + kColumnStride) & kMask, k2 = (k0 + 2 * kColumnStride) & kMask,
+                     k3 = (k0 + 3 * kColumnStride) & kMask;
+      const float sr = w0 * table[2 * k0] + w1 * table[2 * k1] + w2 * table[2 * k2] + w3 * table[2 * k3];
+      const float si = w0 * table[2 * k0 + 1] + w1 * table[2 * k1 + 1] + w2 * table[2 * k2 + 1] + w3 * table[2 * k3 + 1];
+      re[j] += w[j] * sr;
+      im[j] += w[j] * si;
+    }
+  } else {
+    for (int j = 0; j < n; ++j) {
+      const uint32_t h = ColumnHashOf(FastFloor(g.gx0 + j * g.gdx), FastFloor(g.gz0 + j * g.gdz), g.seed32);
+      const uint32_t k = (h + static_cast<uint32_t>(FastFloor(g.gy0 + j * g.gdy)) * kColumnStride) & kMask;
+      re[j] += w[j] * table[2 * k];
+      im[j] += w[j] * table[2 * k + 1];
+    }
+  }
+}
+
+// p[j] = |(s[j] + nrms n_j) tgc[j]|^2 for complex s = (sr, si), n_j the circular complex noise
+// of hash key Mix64((first_key + j) ^ salt) (none when nrms is 0).
+BIFURC_SIMD_CLONES void EnvelopeLine(const float* __restrict sr, const float* __restrict si,
+                                     const float* __restrict tgc, float nrms, uint64_t first_key,
+                                     uint64_t salt, float* __restrict p, int n) {
+  if (nrms > 0) {
+    for (int j = 0; j < n; ++j) {
+      const uint64_t h = Mix64((first_key + j) ^ salt);
+      const float nr = static_cast<float>(ByteSum(static_cast<uint32_t>(h)) - 510) * kByteSumScale * nrms;
+      const float ni = static_cast<float>(ByteSum(static_cast<uint32_t>(h >> 32)) - 510) * kByteSumScale * nrms;
+      const float g = tgc[j];
+      const float a = (sr[j] + nr) * g, b = (si[j] + ni) * g;
+      p[j] = a * a + b * b;
+    }
+  } else {
+    for (int j = 0; j < n; ++j) {
+      const float g = tgc[j];
+      const float a = (sr[j] + 0.f) * g, b = (si[j] + 0.f) * g;
+      p[j] = a * a + b * b;
+    }
   }
 }
 
@@ -269,10 +378,9 @@ BModeSimulator::BModeSimulator(const ProbeConfig& probe, const UltrasoundConfig&
   }
 
   // Scatterer table: kTableSize circular complex values with E|a|^2 = 1, from the seed.
-  table_re_.resize(kTableSize);
-  table_im_.resize(kTableSize);
+  table_.resize(2 * kTableSize);
   const uint64_t tsalt = Mix64(seed_ * 2 + 1);
-  for (uint32_t k = 0; k < kTableSize; ++k) ComplexFromHash(Mix64(k ^ tsalt), &table_re_[k], &table_im_[k]);
+  for (uint32_t k = 0; k < kTableSize; ++k) ComplexFromHash(Mix64(k ^ tsalt), &table_[2 * k], &table_[2 * k + 1]);
   seed32_ = static_cast<uint32_t>(Mix64(seed_ * 2 + 3));
 
   noise_rms_ = ph.noise ? std::pow(10.0, config_.noise_db / 20) : 0;
@@ -315,7 +423,7 @@ uint32_t BModeSimulator::ColumnHash(int32_t ix, int32_t iz) const {
 
 std::complex<float> BModeSimulator::ScattererAt(int32_t ix, int32_t iy, int32_t iz) const {
   const uint32_t k = (ColumnHash(ix, iz) + static_cast<uint32_t>(iy) * kColumnStride) & (kTableSize - 1);
-  return {table_re_[k], table_im_[k]};
+  return {table_[2 * k], table_[2 * k + 1]};
 }
 
 namespace {
@@ -473,9 +581,6 @@ void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d
   const uint8_t* tissue = ws->tissue.data() + static_cast<size_t>(line) * ns;
   float* re = ws->re.data() + static_cast<size_t>(line) * ns;
   float* im = ws->im.data() + static_cast<size_t>(line) * ns;
-  const float* tre = table_re_.data();
-  const float* tim = table_im_.data();
-  constexpr uint32_t kMask = kTableSize - 1;
   const bool columns = config_.physics.elevation;
   // Lattice coordinates of sample j: g = (o + (j + 0.5) dz d) / spacing (+ 0.5: nearest node).
   const double gx0 = (o.x() + 0.5 * dz * d.x()) / node_c_ + 0.5, gdx = dz * d.x() / node_c_;
@@ -498,35 +603,27 @@ void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d
       ws->texture_key[line] = key;
     }
   }
-  for (int j = 0; j < ns; ++j) {
-    float w = att[j] * scatter_amp_[tissue[j]];
-    if (w == 0.f) continue;
-    if (textured_[tissue[j]]) {
-      float& factor = texture[static_cast<size_t>(j) * slots + texture_slot_[tissue[j]]];
-      if (std::isnan(factor)) factor = TextureAt(tissue[j], px0 + j * pdx, pz0 + j * pdz);
-      w *= factor;
-    }
-    const uint32_t h = ColumnHash(FastFloor(gx0 + j * gdx), FastFloor(gz0 + j * gdz));
-    const double gy = gy0 + j * gdy;
-    const int32_t iy0 = FastFloor(gy);
-    float sr, si;
-    if (columns) {
-      // Four nodes of the y_L column around the sample, weighted by the slice profile.
-      const int q = std::min(kWeightBins - 1, static_cast<int>((gy - iy0) * kWeightBins));
-      const std::array<float, 4>& wk = wtable[q];
-      const uint32_t k0 = h + static_cast<uint32_t>(iy0 - 1) * kColumnStride;
-      const uint32_t k1 = (k0 + kColumnStride) & kMask, k2 = (k0 + 2 * kColumnStride) & kMask,
-                     k3 = (k0 + 3 * kColumnStride) & kMask;
-      sr = wk[0] * tre[k0 & kMask] + wk[1] * tre[k1] + wk[2] * tre[k2] + wk[3] * tre[k3];
-      si = wk[0] * tim[k0 & kMask] + wk[1] * tim[k1] + wk[2] * tim[k2] + wk[3] * tim[k3];
+  // Per sample: the two-way loss times the tissue's scatter amplitude and texture factor,
+  // over the runs of one tissue.
+  float* w = ws->speckle_weight.data();
+  for (int j0 = 0; j0 < ns;) {
+    const int m = tissue[j0];
+    int j1 = j0 + 1;
+    while (j1 < ns && tissue[j1] == m) ++j1;
+    const float amp = scatter_amp_[m];
+    if (!textured_[m]) {
+      ScaleSpan(att + j0, amp, w + j0, j1 - j0);
     } else {
-      const uint32_t k = (h + static_cast<uint32_t>(iy0) * kColumnStride) & kMask;
-      sr = tre[k];
-      si = tim[k];
+      float* factor = texture + static_cast<size_t>(texture_slot_[m]) * ns;
+      if (AnyFactorMissing(att + j0, amp, factor + j0, j1 - j0))
+        for (int j = j0; j < j1; ++j)
+          if (att[j] * amp != 0.f && std::isnan(factor[j])) factor[j] = TextureAt(m, px0 + j * pdx, pz0 + j * pdz);
+      TexturedSpan(att + j0, amp, factor + j0, w + j0, j1 - j0);
     }
-    re[j] += w * sr;
-    im[j] += w * si;
+    j0 = j1;
   }
+  const SpeckleRay ray{gx0, gdx, gy0, gdy, gz0, gdz, seed32_};
+  SpeckleSum(ray, columns, table_.data(), wtable.front().data(), w, re, im, ns);
 }
 
 // The synthesizer's kernel: every stage of one frame in order (ray cast, speckle, attenuation,
@@ -546,6 +643,7 @@ void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d&
   ws->att.resize(n);
   ws->tissue.resize(n);
   ws->power.resize(n);
+  ws->speckle_weight.resize(ns);
   if (num_texture_slots_ > 0 && (ws->texture.size() != n * num_texture_slots_ ||
                                  ws->texture_owner.size() != static_cast<size_t>(nl))) {
     ws->texture.assign(n * num_texture_slots_, 0.f);
@@ -644,20 +742,8 @@ void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d&
   const float nrms = static_cast<float>(noise_rms_);
   for (int i = 0; i < nl; ++i) {
     const size_t base = static_cast<size_t>(i) * ns;
-    const float* __restrict sr = ws->re.data() + base;
-    const float* __restrict si = ws->im.data() + base;
-    float* __restrict p = ws->power.data() + base;
-    for (int j = 0; j < ns; ++j) {
-      float nr = 0, ni = 0;
-      if (nrms > 0) {
-        ComplexFromHash(Mix64((base + j) ^ noise_salt), &nr, &ni);
-        nr *= nrms;
-        ni *= nrms;
-      }
-      const float g = tgc_[j];
-      const float a = (sr[j] + nr) * g, b = (si[j] + ni) * g;
-      p[j] = a * a + b * b;
-    }
+    EnvelopeLine(ws->re.data() + base, ws->im.data() + base, tgc_.data(), nrms, base, noise_salt,
+                 ws->power.data() + base, ns);
   }
   sec[BModeTimings::kEnvelope] += Since(t0);
 

@@ -64,12 +64,13 @@ struct BModeWorkspace {
   std::vector<float> power;                   ///< |s|^2 after TGC, lines x samples
   std::vector<float> att;                     ///< two-way amplitude loss, lines x samples
   std::vector<uint8_t> tissue;                ///< tissue of each sample, lines x samples
+  std::vector<float> speckle_weight;          ///< speckle weight of each sample of one line
   cv::Mat db_lines;                           ///< native log image (dB), lines x samples
   cv::Mat db;                                 ///< native log image (dB), samples x lines
   std::vector<Interface> hits;
   /// Realism texture cache (BModeSimulator::SpeckleLine): per scanline, the simulator and the
-  /// exact origin and step in x_L, z_L of its samples; per sample and textured tissue, the
-  /// texture factor (NaN until computed). The texture depends on x_L, z_L only, and a straight
+  /// exact origin and step in x_L, z_L of its samples; per textured tissue and sample (that
+  /// order within a scanline), the texture factor (NaN until computed). The texture depends on x_L, z_L only, and a straight
   /// sweep images the same x_L, z_L on every line of every frame: its frames reuse the values.
   std::vector<uint64_t> texture_owner;
   std::vector<std::array<double, 4>> texture_key;
@@ -129,7 +130,7 @@ class BModeSimulator {
   std::array<double, kNumTissues> impedance_{};
   std::array<bool, kNumTissues> shadows_{};
   double interface_amp_ = 1, point_amp_ = 1, noise_rms_ = 0;
-  std::vector<float> table_re_, table_im_;  ///< scatterer table (kTableSize entries)
+  std::vector<float> table_;  ///< scatterer table: kTableSize complex entries, (re, im) interleaved
   uint32_t seed32_ = 0;
   std::vector<float> tgc_;  ///< per-sample amplitude gain (TGC and overall gain)
   // Realism (ultrasound.realism): which tissues are textured, and the artefact parameters in
