@@ -271,10 +271,19 @@ BIFURC_SIMD_CLONES void EnvelopeLine(const float* __restrict sr, const float* __
   }
 }
 
-// db[j] = 10 log10(max(p[j], 1e-30)).
+// db[j] = 10 log10(max(p[j], 1e-30)) for p[j] >= 0 (the max taken on the bit patterns, which
+// order non-negative floats as their values, so that the loop stays branch-free).
 BIFURC_SIMD_CLONES void PowerToDb(const float* __restrict p, float* __restrict db, int n) {
   constexpr float kTenLog10Of2 = 3.0102999566398120f;
-  for (int j = 0; j < n; ++j) db[j] = kTenLog10Of2 * FastLog2(std::max(p[j], 1e-30f));
+  constexpr uint32_t kFloorBits = 0x0da24260u;  // 1e-30f
+  for (int j = 0; j < n; ++j) {
+    uint32_t bits;
+    std::memcpy(&bits, p + j, 4);
+    bits = std::max(bits, kFloorBits);
+    float x;
+    std::memcpy(&x, &bits, 4);
+    db[j] = kTenLog10Of2 * FastLog2(x);
+  }
 }
 
 }  // namespace
