@@ -575,9 +575,17 @@ void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d
       }
       m = after;
     }
-    a *= step_atten_[m];
-    att[j] = static_cast<float>(a * t_trans);
-    tissue[j] = static_cast<uint8_t>(m);
+    // The samples up to the next interface: one tissue, one transmission factor.
+    int j1 = j + 1;
+    const double next = h < hits.size() ? hits[h].distance_m : std::numeric_limits<double>::infinity();
+    while (j1 < ns && !(next <= (j1 + 0.5) * dz)) ++j1;
+    const double s = step_atten_[m], tt = t_trans;
+    for (int k = j; k < j1; ++k) {
+      a *= s;
+      att[k] = static_cast<float>(a * tt);
+    }
+    std::memset(tissue + j, m, j1 - j);
+    j = j1 - 1;
   }
 }
 
