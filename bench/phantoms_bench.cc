@@ -42,6 +42,33 @@ void BM_BuildDefaultPhantomScanExtent(benchmark::State& state) {
 }
 BENCHMARK(BM_BuildDefaultPhantomScanExtent)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// The same phantom from the surfaces a Build made (Phantom::FromSurfaces: what an anatomy-cache
+// hit costs besides reading the file): the triangle data, AABB and inside-test structures; no
+// meshing, no field queries.
+void BM_DefaultPhantomFromSurfaces(benchmark::State& state) {
+  const Scenario s = ParseScenario("seed: 1\n", "default", {});
+  const MeshExtent extent = ScanMeshExtent(s);
+  const DrawnScene d = MakeFemoralScene(s.phantom, s.seed);
+  const Phantom built = Phantom::Build(d.scene, s.phantom.mesh, extent);
+  std::vector<TreeSurface> surfaces;
+  for (int i = 0; i < built.num_trees(); ++i) surfaces.push_back(built.tree_surface(i));
+  for (auto _ : state) {
+    Phantom p = Phantom::FromSurfaces(d.scene, extent, surfaces);
+    benchmark::DoNotOptimize(p.num_trees());
+  }
+}
+BENCHMARK(BM_DefaultPhantomFromSurfaces)->Unit(benchmark::kMillisecond);
+
+// Drawing the default anatomy (MakeFemoralScene), which a cache hit still does.
+void BM_DrawDefaultScene(benchmark::State& state) {
+  const Scenario s = ParseScenario("seed: 1\n", "default", {});
+  for (auto _ : state) {
+    const DrawnScene d = MakeFemoralScene(s.phantom, s.seed);
+    benchmark::DoNotOptimize(d.scene.trees.data());
+  }
+}
+BENCHMARK(BM_DrawDefaultScene)->Unit(benchmark::kMillisecond);
+
 void BM_DefaultGroundTruth(benchmark::State& state) {
   const PhantomConfig c = PresetPhantomConfig(PhantomPreset::kHuman);
   const DrawnScene d = MakeFemoralScene(c, 1);

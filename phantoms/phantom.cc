@@ -69,6 +69,7 @@ Eigen::Vector3d FieldNormal(const TreeField& field, const Eigen::Vector3d& p) {
 struct Phantom::Impl {
   struct TreeData {
     TriangleMesh mesh;
+    std::vector<Eigen::Vector3d> vertex_normals;
     std::vector<int> face_vessel;
     std::vector<Tri> tris;
     SurfaceMesh sm;
@@ -226,26 +227,38 @@ bool MeshExtent::IsWhole() const { return !std::isfinite(y_min_m) && !std::isfin
 
 Phantom Phantom::Build(const PhantomScene& scene, const MeshConfig& mesh, const MeshExtent& extent) {
   return Assemble(scene, extent, [&](int ti, const TreeField& field) {
-    return MeshTree(scene.trees[ti], field, mesh, extent);
+    TreeSurface t;
+    t.mesh = MeshTree(scene.trees[ti], field, mesh, extent);
+    return t;
   });
 }
 
-Phantom Phantom::FromMeshes(const PhantomScene& scene, const MeshExtent& extent,
-                            std::vector<TriangleMesh> tree_meshes) {
-  BIFURC_CHECK_MSG(tree_meshes.size() == scene.trees.size(),
-                   tree_meshes.size() << " meshes for " << scene.trees.size() << " vessel trees");
-  for (const TriangleMesh& m : tree_meshes) {
+Phantom Phantom::FromSurfaces(const PhantomScene& scene, const MeshExtent& extent,
+                              std::vector<TreeSurface> trees) {
+  BIFURC_CHECK_MSG(trees.size() == scene.trees.size(),
+                   trees.size() << " tree surfaces for " << scene.trees.size() << " vessel trees");
+  for (const TreeSurface& t : trees) {
+    const TriangleMesh& m = t.mesh;
     BIFURC_CHECK_MSG(!m.vertices.empty() && !m.faces.empty(), "an empty tree mesh");
     for (const auto& f : m.faces)
       for (int v : f)
         BIFURC_CHECK_MSG(v >= 0 && static_cast<size_t>(v) < m.vertices.size(),
                          "face vertex " << v << " of a mesh with " << m.vertices.size() << " vertices");
+    BIFURC_CHECK_MSG(t.vertex_normals.empty() || t.vertex_normals.size() == m.vertices.size(),
+                     t.vertex_normals.size() << " vertex normals for " << m.vertices.size() << " vertices");
+    BIFURC_CHECK_MSG(t.face_vessel_ids.empty() || t.face_vessel_ids.size() == m.faces.size(),
+                     t.face_vessel_ids.size() << " face vessel ids for " << m.faces.size() << " faces");
   }
-  return Assemble(scene, extent, [&](int ti, const TreeField&) { return std::move(tree_meshes[ti]); });
+  return Assemble(scene, extent, [&](int ti, const TreeField&) { return std::move(trees[ti]); });
+}
+
+TreeSurface Phantom::tree_surface(int i) const {
+  const Impl::TreeData& t = *impl_->trees.at(i);
+  return {t.mesh, t.vertex_normals, t.face_vessel};
 }
 
 Phantom Phantom::Assemble(const PhantomScene& scene, const MeshExtent& extent,
-                          const std::function<TriangleMesh(int, const TreeField&)>& mesh_tree) {
+                          const std::function<TreeSurface(int, const TreeField&)>& mesh_tree) {
   BIFURC_CHECK_MSG(!(extent.y_min_m >= extent.y_max_m),
                    "empty mesh extent [" << extent.y_min_m << ", " << extent.y_max_m << "]");
   auto impl = std::make_unique<Impl>();
@@ -263,24 +276,30 @@ Phantom Phantom::Assemble(const PhantomScene& scene, const MeshExtent& extent,
   auto build_tree = [&](int ti) {
     const VesselTree& tree = scene.trees[ti];
     auto td = std::make_unique<Impl::TreeData>();
-    td->mesh = mesh_tree(ti, *fields[ti]);
+    TreeSurface surface = mesh_tree(ti, *fields[ti]);
+    td->mesh = std::move(surface.mesh);
     td->field = std::move(fields[ti]);
     const TreeField& field = *td->field;
     const Vessel& root = tree.vessels.front();
     const Eigen::Vector3d centre = root.nodes[root.nodes.size() / 2].p_L;
 
-    // Per-face vessel id, triangle data, CGAL structures.
-    std::vector<Eigen::Vector3d> vertex_normals;
-    vertex_normals.reserve(td->mesh.vertices.size());
+    // Per-vertex lumen normal and per-face vessel id (from the field unless given), triangle
+    // data, CGAL structures.
+    td->vertex_normals = std::move(surface.vertex_normals);
+    const bool given_normals = !td->vertex_normals.empty();
+    td->vertex_normals.reserve(td->mesh.vertices.size());
     for (const auto& v : td->mesh.vertices) {
       td->sm.add_vertex(ToCgal(v));
-      vertex_normals.push_back(FieldNormal(field, v));
+      if (!given_normals) td->vertex_normals.push_back(FieldNormal(field, v));
     }
+    td->face_vessel = std::move(surface.face_vessel_ids);
+    const bool given_ids = !td->face_vessel.empty();
+    const std::vector<Eigen::Vector3d>& vertex_normals = td->vertex_normals;
     for (const auto& f : td->mesh.faces) {
       const Eigen::Vector3d& a = td->mesh.vertices[f[0]];
       const Eigen::Vector3d& b = td->mesh.vertices[f[1]];
       const Eigen::Vector3d& c = td->mesh.vertices[f[2]];
-      td->face_vessel.push_back(field.NearestVesselId((a + b + c) / 3.0));
+      if (!given_ids) td->face_vessel.push_back(field.NearestVesselId((a + b + c) / 3.0));
       const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
       auto or_face = [&n](const Eigen::Vector3d& m) { return m.squaredNorm() > 0 ? m : n; };  // degenerate gradient
       Tri tri{a, b - a, c - a, n, or_face(vertex_normals[f[0]]), or_face(vertex_normals[f[1]]),

@@ -86,6 +86,14 @@ struct MeshExtent {
   bool IsWhole() const;
 };
 
+/// One meshed vessel tree as Build derives it: the mesh, the unit outward lumen normal at each
+/// vertex (the tree field's gradient) and the vessel id of each face.
+struct TreeSurface {
+  TriangleMesh mesh;
+  std::vector<Eigen::Vector3d> vertex_normals;
+  std::vector<int> face_vessel_ids;
+};
+
 /// The meshed, queryable phantom.
 class Phantom {
  public:
@@ -98,14 +106,15 @@ class Phantom {
   static Phantom Build(const PhantomScene& scene, const MeshConfig& mesh,
                        const MeshExtent& extent = MeshExtent{});
 
-  /// The phantom Build makes, from the tree meshes a Build of the same scene, mesh settings and
-  /// extent made before (tree_mesh(i) for each tree, e.g. kept in an on-disk cache): the query
-  /// structures are built over them and no tree is meshed. Given Build's meshes, every query
-  /// answers as on the phantom Build returned, bit for bit.
-  /// @throws std::logic_error if the count does not match the scene's trees, a mesh is empty or
-  /// a face names a vertex the mesh lacks.
-  static Phantom FromMeshes(const PhantomScene& scene, const MeshExtent& extent,
-                            std::vector<TriangleMesh> tree_meshes);
+  /// The phantom Build makes, from the tree surfaces a Build of the same scene, mesh settings
+  /// and extent made before (tree_surface(i) for each tree, e.g. kept in an on-disk cache): the
+  /// query structures are built over them and no tree is meshed. Given Build's surfaces, every
+  /// query answers as on the phantom Build returned, bit for bit. Empty normals or vessel ids
+  /// are computed from the trees' fields, as Build does.
+  /// @throws std::logic_error if the count does not match the scene's trees, a mesh is empty, a
+  /// face names a vertex the mesh lacks, or normals / ids do not match the vertices / faces.
+  static Phantom FromSurfaces(const PhantomScene& scene, const MeshExtent& extent,
+                              std::vector<TreeSurface> trees);
 
   Phantom(Phantom&&) noexcept;
   Phantom& operator=(Phantom&&) noexcept;
@@ -122,6 +131,9 @@ class Phantom {
   const TriangleMesh& tree_mesh(int i) const;
   /// Per face of tree_mesh(i): the id of the vessel that face belongs to.
   const std::vector<int>& face_vessel_ids(int i) const;
+  /// Tree i's mesh with its per-vertex lumen normals and per-face vessel ids (a copy): what
+  /// FromSurfaces needs to rebuild this phantom without meshing or field queries.
+  TreeSurface tree_surface(int i) const;
   int num_trees() const;
   /// Axis-aligned bounds of every vessel mesh (m, frame L).
   Eigen::AlignedBox3d vessel_bounds() const;
@@ -163,9 +175,9 @@ class Phantom {
  private:
   struct Impl;
   explicit Phantom(std::unique_ptr<Impl> impl);
-  // Build and FromMeshes: tree ti's mesh from mesh_tree(ti, its field), then the query structures.
+  // Build and FromSurfaces: tree ti's surface from mesh_tree(ti, its field), then the query structures.
   static Phantom Assemble(const PhantomScene& scene, const MeshExtent& extent,
-                          const std::function<TriangleMesh(int, const TreeField&)>& mesh_tree);
+                          const std::function<TreeSurface(int, const TreeField&)>& mesh_tree);
   std::unique_ptr<Impl> impl_;
 };
 

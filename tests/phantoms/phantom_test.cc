@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgproc.hpp>
@@ -64,6 +65,41 @@ TEST(Phantom, TubeMeshIsClosedAndHasTheCapsuleVolume) {
   const double expected = M_PI * kR * kR * kLen + 4.0 / 3.0 * M_PI * kR * kR * kR;
   EXPECT_NEAR(c.volume_m3, expected, 0.01 * expected);
   EXPECT_NEAR(MeshVolume(Tube().tree_mesh(0)), c.volume_m3, 1e-12);
+}
+
+// FromSurfaces over Build's surfaces is Build's phantom: given whole (normals and ids, what the
+// anatomy cache stores) or as bare meshes (normals and ids from the field, as Build does).
+TEST(Phantom, FromSurfacesOfABuildIsThatPhantom) {
+  for (const bool bare : {false, true}) {
+    TreeSurface t = Tube().tree_surface(0);
+    if (bare) {
+      t.vertex_normals.clear();
+      t.face_vessel_ids.clear();
+    }
+    const Phantom p = Phantom::FromSurfaces(TubeScene(), MeshExtent{}, {t});
+    const TreeSurface a = Tube().tree_surface(0), b = p.tree_surface(0);
+    EXPECT_EQ(a.mesh.faces, b.mesh.faces) << bare;
+    EXPECT_EQ(a.face_vessel_ids, b.face_vessel_ids) << bare;
+    ASSERT_EQ(a.vertex_normals.size(), b.vertex_normals.size());
+    EXPECT_EQ(std::memcmp(a.vertex_normals.data(), b.vertex_normals.data(), a.vertex_normals.size() * 24), 0) << bare;
+    for (double x : {-0.004, -0.001, 0.0, 0.002}) {
+      const auto ha = Tube().CastRay({x, 0.02, -0.035}, {0, 0, 1}, 0.05);
+      const auto hb = p.CastRay({x, 0.02, -0.035}, {0, 0, 1}, 0.05);
+      ASSERT_EQ(ha.size(), hb.size());
+      for (size_t k = 0; k < ha.size(); ++k) {
+        EXPECT_EQ(ha[k].distance_m, hb[k].distance_m);
+        EXPECT_EQ(ha[k].normal_L, hb[k].normal_L);
+      }
+      EXPECT_EQ(Tube().SignedDistance({x, 0.01, -0.018}), p.SignedDistance({x, 0.01, -0.018}));
+    }
+  }
+  TreeSurface wrong = Tube().tree_surface(0);
+  wrong.vertex_normals.pop_back();
+  EXPECT_THROW(Phantom::FromSurfaces(TubeScene(), MeshExtent{}, {wrong}), std::logic_error);
+  wrong = Tube().tree_surface(0);
+  wrong.mesh.faces[0][1] = static_cast<int>(wrong.mesh.vertices.size());
+  EXPECT_THROW(Phantom::FromSurfaces(TubeScene(), MeshExtent{}, {wrong}), std::logic_error);
+  EXPECT_THROW(Phantom::FromSurfaces(TubeScene(), MeshExtent{}, {}), std::logic_error);
 }
 
 TEST(Phantom, ObliqueCrossSectionHasTheEllipseArea) {

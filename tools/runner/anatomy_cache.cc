@@ -33,7 +33,7 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 
 // Bump when the entry layout changes (the build id covers changes of the code that meshes).
-constexpr char kAnatomyMagic[] = "BIFURC-ANATOMY v1\n";
+constexpr char kAnatomyMagic[] = "BIFURC-ANATOMY v2\n";
 constexpr char kAnatomySuffix[] = ".anatomy";
 constexpr char kAnatomyTempMarker[] = ".anatomy.tmp";
 
@@ -87,12 +87,12 @@ int FindBuildId(struct dl_phdr_info* info, size_t, void* data) {
 const std::string& CodeIdentity() {
   static const std::string id = [] {
     ObjectSearch search;
-    search.address = reinterpret_cast<uintptr_t>(&Phantom::FromMeshes);
+    search.address = reinterpret_cast<uintptr_t>(&Phantom::FromSurfaces);
     dl_iterate_phdr(FindBuildId, &search);
     if (!search.build_id.empty()) return "build-id " + search.build_id;
     Dl_info info{};
     struct stat st {};
-    if (dladdr(reinterpret_cast<void*>(&Phantom::FromMeshes), &info) != 0 && info.dli_fname != nullptr &&
+    if (dladdr(reinterpret_cast<void*>(&Phantom::FromSurfaces), &info) != 0 && info.dli_fname != nullptr &&
         ::stat(info.dli_fname, &st) == 0)
       return std::string("file ") + info.dli_fname + " " + std::to_string(st.st_size) + " " +
              std::to_string(st.st_mtim.tv_sec) + "." + std::to_string(st.st_mtim.tv_nsec);
@@ -125,7 +125,10 @@ void Append(std::string* blob, const T& v) {
 }
 
 // The entry: magic, header length, header JSON (key, per-tree counts, truth), per tree its
-// vertices (3 doubles each) and faces (3 int32 each), a checksum of all before it.
+// vertices and their normals (3 doubles each), its faces (3 int32 each) and their vessel ids
+// (int32), a checksum of all before it.
+constexpr size_t kVertexBytes = 48, kFaceBytes = 16;
+
 std::string EntryBytes(uint64_t key, const Phantom& phantom, const GroundTruth& truth_L) {
   json trees = json::array();
   for (int i = 0; i < phantom.num_trees(); ++i)
@@ -135,11 +138,14 @@ std::string EntryBytes(uint64_t key, const Phantom& phantom, const GroundTruth& 
   Append(&blob, static_cast<uint64_t>(header.size()));
   blob += header;
   for (int i = 0; i < phantom.num_trees(); ++i) {
-    const TriangleMesh& m = phantom.tree_mesh(i);
-    for (const Eigen::Vector3d& v : m.vertices)
-      for (int d = 0; d < 3; ++d) Append(&blob, v[d]);
-    for (const auto& f : m.faces)
-      for (int d = 0; d < 3; ++d) Append(&blob, static_cast<int32_t>(f[d]));
+    const TreeSurface t = phantom.tree_surface(i);
+    for (size_t k = 0; k < t.mesh.vertices.size(); ++k)
+      for (const Eigen::Vector3d* v : {&t.mesh.vertices[k], &t.vertex_normals[k]})
+        for (int d = 0; d < 3; ++d) Append(&blob, (*v)[d]);
+    for (size_t k = 0; k < t.mesh.faces.size(); ++k) {
+      for (int d = 0; d < 3; ++d) Append(&blob, static_cast<int32_t>(t.mesh.faces[k][d]));
+      Append(&blob, static_cast<int32_t>(t.face_vessel_ids[k]));
+    }
   }
   Append(&blob, HashText(blob));
   return blob;
@@ -176,26 +182,37 @@ bool ReadEntry(const std::string& path, uint64_t key, const PhantomScene& scene,
       return false;
     }
     const json& counts = h.at("trees");
-    std::vector<TriangleMesh> meshes(counts.size());
+    std::vector<TreeSurface> trees(counts.size());
     const char* p = blob.data() + magic + 8 + len;
     const char* end = blob.data() + blob.size() - 8;
+    auto read_int = [&p] {
+      int32_t v;
+      std::memcpy(&v, p, 4);
+      p += 4;
+      return static_cast<int>(v);
+    };
     for (size_t i = 0; i < counts.size(); ++i) {
       const size_t nv = counts.at(i).at(0).get<size_t>(), nf = counts.at(i).at(1).get<size_t>();
-      if (nv > static_cast<size_t>(end - p) / 24 || nf > (static_cast<size_t>(end - p) - nv * 24) / 12)
+      const size_t left = static_cast<size_t>(end - p);
+      if (nv > left / kVertexBytes || nf > (left - nv * kVertexBytes) / kFaceBytes)
         throw std::runtime_error("mesh sizes");
-      meshes[i].vertices.resize(nv);
-      for (size_t k = 0; k < nv; ++k, p += 24) std::memcpy(meshes[i].vertices[k].data(), p, 24);
-      meshes[i].faces.resize(nf);
-      for (size_t k = 0; k < nf; ++k)
-        for (int d = 0; d < 3; ++d, p += 4) {
-          int32_t v;
-          std::memcpy(&v, p, 4);
-          meshes[i].faces[k][d] = v;
-        }
+      TreeSurface& t = trees[i];
+      t.mesh.vertices.resize(nv);
+      t.vertex_normals.resize(nv);
+      for (size_t k = 0; k < nv; ++k, p += kVertexBytes) {
+        std::memcpy(t.mesh.vertices[k].data(), p, 24);
+        std::memcpy(t.vertex_normals[k].data(), p + 24, 24);
+      }
+      t.mesh.faces.resize(nf);
+      t.face_vessel_ids.resize(nf);
+      for (size_t k = 0; k < nf; ++k) {
+        for (int d = 0; d < 3; ++d) t.mesh.faces[k][d] = read_int();
+        t.face_vessel_ids[k] = read_int();
+      }
     }
     if (p != end) throw std::runtime_error("trailing bytes");
     *truth_L = TruthFromJson(h.at("truth"));
-    *phantom = std::make_unique<const Phantom>(Phantom::FromMeshes(scene, extent, std::move(meshes)));
+    *phantom = std::make_unique<const Phantom>(Phantom::FromSurfaces(scene, extent, std::move(trees)));
     return true;
   } catch (const std::exception& e) {
     *why = std::string("is malformed (") + e.what() + ")";

@@ -73,6 +73,9 @@ void ExpectSameAnatomy(const MeshedAnatomy& a, const MeshedAnatomy& b) {
     ASSERT_EQ(ma.faces, mb.faces);
     EXPECT_EQ(std::memcmp(ma.vertices.data(), mb.vertices.data(), ma.vertices.size() * sizeof(ma.vertices[0])), 0);
     EXPECT_EQ(a.phantom->face_vessel_ids(i), b.phantom->face_vessel_ids(i));
+    const auto na = a.phantom->tree_surface(i).vertex_normals, nb = b.phantom->tree_surface(i).vertex_normals;
+    ASSERT_EQ(na.size(), nb.size());
+    EXPECT_EQ(std::memcmp(na.data(), nb.data(), na.size() * sizeof(na[0])), 0);
   }
   EXPECT_EQ(TruthToJson(a.truth_L).dump(), TruthToJson(b.truth_L).dump());
   EXPECT_EQ(a.phantom->structures().size(), b.phantom->structures().size());
