@@ -576,9 +576,17 @@ void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d
       m = after;
     }
     // The samples up to the next interface: one tissue, one transmission factor.
-    int j1 = j + 1;
-    const double next = h < hits.size() ? hits[h].distance_m : std::numeric_limits<double>::infinity();
-    while (j1 < ns && !(next <= (j1 + 0.5) * dz)) ++j1;
+    // j1: the first later sample whose centre lies at or beyond the next interface (ns if
+    // none), found from its estimate by the exact test, which is monotonic in j1.
+    int j1 = ns;
+    if (h < hits.size()) {
+      const double next = hits[h].distance_m;
+      auto reached = [&](int k) { return next <= (k + 0.5) * dz; };
+      const double guess = std::floor(next / dz - 0.5);
+      j1 = guess > j + 1 ? (guess < ns ? static_cast<int>(guess) : ns) : j + 1;
+      while (j1 > j + 1 && reached(j1 - 1)) --j1;
+      while (j1 < ns && !reached(j1)) ++j1;
+    }
     const double s = step_atten_[m], tt = t_trans;
     for (int k = j; k < j1; ++k) {
       a *= s;
