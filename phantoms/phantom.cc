@@ -189,7 +189,7 @@ int UsableProcessors() {
 // Meshes one tree (its part inside `extent`): the implicit function inside a ball around it,
 // seeded with surface points along every vessel.
 TriangleMesh MeshTree(const VesselTree& tree, const TreeField& full_field, const MeshConfig& mesh,
-                      const MeshExtent& extent) {
+                      const MeshExtent& extent, const std::atomic<bool>* cancel) {
   // Cut the tree a margin beyond the extent: segments that far away change no field value
   // near the surface inside it, so the meshed surface there is the whole tree's.
   std::unique_ptr<VesselTree> clipped;
@@ -216,19 +216,27 @@ TriangleMesh MeshTree(const VesselTree& tree, const TreeField& full_field, const
   radius += 0.005 + t->blend_m;
   const double size_m = mesh.facet_size_mm * 1e-3;
   const auto seeds = SurfaceSeeds(*t, *field, std::max(4 * size_m, 0.004));
-  return internal::MeshImplicit([field](const Eigen::Vector3d& p) { return (*field)(p); }, centre,
-                                radius, seeds, mesh.facet_angle_deg, size_m,
-                                mesh.facet_distance_mm * 1e-3);
+  // The mesher's only callback is the field: it checks `cancel` every 4096 evaluations (well
+  // under a millisecond) and unwinds the mesher with PhantomBuildCancelled.
+  unsigned evaluations = 0;
+  return internal::MeshImplicit(
+      [field, cancel, &evaluations](const Eigen::Vector3d& p) {
+        if (cancel != nullptr && (++evaluations & 4095u) == 0 && cancel->load(std::memory_order_relaxed))
+          throw PhantomBuildCancelled();
+        return (*field)(p);
+      },
+      centre, radius, seeds, mesh.facet_angle_deg, size_m, mesh.facet_distance_mm * 1e-3);
 }
 
 }  // namespace
 
 bool MeshExtent::IsWhole() const { return !std::isfinite(y_min_m) && !std::isfinite(y_max_m); }
 
-Phantom Phantom::Build(const PhantomScene& scene, const MeshConfig& mesh, const MeshExtent& extent) {
+Phantom Phantom::Build(const PhantomScene& scene, const MeshConfig& mesh, const MeshExtent& extent,
+                       const std::atomic<bool>* cancel) {
   return Assemble(scene, extent, [&](int ti, const TreeField& field) {
     TreeSurface t;
-    t.mesh = MeshTree(scene.trees[ti], field, mesh, extent);
+    t.mesh = MeshTree(scene.trees[ti], field, mesh, extent, cancel);
     return t;
   });
 }

@@ -13,10 +13,12 @@
 /// CastRay enters and leaves a lumen exactly where LabelMask switches labels.
 
 #include <Eigen/Geometry>
+#include <atomic>
 #include <functional>
 #include <limits>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -86,6 +88,12 @@ struct MeshExtent {
   bool IsWhole() const;
 };
 
+/// Thrown by Phantom::Build when its cancel flag was set.
+class PhantomBuildCancelled : public std::runtime_error {
+ public:
+  PhantomBuildCancelled() : std::runtime_error("the phantom build was cancelled") {}
+};
+
 /// One meshed vessel tree as Build derives it: the mesh, the unit outward lumen normal at each
 /// vertex (the tree field's gradient) and the vessel id of each face.
 struct TreeSurface {
@@ -101,10 +109,13 @@ class Phantom {
   /// structures. Deterministic: the same scene, settings and extent give the same mesh bytes,
   /// in one process or in several, whatever the number of threads (the trees are meshed in
   /// parallel when more than one processor is usable).
+  /// `cancel` (may be null): when another thread sets it, meshing stops within a few
+  /// milliseconds and Build throws PhantomBuildCancelled.
   /// @throws std::logic_error if CGAL produces an empty or open mesh (a bug or an impossible
   /// resolution), or for an empty extent.
   static Phantom Build(const PhantomScene& scene, const MeshConfig& mesh,
-                       const MeshExtent& extent = MeshExtent{});
+                       const MeshExtent& extent = MeshExtent{},
+                       const std::atomic<bool>* cancel = nullptr);
 
   /// The phantom Build makes, from the tree surfaces a Build of the same scene, mesh settings
   /// and extent made before (tree_surface(i) for each tree, e.g. kept in an on-disk cache): the

@@ -10,6 +10,7 @@
 #include <sched.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -100,6 +101,16 @@ TEST(Phantom, FromSurfacesOfABuildIsThatPhantom) {
   wrong.mesh.faces[0][1] = static_cast<int>(wrong.mesh.vertices.size());
   EXPECT_THROW(Phantom::FromSurfaces(TubeScene(), MeshExtent{}, {wrong}), std::logic_error);
   EXPECT_THROW(Phantom::FromSurfaces(TubeScene(), MeshExtent{}, {}), std::logic_error);
+}
+
+// A set cancel flag stops the meshing (unwinding CGAL's mesher: the sanitizer build checks
+// that nothing leaks); a clear one changes nothing.
+TEST(Phantom, ACancelledBuildThrowsAndAClearFlagBuildsTheSamePhantom) {
+  std::atomic<bool> cancel{true};
+  EXPECT_THROW(Phantom::Build(TubeScene(), FineMesh(), MeshExtent{}, &cancel), PhantomBuildCancelled);
+  cancel = false;
+  const Phantom p = Phantom::Build(TubeScene(), FineMesh(), MeshExtent{}, &cancel);
+  EXPECT_EQ(p.tree_mesh(0).faces, Tube().tree_mesh(0).faces);
 }
 
 TEST(Phantom, ObliqueCrossSectionHasTheEllipseArea) {

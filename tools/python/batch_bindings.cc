@@ -71,9 +71,12 @@ void BindBatch(py::module_& m) {
         o.figures = figures;
         ValidateSweepOptions(o);
         const SweepPlan plan = PlanSweep(d);
-        // RunSweep has no cancellation hook: a KeyboardInterrupt is raised when it ends (its
-        // journal makes a rerun resume).
-        RunJob(progress, [&](Job&) { RunSweep(plan, out, o); });
+        // A KeyboardInterrupt stops the rows running and starts no more; the journal of the
+        // rows done makes a rerun resume.
+        RunJob(progress, [&](Job& job) {
+          o.cancel = &job.cancel;
+          RunSweep(plan, out, o);
+        });
         return plan.rows();
       },
       py::arg("base"), py::arg("out"), py::arg("overrides"), py::arg("params"), py::arg("random"),

@@ -24,9 +24,10 @@ struct BuiltPhantom {
   MeshExtent extent;
 };
 
-BuiltPhantom Build(const Scenario& s) {
-  // As the command: from the anatomy cache when it holds it (tools/runner/anatomy_cache.h).
-  MeshedAnatomy a = LoadOrBuildAnatomy(s, AnatomyCacheSettings::FromEnvironment());
+BuiltPhantom Build(const Scenario& s, const std::atomic<bool>* cancel) {
+  // As the command: from the anatomy cache when it holds it (tools/runner/anatomy_cache.h);
+  // a KeyboardInterrupt stops the meshing (the caller raises it).
+  MeshedAnatomy a = LoadOrBuildAnatomy(s, AnatomyCacheSettings::FromEnvironment(), cancel);
   BuiltPhantom b;
   b.drawn = std::move(a.drawn);
   b.truth_L = std::move(a.truth_L);
@@ -41,7 +42,7 @@ void BindPhantom(py::module_& m) {
   m.def(
       "phantom",
       [](const PyScenario& s, py::object progress) {
-        BuiltPhantom b = RunJob(progress, [&](Job&) { return Build(s.value); });
+        BuiltPhantom b = RunJob(progress, [&](Job& job) { return Build(s.value, &job.cancel); });
         const Phantom& phantom = *b.phantom;
         nlohmann::json truth = PhantomGroundTruthJson(s.value, b.drawn, phantom, b.truth_L, b.extent);
         py::list meshes;

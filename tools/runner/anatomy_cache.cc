@@ -256,7 +256,7 @@ GroundTruth TruthOf(const Scenario& s, const DrawnScene& drawn) {
 }
 
 // Meshes the trees while the (analytic) ground truth is computed in a thread.
-void Build(const Scenario& s, MeshedAnatomy* a) {
+void Build(const Scenario& s, MeshedAnatomy* a, const std::atomic<bool>* cancel) {
   std::exception_ptr truth_error;
   std::thread truth_thread([&]() {
     try {
@@ -266,7 +266,7 @@ void Build(const Scenario& s, MeshedAnatomy* a) {
     }
   });
   try {
-    a->phantom = std::make_unique<const Phantom>(Phantom::Build(a->drawn.scene, s.phantom.mesh, a->extent));
+    a->phantom = std::make_unique<const Phantom>(Phantom::Build(a->drawn.scene, s.phantom.mesh, a->extent, cancel));
   } catch (...) {
     truth_thread.join();
     throw;
@@ -309,12 +309,13 @@ std::string AnatomyEntryName(const Scenario& s) {
   return HashHex(HashText(KeyText(s, ScanMeshExtent(s)))) + kAnatomySuffix;
 }
 
-MeshedAnatomy LoadOrBuildAnatomy(const Scenario& s, const AnatomyCacheSettings& cache) {
+MeshedAnatomy LoadOrBuildAnatomy(const Scenario& s, const AnatomyCacheSettings& cache,
+                                 const std::atomic<bool>* cancel) {
   MeshedAnatomy a;
   a.drawn = MakeFemoralScene(s.phantom, s.seed);
   a.extent = ScanMeshExtent(s);
   if (cache.dir.empty()) {
-    Build(s, &a);
+    Build(s, &a, cancel);
     return a;
   }
   const uint64_t key = HashText(KeyText(s, a.extent));
@@ -330,7 +331,7 @@ MeshedAnatomy LoadOrBuildAnatomy(const Scenario& s, const AnatomyCacheSettings& 
     Warn(a.entry + " " + why + "; rebuilt");
     a.source = AnatomySource::kRebuilt;
   }
-  Build(s, &a);
+  Build(s, &a, cancel);
   std::string why;
   if (WriteEntry(a.entry, EntryBytes(key, *a.phantom, a.truth_L), &why))
     TrimAnatomyCache(cache.dir, cache.max_bytes);

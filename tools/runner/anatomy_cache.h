@@ -17,6 +17,7 @@
 /// that is truncated, corrupt or of another key is rebuilt, with one warning line on stderr.
 /// An unwritable cache costs the speed only: one warning line, and the anatomy is built.
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -58,7 +59,9 @@ struct MeshedAnatomy {
 /// Scenario s's anatomy: the drawn scene, its phantom meshed over ScanMeshExtent(s) and its
 /// ground truth. From the cache when it holds an intact entry for them, else built (the truth
 /// in a thread while the trees are meshed) and stored. Same result either way, bit for bit.
-MeshedAnatomy LoadOrBuildAnatomy(const Scenario& s, const AnatomyCacheSettings& cache);
+/// `cancel` (may be null) stops the meshing: PhantomBuildCancelled (phantoms/phantom.h).
+MeshedAnatomy LoadOrBuildAnatomy(const Scenario& s, const AnatomyCacheSettings& cache,
+                                 const std::atomic<bool>* cancel = nullptr);
 
 /// The entry file name (16 hex digits + ".anatomy") of scenario s's anatomy.
 std::string AnatomyEntryName(const Scenario& s);

@@ -76,13 +76,18 @@ bool AnyFault(const ScanFaultsConfig& f) {
          f.subject_motion != SubjectMotion::kNone || f.drop_probability != 0;
 }
 
-std::shared_ptr<const AnatomyStage> MakeAnatomy(const Scenario& s, uint64_t key) {
+std::shared_ptr<const AnatomyStage> MakeAnatomy(const Scenario& s, uint64_t key, const std::atomic<bool>* cancel) {
   const auto t0 = std::chrono::steady_clock::now();
   auto a = std::make_shared<AnatomyStage>();
   a->key = key;
   // Only the part of each tree the scan can image is meshed (ScanMeshExtent); from the on-disk
   // anatomy cache when it holds it.
-  MeshedAnatomy m = LoadOrBuildAnatomy(s, AnatomyCacheSettings::FromEnvironment());
+  MeshedAnatomy m;
+  try {
+    m = LoadOrBuildAnatomy(s, AnatomyCacheSettings::FromEnvironment(), cancel);
+  } catch (const PhantomBuildCancelled&) {
+    throw RunCancelled();  // RunOptions::cancel was set while the trees were meshed
+  }
   a->drawn = std::move(m.drawn);
   a->phantom = std::move(m.phantom);
   a->truth_L = std::move(m.truth_L);
@@ -482,7 +487,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
           }
         }
         simulated = true;
-        r.anatomy = cache->Get<AnatomyStage>(kAnatomy, keys.anatomy, [&] { return MakeAnatomy(s, keys.anatomy); },
+        r.anatomy = cache->Get<AnatomyStage>(kAnatomy, keys.anatomy, [&] { return MakeAnatomy(s, keys.anatomy, o.cancel); },
                                              &anatomy_hit);
         anatomy_s = anatomy_hit ? 0 : r.anatomy->seconds;
         anatomy_hit = anatomy_hit || r.anatomy->loaded;  // reported as cached, with its load time

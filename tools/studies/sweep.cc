@@ -804,8 +804,13 @@ void RunSweep(const SweepPlan& plan, const std::string& dir_text, const SweepOpt
   Progress progress("bifurc sweep:", shard_rows, "rows", Progress::Wanted(o.quiet));
   progress.SetOffset(done.size());
   if (o.shards > 1) progress.SetSuffix(" of shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards));
+  std::atomic<bool> cancelled{false};
   auto work = [&]() {
-    while (!failed) {
+    while (!failed && !cancelled) {
+      if (o.cancel != nullptr && o.cancel->load()) {
+        cancelled = true;
+        return;
+      }
       const size_t i = next++;
       if (i >= todo.size()) return;
       const size_t row = todo[i], c = row / nm, mi = row % nm;
@@ -819,6 +824,7 @@ void RunSweep(const SweepPlan& plan, const std::string& dir_text, const SweepOpt
         ro.jobs = jobs > 1 ? 1 : 0;
         ro.cache = &cache;
         ro.disk_cache_dir = o.cache_dir;
+        ro.cancel = o.cancel;
         Scenario s;
         StageKeys keys;
         if (downstream_only) {
@@ -841,6 +847,8 @@ void RunSweep(const SweepPlan& plan, const std::string& dir_text, const SweepOpt
         if (::write(fd, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
           throw InputError(journal + ": write failed");
         progress.Add();
+      } catch (const RunCancelled&) {
+        cancelled = true;
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(io_mutex);
         if (!failed) {
@@ -859,6 +867,10 @@ void RunSweep(const SweepPlan& plan, const std::string& dir_text, const SweepOpt
   if (failed) {
     if (error_is_input) throw InputError(error);
     throw std::runtime_error(error);
+  }
+  if (cancelled) {
+    progress.Finish(false);
+    throw RunCancelled();  // the journal holds the rows done: a rerun resumes
   }
   progress.Finish(true);
   done = ReadJournal(journal, meta);

@@ -10,6 +10,7 @@
 /// crossed with the `seed` values when `seed` is swept. Row index = configuration *
 /// population size + member.
 
+#include <atomic>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -78,6 +79,10 @@ struct SweepOptions {
   bool cv_leave_one_out = false;
   bool quiet = false;
   bool figures = true;
+  /// Cancellation (the Python module's KeyboardInterrupt): when another thread sets it, no
+  /// new row starts and the rows running stop (RunOptions::cancel); RunSweep then throws
+  /// RunCancelled, leaving the journal of the rows done, so that a rerun resumes. May be null.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// The objectives, each with whether higher is better.

@@ -1,7 +1,10 @@
 """bifurc.suite and bifurc.sweep: the tables `bifurc suite` and `bifurc sweep` write."""
 
+import _thread
 import csv
 import json
+import threading
+import time
 
 import pytest
 
@@ -43,3 +46,26 @@ def test_sweep_rows_are_its_results_csv(bifurc, tmp_path):
     assert r["aggregate"] and "success_rate" in r["aggregate"][0]
     with pytest.raises(bifurc.InputError, match="pipeline.nope"):
         bifurc.sweep(DEFAULT, tmp_path / "bad", {"pipeline.nope": "1,2"})
+
+
+def test_a_keyboard_interrupt_stops_a_sweep_and_a_rerun_resumes_it(bifurc, tmp_path):
+    # Every row its own scan (a scan length), so that each takes a while.
+    params = {"scan.length_mm": "30,32,34,36,38,40"}
+    full = bifurc.sweep(DEFAULT, tmp_path / "whole", params, jobs=2)
+    out = tmp_path / "cut"
+    # Ctrl-C once the first row is in the journal.
+    def interrupt_after_a_row():
+        while not (out / "rows.journal").exists() or not (out / "rows.journal").read_text():
+            time.sleep(0.01)
+        _thread.interrupt_main()
+    watcher = threading.Thread(target=interrupt_after_a_row, daemon=True)
+    watcher.start()
+    with pytest.raises(KeyboardInterrupt):
+        bifurc.sweep(DEFAULT, out, params, jobs=1)
+    watcher.join()
+    assert not (out / "result.json").exists()
+    journal = (out / "rows.journal").read_text().splitlines()
+    assert 1 <= len(journal) < 6
+    resumed = bifurc.sweep(DEFAULT, out, params, jobs=2)
+    assert resumed["rows"] == full["rows"]
+    assert (out / "results.csv").read_text() == (tmp_path / "whole" / "results.csv").read_text()

@@ -1,8 +1,12 @@
 """bifurc.phantom: the meshes and ground truth `bifurc phantom` writes."""
 
+import _thread
 import struct
+import threading
+import time
 
 import numpy as np
+import pytest
 
 from conftest import DEFAULT, SHORT, SHORT_SET, cli, load_json
 
@@ -35,3 +39,17 @@ def test_meshes_and_truth_equal_the_command_files(bifurc, tmp_path):
         stl = read_binary_stl(tmp_path / f"{m['tree']}.stl")
         assert stl.shape == (len(f), 3, 3)
         assert np.allclose(stl, v[f].astype(np.float32), atol=1e-3)
+
+
+def test_a_keyboard_interrupt_stops_the_meshing(bifurc, monkeypatch):
+    # Meshed here (not read from the anatomy cache), finely: about 3 s when not interrupted.
+    monkeypatch.setenv("BIFURC_CACHE", "off")
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    t0 = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        bifurc.phantom(DEFAULT, set={"phantom.mesh.facet_distance_mm": 0.01})
+    elapsed = time.monotonic() - t0
+    timer.cancel()
+    assert elapsed < 1.5, f"the meshing went on {elapsed:.1f} s after Ctrl-C"
+    assert bifurc.phantom(DEFAULT, set=SHORT)["meshes"]

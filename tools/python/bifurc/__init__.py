@@ -363,7 +363,8 @@ def sweep(base, out, params, *, set=None, random=0, random_seed=1, objective="su
     """`bifurc sweep` (docs/sweeps.md) into the folder `out` (resumable: a rerun continues).
     params: {"pipeline.delta_s_px": "4:8:1", ...} or ["KEY=SPEC", ...]. Returns {"rows":
     results.csv as a list of dicts, "aggregate": aggregate.csv as a list of dicts, "dir": out}.
-    A KeyboardInterrupt is raised when the sweep returns (it has no cancellation point)."""
+    A KeyboardInterrupt stops the rows running and starts no more; the rows done stay in the
+    folder's journal, so the same call again resumes the sweep."""
     specs = [f"{k}={v}" for k, v in params.items()] if isinstance(params, dict) else list(params)
     _bifurc.sweep(_os.fspath(base), _os.fspath(out), _overrides(set), specs, int(random), int(random_seed),
                   objective, jobs, figures, progress)
