@@ -5,7 +5,8 @@
 # of `bifurc --help`, `bifurc keys`, `bifurc detect` on a 120-frame 256 x 256 tube sweep
 # (written first with `bifurc tubes`), `bifurc phantom scenarios/default.yaml` (5 runs, on one
 # processor with taskset when available) and `bifurc run scenarios/default.yaml` (5 runs, on two
-# processors when available). Numbers go into the docs, never into tests.
+# processors when available), each without the anatomy cache (cold) and from it (warm). Numbers
+# go into the docs, never into tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bifurc=${1:-build/bin/bifurc}
@@ -44,5 +45,9 @@ command -v taskset > /dev/null && [ "$(nproc)" -ge 2 ] && pin2=(taskset -c 0,1)
 time_ms "$runs" "bifurc --help" "$bifurc" --help
 time_ms "$runs" "bifurc keys" "$bifurc" keys
 time_ms "$runs" "bifurc detect (120 frames, 256x256)" "$bifurc" detect "$work/sweep" --out "$work/detect"
-time_ms 5 "bifurc phantom default.yaml (1 cpu)" "${pin[@]}" "$bifurc" phantom scenarios/default.yaml --out "$work/phantom"
-time_ms 5 "bifurc run default.yaml (2 cpus)" "${pin2[@]}" "$bifurc" run scenarios/default.yaml --quiet --out "$work/run"
+# Cold: without the anatomy cache (every process meshes); warm: from a cache in the work folder
+# that the warm-up run fills (never the user's cache).
+BIFURC_CACHE=off time_ms 5 "bifurc phantom default.yaml (1 cpu)" "${pin[@]}" "$bifurc" phantom scenarios/default.yaml --out "$work/phantom"
+BIFURC_CACHE=off time_ms 5 "bifurc run default.yaml (2 cpus)" "${pin2[@]}" "$bifurc" run scenarios/default.yaml --quiet --out "$work/run"
+BIFURC_CACHE_DIR="$work/cache" time_ms 5 "bifurc phantom (anatomy cache warm)" "${pin[@]}" "$bifurc" phantom scenarios/default.yaml --out "$work/phantom"
+BIFURC_CACHE_DIR="$work/cache" time_ms 5 "bifurc run (anatomy cache warm)" "${pin2[@]}" "$bifurc" run scenarios/default.yaml --quiet --out "$work/run"
