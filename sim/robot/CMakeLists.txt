@@ -9,8 +9,15 @@ target_sources(bifurc_sim PRIVATE
   internal/mujoco_support.cc
   internal/arm_control.cc
   internal/robot_sweep.cc
+  internal/mujoco_lazy.cc
 )
-target_link_libraries(bifurc_sim PRIVATE mujoco::mujoco)
+# MuJoCo's headers only: the library is dlopen'ed by its soname on first use
+# (internal/mujoco_lazy.cc), so that it and its X11/GL dependencies do not load with every command.
+bifurc_soname_of(mujoco::mujoco bifurc_mujoco_soname)
+get_target_property(bifurc_mujoco_include mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(bifurc_sim PRIVATE ${bifurc_mujoco_include})
+target_compile_definitions(bifurc_sim PRIVATE BIFURC_LIBMUJOCO_SONAME="${bifurc_mujoco_soname}")
+target_link_libraries(bifurc_sim PRIVATE ${CMAKE_DL_LIBS})
 bifurc_fuzz_coverage(TARGET bifurc_sim robot_config.cc)
 
 # bifurc::sim_render — headless OSMesa rendering of a simulated scan. Only the CLI (and its own

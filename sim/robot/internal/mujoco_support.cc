@@ -32,8 +32,10 @@ const char* WarningName(int i) {
 void InstallHandlers() {
   static std::once_flag once;
   std::call_once(once, [] {
-    mju_user_error = ErrorHandler;
-    mju_user_warning = WarningHandler;
+    // The library's own handler pointers (MuJoCo is loaded on first use: mujoco_lazy.cc).
+    using Handler = void (*)(const char*);
+    *static_cast<Handler*>(MujocoSymbol("mju_user_error")) = ErrorHandler;
+    *static_cast<Handler*>(MujocoSymbol("mju_user_warning")) = WarningHandler;
   });
 }
 

@@ -30,6 +30,10 @@ struct DataDeleter {
 using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
+/// The address of `name` in libmujoco, which is loaded on the first call (mujoco_lazy.cc);
+/// throws MujocoError naming the library if it cannot be loaded or lacks the symbol.
+void* MujocoSymbol(const char* name);
+
 /// Installs the handlers once per process: mju_user_error throws MujocoError, mju_user_warning
 /// appends to a thread-local list (TakeWarnings).
 void InstallHandlers();

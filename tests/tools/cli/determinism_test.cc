@@ -31,11 +31,13 @@ std::string Bytes(const fs::path& p) {
 }
 
 // result.json without what legitimately differs between runs: the times (stage times, the
-// pipeline's step times, the robot scan's wall time and real-time factor) and the output
-// folder's name.
+// pipeline's step times, the robot scan's wall time and real-time factor), which stages came
+// from a cache (the on-disk anatomy cache: the first of two runs may mesh, the second read) and
+// the output folder's name.
 nlohmann::json Comparable(const fs::path& result, const fs::path& out) {
   nlohmann::json j = nlohmann::json::parse(Bytes(result));
   j.erase("timing_s");
+  j.erase("cached_stages");
   if (j.contains("pipeline")) j["pipeline"].erase("timings_ms");
   if (j.contains("scan") && j["scan"].is_object()) {
     j["scan"].erase("wall_time_s");
