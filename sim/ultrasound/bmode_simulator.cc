@@ -87,12 +87,14 @@ constexpr int kWeightBins = 64;  // quantisation of the node fraction along y_L
 
 // The convolutions keep the sums of a block of kConvBlock samples in registers while the taps
 // run over it: two 8-float vectors (GCC vector extension; split on targets without AVX),
-// loaded and stored at any float alignment through At8.
+// loaded and stored at any float alignment by Load8 / Store8 (memcpy: unaligned moves; through
+// an under-aligned vector typedef, clang's sanitizer build emitted aligned moves that faulted).
 typedef float Float8 __attribute__((vector_size(8 * sizeof(float))));
-typedef float Float8Unaligned __attribute__((vector_size(8 * sizeof(float)), aligned(4), may_alias));
 constexpr int kConvBlock = 16;
-inline Float8Unaligned& At8(float* p) { return *reinterpret_cast<Float8Unaligned*>(p); }
-inline const Float8Unaligned& At8(const float* p) { return *reinterpret_cast<const Float8Unaligned*>(p); }
+// By pointer and reference: a vector passed or returned by value outside the AVX clones would
+// change the ABI (clang refuses it).
+inline void Load8(Float8* v, const float* p) { std::memcpy(v, p, sizeof(*v)); }
+inline void Store8(float* p, const Float8& v) { std::memcpy(p, &v, sizeof(v)); }
 
 // One scanline through the complex axial kernel: out[j] = sum over k = -h..h, in that order,
 // of c_k in[j - k] (c_k = cr[k + h] + i ci[k + h]), terms with j - k outside [0, n) left out;
@@ -118,17 +120,20 @@ BIFURC_SIMD_CLONES void AxialLine(const float* __restrict cr, const float* __res
     Float8 ar0 = {}, ai0 = {}, ar1 = {}, ai1 = {};
     for (int k = -h; k <= h; ++k) {
       const float hr = cr[k + h], hi = ci[k + h];
-      const Float8 sr0 = At8(ir + j - k), si0 = At8(ii + j - k);
-      const Float8 sr1 = At8(ir + j + 8 - k), si1 = At8(ii + j + 8 - k);
+      Float8 sr0, si0, sr1, si1;
+      Load8(&sr0, ir + j - k);
+      Load8(&si0, ii + j - k);
+      Load8(&sr1, ir + j + 8 - k);
+      Load8(&si1, ii + j + 8 - k);
       ar0 += hr * sr0 - hi * si0;
       ai0 += hr * si0 + hi * sr0;
       ar1 += hr * sr1 - hi * si1;
       ai1 += hr * si1 + hi * sr1;
     }
-    At8(orr + j) = ar0;
-    At8(oi + j) = ai0;
-    At8(orr + j + 8) = ar1;
-    At8(oi + j + 8) = ai1;
+    Store8(orr + j, ar0);
+    Store8(oi + j, ai0);
+    Store8(orr + j + 8, ar1);
+    Store8(oi + j + 8, ai1);
   }
   for (; j < n; ++j) edge(j);
 }
@@ -142,15 +147,20 @@ BIFURC_SIMD_CLONES void LateralLine(const float* __restrict w, const float* cons
   for (; j + kConvBlock <= n; j += kConvBlock) {
     Float8 ar0 = {}, ai0 = {}, ar1 = {}, ai1 = {};
     for (int m = 0; m < taps; ++m) {
-      ar0 += w[m] * At8(src_re[m] + j);
-      ai0 += w[m] * At8(src_im[m] + j);
-      ar1 += w[m] * At8(src_re[m] + j + 8);
-      ai1 += w[m] * At8(src_im[m] + j + 8);
+      Float8 r0, i0, r1, i1;
+      Load8(&r0, src_re[m] + j);
+      Load8(&i0, src_im[m] + j);
+      Load8(&r1, src_re[m] + j + 8);
+      Load8(&i1, src_im[m] + j + 8);
+      ar0 += w[m] * r0;
+      ai0 += w[m] * i0;
+      ar1 += w[m] * r1;
+      ai1 += w[m] * i1;
     }
-    At8(orr + j) = ar0;
-    At8(oi + j) = ai0;
-    At8(orr + j + 8) = ar1;
-    At8(oi + j + 8) = ai1;
+    Store8(orr + j, ar0);
+    Store8(oi + j, ai0);
+    Store8(orr + j + 8, ar1);
+    Store8(oi + j + 8, ai1);
   }
   for (; j < n; ++j) {
     float ar = 0.f, ai = 0.f;
