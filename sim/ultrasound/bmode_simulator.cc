@@ -207,6 +207,20 @@ inline uint32_t ColumnHashOf(int32_t ix, int32_t iz, uint32_t seed32) {
   return Mix32(static_cast<uint32_t>(ix) * 0x8da6b343U ^ static_cast<uint32_t>(iz) * 0xd8163841U ^ seed32);
 }
 
+// *re += w s, *im likewise, for the scatterer sum s of the four column nodes from table index k0
+// (kColumnStride apart, wrapped) weighted by w0..w3 and summed in that order.
+__attribute__((always_inline)) inline void AddColumn(const float* __restrict table, uint32_t k0, float w0,
+                                                     float w1, float w2, float w3, float w, float* re,
+                                                     float* im) {
+  constexpr uint32_t kMask = (1u << 15) - 1;
+  const uint32_t k1 = (k0 + kColumnStride) & kMask, k2 = (k0 + 2 * kColumnStride) & kMask,
+                 k3 = (k0 + 3 * kColumnStride) & kMask;
+  const float sr = w0 * table[2 * k0] + w1 * table[2 * k1] + w2 * table[2 * k2] + w3 * table[2 * k3];
+  const float si = w0 * table[2 * k0 + 1] + w1 * table[2 * k1 + 1] + w2 * table[2 * k2 + 1] + w3 * table[2 * k3 + 1];
+  *re += w * sr;
+  *im += w * si;
+}
+
 // re[j] += w[j] s_j, im likewise, where s_j is the scatterer sum of sample j: with `columns`,
 // the four nodes iy0 - 1 .. iy0 + 2 of its y column weighted by wtable[q] (q the fraction of
 // gy past iy0 in kWeightBins bins) and summed in that order, else the node at floor(gy).
@@ -226,12 +240,7 @@ BIFURC_SIMD_CLONES void SpeckleSum(const SpeckleRay& g, bool columns, const floa
     for (int j = 0; j < n; ++j) {
       const uint32_t h = ColumnHashOf(FastFloor(g.gx0 + j * g.gdx), FastFloor(g.gz0 + j * g.gdz), g.seed32);
       const uint32_t k0 = (h + dk) & kMask;
-      const uint32_t k1 = (k0 + kColumnStride) & kMask, k2 = (k0 + 2 * kColumnStride) & kMask,
-                     k3 = (k0 + 3 * kColumnStride) & kMask;
-      const float sr = w0 * table[2 * k0] + w1 * table[2 * k1] + w2 * table[2 * k2] + w3 * table[2 * k3];
-      const float si = w0 * table[2 * k0 + 1] + w1 * table[2 * k1 + 1] + w2 * table[2 * k2 + 1] + w3 * table[2 * k3 + 1];
-      re[j] += w[j] * sr;
-      im[j] += w[j] * si;
+      AddColumn(table, k0, w0, w1, w2, w3, w[j], &re[j], &im[j]);
     }
   } else if (columns) {
     for (int j = 0; j < n; ++j) {
@@ -241,12 +250,7 @@ BIFURC_SIMD_CLONES void SpeckleSum(const SpeckleRay& g, bool columns, const floa
       const int q = 4 * std::min(kWeightBins - 1, static_cast<int>((gy - iy0) * kWeightBins));
       const float w0 = wtable[q], w1 = wtable[q + 1], w2 = wtable[q + 2], w3 = wtable[q + 3];
       const uint32_t k0 = (h + static_cast<uint32_t>(iy0 - 1) * kColumnStride) & kMask;
-      const uint32_t k1 = (k0 + kColumnStride) & kMask, k2 = (k0 + 2 * kColumnStride) & kMask,
-                     k3 = (k0 + 3 * kColumnStride) & kMask;
-      const float sr = w0 * table[2 * k0] + w1 * table[2 * k1] + w2 * table[2 * k2] + w3 * table[2 * k3];
-      const float si = w0 * table[2 * k0 + 1] + w1 * table[2 * k1 + 1] + w2 * table[2 * k2 + 1] + w3 * table[2 * k3 + 1];
-      re[j] += w[j] * sr;
-      im[j] += w[j] * si;
+      AddColumn(table, k0, w0, w1, w2, w3, w[j], &re[j], &im[j]);
     }
   } else {
     for (int j = 0; j < n; ++j) {
