@@ -197,6 +197,15 @@ std::string ExactText(double value) {
 }
 
 namespace {
+
+// A byte count a header claims, as an integer when it is one a uint64_t holds, else in
+// scientific notation (sizes multiplied out can exceed 2^64).
+std::string ByteCountText(double bytes) {
+  if (bytes >= 0 && bytes < 1.8e19) return std::to_string(static_cast<uint64_t>(bytes));
+  std::ostringstream out;
+  out << bytes;
+  return out.str();
+}
 // The compressed pixel data of a MetaImage, `present` bytes at `offset` of `data_path`, inflated
 // by zlib in bounded steps: InputError unless it is one complete stream of exactly `expected`
 // bytes.
@@ -418,7 +427,7 @@ NrrdFile ReadNrrd(const std::string& path) {
     const double file_bytes = static_cast<double>(fs::file_size(path, ec));
     const bool detached = io->dataFNArr != nullptr && io->dataFNArr->len > 0;
     if (expected > double(1u << 30) * 4 || (!detached && expected > 1100.0 * file_bytes + 4096))
-      throw InputError(path + ": sizes: " + sizes_text + " need " + std::to_string(static_cast<uint64_t>(expected)) +
+      throw InputError(path + ": sizes: " + sizes_text + " need " + ByteCountText(expected) +
                        " bytes, more than the file can hold");
   }
   std::unique_ptr<Nrrd, NrrdDeleter> nrrd(nrrdNew());

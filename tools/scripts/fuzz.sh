@@ -98,7 +98,7 @@ run_one() {
   fi
   local stats execs
   stats=$(grep -E '^#[0-9]+.*cov:' "$log" | tail -1 | sed -E 's/^#[0-9]+[[:space:]]+[A-Z]+[[:space:]]+//')
-  execs=$(grep -E '^stat::number_of_executed_units:' "$log" | awk '{print $2}')
+  execs=$(grep -E '^stat::number_of_executed_units:' "$log" | awk '{print $2}' | tail -n 1)  # a crash can print it twice
   # Interrupted from outside (a signal, not a finding): no ledger row, the campaign retries.
   if [ "$rc" -ne 0 ] && grep -q 'libFuzzer: run interrupted' "$log"; then
     printf 'fuzz: %-11s interrupted from outside after %s executions (no ledger row)\n' "$t" \

@@ -71,6 +71,10 @@ TEST(SlicerSequence, BadFilesAreOneLineNamingTheFileAndField) {
   EXPECT_EQ(truncated.find('\n'), std::string::npos);
   const std::string lying = error_of(replace(bytes, "sizes: 17 11 1 5", "sizes: 17 11 1 6"));
   EXPECT_EQ(lying.rfind(path + ": ", 0), 0u) << lying;
+  // Sizes whose product passes 2^64 (found by the seq_nrrd fuzz target: the byte count was
+  // cast to an integer it does not fit).
+  const std::string huge = error_of(replace(bytes, "sizes: 17 11 1 5", "sizes: 1 18446744073709551615 1 1"));
+  EXPECT_EQ(huge, path + ": sizes: 1 18446744073709551615 1 1 need 1.84467e+19 bytes, more than the file can hold");
   EXPECT_EQ(error_of("NRRD0004\ntype: float\ndimension: 1\nsizes: 2\nencoding: raw\nendian: little\n\n12345678"),
             path + ": type: must be uint8 or uint16 (got float)");
   EXPECT_EQ(error_of(replace(bytes, "axis 3 item 2 ProbeToReferenceTransform:=", "axis 3 item 2 Other:=")),
