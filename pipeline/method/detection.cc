@@ -57,7 +57,7 @@ FrameDetections DetectVessels(const ErosionTree& tree, const PipelineConfig& con
   if (!tree.exact()) return DetectVessels(tree.mask(), config);
   FrameDetections out;
   out.segments_before_erosion = tree.segments_before();
-  for (const ErosionTree::Stop& s : tree.Stops(config.delta_s_px)) {
+  for (const ErosionTree::Stop& s : tree.Stops(config.delta_s_px, config.erosion_vanishing)) {
     const Circle& mec = s.at->mec;
     if (mec.radius_px < config.delta_n_px) {
       ++out.dropped_as_noise;

@@ -90,7 +90,12 @@ void ErodePerSegment(Piece piece, int iteration, const PipelineConfig& cfg,
     out->push_back(Emit(piece, iteration, false, mec));  // fixed point of the majority filter
     return;
   }
-  for (Piece& child : SplitPieces(next, piece.origin)) {
+  std::vector<Piece> children = SplitPieces(next, piece.origin);
+  if (children.empty() && cfg.erosion_vanishing == ErosionVanishing::kKeepLast) {
+    out->push_back(Emit(piece, iteration, false, mec));  // it erodes away: keep its last level
+    return;
+  }
+  for (Piece& child : children) {
     if (cfg.erosion_rule == ErosionRule::kErode) {
       // The child's distances are the parent's (erosion levels nest), restricted to the child.
       const cv::Rect in_parent(child.origin - piece.origin, child.bin.size());
@@ -134,6 +139,15 @@ void ErodeGlobal(const cv::Mat& padded, const PipelineConfig& cfg,
         out->push_back(Emit(pieces[i], it, done, mecs[i]));
       return;
     }
+    // keep_last: a piece with no pixel left at the next level is emitted at this one.
+    if (cfg.erosion_vanishing == ErosionVanishing::kKeepLast)
+      for (size_t i = 0; i < pieces.size(); ++i) {
+        const Piece& p = pieces[i];
+        const cv::Rect in_level(p.origin - origin, p.bin.size());
+        cv::Mat kept;
+        cv::bitwise_and(next(in_level), p.bin, kept);
+        if (cv::countNonZero(kept) == 0) out->push_back(Emit(p, it, false, mecs[i]));
+      }
     level = next;
   }
 }
@@ -395,7 +409,12 @@ class FastPerSegment {
     if (hi >= cfg_.max_erosion_iterations) return Emit(pixels, hi, c_hi, false);
     // The piece splits (or vanishes) at level last + 1: recurse into its components there.
     const int next = last + 1;
-    ForEachComponentAbove(pixels, next, [&](std::vector<int> child) { Process(std::move(child), next); });
+    bool any = false;
+    ForEachComponentAbove(pixels, next, [&](std::vector<int> child) {
+      any = true;
+      Process(std::move(child), next);
+    });
+    if (!any && cfg_.erosion_vanishing == ErosionVanishing::kKeepLast) Emit(pixels, hi, c_hi, false);
   }
 
   // Calls f(component) for each 8-connected component of {dist > level} within `pixels`.

@@ -14,7 +14,7 @@ bool ErosionTree::BuiltFor(const PipelineConfig& config) const {
 // The walk of FastPerSegment::Process over recorded MECs: stop at the node's first level if it
 // is below delta_s, else at the binary search's level in (level, hi] if hi is, else at the cap,
 // else continue in the pieces it splits into.
-void ErosionTree::Walk(int index, double delta_s_px, std::vector<Stop>* out) const {
+void ErosionTree::Walk(int index, double delta_s_px, bool keep_last, std::vector<Stop>* out) const {
   const Node& n = nodes_[index];
   const Level* at = &levels_[n.levels_begin];  // at[j - n.level]
   if (at[0].mec.radius_px < delta_s_px) {
@@ -36,14 +36,18 @@ void ErosionTree::Walk(int index, double delta_s_px, std::vector<Stop>* out) con
     out->push_back({index, n.hi, false, &top});
     return;
   }
-  for (int c = n.children_begin; c < n.children_end; ++c) Walk(c, delta_s_px, out);
+  if (keep_last && n.children_begin == n.children_end) {  // it vanishes at hi + 1
+    out->push_back({index, n.hi, false, &top});
+    return;
+  }
+  for (int c = n.children_begin; c < n.children_end; ++c) Walk(c, delta_s_px, keep_last, out);
 }
 
-std::vector<ErosionTree::Stop> ErosionTree::Stops(double delta_s_px) const {
+std::vector<ErosionTree::Stop> ErosionTree::Stops(double delta_s_px, ErosionVanishing vanishing) const {
   BIFURC_CHECK(exact_);
   std::vector<Stop> out;
   out.reserve(segments_before_);
-  for (int s = 0; s < segments_before_; ++s) Walk(s, delta_s_px, &out);
+  for (int s = 0; s < segments_before_; ++s) Walk(s, delta_s_px, vanishing == ErosionVanishing::kKeepLast, &out);
   return out;
 }
 
@@ -82,7 +86,7 @@ std::vector<ErodedSegment> ErodeSegments(const ErosionTree& tree, const Pipeline
   if (!tree.exact()) return ErodeSegments(tree.mask(), config, segments_before);
   if (segments_before) *segments_before = tree.segments_before();
   std::vector<ErodedSegment> out;
-  for (const ErosionTree::Stop& stop : tree.Stops(config.delta_s_px)) {
+  for (const ErosionTree::Stop& stop : tree.Stops(config.delta_s_px, config.erosion_vanishing)) {
     ErodedSegment s;
     s.pixels = tree.StopPixels(stop, &s.roi);
     s.mec = stop.at->mec;

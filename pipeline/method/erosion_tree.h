@@ -79,8 +79,9 @@ class ErosionTree {
   /// built for (queries check it).
   bool BuiltFor(const PipelineConfig& config) const;
 
-  /// The pieces erosion stops at for `delta_s_px`, in ErodeSegments' order. Exact trees only.
-  std::vector<Stop> Stops(double delta_s_px) const;
+  /// The pieces erosion stops at for `delta_s_px` (and what a vanishing piece gives), in
+  /// ErodeSegments' order. Exact trees only.
+  std::vector<Stop> Stops(double delta_s_px, ErosionVanishing vanishing = ErosionVanishing::kDrop) const;
 
   /// The pixels of a stop: CV_8U, 255 on the piece at its level, covering the returned rect of
   /// the frame (ErodedSegment::pixels and roi). Exact trees only.
@@ -96,7 +97,7 @@ class ErosionTree {
     std::vector<uint16_t> dist;     // per pixel, in run order
   };
 
-  void Walk(int node, double delta_s_px, std::vector<Stop>* out) const;
+  void Walk(int node, double delta_s_px, bool keep_last, std::vector<Stop>* out) const;
 
   bool exact_ = false;
   ErosionRule rule_ = ErosionRule::kErode;

@@ -31,6 +31,15 @@ enum class ErosionStop {
 BIFURC_ENUM_NAMES(ErosionStop, {ErosionStop::kPerSegment, "per_segment"},
                   {ErosionStop::kGlobal, "global"});
 
+/// What per-segment erosion does with a piece that erodes away (a thin or elongated section:
+/// an oblique branch, a flattened vein) before its MEC radius falls below delta_s.
+enum class ErosionVanishing {
+  kDrop,      ///< the piece is gone: no detection (the literal loop)
+  kKeepLast,  ///< the piece's last non-empty level is its eroded segment (converged = false)
+};
+BIFURC_ENUM_NAMES(ErosionVanishing, {ErosionVanishing::kDrop, "drop"},
+                  {ErosionVanishing::kKeepLast, "keep_last"});
+
 /// How the tracking gate delta_td is applied to the Hungarian assignment.
 enum class TrackGating {
   kRejectAfter,   ///< solve on plain distances, then reject pairs farther than delta_td (paper)
@@ -121,6 +130,7 @@ struct PipelineConfig {
   ErosionRule erosion_rule = ErosionRule::kErode;
   ErosionStop erosion_stop = ErosionStop::kPerSegment;
   int max_erosion_iterations = 64;
+  ErosionVanishing erosion_vanishing = ErosionVanishing::kDrop;
   double delta_s_px = 6;
   double delta_n_px = 3;
 
@@ -168,6 +178,9 @@ struct PipelineConfig {
              "erode = true 3x3 erosion (text); box_threshold = 3x3 box/9 > 0.5 (formula)");
     a->Visit("erosion_stop", &erosion_stop,
              "per_segment = each segment stops below delta_s; global = whole frame (literal)");
+    a->Visit("erosion_vanishing", &erosion_vanishing,
+             "a segment that erodes away before its MEC radius is below delta_s: drop (no detection) or "
+             "keep_last (its last level is detected)");
     a->Visit("max_erosion_iterations", &max_erosion_iterations, "cap on erosion steps so erosion always terminates",
              Range::Closed(0, 10000).Because("more steps than half the 4096 px image side erode nothing more"));
     a->Visit("delta_s_px", &delta_s_px, "erosion stops when the MEC radius is below this (px)",

@@ -272,18 +272,48 @@ std::vector<TrackTyping> TypeTracks(const std::vector<Track>& tracks, const Typi
   return out;
 }
 
+namespace {
+
+// Where a track is cut (indices of the points that start a new piece): Doppler typing where
+// its flow turns between pulsatile and steady, each piece starting at its first coloured
+// sample; the oracle where the truth type of its measured points changes.
+std::vector<size_t> TrackCuts(const Track& t, const TypingEvidence& evidence, const PipelineConfig& config) {
+  std::vector<size_t> cuts;
+  if (config.vessel_typing == VesselTypingMode::kOracle) {
+    VesselType previous = VesselType::kUnknown;
+    for (size_t i = 0; i < t.points.size(); ++i) {
+      const TrackPoint& p = t.points[i];
+      if (p.interpolated || p.detection_index < 0 || p.frame_index >= static_cast<int>(evidence.truth.size()))
+        continue;
+      const auto& frame = evidence.truth[p.frame_index];
+      if (p.detection_index >= static_cast<int>(frame.size())) continue;
+      const VesselType type = frame[p.detection_index];
+      if (type == VesselType::kUnknown) continue;
+      if (previous != VesselType::kUnknown && type != previous) cuts.push_back(i);
+      previous = type;
+    }
+    return cuts;
+  }
+  const std::vector<FlowSample> w = FlowSeries(t, evidence, config);
+  std::vector<size_t> at;
+  SplitPoints(w, 0, w.size(), config, &at);
+  for (size_t k : at) cuts.push_back(w[k].point);
+  return cuts;
+}
+
+}  // namespace
+
 std::vector<Track> SplitMixedTracks(const std::vector<Track>& tracks, const TypingEvidence& evidence,
                                     const PipelineConfig& config, std::vector<int>* split_from) {
   split_from->assign(tracks.size(), -1);
-  if (!ReadsDoppler(config.vessel_typing) || config.typing_split_min_frames <= 0) return tracks;
+  const bool oracle = config.vessel_typing == VesselTypingMode::kOracle && !evidence.truth.empty();
+  if (!oracle && (!ReadsDoppler(config.vessel_typing) || config.typing_split_min_frames <= 0)) return tracks;
   int next_id = 0;
   for (const Track& t : tracks) next_id = std::max(next_id, t.id + 1);
   std::vector<Track> out;
   std::vector<int> from;
   for (const Track& t : tracks) {
-    const std::vector<FlowSample> w = FlowSeries(t, evidence, config);
-    std::vector<size_t> cuts;
-    SplitPoints(w, 0, w.size(), config, &cuts);
+    const std::vector<size_t> cuts = TrackCuts(t, evidence, config);
     if (cuts.empty()) {
       out.push_back(t);
       from.push_back(-1);
@@ -292,7 +322,7 @@ std::vector<Track> SplitMixedTracks(const std::vector<Track>& tracks, const Typi
     // Each piece starts at the frame of its first coloured sample.
     size_t begin = 0;
     for (size_t c = 0; c <= cuts.size(); ++c) {
-      const size_t end = c < cuts.size() ? w[cuts[c]].point : t.points.size();
+      const size_t end = c < cuts.size() ? cuts[c] : t.points.size();
       Track piece;
       piece.id = c == 0 ? t.id : next_id++;
       piece.points.assign(t.points.begin() + begin, t.points.begin() + end);

@@ -101,6 +101,8 @@ struct TrackTyping {
 /// second segment stay with the first. New tracks get ids after the largest one; their
 /// `split_from` is in `split_from` (same order as the result, -1 for unsplit tracks). Returns
 /// the tracks unchanged unless the mode reads Doppler and `typing_split_min_frames` > 0.
+/// The oracle splits at the truth instead: wherever the truth type of consecutive measured
+/// points changes (the upper bound of typing after the tracker's joins).
 std::vector<Track> SplitMixedTracks(const std::vector<Track>& tracks, const TypingEvidence& evidence,
                                     const PipelineConfig& config, std::vector<int>* split_from);
 

@@ -47,9 +47,12 @@ double SecondsSince(std::chrono::steady_clock::time_point t0) {
 
 // The erosion and detection keys of the pipeline section: the only ones detection reads.
 std::string DetectionKeysText(const PipelineConfig& p) {
-  return std::string(EnumName(p.erosion_rule)) + "|" + EnumName(p.erosion_stop) + "|" +
-         std::to_string(p.max_erosion_iterations) + "|" + ValidationError::ToText(p.delta_s_px) +
-         "|" + ValidationError::ToText(p.delta_n_px);
+  std::string text = std::string(EnumName(p.erosion_rule)) + "|" + EnumName(p.erosion_stop) + "|" +
+                     std::to_string(p.max_erosion_iterations) + "|" + ValidationError::ToText(p.delta_s_px) +
+                     "|" + ValidationError::ToText(p.delta_n_px);
+  // Appended only when it is not the default, so that the stage keys of earlier runs hold.
+  if (p.erosion_vanishing != ErosionVanishing::kDrop) text += std::string("|") + EnumName(p.erosion_vanishing);
+  return text;
 }
 
 // The keys the erosion trees read (delta_s_px and delta_n_px are applied when walking them).

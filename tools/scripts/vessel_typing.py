@@ -6,6 +6,8 @@ FIRST (default 13) starts the evaluated seeds past them. Usage (from the reposit
   tools/scripts/vessel_typing.py compare N oracle|degraded|learned|robot [FIRST]
     (robot: the MuJoCo sweep with exact masks, pressing 3 mm every 1.5 s for compression)
   tools/scripts/vessel_typing.py sweep N [FIRST]
+  --set KEY=VALUE (repeatable, anywhere): added to every run, e.g. pipeline.erosion_vanishing=keep_last;
+    runs and outputs then carry a tag made of the settings
   tools/scripts/vessel_typing_figure.py out/studies/vessel_typing/sweep.json docs/figures/doppler_tilt_prf.png
 Runs go to out/studies/vessel_typing/runs (a finished run is not redone)."""
 import itertools, json, os, subprocess, sys
@@ -45,7 +47,21 @@ def summary(rows):
     if covs: out["cov"] = sum(covs)/len(covs)
     return out
 
+EXTRA = []  # --set KEY=VALUE: added to every run
+
+def run_tagged(name, sets):
+    return run(TAG + name, sets + EXTRA)
+
 if __name__ == "__main__":
+    argv = [sys.argv[0]]
+    i = 1
+    while i < len(sys.argv):
+        if sys.argv[i] == "--set" and i + 1 < len(sys.argv):
+            EXTRA.append(sys.argv[i + 1]); i += 2
+        else:
+            argv.append(sys.argv[i]); i += 1
+    sys.argv = argv
+    TAG = "".join(e.split(".")[-1].replace("=", "-") + "_" for e in EXTRA)
     what = sys.argv[1]
     n = int(sys.argv[2]) if len(sys.argv) > 2 else 10
     first = int(sys.argv[4] if what == "compare" and len(sys.argv) > 4 else
@@ -77,15 +93,15 @@ if __name__ == "__main__":
             }
         res = {}
         for c, sets in configs.items():
-            rows = [run(f"{backend}_{c}_s{s}", base + sets + [f"seed={s}"]) for s in seeds]
+            rows = [run_tagged(f"{backend}_{c}_s{s}", base + sets + [f"seed={s}"]) for s in seeds]
             res[c] = summary(rows)
             print(c, json.dumps(res[c]), flush=True)
-        json.dump(res, open(os.path.join(OUT, "..", f"compare_{backend}_{first}-{first + n - 1}.json"), "w"), indent=1)
+        json.dump(res, open(os.path.join(OUT, "..", f"compare_{TAG}{backend}_{first}-{first + n - 1}.json"), "w"), indent=1)
     elif what == "sweep":
         res = {}
         for tilt, prf in itertools.product([0, 5, 10, 15, 20, 25], [2000, 3500, 5000, 8000]):
-            rows = [run(f"sweep_t{tilt}_p{prf}_s{s}", ["pipeline.vessel_typing=doppler", f"scan.tilt_deg={tilt}",
+            rows = [run_tagged(f"sweep_t{tilt}_p{prf}_s{s}", ["pipeline.vessel_typing=doppler", f"scan.tilt_deg={tilt}",
                         "ultrasound.doppler.enabled=true", f"ultrasound.doppler.prf_hz={prf}", f"seed={s}"]) for s in seeds]
             res[f"{tilt},{prf}"] = summary(rows)
             print(tilt, prf, json.dumps(res[f"{tilt},{prf}"]), flush=True)
-        json.dump(res, open(os.path.join(OUT, "..", f"sweep_{first}-{first + n - 1}.json"), "w"), indent=1)
+        json.dump(res, open(os.path.join(OUT, "..", f"sweep_{TAG}{first}-{first + n - 1}.json"), "w"), indent=1)

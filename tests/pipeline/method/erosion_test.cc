@@ -1,4 +1,5 @@
 #include "pipeline/method/erosion.h"
+#include "pipeline/method/detection.h"
 #include "tests/pipeline/paint_segments.h"
 
 #include <gtest/gtest.h>
@@ -95,6 +96,37 @@ TEST(Erosion, GlobalStopErasesTheSmallBranchPerSegmentKeepsIt) {
   EXPECT_NEAR(g[0].mec.u_px, 40, 1);
 }
 
+TEST(Erosion, AThinSectionErodesAwayUnlessItsLastLevelIsKept) {
+  // A 44 x 4 px band (a flattened vein, an oblique branch) beside a disc: one erosion step
+  // leaves a 42 x 2 px sliver whose MEC radius (21 px) is still above delta_s = 6, and the
+  // second removes it. drop loses the vessel; keep_last detects it at its centre, not
+  // converged. (An ellipse does not vanish: it shrinks to a stub about its centre.)
+  cv::Mat m = cv::Mat::zeros(80, 160, CV_8U);
+  cv::rectangle(m, cv::Rect(28, 38, 44, 4), 255, -1);
+  cv::circle(m, {130, 40}, 10, 255, -1);
+  for (ErosionStop stop : {ErosionStop::kPerSegment, ErosionStop::kGlobal})
+    for (bool reference : {false, true}) {
+      const std::string what = std::string(EnumName(stop)) + (reference ? " reference" : " fast");
+      PipelineConfig cfg;
+      cfg.delta_s_px = 6;
+      cfg.erosion_stop = stop;
+      const auto dropped = ErodeSegments(m, cfg, nullptr, reference);
+      ASSERT_EQ(dropped.size(), 1u) << what;
+      EXPECT_NEAR(dropped[0].mec.u_px, 130, 1) << what;
+      cfg.erosion_vanishing = ErosionVanishing::kKeepLast;
+      auto kept = ErodeSegments(m, cfg, nullptr, reference);
+      ASSERT_EQ(kept.size(), 2u) << what;
+      std::sort(kept.begin(), kept.end(), [](auto& a, auto& b) { return a.mec.u_px < b.mec.u_px; });
+      EXPECT_NEAR(kept[0].mec.u_px, 49.5, 0.6) << what;
+      EXPECT_NEAR(kept[0].mec.v_px, 39.5, 0.6) << what;
+      EXPECT_NEAR(kept[0].mec.radius_px, 21, 0.6) << what;
+      EXPECT_FALSE(kept[0].converged) << what;
+      EXPECT_EQ(kept[0].iterations, 1) << what;
+      EXPECT_TRUE(kept[1].converged) << what;
+      EXPECT_EQ(DetectVessels(m, cfg).detections.size(), 2u) << what;
+    }
+}
+
 TEST(Erosion, BoxThresholdReachesAFixedPointAboveDeltaS) {
   // The paper's formula is a majority filter: a radius-16 disc stops changing after one pass.
   cv::Mat m = cv::Mat::zeros(60, 60, CV_8U);
@@ -140,6 +172,7 @@ TEST(Erosion, FastPerSegmentEqualsReferenceRecursion) {
     PipelineConfig cfg;
     cfg.delta_s_px = 3 + trial % 7;
     cfg.max_erosion_iterations = trial % 5 == 0 ? 4 : 64;
+    if (trial % 2) cfg.erosion_vanishing = ErosionVanishing::kKeepLast;
     int n_fast = 0, n_ref = 0;
     auto fast = ErodeSegments(m, cfg, &n_fast, false);
     auto ref = ErodeSegments(m, cfg, &n_ref, true);

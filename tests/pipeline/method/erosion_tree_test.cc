@@ -106,9 +106,12 @@ TEST(ErosionTree, EqualsReferenceRecursion) {
     PipelineConfig cfg;
     cfg.max_erosion_iterations = trial % 4 == 0 ? 4 : 64;
     const ErosionTree tree = ErosionTree::Build(m, cfg);
-    for (double ds : {1.5, 3.0, 4.2, 6.0, 7.7, 11.0, 17.3, 26.0}) {
+    for (double ds : {1.5, 3.0, 4.2, 6.0, 7.7, 11.0, 17.3, 26.0})
+    for (ErosionVanishing vanishing : {ErosionVanishing::kDrop, ErosionVanishing::kKeepLast}) {
       cfg.delta_s_px = ds;
-      const std::string what = "trial " + std::to_string(trial) + " delta_s " + std::to_string(ds);
+      cfg.erosion_vanishing = vanishing;  // the tree serves both (the walk applies it)
+      const std::string what = "trial " + std::to_string(trial) + " delta_s " + std::to_string(ds) + " " +
+                               EnumName(vanishing);
       auto from_tree = ErodeSegments(tree, cfg);
       auto ref = ErodeSegments(m, cfg, nullptr, true);
       ASSERT_EQ(from_tree.size(), ref.size()) << what;
@@ -131,6 +134,7 @@ TEST(ErosionTree, DetectionsEqualDetectionOnTheMask) {
     cv::Mat m = RandomMask(rng, trial);
     if (trial % 2) m.convertTo(m, CV_8U, 80);  // 8-bit masks too (values 80, 160, 240)
     PipelineConfig cfg;
+    if (trial % 3 == 1) cfg.erosion_vanishing = ErosionVanishing::kKeepLast;
     const ErosionTree tree = ErosionTree::Build(m, cfg);
     for (double ds : DeltaS())
       for (double dn : {0.5, 1.0, 2.0, 3.0, 5.5}) {
@@ -170,6 +174,7 @@ TEST(ErosionTree, OtherRulesFallBackToErosionOfTheMask) {
         cfg.erosion_rule = rule;
         cfg.erosion_stop = stop;
         cfg.max_erosion_iterations = trial % 3 == 0 ? 3 : 64;
+        if (trial % 2) cfg.erosion_vanishing = ErosionVanishing::kKeepLast;
         const ErosionTree tree = ErosionTree::Build(m, cfg);
         EXPECT_FALSE(tree.exact());
         for (double ds : {2.0, 6.0, 9.5, 23.0}) {

@@ -317,5 +317,31 @@ TEST(VesselTypingTest, OracleAndNoneModes) {
   EXPECT_NEAR(t.confidence, 0.8, 1e-12);
 }
 
+TEST(VesselTypingTest, OracleSplitsWhereTheTruthChanges) {
+  // Vein at frames 0-3, a bridged gap at 4-5 (interpolated), artery at 6-8 with one detection
+  // of unknown type at 7: one cut, at the first arterial point, the gap staying with the vein.
+  PipelineConfig c;
+  c.vessel_typing = VesselTypingMode::kOracle;
+  Track t = MakeTrack(3, 0, 9);
+  for (int k : {4, 5}) t.points[k].interpolated = true, t.points[k].detection_index = -1;
+  TypingEvidence e;
+  for (int k = 0; k < 9; ++k)
+    e.truth.push_back({k < 4 ? VesselType::kVein : k == 7 ? VesselType::kUnknown : VesselType::kArtery});
+  std::vector<int> from;
+  const std::vector<Track> split = SplitMixedTracks({t, MakeTrack(5, 0, 3)}, e, c, &from);
+  ASSERT_EQ(split.size(), 3u);
+  EXPECT_EQ(split[0].id, 3);
+  EXPECT_EQ(split[0].points.size(), 6u);
+  EXPECT_EQ(split[1].id, 6);
+  EXPECT_EQ(split[1].points.front().frame_index, 6);
+  EXPECT_EQ(split[1].points.size(), 3u);
+  EXPECT_EQ(split[2].id, 5);
+  EXPECT_EQ(from, (std::vector<int>{-1, 3, -1}));
+  const std::vector<TrackTyping> typed = TypeTracks(split, e, c);
+  EXPECT_EQ(typed[0].type, VesselType::kVein);
+  EXPECT_EQ(typed[1].type, VesselType::kArtery);
+  EXPECT_NEAR(typed[0].confidence, 1.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace bifurc
