@@ -528,4 +528,25 @@ void WriteFloatTiff(const std::string& path, const cv::Mat& image) {
   }
 }
 
+std::vector<cv::Mat> ImageSlab(size_t n, int rows, int cols, int type) {
+  std::vector<cv::Mat> out;
+  if (n == 0) return out;
+  const cv::Mat block(static_cast<int>(n) * rows, cols, type);
+  out.reserve(n);
+  for (size_t k = 0; k < n; ++k) out.push_back(block.rowRange(static_cast<int>(k) * rows, static_cast<int>(k + 1) * rows));
+  return out;
+}
+
+bool IsImageSlab(const std::vector<cv::Mat>& images) {
+  if (images.empty()) return false;
+  const cv::Mat& first = images.front();
+  const size_t bytes = first.total() * first.elemSize();
+  for (size_t k = 0; k < images.size(); ++k) {
+    const cv::Mat& m = images[k];
+    if (m.type() != first.type() || m.size() != first.size() || !m.isContinuous() || m.dims != 2) return false;
+    if (m.data != first.data + k * bytes || m.u != first.u) return false;
+  }
+  return true;
+}
+
 }  // namespace bifurc

@@ -18,6 +18,8 @@
 /// reason, e.g. `masks/0001.png: not a PNG file`.
 
 #include <opencv2/core.hpp>
+
+#include <vector>
 #include <string>
 
 #include "pipeline/core/check.h"
@@ -37,6 +39,16 @@ class ImageFileError : public InputError {
   std::string path_;
   std::string reason_;
 };
+
+/// `n` images of `rows` x `cols` and `type` in one contiguous block, image k starting
+/// k * rows * cols elements in: headers that share the block (it lives while any of them does).
+/// `copyTo` into one of them fills the block in place, so a stack of frames needs no second
+/// copy to become one n x rows x cols array (the Python module's zero-copy arrays).
+std::vector<cv::Mat> ImageSlab(size_t n, int rows, int cols, int type);
+
+/// Whether `images` lie one after another in one block, as ImageSlab makes them: all
+/// continuous, of one size and type, image k at images[0].data + k * its bytes. Empty: false.
+bool IsImageSlab(const std::vector<cv::Mat>& images);
 
 /// Decodes a PNG file (see the file comment for the channel and depth mapping).
 /// @throws ImageFileError if the file is missing or unreadable ("cannot open (...)"), is not a

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "pipeline/core/check.h"
+#include "pipeline/core/image_io.h"
 #include "tools/python/binding.h"
 
 namespace bifurc::python {
@@ -89,7 +90,7 @@ YAML::Node YamlFromPython(py::handle value, const std::string& path) {
                    Printable(py::repr(value).cast<std::string>()) + ")");
 }
 
-py::array StackFrames(const std::vector<cv::Mat>& frames, int empty_type, int scale) {
+py::array StackFrames(const std::vector<cv::Mat>& frames, int empty_type, int scale, py::handle owner) {
   const int type = frames.empty() ? empty_type : frames.front().type();
   const py::ssize_t n = static_cast<py::ssize_t>(frames.size());
   const py::ssize_t h = frames.empty() ? 0 : frames.front().rows, w = frames.empty() ? 0 : frames.front().cols;
@@ -97,6 +98,12 @@ py::array StackFrames(const std::vector<cv::Mat>& frames, int empty_type, int sc
                     : type == CV_16UC1 ? py::dtype::of<uint16_t>()
                     : type == CV_32FC1 ? py::dtype::of<float>()
                                        : throw std::logic_error("StackFrames: unsupported frame type");
+  if (owner && scale == 1 && IsImageSlab(frames)) {
+    const py::ssize_t elem = static_cast<py::ssize_t>(CV_ELEM_SIZE(type));
+    py::array view(dtype, {n, h, w}, {h * w * elem, w * elem, elem}, frames.front().data, owner);
+    view.attr("setflags")(py::arg("write") = false);
+    return view;
+  }
   py::array out(dtype, {n, h, w});
   char* dst = static_cast<char*>(out.mutable_data());
   const size_t row_bytes = static_cast<size_t>(w) * CV_ELEM_SIZE(type);

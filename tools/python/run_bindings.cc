@@ -129,15 +129,16 @@ void BindRun(py::module_& m) {
       .def("ground_truth", [](const PyRunResult& p) { return JsonToPython(RunGroundTruthJson(*p.r)); })
       .def("summary", [](const PyRunResult& p) { return RunSummary(*p.r, p.scenario_file); })
       .def("scenario_yaml", [](const PyRunResult& p) { return ScenarioToYaml(p.r->scenario); })
-      .def("frames", [](const PyRunResult& p) { return StackFrames(p.r->frames->bmode, CV_8UC1); })
-      .def("labels", [](const PyRunResult& p) { return StackFrames(p.r->frames->labels, CV_16UC1); })
+      .def("frames", [](py::object self) { return StackFrames(Self(self).r->frames->bmode, CV_8UC1, 1, self); })
+      .def("labels", [](py::object self) { return StackFrames(Self(self).r->frames->labels, CV_16UC1, 1, self); })
       .def("segmentation", [](const PyRunResult& p) { return StackFrames(SegmentationOf(p).output.masks, CV_8UC1); })
-      .def("envelope", [](const PyRunResult& p) { return StackFrames(p.r->frames->envelope, CV_32FC1); })
-      .def("native", [](const PyRunResult& p) { return StackFrames(p.r->frames->native, CV_8UC1); })
+      .def("envelope", [](py::object self) { return StackFrames(Self(self).r->frames->envelope, CV_32FC1, 1, self); })
+      .def("native", [](py::object self) { return StackFrames(Self(self).r->frames->native, CV_8UC1, 1, self); })
       .def("doppler",
-           [](const PyRunResult& p) -> py::object {
+           [](py::object self) -> py::object {
+             const PyRunResult& p = Self(self);
              if (p.r->frames->doppler.empty()) return py::none();
-             return StackFrames(p.r->frames->doppler, CV_32FC1);
+             return StackFrames(p.r->frames->doppler, CV_32FC1, 1, self);
            })
       .def("iou", [](const PyRunResult& p) { return ArrayOf(SegmentationOf(p).quality.iou); })
       .def("dice", [](const PyRunResult& p) { return ArrayOf(SegmentationOf(p).quality.dice); })

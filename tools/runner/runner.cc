@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "pipeline/core/check.h"
+#include "pipeline/core/image_io.h"
 #include "pipeline/segmentation/learned_model.h"
 #include "sim/robot/scan_simulator.h"
 #include "sim/ultrasound/doppler.h"
@@ -194,6 +195,23 @@ std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomySta
   const int jobs = std::max(1, std::min(o.jobs > 0 ? o.jobs : hw, n));
   std::vector<BModeWorkspace> workspaces(jobs);
   std::atomic<size_t> rendered{0};
+  // Each kind of frame goes into one block (ImageSlab), sized by the first frame rendered:
+  // the Python module hands them to numpy without copying.
+  std::once_flag slabs;
+  auto into = [](std::vector<cv::Mat>& slab, size_t k, const cv::Mat& m) {
+    if (slab[k].size() == m.size() && slab[k].type() == m.type()) m.copyTo(slab[k]);
+    else slab[k] = m.clone();  // not the first frame's size (never, for one probe)
+  };
+  auto allocate = [&](const BModeFrame& frame) {
+    const auto slab = [&](std::vector<cv::Mat>& v, const cv::Mat& m) {
+      if (!v.empty()) v = ImageSlab(v.size(), m.rows, m.cols, m.type());
+    };
+    slab(fs->bmode, frame.bmode);
+    slab(fs->labels, frame.mask);
+    if (o.keep_envelope) slab(fs->envelope, frame.envelope);
+    if (o.keep_native) slab(fs->native, frame.bmode_native);
+    if (flow) fs->doppler = ImageSlab(fs->doppler.size(), frame.mask.rows, frame.mask.cols, CV_32FC1);
+  };
   auto work = [&](int j) {
     BModeFrame frame;
     for (int k = j; k < n; k += jobs) {
@@ -208,14 +226,16 @@ std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomySta
       } else {
         sim.Render(*anatomy.acoustic, poses.X_LI[k], index, ro, &workspaces[j], &frame);
       }
-      fs->bmode[k] = frame.bmode.clone();
-      fs->labels[k] = frame.mask.clone();
+      std::call_once(slabs, allocate, frame);
+      into(fs->bmode, k, frame.bmode);
+      into(fs->labels, k, frame.mask);
       if (flow)
-        fs->doppler[k] = SimulateDoppler(doppler, sim.geometry(), fs->labels[k], poses.X_LI[k], *flow,
-                                         poses.sweep.frames[k].time_s, s.seed, index)
-                             .velocity;
-      if (o.keep_envelope) fs->envelope[k] = frame.envelope.clone();
-      if (o.keep_native) fs->native[k] = frame.bmode_native.clone();
+        into(fs->doppler, k,
+             SimulateDoppler(doppler, sim.geometry(), fs->labels[k], poses.X_LI[k], *flow,
+                             poses.sweep.frames[k].time_s, s.seed, index)
+                 .velocity);
+      if (o.keep_envelope) into(fs->envelope, k, frame.envelope);
+      if (o.keep_native) into(fs->native, k, frame.bmode_native);
       if (o.on_progress) o.on_progress("frames", ++rendered, static_cast<size_t>(n));
     }
   };

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "pipeline/core/check.h"
+#include "pipeline/core/image_io.h"
 
 namespace bifurc {
 
@@ -197,14 +198,13 @@ bool LoadScanFile(const std::string& path, uint64_t poses_key, uint64_t frames_k
     f.timings.frames = h.at("timings").at("frames").get<int>();
     f.seconds = h.at("seconds").get<double>();
     const char* data = blob.data() + magic + 8 + len;
+    f.bmode = ImageSlab(n, rows, cols, CV_8UC1);
+    f.labels = ImageSlab(n, rows, cols, CV_16UC1);
     for (size_t k = 0; k < n; ++k) {
-      cv::Mat b(rows, cols, CV_8UC1), l(rows, cols, CV_16UC1);
-      std::memcpy(b.data, data, static_cast<size_t>(rows) * cols);
+      std::memcpy(f.bmode[k].data, data, static_cast<size_t>(rows) * cols);
       data += static_cast<size_t>(rows) * cols;
-      std::memcpy(l.data, data, static_cast<size_t>(rows) * cols * 2);
+      std::memcpy(f.labels[k].data, data, static_cast<size_t>(rows) * cols * 2);
       data += static_cast<size_t>(rows) * cols * 2;
-      f.bmode.push_back(b);
-      f.labels.push_back(l);
     }
     *poses = std::move(p);
     *frames = std::move(f);

@@ -1,6 +1,7 @@
 """bifurc.scenario, bifurc.keys, bifurc.run: the same documents and bytes as the CLI."""
 
 import csv
+import gc
 import json
 import os
 import threading
@@ -65,6 +66,25 @@ def test_frames_labels_and_masks_equal_the_saved_pngs(cli_run, py_run):
     # The oracle's masks are the exact vessels.
     assert np.array_equal(seg > 0, labels > 0)
     assert py_run.iou().shape == (n,) and np.all(py_run.iou() == 1.0)
+
+
+def test_frame_stacks_are_read_only_views_that_keep_the_run_alive(bifurc):
+    run = bifurc.run(DEFAULT, set=SHORT, jobs=2)
+    frames, labels = run.frames(), run.labels()
+    for a in (frames, labels):
+        assert not a.flags.owndata and not a.flags.writeable and a.flags.c_contiguous
+    # Two calls view the same memory: no copy was made.
+    assert np.shares_memory(frames, run.frames()) and np.shares_memory(labels, run.labels())
+    expected = frames.copy()
+    del run
+    gc.collect()
+    assert np.array_equal(frames, expected)  # the view kept the result alive
+    with pytest.raises(ValueError):
+        frames[0, 0, 0] = 1
+    # A writable copy is the caller's: np.array(view).
+    mine = np.array(frames)
+    mine[0, 0, 0] ^= 1
+    assert mine.flags.owndata and mine[0, 0, 0] != frames[0, 0, 0]
 
 
 def test_poses_are_read_only_rigid_and_equal_the_sweep_files(cli_run, py_run):
