@@ -533,7 +533,15 @@ std::vector<cv::Mat> ImageSlab(size_t n, int rows, int cols, int type) {
   if (n == 0) return out;
   const cv::Mat block(static_cast<int>(n) * rows, cols, type);
   out.reserve(n);
-  for (size_t k = 0; k < n; ++k) out.push_back(block.rowRange(static_cast<int>(k) * rows, static_cast<int>(k + 1) * rows));
+  for (size_t k = 0; k < n; ++k) {
+    cv::Mat image = block.rowRange(static_cast<int>(k) * rows, static_cast<int>(k + 1) * rows);
+    // A whole image, not a region of the block: OpenCV's filters read the pixels around a
+    // region (locateROI) as its border, which would mix neighbouring frames into each other.
+    // The block stays shared through the reference count (u), whose own pointer frees it.
+    image.datastart = image.data;
+    image.dataend = image.datalimit = image.data + image.total() * image.elemSize();
+    out.push_back(image);
+  }
   return out;
 }
 

@@ -43,7 +43,9 @@ class ImageFileError : public InputError {
 /// `n` images of `rows` x `cols` and `type` in one contiguous block, image k starting
 /// k * rows * cols elements in: headers that share the block (it lives while any of them does).
 /// `copyTo` into one of them fills the block in place, so a stack of frames needs no second
-/// copy to become one n x rows x cols array (the Python module's zero-copy arrays).
+/// copy to become one n x rows x cols array (the Python module's zero-copy arrays). Each is a
+/// whole image to OpenCV, not a region of the block: filters do not read the frames beside it
+/// as its border (tests/pipeline/core/image_io_test.cc).
 std::vector<cv::Mat> ImageSlab(size_t n, int rows, int cols, int type);
 
 /// Whether `images` lie one after another in one block, as ImageSlab makes them: all

@@ -1,7 +1,7 @@
 # The regression suite CI runs (tests/tools/studies/suite_test.cc): every phantom preset with every
 # segmentation backend, the paper-like pig (scenarios/pig_paper.yaml) with the paper_pigs
 # profile, plus the scoring edge cases (nothing to find, a clipped range) and robot poses.
-# 21 runs on 8 anatomies; stages are shared between runs of one anatomy.
+# 22 runs on 8 anatomies; stages are shared between runs of one anatomy.
 # The learned runs use the shipped model (pipeline/segmentation/models/, trained on seeds 11..34): a
 # change to the image model that leaves the model behind shows as their IoU and metrics
 # falling against the baseline (then retrain: docs/segmentation.md, "Model card").
@@ -22,6 +22,10 @@ runs:
   # Issue 25: colour Doppler with a 15 deg heel-toe tilt, vessel typing from it (exact masks).
   - {scenario: ../pig.yaml, seeds: 1, label: pig-doppler,
      set: {scan.tilt_deg: 15, ultrasound.doppler.enabled: true, pipeline.vessel_typing: doppler}}
+  # The same with thin sections kept by the erosion (docs/results.md, "Segments that erode away").
+  - {scenario: ../pig.yaml, seeds: 2, label: pig-doppler-keep-last,
+     set: {scan.tilt_deg: 15, ultrasound.doppler.enabled: true, pipeline.vessel_typing: doppler,
+           pipeline.erosion_vanishing: keep_last}}
   - {scenario: ../pig_paper.yaml, seeds: 1, label: pig_paper-oracle}
   - {scenario: ../pig_paper.yaml, seeds: 1, label: pig_paper-degraded,
      set: {segmentation.backend: degraded, segmentation.degraded.profile: paper_pigs,

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <random>
 
 namespace bifurc {
@@ -291,6 +292,39 @@ TEST_F(ImageIo, TiffErrorsNameTheFileAndTheReason) {
   const std::string e = ReadErrorOf([&] { ReadFloatTiff(Path("short.tiff")); });
   EXPECT_EQ(e.rfind(Path("short.tiff") + ": ", 0), 0u) << e;
   EXPECT_NE(e, "<no error>");
+}
+
+}  // namespace
+}  // namespace bifurc
+
+namespace bifurc {
+namespace {
+
+// A slab's images are whole images to OpenCV: a blur of one equals the blur of a lone copy
+// (no pixel of the frames beside it is read as its border), and they share one block.
+TEST(ImageSlab, ImagesAreWholeAndShareOneBlock) {
+  std::vector<cv::Mat> slab = ImageSlab(3, 8, 10, CV_8UC1);
+  for (int k = 0; k < 3; ++k) slab[k].setTo(cv::Scalar(k == 1 ? 0 : 200));
+  ASSERT_TRUE(IsImageSlab(slab));
+  EXPECT_EQ(slab[1].data, slab[0].data + 80);
+  cv::Size whole;
+  cv::Point offset;
+  slab[1].locateROI(whole, offset);
+  EXPECT_EQ(whole, cv::Size(10, 8));
+  EXPECT_EQ(offset, cv::Point(0, 0));
+  cv::Mat in_slab, alone;
+  cv::GaussianBlur(slab[1], in_slab, cv::Size(5, 5), 0);
+  cv::GaussianBlur(slab[1].clone(), alone, cv::Size(5, 5), 0);
+  EXPECT_EQ(cv::countNonZero(in_slab != alone), 0);
+  EXPECT_EQ(cv::countNonZero(in_slab), 0);
+  // Copies keep the block alive; a clone is not part of it.
+  cv::Mat kept = slab[2];
+  slab.clear();
+  EXPECT_EQ(kept.at<uint8_t>(7, 9), 200);
+  std::vector<cv::Mat> mixed = ImageSlab(2, 4, 4, CV_16UC1);
+  mixed[1] = mixed[1].clone();
+  EXPECT_FALSE(IsImageSlab(mixed));
+  EXPECT_FALSE(IsImageSlab({}));
 }
 
 }  // namespace
