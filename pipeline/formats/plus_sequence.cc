@@ -15,6 +15,9 @@ namespace bifurc::formats {
 namespace {
 
 constexpr const char* kFramePrefix = "Seq_Frame";
+// A header line's '=' must come at most this far in (ScanMetaHeader, containers.cc); the
+// writer puts it after the name and one space.
+constexpr size_t kMaxHeaderNameColumn = 200;
 
 // "Seq_Frame0012_ProbeToReferenceTransform" -> frame 12, rest "ProbeToReferenceTransform".
 bool SplitFrameField(const std::string& name, int* frame, std::string* rest) {
@@ -140,6 +143,16 @@ PlusSequence PlusSequenceFromMetaImage(const MetaImageFile& file, const std::str
     }
     if (k < 0 || k >= n)
       throw InputError(where + ": frame " + std::to_string(k) + " beyond DimSize's " + std::to_string(n) + " frames");
+    // What the writer writes for this field must read back: its name as FrameKey(k) + rest,
+    // and a transform's status field beside it, within the header's 200 characters before
+    // the '=' (found by the plus_sequence fuzz target: a 195-character transform name read,
+    // its written status field did not).
+    const bool transform = EndsWith(rest, "Transform") && !EndsWith(rest, "TransformStatus");
+    const std::string written = FrameKey(k) + rest + (transform ? "Status" : "");
+    if (written.size() + 1 > kMaxHeaderNameColumn)
+      throw InputError(where + ": name too long to write back (" + Printable(written.substr(0, 40)) + "... is " +
+                       std::to_string(written.size()) + " characters; at most " +
+                       std::to_string(kMaxHeaderNameColumn - 1) + ")");
     PlusFrame& f = s.frames[k];
     if (rest == "Timestamp") {
       f.timestamp_s = ParseNumber(value, where);

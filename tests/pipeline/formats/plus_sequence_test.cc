@@ -182,6 +182,26 @@ TEST(PlusSequence, BadFilesAreOneLineNamingTheFileAndField) {
   EXPECT_EQ(error_of(replace(good, "Seq_Frame0002_Timestamp = 12.700000",
                              "Seq_Frame0002_Timestamp = 12.700000\nSeq_Frame2_Timestamp = 12.8")),
             p + ": Seq_Frame2_Timestamp: repeated field (frame 2's Timestamp is given twice)");
+  // Fuzzing found: a transform name that fits the header (195 characters) whose status field,
+  // written beside it, would not (201): refused when read, so that what is read writes back.
+  {
+    const std::string name = "Seq_Frame0001_ImageToProbe" + std::string(160, 'H') + "Transform";
+    ASSERT_EQ(name.size(), 195u);
+    const std::string long_transform =
+        error_of(replace(good, "Seq_Frame0001_ProbeToTrackerTransform = 1 0 0 10",
+                         "Seq_Frame0001_ProbeToTrackerTransform = 1 0 0 10 0 1 0 100 0 0 1 -50 0 0 0 1\n" + name +
+                             " = 1 0 0 10"));
+    EXPECT_EQ(long_transform.rfind(p + ": Seq_Frame0001_ImageToProbeHHHH", 0), 0u) << long_transform;
+    const std::string why = ": name too long to write back (Seq_Frame0001_ImageToProbeHHHHHHHHHHHHHH... is 201 characters; "
+                            "at most 199)";
+    EXPECT_EQ(long_transform.substr(long_transform.size() - std::min(long_transform.size(), why.size())), why);
+    EXPECT_EQ(long_transform.find('\n'), std::string::npos);
+    // A frame number written shorter than the writer's four digits counts as four.
+    const std::string short_key = "Seq_Frame1_" + std::string(187, 'x');  // 198 read, 201 written
+    EXPECT_NE(error_of(replace(good, "Seq_Frame0002_ImageStatus = OK", "Seq_Frame0002_ImageStatus = OK\n" + short_key + " = 1"))
+                  .find(": name too long to write back (Seq_Frame0001_xxx"),
+              std::string::npos);
+  }
   fs::remove_all(dir);
 }
 
