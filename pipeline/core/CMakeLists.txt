@@ -28,3 +28,4 @@ target_include_directories(bifurc_core PRIVATE $<TARGET_PROPERTY:TIFF::TIFF,INTE
 target_compile_definitions(bifurc_core PRIVATE BIFURC_LIBTIFF_SONAME="${bifurc_tiff_soname}")
 # The PNG row loops (unfiltering, 16-bit byte swaps) are written to auto-vectorise; -O2 does not.
 set_source_files_properties(image_io.cc TARGET_DIRECTORY bifurc_core PROPERTIES COMPILE_OPTIONS "-O3")
+bifurc_fuzz_coverage(image_io.cc)  # after the line above, which sets (not appends) its options
