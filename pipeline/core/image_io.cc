@@ -28,6 +28,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -43,6 +44,7 @@ struct PngFile {
   png_infop info = nullptr;
   bool writing = false;
   char message[256] = "";
+  std::string too_large;  // DecodePng: the image cannot come out of the file (why)
 
   ~PngFile() {
     if (png != nullptr) {
@@ -81,8 +83,21 @@ void ReadFromMemory(png_structp png, png_bytep out, size_t length) {
   m->offset += length;
 }
 
+// Whether `bytes` of pixels can come out of a file of `file_bytes` compressed bytes: deflate
+// expands at most about 1032:1 (PNG and TIFF), LZW about 2730:1 (TIFF). A header of a few
+// bytes claiming a huge image would otherwise allocate gigabytes before the data is read
+// (found by the float_tiff fuzz target: 201 bytes claiming 65288 x 63488 floats, 16.6 GB).
+bool FitsTheFile(double bytes, double file_bytes) { return bytes <= 4096.0 * file_bytes + 65536.0; }
+
+std::string TooLargeReason(uint64_t width, uint64_t height, double bytes) {
+  char text[160];
+  std::snprintf(text, sizeof(text), "image size %llux%llu needs %.0f bytes, more than the file can hold",
+                static_cast<unsigned long long>(width), static_cast<unsigned long long>(height), bytes);
+  return text;
+}
+
 // Decodes the PNG in m (signature already checked) with libpng into *out; false (message
-// set) on a libpng error.
+// set) on a libpng error, or (too_large set) when the image cannot come out of the file.
 bool DecodePng(PngFile* f, MemoryReader* m, cv::Mat* out, std::vector<png_bytep>* rows) {
   if (setjmp(png_jmpbuf(f->png))) return false;
   png_set_read_fn(f->png, m, ReadFromMemory);
@@ -103,6 +118,11 @@ bool DecodePng(PngFile* f, MemoryReader* m, cv::Mat* out, std::vector<png_bytep>
   const int height = static_cast<int>(png_get_image_height(f->png, f->info));
   const int channels = png_get_channels(f->png, f->info);
   const int depth = png_get_bit_depth(f->png, f->info) == 16 ? CV_16U : CV_8U;
+  const double bytes = static_cast<double>(width) * height * channels * (depth == CV_16U ? 2 : 1);
+  if (!FitsTheFile(bytes, static_cast<double>(m->size))) {
+    f->too_large = TooLargeReason(width, height, bytes);
+    return false;
+  }
   out->create(height, width, CV_MAKETYPE(depth, channels));
   rows->resize(height);
   for (int r = 0; r < height; ++r) (*rows)[r] = out->ptr<png_byte>(r);
@@ -222,6 +242,7 @@ bool DecodeGrayPngDirect(const uint8_t* data, size_t size, cv::Mat* out) {
   const int bpp = bit_depth / 8;
   const size_t row_bytes = size_t{width} * bpp;
   const size_t expected = size_t{height} * (row_bytes + 1);
+  if (!FitsTheFile(static_cast<double>(expected), static_cast<double>(size))) return false;  // libpng says why
   scratch.filtered.resize(expected);
   size_t in_used = 0, out_used = 0;
   if (libdeflate_zlib_decompress_ex(scratch.inflater.get(), scratch.compressed.data(),
@@ -418,7 +439,8 @@ void ReadPngInto(const std::string& path, cv::Mat* image) {
   png_set_sig_bytes(f.png, 8);
   std::vector<png_bytep> rows;
   if (!DecodePng(&f, &m, image, &rows))
-    throw ImageFileError(path, std::string("corrupt PNG (libpng: ") + f.message + ")");
+    throw ImageFileError(path, !f.too_large.empty() ? f.too_large
+                                                    : std::string("corrupt PNG (libpng: ") + f.message + ")");
 }
 
 void WritePng(const std::string& path, const cv::Mat& image, const PngWriteOptions& options) {
@@ -485,6 +507,14 @@ cv::Mat ReadFloatTiff(const std::string& path) {
   if (width == 0 || height == 0 || width > (1u << 16) || height > (1u << 16))
     throw ImageFileError(path, "image size " + std::to_string(width) + "x" +
                                    std::to_string(height) + " out of range");
+  {
+    const double bytes = 4.0 * width * height;
+    FILE* file = std::fopen(path.c_str(), "rb");
+    double file_bytes = 0;
+    if (file != nullptr && std::fseek(file, 0, SEEK_END) == 0) file_bytes = static_cast<double>(std::ftell(file));
+    if (file != nullptr) std::fclose(file);
+    if (!FitsTheFile(bytes, file_bytes)) throw ImageFileError(path, TooLargeReason(width, height, bytes));
+  }
   cv::Mat image(static_cast<int>(height), static_cast<int>(width), CV_32FC1);
   if (api.ScanlineSize64(tif) != uint64_t{width} * 4)
     throw ImageFileError(path, t.Reason("unexpected scanline size"));

@@ -71,11 +71,15 @@ run_one() {
   # scenario_parse starts from scenario's seed corpus (the same inputs).
   local seed=tests/fuzz/corpus/$t
   [ -d "$seed" ] || seed=tests/fuzz/corpus/${t%_parse}
-  local rc=0
+  local rc=0 started
+  started=$(date +%s)
   # -timeout: an input that takes more than 10 s is a hang; -rss_limit_mb: memory is a finding too.
   $build/fuzz/fuzz_$t -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 -max_len=16384 \
     -print_final_stats=1 -artifact_prefix="$art/" ${dict[@]+"${dict[@]}"} "$work" "$seed" \
     > "$log" 2>&1 || rc=$?
+  # The seconds actually fuzzed (a finding ends the chunk early): what the ledger records.
+  local ran=$(( $(date +%s) - started ))
+  [ "$ran" -le "$seconds" ] || ran=$seconds
   # A timeout on a loaded machine (the campaign runs at low priority beside other work) is a
   # finding only if its input is slow again on its own: rerun each timeout/slow-unit input
   # twice in a fresh process (the second run excludes start-up); if both finish, the chunk
@@ -111,7 +115,7 @@ run_one() {
     ft=$(sed -nE 's/.*ft: ([0-9]+).*/\1/p' <<< "$stats")
     [ "$rc" -eq 0 ] || result="FAILED exit $rc: $(ls "$art" | grep -v not-reproduced | head -3 | tr '\n' ' ')"
     result="$result$note"
-    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%Y-%m-%dT%H:%M:%SZ)" "$t" "$seconds" \
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%Y-%m-%dT%H:%M:%SZ)" "$t" "$ran" \
       "${execs:-0}" "${cov:-0}" "${ft:-0}" "$result" "$built_from" >> "$ledger"
   fi
   if [ "$rc" -eq 0 ]; then

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 #include <png.h>
+#include <zlib.h>
 #include <unistd.h>
 
 #include <cstring>
@@ -292,6 +293,63 @@ TEST_F(ImageIo, TiffErrorsNameTheFileAndTheReason) {
   const std::string e = ReadErrorOf([&] { ReadFloatTiff(Path("short.tiff")); });
   EXPECT_EQ(e.rfind(Path("short.tiff") + ": ", 0), 0u) << e;
   EXPECT_NE(e, "<no error>");
+  // A small file claiming a huge image is refused before anything is allocated (the float_tiff
+  // fuzz target: 201 bytes claiming 65288 x 63488 floats). libtiff writes the IFD little-endian
+  // here: patch the width and height entries (tags 256 and 257, SHORT or LONG).
+  cv::Mat small(4, 4, CV_32FC1, cv::Scalar(0.5f));
+  WriteFloatTiff(Path("small.tiff"), small);
+  std::string bytes = Bytes(Path("small.tiff"));
+  ASSERT_EQ(bytes.substr(0, 2), "II");
+  uint32_t ifd = 0;
+  std::memcpy(&ifd, bytes.data() + 4, 4);
+  uint16_t entries = 0;
+  std::memcpy(&entries, bytes.data() + ifd, 2);
+  int patched = 0;
+  for (uint16_t i = 0; i < entries; ++i) {
+    char* entry = &bytes[ifd + 2 + 12 * i];
+    uint16_t tag = 0, type = 0;
+    std::memcpy(&tag, entry, 2);
+    std::memcpy(&type, entry + 2, 2);
+    if (tag != 256 && tag != 257) continue;
+    const uint32_t value = tag == 256 ? 60000 : 50000;
+    if (type == 3) {
+      const uint16_t v16 = static_cast<uint16_t>(value);
+      std::memcpy(entry + 8, &v16, 2);
+    } else {
+      std::memcpy(entry + 8, &value, 4);
+    }
+    ++patched;
+  }
+  ASSERT_EQ(patched, 2);
+  WriteBytes(Path("huge.tiff"), bytes);
+  EXPECT_EQ(ReadErrorOf([&] { ReadFloatTiff(Path("huge.tiff")); }),
+            Path("huge.tiff") + ": image size 60000x50000 needs 12000000000 bytes, more than the file can hold");
+}
+
+TEST_F(ImageIo, APngClaimingAHugeImageIsRefusedBeforeItIsAllocated) {
+  // A 16-bit RGBA image of 30000 x 30000 (7.2 GB) claimed by a PNG of a few hundred bytes: the
+  // IHDR of a real 4 x 4 file with its size and CRC rewritten.
+  WritePng(Path("rgba.png"), TestImage(4, 4, CV_16UC4, 3));
+  std::string bytes = Bytes(Path("rgba.png"));
+  ASSERT_EQ(bytes.substr(12, 4), "IHDR");
+  auto put32 = [&](size_t at, uint32_t v) {
+    for (int k = 0; k < 4; ++k) bytes[at + k] = static_cast<char>((v >> (24 - 8 * k)) & 0xff);
+  };
+  put32(16, 30000);
+  put32(20, 30000);
+  put32(29, static_cast<uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(bytes.data() + 12), 17)));
+  WriteBytes(Path("huge.png"), bytes);
+  EXPECT_EQ(ReadErrorOf([&] { ReadPng(Path("huge.png")); }),
+            Path("huge.png") + ": image size 30000x30000 needs 7200000000 bytes, more than the file can hold");
+  // The direct grayscale path too (it falls back to libpng, which says why).
+  WritePng(Path("gray.png"), TestImage(4, 4, CV_16UC1, 4));
+  bytes = Bytes(Path("gray.png"));
+  put32(16, 30000);
+  put32(20, 30000);
+  put32(29, static_cast<uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(bytes.data() + 12), 17)));
+  WriteBytes(Path("huge_gray.png"), bytes);
+  EXPECT_EQ(ReadErrorOf([&] { ReadPng(Path("huge_gray.png")); }),
+            Path("huge_gray.png") + ": image size 30000x30000 needs 1800000000 bytes, more than the file can hold");
 }
 
 }  // namespace
