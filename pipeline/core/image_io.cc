@@ -27,6 +27,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -509,11 +510,9 @@ cv::Mat ReadFloatTiff(const std::string& path) {
                                    std::to_string(height) + " out of range");
   {
     const double bytes = 4.0 * width * height;
-    FILE* file = std::fopen(path.c_str(), "rb");
-    double file_bytes = 0;
-    if (file != nullptr && std::fseek(file, 0, SEEK_END) == 0) file_bytes = static_cast<double>(std::ftell(file));
-    if (file != nullptr) std::fclose(file);
-    if (!FitsTheFile(bytes, file_bytes)) throw ImageFileError(path, TooLargeReason(width, height, bytes));
+    std::error_code error;
+    const uintmax_t size = std::filesystem::file_size(path, error);
+    if (!FitsTheFile(bytes, error ? 0.0 : static_cast<double>(size))) throw ImageFileError(path, TooLargeReason(width, height, bytes));
   }
   cv::Mat image(static_cast<int>(height), static_cast<int>(width), CV_32FC1);
   if (api.ScanlineSize64(tif) != uint64_t{width} * 4)

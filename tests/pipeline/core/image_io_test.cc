@@ -329,27 +329,27 @@ TEST_F(ImageIo, TiffErrorsNameTheFileAndTheReason) {
 TEST_F(ImageIo, APngClaimingAHugeImageIsRefusedBeforeItIsAllocated) {
   // A 16-bit RGBA image of 30000 x 30000 (7.2 GB) claimed by a PNG of a few hundred bytes: the
   // IHDR of a real 4 x 4 file with its size and CRC rewritten.
-  WritePng(Path("rgba.png"), TestImage(4, 4, CV_16UC4, 3));
-  std::string bytes = Bytes(Path("rgba.png"));
-  ASSERT_EQ(bytes.substr(12, 4), "IHDR");
-  auto put32 = [&](size_t at, uint32_t v) {
-    for (int k = 0; k < 4; ++k) bytes[at + k] = static_cast<char>((v >> (24 - 8 * k)) & 0xff);
+  // A copy of `image`'s PNG whose IHDR claims 30000 x 30000 (size and CRC rewritten).
+  auto huge_copy = [&](const cv::Mat& image, const std::string& name) {
+    WritePng(Path("small_" + name), image);
+    std::string bytes = Bytes(Path("small_" + name));
+    EXPECT_EQ(bytes.substr(12, 4), "IHDR");
+    auto put32 = [&](size_t at, uint32_t v) {
+      for (int k = 0; k < 4; ++k) bytes[at + k] = static_cast<char>((v >> (24 - 8 * k)) & 0xff);
+    };
+    put32(16, 30000);
+    put32(20, 30000);
+    put32(29, static_cast<uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(bytes.data() + 12), 17)));
+    WriteBytes(Path(name), bytes);
+    return Path(name);
   };
-  put32(16, 30000);
-  put32(20, 30000);
-  put32(29, static_cast<uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(bytes.data() + 12), 17)));
-  WriteBytes(Path("huge.png"), bytes);
-  EXPECT_EQ(ReadErrorOf([&] { ReadPng(Path("huge.png")); }),
-            Path("huge.png") + ": image size 30000x30000 needs 7200000000 bytes, more than the file can hold");
+  const std::string rgba = huge_copy(TestImage(4, 4, CV_16UC4, 3), "huge.png");
+  EXPECT_EQ(ReadErrorOf([&] { ReadPng(rgba); }),
+            rgba + ": image size 30000x30000 needs 7200000000 bytes, more than the file can hold");
   // The direct grayscale path too (it falls back to libpng, which says why).
-  WritePng(Path("gray.png"), TestImage(4, 4, CV_16UC1, 4));
-  bytes = Bytes(Path("gray.png"));
-  put32(16, 30000);
-  put32(20, 30000);
-  put32(29, static_cast<uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(bytes.data() + 12), 17)));
-  WriteBytes(Path("huge_gray.png"), bytes);
-  EXPECT_EQ(ReadErrorOf([&] { ReadPng(Path("huge_gray.png")); }),
-            Path("huge_gray.png") + ": image size 30000x30000 needs 1800000000 bytes, more than the file can hold");
+  const std::string gray = huge_copy(TestImage(4, 4, CV_16UC1, 4), "huge_gray.png");
+  EXPECT_EQ(ReadErrorOf([&] { ReadPng(gray); }),
+            gray + ": image size 30000x30000 needs 1800000000 bytes, more than the file can hold");
 }
 
 }  // namespace
