@@ -3,6 +3,8 @@
 # the ledger for one chunk at a time (tools/scripts/fuzz.sh, one target at a time, the corpora
 # kept in build-asan/fuzz-corpus/ between chunks), appends each chunk's row to the ledger and
 # stops when every target has its goal or a chunk finds something. Run it again to go on.
+# Two campaigns at once (one per core) fuzz different targets: each chunk holds a lock on its
+# target (build-asan/fuzz-locks/<target>), and the other campaign takes the next one.
 #
 #   tools/scripts/fuzz_campaign.sh                    an hour per target, 20-minute chunks
 #   tools/scripts/fuzz_campaign.sh --goal 7200 --chunk 600 --ledger FILE
@@ -22,7 +24,7 @@ while [ $# -gt 0 ]; do
     --ledger) ledger="$2"; shift ;;
     --summary) summary=1 ;;
     --no-build) build_flag=(--no-build) ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     *) echo "fuzz_campaign: unknown argument '$1' (see --help)"; exit 2 ;;
   esac
   shift
@@ -41,12 +43,26 @@ if [ "$summary" -eq 1 ]; then
   totals | awk '{ printf "%-15s %8.2f %14d %6d %7d %d\n", $1, $2 / 3600, $3, $4, $5, $6 }'
   exit 0
 fi
+locks=build-asan/fuzz-locks held=
+mkdir -p "$locks"
+trap '[ -z "$held" ] || rm -rf "$locks/$held"' EXIT
 while :; do
-  next=$(totals | awk -v goal="$goal" '$2 < goal' | sort -k2,2n | head -1 | cut -d' ' -f1)
-  [ -n "$next" ] || { echo "fuzz_campaign: every target has ${goal} s"; break; }
+  next= pending=0
+  for t in $(totals | awk -v goal="$goal" '$2 < goal' | sort -k2,2n | cut -d' ' -f1); do
+    pending=1
+    # A lock whose campaign is gone (killed) is taken over.
+    if [ -d "$locks/$t" ] && ! kill -0 "$(cat "$locks/$t/pid" 2>/dev/null || echo 0)" 2>/dev/null; then
+      rm -rf "$locks/$t"
+    fi
+    if mkdir "$locks/$t" 2>/dev/null; then echo $$ > "$locks/$t/pid"; next=$t; held=$t; break; fi
+  done
+  [ "$pending" -eq 1 ] || { echo "fuzz_campaign: every target has ${goal} s"; break; }
+  [ -n "$next" ] || { echo "fuzz_campaign: every target under ${goal} s is being fuzzed by another campaign"; break; }
   echo "fuzz_campaign: $(date -u +%H:%M:%S) $next for ${chunk} s"
   rc=0
   tools/scripts/fuzz.sh ${build_flag[@]+"${build_flag[@]}"} --seconds "$chunk" --jobs 1 --ledger "$ledger" "$next" || rc=$?
+  rm -rf "$locks/$next"
+  held=
   [ "$rc" -ne 3 ] || { echo "fuzz_campaign: the fuzz targets did not build; fix the build, run again"; exit 3; }
   [ "$rc" -eq 0 ] || { echo "fuzz_campaign: $next found something; fix it, put the input in its corpus, run again"; exit 1; }
 done
