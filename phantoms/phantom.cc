@@ -16,6 +16,7 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -66,6 +67,77 @@ Eigen::Vector3d FieldNormal(const TreeField& field, const Eigen::Vector3d& p) {
 
 }  // namespace
 
+namespace {
+
+uint64_t NextPhantomUid() {
+  static std::atomic<uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
+
+// The result of Moller-Trumbore for one triangle (ok: accepted with its small inclusive
+// tolerance; edge hits are deduplicated by the caller).
+struct TriHit {
+  bool ok = false;
+  double u = 0, v = 0, t = 0, det = 0;
+};
+
+TriHit IntersectTri(const Tri& tri, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_t) {
+  TriHit r;
+  const Eigen::Vector3d pv = d.cross(tri.e2);
+  r.det = tri.e1.dot(pv);
+  if (std::abs(r.det) < 1e-30) return r;
+  const double inv = 1.0 / r.det;
+  const Eigen::Vector3d tv = o - tri.a;
+  r.u = tv.dot(pv) * inv;
+  const Eigen::Vector3d qv = tv.cross(tri.e1);
+  r.v = d.dot(qv) * inv;
+  const double eps = 1e-9;
+  if (r.u < -eps || r.v < -eps || r.u + r.v > 1 + eps) return r;
+  r.t = tri.e2.dot(qv) * inv;
+  if (r.t <= 0 || r.t > max_t) return r;
+  r.ok = true;
+  return r;
+}
+
+// True when an accepted hit is far enough inside the triangle, in front of the origin and
+// short of max_t that CGAL's exact ray (segment) test surely intersects it too: the
+// barycentric margins dwarf Moller-Trumbore's rounding unless the ray grazes the plane.
+bool SurelyInside(const Tri& tri, const TriHit& h, double max_t) {
+  const double margin = 1e-7, margin_t = 1e-9;
+  return std::abs(h.det) >= 1e-6 * tri.e1.norm() * tri.e2.norm() && h.u >= margin && h.v >= margin &&
+         h.u + h.v <= 1 - margin && h.t >= margin_t && (!std::isfinite(max_t) || h.t <= max_t - margin_t);
+}
+
+// The triangles of each vessel tree that cross one image plane (z_I = 0 of X_LI), in the order
+// of the tree's primitives, binned by their extent along x_I. Per thread (PrepareSlice).
+struct SliceIndex {
+  uint64_t owner = 0;  // Impl::uid, 0: none
+  Eigen::Matrix<double, 3, 4> key = Eigen::Matrix<double, 3, 4>::Zero();
+  Eigen::Vector3d c = Eigen::Vector3d::Zero(), ex = Eigen::Vector3d::Zero(),
+                  ey = Eigen::Vector3d::Zero(), ez = Eigen::Vector3d::Zero();
+  struct Tree {
+    std::vector<int> faces;       // candidate faces, in primitive order
+    std::vector<double> lo, hi;   // x_I extent of each, padded
+    std::vector<int> bin_begin;   // CSR: bin b holds items[bin_begin[b] .. bin_begin[b + 1])
+    std::vector<int> items;       // indices into faces, ascending within a bin
+    double x0 = 0, x1 = 0, inv_w = 0;
+    int bins = 0;
+    int BinOf(double x) const {
+      return std::clamp(static_cast<int>(std::floor((x - x0) * inv_w)), 0, bins - 1);
+    }
+  };
+  std::vector<Tree> trees;
+};
+thread_local SliceIndex t_slice;
+thread_local bool t_slice_enabled = true;
+
+// Rays this close to the plane and to y_I (over the length they can meet a mesh) are answered
+// from the index; a triangle is a candidate when it comes within kSlicePad of the plane and its
+// padded x_I extent holds the ray's.
+constexpr double kSlicePad = 1e-9, kSliceRayTolerance = 1e-10;
+
+}  // namespace
+
 struct Phantom::Impl {
   struct TreeData {
     TriangleMesh mesh;
@@ -82,6 +154,8 @@ struct Phantom::Impl {
   std::vector<std::unique_ptr<TreeData>> trees;
   std::vector<StructureInfo> structures;
   Eigen::AlignedBox3d bounds;
+  // Names this Impl for the per-thread slice index (an address could be reused).
+  const uint64_t uid = NextPhantomUid();
 
   void AddVesselHits(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_t,
                      std::vector<RayHit>* hits) const;
@@ -386,41 +460,73 @@ Eigen::AlignedBox3d Phantom::vessel_bounds() const { return impl_->bounds; }
 
 void Phantom::Impl::AddVesselHits(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
                                   double max_t, std::vector<RayHit>* hits) const {
+  // The slice index of this thread, if it is this phantom's and the ray lies in its plane
+  // along y_I (PrepareSlice): then only the triangles whose x_I extent holds the ray's are
+  // tested, in the tree's primitive order (the order in which CGAL lists them), and a hit near
+  // a triangle's edge or the ray's ends is confirmed by CGAL's exact test as before. Same hits.
+  const SliceIndex* slice = nullptr;
+  double x_ray = 0;
+  if (t_slice.owner == uid && !bounds.isEmpty()) {
+    const double reach = std::min(max_t, (o - bounds.center()).norm() + 0.5 * bounds.diagonal().norm());
+    const Eigen::Vector3d oc = o - t_slice.c;
+    if (std::abs(oc.dot(t_slice.ez)) + reach * std::abs(d.dot(t_slice.ez)) <= kSliceRayTolerance &&
+        reach * std::abs(d.dot(t_slice.ex)) <= kSliceRayTolerance && d.dot(t_slice.ey) > 0) {
+      slice = &t_slice;
+      x_ray = oc.dot(t_slice.ex);
+    }
+  }
   std::vector<SurfaceMesh::Face_index> faces_hit;
   for (int ti = 0; ti < static_cast<int>(trees.size()); ++ti) {
     const TreeData& td = *trees[ti];
-    faces_hit.clear();
-    if (std::isfinite(max_t)) {
-      td.aabb->all_intersected_primitives(K::Segment_3(ToCgal(o), ToCgal(o + max_t * d)),
-                                          std::back_inserter(faces_hit));
-    } else {
-      td.aabb->all_intersected_primitives(K::Ray_3(ToCgal(o), K::Vector_3(d.x(), d.y(), d.z())),
-                                          std::back_inserter(faces_hit));
-    }
     const size_t first = hits->size();
-    for (const auto f : faces_hit) {
-      // Moller-Trumbore with a small inclusive tolerance (edge hits are deduplicated below).
-      const Tri& tri = td.tris[f.idx()];
-      const Eigen::Vector3d pv = d.cross(tri.e2);
-      const double det = tri.e1.dot(pv);
-      if (std::abs(det) < 1e-30) continue;
-      const double inv = 1.0 / det;
-      const Eigen::Vector3d tv = o - tri.a;
-      const double u = tv.dot(pv) * inv;
-      const Eigen::Vector3d qv = tv.cross(tri.e1);
-      const double v = d.dot(qv) * inv;
-      const double eps = 1e-9;
-      if (u < -eps || v < -eps || u + v > 1 + eps) continue;
-      const double t = tri.e2.dot(qv) * inv;
-      if (t <= 0 || t > max_t) continue;
+    auto add = [&](int f, const TriHit& r) {
+      const Tri& tri = td.tris[f];
       RayHit h;
-      h.distance_m = t;
-      h.point_L = o + t * d;
-      h.normal_L = ((1 - u - v) * tri.na + u * tri.nb + v * tri.nc).normalized();
-      h.structure_id = td.face_vessel[f.idx()];
+      h.distance_m = r.t;
+      h.point_L = o + r.t * d;
+      h.normal_L = ((1 - r.u - r.v) * tri.na + r.u * tri.nb + r.v * tri.nc).normalized();
+      h.structure_id = td.face_vessel[f];
       h.tree = ti;
       h.entering = d.dot(tri.n) < 0;
       hits->push_back(h);
+    };
+    if (slice != nullptr) {
+      const SliceIndex::Tree& st = slice->trees[ti];
+      if (st.bins > 0 && x_ray >= st.x0 && x_ray <= st.x1) {
+        const int b = st.BinOf(x_ray);
+        for (int k = st.bin_begin[b]; k < st.bin_begin[b + 1]; ++k) {
+          const int c = st.items[k];
+          if (x_ray < st.lo[c] || x_ray > st.hi[c]) continue;
+          const int f = st.faces[c];
+          const Tri& tri = td.tris[f];
+          const TriHit r = IntersectTri(tri, o, d, max_t);
+          if (!r.ok) continue;
+          if (!SurelyInside(tri, r, max_t)) {
+            // CGAL's exact test decides, as in the tree query below.
+            const auto& fv = td.mesh.faces[f];
+            const K::Triangle_3 t3(ToCgal(td.mesh.vertices[fv[0]]), ToCgal(td.mesh.vertices[fv[1]]),
+                                   ToCgal(td.mesh.vertices[fv[2]]));
+            const bool exact = std::isfinite(max_t)
+                                   ? CGAL::do_intersect(K::Segment_3(ToCgal(o), ToCgal(o + max_t * d)), t3)
+                                   : CGAL::do_intersect(K::Ray_3(ToCgal(o), K::Vector_3(d.x(), d.y(), d.z())), t3);
+            if (!exact) continue;
+          }
+          add(f, r);
+        }
+      }
+    } else {
+      faces_hit.clear();
+      if (std::isfinite(max_t)) {
+        td.aabb->all_intersected_primitives(K::Segment_3(ToCgal(o), ToCgal(o + max_t * d)),
+                                            std::back_inserter(faces_hit));
+      } else {
+        td.aabb->all_intersected_primitives(K::Ray_3(ToCgal(o), K::Vector_3(d.x(), d.y(), d.z())),
+                                            std::back_inserter(faces_hit));
+      }
+      for (const auto f : faces_hit) {
+        const TriHit r = IntersectTri(td.tris[f.idx()], o, d, max_t);
+        if (r.ok) add(static_cast<int>(f.idx()), r);
+      }
     }
     // Sort this tree's hits and drop duplicates (same crossing found on adjacent faces).
     std::sort(hits->begin() + first, hits->end(),
@@ -437,6 +543,93 @@ void Phantom::Impl::AddVesselHits(const Eigen::Vector3d& o, const Eigen::Vector3
     }
     hits->resize(out);
   }
+}
+
+namespace {
+
+// CGAL traversal traits listing, in primitive order, the faces that come within `pad` of the
+// plane ez . (p - c) = 0, with their padded extent along ex.
+template <typename TreeData>
+struct SlabLister {
+  const TreeData& td;
+  Eigen::Vector3d c, ex, ez;
+  double pad;
+  SliceIndex::Tree* out;
+  bool go_further() const { return true; }
+  template <typename Query, typename Node>
+  bool do_intersect(const Query&, const Node& node) const {
+    const CGAL::Bbox_3 b = node.bbox();
+    double lo = -ez.dot(c), hi = lo;
+    for (int k = 0; k < 3; ++k) {
+      const double a = ez[k] * b.min(k), z = ez[k] * b.max(k);
+      lo += std::min(a, z);
+      hi += std::max(a, z);
+    }
+    return lo <= pad && hi >= -pad;
+  }
+  template <typename Query, typename Primitive>
+  void intersection(const Query&, const Primitive& primitive) {
+    const int f = static_cast<int>(primitive.id().idx());
+    const auto& fv = td.mesh.faces[f];
+    double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin, xmin = zmin, xmax = -zmin;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d q = td.mesh.vertices[fv[k]] - c;
+      const double z = q.dot(ez), x = q.dot(ex);
+      zmin = std::min(zmin, z);
+      zmax = std::max(zmax, z);
+      xmin = std::min(xmin, x);
+      xmax = std::max(xmax, x);
+    }
+    if (zmin > pad || zmax < -pad) return;
+    out->faces.push_back(f);
+    out->lo.push_back(xmin - pad);
+    out->hi.push_back(xmax + pad);
+  }
+};
+
+}  // namespace
+
+void Phantom::UseSliceIndex(bool enabled) {
+  t_slice_enabled = enabled;
+  if (!enabled) t_slice.owner = 0;
+}
+
+void Phantom::PrepareSlice(const Eigen::Isometry3d& X_LI) const {
+  if (!t_slice_enabled) return;
+  SliceIndex& s = t_slice;
+  if (s.owner == impl_->uid && s.key == X_LI.matrix().topRows<3>()) return;
+  s.owner = 0;
+  s.key = X_LI.matrix().topRows<3>();
+  s.c = X_LI.translation();
+  s.ex = X_LI.linear().col(0).normalized();
+  s.ey = X_LI.linear().col(1).normalized();
+  s.ez = X_LI.linear().col(2).normalized();
+  s.trees.resize(impl_->trees.size());
+  for (size_t ti = 0; ti < impl_->trees.size(); ++ti) {
+    const Impl::TreeData& td = *impl_->trees[ti];
+    SliceIndex::Tree& st = s.trees[ti];
+    st.faces.clear();
+    st.lo.clear();
+    st.hi.clear();
+    st.bins = 0;
+    SlabLister<Impl::TreeData> lister{td, s.c, s.ex, s.ez, kSlicePad, &st};
+    td.aabb->traversal(0, lister);
+    const int n = static_cast<int>(st.faces.size());
+    if (n == 0) continue;
+    st.x0 = *std::min_element(st.lo.begin(), st.lo.end());
+    st.x1 = *std::max_element(st.hi.begin(), st.hi.end());
+    st.bins = std::clamp(n / 2, 1, 4096);
+    st.inv_w = st.x1 > st.x0 ? st.bins / (st.x1 - st.x0) : 0.0;
+    st.bin_begin.assign(st.bins + 1, 0);
+    for (int k = 0; k < n; ++k)
+      for (int b = st.BinOf(st.lo[k]), e = st.BinOf(st.hi[k]); b <= e; ++b) ++st.bin_begin[b + 1];
+    for (int b = 0; b < st.bins; ++b) st.bin_begin[b + 1] += st.bin_begin[b];
+    st.items.resize(st.bin_begin[st.bins]);
+    std::vector<int> fill(st.bin_begin.begin(), st.bin_begin.end() - 1);
+    for (int k = 0; k < n; ++k)
+      for (int b = st.BinOf(st.lo[k]), e = st.BinOf(st.hi[k]); b <= e; ++b) st.items[fill[b]++] = k;
+  }
+  s.owner = impl_->uid;
 }
 
 void Phantom::Impl::AddAnalyticHits(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
@@ -576,6 +769,7 @@ cv::Mat Phantom::LabelMask(const Eigen::Isometry3d& X_LI, int width_px, int heig
   BIFURC_CHECK_MSG(spacing_lateral_m > 0 && spacing_axial_m > 0, "mask spacing must be > 0");
   cv::Mat mask(height_px, width_px, CV_16UC1, cv::Scalar(0));
   const Eigen::Vector3d d = X_LI.linear().col(1).normalized();
+  PrepareSlice(X_LI);
   ScanlineLabeller labeller(impl_->scene, height_px, spacing_axial_m);
   std::vector<RayHit> hits;
   for (int u = 0; u < width_px; ++u) {

@@ -155,6 +155,16 @@ class Phantom {
   std::vector<RayHit> CastRay(const Eigen::Vector3d& origin_L, const Eigen::Vector3d& dir_L,
                               double max_distance_m, unsigned targets = kRayAll) const;
 
+  /// A hint for speed, never for results: the calling thread's next ray queries (CastRay,
+  /// LabelMask, which calls it itself) lie in the image plane z_I = 0 of X_LI and run along
+  /// y_I, as a frame's scanlines do. The triangles crossing that plane are then indexed by
+  /// their x_I extent (one CGAL traversal per tree), and such a ray tests only the few that can
+  /// meet it; other rays use the AABB trees. The hits are the same, in the same order.
+  void PrepareSlice(const Eigen::Isometry3d& X_LI) const;
+  /// Turns the slice index on or off for the calling thread (default on; off, PrepareSlice does
+  /// nothing): the tests compare the hits and masks of both.
+  static void UseSliceIndex(bool enabled);
+
   /// True if p_L is inside any vessel lumen (CGAL Side_of_triangle_mesh on the meshes).
   bool Inside(const Eigen::Vector3d& p_L) const;
   /// Vessel id at p_L (the nearest vessel of the tree containing it), 0 outside every lumen.

@@ -79,6 +79,11 @@ class AcousticScene {
   virtual cv::Mat LabelMask(const Eigen::Isometry3d& X_LI, int width, int height,
                             double spacing_x_m, double spacing_y_m) const;
 
+  /// A hint for speed, never for results: the calling thread's next CastRay calls are the
+  /// scanlines of the image plane of X_LI (in z_I = 0, along y_I). The default does nothing;
+  /// the phantom scene indexes the mesh triangles crossing that plane (Phantom::PrepareSlice).
+  virtual void PrepareSlice(const Eigen::Isometry3d& X_LI) const { (void)X_LI; }
+
   /// Point reflectors (default none).
   virtual const std::vector<PointTarget>& PointTargets() const;
 };

@@ -713,6 +713,11 @@ void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d&
   }
 
   // Per scanline: ray cast, march (attenuation, transmission, interface echoes), speckle.
+  {
+    const auto ts = Clock::now();
+    scene.PrepareSlice(X_LI);  // counted with the ray casts it serves
+    sec[BModeTimings::kRayCast] += Since(ts);
+  }
   for (int i = 0; i < nl; ++i) {
     const Eigen::Vector3d o = X_LI * Eigen::Vector3d(geo_.LineX(i), top, 0);
     auto t0 = Clock::now();

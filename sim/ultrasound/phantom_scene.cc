@@ -288,6 +288,7 @@ cv::Mat PhantomAcousticScene::LabelMaskWith(const FrameDeformation* def, const E
   cv::Mat mask(height, width, CV_16UC1, cv::Scalar(0));
   const Eigen::Vector3d d = X_LI.linear().col(1).normalized();
   const Eigen::Isometry3d X_IL = def->X_LI.inverse();
+  phantom_.PrepareSlice(X_LI);
   ScanlineLabeller labeller(phantom_.scene(), height, sy);
   std::vector<int> owner;
   for (int u = 0; u < width; ++u) {

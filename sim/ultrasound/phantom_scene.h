@@ -35,6 +35,7 @@ class PhantomAcousticScene : public AcousticScene {
                     double spacing_y_m) const override {
     return phantom_.LabelMask(X_LI, width, height, spacing_x_m, spacing_y_m);
   }
+  void PrepareSlice(const Eigen::Isometry3d& X_LI) const override { phantom_.PrepareSlice(X_LI); }
 
   /// The queries above with look-alikes and a frame's lumen deformation (realistic_scene.h);
   /// either may be null, and with both null (or nothing deformed) they equal the plain ones.

@@ -39,6 +39,7 @@ class RealisticScene : public AcousticScene {
   int LabelAt(const Eigen::Vector3d& p_L) const override;
   cv::Mat LabelMask(const Eigen::Isometry3d& X_LI, int width, int height, double spacing_x_m,
                     double spacing_y_m) const override;
+  void PrepareSlice(const Eigen::Isometry3d& X_LI) const override { base_.PrepareSlice(X_LI); }
 
  private:
   const PhantomAcousticScene& base_;

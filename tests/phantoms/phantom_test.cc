@@ -364,5 +364,86 @@ TEST(Phantom, MeshExtentAgreesWithTheWholeSceneInsideTheRange) {
   EXPECT_LT(cut.tree_mesh(0).vertices.size(), whole.tree_mesh(0).vertices.size());
 }
 
+// The slice index (Phantom::PrepareSlice) is a speed hint only: on the default human and pig
+// phantoms, in transverse planes along the whole scan and tilted about every axis, the label
+// masks and every scanline's hits (finite and infinite rays, all targets) are the same, field
+// for field, with the index and without it; a ray outside the prepared plane is unaffected.
+void ExpectSameHits(const std::vector<RayHit>& a, const std::vector<RayHit>& b, const std::string& where) {
+  ASSERT_EQ(a.size(), b.size()) << where;
+  for (size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].distance_m, b[k].distance_m) << where << " hit " << k;
+    EXPECT_EQ(a[k].point_L, b[k].point_L) << where << " hit " << k;
+    EXPECT_EQ(a[k].normal_L, b[k].normal_L) << where << " hit " << k;
+    EXPECT_EQ(a[k].structure_id, b[k].structure_id) << where << " hit " << k;
+    EXPECT_EQ(a[k].tree, b[k].tree) << where << " hit " << k;
+    EXPECT_EQ(a[k].entering, b[k].entering) << where << " hit " << k;
+  }
+}
+
+TEST(Phantom, SliceIndexGivesTheSameHitsAndMasks) {
+  struct Frame {
+    cv::Mat mask;
+    std::vector<std::vector<RayHit>> lines;
+  };
+  const int w = 256, h = 256;
+  const double px = 0.2e-3;
+  int planes = 0, hits_seen = 0;
+  for (const PhantomPreset preset : {PhantomPreset::kHuman, PhantomPreset::kPig}) {
+    const PhantomConfig c = PresetPhantomConfig(preset);
+    const PhantomScene scene = MakeFemoralScene(c, 3).scene;
+    const Phantom p = Phantom::Build(scene, c.mesh);
+    auto render = [&](const Eigen::Isometry3d& X) {
+      Frame f;
+      p.PrepareSlice(X);
+      f.mask = p.LabelMask(X, w, h, px, px);
+      const Eigen::Vector3d d = X.linear().col(1);
+      for (int i = 0; i < w; ++i) {
+        const Eigen::Vector3d o = X * Eigen::Vector3d((i + 0.5) * px, -0.5 * px, 0);
+        f.lines.push_back(p.CastRay(o, d, h * px, kRayAll));
+        f.lines.push_back(p.CastRay(o, d, std::numeric_limits<double>::infinity(), kRayVessels));
+      }
+      return f;
+    };
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> angle(-0.35, 0.35);
+    for (int k = 0; k < 12; ++k) {
+      const double y = scene.scan_y_min_m + (k + 0.5) / 12 * (scene.scan_y_max_m - scene.scan_y_min_m);
+      Eigen::Isometry3d X = TransversePlane(y, -0.5 * w * px);
+      X.translation().z() = -0.002;
+      if (k % 3 != 0) {
+        const Eigen::Vector3d centre = X * Eigen::Vector3d(0.5 * w * px, 0.3 * h * px, 0);
+        const Eigen::Matrix3d R = (Eigen::AngleAxisd(angle(rng), Eigen::Vector3d::UnitX()) *
+                                   Eigen::AngleAxisd(angle(rng), Eigen::Vector3d::UnitY()) *
+                                   Eigen::AngleAxisd(angle(rng), Eigen::Vector3d::UnitZ()))
+                                      .toRotationMatrix();
+        X = Eigen::Translation3d(centre) * Eigen::Isometry3d(R) * Eigen::Translation3d(-centre) * X;
+      }
+      Phantom::UseSliceIndex(false);
+      const Frame ref = render(X);
+      Phantom::UseSliceIndex(true);
+      const Frame got = render(X);
+      const std::string where = std::string(preset == PhantomPreset::kHuman ? "human" : "pig") + " plane " +
+                                std::to_string(k);
+      EXPECT_EQ(cv::countNonZero(ref.mask != got.mask), 0) << where;
+      ASSERT_EQ(ref.lines.size(), got.lines.size());
+      for (size_t i = 0; i < ref.lines.size(); ++i) {
+        ExpectSameHits(ref.lines[i], got.lines[i], where + " line " + std::to_string(i));
+        hits_seen += static_cast<int>(ref.lines[i].size());
+      }
+      // A ray out of the plane (tilted 1e-3 rad out of it) after PrepareSlice: as without it.
+      const Eigen::Vector3d o = X * Eigen::Vector3d(0.5 * w * px, 0, 0);
+      const Eigen::Vector3d d = (X.linear() * Eigen::Vector3d(0, 1, 1e-3)).normalized();
+      Phantom::UseSliceIndex(false);
+      const auto off_ref = p.CastRay(o, d, 0.1, kRayVessels);
+      Phantom::UseSliceIndex(true);
+      p.PrepareSlice(X);
+      ExpectSameHits(off_ref, p.CastRay(o, d, 0.1, kRayVessels), where + " off-plane ray");
+      ++planes;
+    }
+  }
+  EXPECT_EQ(planes, 24);
+  EXPECT_GT(hits_seen, 5000);
+}
+
 }  // namespace
 }  // namespace bifurc
