@@ -124,12 +124,13 @@ class PyFlatWriter {
 // --- Arrays ---------------------------------------------------------------------------------
 
 /// Frames of one type and size (CV_8UC1, CV_16UC1 or CV_32FC1) as an N x H x W array: a
-/// read-only view without a copy when they lie in one block (ImageSlab: a run's frames, labels,
+/// view without a copy when they lie in one block (ImageSlab: a run's frames, labels,
 /// envelopes and Doppler) and `owner` keeps it alive, else stacked into a new array (one
-/// copy). `scale` divides the values (1: as they are; another value always copies). An empty
-/// list gives a 0 x 0 x 0 array of `empty_type`.
+/// copy). The view is read-only unless `writable` (memory that only the array's holder sees,
+/// such as a training stream's anatomy). `scale` divides the values (1: as they are; another
+/// value always copies). An empty list gives a 0 x 0 x 0 array of `empty_type`.
 py::array StackFrames(const std::vector<cv::Mat>& frames, int empty_type, int scale = 1,
-                      py::handle owner = py::handle());
+                      py::handle owner = py::handle(), bool writable = false);
 
 /// A read-only N x 4 x 4 float64 view (no copy) of N poses whose 4x4 column-major matrices
 /// start at `first` and follow each other every `stride_bytes`, kept alive by `owner`.

@@ -90,7 +90,8 @@ YAML::Node YamlFromPython(py::handle value, const std::string& path) {
                    Printable(py::repr(value).cast<std::string>()) + ")");
 }
 
-py::array StackFrames(const std::vector<cv::Mat>& frames, int empty_type, int scale, py::handle owner) {
+py::array StackFrames(const std::vector<cv::Mat>& frames, int empty_type, int scale, py::handle owner,
+                      bool writable) {
   const int type = frames.empty() ? empty_type : frames.front().type();
   const py::ssize_t n = static_cast<py::ssize_t>(frames.size());
   const py::ssize_t h = frames.empty() ? 0 : frames.front().rows, w = frames.empty() ? 0 : frames.front().cols;
@@ -101,7 +102,7 @@ py::array StackFrames(const std::vector<cv::Mat>& frames, int empty_type, int sc
   if (owner && scale == 1 && IsImageSlab(frames)) {
     const py::ssize_t elem = static_cast<py::ssize_t>(CV_ELEM_SIZE(type));
     py::array view(dtype, {n, h, w}, {h * w * elem, w * elem, elem}, frames.front().data, owner);
-    view.attr("setflags")(py::arg("write") = false);
+    if (!writable) view.attr("setflags")(py::arg("write") = false);
     return view;
   }
   py::array out(dtype, {n, h, w});

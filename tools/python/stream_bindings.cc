@@ -23,6 +23,7 @@
 #include <thread>
 
 #include "pipeline/core/check.h"
+#include "pipeline/core/image_io.h"
 #include "pipeline/segmentation/segmentation.h"
 #include "tools/python/binding.h"
 #include "tools/runner/runner.h"
@@ -169,8 +170,14 @@ class Stream {
         item->poses = r.poses;
         item->classes = EnumName(s.segmentation.classes);
         item->timing = r.timing;
-        for (const cv::Mat& labels : r.frames->labels)
-          item->masks.push_back(ExactVesselMask(labels, s.segmentation.classes, r.frames->artery_ids) / 255);
+        // The 0/1 masks in one block too, so that they reach numpy without a copy.
+        const std::vector<cv::Mat>& labels = r.frames->labels;
+        if (!labels.empty()) item->masks = ImageSlab(labels.size(), labels[0].rows, labels[0].cols, CV_8UC1);
+        for (size_t k = 0; k < labels.size(); ++k) {
+          cv::Mat& mask = item->masks[k];
+          mask = ExactVesselMask(labels[k], s.segmentation.classes, r.frames->artery_ids) / 255;  // in place
+          BIFURC_CHECK(mask.data == item->masks[0].data + k * mask.total());
+        }
       } catch (const RunCancelled&) {
         return;
       } catch (const InputError& e) {
@@ -205,7 +212,8 @@ class Stream {
   std::map<uint64_t, std::shared_ptr<StreamItem>> ready_;
 };
 
-py::dict ItemDict(const StreamItem& item) {
+py::dict ItemDict(const std::shared_ptr<StreamItem>& held) {
+  const StreamItem& item = *held;
   py::dict d;
   d["seed"] = item.seed;
   d["overrides"] = item.overrides;
@@ -215,9 +223,14 @@ py::dict ItemDict(const StreamItem& item) {
     return d;
   }
   const FrameStage& f = *item.frames;
-  d["images"] = StackFrames(f.bmode, CV_8UC1);
-  d["masks"] = StackFrames(item.masks, CV_8UC1);
-  d["labels"] = StackFrames(f.labels, CV_16UC1);
+  // The stacks are views of the anatomy's own blocks (no copy), kept alive by this capsule.
+  // They are writable, as copies were: after Next() only this dict's arrays see the item (its
+  // run had a stage cache of its own), and torch.from_numpy warns on read-only arrays.
+  const py::capsule owner(new std::shared_ptr<StreamItem>(held),
+                          [](void* p) { delete static_cast<std::shared_ptr<StreamItem>*>(p); });
+  d["images"] = StackFrames(f.bmode, CV_8UC1, 1, owner, true);
+  d["masks"] = StackFrames(item.masks, CV_8UC1, 1, owner, true);
+  d["labels"] = StackFrames(f.labels, CV_16UC1, 1, owner, true);
   d["classes"] = item.classes;
   py::dict times;
   for (const StageTime& t : item.timing) times[py::str(t.stage)] = t.seconds;
@@ -268,7 +281,7 @@ void BindStream(py::module_& m) {
            py::arg("base"), py::arg("params"), py::arg("key_seed"), py::arg("seed_start"), py::arg("seed_step"),
            py::arg("count"), py::arg("frames_per_anatomy"), py::arg("threads"), py::arg("prefetch"),
            py::arg("skip_invalid"))
-      .def("next_anatomy", [](Stream& s) { return ItemDict(*s.Next()); })
+      .def("next_anatomy", [](Stream& s) { return ItemDict(s.Next()); })
       .def("close",
            [](Stream& s) {
              s.Cancel();

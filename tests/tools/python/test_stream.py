@@ -58,6 +58,24 @@ def test_the_same_seeds_give_the_same_frames_whatever_the_threads(bifurc, frames
     assert not np.array_equal(frames[0]["image"], frames[4]["image"])
 
 
+def test_anatomy_stacks_are_writable_views_that_outlive_the_stream(bifurc):
+    s = stream(bifurc, count=1, threads=1)
+    native = s._native(s.seed, s.seed_step, 1)
+    d = native.next_anatomy()
+    native.close()
+    del native
+    images, masks, labels = d["images"], d["masks"], d["labels"]
+    del d
+    for a, dtype in ((images, np.uint8), (masks, np.uint8), (labels, np.uint16)):
+        assert a.shape == (4, 64, 64) and a.dtype == dtype and a.flags.c_contiguous
+        assert not a.flags.owndata and a.flags.writeable  # the anatomy's block, no copy
+    again = collect(stream(bifurc, count=1, threads=1))
+    assert all(np.array_equal(images[k], f["image"]) and np.array_equal(labels[k], f["labels"])
+               and np.array_equal(masks[k], f["mask"]) for k, f in enumerate(again))
+    images[0, 0, 0] ^= 1  # writable: the memory is this array's alone
+    assert not np.array_equal(images[0], again[0]["image"])
+
+
 def test_drawn_keys_follow_their_distributions(bifurc):
     s = stream(bifurc)
     anatomies = list(s.anatomies())
