@@ -370,6 +370,8 @@ Phantom Phantom::Assemble(const PhantomScene& scene, const MeshExtent& extent,
     td->vertex_normals = std::move(surface.vertex_normals);
     const bool given_normals = !td->vertex_normals.empty();
     td->vertex_normals.reserve(td->mesh.vertices.size());
+    // Room for the whole mesh at once (a closed triangle mesh has 3/2 edges per face).
+    td->sm.reserve(td->mesh.vertices.size(), 3 * td->mesh.faces.size() / 2, td->mesh.faces.size());
     for (const auto& v : td->mesh.vertices) {
       td->sm.add_vertex(ToCgal(v));
       if (!given_normals) td->vertex_normals.push_back(FieldNormal(field, v));
@@ -377,6 +379,8 @@ Phantom Phantom::Assemble(const PhantomScene& scene, const MeshExtent& extent,
     td->face_vessel = std::move(surface.face_vessel_ids);
     const bool given_ids = !td->face_vessel.empty();
     const std::vector<Eigen::Vector3d>& vertex_normals = td->vertex_normals;
+    td->tris.reserve(td->mesh.faces.size());
+    if (!given_ids) td->face_vessel.reserve(td->mesh.faces.size());
     for (const auto& f : td->mesh.faces) {
       const Eigen::Vector3d& a = td->mesh.vertices[f[0]];
       const Eigen::Vector3d& b = td->mesh.vertices[f[1]];
