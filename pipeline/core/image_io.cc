@@ -562,16 +562,9 @@ std::vector<cv::Mat> ImageSlab(size_t n, int rows, int cols, int type) {
   std::vector<cv::Mat> out;
   if (n == 0) return out;
   const cv::Mat block(static_cast<int>(n) * rows, cols, type);
-  // A sweep's block is megabytes that are written once, frame by frame: in 2 MB pages its first
-  // touch costs a few page faults instead of one per 4 kB (Linux's transparent huge pages in
-  // their default "madvise" mode; a hint that changes no byte, ignored where unsupported).
+  // Megabytes written once, frame by frame (the system's default THP mode is "madvise").
   const size_t bytes = block.total() * block.elemSize();
-  if (bytes >= (size_t{4} << 20)) {
-    const size_t page = 4096;
-    const uintptr_t begin = (reinterpret_cast<uintptr_t>(block.data) + page - 1) & ~(page - 1);
-    const uintptr_t end = (reinterpret_cast<uintptr_t>(block.data) + bytes) & ~(page - 1);
-    if (end > begin) (void)madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-  }
+  if (bytes >= (size_t{4} << 20)) AdviseHugePages(block.data, bytes);
   out.reserve(n);
   for (size_t k = 0; k < n; ++k) {
     cv::Mat image = block.rowRange(static_cast<int>(k) * rows, static_cast<int>(k + 1) * rows);
@@ -583,6 +576,18 @@ std::vector<cv::Mat> ImageSlab(size_t n, int rows, int cols, int type) {
     out.push_back(image);
   }
   return out;
+}
+
+void AdviseHugePages(void* data, size_t bytes) {
+#ifdef MADV_HUGEPAGE
+  const uintptr_t page = 4096;
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + page - 1) & ~(page - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(page - 1);
+  if (end > begin) (void)madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)bytes;
+#endif
 }
 
 bool IsImageSlab(const std::vector<cv::Mat>& images) {

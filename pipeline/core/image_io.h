@@ -45,12 +45,19 @@ class ImageFileError : public InputError {
 /// `copyTo` into one of them fills the block in place, so a stack of frames needs no second
 /// copy to become one n x rows x cols array (the Python module's zero-copy arrays). Each is a
 /// whole image to OpenCV, not a region of the block: filters do not read the frames beside it
-/// as its border (tests/pipeline/core/image_io_test.cc).
+/// as its border (tests/pipeline/core/image_io_test.cc). A block of 4 MB or more asks for huge
+/// pages (AdviseHugePages).
 std::vector<cv::Mat> ImageSlab(size_t n, int rows, int cols, int type);
 
 /// Whether `images` lie one after another in one block, as ImageSlab makes them: all
 /// continuous, of one size and type, image k at images[0].data + k * its bytes. Empty: false.
 bool IsImageSlab(const std::vector<cv::Mat>& images);
+
+/// Asks Linux to back [data, data + bytes) with transparent huge pages where it can (a hint
+/// that changes no byte; nothing elsewhere). For blocks of megabytes written once, frame by
+/// frame: their first touch then costs a few page faults instead of one per 4 kB, which were a
+/// third of `bifurc detect`'s time on 120 masks.
+void AdviseHugePages(void* data, size_t bytes);
 
 /// Decodes a PNG file (see the file comment for the channel and depth mapping).
 /// @throws ImageFileError if the file is missing or unreadable ("cannot open (...)"), is not a

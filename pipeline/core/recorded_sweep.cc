@@ -1,7 +1,5 @@
 #include "pipeline/core/recorded_sweep.h"
 
-#include <sys/mman.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -218,18 +216,6 @@ RecordedSweep ReadSweep(const std::string& dir) {
 }
 
 namespace {
-// Asks Linux to back [data, data + bytes) with transparent huge pages where it can: a
-// 120-frame 256 x 256 sweep is 15 MB of masks, first touched while decoding, and 4 KiB page
-// faults were a third of `bifurc detect`'s time (docs/pipeline.md). A hint only.
-void AdviseHugePages(void* data, size_t bytes) {
-#ifdef MADV_HUGEPAGE
-  const uintptr_t page = 4096;
-  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + page - 1) & ~(page - 1);
-  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(page - 1);
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#endif
-}
-
 // LoadSweepMask into *m, reusing its buffer when it already has the frame's size and type.
 void LoadSweepMaskInto(const RecordedSweep& sweep, size_t i, cv::Mat* m) {
   BIFURC_CHECK(i < sweep.frames.size());
