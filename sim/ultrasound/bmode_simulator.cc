@@ -221,6 +221,34 @@ __attribute__((always_inline)) inline void AddColumn(const float* __restrict tab
   *im += w * si;
 }
 
+// sums[2k], sums[2k + 1]: AddColumn's (sr, si) of table index k0 = k for weights w0..w3, the
+// same operations in the same order (so the same bits).
+BIFURC_SIMD_CLONES void ColumnSums(const float* __restrict table, float w0, float w1, float w2, float w3,
+                                   float* __restrict sums, uint32_t n) {
+  const uint32_t mask = n - 1;
+  for (uint32_t k = 0; k < n; ++k) {
+    const uint32_t k1 = (k + kColumnStride) & mask, k2 = (k + 2 * kColumnStride) & mask,
+                   k3 = (k + 3 * kColumnStride) & mask;
+    sums[2 * k] = w0 * table[2 * k] + w1 * table[2 * k1] + w2 * table[2 * k2] + w3 * table[2 * k3];
+    sums[2 * k + 1] = w0 * table[2 * k + 1] + w1 * table[2 * k1 + 1] + w2 * table[2 * k2 + 1] + w3 * table[2 * k3 + 1];
+  }
+}
+
+// SpeckleSum's branch for a scanline at constant y_L, from the column sums of its weights:
+// re[j] += w[j] sr, im likewise, with (sr, si) = sums[2 k0 ..] (the same bits).
+BIFURC_SIMD_CLONES void SpeckleSumFromColumns(const SpeckleRay& g, const float* __restrict sums,
+                                              const float* __restrict w, float* __restrict re,
+                                              float* __restrict im, int n) {
+  constexpr uint32_t kMask = (1u << 15) - 1;
+  const uint32_t dk = static_cast<uint32_t>(FastFloor(g.gy0) - 1) * kColumnStride;
+  for (int j = 0; j < n; ++j) {
+    const uint32_t h = ColumnHashOf(FastFloor(g.gx0 + j * g.gdx), FastFloor(g.gz0 + j * g.gdz), g.seed32);
+    const uint32_t k0 = (h + dk) & kMask;
+    re[j] += w[j] * sums[2 * k0];
+    im[j] += w[j] * sums[2 * k0 + 1];
+  }
+}
+
 // re[j] += w[j] s_j, im likewise, where s_j is the scatterer sum of sample j: with `columns`,
 // the four nodes iy0 - 1 .. iy0 + 2 of its y column weighted by wtable[q] (q the fraction of
 // gy past iy0 in kWeightBins bins) and summed in that order, else the node at floor(gy).
@@ -229,20 +257,7 @@ BIFURC_SIMD_CLONES void SpeckleSum(const SpeckleRay& g, bool columns, const floa
                                    const float* __restrict wtable, const float* __restrict w,
                                    float* __restrict re, float* __restrict im, int n) {
   constexpr uint32_t kMask = (1u << 15) - 1;
-  if (columns && g.gdy == 0) {
-    // A scanline at constant y_L (an untilted transverse probe): one column offset and one set
-    // of weights for the whole line (gy0 + j gdy is exactly gy0).
-    const double gy = g.gy0;
-    const int32_t iy0 = FastFloor(gy);
-    const int q = 4 * std::min(kWeightBins - 1, static_cast<int>((gy - iy0) * kWeightBins));
-    const float w0 = wtable[q], w1 = wtable[q + 1], w2 = wtable[q + 2], w3 = wtable[q + 3];
-    const uint32_t dk = static_cast<uint32_t>(iy0 - 1) * kColumnStride;
-    for (int j = 0; j < n; ++j) {
-      const uint32_t h = ColumnHashOf(FastFloor(g.gx0 + j * g.gdx), FastFloor(g.gz0 + j * g.gdz), g.seed32);
-      const uint32_t k0 = (h + dk) & kMask;
-      AddColumn(table, k0, w0, w1, w2, w3, w[j], &re[j], &im[j]);
-    }
-  } else if (columns) {
+  if (columns) {
     for (int j = 0; j < n; ++j) {
       const uint32_t h = ColumnHashOf(FastFloor(g.gx0 + j * g.gdx), FastFloor(g.gz0 + j * g.gdz), g.seed32);
       const double gy = g.gy0 + j * g.gdy;
@@ -662,6 +677,22 @@ void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d
     j0 = j1;
   }
   const SpeckleRay ray{gx0, gdx, gy0, gdy, gz0, gdz, seed32_};
+  if (columns && gdy == 0) {
+    // One set of column weights for the whole line, and for every line of an untilted frame:
+    // their sums per table index once (ColumnSums, kept in the workspace while the weights
+    // stay), then one read per sample.
+    const int32_t iy0 = FastFloor(gy0);
+    const int q = std::min(kWeightBins - 1, static_cast<int>((gy0 - iy0) * kWeightBins));
+    const std::array<float, 4>& wq = wtable[q];
+    if (ws->column_sums_owner != instance_ || std::memcmp(ws->column_sums_key.data(), wq.data(), sizeof(wq)) != 0) {
+      ws->column_sums.resize(2 * kTableSize);
+      ColumnSums(table_.data(), wq[0], wq[1], wq[2], wq[3], ws->column_sums.data(), kTableSize);
+      ws->column_sums_owner = instance_;
+      ws->column_sums_key = wq;
+    }
+    SpeckleSumFromColumns(ray, ws->column_sums.data(), w, re, im, ns);
+    return;
+  }
   SpeckleSum(ray, columns, table_.data(), wtable.front().data(), w, re, im, ns);
 }
 

@@ -75,6 +75,13 @@ struct BModeWorkspace {
   std::vector<uint64_t> texture_owner;
   std::vector<std::array<double, 4>> texture_key;
   std::vector<float> texture;
+  /// Speckle of scanlines whose four column weights are all the same (BModeSimulator::
+  /// SpeckleLine: an untilted frame's lines lie at one y_L): the weighted sum of the four
+  /// column nodes for every table index, (re, im) interleaved, for the simulator and weights
+  /// of the key, so that each sample reads one entry instead of four.
+  std::vector<float> column_sums;
+  uint64_t column_sums_owner = 0;
+  std::array<float, 4> column_sums_key{};
   BModeTimings timings;
 };
 
