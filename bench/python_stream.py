@@ -46,7 +46,13 @@ def main():
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--import-runs", type=int, default=15)
     ap.add_argument("--bin", default=os.path.join(ROOT, "build/bin"))
+    ap.add_argument("--anatomy-cache", action="store_true",
+                    help="let the stream read anatomies from the on-disk anatomy cache (default: off, so that "
+                         "every anatomy is meshed, as a stream's fresh seeds are; a rerun would otherwise "
+                         "read the last run's meshes)")
     a = ap.parse_args()
+    if not a.anatomy_cache:
+        os.environ["BIFURC_CACHE"] = "off"
 
     import bifurc
 
@@ -68,7 +74,8 @@ def main():
             render[k] = render.get(k, 0.0) + v
     dt, cpu = time.perf_counter() - t0, time.process_time() - c0
     n = a.anatomies
-    print(f"stream ({a.profile} profile{', ' + ' '.join(a.set) if a.set else ''}): {frames} labelled {w}x{h} frames from {n} fresh anatomies ({a.frames_per_anatomy} frames each), "
+    print(f"stream ({a.profile} profile{', ' + ' '.join(a.set) if a.set else ''}"
+          f"{', anatomy cache on' if a.anatomy_cache else ''}): {frames} labelled {w}x{h} frames from {n} fresh anatomies ({a.frames_per_anatomy} frames each), "
           f"{s.threads or os.cpu_count()} producer threads on {os.cpu_count()} cores: {dt:.2f} s, {frames / dt:.1f} frames/s")
     # CPU seconds of every thread of this process: on a shared machine the wall time measures
     # the load; frames per CPU-second times the cores is what idle cores would give.
