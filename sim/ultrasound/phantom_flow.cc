@@ -47,17 +47,32 @@ Eigen::Vector3d TreeFlowField::VelocityAt(const Eigen::Vector3d& p_L, int label,
   if (label <= 0 || label >= static_cast<int>(index_of_label_.size()) || index_of_label_[label] < 0)
     return Eigen::Vector3d::Zero();
   const VesselFlow& vf = vessels_[index_of_label_[label]];
-  // The segment whose lumen ellipse puts the point nearest its centre (smallest rho).
-  double best_rho = std::numeric_limits<double>::infinity();
-  Eigen::Vector3d best_t = Eigen::Vector3d::Zero();
-  for (const Segment& s : vf.segments) {
+  // The segment whose lumen ellipse puts the point nearest its centre (smallest rho, the first
+  // of equals). rho = hypot(x, y) is slow, so the segments are ranked by x^2 + y^2 first: one
+  // more than a relative 1e-9 above the least cannot have the least hypot (both are within an
+  // ulp or two of the exact value), and hypot decides among the rest in segment order, so the
+  // segment and rho are the ones the hypot of every segment gives.
+  thread_local std::vector<std::array<double, 3>> xyq;
+  const size_t n = vf.segments.size();
+  xyq.resize(n);
+  double least = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < n; ++i) {
+    const Segment& s = vf.segments[i];
     const Eigen::Vector3d d = p_L - s.p0;
     const double along = std::clamp(d.dot(s.t), 0.0, s.length);
     const double f = along / s.length;
     const Eigen::Vector3d off = d - along * s.t;
     const double aw = s.aw0 + f * (s.aw1 - s.aw0), ah = s.ah0 + f * (s.ah1 - s.ah0);
-    const double rho = std::hypot(off.dot(s.w) / aw, off.dot(s.h) / ah);
-    if (rho < best_rho) best_rho = rho, best_t = s.t;
+    const double x = off.dot(s.w) / aw, y = off.dot(s.h) / ah;
+    xyq[i] = {x, y, x * x + y * y};
+    least = std::min(least, xyq[i][2]);
+  }
+  double best_rho = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d best_t = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < n; ++i) {
+    if (!(xyq[i][2] <= least * (1 + 1e-9))) continue;  // also skips NaN, as rho < best_rho did
+    const double rho = std::hypot(xyq[i][0], xyq[i][1]);
+    if (rho < best_rho) best_rho = rho, best_t = vf.segments[i].t;
   }
   if (vf.kind == VesselKind::kArtery) {
     if (pulsating_lumen_) best_rho /= ArterialDiameterFactor(pulsation_, t_s);

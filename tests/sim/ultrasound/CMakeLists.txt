@@ -5,4 +5,4 @@ bifurc_add_test(phantom_scene_test phantom_scene_test.cc bifurc::ultrasound_phan
 bifurc_add_test(realism_test realism_test.cc bifurc::sim opencv_imgproc)
 bifurc_add_test(realistic_scene_test realistic_scene_test.cc bifurc::ultrasound_phantom opencv_imgproc)
 bifurc_add_test(doppler_test doppler_test.cc bifurc::sim)
-bifurc_add_test(phantom_flow_test phantom_flow_test.cc bifurc::ultrasound_phantom)
+bifurc_add_test(phantom_flow_test phantom_flow_test.cc bifurc::ultrasound_phantom bifurc::phantoms)

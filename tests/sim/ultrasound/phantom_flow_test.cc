@@ -7,6 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <random>
+
+#include "phantoms/femoral_scene.h"
+#include "sim/ultrasound/flow_model.h"
+#include "sim/ultrasound/realism.h"
 
 namespace bifurc {
 namespace {
@@ -66,6 +72,79 @@ TEST(TreeFlowFieldTest, DirectionSpeedAndProfileFollowTheCentrelines) {
   const TreeFlowField pulsing(Scene(), flow, pulse, true);
   const double rho = 0.5 / 1.1;
   EXPECT_NEAR(pulsing.VelocityAt(on_axis + 1e-3 * h, 1, t_peak).norm(), (1 - rho * rho) * v0.norm(), 1e-9);
+}
+
+// VelocityAt ranks the segments by x^2 + y^2 before taking hypot (phantom_flow.cc): the same
+// velocity, bit for bit, as taking hypot for every segment (the reference below, the former
+// code), at random points of femoral phantoms' vessels, with and without a pulsating lumen.
+Eigen::Vector3d ReferenceVelocity(const PhantomScene& scene, const FlowConfig& flow, const PulsationConfig& pulse,
+                                  bool pulsating, const Eigen::Vector3d& p, int label, double t_s) {
+  for (const VesselTree& tree : scene.trees)
+    for (const Vessel& vessel : tree.vessels) {
+      if (vessel.id != label) continue;
+      double best_rho = std::numeric_limits<double>::infinity();
+      Eigen::Vector3d best_t = Eigen::Vector3d::Zero();
+      for (size_t i = 0; i + 1 < vessel.nodes.size(); ++i) {
+        const CentrelineNode &a = vessel.nodes[i], &b = vessel.nodes[i + 1];
+        const Eigen::Vector3d seg = b.p_L - a.p_L;
+        const double length = seg.norm();
+        if (!(length > 0)) continue;
+        const Eigen::Vector3d t = seg / length;
+        const Eigen::Vector3d wx = t.cross(Eigen::Vector3d::UnitZ());
+        const Eigen::Vector3d w = wx.norm() > 1e-9 ? wx.normalized() : Eigen::Vector3d::UnitX();
+        const Eigen::Vector3d h = w.cross(t);
+        const Eigen::Vector3d d = p - a.p_L;
+        const double along = std::clamp(d.dot(t), 0.0, length);
+        const double f = along / length;
+        const Eigen::Vector3d off = d - along * t;
+        const double aw = a.semi_width_m + f * (b.semi_width_m - a.semi_width_m);
+        const double ah = a.semi_height_m + f * (b.semi_height_m - a.semi_height_m);
+        const double rho = std::hypot(off.dot(w) / aw, off.dot(h) / ah);
+        if (rho < best_rho) best_rho = rho, best_t = t;
+      }
+      if (vessel.kind == VesselKind::kArtery) {
+        if (pulsating) best_rho /= ArterialDiameterFactor(pulse, t_s);
+        const double v = ArterialVelocity(flow, pulse.systole_fraction, CardiacPhase(pulse, t_s));
+        return v * ProfileFactor(best_rho, flow.profile_exponent) * best_t;
+      }
+      return -VenousSpeed(flow, t_s) * ProfileFactor(best_rho, flow.profile_exponent) * best_t;
+    }
+  return Eigen::Vector3d::Zero();
+}
+
+TEST(TreeFlowFieldTest, RankingBySquaresGivesTheVelocityOfHypotForEverySegment) {
+  FlowConfig flow;
+  PulsationConfig pulse;
+  pulse.diameter_change_percent = 8;
+  std::mt19937 rng(11);
+  int compared = 0;
+  for (const PhantomPreset preset : {PhantomPreset::kHuman, PhantomPreset::kPig}) {
+    for (uint64_t seed : {1, 2, 3}) {
+      const PhantomScene scene = MakeFemoralScene(PresetPhantomConfig(preset), seed).scene;
+      for (const bool pulsating : {false, true}) {
+        const TreeFlowField field(scene, flow, pulse, pulsating);
+        for (const VesselTree& tree : scene.trees)
+          for (const Vessel& vessel : tree.vessels)
+            for (size_t i = 0; i + 1 < vessel.nodes.size(); ++i) {
+              // Points around the segment's start: inside the lumen, near its wall and outside.
+              const CentrelineNode& a = vessel.nodes[i];
+              std::uniform_real_distribution<double> off(-1.5, 1.5), t_s(0, 2);
+              for (int k = 0; k < 4; ++k) {
+                const Eigen::Vector3d p =
+                    a.p_L + Eigen::Vector3d(off(rng) * a.semi_width_m, off(rng) * 1e-3, off(rng) * a.semi_height_m);
+                const double t = t_s(rng);
+                const Eigen::Vector3d got = field.VelocityAt(p, vessel.id, t);
+                const Eigen::Vector3d want = ReferenceVelocity(scene, flow, pulse, pulsating, p, vessel.id, t);
+                ASSERT_EQ(got.x(), want.x()) << vessel.name << " node " << i;
+                ASSERT_EQ(got.y(), want.y()) << vessel.name << " node " << i;
+                ASSERT_EQ(got.z(), want.z()) << vessel.name << " node " << i;
+                ++compared;
+              }
+            }
+      }
+    }
+  }
+  EXPECT_GT(compared, 1000);
 }
 
 }  // namespace
