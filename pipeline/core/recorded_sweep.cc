@@ -254,13 +254,9 @@ cv::Mat LoadSweepMask(const RecordedSweep& sweep, size_t i) {
 }
 
 std::vector<cv::Mat> LoadSweepMasks(const RecordedSweep& sweep) {
-  // One block for all frames (a row range each): one allocation instead of one per frame.
-  const int w = sweep.header.image_width_px, h = sweep.header.image_height_px;
+  // One block for all frames (ImageSlab, in huge pages): one allocation instead of one per frame.
   const size_t n = sweep.frames.size();
-  cv::Mat block(static_cast<int>(n) * h, w, CV_16UC1);
-  AdviseHugePages(block.data, block.total() * block.elemSize());
-  std::vector<cv::Mat> masks(n);
-  for (size_t i = 0; i < n; ++i) masks[i] = block.rowRange(static_cast<int>(i) * h, static_cast<int>(i + 1) * h);
+  std::vector<cv::Mat> masks = ImageSlab(n, sweep.header.image_height_px, sweep.header.image_width_px, CV_16UC1);
   // Decoded on up to 4 threads (frame i on thread i mod k): the same pixels whatever k is. Of
   // several unreadable masks, the error of the first in frame order is the one reported, as
   // when they were read one after the other.
