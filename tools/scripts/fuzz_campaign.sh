@@ -6,7 +6,7 @@
 # Two campaigns at once (one per core) fuzz different targets: each chunk holds a lock on its
 # target (build-asan/fuzz-locks/<target>), and the other campaign takes the next one.
 #
-#   tools/scripts/fuzz_campaign.sh                    an hour per target, 20-minute chunks
+#   tools/scripts/fuzz_campaign.sh                    an hour per target, 20-minute chunks (the last one shorter)
 #   tools/scripts/fuzz_campaign.sh --goal 7200 --chunk 600 --ledger FILE
 #   tools/scripts/fuzz_campaign.sh --summary          the ledger's totals per target, then exit
 #   tools/scripts/fuzz_campaign.sh --no-build         fuzz the targets as last built (the tree may be mid-edit)
@@ -58,9 +58,13 @@ while :; do
   done
   [ "$pending" -eq 1 ] || { echo "fuzz_campaign: every target has ${goal} s"; break; }
   [ -n "$next" ] || { echo "fuzz_campaign: every target under ${goal} s is being fuzzed by another campaign"; break; }
-  echo "fuzz_campaign: $(date -u +%H:%M:%S) $next for ${chunk} s"
+  # The last chunk of a target is only as long as its goal still needs (at least a minute).
+  done_s=$(totals | awk -v t="$next" '$1 == t { print $2 }')
+  this=$(( goal - done_s < chunk ? goal - done_s : chunk ))
+  [ "$this" -ge 60 ] || this=60
+  echo "fuzz_campaign: $(date -u +%H:%M:%S) $next for ${this} s"
   rc=0
-  tools/scripts/fuzz.sh ${build_flag[@]+"${build_flag[@]}"} --seconds "$chunk" --jobs 1 --ledger "$ledger" "$next" || rc=$?
+  tools/scripts/fuzz.sh ${build_flag[@]+"${build_flag[@]}"} --seconds "$this" --jobs 1 --ledger "$ledger" "$next" || rc=$?
   rm -rf "$locks/$next"
   held=
   [ "$rc" -ne 3 ] || { echo "fuzz_campaign: the fuzz targets did not build; fix the build, run again"; exit 3; }
