@@ -2,7 +2,8 @@
 /// @file
 /// Test sizes under the sanitizers. A sanitizer build (BIFURC_SANITIZE_BUILD, set by
 /// cmake/BifurcSanitizers.cmake) runs slow tests at a smaller size: fewer seeds, fewer anatomies,
-/// shorter sweeps. No test is skipped; each still checks what it checks, on less data.
+/// shorter sweeps. Each still checks what it checks, on less data; only the two tests of the full
+/// regression suite are skipped there (its code runs in the small-suite tests).
 /// `BIFURC_REDUCED_TESTS=1` asks for the reduced size in any build, `=0` for the full size in a
 /// sanitizer build.
 

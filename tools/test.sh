@@ -5,10 +5,12 @@
 #   tools/test.sh [CTEST_ARGS...]    build/ and ctest (the default)
 #   tools/test.sh --asan             also build-asan/ (clang-14, ASan + UBSan, RelWithDebInfo) and
 #                                    the whole ctest there: any sanitizer report fails; slow tests
-#                                    run a reduced size (tests/test_size.h), none is skipped
+#                                    run a reduced size (tests/test_size.h); the full regression
+#                                    suite, the browser pages and Python run in build/ only
 #   tools/test.sh --fuzz SECONDS     also build-fuzz/ and every fuzz target for SECONDS each
 #                                    (tools/scripts/fuzz.sh)
-#   tools/test.sh --ci               --asan --fuzz 15: what CI (.ci/run) runs
+#   tools/test.sh --ci               --asan --fuzz 10: what CI (.ci/run) runs (the long campaign:
+#                                    tools/scripts/fuzz_campaign.sh)
 #   tools/test.sh --no-default       skip build/ + ctest (with --asan or --fuzz)
 # Each phase prints its wall time.
 set -euo pipefail
@@ -22,7 +24,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --asan) asan=1 ;;
     --fuzz) fuzz_seconds="$2"; shift ;;
-    --ci) asan=1; fuzz_seconds=15 ;;  # 11 targets, two at a time: about 90 s
+    --ci) asan=1; fuzz_seconds=10 ;;  # 13 targets, two at a time: about 65 s
     --no-default) default=0 ;;
     *) ctest_args+=("$1") ;;
   esac

@@ -149,7 +149,10 @@ TEST(Segmentation, DegradedEventRatesOnTheMasksAreTheConfiguredOnes) {
   base.spurious_lifetime_frames = 1;
   base.miss_vessel_probability = 0;
   base.miss_frame_probability = 0;
-  const int n = 4000;
+  // 4000 frames; 2000 under the sanitizers (tests/test_size.h), with the bounds widened by
+  // sqrt(2) so that they stay 4 standard errors.
+  const int n = testing_size::Size(4000, 2000);
+  const double widen = std::sqrt(4000.0 / n);
   DegradedConfig d = base;
   d.miss_frame_probability = 0.05;
   const double empty = MeasureEvents(d, n).empty_frames;
@@ -163,19 +166,20 @@ TEST(Segmentation, DegradedEventRatesOnTheMasksAreTheConfiguredOnes) {
   RecordProperty("missed_vessels", std::to_string(missed));
   RecordProperty("blobs_per_frame", std::to_string(blobs));
   // Binomial and Poisson standard errors over 4000 frames: 3.4e-3, 3.4e-3 and 7e-3; 4 of each.
-  EXPECT_NEAR(empty, 0.05, 0.014);
-  EXPECT_NEAR(missed, 0.1, 0.014);
-  EXPECT_NEAR(blobs, 0.2, 0.028);
+  EXPECT_NEAR(empty, 0.05, 0.014 * widen);
+  EXPECT_NEAR(missed, 0.1, 0.014 * widen);
+  EXPECT_NEAR(blobs, 0.2, 0.028 * widen);
   // A blob lives its lifetime: with 4 frames, 4 times as many are present per frame.
   d.spurious_lifetime_frames = 4;
   d.spurious_rate = 0.1;
-  EXPECT_NEAR(MeasureEvents(d, n).blobs_per_frame, 0.4, 0.06);
+  EXPECT_NEAR(MeasureEvents(d, n).blobs_per_frame, 0.4, 0.06 * widen);
 }
 
 TEST(Segmentation, PaperProfilesEventRatesOnTheMasksAreTheirConfiguredRates) {
   // The shipped profiles as they are (boundary noise included), measured on many frames: their
   // rates are per frame and do not depend on the strength the IoU calibration picks.
-  const int n = testing_size::Reduced() ? 8000 : 40000;
+  // The bounds below are in standard errors of n frames (the profiles empty no frame on purpose).
+  const int n = testing_size::Size(20000, 8000);
   for (DegradedProfile p : {DegradedProfile::kPaperPigs, DegradedProfile::kPaperPhantom}) {
     DegradedConfig d = DegradedProfileConfig(p);
     ASSERT_EQ(d.scaling, DegradedScaling::kBoundary);

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -120,6 +121,7 @@ void ApplyEdit(const YAML::Node& e, const std::string& dir) {
 struct Outcome {
   CliRun run;
   bool result_left = false;
+  double seconds = 0;  // the row's wall time (BIFURC_PRINT_BAD_INPUTS prints it)
 };
 
 class BadInputs : public ::testing::Test {
@@ -144,7 +146,9 @@ class BadInputs : public ::testing::Test {
     const fs::path out = Substitute(c.out, dir);
     if (c.stale) WriteFile(out / "result.json", "{\"stale\": true}\n");
     Outcome o;
+    const auto start = std::chrono::steady_clock::now();
     o.run = Cli(Substitute(c.run, dir));
+    o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::error_code ec;
     o.result_left = fs::exists(out / "result.json", ec);
     return o;
@@ -206,7 +210,7 @@ TEST_F(BadInputs, EveryRowFailsWithItsOneLineExitTwoAndNoResult) {
     const Case& c = cases[i];
     const Outcome& o = outcomes[i];
     const std::string dir = (root_ / c.id).string();
-    if (print) std::cout << c.id << "\n  exit " << o.run.code << "\n  " << o.run.err << "\n";
+    if (print) std::cout << c.id << " (" << o.seconds << " s)\n  exit " << o.run.code << "\n  " << o.run.err << "\n";
     SCOPED_TRACE(c.id + ": bifurc " + Substitute(c.run, dir));
     EXPECT_EQ(o.run.code, 2);
     EXPECT_EQ(Lines(o.run.err), 1) << o.run.err;

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pipeline/segmentation/learned_model.h"
+#include "tests/test_size.h"
 #include "tests/tools/cli/cli_run.h"
 #include "tools/runner/runner.h"
 #include "tools/runner/scenario.h"
@@ -26,7 +27,10 @@ namespace fs = std::filesystem;
 TEST(LearnedBackend, ShippedModelReachesIou08OnUnseenScansOfEveryPreset) {
   ASSERT_TRUE(fs::exists(ShippedModelPath())) << ShippedModelPath();
   for (const char* file : {"scenarios/default.yaml", "scenarios/pig_paper.yaml", "scenarios/phantom.yaml"}) {
-    Scenario s = LoadScenario(file, {"seed=3", "segmentation.backend=learned"});
+    // Under the sanitizers (tests/test_size.h) the scans' first 60 mm.
+    std::vector<std::string> set = {"seed=3", "segmentation.backend=learned"};
+    if (testing_size::Reduced()) set.push_back("scan.length_mm=60");
+    Scenario s = LoadScenario(file, set);
     const RunResult r = RunScenario(s);
     ASSERT_NE(r.segmentation, nullptr);
     const double iou = r.segmentation->quality.mean_iou;

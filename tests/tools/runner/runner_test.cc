@@ -39,13 +39,15 @@ TEST(Runner, DegradedReachesItsTargetIouOnThreeAnatomies) {
   StageCache cache;
   RunOptions o;
   o.cache = &cache;
-  // Under the sanitizers (tests/test_size.h) the middle target only, on the three anatomies.
+  // Under the sanitizers (tests/test_size.h) the middle target only, on the three anatomies'
+  // first 60 mm.
   const std::vector<double> targets =
       testing_size::Reduced() ? std::vector<double>{0.75} : std::vector<double>{0.6, 0.75, 0.9};
   for (const char* file : {"scenarios/default.yaml", "scenarios/pig.yaml", "scenarios/phantom.yaml"}) {
     for (double target : targets) {
-      const RunResult r = RunScenario(
-          Load(file, {"segmentation.backend=degraded", "segmentation.target_iou=" + std::to_string(target)}), o);
+      std::vector<std::string> set = {"segmentation.backend=degraded", "segmentation.target_iou=" + std::to_string(target)};
+      if (testing_size::Reduced()) set.push_back("scan.length_mm=60");
+      const RunResult r = RunScenario(Load(file, set), o);
       EXPECT_NEAR(r.segmentation->quality.mean_iou, target, 0.03) << file << " at " << target;
     }
   }
