@@ -6,7 +6,8 @@
 
 1. The training stream's throughput: labelled 256 x 256 frames per second from
    scenarios/default.yaml with a fresh anatomy every F frames (default 100), T producer threads
-   (default: all cores), over N anatomies (default 6) after one warm-up anatomy; with the mean
+   (default: all cores), over N anatomies (default 6) of an unbounded stream after T warm-up
+   anatomies; with the mean
    per-anatomy stage times (anatomy = drawing + meshing, frames = rendering). --profile fast
    trades fidelity for speed: the clean synthesizer (no realism), a coarser mesh and 256
    native samples per line (FAST below).
@@ -58,21 +59,27 @@ def main():
 
     # 1. The stream.
     overrides = (FAST if a.profile == "fast" else []) + a.set
+    # An unbounded stream, as training reads it: the producers are busy from the first anatomy
+    # to the last one timed (a stream of exactly N anatomies would end with one producer idle
+    # while the other makes the last one). The first `threads` anatomies are the warm-up.
     s = bifurc.stream(os.path.join(ROOT, "scenarios/default.yaml"), set=overrides, seed=1,
-                      count=a.anatomies + 1, frames_per_anatomy=a.frames_per_anatomy, threads=a.threads)
+                      count=None, frames_per_anatomy=a.frames_per_anatomy, threads=a.threads)
     it = s.anatomies()
-    first = next(it)
+    for _ in range(a.threads or os.cpu_count()):
+        first = next(it)
     h, w = first["images"].shape[1:]
     t0, c0 = time.perf_counter(), time.process_time()
     frames = 0
     times, render = {}, {}
-    for anat in it:
+    for _ in range(a.anatomies):
+        anat = next(it)
         frames += anat["images"].shape[0]
         for k, v in anat["times"].items():
             times[k] = times.get(k, 0.0) + v
         for k, v in anat["render_times"].items():
             render[k] = render.get(k, 0.0) + v
     dt, cpu = time.perf_counter() - t0, time.process_time() - c0
+    it.close()  # stops the producers (and the anatomies they were making)
     n = a.anatomies
     print(f"stream ({a.profile} profile{', ' + ' '.join(a.set) if a.set else ''}"
           f"{', anatomy cache on' if a.anatomy_cache else ''}): {frames} labelled {w}x{h} frames from {n} fresh anatomies ({a.frames_per_anatomy} frames each), "
