@@ -53,7 +53,9 @@ fi
 if [ "$asan" -eq 1 ]; then
   if [ ! -f build-asan/CMakeCache.txt ]; then
     mkdir -p build-asan
-    CC=clang-14 CXX=clang++-14 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" \
+    # The project's -O2 (CMakeLists.txt), as in build/: at -O1 a clean clone's sanitizer build
+    # took 556 s instead of 569 s and its ctest 439 s instead of 351 s (2026-12-21).
+    CC=clang-14 CXX=clang++-14 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DBIFURC_SANITIZE=ON -DBIFURC_BENCH=OFF > build-asan/configure.log 2>&1 || {
       cat build-asan/configure.log; rm -f build-asan/CMakeCache.txt; echo "test.sh: asan configure failed"; exit 1; }
   fi

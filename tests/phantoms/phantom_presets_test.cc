@@ -17,7 +17,9 @@ void CheckPreset(PhantomPreset preset) {
   PhantomConfig c = PresetPhantomConfig(preset);
   c.mesh.facet_distance_mm = 0.15;
   c.mesh.facet_size_mm = 2.5;
-  const uint64_t seeds = testing_size::Size<uint64_t>(50, 10);
+  // Five under the sanitizers (tests/test_size.h): the memory checks of the mesher; the fifty of
+  // the plain build are the watertightness study.
+  const uint64_t seeds = testing_size::Size<uint64_t>(50, 5);
   for (uint64_t seed = 1; seed <= seeds; ++seed) {
     const DrawnScene d = MakeFemoralScene(c, seed);
     const Phantom p = Phantom::Build(d.scene, c.mesh);

@@ -179,7 +179,7 @@ TEST(Segmentation, PaperProfilesEventRatesOnTheMasksAreTheirConfiguredRates) {
   // The shipped profiles as they are (boundary noise included), measured on many frames: their
   // rates are per frame and do not depend on the strength the IoU calibration picks.
   // The bounds below are in standard errors of n frames (the profiles empty no frame on purpose).
-  const int n = testing_size::Size(20000, 8000);
+  const int n = testing_size::Size(20000, 4000);
   for (DegradedProfile p : {DegradedProfile::kPaperPigs, DegradedProfile::kPaperPhantom}) {
     DegradedConfig d = DegradedProfileConfig(p);
     ASSERT_EQ(d.scaling, DegradedScaling::kBoundary);
