@@ -41,7 +41,7 @@ if [ "$build_targets" -eq 1 ]; then
 tools/setup.sh --packages-only --sanitizers
 if [ ! -f $build/CMakeCache.txt ]; then
   mkdir -p $build
-  CC=clang-14 CXX=clang++-14 cmake -S . -B $build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" \
+  CC=clang-14 CXX=clang++-14 cmake -S . -B $build -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DBIFURC_SANITIZE=ON -DBIFURC_BENCH=OFF > $build/configure.log 2>&1 || {
     cat $build/configure.log; rm -f $build/CMakeCache.txt; echo "fuzz: configure failed"; exit 3; }
 fi
