@@ -1,13 +1,13 @@
 #!/usr/bin/python3
 """Benchmarks of the Python module (docs/python.md; numbers go into the README, never tests):
 
-    PYTHONPATH=build/python bench/python_stream.py [--anatomies N] [--frames-per-anatomy F]
+    PYTHONPATH=build/python bench/python_stream.py [--anatomies N] [--windows W] [--frames-per-anatomy F]
         [--threads T] [--profile default|fast] [--set KEY=VALUE]... [--import-runs R]
 
 1. The training stream's throughput: labelled 256 x 256 frames per second from
    scenarios/default.yaml with a fresh anatomy every F frames (default 100), T producer threads
-   (default: all cores), over N anatomies (default 6) of an unbounded stream after T warm-up
-   anatomies; with the mean
+   (default: all cores), over W windows (default 1) of N anatomies (default 6) of an unbounded
+   stream after T warm-up anatomies; with the mean
    per-anatomy stage times (anatomy = drawing + meshing, frames = rendering). --profile fast
    trades fidelity for speed: the clean synthesizer (no realism), a coarser mesh and 256
    native samples per line (FAST below).
@@ -41,6 +41,8 @@ def wall_ms(cmd, runs, env=None):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--anatomies", type=int, default=6)
+    ap.add_argument("--windows", type=int, default=1,
+                    help="time this many windows of --anatomies anatomies one after another and print each")
     ap.add_argument("--frames-per-anatomy", type=int, default=100)
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--profile", choices=("default", "fast"), default="default")
@@ -68,22 +70,31 @@ def main():
     for _ in range(a.threads or os.cpu_count()):
         first = next(it)
     h, w = first["images"].shape[1:]
-    t0, c0 = time.perf_counter(), time.process_time()
-    frames = 0
+    # W windows of N anatomies one after another: each window's rate, then their median (on a
+    # shared machine one window can fall in a slow moment).
+    rates, frames, dt, cpu = [], 0, 0.0, 0.0
     times, render = {}, {}
-    for _ in range(a.anatomies):
-        anat = next(it)
-        frames += anat["images"].shape[0]
-        for k, v in anat["times"].items():
-            times[k] = times.get(k, 0.0) + v
-        for k, v in anat["render_times"].items():
-            render[k] = render.get(k, 0.0) + v
-    dt, cpu = time.perf_counter() - t0, time.process_time() - c0
+    for _ in range(a.windows):
+        t0, c0 = time.perf_counter(), time.process_time()
+        wf = 0
+        for _ in range(a.anatomies):
+            anat = next(it)
+            wf += anat["images"].shape[0]
+            for k, v in anat["times"].items():
+                times[k] = times.get(k, 0.0) + v
+            for k, v in anat["render_times"].items():
+                render[k] = render.get(k, 0.0) + v
+        wdt, wcpu = time.perf_counter() - t0, time.process_time() - c0
+        rates.append(wf / wdt)
+        frames, dt, cpu = frames + wf, dt + wdt, cpu + wcpu
     it.close()  # stops the producers (and the anatomies they were making)
-    n = a.anatomies
+    n = a.anatomies * a.windows
     print(f"stream ({a.profile} profile{', ' + ' '.join(a.set) if a.set else ''}"
           f"{', anatomy cache on' if a.anatomy_cache else ''}): {frames} labelled {w}x{h} frames from {n} fresh anatomies ({a.frames_per_anatomy} frames each), "
           f"{s.threads or os.cpu_count()} producer threads on {os.cpu_count()} cores: {dt:.2f} s, {frames / dt:.1f} frames/s")
+    if a.windows > 1:
+        print(f"  {a.windows} windows of {a.anatomies} anatomies: " + ", ".join(f"{r:.0f}" for r in rates) +
+              f" frames/s (median {statistics.median(rates):.0f})")
     # CPU seconds of every thread of this process: on a shared machine the wall time measures
     # the load; frames per CPU-second times the cores is what idle cores would give.
     print(f"  CPU {cpu:.2f} s: {frames / cpu:.1f} frames per CPU-second, {os.cpu_count() * frames / cpu:.0f} frames/s "
