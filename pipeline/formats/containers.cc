@@ -288,8 +288,11 @@ MetaImageFile ReadMetaImage(const std::string& path) {
   if (data_file != "LOCAL" && data_file != "Local" && data_file != "local") {
     data_path = (fs::path(path).parent_path() / data_file).string();
     data_offset = 0;
-    if (!fs::is_regular_file(data_path))
-      throw InputError(path + ": ElementDataFile: " + Printable(data_file) + ": file missing");
+    // The non-throwing query: a name the system refuses (too long, say) is bad input too.
+    std::error_code status;
+    if (!fs::is_regular_file(data_path, status))
+      throw InputError(path + ": ElementDataFile: " + Printable(data_file) + ": " +
+                       (status && status != std::errc::no_such_file_or_directory ? status.message() : "file missing"));
   }
   std::error_code ec;
   const uintmax_t file_bytes = fs::file_size(data_path, ec);
@@ -405,8 +408,9 @@ void WriteMetaImage(const std::string& path, const MetaImageFile& f) {
 }
 
 NrrdFile ReadNrrd(const std::string& path) {
-  if (fs::is_directory(path)) throw InputError(path + ": is a directory, not a NRRD file");
-  if (!fs::exists(path)) throw InputError(path + ": cannot open file");
+  std::error_code status;
+  if (fs::is_directory(path, status)) throw InputError(path + ": is a directory, not a NRRD file");
+  if (!fs::exists(path, status)) throw InputError(path + ": cannot open file");
   // The header alone first (the type and sizes, for the messages), then the data.
   std::string sizes_text;
   {

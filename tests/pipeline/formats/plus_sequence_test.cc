@@ -140,6 +140,13 @@ TEST(PlusSequence, BadFilesAreOneLineNamingTheFileAndField) {
     s.replace(s.find(a), a.size(), b);
     return s;
   };
+  // A data file name the system refuses (found by the fuzz campaign: it used to escape as a
+  // std::filesystem_error and end the process).
+  const std::string long_name(5000, 'x');
+  EXPECT_EQ(error_of(replace(good, "ElementDataFile = LOCAL", "ElementDataFile = " + long_name)),
+            p + ": ElementDataFile: " + Printable(long_name) + ": File name too long");
+  EXPECT_EQ(error_of(replace(good, "ElementDataFile = LOCAL", "ElementDataFile = missing.raw")),
+            p + ": ElementDataFile: missing.raw: file missing");
   // Truncated pixel data.
   EXPECT_EQ(error_of(good.substr(0, good.size() - 5)),
             p + ": ElementDataFile: 31 bytes of pixel data, DimSize 4 3 3 MET_UCHAR needs 36");
