@@ -285,16 +285,14 @@ MetaImageFile ReadMetaImage(const std::string& path) {
   const std::string data_file = HeaderValue(header.text, "ElementDataFile");
   std::string data_path = path;
   uintmax_t data_offset = header.bytes;
+  std::error_code ec;  // the non-throwing queries: a name the system refuses (too long, say) is bad input too
   if (data_file != "LOCAL" && data_file != "Local" && data_file != "local") {
     data_path = (fs::path(path).parent_path() / data_file).string();
     data_offset = 0;
-    // The non-throwing query: a name the system refuses (too long, say) is bad input too.
-    std::error_code status;
-    if (!fs::is_regular_file(data_path, status))
+    if (!fs::is_regular_file(data_path, ec))
       throw InputError(path + ": ElementDataFile: " + Printable(data_file) + ": " +
-                       (status && status != std::errc::no_such_file_or_directory ? status.message() : "file missing"));
+                       (ec && ec != std::errc::no_such_file_or_directory ? ec.message() : "file missing"));
   }
-  std::error_code ec;
   const uintmax_t file_bytes = fs::file_size(data_path, ec);
   if (ec) throw InputError(data_path + ": cannot read file size");
   const uintmax_t present = file_bytes >= data_offset ? file_bytes - data_offset : 0;
