@@ -171,7 +171,8 @@ AnalyticSweep MakeAnalyticSweep(const std::vector<Tube>& tubes, const AnalyticSw
 }
 
 void WriteAnalyticSweep(const std::string& dir, const AnalyticSweep& s) {
-  fs::create_directories(fs::path(dir) / "masks");
+  std::error_code ec;  // a folder that cannot be made shows at the first mask's write, as one line
+  fs::create_directories(fs::path(dir) / "masks", ec);
   for (size_t i = 0; i < s.masks.size(); ++i) {
     const std::string path = (fs::path(dir) / s.sweep.frames[i].mask).string();
     WritePng(path, s.masks[i]);

@@ -14,6 +14,7 @@
 
 #include "pipeline/calibration/pose_spline.h"
 #include "pipeline/core/check.h"
+#include "pipeline/core/file_io.h"
 #include "pipeline/method/hungarian.h"
 #include "pipeline/core/small_helpers.h"
 
@@ -570,7 +571,7 @@ WireCalibrationResult CalibrateFromSweep(const RecordedSweep& sweep, const std::
     if (f.image.empty())
       throw InputError(where + ": image: empty (bifurc calibrate needs the B-mode images)");
     const std::string path = (fs::path(sweep.dir) / f.image).string();
-    if (!fs::exists(path)) throw InputError(where + ": image " + path + ": file missing");
+    if (const FileProblem p = CheckRegularFile(path)) throw InputError(where + ": image " + path + ": " + p.reason);
     cv::Mat img;
     try {
       img = ReadPng(path);

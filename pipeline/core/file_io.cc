@@ -40,6 +40,23 @@ std::string ReadTextFile(const std::string& path) {
   return ss.str();
 }
 
+FileProblem CheckRegularFile(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status s = fs::status(path, ec);  // follows links, as opening does
+  FileProblem p;
+  if (s.type() == fs::file_type::not_found) {
+    p.missing = true;
+    p.reason = "file missing";
+  } else if (ec) {
+    p.reason = ec.message();
+  } else if (s.type() == fs::file_type::directory) {
+    p.reason = "is a directory, not a file";
+  } else if (s.type() != fs::file_type::regular) {
+    p.reason = "not a regular file (a FIFO, socket or device)";
+  }
+  return p;
+}
+
 namespace {
 // ": No space left on device" etc. from errno, or nothing when the stream set none.
 std::string Reason() { return errno != 0 ? std::string(": ") + std::strerror(errno) : std::string(); }

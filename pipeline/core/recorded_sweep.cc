@@ -222,7 +222,8 @@ void LoadSweepMaskInto(const RecordedSweep& sweep, size_t i, cv::Mat* m) {
   const SweepFrame& f = sweep.frames[i];
   const std::string path = (fs::path(sweep.dir) / f.mask).string();
   const std::string where = path + " (frame " + std::to_string(f.frame) + ")";
-  if (!fs::exists(path)) throw InputError(where + ": mask file missing");
+  if (const FileProblem p = CheckRegularFile(path))
+    throw InputError(where + (p.missing ? ": mask file missing" : ": mask unreadable (" + p.reason + ")"));
   cv::Mat decoded = *m;
   try {
     ReadPngInto(path, &decoded);

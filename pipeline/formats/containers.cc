@@ -242,7 +242,8 @@ void CheckCompressedPixels(const std::string& path, const std::string& data_path
 }  // namespace
 
 MetaImageFile ReadMetaImage(const std::string& path) {
-  if (fs::is_directory(path)) throw InputError(path + ": is a directory, not a MetaImage file");
+  std::error_code ec;  // the non-throwing queries: a name the system refuses (too long, say) is bad input too
+  if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a MetaImage file");
   const MetaHeaderText header = ScanMetaHeader(path);
   if (!header.complete) throw InputError(path + ": ElementDataFile: missing (the field that ends a MetaImage header)");
   // What the data must hold, from the header text (one MetaIO pass below reads the pixels and
@@ -285,13 +286,11 @@ MetaImageFile ReadMetaImage(const std::string& path) {
   const std::string data_file = HeaderValue(header.text, "ElementDataFile");
   std::string data_path = path;
   uintmax_t data_offset = header.bytes;
-  std::error_code ec;  // the non-throwing queries: a name the system refuses (too long, say) is bad input too
   if (data_file != "LOCAL" && data_file != "Local" && data_file != "local") {
     data_path = (fs::path(path).parent_path() / data_file).string();
     data_offset = 0;
-    if (!fs::is_regular_file(data_path, ec))
-      throw InputError(path + ": ElementDataFile: " + Printable(data_file) + ": " +
-                       (ec && ec != std::errc::no_such_file_or_directory ? ec.message() : "file missing"));
+    if (const FileProblem p = CheckRegularFile(data_path))
+      throw InputError(path + ": ElementDataFile: " + Printable(data_file) + ": " + p.reason);
   }
   const uintmax_t file_bytes = fs::file_size(data_path, ec);
   if (ec) throw InputError(data_path + ": cannot read file size");

@@ -79,8 +79,9 @@ void RunScenario(const CalibrateOptions& o) {
   const Scenario s = LoadScenario(o.scenario, o.sets);
   PrepareOutputDir(o.out);
   const fs::path dir(o.out);
-  fs::create_directories(dir / "images");
-  fs::create_directories(dir / "masks");
+  std::error_code ec;  // a folder that cannot be made shows at the first write, as one line naming it
+  fs::create_directories(dir / "images", ec);
+  fs::create_directories(dir / "masks", ec);
   auto sink = [&](size_t, const SweepFrame& row, const cv::Mat& bmode, const cv::Mat& mask) {
     WritePng((dir / row.image).string(), bmode);
     WritePng((dir / row.mask).string(), mask);

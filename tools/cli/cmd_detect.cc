@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pipeline/core/check.h"
+#include "pipeline/core/file_io.h"
 #include "pipeline/formats/sequence_input.h"
 #include "pipeline/core/image_io.h"
 #include "pipeline/segmentation/segmentation.h"
@@ -77,8 +78,14 @@ void RunDetect(const DetectOptions& o) {
       // Each column is read only by the rule that uses it (compression never opens the TIFFs).
       if (mode != VesselTypingMode::kCompression) {
         const std::string& file = sweep.frames[k].doppler;
-        const cv::Mat velocity =
-            file.empty() ? cv::Mat() : ReadFloatTiff((std::filesystem::path(sweep.dir) / file).string());
+        cv::Mat velocity;
+        if (!file.empty()) {
+          const std::string path = (std::filesystem::path(sweep.dir) / file).string();
+          if (const FileProblem p = CheckRegularFile(path))
+            throw InputError((std::filesystem::path(sweep.dir) / sweep.header.frames).string() + ": frame " +
+                             std::to_string(sweep.frames[k].frame) + ": doppler " + path + ": " + p.reason);
+          velocity = ReadFloatTiff(path);
+        }
         evidence.flow.push_back(SampleDetectionFlow(velocity, detections[k]));
       }
       if (mode != VesselTypingMode::kDoppler) {

@@ -57,7 +57,8 @@ void RunRender(const RenderOptionsCli& o) {
   const ScanResult r = SimulateScan(scenario.robot, scenario.scan, scenario.seed, options);
 
   const std::filesystem::path dir(o.out);
-  std::filesystem::create_directories(dir / "frames");
+  std::error_code ec;  // a folder that cannot be made shows at the first frame's write, as one line naming it
+  std::filesystem::create_directories(dir / "frames", ec);
   ScanRenderer renderer(r.mjcf, rc.width_px, rc.height_px);
   const RenderCamera camera = CameraFromConfig(rc, r.X_WL_nominal);
 

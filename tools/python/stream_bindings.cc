@@ -56,6 +56,7 @@ struct StreamItem {
   std::vector<cv::Mat> masks;  ///< binary 0/1 for segmentation.classes
   std::string classes;
   std::vector<StageTime> timing;  ///< of the anatomy's run (seconds per stage)
+  nlohmann::json truth;           ///< ground_truth.json's document (RunGroundTruthJson)
   std::exception_ptr error;
   bool skipped = false;  ///< an InputError with skip_invalid
   std::string skip_reason;
@@ -170,6 +171,7 @@ class Stream {
         item->poses = r.poses;
         item->classes = EnumName(s.segmentation.classes);
         item->timing = r.timing;
+        item->truth = RunGroundTruthJson(r);  // computed by the anatomy stage anyway
         // The 0/1 masks in one block too, so that they reach numpy without a copy.
         const std::vector<cv::Mat>& labels = r.frames->labels;
         if (!labels.empty()) item->masks = ImageSlab(labels.size(), labels[0].rows, labels[0].cols, CV_8UC1);
@@ -240,6 +242,7 @@ py::dict ItemDict(const std::shared_ptr<StreamItem>& held) {
   for (int st = 0; st < BModeTimings::kNumStages; ++st) render[BModeTimings::Name(st)] = f.timings.seconds[st];
   d["render_times"] = render;
   d["artery_ids"] = f.artery_ids;
+  d["ground_truth"] = JsonToPython(item.truth);
   const RecordedSweep& sweep = item.poses->sweep;
   std::vector<int> frame;
   std::vector<double> time_s;

@@ -109,7 +109,8 @@ Suite DatasetRuns(const DatasetOptions& o) {
       throw InputError("--seeds " + o.seeds + ": " + o.input + " is a suite, which lists its own seeds");
     suite = LoadSuite(o.input, o.overrides);
   } else {
-    if (!fs::exists(o.input)) throw InputError(o.input + ": cannot open file");
+    if (const FileProblem p = CheckRegularFile(o.input))
+      throw InputError(o.input + ": " + (p.missing ? std::string("cannot open file") : p.reason));
     const std::string seeds = o.seeds.empty() ? std::string("1") : o.seeds;
     if (seeds.find_first_not_of("0123456789., []") != std::string::npos)
       throw InputError("--seeds " + seeds + ": must be N, A..B or [N, M, ...]");

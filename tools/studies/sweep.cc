@@ -465,7 +465,9 @@ std::string WriteSweepFigures(const fs::path& dir, const SweepMeta& m, const std
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
     return "figures skipped: gnuplot not found (tools/setup.sh installs gnuplot-nox)";
   const fs::path fig = dir / "figures";
-  fs::create_directories(fig);
+  std::error_code ec;
+  fs::create_directories(fig, ec);
+  if (ec) return "figures skipped: " + fig.string() + ": cannot create directory: " + ec.message();
   const std::vector<std::string> metrics = {"success_rate", "target_error_mean_mm", "false_positives_per_scan",
                                             "insertion_hit_rate"};
   const std::vector<std::string> titles = {"success rate", "mean target error (mm)", "false positives per scan",
@@ -533,7 +535,6 @@ std::string WriteSweepFigures(const fs::path& dir, const SweepMeta& m, const std
   WriteFileAtomic((fig / "sweep.gp").string(), gp.str());
   const std::string cmd = "cd " + ShellQuote(fig.string()) + " && gnuplot sweep.gp > gnuplot.log 2>&1";
   if (std::system(cmd.c_str()) != 0) return "figure failed: see figures/gnuplot.log";
-  std::error_code ec;
   fs::remove(fig / "gnuplot.log", ec);
   return "figure: " + (dir / out_name).string() + " (objective " + objective + ")";
 }

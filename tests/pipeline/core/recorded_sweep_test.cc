@@ -1,6 +1,7 @@
 #include "pipeline/core/recorded_sweep.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -142,6 +143,23 @@ TEST_F(SweepFiles, OptionalForceColumnRoundTripsBesideDopplerAndRejectsBadForces
 TEST_F(SweepFiles, MissingMask) {
   fs::remove(fs::path(dir_) / "masks/0002.png");
   EXPECT_EQ(LoadError(), dir_ + "/masks/0002.png (frame 2): mask file missing");
+}
+
+// Mask names come from frames.csv, so they are input: a name the system refuses, a folder and a
+// FIFO are each one line (no std::filesystem_error escaping, no read waiting for a writer).
+TEST_F(SweepFiles, MaskPathsThatAreNotReadableFiles) {
+  const std::string csv = Read("frames.csv");
+  const std::string long_name(5000, 'x');
+  Write("frames.csv", std::regex_replace(csv, std::regex("masks/0002\\.png"), long_name));
+  EXPECT_EQ(LoadError(), dir_ + "/" + long_name + " (frame 2): mask unreadable (File name too long)");
+  Write("frames.csv", csv);
+  fs::remove(fs::path(dir_) / "masks/0002.png");
+  fs::create_directory(fs::path(dir_) / "masks/0002.png");
+  EXPECT_EQ(LoadError(), dir_ + "/masks/0002.png (frame 2): mask unreadable (is a directory, not a file)");
+  fs::remove(fs::path(dir_) / "masks/0002.png");
+  ASSERT_EQ(::mkfifo((fs::path(dir_) / "masks/0002.png").c_str(), 0600), 0);
+  EXPECT_EQ(LoadError(),
+            dir_ + "/masks/0002.png (frame 2): mask unreadable (not a regular file (a FIFO, socket or device))");
 }
 
 TEST_F(SweepFiles, UnreadableMask) {

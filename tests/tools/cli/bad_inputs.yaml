@@ -3,10 +3,11 @@
 #
 # Each case: id, area (what reads the input), case (the bad input in words), sweep (start from a
 # valid 6-frame recorded sweep in {dir}/sweep), edit (changes to files: write, append, replace
-# [regex, text] optionally on one line, copy (from a file), remove, mkdir, image {width, height, type}), run (the
+# [regex, text] optionally on one line, copy (from a file), remove, mkdir, fifo, image {width, height, type}), run (the
 # bifurc command line), out (the --out folder, default {dir}/out; a stale result.json is put
 # there first unless stale: false), names (what the line must name: file, key, value) and
-# expect (the exact line on stderr). {dir}: the case's folder; {src}: the source tree.
+# expect (the exact line on stderr). {dir}: the case's folder; {src}: the source tree; {long}: a
+# name of 300 characters (longer than a file name may be).
 cases:
   # --- recorded sweep: the folder and sweep.yaml (bifurc detect) ---
   - id: sweep-folder-missing
@@ -304,7 +305,23 @@ cases:
     edit: [{file: "{dir}/sweep/masks/0002.png", mkdir: true}]
     run: detect {dir}/sweep --out {dir}/out
     names: ["{dir}/sweep/masks/0002.png", "frame 2"]
-    expect: "bifurc: {dir}/sweep/masks/0002.png (frame 2): mask unreadable (cannot read (Is a directory))"
+    expect: "bifurc: {dir}/sweep/masks/0002.png (frame 2): mask unreadable (is a directory, not a file)"
+  - id: mask-fifo
+    area: mask PNG
+    case: a mask path that is a named pipe (nothing will ever be written to it)
+    sweep: true
+    edit: [{file: "{dir}/sweep/masks/0002.png", fifo: true}]
+    run: detect {dir}/sweep --out {dir}/out
+    names: ["{dir}/sweep/masks/0002.png", "frame 2"]
+    expect: "bifurc: {dir}/sweep/masks/0002.png (frame 2): mask unreadable (not a regular file (a FIFO, socket or device))"
+  - id: mask-name-too-long
+    area: frames.csv
+    case: a mask name longer than the system allows for a file name
+    sweep: true
+    edit: [{file: "{dir}/sweep/frames.csv", replace: ["masks/0003\\.png", "{long}"]}]
+    run: detect {dir}/sweep --out {dir}/out
+    names: ["{dir}/sweep/{long}", "frame 3"]
+    expect: "bifurc: {dir}/sweep/{long} (frame 3): mask unreadable (File name too long)"
   - id: mask-wrong-size
     area: mask PNG
     case: a mask of another size than sweep.yaml says (mismatched sizes)

@@ -4,6 +4,7 @@
 // no result.json in --out (a stale one from an earlier run is removed). docs/bad-inputs.md is
 // generated from the same file (tools/scripts/update-docs.sh) and must be current.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <yaml-cpp/yaml.h>
 
 #include <atomic>
@@ -56,7 +57,10 @@ std::vector<Case> LoadCases() {
 
 std::string Substitute(std::string s, const std::string& dir) {
   const std::string src = fs::current_path().string();
-  for (const auto& [key, value] : {std::pair<std::string, std::string>{"{dir}", dir}, {"{src}", src}}) {
+  // {long}: a name longer than a file name may be (NAME_MAX is 255 on Linux's file systems).
+  const std::string long_name(300, 'x');
+  for (const auto& [key, value] :
+       {std::pair<std::string, std::string>{"{dir}", dir}, {"{src}", src}, {"{long}", long_name}}) {
     for (size_t at = s.find(key); at != std::string::npos; at = s.find(key, at + value.size()))
       s.replace(at, key.size(), value);
   }
@@ -74,7 +78,8 @@ void WriteFile(const fs::path& p, const std::string& text) {
 }
 
 // One edit of the case's files: write, append, replace (regex, optionally on one line), copy (from
-// another file), remove, mkdir (a folder where a file was), image (a picture of a size and type).
+// another file), remove, mkdir (a folder where a file was), fifo (a named pipe where a file was),
+// image (a picture of a size and type).
 void ApplyEdit(const YAML::Node& e, const std::string& dir) {
   const fs::path file = Substitute(e["file"].as<std::string>(), dir);
   if (e["write"]) {
@@ -106,6 +111,9 @@ void ApplyEdit(const YAML::Node& e, const std::string& dir) {
   } else if (e["mkdir"]) {
     fs::remove_all(file);
     fs::create_directories(file);
+  } else if (e["fifo"]) {
+    fs::remove_all(file);
+    ASSERT_EQ(::mkfifo(file.c_str(), 0600), 0) << file;
   } else if (e["image"]) {
     const YAML::Node im = e["image"];
     const std::string type = im["type"].as<std::string>();
@@ -176,7 +184,8 @@ std::string CatalogueMarkdown(const std::vector<Case>& cases) {
      << "(on stderr, the only line there; exit code 2; no `result.json` is left in `--out`, a stale one\n"
      << "from an earlier run is removed). Generated from `tests/tools/cli/bad_inputs.yaml` by\n"
      << "`tools/scripts/update-docs.sh`; `tests/tools/cli/bad_inputs_test.cc` runs every row and fails when this file\n"
-     << "is stale. `{dir}` is the row's folder, `{src}` the source tree; rows marked *sweep* start from\n"
+     << "is stale. `{dir}` is the row's folder, `{src}` the source tree, `{long}` a name of 300 characters\n"
+     << "(longer than a file name may be); rows marked *sweep* start from\n"
      << "a valid 6-frame recorded sweep in `{dir}/sweep` (`bifurc tubes --frames 6`), with the change the\n"
      << "row describes. Rows marked *parse* fail in the command line itself, before any folder is known,\n"
      << "so there is no `--out` to clean.\n\n"

@@ -87,6 +87,17 @@ def test_drawn_keys_follow_their_distributions(bifurc):
     assert len({a["overrides"][0] for a in anatomies}) == 3
 
 
+def test_each_anatomy_carries_the_ground_truth_of_its_run(bifurc, tmp_path):
+    s = stream(bifurc, count=1, threads=1)
+    (a,) = list(s.anatomies())
+    truth = a["ground_truth"]
+    assert truth["seed"] == 100 and truth["frames"] == 4
+    assert truth["bifurcations"], "the default anatomy has a bifurcation"
+    path = tmp_path / "anatomy.yaml"
+    path.write_text(s.scenario_yaml(100))
+    assert truth == bifurc.run(str(path)).ground_truth
+
+
 def test_bad_keys_and_specs_raise_at_once(bifurc):
     with pytest.raises(bifurc.UnknownKeyError):
         bifurc.stream(DEFAULT, params={"probe.nope": "uniform(1,2)"}, count=1)

@@ -95,7 +95,8 @@ class Stream:
     def anatomies(self):
         """Yields one dict per anatomy: images, masks, labels (N x H x W), frame, time_s (N),
         poses_true (N x 4 x 4), seed, overrides (the drawn KEY=VALUE), classes, artery_ids,
-        pixel_spacing_mm; or, with skip_invalid, {"seed", "skipped": True, "reason"} for an
+        pixel_spacing_mm, ground_truth (the dict of the run's ground_truth.json: bifurcations,
+        carinas, insertion ranges in W, mm); or, with skip_invalid, {"seed", "skipped": True, "reason"} for an
         anatomy whose drawn keys are impossible."""
         native = self._native(self.seed, self.seed_step, self.count)
         try:
