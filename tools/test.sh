@@ -24,7 +24,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --asan) asan=1 ;;
     --fuzz) fuzz_seconds="$2"; shift ;;
-    --ci) asan=1; fuzz_seconds=10 ;;  # 13 targets, two at a time: about 65 s
+    --ci) asan=1; fuzz_seconds=10 ;;  # 14 targets, two at a time: about 70 s
     --no-default) default=0 ;;
     *) ctest_args+=("$1") ;;
   esac

@@ -417,18 +417,20 @@ cv::Mat ReadPng(const std::string& path) {
 }
 
 void ReadPngInto(const std::string& path, cv::Mat* image) {
-  // The whole file (masks and images are small).
-  std::vector<uint8_t> bytes;
+  // The whole file (masks and images are small), once its first 8 bytes said PNG: a path to
+  // something else (a video, a device that never ends) is refused before it is read.
+  std::vector<uint8_t> bytes(8);
   {
     std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
     if (file == nullptr) throw ImageFileError(path, OpenFailure("cannot open"));
+    const size_t head = std::fread(bytes.data(), 1, bytes.size(), file.get());
+    if (std::ferror(file.get())) throw ImageFileError(path, OpenFailure("cannot read"));
+    if (head < 8 || png_sig_cmp(bytes.data(), 0, 8) != 0) throw ImageFileError(path, "not a PNG file");
     uint8_t buf[1 << 16];
     size_t n = 0;
     while ((n = std::fread(buf, 1, sizeof(buf), file.get())) > 0) bytes.insert(bytes.end(), buf, buf + n);
     if (std::ferror(file.get())) throw ImageFileError(path, OpenFailure("cannot read"));
   }
-  if (bytes.size() < 8 || png_sig_cmp(bytes.data(), 0, 8) != 0)
-    throw ImageFileError(path, "not a PNG file");
   if (DecodeGrayPngDirect(bytes.data(), bytes.size(), image)) return;
 
   // Everything else: libpng.

@@ -31,6 +31,7 @@ endfunction()
 
 bifurc_add_fuzzer(sweep_yaml sweep_yaml_fuzz.cc bifurc::pipeline)
 bifurc_add_fuzzer(frames_csv frames_csv_fuzz.cc bifurc::pipeline)
+bifurc_add_fuzzer(sweep_folder sweep_folder_fuzz.cc bifurc::pipeline)
 bifurc_add_fuzzer(truth truth_fuzz.cc bifurc::pipeline)
 bifurc_add_fuzzer(scenario scenario_fuzz.cc bifurc::runner)
 set(corpus_of_scenario_parse scenario)

@@ -33,7 +33,7 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-all=(sweep_yaml frames_csv truth scenario scenario_parse suite baseline sweep_spec cli plus_sequence seq_nrrd png float_tiff)
+all=(sweep_yaml frames_csv sweep_folder truth scenario scenario_parse suite baseline sweep_spec cli plus_sequence seq_nrrd png float_tiff)
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
 
 build=build-asan

@@ -29,7 +29,7 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-all=(sweep_yaml frames_csv truth scenario scenario_parse suite baseline sweep_spec cli plus_sequence seq_nrrd png float_tiff)
+all=(sweep_yaml frames_csv sweep_folder truth scenario scenario_parse suite baseline sweep_spec cli plus_sequence seq_nrrd png float_tiff)
 [ -f "$ledger" ] || printf 'date\ttarget\tseconds\texecutions\tcov\tft\tresult\tcommit\n' > "$ledger"
 
 totals() {  # target seconds executions max_cov max_ft findings, one line per target

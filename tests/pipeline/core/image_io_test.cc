@@ -234,6 +234,9 @@ TEST_F(ImageIo, PngErrorsNameTheFileAndTheReason) {
   EXPECT_EQ(ReadErrorOf([&] { ReadPng(Path("text.png")); }), Path("text.png") + ": not a PNG file");
   WriteBytes(Path("empty.png"), "");
   EXPECT_EQ(ReadErrorOf([&] { ReadPng(Path("empty.png")); }), Path("empty.png") + ": not a PNG file");
+  // A file that never ends is refused by its first bytes, not read until memory runs out (a
+  // mask path in frames.csv may name anything).
+  EXPECT_EQ(ReadErrorOf([&] { ReadPng("/dev/zero"); }), "/dev/zero: not a PNG file");
   // Truncated after the header, and a flipped byte inside the image data (IDAT CRC): libpng's
   // verdict, as OpenCV's (which returns an empty image).
   WriteBytes(Path("short.png"), good.substr(0, good.size() / 2));
