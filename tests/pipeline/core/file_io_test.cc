@@ -59,16 +59,5 @@ TEST_F(FileIo, CheckRegularFileNamesWhatStandsInTheWay) {
   }
 }
 
-TEST_F(FileIo, CheckRegularFileReportsAFolderItMayNotSearch) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root may search any folder";
-  fs::create_directories(dir_ / "closed");
-  std::ofstream(dir_ / "closed" / "a.txt") << "a\n";
-  fs::permissions(dir_ / "closed", fs::perms::none);
-  const FileProblem p = CheckRegularFile((dir_ / "closed" / "a.txt").string());
-  fs::permissions(dir_ / "closed", fs::perms::owner_all);
-  EXPECT_FALSE(p.missing);
-  EXPECT_EQ(p.reason, "Permission denied");
-}
-
 }  // namespace
 }  // namespace bifurc

@@ -121,12 +121,12 @@ TEST_F(SweepFiles, OptionalForceColumnRoundTripsBesideDopplerAndRejectsBadForces
   // A negative, non-numeric or infinite force is one line naming the row and column; so is a
   // header with the optional columns in the other order.
   const std::string header = "frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image,force_n\n";
-  for (const std::string& bad : {"-1", "2N", "inf", " 3"}) {
+  for (const char* bad : {"-1", "2N", "inf", " 3"}) {
     try {
       ParseFramesCsv(header + "0,0,0,0,0,1,0,0,0,m.png,," + bad + "\n", "f.csv");
       ADD_FAILURE() << bad;
     } catch (const InputError& e) {
-      EXPECT_EQ(std::string(e.what()), "f.csv:2: force_n: must be empty or a finite number >= 0 (N) (got '" + bad + "')");
+      EXPECT_EQ(std::string(e.what()), std::string("f.csv:2: force_n: must be empty or a finite number >= 0 (N) (got '") + bad + "')");
     }
   }
   try {

@@ -100,12 +100,14 @@ TEST(CliOptionsTest, SharedOptionsHaveTheSameSettingsEverywhere) {
   const auto app = MakeApp(/*parse_only=*/true);
   for (CLI::App* sub : app->get_subcommands([](CLI::App*) { return true; })) {
     SCOPED_TRACE(sub->get_name());
-    if (const CLI::Option* out = sub->get_option_no_throw("--out")) EXPECT_TRUE(out->get_required());
+    if (const CLI::Option* out = sub->get_option_no_throw("--out")) {
+      EXPECT_TRUE(out->get_required());
+    }
     if (const CLI::Option* set = sub->get_option_no_throw("--set")) {
       EXPECT_FALSE(set->get_allow_extra_args());
     }
   }
-  for (const std::string& command : {"run", "export", "suite", "dataset"}) {
+  for (const char* command : {"run", "export", "suite", "dataset"}) {
     std::vector<std::string> args{command, "in.yaml", "--out", "/tmp/x", "--jobs", "1025"};
     std::vector<const char*> argv{"bifurc"};
     for (const std::string& a : args) argv.push_back(a.c_str());
