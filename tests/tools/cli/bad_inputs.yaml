@@ -314,6 +314,14 @@ cases:
     run: detect {dir}/sweep --out {dir}/out
     names: ["{dir}/sweep/masks/0002.png", "frame 2"]
     expect: "bifurc: {dir}/sweep/masks/0002.png (frame 2): mask unreadable (not a regular file (a FIFO, socket or device))"
+  - id: image-folder
+    area: B-mode PNG
+    case: an image path that is a folder, for a segmentation backend
+    sweep: true
+    edit: [{file: "{dir}/sweep/frames.csv", line: 2, replace: [",$", ",masks"]}]
+    run: detect {dir}/sweep --set segmentation.backend=classical --out {dir}/out
+    names: ["{dir}/sweep/frames.csv", "frame 0", "{dir}/sweep/masks"]
+    expect: "bifurc: {dir}/sweep/frames.csv: frame 0: image {dir}/sweep/masks: is a directory, not a file"
   - id: mask-name-too-long
     area: frames.csv
     case: a mask name longer than the system allows for a file name
