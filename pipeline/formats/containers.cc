@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -404,10 +405,59 @@ void WriteMetaImage(const std::string& path, const MetaImageFile& f) {
   }
 }
 
+namespace {
+// The detached data files a NRRD header names (its "data file" field: one name, or LIST and the
+// names on the lines after the header), each checked to be a regular file before NrrdIO opens
+// it: NrrdIO opens them even in its header pass, waits on a FIFO, and reads "-" from standard
+// input. Numbered data files (a printf format with a range) are refused.
+void CheckNrrdDataFiles(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line, value;
+  bool list = false;
+  for (size_t read = 0; std::getline(in, line) && read < (1u << 20); read += line.size() + 1) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) break;  // the end of the header
+    for (const char* field : {"data file:", "datafile:"})
+      if (line.rfind(field, 0) == 0) {
+        value = line.substr(std::strlen(field));
+        value.erase(0, value.find_first_not_of(" \t"));
+      }
+  }
+  if (value.empty()) return;  // the data follow the header in this file
+  std::vector<std::string> names;
+  std::istringstream words(value);
+  std::string first;
+  words >> first;
+  if (first == "LIST") {
+    list = true;
+    for (size_t n = 0; std::getline(in, line) && n < 100000; ++n) {
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (!line.empty()) names.push_back(line);
+    }
+  } else if (value.find('%') != std::string::npos && std::distance(std::istream_iterator<std::string>(words),
+                                                                   std::istream_iterator<std::string>()) >= 3) {
+    throw InputError(path + ": data file: " + Printable(value) +
+                     ": numbered data files are not read (one data file, a LIST of them, or the data in the header file)");
+  } else {
+    names.push_back(value);
+  }
+  for (const std::string& name : names) {
+    const std::string shown = list ? "LIST: " + Printable(name) : Printable(name);
+    if (name == "-") throw InputError(path + ": data file: - (standard input) is not read; name a file");
+    const fs::path data = fs::path(name).is_absolute() ? fs::path(name) : fs::path(path).parent_path() / name;
+    if (const FileProblem p = CheckRegularFile(data.string())) throw InputError(path + ": data file: " + shown + ": " + p.reason);
+  }
+}
+}  // namespace
+
 NrrdFile ReadNrrd(const std::string& path) {
-  std::error_code status;
-  if (fs::is_directory(path, status)) throw InputError(path + ": is a directory, not a NRRD file");
-  if (!fs::exists(path, status)) throw InputError(path + ": cannot open file");
+  // The header file and each detached data file must be regular files: NrrdIO opens a FIFO
+  // and waits, and reads a data file named "-" from standard input.
+  if (const FileProblem p = CheckRegularFile(path))
+    throw InputError(path + ": " + (p.missing ? std::string("cannot open file")
+                                    : p.reason == "is a directory, not a file" ? std::string("is a directory, not a NRRD file")
+                                                                               : p.reason));
+  CheckNrrdDataFiles(path);
   // The header alone first (the type and sizes, for the messages), then the data.
   std::string sizes_text;
   {
@@ -427,6 +477,7 @@ NrrdFile ReadNrrd(const std::string& path) {
     std::error_code ec;
     const double file_bytes = static_cast<double>(fs::file_size(path, ec));
     const bool detached = io->dataFNArr != nullptr && io->dataFNArr->len > 0;
+
     if (expected > double(1u << 30) * 4 || (!detached && expected > 1100.0 * file_bytes + 4096))
       throw InputError(path + ": sizes: " + sizes_text + " need " + ByteCountText(expected) +
                        " bytes, more than the file can hold");

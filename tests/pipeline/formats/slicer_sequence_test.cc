@@ -1,6 +1,7 @@
 #include "pipeline/formats/slicer_sequence.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -81,6 +82,20 @@ TEST(SlicerSequence, BadFilesAreOneLineNamingTheFileAndField) {
             path + ": axis 3 item 2 ProbeToReferenceTransform: missing");
   EXPECT_EQ(error_of(replace(bytes, "kinds: domain domain domain list", "kinds: domain domain domain domain")),
             path + ": kinds: must be domain domain domain list (got domain domain domain domain)");
+  // Detached data files that are not regular files (NrrdIO would wait on a FIFO, or read "-"
+  // from standard input), and numbered data files.
+  const std::string detached = "NRRD0004\ntype: uint8\ndimension: 1\nsizes: 4\nencoding: raw\ndata file: ";
+  EXPECT_EQ(error_of(detached + "missing.raw\n\n"), path + ": data file: missing.raw: file missing");
+  EXPECT_EQ(error_of(detached + ".\n\n"), path + ": data file: .: is a directory, not a file");
+  EXPECT_EQ(error_of(detached + "-\n\n"), path + ": data file: - (standard input) is not read; name a file");
+  ASSERT_EQ(::mkfifo((dir + "/pipe.raw").c_str(), 0600), 0);
+  EXPECT_EQ(error_of(detached + "pipe.raw\n\n"),
+            path + ": data file: pipe.raw: not a regular file (a FIFO, socket or device)");
+  EXPECT_EQ(error_of(detached + "d%03d.raw 1 4 1\n\n"),
+            path + ": data file: d%03d.raw 1 4 1: numbered data files are not read (one data file, a LIST of them, or the "
+                   "data in the header file)");
+  std::ofstream(dir + "/four.raw", std::ios::binary) << "abcd";
+  EXPECT_EQ(error_of(detached + "four.raw\n\n").find("data file"), std::string::npos) << "a regular data file is read";
   // Fewer index values than items.
   NrrdFile few = good;
   for (auto& [k, v] : few.key_values)
