@@ -14,7 +14,6 @@
 
 #include "pipeline/calibration/pose_spline.h"
 #include "pipeline/core/check.h"
-#include "pipeline/core/file_io.h"
 #include "pipeline/method/hungarian.h"
 #include "pipeline/core/small_helpers.h"
 
@@ -570,8 +569,7 @@ WireCalibrationResult CalibrateFromSweep(const RecordedSweep& sweep, const std::
     const std::string where = csv + ": frame " + std::to_string(f.frame);
     if (f.image.empty())
       throw InputError(where + ": image: empty (bifurc calibrate needs the B-mode images)");
-    const std::string path = (fs::path(sweep.dir) / f.image).string();
-    if (const FileProblem p = CheckRegularFile(path)) throw InputError(where + ": image " + path + ": " + p.reason);
+    const std::string path = SweepFramePath(sweep, f, "image", f.image);
     cv::Mat img;
     try {
       img = ReadPng(path);

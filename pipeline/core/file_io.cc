@@ -50,6 +50,7 @@ FileProblem CheckRegularFile(const std::string& path) {
   } else if (ec) {
     p.reason = ec.message();
   } else if (s.type() == fs::file_type::directory) {
+    p.directory = true;
     p.reason = "is a directory, not a file";
   } else if (s.type() != fs::file_type::regular) {
     p.reason = "not a regular file (a FIFO, socket or device)";

@@ -23,7 +23,8 @@ std::string ReadTextFile(const std::string& path);
 /// std::filesystem's throwing queries would let a name the system refuses escape as
 /// std::filesystem_error, and opening a FIFO would wait for a writer for ever.
 struct FileProblem {
-  bool missing = false;  ///< nothing at the path (or a folder on the way is missing or a file)
+  bool missing = false;    ///< nothing at the path (or a folder on the way is missing or a file)
+  bool directory = false;  ///< a folder
   /// Empty when `path` is a regular file (or a link to one); else "file missing", "is a
   /// directory, not a file", "not a regular file (a FIFO, socket or device)", or the system's
   /// reason for a name it refuses ("File name too long", "Permission denied", ...).

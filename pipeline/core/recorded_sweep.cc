@@ -215,6 +215,15 @@ RecordedSweep ReadSweep(const std::string& dir) {
   return sweep;
 }
 
+std::string SweepFramePath(const RecordedSweep& sweep, const SweepFrame& f, const std::string& column,
+                           const std::string& name) {
+  const std::string path = (fs::path(sweep.dir) / name).string();
+  if (const FileProblem p = CheckRegularFile(path))
+    throw InputError((fs::path(sweep.dir) / sweep.header.frames).string() + ": frame " + std::to_string(f.frame) +
+                     ": " + column + " " + path + ": " + p.reason);
+  return path;
+}
+
 namespace {
 // LoadSweepMask into *m, reusing its buffer when it already has the frame's size and type.
 void LoadSweepMaskInto(const RecordedSweep& sweep, size_t i, cv::Mat* m) {

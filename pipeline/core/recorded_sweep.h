@@ -85,6 +85,12 @@ std::vector<SweepFrame> ParseFramesCsv(const std::string& text, const std::strin
 /// PNGs are accepted; a missing/unreadable file or a size mismatch is an `InputError`.
 cv::Mat LoadSweepMask(const RecordedSweep& sweep, size_t i);
 
+/// The path of the file that frame `f`'s `column` (image, doppler) names, `name`, checked to be
+/// a regular file (CheckRegularFile, file_io.h); else an InputError "DIR/frames.csv: frame N:
+/// COLUMN PATH: reason".
+std::string SweepFramePath(const RecordedSweep& sweep, const SweepFrame& f, const std::string& column,
+                           const std::string& name);
+
 /// Loads every mask (in frame order).
 std::vector<cv::Mat> LoadSweepMasks(const RecordedSweep& sweep);
 

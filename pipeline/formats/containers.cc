@@ -454,9 +454,9 @@ NrrdFile ReadNrrd(const std::string& path) {
   // The header file and each detached data file must be regular files: NrrdIO opens a FIFO
   // and waits, and reads a data file named "-" from standard input.
   if (const FileProblem p = CheckRegularFile(path))
-    throw InputError(path + ": " + (p.missing ? std::string("cannot open file")
-                                    : p.reason == "is a directory, not a file" ? std::string("is a directory, not a NRRD file")
-                                                                               : p.reason));
+    throw InputError(path + ": " + (p.missing     ? std::string("cannot open file")
+                                    : p.directory ? std::string("is a directory, not a NRRD file")
+                                                  : p.reason));
   CheckNrrdDataFiles(path);
   // The header alone first (the type and sizes, for the messages), then the data.
   std::string sizes_text;
@@ -477,7 +477,6 @@ NrrdFile ReadNrrd(const std::string& path) {
     std::error_code ec;
     const double file_bytes = static_cast<double>(fs::file_size(path, ec));
     const bool detached = io->dataFNArr != nullptr && io->dataFNArr->len > 0;
-
     if (expected > double(1u << 30) * 4 || (!detached && expected > 1100.0 * file_bytes + 4096))
       throw InputError(path + ": sizes: " + sizes_text + " need " + ByteCountText(expected) +
                        " bytes, more than the file can hold");

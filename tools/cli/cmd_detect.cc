@@ -12,7 +12,6 @@
 #include <nlohmann/json.hpp>
 
 #include "pipeline/core/check.h"
-#include "pipeline/core/file_io.h"
 #include "pipeline/formats/sequence_input.h"
 #include "pipeline/core/image_io.h"
 #include "pipeline/segmentation/segmentation.h"
@@ -79,13 +78,7 @@ void RunDetect(const DetectOptions& o) {
       if (mode != VesselTypingMode::kCompression) {
         const std::string& file = sweep.frames[k].doppler;
         cv::Mat velocity;
-        if (!file.empty()) {
-          const std::string path = (std::filesystem::path(sweep.dir) / file).string();
-          if (const FileProblem p = CheckRegularFile(path))
-            throw InputError((std::filesystem::path(sweep.dir) / sweep.header.frames).string() + ": frame " +
-                             std::to_string(sweep.frames[k].frame) + ": doppler " + path + ": " + p.reason);
-          velocity = ReadFloatTiff(path);
-        }
+        if (!file.empty()) velocity = ReadFloatTiff(SweepFramePath(sweep, sweep.frames[k], "doppler", file));
         evidence.flow.push_back(SampleDetectionFlow(velocity, detections[k]));
       }
       if (mode != VesselTypingMode::kDoppler) {

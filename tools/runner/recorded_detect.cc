@@ -4,7 +4,6 @@
 #include <filesystem>
 
 #include "pipeline/core/check.h"
-#include "pipeline/core/file_io.h"
 #include "pipeline/core/image_io.h"
 #include "pipeline/segmentation/segmentation.h"
 #include "pipeline/core/yaml_archive.h"
@@ -55,10 +54,7 @@ std::vector<cv::Mat> LoadSweepImages(const RecordedSweep& sweep) {
   for (const SweepFrame& f : sweep.frames) {
     if (f.image.empty())
       throw InputError(csv + ": frame " + std::to_string(f.frame) + ": image: empty (a segmentation backend needs the B-mode images)");
-    const std::string path = (std::filesystem::path(sweep.dir) / f.image).string();
-    if (const FileProblem p = CheckRegularFile(path))
-      throw InputError(csv + ": frame " + std::to_string(f.frame) + ": image " + path + ": " + p.reason);
-    images.push_back(ReadPng(path));
+    images.push_back(ReadPng(SweepFramePath(sweep, f, "image", f.image)));
   }
   return images;
 }
