@@ -6,6 +6,7 @@
 
 #include "phantoms/vessel_tree.h"
 #include "pipeline/core/check.h"
+#include "pipeline/core/random.h"
 #include "pipeline/core/small_helpers.h"
 
 namespace bifurc {
@@ -14,16 +15,7 @@ namespace {
 constexpr double kMm = 1e-3;
 using internal::kDeg;
 
-uint64_t SplitMix64(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-double Uniform01(std::mt19937_64* rng) {  // in (0, 1)
-  return (static_cast<double>((*rng)() >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-}
+double Uniform01(std::mt19937_64* rng) { return UniformNonzero01((*rng)()); }  // in (0, 1)
 
 template <typename T, typename A, typename = void>
 struct HasSerialize : std::false_type {};

@@ -1,6 +1,7 @@
 # bifurc::core — the foundations every target uses: errors and the always-on check macro
 # (check.h), file reading and atomic writes (file_io.h), strict YAML (yaml_archive.h) and JSON
-# (strict_json.h), poses (pose.h), image files (image_io.h), recorded sweeps (recorded_sweep.h)
+# (strict_json.h), poses (pose.h), image files (image_io.h), recorded sweeps (recorded_sweep.h),
+# the counter-based random source (random.h), the lazy loader of optional libraries (lazy_library.h)
 # and small shared helpers (small_helpers.h). Uses no other target of the project.
 # Image files (image_io.cc): libpng, libdeflate (the direct grayscale PNG path), and libtiff,
 # which is dlopen'ed by its soname on first use (its headers only at build time), so that it
@@ -16,6 +17,7 @@ add_library(bifurc_core
   yaml_archive.cc
   pose.cc
   image_io.cc
+  lazy_library.cc
   recorded_sweep.cc
 )
 add_library(bifurc::core ALIAS bifurc_core)

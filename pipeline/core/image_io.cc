@@ -16,7 +16,7 @@
 
 #include "pipeline/core/image_io.h"
 
-#include <dlfcn.h>
+#include "pipeline/core/lazy_library.h"
 #include <libdeflate.h>
 #include <png.h>
 #include <sys/mman.h>
@@ -329,32 +329,25 @@ struct TiffApi {
 // The loaded API (once per process, thread-safe); throws ImageFileError naming `path` if
 // libtiff cannot be loaded.
 const TiffApi& Tiff(const std::string& path) {
+  static const LazyLibrary lib(BIFURC_LIBTIFF_SONAME);
   static const TiffApi api = [] {
     TiffApi a;
-    void* lib = dlopen(BIFURC_LIBTIFF_SONAME, RTLD_NOW | RTLD_LOCAL);
-    if (lib == nullptr) {
-      a.error = dlerror();
-      return a;
-    }
-    auto load = [&](auto* fn, const char* name) {
-      *fn = reinterpret_cast<std::remove_pointer_t<decltype(fn)>>(dlsym(lib, name));
-      if (*fn == nullptr && a.error.empty()) a.error = std::string("no symbol ") + name;
-    };
-    load(&a.OpenOptionsAlloc, "TIFFOpenOptionsAlloc");
-    load(&a.OpenOptionsFree, "TIFFOpenOptionsFree");
-    load(&a.OpenOptionsSetErrorHandlerExtR, "TIFFOpenOptionsSetErrorHandlerExtR");
-    load(&a.OpenOptionsSetWarningHandlerExtR, "TIFFOpenOptionsSetWarningHandlerExtR");
-    load(&a.OpenExt, "TIFFOpenExt");
-    load(&a.Close, "TIFFClose");
-    load(&a.Flush, "TIFFFlush");
-    load(&a.GetField, "TIFFGetField");
-    load(&a.GetFieldDefaulted, "TIFFGetFieldDefaulted");
-    load(&a.SetField, "TIFFSetField");
-    load(&a.IsTiled, "TIFFIsTiled");
-    load(&a.ScanlineSize64, "TIFFScanlineSize64");
-    load(&a.ReadScanline, "TIFFReadScanline");
-    load(&a.WriteScanline, "TIFFWriteScanline");
-    load(&a.DefaultStripSize, "TIFFDefaultStripSize");
+    lib.Bind(&a.OpenOptionsAlloc, "TIFFOpenOptionsAlloc");
+    lib.Bind(&a.OpenOptionsFree, "TIFFOpenOptionsFree");
+    lib.Bind(&a.OpenOptionsSetErrorHandlerExtR, "TIFFOpenOptionsSetErrorHandlerExtR");
+    lib.Bind(&a.OpenOptionsSetWarningHandlerExtR, "TIFFOpenOptionsSetWarningHandlerExtR");
+    lib.Bind(&a.OpenExt, "TIFFOpenExt");
+    lib.Bind(&a.Close, "TIFFClose");
+    lib.Bind(&a.Flush, "TIFFFlush");
+    lib.Bind(&a.GetField, "TIFFGetField");
+    lib.Bind(&a.GetFieldDefaulted, "TIFFGetFieldDefaulted");
+    lib.Bind(&a.SetField, "TIFFSetField");
+    lib.Bind(&a.IsTiled, "TIFFIsTiled");
+    lib.Bind(&a.ScanlineSize64, "TIFFScanlineSize64");
+    lib.Bind(&a.ReadScanline, "TIFFReadScanline");
+    lib.Bind(&a.WriteScanline, "TIFFWriteScanline");
+    lib.Bind(&a.DefaultStripSize, "TIFFDefaultStripSize");
+    a.error = lib.error();
     return a;
   }();
   if (!api.error.empty())

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 #include <Eigen/Core>
+#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -12,6 +13,11 @@ namespace bifurc::internal {
 
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kDeg = kPi / 180;
+
+/// Wall-clock seconds since `t0` on the steady clock (stage and solve times).
+inline double SecondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 /// Root of `i` in a union-find forest stored as parent indices, halving the path on the way.
 inline int FindRoot(std::vector<int>& parent, int i) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -337,6 +338,12 @@ void YamlReader::ReadValue(const YAML::Node& n, const std::string& path, std::st
                            const Range&) {
   if (!n.IsScalar()) Fail(path, n, "must be a string", Describe(n));
   *v = n.Scalar();
+}
+
+void KeyValueText::Append(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  out_ += buf;
 }
 
 YAML::Node YamlWriter::ToNode(double v) {

@@ -326,6 +326,116 @@ class YamlWriter {
   YAML::Node node_;
 };
 
+/// The resolved values of chosen keys as text, for cache keys: every leaf key at or under one
+/// of `paths` (dotted keys or sections: "phantom", "pipeline.delta_s_px"), in visit order, as
+/// "dotted.key=value\n", numbers exactly (17 significant digits), strings with their length
+/// (so that no two value lists give the same text). A path that names no key of the struct
+/// is a programming error (an always-on check), so that a misspelt declaration cannot read
+/// nothing silently. Only the sections a path reaches are visited.
+class KeyValueText {
+ public:
+  template <typename T>
+  static std::string Of(const T& value, const std::vector<std::string>& paths) {
+    KeyValueText w(&paths);
+    const_cast<T&>(value).Serialize(&w);
+    for (size_t i = 0; i < paths.size(); ++i)
+      BIFURC_CHECK_MSG(w.matched_[i], "KeyValueText: '" << paths[i] << "' names no key");
+    return w.out_;
+  }
+
+  static Range ParentRange() { return {}; }
+
+  template <typename T>
+  void Visit(const char* key, T* value, const char* = "", Range = Range::Any()) {
+    const std::string path = prefix_.empty() ? std::string(key) : prefix_ + "." + key;
+    bool inside = false, above = false;
+    for (size_t i = 0; i < paths_->size(); ++i) {
+      const std::string& p = (*paths_)[i];
+      if (Within(path, p)) {
+        inside = true;
+        matched_[i] = true;
+      } else if (Within(p, path)) {
+        above = true;  // a requested key lies below this one
+      }
+    }
+    if (!inside && !above) return;
+    if constexpr (IsStruct<T>()) {
+      KeyValueText sub(paths_, path, inside);
+      value->Serialize(&sub);
+      out_ += sub.out_;
+      for (size_t i = 0; i < matched_.size(); ++i) matched_[i] = matched_[i] || sub.matched_[i];
+    } else if (inside || all_) {
+      out_ += path;
+      out_ += '=';
+      Append(*value);
+      out_ += '\n';
+    }
+  }
+
+ private:
+  explicit KeyValueText(const std::vector<std::string>* paths)
+      : paths_(paths), matched_(paths->size(), false) {}
+  KeyValueText(const std::vector<std::string>* paths, std::string prefix, bool all)
+      : paths_(paths), prefix_(std::move(prefix)), all_(all), matched_(paths->size(), false) {}
+  // `path` is `p` or lies under it.
+  static bool Within(const std::string& path, const std::string& p) {
+    return path.size() >= p.size() && path.compare(0, p.size(), p) == 0 &&
+           (path.size() == p.size() || path[p.size()] == '.');
+  }
+  template <typename T>
+  static constexpr bool IsStruct() {
+    return std::is_class_v<T> && !std::is_same_v<T, std::string> && !IsList<T>::value;
+  }
+  template <typename T>
+  struct IsList : std::false_type {};
+  template <typename U, size_t N>
+  struct IsList<std::array<U, N>> : std::true_type {};
+  template <typename U>
+  struct IsList<std::vector<U>> : std::true_type {};
+
+  void Append(double v);
+  void Append(int v) { out_ += std::to_string(v); }
+  void Append(uint64_t v) { out_ += std::to_string(v); }
+  void Append(bool v) { out_ += v ? "true" : "false"; }
+  void Append(const std::string& v) { out_ += std::to_string(v.size()) + ":" + v; }
+  template <typename U, size_t N>
+  void Append(const std::array<U, N>& v) {
+    out_ += '[';
+    for (const U& x : v) {
+      Append(x);
+      out_ += ',';
+    }
+    out_ += ']';
+  }
+  template <typename U>
+  void Append(const std::vector<U>& v) {
+    out_ += '[';
+    for (const U& x : v) {
+      if constexpr (IsStruct<U>()) {
+        const std::vector<std::string> all = {""};
+        KeyValueText sub(&all, "", true);
+        const_cast<U&>(x).Serialize(&sub);
+        out_ += '{' + sub.out_ + '}';
+      } else {
+        Append(x);
+      }
+      out_ += ',';
+    }
+    out_ += ']';
+  }
+  template <typename E>
+  void Append(const E& v) {
+    static_assert(std::is_enum_v<E>, "KeyValueText: unsupported field type");
+    out_ += EnumName(v);
+  }
+
+  const std::vector<std::string>* paths_;
+  std::string prefix_;
+  bool all_ = false;  ///< every leaf below prefix_ is wanted
+  std::vector<bool> matched_;
+  std::string out_;
+};
+
 /// One row of the key reference: dotted key, type, default, allowed values, description.
 struct KeyDoc {
   std::string key, type, default_value, allowed, doc;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "pipeline/core/check.h"
+#include "pipeline/core/random.h"
 #include "pipeline/method/hungarian.h"
 
 namespace bifurc {
@@ -62,17 +63,10 @@ SweepTruth WithLabelNoise(const SweepTruth& truth, const Eigen::Vector3d& sweep_
   if (a.norm() < 1e-6) a = d.cross(Eigen::Vector3d::UnitX());
   a.normalize();
   const Eigen::Vector3d b = d.cross(a).normalized();
-  // SplitMix64 counters and Box-Muller: portable, independent per bifurcation and axis.
-  auto mix = [](uint64_t x) {
-    x += 0x9e3779b97f4a7c15ULL;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-    return x ^ (x >> 31);
-  };
-  auto uniform = [&](uint64_t k) { return ((mix(mix(seed ^ 0x1abe15ULL) ^ k) >> 11) + 0.5) / 9007199254740992.0; };
-  auto normal = [&](uint64_t k) {
-    return std::sqrt(-2 * std::log(uniform(2 * k))) * std::cos(6.283185307179586 * uniform(2 * k + 1));
-  };
+  // SplitMix64 counters and Box-Muller (pipeline/core/random.h): portable, independent per
+  // bifurcation and axis.
+  auto uniform = [&](uint64_t k) { return UniformNonzero01(SplitMix64(SplitMix64(seed ^ 0x1abe15ULL) ^ k)); };
+  auto normal = [&](uint64_t k) { return BoxMuller(uniform(2 * k), uniform(2 * k + 1)); };
   SweepTruth t = truth;
   for (size_t i = 0; i < t.bifurcations.size(); ++i) {
     // The experts labelled the target; the other true bifurcations only keep real ones from

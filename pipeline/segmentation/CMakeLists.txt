@@ -1,8 +1,10 @@
 # bifurc::segmentation — vessel masks from B-mode frames: the backends oracle (the exact labels),
 # degraded (the labels with measured-looking errors), classical (thresholds and shape filters)
 # and learned (a U-Net run by OpenCV DNN through a plugin), with their configuration
-# (segmentation_config.h) and the shipped model (models/). Uses bifurc::core only.
+# (segmentation_config.h), the backend table (backends.h) and the shipped model (models/).
+# Uses bifurc::core only.
 add_library(bifurc_segmentation
+  backends.cc
   segmentation.cc
   segmentation_degraded.cc
   segmentation_classical.cc

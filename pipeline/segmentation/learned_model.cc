@@ -1,6 +1,5 @@
 #include "pipeline/segmentation/learned_model.h"
 
-#include <dlfcn.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,6 +10,7 @@
 #include <sstream>
 
 #include "pipeline/core/check.h"
+#include "pipeline/core/lazy_library.h"
 #include "pipeline/segmentation/learned_plugin.h"
 
 namespace bifurc {
@@ -146,14 +146,14 @@ learned_plugin::OpenFunction OpenPlugin() {
         tried += (tried.empty() ? "" : ", ") + c;
         continue;
       }
-      void* handle = dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL);
-      if (!handle) {
-        error = "cannot load the OpenCV DNN plugin " + c + ": " + dlerror();
+      static const LazyLibrary plugin(c);  // stays open for the process
+      if (!plugin.loaded()) {
+        error = "cannot load the OpenCV DNN plugin " + c + ": " + plugin.error();
         return;
       }
-      open = reinterpret_cast<learned_plugin::OpenFunction>(dlsym(handle, learned_plugin::kOpenSymbol));
+      open = reinterpret_cast<learned_plugin::OpenFunction>(plugin.Symbol(learned_plugin::kOpenSymbol));
       if (!open) error = "the OpenCV DNN plugin " + c + " has no " + learned_plugin::kOpenSymbol;
-      return;  // the handle stays open for the process
+      return;
     }
     error = "the OpenCV DNN plugin libbifurc_learned.so is missing (looked for " + tried +
             "; set BIFURC_LEARNED_PLUGIN)";

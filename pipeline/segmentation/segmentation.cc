@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "pipeline/core/check.h"
-#include "pipeline/segmentation/learned_model.h"
 
 namespace bifurc {
 
@@ -110,57 +109,6 @@ SegmentationQuality EvaluateSegmentation(const std::vector<cv::Mat>& masks,
     q.mean_dice = dice_sum / masks.size();
   }
   return q;
-}
-
-namespace {
-std::vector<cv::Mat> ExactMasks(const SegmentationConfig& config, const SegmentationInput& in) {
-  std::vector<cv::Mat> exact;
-  exact.reserve(in.labels.size());
-  for (const cv::Mat& l : in.labels) exact.push_back(ExactVesselMask(l, config.classes, in.artery_ids));
-  return exact;
-}
-
-}  // namespace
-
-SegmentationOutput Segment(const SegmentationConfig& config, const SegmentationInput& in,
-                           const std::function<void(size_t, size_t)>& on_frame) {
-  const bool needs_labels = config.backend != SegmentationBackendKind::kClassical &&
-                            config.backend != SegmentationBackendKind::kLearned;
-  if (needs_labels && in.labels.empty() && !in.bmode.empty())
-    throw InputError("segmentation.backend: " + std::string(EnumName(config.backend)) +
-                     " needs exact labels, which this sweep does not have (use classical)");
-  if (!needs_labels && in.bmode.empty() && !in.labels.empty())
-    throw InputError("segmentation.backend: " + std::string(EnumName(config.backend)) +
-                     " needs B-mode images, which this sweep does not have");
-  switch (config.backend) {
-    case SegmentationBackendKind::kOracle: {
-      SegmentationOutput out;
-      out.masks = ExactMasks(config, in);
-      return out;
-    }
-    case SegmentationBackendKind::kDegraded:
-      return SegmentDegraded(in, config);
-    case SegmentationBackendKind::kClassical: {
-      SegmentationOutput out;
-      out.masks.reserve(in.bmode.size());
-      for (const cv::Mat& b : in.bmode) {
-        out.masks.push_back(ClassicalSegment(b, config.classical, in.pixel_x_m, in.pixel_y_m));
-        if (on_frame) on_frame(out.masks.size(), in.bmode.size());
-      }
-      return out;
-    }
-    case SegmentationBackendKind::kLearned: {
-      SegmentationOutput out;
-      LearnedSegmenter net(ModelPathOf(config), config.threshold);
-      out.masks.reserve(in.bmode.size());
-      for (const cv::Mat& b : in.bmode) {
-        out.masks.push_back(net.Segment(b));
-        if (on_frame) on_frame(out.masks.size(), in.bmode.size());
-      }
-      return out;
-    }
-  }
-  BIFURC_CHECK_MSG(false, "unknown segmentation backend");
 }
 
 }  // namespace bifurc

@@ -49,9 +49,10 @@ cv::Mat ExactVesselMask(const cv::Mat& labels, SegmentationClasses classes,
 SegmentationQuality EvaluateSegmentation(const std::vector<cv::Mat>& masks,
                                          const std::vector<cv::Mat>& exact);
 
-/// Runs the configured backend on a scan. Throws InputError when the input lacks what the
-/// backend needs (labels for oracle/degraded, images for classical/learned) and, for learned,
-/// when the model does not load or has the wrong input or output shape.
+/// Runs the configured backend on a scan (its entry in the backend table, backends.h). Throws
+/// InputError when the input lacks what the backend needs (labels for oracle/degraded, images
+/// for classical/learned) and, for learned, when the model does not load or has the wrong
+/// input or output shape.
 /// `on_frame(done, total)`, if given, is called after each frame of the per-frame backends
 /// (classical, learned): progress lines (tools/runner/progress.h).
 SegmentationOutput Segment(const SegmentationConfig& config, const SegmentationInput& input,

@@ -11,17 +11,19 @@
 
 namespace bifurc {
 
-/// The segmentation backend.
+/// The segmentation backend. Each value has its entry (YAML name, what it reads, its function)
+/// in the backend table, pipeline/segmentation/backends.h, which also gives the YAML names.
 enum class SegmentationBackendKind {
   kOracle,     ///< the exact labels as a binary mask
   kDegraded,   ///< the exact mask with the paper's kinds of error, calibrated to target_iou
   kClassical,  ///< from the B-mode image alone: speckle reduction, dark regions, morphology, filters
   kLearned,    ///< from the B-mode image alone: an ONNX network (a U-Net) run by OpenCV DNN
 };
-BIFURC_ENUM_NAMES(SegmentationBackendKind, {SegmentationBackendKind::kOracle, "oracle"},
-                  {SegmentationBackendKind::kDegraded, "degraded"},
-                  {SegmentationBackendKind::kClassical, "classical"},
-                  {SegmentationBackendKind::kLearned, "learned"});
+/// The YAML names, from the backend table (backends.cc).
+template <>
+struct EnumNames<SegmentationBackendKind> {
+  static const std::vector<std::pair<SegmentationBackendKind, const char*>>& Get();
+};
 
 /// Which vessels count as foreground (for the oracle and degraded masks and for IoU).
 enum class SegmentationClasses {
@@ -188,7 +190,7 @@ struct SegmentationConfig {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("backend", &backend, "oracle | degraded | classical | learned");
+    a->Visit("backend", &backend, "the backend (pipeline/segmentation/backends.h, docs/segmentation.md)");
     a->Visit("classes", &classes, "vessels (one class, as the paper) | arteries");
     a->Visit("target_iou", &target_iou, "degraded: mean IoU of the scan to reach",
              Range::LeftOpen(0, 1).Because("an IoU"));

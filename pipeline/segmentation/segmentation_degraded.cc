@@ -8,29 +8,23 @@
 #include <set>
 
 #include "pipeline/core/check.h"
+#include "pipeline/core/random.h"
 #include "pipeline/segmentation/segmentation.h"
 
 namespace bifurc {
 
 namespace {
 
-// Counter-based randomness: every draw is a pure function of (seed, stream, frame, index), so
-// draws do not depend on the order they are made in (SplitMix64 finaliser).
-uint64_t Mix(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
+// Counter-based randomness (pipeline/core/random.h): every draw is a pure function of (seed,
+// stream, frame, index), so draws do not depend on the order they are made in.
 enum Stream : uint64_t { kNoise = 1, kMerge, kMissFrame, kMissVessel, kBirthCount, kBirth, kBirthShape, kSplitLag };
 double Uniform(uint64_t seed, uint64_t stream, uint64_t frame, uint64_t index) {
-  const uint64_t h = Mix(Mix(Mix(seed ^ 0x5eedu) ^ (stream << 56) ^ frame) ^ index);
-  return ((h >> 11) + 0.5) * (1.0 / 9007199254740992.0);  // (0, 1)
+  return UniformNonzero01(SplitMix64(SplitMix64(SplitMix64(seed ^ 0x5eedu) ^ (stream << 56) ^ frame) ^ index));
 }
 double Normal(uint64_t seed, uint64_t stream, uint64_t frame, uint64_t index) {
   // Box-Muller on two counter draws.
   const double u1 = Uniform(seed, stream, frame, 2 * index), u2 = Uniform(seed, stream, frame, 2 * index + 1);
-  return std::sqrt(-2 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+  return BoxMuller(u1, u2);
 }
 double NormalCdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
 

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "pipeline/core/check.h"
+#include "pipeline/core/random.h"
 
 namespace bifurc {
 
@@ -18,16 +19,6 @@ using Clock = std::chrono::steady_clock;
 
 double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-// splitmix64 finaliser: a well-mixed 64-bit hash of a 64-bit key.
-inline uint64_t Mix64(uint64_t z) {
-  z ^= z >> 30;
-  z *= 0xbf58476d1ce4e5b9ULL;
-  z ^= z >> 27;
-  z *= 0x94d049bb133111ebULL;
-  z ^= z >> 31;
-  return z;
 }
 
 // Sum of the four bytes of x: Irwin-Hall(4), mean 510, variance 4 (256^2 - 1) / 12.

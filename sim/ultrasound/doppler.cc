@@ -6,29 +6,11 @@
 #include <vector>
 
 #include "pipeline/core/check.h"
+#include "pipeline/core/random.h"
 
 namespace bifurc {
 
 namespace {
-
-// SplitMix64: a small counter-based generator, portable (the same bytes on every standard
-// library), seeded per frame from the scenario seed and the frame index.
-struct SplitMix64 {
-  uint64_t state;
-  uint64_t Next() {
-    uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  /// Uniform in (0, 1).
-  double Uniform() { return (static_cast<double>(Next() >> 11) + 0.5) * (1.0 / 9007199254740992.0); }
-  /// Standard normal (Box-Muller, one of the pair).
-  double Normal() {
-    const double u1 = Uniform(), u2 = Uniform();
-    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
-  }
-};
 
 // Regularised upper incomplete gamma Q(n, x) for integer n >= 1: exp(-x) sum_{k<n} x^k / k!.
 double UpperGammaQ(int n, double x) {
@@ -78,8 +60,8 @@ DopplerFrame SimulateDoppler(const DopplerConfig& config, const ProbeGeometry& g
   const int w = g.out_width, h = g.out_height;
   DopplerFrame out;
   out.velocity = cv::Mat(h, w, CV_32FC1, cv::Scalar(kNoColour));
-  SplitMix64 rng{seed ^ kDopplerStream};
-  rng.state ^= rng.Next() + frame_index * 0x9E3779B97F4A7C15ull;
+  SplitMix64Stream rng{seed ^ kDopplerStream};  // seeded per frame (below)
+  rng.state ^= rng.Next() + frame_index * kGoldenGamma;
   rng.Next();
 
   const double v_n = NyquistVelocity(config, g), v_wall = WallFilterVelocity(config, g);

@@ -5,6 +5,7 @@
 #include <numeric>
 #include <random>
 
+#include "pipeline/core/random.h"
 #include "sim/ultrasound/realism.h"
 
 namespace bifurc {
@@ -14,7 +15,7 @@ namespace {
 constexpr double kMm = 1e-3;
 
 // Uniform in [0, 1) from the engine's raw bits (std distributions are implementation-defined).
-double Uniform(std::mt19937_64* rng) { return static_cast<double>((*rng)() >> 11) * 0x1.0p-53; }
+double Uniform(std::mt19937_64* rng) { return UniformHalfOpen01((*rng)()); }
 
 // Depth of the bottom of the layer named `name` (0 if absent).
 double LayerBottom(const PhantomScene& s, const std::string& name) {

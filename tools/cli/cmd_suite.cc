@@ -68,6 +68,21 @@ std::string ResultsCsv(const std::vector<SuiteRunResult>& runs) {
 }
 
 
+// A run's line of the table: error, false positives, insertion, IoU, success, time.
+std::string SummaryLine(const SuiteRunResult& x) {
+  const json& m = x.metrics;
+  std::ostringstream line;
+  line << std::left << std::setw(34) << ("  " + x.run.id) << std::right << std::setw(9)
+       << Num(m["target_bifurcation_error_mm"], 1) << std::setw(5) << m["false_positives"].get<int>() << std::setw(8)
+       << (!m["target_covered"].get<bool>()      ? "-"
+           : m["insertion_range_empty"].get<bool>() ? "empty"
+           : m["insertion_hit"].get<bool>()         ? "hit"
+                                                    : "miss")
+       << std::setw(7) << Num(m["mean_iou"], 3) << std::setw(9) << (m["success"].get<bool>() ? "yes" : "NO")
+       << std::setw(8) << Num(json(x.seconds), 1);
+  return line.str();
+}
+
 void Execute(const SuiteOptions& o) {
   // Before anything is read: a failed run never leaves an older result.json.
   PrepareOutputDir(o.out);
@@ -78,73 +93,41 @@ void Execute(const SuiteOptions& o) {
     baseline = ReadJsonFileStrict(o.baseline, "a suite baseline: suite, aggregate, runs");
     CheckBaseline(suite, baseline, o.baseline);  // before the work, not after
   }
-  StageCache cache(16);
-  std::vector<SuiteRunResult> results;
   bifurc::report::WriteSharedPlotting(o.out);  // one copy for the run pages
   if (!o.quiet)
     std::cout << "bifurc suite " << suite.name << ": " << suite.runs.size() << " runs\n"
               << std::left << std::setw(34) << "  run" << std::right << std::setw(9) << "err mm" << std::setw(5)
               << "FP" << std::setw(8) << "insert" << std::setw(7) << "IoU" << std::setw(9) << "success"
               << std::setw(8) << "time s" << "\n";
-  // Every run's scenario and stage keys first (a bad run fails before anything is simulated),
-  // and the last run that needs each stage: after it, the stage leaves the cache, so memory
-  // holds what later runs share, not every run's scan (flat in the number of runs).
-  std::vector<Scenario> scenarios;
-  std::vector<StageKeys> run_keys;
-  std::map<uint64_t, size_t> last_use;
-  for (const SuiteRun& run : suite.runs) {
-    scenarios.push_back(LoadScenario(run.scenario_file, run.overrides));
-    RunOptions ko;
-    ko.jobs = o.jobs;
-    run_keys.push_back(KeysOf(scenarios.back(), ko));
-    const StageKeys& k = run_keys.back();
-    for (uint64_t key : {k.anatomy, k.poses, k.frames, k.segmentation, k.erosion, k.detection})
-      last_use[key] = scenarios.size() - 1;
-  }
-  size_t run_index = 0;
-  for (const SuiteRun& run : suite.runs) {
-    const size_t i = run_index;
-    const Scenario& s = scenarios[i];
-    RunOptions ro;
-    ro.jobs = o.jobs;
-    ro.cache = &cache;
-    // Each run's long stages on a terminal: "bifurc suite: run 3/12 frames 40/72, ..."
-    auto progress = std::make_shared<StageProgress>(
-        "bifurc suite: run " + std::to_string(++run_index) + "/" + std::to_string(suite.runs.size()),
+  SuiteRunOptions so;
+  so.jobs = o.jobs;
+  // Each run's long stages on a terminal: "bifurc suite: run 3/12 frames 40/72, ..."
+  std::shared_ptr<StageProgress> progress;
+  so.on_run_start = [&](size_t i, const SuiteRun&) {
+    progress = std::make_shared<StageProgress>(
+        "bifurc suite: run " + std::to_string(i + 1) + "/" + std::to_string(suite.runs.size()),
         Progress::Wanted(o.quiet));
-    ro.on_progress = [progress](const std::string& stage, size_t done, size_t n) {
-      progress->Report(stage, done, n);
-    };
-    RunResult r;
-    try {
-      r = RunScenario(s, ro, run_keys[i]);
-    } catch (const InputError& e) {
-      progress->Finish();
-      throw InputError("run " + run.id + " (" + run.scenario_file + "): " + e.what());
-    }
+  };
+  so.on_progress = [&](size_t, const std::string& stage, size_t done, size_t n) { progress->Report(stage, done, n); };
+  // Each run's files and page as it ends, and its line of the table.
+  so.on_run_done = [&](size_t i, const RunResult& r, SuiteRunResult* x) {
     progress->Finish();
-    {
-      const StageKeys& k = run_keys[i];
-      for (uint64_t key : {k.anatomy, k.poses, k.frames, k.segmentation, k.erosion, k.detection})
-        if (last_use[key] == i) cache.Forget(key);
-    }
+    const SuiteRun& run = suite.runs[i];
     ReportOptions report;
     report.figures = o.figures;
     const std::string run_dir = (fs::path(o.out) / bifurc::report::SuiteRunDir(run)).string();
     bifurc::report::WriteRunViewerData(run_dir, r);
     WriteRunReport(run_dir, r, run.scenario_file, report);
     bifurc::report::WriteReportPage(run_dir, bifurc::report::NestedRunPageOptions(o.out, run_dir));
-    SuiteRunResult x = SuiteRunResultOf(run, r);
-    const json& m = x.metrics;
-    std::ostringstream line;
-    line << std::left << std::setw(34) << ("  " + run.id) << std::right << std::setw(9)
-         << Num(m["target_bifurcation_error_mm"], 1) << std::setw(5) << m["false_positives"].get<int>()
-         << std::setw(8) << (!m["target_covered"].get<bool>() ? "-" : m["insertion_range_empty"].get<bool>() ? "empty" : m["insertion_hit"].get<bool>() ? "hit" : "miss")
-         << std::setw(7) << Num(m["mean_iou"], 3) << std::setw(9) << (m["success"].get<bool>() ? "yes" : "NO")
-         << std::setw(8) << Num(json(x.seconds), 1);
-    x.summary_line = line.str();
-    if (!o.quiet) std::cout << x.summary_line << std::endl;
-    results.push_back(std::move(x));
+    x->summary_line = SummaryLine(*x);
+    if (!o.quiet) std::cout << x->summary_line << std::endl;
+  };
+  std::vector<SuiteRunResult> results;
+  try {
+    results = RunSuite(suite, so);
+  } catch (...) {
+    if (progress) progress->Finish();
+    throw;
   }
   const json agg = AggregateMetrics(results);
   const fs::path out(o.out);

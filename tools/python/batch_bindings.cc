@@ -17,20 +17,15 @@ void BindBatch(py::module_& m) {
       [](const std::string& path, const std::vector<std::string>& overrides, int jobs, py::object progress) {
         const Suite suite = LoadSuite(path, overrides);
         std::vector<SuiteRunResult> results = RunJob(progress, [&](Job& job) {
-          StageCache cache(16);
-          std::vector<SuiteRunResult> out;
-          for (const SuiteRun& run : suite.runs) {
-            RunOptions ro;
-            ro.jobs = jobs;
-            ro.cache = &cache;
-            ro.cancel = &job.cancel;
-            // The metrics cmd_suite.cc keeps of a run (results.csv, the baseline).
-            SuiteRunResult x = SuiteRunResultOf(run, RunSuiteEntry(run, ro));
-            job.Post({{"run", run.id}, {"index", out.size() + 1}, {"total", suite.runs.size()},
-                      {"seconds", x.seconds}, {"success", x.metrics["success"]}});
-            out.push_back(std::move(x));
-          }
-          return out;
+          // The suite as `bifurc suite` runs it (tools/studies/suite.h), each run posted as it ends.
+          SuiteRunOptions so;
+          so.jobs = jobs;
+          so.cancel = &job.cancel;
+          so.on_run_done = [&](size_t i, const RunResult&, SuiteRunResult* x) {
+            job.Post({{"run", x->run.id}, {"index", i + 1}, {"total", suite.runs.size()},
+                      {"seconds", x->seconds}, {"success", x->metrics["success"]}});
+          };
+          return RunSuite(suite, so);
         });
         py::list runs;
         for (const SuiteRunResult& r : results) {

@@ -18,11 +18,8 @@ PyObject* g_make_error = nullptr;
 py::dict StageKeysDict(const Scenario& s) {
   const StageKeys k = KeysOf(s);
   py::dict d;
-  d["anatomy"] = HashHex(k.anatomy);
-  d["poses"] = HashHex(k.poses);
-  d["frames"] = HashHex(k.frames);
-  d["segmentation"] = HashHex(k.segmentation);
-  d["detection"] = HashHex(k.detection);
+  for (const StageDeclaration& decl : StageDeclarations())
+    if (decl.stage != Stage::kErosion) d[decl.name.c_str()] = HashHex(k[decl.stage]);
   return d;
 }
 

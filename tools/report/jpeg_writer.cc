@@ -1,7 +1,5 @@
 #include "tools/report/jpeg_writer.h"
 
-#include <dlfcn.h>
-
 #include <csetjmp>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +9,7 @@
 #include <jpeglib.h>
 
 #include "pipeline/core/check.h"
+#include "pipeline/core/lazy_library.h"
 
 namespace bifurc::report {
 
@@ -31,26 +30,19 @@ struct JpegApi {
 };
 
 const JpegApi& Jpeg(const std::string& what) {
+  static const LazyLibrary lib(BIFURC_LIBJPEG_SONAME);
   static const JpegApi api = [] {
     JpegApi a;
-    void* lib = dlopen(BIFURC_LIBJPEG_SONAME, RTLD_NOW | RTLD_LOCAL);
-    if (lib == nullptr) {
-      a.error = dlerror();
-      return a;
-    }
-    auto load = [&](auto* fn, const char* name) {
-      *fn = reinterpret_cast<std::remove_pointer_t<decltype(fn)>>(dlsym(lib, name));
-      if (*fn == nullptr && a.error.empty()) a.error = std::string("no symbol ") + name;
-    };
-    load(&a.std_error, "jpeg_std_error");
-    load(&a.create_compress, "jpeg_CreateCompress");
-    load(&a.mem_dest, "jpeg_mem_dest");
-    load(&a.set_defaults, "jpeg_set_defaults");
-    load(&a.set_quality, "jpeg_set_quality");
-    load(&a.start_compress, "jpeg_start_compress");
-    load(&a.write_scanlines, "jpeg_write_scanlines");
-    load(&a.finish_compress, "jpeg_finish_compress");
-    load(&a.destroy_compress, "jpeg_destroy_compress");
+    lib.Bind(&a.std_error, "jpeg_std_error");
+    lib.Bind(&a.create_compress, "jpeg_CreateCompress");
+    lib.Bind(&a.mem_dest, "jpeg_mem_dest");
+    lib.Bind(&a.set_defaults, "jpeg_set_defaults");
+    lib.Bind(&a.set_quality, "jpeg_set_quality");
+    lib.Bind(&a.start_compress, "jpeg_start_compress");
+    lib.Bind(&a.write_scanlines, "jpeg_write_scanlines");
+    lib.Bind(&a.finish_compress, "jpeg_finish_compress");
+    lib.Bind(&a.destroy_compress, "jpeg_destroy_compress");
+    a.error = lib.error();
     return a;
   }();
   if (!api.error.empty()) throw InputError(what + ": cannot load libjpeg (" BIFURC_LIBJPEG_SONAME "): " + api.error);

@@ -12,7 +12,7 @@
 #include "pipeline/core/file_io.h"
 #include "sim/ultrasound/doppler.h"
 #include "pipeline/core/small_helpers.h"
-#include "pipeline/segmentation/learned_model.h"
+#include "pipeline/segmentation/backends.h"
 #include "pipeline/core/pose.h"
 #include "pipeline/method/result_io.h"
 #include "tools/runner/anatomy_truth.h"
@@ -147,17 +147,14 @@ json RunResultJson(const RunResult& r, const std::string& scenario_file) {
   j["ground_truth"] = TruthToJson(r.truth);
   j["segmentation"] = {{"backend", EnumName(s.segmentation.backend)},
                        {"classes", EnumName(s.segmentation.classes)},
-                       {"target_iou", s.segmentation.backend == SegmentationBackendKind::kDegraded
-                                          ? json(s.segmentation.target_iou)
-                                          : json(nullptr)},
+                       {"target_iou", nullptr},
                        {"degraded_strength", r.segmentation->output.degraded_strength},
                        {"mean_iou", r.segmentation->quality.mean_iou},
                        {"mean_dice", r.segmentation->quality.mean_dice},
                        {"per_frame", "segmentation.csv"}};
-  if (s.segmentation.backend == SegmentationBackendKind::kLearned) {
-    j["segmentation"]["model"] = ModelPathOf(s.segmentation);
-    j["segmentation"]["threshold"] = s.segmentation.threshold;
-  }
+  // What the backend adds (its target IoU, its model): pipeline/segmentation/backends.h.
+  const SegmentationBackend& backend = SegmentationBackendOf(s.segmentation.backend);
+  if (backend.describe) backend.describe(s.segmentation, r.segmentation->output, &j["segmentation"]);
   RunInfo info;
   info.sweep_dir = "(in memory)";
   json pipeline = PipelineResultJsonObject(r.poses->sweep, s.pipeline, r.pipeline, info);
@@ -170,7 +167,7 @@ json RunResultJson(const RunResult& r, const std::string& scenario_file) {
   j["frames"] = r.poses->sweep.frames.size();
   if (!r.poses->scan_stats.is_null()) j["scan"] = r.poses->scan_stats;
   const StageKeys keys = KeysOf(s);
-  j["stage_keys"] = {{"anatomy", HashHex(keys.anatomy)}, {"poses", HashHex(r.poses->key)},
+  j["stage_keys"] = {{"anatomy", HashHex(keys[Stage::kAnatomy])}, {"poses", HashHex(r.poses->key)},
                      {"frames", HashHex(r.frames->key)}, {"segmentation", HashHex(r.segmentation->key)},
                      {"detection", HashHex(r.detection->key)}};
   j["resolved_scenario"] = ScenarioToYaml(s);
@@ -258,7 +255,7 @@ std::string RunSummary(const RunResult& r, const std::string& scenario_file) {
   os << "\n";
   os << "  segmentation: mean IoU " << Fixed(r.segmentation->quality.mean_iou, 3) << ", Dice "
      << Fixed(r.segmentation->quality.mean_dice, 3);
-  if (s.segmentation.backend == SegmentationBackendKind::kDegraded)
+  if (s.segmentation.backend == SegmentationBackendKind::kDegraded)  // the backend's own target
     os << " (target " << Fixed(s.segmentation.target_iou, 3) << ", strength "
        << Fixed(r.segmentation->output.degraded_strength, 3) << ")";
   os << "\n";

@@ -8,7 +8,9 @@ target_link_libraries(bifurc_scenario PUBLIC bifurc::pipeline bifurc::sim bifurc
 bifurc_fuzz_coverage_target(bifurc_scenario)
 
 # bifurc::runner: anatomy -> poses -> frames -> segmentation -> BIFURC -> score as calls over
-# values (runner.h, its stages in stages.h), the stage cache and its scan files (scan_file.h),
+# values (runner.h, its stages in stages.h, what each stage reads and its key in stage_keys.h,
+# the stages as functions in stage_make.h),
+# the stage cache and its scan files (scan_file.h),
 # the on-disk anatomy cache (anatomy_cache.h), the anatomy truth of a run (anatomy_truth.h), the scan's calibration and summary
 # (scan_calibration.h, scan_summary.h), detection on recorded sweeps (recorded_detect.h),
 # image files (image_files.h), progress lines (progress.h) and text helpers (text_helpers.h).
@@ -17,6 +19,8 @@ add_library(bifurc_runner
   anatomy_cache.cc
   anatomy_truth.cc
   runner.cc
+  stage_keys.cc
+  stage_make.cc
   image_files.cc
   scan_summary.cc
   scan_file.cc

@@ -21,6 +21,8 @@
 #include <vector>
 
 #include "pipeline/core/check.h"
+#include "tools/runner/run_options.h"
+#include "tools/runner/stage_keys.h"
 #include "pipeline/core/yaml_archive.h"
 #include "tools/runner/scan_file.h"
 #include "tools/runner/text_helpers.h"
@@ -113,10 +115,11 @@ bool IsEntry(const fs::path& p) {
 }
 bool IsTemporary(const fs::path& p) { return p.filename().string().find(kAnatomyTempMarker) != std::string::npos; }
 
-std::string KeyText(const Scenario& s, const MeshExtent& extent) {
-  return std::string(kAnatomyMagic) + "|" + CodeIdentity() + "|" + std::to_string(s.seed) + "|" +
-         EmitYaml(YamlWriter::Write(s.phantom)) + "|" + ValidationError::ToText(extent.y_min_m) + "," +
-         ValidationError::ToText(extent.y_max_m);
+// The entry's key: the anatomy stage's own key (what it declares it reads, stage_keys.h) and
+// the code that meshed it.
+std::string KeyText(const Scenario& s) {
+  return std::string(kAnatomyMagic) + "|" + CodeIdentity() + "|" +
+         HashHex(KeyOf(Stage::kAnatomy, s, RunOptions{}, StageKeys{}));
 }
 
 template <typename T>
@@ -306,7 +309,7 @@ AnatomyCacheSettings AnatomyCacheSettings::FromEnvironment() {
 }
 
 std::string AnatomyEntryName(const Scenario& s) {
-  return HashHex(HashText(KeyText(s, ScanMeshExtent(s)))) + kAnatomySuffix;
+  return HashHex(HashText(KeyText(s))) + kAnatomySuffix;
 }
 
 MeshedAnatomy LoadOrBuildAnatomy(const Scenario& s, const AnatomyCacheSettings& cache,
@@ -318,7 +321,7 @@ MeshedAnatomy LoadOrBuildAnatomy(const Scenario& s, const AnatomyCacheSettings& 
     Build(s, &a, cancel);
     return a;
   }
-  const uint64_t key = HashText(KeyText(s, a.extent));
+  const uint64_t key = HashText(KeyText(s));
   a.entry = cache.dir + "/" + HashHex(key) + kAnatomySuffix;
   std::error_code ec;
   if (fs::exists(a.entry, ec)) {

@@ -82,21 +82,6 @@ std::string ApplyScanCalibration(const Scenario& s, SweepHeader* header) {
   return "sweep.yaml declares the estimated calibration from " + source;
 }
 
-std::string ScanCalibrationKeyText(const Scenario& s) {
-  if (s.calibration.scan_calibration == ScanCalibration::kAssumed) return "";
-  std::string text = "|calibration|" + EmitYaml(YamlWriter::Write(s.calibration));
-  if (!s.calibration.estimate_file.empty()) {
-    std::ifstream in(s.calibration.estimate_file, std::ios::binary);
-    text += "|file|" + std::string(std::istreambuf_iterator<char>(in), {});
-  } else {
-    // Inline: the calibration scan reads the robot, the scan's faults, probe and ultrasound.
-    text += "|inline|" + std::to_string(s.seed) + EmitYaml(YamlWriter::Write(s.robot)) +
-            EmitYaml(YamlWriter::Write(s.scan)) + EmitYaml(YamlWriter::Write(s.probe)) +
-            EmitYaml(YamlWriter::Write(s.ultrasound));
-  }
-  return text;
-}
-
 SweepCalibration ToSweepCalibration(const WireCalibrationResult& r) {
   SweepCalibration c;
   c.X_PI = CalibrationConfig::FromPose(r.X_PI);

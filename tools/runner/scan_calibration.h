@@ -24,11 +24,6 @@ namespace bifurc {
 /// @throws InputError naming calibration.estimate_file for a missing or bad file.
 std::string ApplyScanCalibration(const Scenario& scenario, SweepHeader* header);
 
-/// What of the scenario ApplyScanCalibration depends on, as text for a stage key: empty for
-/// `assumed`; for `estimated` the calibration section and the estimate file's bytes (a changed
-/// file is a different key), or, inline, everything the simulated calibration reads.
-std::string ScanCalibrationKeyText(const Scenario& scenario);
-
 /// The calibration report (result.json of bifurc calibrate): estimate, parameters with their
 /// standard deviations and observability, covariance, residuals, counts; with `truth`, the
 /// true values and the estimate's error.

@@ -19,6 +19,7 @@
 #include "pipeline/segmentation/segmentation.h"
 #include "sim/ultrasound/bmode_simulator.h"
 #include "sim/ultrasound/phantom_scene.h"
+#include "tools/runner/stage_keys.h"
 
 namespace bifurc {
 
@@ -90,5 +91,21 @@ struct DetectionStage {
   std::vector<FrameDetections> detections;
   double seconds = 0;
 };
+
+/// The output type of each cached stage (StageCache::Get).
+template <Stage S>
+struct StageOutput;
+template <>
+struct StageOutput<Stage::kAnatomy> { using type = AnatomyStage; };
+template <>
+struct StageOutput<Stage::kPoses> { using type = PoseStage; };
+template <>
+struct StageOutput<Stage::kFrames> { using type = FrameStage; };
+template <>
+struct StageOutput<Stage::kSegmentation> { using type = SegmentationStage; };
+template <>
+struct StageOutput<Stage::kErosion> { using type = ErosionStage; };
+template <>
+struct StageOutput<Stage::kDetection> { using type = DetectionStage; };
 
 }  // namespace bifurc

@@ -61,7 +61,7 @@ void AssignDatasetSplits(std::vector<DatasetAnatomy>* anatomies, const DatasetOp
     return;
   }
   std::map<uint64_t, std::vector<DatasetAnatomy*>> groups;
-  for (DatasetAnatomy& a : *anatomies) groups[a.keys.anatomy].push_back(&a);
+  for (DatasetAnatomy& a : *anatomies) groups[a.keys[Stage::kAnatomy]].push_back(&a);
   std::vector<std::pair<uint64_t, uint64_t>> order;  // (hash, anatomy key)
   for (const auto& [key, members] : groups)
     order.push_back({HashText(std::to_string(o.split_seed) + "|" + std::to_string(key)), key});
@@ -146,11 +146,11 @@ std::vector<DatasetAnatomy> DatasetAnatomies(const Suite& suite, std::vector<std
       throw InputError("run " + run.id + " (" + run.scenario_file + "): " + e.what());
     }
     a.keys = KeysOf(a.scenario);
-    if (seen.count(a.keys.frames)) {
-      skipped->push_back(run.id + " = " + seen[a.keys.frames]);
+    if (seen.count(a.keys[Stage::kFrames])) {
+      skipped->push_back(run.id + " = " + seen[a.keys[Stage::kFrames]]);
       continue;
     }
-    seen[a.keys.frames] = a.id;
+    seen[a.keys[Stage::kFrames]] = a.id;
     anatomies.push_back(std::move(a));
   }
   return anatomies;
@@ -212,8 +212,8 @@ void WriteDatasetAnatomy(const DatasetOptions& o, const DatasetAnatomy& a, const
   json vessels = json::array();  // the label ids that are vessels (what labels/ holds)
   for (const json& l : r.frames->label_info)
     if (l.value("in_masks", false)) vessels.push_back(l);
-  const std::string key = HashHex(a.keys.anatomy);
-  const std::string fkey = HashHex(a.keys.frames);
+  const std::string key = HashHex(a.keys[Stage::kAnatomy]);
+  const std::string fkey = HashHex(a.keys[Stage::kFrames]);
   x->anatomies.push_back({{"id", a.id},
                        {"split", a.split},
                        {"run", a.run.id},

@@ -230,13 +230,48 @@ Suite LoadSuite(const std::string& path, const std::vector<std::string>& extra_o
   return reader.Read(root, extra_overrides);
 }
 
-RunResult RunSuiteEntry(const SuiteRun& run, const RunOptions& options) {
-  const Scenario s = LoadScenario(run.scenario_file, run.overrides);
-  try {
-    return RunScenario(s, options);
-  } catch (const InputError& e) {
-    throw InputError("run " + run.id + " (" + run.scenario_file + "): " + e.what());
+std::vector<SuiteRunResult> RunSuite(const Suite& suite, const SuiteRunOptions& o) {
+  // Every run's scenario and stage keys first, and the last run that needs each stage.
+  std::vector<Scenario> scenarios;
+  std::vector<StageKeys> keys;
+  std::map<uint64_t, size_t> last_use;
+  RunOptions ko;
+  ko.jobs = o.jobs;
+  for (const SuiteRun& run : suite.runs) {
+    scenarios.push_back(LoadScenario(run.scenario_file, run.overrides));  // names file:line:col
+    try {
+      ValidateForRun(scenarios.back());
+    } catch (const InputError& e) {
+      throw InputError("run " + run.id + " (" + run.scenario_file + "): " + e.what());
+    }
+    keys.push_back(KeysOf(scenarios.back(), ko));
+    for (uint64_t key : keys.back().of) last_use[key] = scenarios.size() - 1;
   }
+  StageCache cache(16);
+  std::vector<SuiteRunResult> results;
+  for (size_t i = 0; i < suite.runs.size(); ++i) {
+    const SuiteRun& run = suite.runs[i];
+    if (o.on_run_start) o.on_run_start(i, run);
+    RunOptions ro;
+    ro.jobs = o.jobs;
+    ro.cache = &cache;
+    ro.cancel = o.cancel;
+    if (o.on_progress)
+      ro.on_progress = [&o, i](const std::string& stage, size_t done, size_t n) { o.on_progress(i, stage, done, n); };
+    RunResult r;
+    try {
+      r = RunScenario(scenarios[i], ro, keys[i]);
+    } catch (const InputError& e) {
+      throw InputError("run " + run.id + " (" + run.scenario_file + "): " + e.what());
+    }
+    // After its last run a stage leaves the cache (the result keeps what it needs).
+    for (uint64_t key : keys[i].of)
+      if (last_use[key] == i) cache.Forget(key);
+    SuiteRunResult kept = SuiteRunResultOf(run, r);
+    if (o.on_run_done) o.on_run_done(i, r, &kept);
+    results.push_back(std::move(kept));
+  }
+  return results;
 }
 
 SuiteRunResult SuiteRunResultOf(const SuiteRun& run, const RunResult& result) {

@@ -4,6 +4,8 @@
 /// aggregate metrics, and a comparison against a baseline with per-metric tolerances, for CI
 /// regression guarding. File format: docs/suites.md.
 
+#include <atomic>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -55,9 +57,26 @@ struct SuiteRunResult {
   std::string summary_line;
 };
 
-/// Runs one entry of a suite (its scenario with its overrides); an InputError is re-thrown
-/// naming the run and its scenario file.
-RunResult RunSuiteEntry(const SuiteRun& run, const RunOptions& options);
+/// How a suite runs (nothing here changes its results).
+struct SuiteRunOptions {
+  int jobs = 0;                               ///< frame-rendering threads per run (0: all cores)
+  const std::atomic<bool>* cancel = nullptr;  ///< RunOptions::cancel of every run; may be null
+  /// Called before run `index` (0-based) starts; may be empty.
+  std::function<void(size_t index, const SuiteRun& run)> on_run_start;
+  /// Run `index`'s long stages as they advance (RunOptions::on_progress); may be empty.
+  std::function<void(size_t index, const std::string& stage, size_t done, size_t total)> on_progress;
+  /// Called after run `index`, in order, with all it computed (to write its files) and what the
+  /// suite keeps of it (its summary_line may be set here); may be empty.
+  std::function<void(size_t index, const RunResult& result, SuiteRunResult* kept)> on_run_done;
+};
+
+/// Runs every run of a suite in order and returns what a suite keeps of each. Every run's
+/// scenario and stage keys are made first, so that a bad run fails before anything is
+/// simulated; stages are shared between runs (one anatomy's runs simulate it once) and each
+/// leaves memory after the last run that needs it, so memory stays flat in the number of runs.
+/// An InputError of a run is re-thrown naming the run and its scenario file. `bifurc suite`
+/// and the Python module's `suite` are this call.
+std::vector<SuiteRunResult> RunSuite(const Suite& suite, const SuiteRunOptions& options);
 
 /// What a suite keeps of a finished run: its RunMetricsJson (with mean IoU and Dice), and the
 /// run's seconds (summary_line empty).

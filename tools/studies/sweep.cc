@@ -717,10 +717,10 @@ void ValidateSweepOptions(const SweepOptions& o) {
 
 namespace {
 
-// A row of a sweep whose keys all lie in the pipeline and scoring sections: the member's
-// scenario with those two sections read again from its file (`root`, read under `yaml_mutex`)
-// and the row's overrides, and the member's upstream stage keys with the detection and
-// erosion keys of the new pipeline section.
+// A row of a sweep whose keys all lie in the pipeline and scoring sections and are read by no
+// stage before the erosion trees (DownstreamOnly): the member's scenario with those two
+// sections read again from its file (`root`, read under `yaml_mutex`) and the row's overrides,
+// and the member's stage keys with those from the erosion trees on computed again.
 void DownstreamRow(const Scenario& base, const StageKeys& base_keys, const YAML::Node& root, const std::string& file,
                    const std::vector<std::string>& overrides, std::mutex* yaml_mutex, Scenario* s, StageKeys* keys) {
   *s = base;
@@ -737,9 +737,19 @@ void DownstreamRow(const Scenario& base, const StageKeys& base_keys, const YAML:
   }
   s->pipeline = ReadPipelineConfig(mini["pipeline"], "pipeline", "pigs", &source);
   ReadConfig(mini["scoring"], "scoring", &source, &s->scoring);
-  *keys = base_keys;
-  keys->detection = DetectionKey(keys->segmentation, s->pipeline);
-  keys->erosion = ErosionKey(keys->segmentation, s->pipeline);
+  *keys = KeysFrom(*s, RunOptions{}, base_keys, Stage::kErosion);
+}
+
+// Whether every swept key lies in the pipeline or scoring section (the two DownstreamRow reads
+// again) and no stage before the erosion trees may read it (stage_keys.h).
+bool DownstreamOnly(const std::vector<ParamSpec>& params) {
+  for (const ParamSpec& p : params) {
+    const std::string section = p.key.substr(0, p.key.find('.'));
+    if (section != "pipeline" && section != "scoring") return false;
+    for (Stage st : StagesThatMayRead(p.key))
+      if (st < Stage::kErosion) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -771,13 +781,9 @@ void RunSweep(const SweepPlan& plan, const std::string& dir_text, const SweepOpt
   std::map<std::string, YAML::Node> files;
   for (const PopulationMember& m : plan.population)
     if (!files.count(m.file)) files[m.file] = ParseYamlFile(m.file);
-  // Rows whose swept keys all lie in the pipeline and scoring sections (thresholds) re-read only
-  // those sections over the member's scenario and keep its upstream stage keys.
-  bool downstream_only = true;
-  for (const ParamSpec& p : plan.config_params) {
-    const std::string section = p.key.substr(0, p.key.find('.'));
-    downstream_only &= section == "pipeline" || section == "scoring";
-  }
+  // Rows whose swept keys only stages from the erosion trees on read (thresholds) re-read only
+  // their sections over the member's scenario and keep its upstream stage keys.
+  const bool downstream_only = DownstreamOnly(plan.config_params);
   struct MemberBase {
     Scenario scenario;
     StageKeys keys;

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "pipeline/core/check.h"
+#include "pipeline/core/random.h"
 
 namespace bifurc {
 
@@ -51,15 +52,9 @@ std::string Trim(const std::string& s) {
   return a == std::string::npos ? "" : s.substr(a, b - a + 1);
 }
 
-// SplitMix64: the sweep's own, fully specified randomness.
-uint64_t Mix(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
+// The sweep's own, fully specified randomness (pipeline/core/random.h).
 double Uniform01(uint64_t seed, uint64_t a, uint64_t b) {
-  return ((Mix(Mix(seed ^ 0x5ee9u) ^ Mix(a * 0x100000001b3ULL + b)) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  return UniformNonzero01(SplitMix64(SplitMix64(seed ^ 0x5ee9u) ^ SplitMix64(a * 0x100000001b3ULL + b)));
 }
 
 }  // namespace

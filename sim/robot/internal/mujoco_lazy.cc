@@ -7,25 +7,17 @@
 /// through MujocoSymbol (mujoco_support.cc). A program that links libmujoco itself (the
 /// OSMesa renderer, a test) gets the same functions: dlopen returns the loaded library.
 
-#include <dlfcn.h>
-
-#include <mutex>
 #include <string>
 
+#include "pipeline/core/lazy_library.h"
 #include "sim/robot/internal/mujoco_support.h"
 
 namespace bifurc::mujoco_support {
 
 void* MujocoSymbol(const char* name) {
-  static void* lib = nullptr;
-  static std::string error;
-  static std::once_flag once;
-  std::call_once(once, [] {
-    lib = dlopen(BIFURC_LIBMUJOCO_SONAME, RTLD_NOW | RTLD_LOCAL);
-    if (lib == nullptr) error = dlerror();
-  });
-  if (lib == nullptr) throw MujocoError("cannot load MuJoCo (" BIFURC_LIBMUJOCO_SONAME "): " + error);
-  void* symbol = dlsym(lib, name);
+  static const LazyLibrary lib(BIFURC_LIBMUJOCO_SONAME);
+  if (!lib.loaded()) throw MujocoError("cannot load MuJoCo (" BIFURC_LIBMUJOCO_SONAME "): " + lib.error());
+  void* symbol = lib.Symbol(name);
   if (symbol == nullptr) throw MujocoError(std::string("MuJoCo (" BIFURC_LIBMUJOCO_SONAME ") has no ") + name);
   return symbol;
 }

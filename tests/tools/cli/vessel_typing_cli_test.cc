@@ -52,8 +52,11 @@ TEST_F(CliVesselTyping, DopplerTypesTheVeinOutAndDetectOnTheSavedSweepAgrees) {
   EXPECT_GE(vt["vein_tracks_left_out"].get<int>(), 1);
   EXPECT_GE(vt["accuracy"].get<double>(), 0.75);
   EXPECT_EQ(r["metrics"]["typing_accuracy"], vt["accuracy"]);
-  for (const json& t : vt["tracks"])
-    if (t["type"] != "unknown") EXPECT_EQ(t["type"], t["truth"]) << t.dump();
+  for (const json& t : vt["tracks"]) {
+    if (t["type"] != "unknown") {
+      EXPECT_EQ(t["type"], t["truth"]) << t.dump();
+    }
+  }
 
   const CliRun det = Cli("detect " + P("doppler/sweep") + " --set pipeline.vessel_typing=doppler --quiet --truth " +
                          P("doppler/ground_truth.json") + " --out " + P("detect"));

@@ -5,3 +5,4 @@ bifurc_add_test(key_bounds_test key_bounds_test.cc bifurc::scenario)
 bifurc_add_test(runner_test runner_test.cc bifurc::runner)
 # the on-disk anatomy cache (tools/runner/anatomy_cache.h), as a library and through bifurc
 bifurc_add_test(anatomy_cache_test anatomy_cache_test.cc bifurc::runner)
+bifurc_add_test(stage_keys_test stage_keys_test.cc bifurc::runner)

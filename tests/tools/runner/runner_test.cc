@@ -102,9 +102,9 @@ TEST(Runner, DownstreamKeysReuseUpstreamStages) {
   const RunResult d = RunScenario(Load("scenarios/default.yaml", seg), o);
   EXPECT_TRUE(d.timing[2].cached);   // frames
   EXPECT_FALSE(d.timing[3].cached);  // segmentation
-  EXPECT_EQ(KeysOf(Load("scenarios/default.yaml", shorter)).frames, KeysOf(Load("scenarios/default.yaml", seg)).frames);
-  EXPECT_NE(KeysOf(Load("scenarios/default.yaml", shorter)).anatomy,
-            KeysOf(Load("scenarios/default.yaml", {"scan.length_mm=70", "seed=2"})).anatomy);
+  EXPECT_EQ(KeysOf(Load("scenarios/default.yaml", shorter))[Stage::kFrames], KeysOf(Load("scenarios/default.yaml", seg))[Stage::kFrames]);
+  EXPECT_NE(KeysOf(Load("scenarios/default.yaml", shorter))[Stage::kAnatomy],
+            KeysOf(Load("scenarios/default.yaml", {"scan.length_mm=70", "seed=2"}))[Stage::kAnatomy]);
 }
 
 TEST(Runner, ErosionKeyCoversTheErosionRulesButNotTheThresholds) {
@@ -117,17 +117,17 @@ TEST(Runner, ErosionKeyCoversTheErosionRulesButNotTheThresholds) {
   };
   // delta_s_px and delta_n_px change the detection, not the erosion trees.
   for (const char* set : {"pipeline.delta_s_px=9", "pipeline.delta_n_px=2", "pipeline.delta_bd_mm=6"}) {
-    EXPECT_EQ(with(set).erosion, k.erosion) << set;
-    EXPECT_EQ(with(set).segmentation, k.segmentation) << set;
+    EXPECT_EQ(with(set)[Stage::kErosion], k[Stage::kErosion]) << set;
+    EXPECT_EQ(with(set)[Stage::kSegmentation], k[Stage::kSegmentation]) << set;
   }
-  EXPECT_NE(with("pipeline.delta_s_px=9").detection, k.detection);
+  EXPECT_NE(with("pipeline.delta_s_px=9")[Stage::kDetection], k[Stage::kDetection]);
   // What erosion reads changes both keys; so does the segmentation.
   for (const char* set : {"pipeline.max_erosion_iterations=5", "pipeline.erosion_stop=global",
                           "pipeline.erosion_rule=box_threshold", "segmentation.backend=classical"}) {
-    EXPECT_NE(with(set).erosion, k.erosion) << set;
-    EXPECT_NE(with(set).detection, k.detection) << set;
+    EXPECT_NE(with(set)[Stage::kErosion], k[Stage::kErosion]) << set;
+    EXPECT_NE(with(set)[Stage::kDetection], k[Stage::kDetection]) << set;
   }
-  EXPECT_EQ(ErosionKey(k.segmentation, Load("scenarios/default.yaml", base).pipeline), k.erosion);
+  EXPECT_EQ(KeysFrom(Load("scenarios/default.yaml", base), RunOptions{}, k, Stage::kErosion), k);
 }
 
 // Rows that differ only in delta_s_px / delta_n_px walk the cached erosion trees: each must give
@@ -179,9 +179,9 @@ TEST(Runner, RealismKeysEnterTheFramesKeyOnly) {
                                 "ultrasound.realism.compression.straight_sweep_force_n=4",
                                 "ultrasound.realism.lookalikes.lymph_nodes=0", "ultrasound.realism.enabled=false"}) {
     const StageKeys b = KeysOf(Load("scenarios/default.yaml", {set}));
-    EXPECT_EQ(a.anatomy, b.anatomy) << set;
-    EXPECT_EQ(a.poses, b.poses) << set;
-    EXPECT_NE(a.frames, b.frames) << set;
+    EXPECT_EQ(a[Stage::kAnatomy], b[Stage::kAnatomy]) << set;
+    EXPECT_EQ(a[Stage::kPoses], b[Stage::kPoses]) << set;
+    EXPECT_NE(a[Stage::kFrames], b[Stage::kFrames]) << set;
   }
 }
 
