@@ -45,6 +45,17 @@ struct RunMetric {
   bool omit_when_null = false;
   /// A column of a sweep's results.csv.
   bool sweep_column = true;
+  // How the report pages show it (tools/report/assets/*.js read these through the page data).
+  std::string label{};   ///< what a reader is told it is ("target found"); empty: its name
+  std::string column{};  ///< its heading in the pages' run tables (suite runs, sweep rows); empty: no column
+  int digits = -1;     ///< decimals shown (-1: as stored)
+  bool headline = false;  ///< listed first on a run's page (the verdict's metrics)
+  RunMetric* Shown(std::string label_text, std::string column_heading = "", int decimals = -1) {
+    label = std::move(label_text);
+    column = std::move(column_heading);
+    digits = decimals;
+    return this;
+  }
 };
 
 /// An aggregate over the runs of a suite or a sweep configuration.
@@ -61,6 +72,17 @@ struct AggregateMetric {
   bool objective = false;
   std::string doc;
   bool omit_when_null = false;  ///< as RunMetric::omit_when_null
+  // How the report pages show it (as RunMetric's).
+  std::string label{};    ///< what a reader is told it is; empty: its name
+  std::string column{};   ///< its heading in a sweep's configuration tables; empty: no column
+  int digits = -1;        ///< decimals shown (-1: as stored)
+  bool headline = false;  ///< listed first (a sweep's verdict and tables lead with it)
+  AggregateMetric* Shown(std::string label_text, std::string column_heading = "", int decimals = -1) {
+    label = std::move(label_text);
+    column = std::move(column_heading);
+    digits = decimals;
+    return this;
+  }
 };
 
 /// The per-run metrics in their column order (results.csv).
@@ -78,6 +100,11 @@ nlohmann::json AggregateRunMetrics(const std::vector<nlohmann::json>& runs);
 /// The entries by name (null when there is none).
 const RunMetric* FindRunMetric(const std::string& name);
 const AggregateMetric* FindAggregateMetric(const std::string& name);
+
+/// How the pages show the metrics: {"run": [...], "aggregate": [...]}, each entry's name, label,
+/// column heading, unit, type, better direction and decimals, headline entries first, then the
+/// lists' order. The report pages take every label, heading and order from it.
+nlohmann::json MetricRegistryJson();
 
 /// docs/metrics.md: both tables, from the entries.
 std::string MetricsMarkdown();

@@ -2,6 +2,7 @@
 // (report_data/, viewer_data.h) and the folder's files.
 #include <filesystem>
 
+#include "pipeline/scoring/metrics.h"
 #include "pipeline/core/check.h"
 #include "tools/report/csv_table.h"
 #include "tools/report/page_data.h"
@@ -53,6 +54,7 @@ json RunPageData(const fs::path& dir, const json& result) {
   d["frames"] = frames;
   d["centrelines"] = ReadJsonIfPresent(dir / "report_data" / "centrelines.json");
   d["files"] = FileList(dir);
+  d["metric_registry"] = MetricRegistryJson();  // labels, headings, order, decimals
   return d;
 }
 

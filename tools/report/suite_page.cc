@@ -2,6 +2,7 @@
 // aggregate.json, suite.json and the run pages.
 #include <filesystem>
 
+#include "pipeline/scoring/metrics.h"
 #include "pipeline/core/check.h"
 #include "tools/report/csv_table.h"
 #include "tools/report/page_data.h"
@@ -101,6 +102,7 @@ json SuitePageData(const fs::path& dir, const json& result) {
   }
   d["runs"] = runs;
   d["files"] = FileList(dir, {"runs"});
+  d["metric_registry"] = MetricRegistryJson();  // labels, headings, order, decimals
   return d;
 }
 

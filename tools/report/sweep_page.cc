@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "pipeline/scoring/metrics.h"
 #include "pipeline/core/check.h"
 #include "tools/report/csv_table.h"
 #include "tools/report/page_data.h"
@@ -112,6 +113,7 @@ json SweepPageData(const fs::path& dir, const json& result) {
   d["figures"] = figures;
   d["summary"] = TextIfPresent(dir / "summary.txt");
   d["files"] = FileList(dir, {"runs"});
+  d["metric_registry"] = MetricRegistryJson();  // labels, headings, order, decimals
   return d;
 }
 

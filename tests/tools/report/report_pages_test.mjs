@@ -56,6 +56,23 @@ function sh(cmdArgs, { allowFail = false } = {}) {
 }
 const url = (p) => pathToFileURL(resolve(p)).href;
 
+// The metric registry as docs/metrics.md states it (generated from pipeline/scoring/metrics.h; a
+// ctest case fails while it is stale): each run metric's and aggregate's label and table heading,
+// in the registry's order. The pages must show exactly these.
+function registryFromDocs() {
+  const text = readFileSync(resolve(dirname(fileURLToPath(import.meta.url)), '../../../docs/metrics.md'), 'utf8');
+  const parts = text.split('## Aggregates');
+  const rows = (part, shownCol) => [...part.matchAll(/^\| `([a-z0-9_]+)` \|(.*)\|$/gm)].map((m) => {
+    const cells = m[2].split(' | ').map((c) => c.trim());
+    const shown = cells[shownCol];
+    const c = /^(.*) \(column: (.*)\)$/.exec(shown);
+    return { name: m[1], label: c ? c[1] : shown, column: c ? c[2] : '' };
+  });
+  return { run: rows(parts[0], 4), aggregate: rows(parts[1], 5) };
+}
+const REGISTRY = registryFromDocs();
+assert.ok(REGISTRY.run.length >= 15 && REGISTRY.aggregate.length >= 15, 'docs/metrics.md lists the registry');
+
 // A value as the page shows it: yes/no, a dash for null, else a number with its decimals.
 function expectShown(text, value, what) {
   text = text.trim();
@@ -156,6 +173,11 @@ async function checkRunPage(browser, stats, dir, { full = true, shared = false }
   const shown = await page.evaluate(`Object.fromEntries([...document.querySelectorAll('[data-metric]')].map((e) => [e.dataset.metric, e.textContent]))`);
   assert.deepEqual(Object.keys(shown).sort(), Object.keys(m).sort(), 'the metrics shown are those of result.json');
   for (const [k, v] of Object.entries(m)) expectShown(shown[k], v, `metric ${k}`);
+  // Each metric with the registry's label, in the registry's order (success first).
+  const labels = await page.evaluate(`[...document.querySelectorAll('#metrics-table tr')].map((tr) => [tr.querySelector('td').dataset.metric, tr.querySelector('th').firstChild.textContent.trim()])`);
+  const known = REGISTRY.run.filter((r) => r.name in m);
+  assert.deepEqual(labels.map(([k]) => k), ['success', ...known.map((r) => r.name).filter((k) => k !== 'success')], 'metrics in the registry order');
+  for (const [k, label] of labels) assert.equal(label, REGISTRY.run.find((r) => r.name === k).label, `label of ${k}`);
   if (!full) {
     // A run page of a suite or sweep loads the folder's shared copy of the plotting library.
     if (shared) {
@@ -271,6 +293,12 @@ async function suiteCase(browser, stats) {
   const rows = await page.evaluate(`[...document.querySelectorAll('#runs-table tbody tr')].map((tr) => ({run: tr.cells[0].textContent.trim(),
     href: tr.querySelector('a.run-link') && tr.querySelector('a.run-link').getAttribute('href'), baseline: tr.cells[tr.cells.length - 1].textContent}))`);
   assert.equal(rows.length, runs.length, 'one row per run of results.csv');
+  // The runs table's metric columns are the registry's, with its headings (success first).
+  const headings = await page.evaluate(`[...document.querySelectorAll('#runs-table thead th')].map((th) => [th.dataset.key, th.textContent.trim()])`);
+  const columns = REGISTRY.run.filter((r) => r.column);
+  const expected = [columns.find((r) => r.name === 'success'), ...columns.filter((r) => r.name !== 'success')];
+  assert.deepEqual(headings.filter(([k]) => REGISTRY.run.some((r) => r.name === k && r.column)), expected.map((r) => [r.name, r.column]),
+    'the runs table shows the registry\'s columns');
   for (const row of rows) {
     const failed = failedInJunit.has(row.run);
     assert.equal(/FAIL/.test(row.baseline), failed, `run ${row.run}: page "${row.baseline}", JUnit failed=${failed}`);
@@ -312,6 +340,12 @@ async function sweepCase(browser, stats) {
   assert.equal(best, String(result.best_config), 'the first best configuration is result.json best_config');
   const rows = await page.evaluate(`document.querySelectorAll('#aggregate-table tbody tr').length`);
   assert.equal(rows, aggregate.length, 'one aggregate row per configuration');
+  // The aggregate columns are the registry's with a heading, in its order (success rate first).
+  const aggHeadings = await page.evaluate(`[...document.querySelectorAll('#aggregate-table thead th')].map((th) => [th.dataset.key, th.textContent.trim()])`);
+  const inCsv = REGISTRY.aggregate.filter((r) => r.column && r.name in aggregate[0]);
+  const aggExpected = [inCsv.find((r) => r.name === 'success_rate'), ...inCsv.filter((r) => r.name !== 'success_rate')];
+  assert.deepEqual(aggHeadings.filter(([k]) => REGISTRY.aggregate.some((r) => r.name === k && r.column)), aggExpected.map((r) => [r.name, r.column]),
+    'the aggregate table shows the registry\'s columns');
   // Success rate of each configuration as shown vs aggregate.csv.
   const col = await page.evaluate(`[...document.querySelectorAll('#aggregate-table thead th')].findIndex((th) => th.dataset.key === 'success_rate')`);
   const shown = await page.evaluate(`[...document.querySelectorAll('#aggregate-table tbody tr')].map((tr) => [tr.cells[1].textContent, tr.cells[${col}].textContent])`);

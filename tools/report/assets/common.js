@@ -58,8 +58,47 @@ function fmt(v, digits) {
   return String(v);
 }
 
-// Decimals for a metric by its name: millimetres 2, seconds 3, rates and IoU 3, counts 0.
+// A flag as stored: true/false in JSON, 1/0 in a CSV table; null when absent.
+const asBool = (v) => (v === null || v === undefined ? null : v === 1 || v === true);
+
+// The metric registry (pipeline/scoring/metrics.h) through the page data: each metric's label,
+// table heading, unit, better direction and decimals, in the order the pages list them (the
+// headline metrics first). Run metrics and aggregates are two lists (a name can be both:
+// mean_iou).
+const REGISTRY = D.metric_registry || {run: [], aggregate: []};
+const RUN_METRICS = new Map(REGISTRY.run.map((m) => [m.name, m]));
+const AGGREGATES = new Map(REGISTRY.aggregate.map((m) => [m.name, m]));
+
+// What a reader is told a metric is (its name when the registry does not know it).
+function metricLabel(key, aggregate) {
+  const m = (aggregate ? AGGREGATES : RUN_METRICS).get(key);
+  return m ? m.label : key;
+}
+
+// `keys` in the registry's order (run metrics or aggregates), then any others as they come.
+function inRegistryOrder(keys, aggregate) {
+  const order = (aggregate ? REGISTRY.aggregate : REGISTRY.run).map((m) => m.name);
+  return order.filter((k) => keys.includes(k)).concat(keys.filter((k) => !order.includes(k)));
+}
+
+// A table column for each run metric the registry gives a heading, in its order: flags as
+// yes/no marks, numbers with their decimals. `value(row, key)` reads a row's metric; `cells`
+// draws a metric its own way (by name).
+function runMetricColumns(value, cells) {
+  return REGISTRY.run.filter((m) => m.column).map((m) => {
+    if (cells && cells[m.name]) return {key: m.name, label: m.column, title: m.label, cell: cells[m.name], value: cells[m.name]};
+    if (m.type === 'flag')
+      return {key: m.name, label: m.column, title: m.label, cell: (r) => passMark(asBool(value(r, m.name)), 'yes', 'no'), value: (r) => value(r, m.name)};
+    return {key: m.name, label: m.column, title: m.label, num: true, cell: (r) => fmt(value(r, m.name), m.digits === null ? undefined : m.digits),
+            value: (r) => value(r, m.name)};
+  });
+}
+
+// Decimals for a metric: the registry's; otherwise by its name: millimetres 2, seconds 3, rates
+// and IoU 3, counts 0.
 function digitsFor(key) {
+  const m = RUN_METRICS.get(key) || AGGREGATES.get(key);
+  if (m && m.digits !== null && m.digits !== undefined) return m.digits;
   if (/_mm$/.test(key)) return 2;
   if (/(_s|seconds)$/.test(key)) return 3;
   if (/_ms$/.test(key)) return 1;

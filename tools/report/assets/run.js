@@ -5,23 +5,6 @@
 const R = D.result;
 const M = R.metrics || {};
 
-const METRIC_LABELS = {
-  target_covered: 'target covered by the sweep',
-  target_found: 'target found',
-  target_bifurcation_error_mm: 'target error to the carina (mm)',
-  junction_error_mm: 'target error to the centreline junction (mm)',
-  true_positives: 'true positives',
-  false_positives: 'false positives',
-  false_negatives: 'false negatives',
-  success: 'success (target found, no false positive)',
-  insertion_range_available: 'insertion range available',
-  insertion_range_empty: 'insertion range empty',
-  insertion_hit: 'insertion point inside the range',
-  insertion_distance_to_range_mm: 'insertion point distance to the range (mm)',
-  mean_iou: 'segmentation mean IoU',
-  mean_dice: 'segmentation mean Dice',
-};
-
 // Columns of a column-wise table (ColumnsJson or an object of arrays) as row objects.
 function rowsOf(cols) {
   if (!cols) return [];
@@ -51,18 +34,15 @@ function verdict() {
            h('ul', {}, reasons.map((r) => h('li', {}, r))));
 }
 
-// Known metrics in the order a reader asks about them (METRIC_LABELS), then any others.
+// `keys` with `preferred` first, in its order, then any others.
 function ordered(keys, preferred) {
   return preferred.filter((k) => keys.includes(k)).concat(keys.filter((k) => !preferred.includes(k)));
 }
-const METRIC_ORDER = ['success', 'target_covered', 'target_found', 'target_bifurcation_error_mm', 'junction_error_mm', 'true_positives',
-  'false_positives', 'false_negatives', 'insertion_range_available', 'insertion_range_empty', 'insertion_hit',
-  'insertion_distance_to_range_mm', 'mean_iou', 'mean_dice'];
 const STEP_ORDER = ['load', 'detection', 'lifting', 'tracking', 'denoising', 'interpolation', 'merging', 'bifurcation'];
 
 function metricsSection() {
-  const rows = ordered(Object.keys(M), METRIC_ORDER).map((k) => h('tr', {},
-    h('th', {scope: 'row'}, METRIC_LABELS[k] || k, ' ', h('code', {class: 'muted'}, k)),
+  const rows = inRegistryOrder(Object.keys(M)).map((k) => h('tr', {},
+    h('th', {scope: 'row'}, metricLabel(k), ' ', h('code', {class: 'muted'}, k)),
     h('td', {class: 'num', 'data-metric': k}, fmt(M[k], digitsFor(k)))));
   const seg = R.segmentation || {};
   const pipeline = R.pipeline || {};

@@ -22,7 +22,6 @@ function resultRows() {
 }
 
 const ROWS = resultRows();
-const asBool = (v) => (v === null || v === undefined ? null : v === 1 || v === true);
 
 function verdict() {
   const ok = ROWS.filter((r) => asBool(r.success)).length;
@@ -55,7 +54,7 @@ function aggregateSection() {
   const keys = [...tol.keys()].filter((k) => k in A).concat(Object.keys(A).filter((k) => !tol.has(k)));
   const rows = keys.map((k) => ({metric: k, value: A[k], baseline: B && B.aggregate ? B.aggregate[k] : undefined, tol: tol.get(k)}));
   const columns = [
-    {key: 'metric', label: 'aggregate', cell: (r) => h('code', {}, r.metric)},
+    {key: 'metric', label: 'aggregate', cell: (r) => h('span', {}, metricLabel(r.metric, true), ' ', h('code', {class: 'muted'}, r.metric))},
     {key: 'value', label: 'now', num: true, cell: (r) => h('span', {'data-aggregate': r.metric}, fmt(r.value, digitsFor(r.metric)))},
     {key: 'baseline', label: 'baseline', num: true, cell: (r) => (B ? fmt(r.baseline, digitsFor(r.metric)) : DASH)},
     {key: 'tol', label: 'tolerance', num: true, cell: (r) => (r.tol ? fmt(r.tol.tolerance, digitsFor(r.metric)) : DASH), value: (r) => (r.tol ? r.tol.tolerance : null)},
@@ -73,11 +72,8 @@ function runsSection() {
   const columns = [
     {key: 'run', label: 'run', cell: (r) => (r.page ? h('a', {href: encodeURI(r.page), class: 'run-link'}, r.run) : h('span', {}, r.run, ' ', h('span', {class: 'muted'}, '(no page)')))},
     {key: 'scenario', label: 'scenario', cell: (r) => h('code', {}, String(r.scenario).split('/').pop()), value: (r) => r.scenario},
-    {key: 'success', label: 'success', cell: (r) => passMark(asBool(r.success), 'yes', 'no'), value: (r) => r.success},
-    {key: 'target_bifurcation_error_mm', label: 'error (mm)', num: true, digits: 2},
-    {key: 'false_positives', label: 'FP', num: true},
-    {key: 'insertion', label: 'insertion', cell: insertion, value: insertion},
-    {key: 'mean_iou', label: 'IoU', num: true, digits: 3},
+    // The metrics the registry gives a heading; the insertion as its outcome (hit, miss, empty).
+    ...runMetricColumns((r, k) => r[k], {insertion_hit: insertion}),
     {key: 'seconds', label: 'time (s)', num: true, digits: 2},
     {key: 'baseline', label: 'vs baseline', cell: (r) => (!r.regressions ? h('span', {class: 'muted'}, DASH) : r.regressions.length ? h('span', {}, passMark(false), ' ', h('span', {class: 'note'}, r.regressions.map((x) => x.text).join('; '))) : passMark(true)),
      value: (r) => (r.regressions ? r.regressions.length : null)},

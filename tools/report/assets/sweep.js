@@ -29,11 +29,8 @@ for (const s of D.saved_runs) {
   if (!SAVED.has(s.config)) SAVED.set(s.config, []);
   SAVED.get(s.config).push(s);
 }
-const METRICS = [
-  ['success_rate', 'success rate'], ['target_found_rate', 'target-found rate'], ['insertion_hit_rate', 'insertion-hit rate'],
-  ['target_error_mean_mm', 'mean error (mm)'], ['target_error_median_mm', 'median error (mm)'], ['target_error_p90_mm', 'p90 error (mm)'],
-  ['false_positives_per_scan', 'false positives per scan'], ['mean_iou', 'mean IoU'],
-].filter(([k]) => D.aggregate.columns.includes(k));
+// The aggregates the registry gives a heading, in its order, that aggregate.csv has.
+const METRICS = REGISTRY.aggregate.filter((m) => m.column && D.aggregate.columns.includes(m.name)).map((m) => [m.name, m.column]);
 if (D.aggregate.columns.includes('match_chi2')) METRICS.push(['match_chi2', 'match \u03c7\u00b2']);
 const LABEL = Object.fromEntries(METRICS);
 const higherIsBetter = (m) => D.objectives[m] !== false;
@@ -116,11 +113,13 @@ function lines(area, x) {
     marker: {symbol: SYMBOLS[i], size: 7, color: PALETTE[i]}, line: {color: PALETTE[i], dash: DASHES[i], width: 2},
     customdata: xs.map((v) => { const c = configsAt({[x]: v}); return c.length === 1 ? c[0].config : null; }),
   }));
+  // One panel per unit of the registry's aggregates: ratios (rates, IoU), millimetres, counts.
+  const byUnit = (unit) => METRICS.filter(([k]) => AGGREGATES.has(k) && AGGREGATES.get(k).unit === unit);
   const panels = [
-    ['rates', series([['success_rate'], ['target_found_rate'], ['insertion_hit_rate']]), {title: {text: 'rate'}, range: [-0.02, 1.02]}],
-    ['errors', series([['target_error_mean_mm'], ['target_error_median_mm'], ['target_error_p90_mm']]), {title: {text: 'target error (mm)'}, rangemode: 'tozero'}],
-    ['false positives', series([['false_positives_per_scan'], ['mean_iou']]), {title: {text: 'per scan / IoU'}, rangemode: 'tozero'}],
-  ];
+    ['rates and IoU', series(byUnit('')), {title: {text: 'rate / IoU'}, range: [-0.02, 1.02]}],
+    ['errors', series(byUnit('mm')), {title: {text: 'target error (mm)'}, rangemode: 'tozero'}],
+    ['false positives', series(byUnit('count')), {title: {text: 'per scan'}, rangemode: 'tozero'}],
+  ].filter(([, traces]) => traces.length);
   const grid = h('div', {class: 'grid2'});
   area.appendChild(grid);
   const promises = panels.map(([name, traces, yaxis], i) => {
@@ -180,15 +179,10 @@ function showConfig(c) {
     rows.push(o);
   }
   const saved = new Map((SAVED.get(c) || []).map((s) => [s.member, s]));
-  const b = (v) => (v === null || v === undefined ? null : v === 1 || v === true);
   detail.append(h('h3', {}, 'Config ' + c + (configText(r) ? ': ' + configText(r) : '') + ' (rank ' + r.rank + ' of ' + AGG.length + ')'),
     sortableTable([
       {key: 'run', label: 'anatomy', cell: (o) => (saved.has(o.run) && saved.get(o.run).page ? h('a', {href: encodeURI(saved.get(o.run).page)}, o.run) : o.run)},
-      {key: 'success', label: 'success', cell: (o) => passMark(b(o.success), 'yes', 'no')},
-      {key: 'target_bifurcation_error_mm', label: 'error (mm)', num: true, digits: 2},
-      {key: 'false_positives', label: 'FP', num: true},
-      {key: 'insertion_hit', label: 'insertion hit', cell: (o) => fmt(b(o.insertion_hit))},
-      {key: 'mean_iou', label: 'IoU', num: true, digits: 3},
+      ...runMetricColumns((o, k) => o[k]).filter((c) => c.key in (rows[0] || {})),
     ], rows, {id: 'config-rows', scroll: rows.length > 20}));
   detail.scrollIntoView({block: 'nearest'});
 }
@@ -199,8 +193,7 @@ function aggregateSection() {
     {key: 'config', label: 'config', num: true, cell: (r) => h('a', {href: '#config-detail', onclick: (e) => { e.preventDefault(); showConfig(r.config); }}, String(r.config))},
     ...KEYS.map((k) => keyColumn(k, AGG[0][k])),
     {key: 'runs', label: 'runs', num: true},
-    ...METRICS.map(([k, l]) => ({key: k, label: l, num: true, digits: digitsFor(k)})),
-    {key: 'target_error_sd_mm', label: 'error sd (mm)', num: true, digits: 2},
+    ...METRICS.map(([k, l]) => ({key: k, label: l, title: metricLabel(k, true), num: true, digits: digitsFor(k)})),
     {key: 'saved', label: 'saved runs', cell: (r) => savedLinks(r.config), value: (r) => (SAVED.get(r.config) || []).length},
   ];
   return section('aggregate', 'Aggregate per configuration (' + AGG.length + ')',
@@ -211,13 +204,10 @@ function aggregateSection() {
 function savedSection() {
   if (!D.saved_runs.length)
     return section('saved', 'Saved runs', h('p', {}, 'No run was saved (bifurc sweep --save-runs N saves the runs of the N best configurations, each with its own page).'));
-  const b = (v) => (v === null || v === undefined ? null : v === 1 || v === true);
   return section('saved', 'Saved runs (' + D.saved_runs.length + ')', sortableTable([
     {key: 'config', label: 'config', num: true},
     {key: 'member', label: 'anatomy', cell: (r) => (r.page ? h('a', {href: encodeURI(r.page), class: 'saved-run-link'}, r.member) : r.member)},
-    {key: 'success', label: 'success', cell: (r) => passMark(b(r.metrics.success), 'yes', 'no'), value: (r) => r.metrics.success},
-    {key: 'err', label: 'error (mm)', num: true, cell: (r) => fmt(r.metrics.target_bifurcation_error_mm, 2), value: (r) => r.metrics.target_bifurcation_error_mm},
-    {key: 'fp', label: 'FP', num: true, cell: (r) => fmt(r.metrics.false_positives), value: (r) => r.metrics.false_positives},
+    ...runMetricColumns((r, k) => r.metrics[k]),
     {key: 'dir', label: 'folder', cell: (r) => h('code', {}, r.dir)},
   ], D.saved_runs, {id: 'saved-table', scroll: D.saved_runs.length > 20}));
 }
