@@ -55,6 +55,8 @@ void RunDetect(const DetectOptions& o) {
   if (sequence) imported = formats::ReadSequenceSweep(o.sweep_dir, o.sequence);
   const RecordedSweep sweep = sequence ? imported.sweep : ReadSweep(o.sweep_dir);
   if (!imported.warning.empty()) std::cerr << "bifurc detect: warning: " << imported.warning << "\n";
+  // Typing evidence the sweep lacks fails before its frames are read.
+  if (config.vessel_typing != VesselTypingMode::kNone) CheckRecordedTyping(sweep, config, o.sweep_dir);
   std::vector<cv::Mat> masks;
   if (segmentation) {
     masks = SegmentSweepImages(sweep, sequence ? imported.images : LoadSweepImages(sweep), *segmentation, o.sweep_dir);
@@ -66,30 +68,7 @@ void RunDetect(const DetectOptions& o) {
   info.sweep_dir = o.sweep_dir;
   info.load_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  // Vessel typing from the sweep's Doppler and force_n columns, when asked and present.
-  PipelineResult result;
-  const VesselTypingMode mode = config.vessel_typing;
-  if (mode == VesselTypingMode::kDoppler || mode == VesselTypingMode::kCompression || mode == VesselTypingMode::kBoth) {
-    std::vector<FrameDetections> detections = DetectAllFrames(sweep, masks, config);
-    TypingEvidence evidence;
-    evidence.beam_along_sweep = BeamAlongSweep(sweep);
-    for (size_t k = 0; k < sweep.frames.size(); ++k) {
-      // Each column is read only by the rule that uses it (compression never opens the TIFFs).
-      if (mode != VesselTypingMode::kCompression) {
-        const std::string& file = sweep.frames[k].doppler;
-        cv::Mat velocity;
-        if (!file.empty()) velocity = ReadFloatTiff(SweepFramePath(sweep, sweep.frames[k], "doppler", file));
-        evidence.flow.push_back(SampleDetectionFlow(velocity, detections[k]));
-      }
-      if (mode != VesselTypingMode::kDoppler) {
-        evidence.area_px.push_back(SampleDetectionArea(masks[k], detections[k]));
-        evidence.force_n.push_back(sweep.frames[k].force_n);
-      }
-    }
-    result = RunPipelineOnDetections(sweep, std::move(detections), config, evidence);
-  } else {
-    result = RunPipeline(sweep, masks, config);
-  }
+  const PipelineResult result = DetectRecordedSweep(sweep, masks, config, o.sweep_dir);
   nlohmann::json score;
   if (!o.truth.empty()) {
     score = ScoreRecordedSweep(sweep, result.bifurcations.bifurcations, truth, o.match_mm, o.matching);

@@ -55,6 +55,9 @@ void Execute(const RunCommandOptions& o) {
     }
     if (!report.files.masks && !report.files.segmentation) report.files.masks = true;  // detect needs masks
   }
+  if (report.files.doppler && !s.ultrasound.doppler.enabled)
+    throw InputError("--save doppler: writes the colour Doppler frames, which ultrasound.doppler.enabled: false does not "
+                     "simulate; set ultrasound.doppler.enabled: true");
   const int total = static_cast<int>(StageNames().size());
   int index = 0;
   // Frames done / total, elapsed and time left on a terminal (tools/runner/progress.h).

@@ -59,7 +59,7 @@ void DetectInMemory(const DetectRequest& q, std::vector<cv::Mat> frames, const s
   else if (!q.truth_text.empty()) truth = ParseTruth(q.truth_text, "truth");
   out->info.sweep_dir = source;
   out->info.load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  out->result = RunPipeline(out->sweep, masks, out->config);
+  out->result = DetectRecordedSweep(out->sweep, masks, out->config, source);
   if (scored)
     out->info.score_json =
         ScoreRecordedSweep(out->sweep, out->result.bifurcations.bifurcations, truth, q.match_mm, q.matching).dump();

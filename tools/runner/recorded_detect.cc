@@ -1,6 +1,8 @@
 #include "pipeline/scoring/score_json.h"
 #include "tools/runner/recorded_detect.h"
 
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 
 #include "pipeline/core/check.h"
@@ -31,6 +33,55 @@ PipelineConfig ResolveDetectConfig(const std::string& preset, const std::string&
     ApplyOverride(&root, s, &source);
   }
   return ReadPipelineConfig(root["pipeline"], "pipeline", preset, &source);
+}
+
+void CheckRecordedTyping(const RecordedSweep& sweep, const PipelineConfig& config, const std::string& source) {
+  const VesselTypingMode mode = config.vessel_typing;
+  const std::string typing = std::string("pipeline.vessel_typing: ") + EnumName(mode);
+  if (mode == VesselTypingMode::kOracle)
+    throw InputError(typing + " types tracks by the exact labels, which a recorded sweep (" + source +
+                     ") does not have; use doppler, compression or both, or none");
+  const bool doppler = mode == VesselTypingMode::kDoppler || mode == VesselTypingMode::kBoth;
+  const bool compression = mode == VesselTypingMode::kCompression || mode == VesselTypingMode::kBoth;
+  bool any_doppler = false, any_force = false;
+  for (const SweepFrame& f : sweep.frames) {
+    any_doppler = any_doppler || !f.doppler.empty();
+    any_force = any_force || std::isfinite(f.force_n);
+  }
+  if (doppler && !any_doppler)
+    throw InputError(typing + " reads colour Doppler frames, which " + source +
+                     " has none of (no doppler column in frames.csv); record them (bifurc run --save doppler with "
+                     "ultrasound.doppler.enabled: true) or set pipeline.vessel_typing: none");
+  if (compression && !any_force)
+    throw InputError(typing + " reads the probe force of each frame, which " + source +
+                     " has none of (no force_n column in frames.csv); record it or set pipeline.vessel_typing: none");
+}
+
+PipelineResult DetectRecordedSweep(const RecordedSweep& sweep, const std::vector<cv::Mat>& masks,
+                                   const PipelineConfig& config, const std::string& source) {
+  const VesselTypingMode mode = config.vessel_typing;
+  if (mode == VesselTypingMode::kNone) return RunPipeline(sweep, masks, config);
+  CheckRecordedTyping(sweep, config, source);
+  // Vessel typing from the sweep's Doppler and force_n columns.
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<FrameDetections> detections = DetectAllFrames(sweep, masks, config);
+  const double detection_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  TypingEvidence evidence;
+  evidence.beam_along_sweep = BeamAlongSweep(sweep);
+  for (size_t k = 0; k < sweep.frames.size(); ++k) {
+    // Each column is read only by the rule that uses it (compression never opens the TIFFs).
+    if (mode != VesselTypingMode::kCompression) {
+      const std::string& file = sweep.frames[k].doppler;
+      cv::Mat velocity;
+      if (!file.empty()) velocity = ReadFloatTiff(SweepFramePath(sweep, sweep.frames[k], "doppler", file));
+      evidence.flow.push_back(SampleDetectionFlow(velocity, detections[k]));
+    }
+    if (mode != VesselTypingMode::kDoppler) {
+      evidence.area_px.push_back(SampleDetectionArea(masks[k], detections[k]));
+      evidence.force_n.push_back(sweep.frames[k].force_n);
+    }
+  }
+  return RunPipelineOnDetections(sweep, std::move(detections), config, evidence, detection_ms);
 }
 
 std::optional<SegmentationConfig> DetectSegmentationOf(const std::vector<std::string>& sets) {

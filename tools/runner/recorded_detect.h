@@ -39,6 +39,18 @@ std::vector<cv::Mat> LoadSweepImages(const RecordedSweep& sweep);
 std::vector<cv::Mat> SegmentSweepImages(const RecordedSweep& sweep, std::vector<cv::Mat> bmode,
                                         const SegmentationConfig& config, const std::string& source);
 
+/// Checks that the sweep has the evidence `config.vessel_typing` reads: a Doppler column for
+/// doppler and both, a force_n column for compression and both; oracle (the exact labels) is
+/// for simulated runs only. Throws InputError naming the key, its value, what the sweep lacks
+/// (`source` names the sweep) and what would make it work.
+void CheckRecordedTyping(const RecordedSweep& sweep, const PipelineConfig& config, const std::string& source);
+
+/// BIFURC on a recorded sweep's masks (one per frame, CV_8U or CV_16U), with vessel typing from
+/// the sweep's Doppler TIFFs and force_n column when `config.vessel_typing` asks for it
+/// (CheckRecordedTyping first). `bifurc detect` and the Python module's detect are this call.
+PipelineResult DetectRecordedSweep(const RecordedSweep& sweep, const std::vector<cv::Mat>& masks,
+                                   const PipelineConfig& config, const std::string& source);
+
 /// The sweep's image planes as recorded (reported poses, the declared calibration): what it
 /// covered, for scoring.
 SweepExtent RecordedExtent(const RecordedSweep& sweep);

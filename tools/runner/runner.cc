@@ -170,10 +170,34 @@ void ValidateForRun(const Scenario& s) {
   if (s.scan.poses == ScanPoses::kStraight && s.calibration.scan_calibration != ScanCalibration::kAssumed)
     throw InputError("calibration.scan_calibration: estimated needs scan.poses: robot (the estimate is "
                      "X_PI in the robot's flange frame; got scan.poses: straight)");
+  CheckTypingEvidence(s);
   // What the backend needs beyond its keys (a learned model that loads) fails before anything
   // is simulated.
   const SegmentationBackend& backend = SegmentationBackendOf(s.segmentation.backend);
   if (backend.check) backend.check(s.segmentation);
+}
+
+void CheckTypingEvidence(const Scenario& s) {
+  const VesselTypingMode mode = s.pipeline.vessel_typing;
+  const std::string typing = std::string("pipeline.vessel_typing: ") + EnumName(mode);
+  const bool doppler = mode == VesselTypingMode::kDoppler || mode == VesselTypingMode::kBoth;
+  const bool compression = mode == VesselTypingMode::kCompression || mode == VesselTypingMode::kBoth;
+  if (doppler && !s.ultrasound.doppler.enabled)
+    throw InputError(typing + " reads each track's colour Doppler flow, which ultrasound.doppler.enabled: false does "
+                     "not simulate; set ultrasound.doppler.enabled: true (or pipeline.vessel_typing: none)");
+  if (!compression) return;
+  const RealismConfig& realism = s.ultrasound.realism;
+  if (!realism.enabled || !realism.compression.enabled) {
+    const std::string key = realism.enabled ? "ultrasound.realism.compression.enabled" : "ultrasound.realism.enabled";
+    throw InputError(typing + " reads veins flattening under the probe, which " + key +
+                     ": false does not simulate; set " + key + ": true (or pipeline.vessel_typing: none)");
+  }
+  if (s.scan.poses == ScanPoses::kStraight && realism.compression.force_modulation_n == 0)
+    throw InputError(typing + " reads the probe force as it changes, which a straight sweep with "
+                     "ultrasound.realism.compression.force_modulation_n: 0 neither changes nor records; set it to "
+                     "at least pipeline.typing_min_force_swing_n (" +
+                     ValidationError::ToText(s.pipeline.typing_min_force_swing_n) +
+                     " N), or use scan.poses: robot with scan.press_depth_mm");
 }
 
 RunResult RunScenario(const Scenario& s, const RunOptions& o) { return RunScenario(s, o, KeysOf(s, o)); }

@@ -98,6 +98,13 @@ struct RunResult {
 /// recorded, as a scanner without a force sensor).
 std::vector<double> RecordedForces(const Scenario& scenario, const PoseStage& poses);
 
+/// Checks that the evidence pipeline.vessel_typing reads is simulated: colour Doppler
+/// (ultrasound.doppler.enabled) for doppler and both; the veins' compression
+/// (ultrasound.realism.enabled and its compression.enabled) and a recorded, changing force (a
+/// straight sweep's force_modulation_n > 0, or robot poses) for compression and both. Throws
+/// InputError naming both keys and the value that would make it work.
+void CheckTypingEvidence(const Scenario& scenario);
+
 /// Checks what the runner needs beyond each section's own validation (e.g. faults need robot
 /// poses; a learned model must load and have the right shapes). Throws InputError naming the
 /// key and value.

@@ -1027,3 +1027,50 @@ cases:
     run: detect {dir}/s.seq.nrrd --out {dir}/out
     names: ["{dir}/s.seq.nrrd", type, float]
     expect: "bifurc: {dir}/s.seq.nrrd: type: must be uint8 or uint16 (got float)"
+
+  # --- settings that contradict each other: a mode whose evidence another key turns off ---
+  - id: typing-doppler-without-doppler
+    area: scenario (cross-key)
+    case: Doppler vessel typing with colour Doppler off (its default)
+    run: run {src}/scenarios/pig.yaml --set pipeline.vessel_typing=doppler --out {dir}/out
+    names: [pipeline.vessel_typing, ultrasound.doppler.enabled]
+    expect: "bifurc: pipeline.vessel_typing: doppler reads each track's colour Doppler flow, which ultrasound.doppler.enabled: false does not simulate; set ultrasound.doppler.enabled: true (or pipeline.vessel_typing: none)"
+  - id: typing-both-realism-off
+    area: scenario (cross-key)
+    case: typing by Doppler and compression with the realism (and so the veins' compression) off
+    run: run {src}/scenarios/default.yaml --set pipeline.vessel_typing=both --set ultrasound.doppler.enabled=true --set ultrasound.realism.enabled=false --out {dir}/out
+    names: [pipeline.vessel_typing, ultrasound.realism.enabled]
+    expect: "bifurc: pipeline.vessel_typing: both reads veins flattening under the probe, which ultrasound.realism.enabled: false does not simulate; set ultrasound.realism.enabled: true (or pipeline.vessel_typing: none)"
+  - id: typing-compression-constant-force
+    area: scenario (cross-key)
+    case: compression typing on a straight sweep whose force does not change (force_modulation_n 0, its default)
+    run: run {src}/scenarios/default.yaml --set pipeline.vessel_typing=compression --out {dir}/out
+    names: [pipeline.vessel_typing, ultrasound.realism.compression.force_modulation_n]
+    expect: "bifurc: pipeline.vessel_typing: compression reads the probe force as it changes, which a straight sweep with ultrasound.realism.compression.force_modulation_n: 0 neither changes nor records; set it to at least pipeline.typing_min_force_swing_n (2 N), or use scan.poses: robot with scan.press_depth_mm"
+  - id: save-doppler-without-doppler
+    area: bifurc run --save
+    case: "--save doppler with colour Doppler off"
+    run: run {src}/scenarios/default.yaml --save doppler --out {dir}/out
+    names: ["--save doppler", ultrasound.doppler.enabled]
+    expect: "bifurc: --save doppler: writes the colour Doppler frames, which ultrasound.doppler.enabled: false does not simulate; set ultrasound.doppler.enabled: true"
+  - id: detect-doppler-typing-without-doppler-frames
+    area: recorded sweep (cross-key)
+    case: Doppler vessel typing on a recorded sweep without a doppler column
+    sweep: true
+    run: detect {dir}/sweep --set pipeline.vessel_typing=doppler --out {dir}/out
+    names: [pipeline.vessel_typing, "{dir}/sweep", doppler]
+    expect: "bifurc: pipeline.vessel_typing: doppler reads colour Doppler frames, which {dir}/sweep has none of (no doppler column in frames.csv); record them (bifurc run --save doppler with ultrasound.doppler.enabled: true) or set pipeline.vessel_typing: none"
+  - id: detect-compression-typing-without-force
+    area: recorded sweep (cross-key)
+    case: compression vessel typing on a recorded sweep without a force_n column
+    sweep: true
+    run: detect {dir}/sweep --set pipeline.vessel_typing=compression --out {dir}/out
+    names: [pipeline.vessel_typing, "{dir}/sweep", force_n]
+    expect: "bifurc: pipeline.vessel_typing: compression reads the probe force of each frame, which {dir}/sweep has none of (no force_n column in frames.csv); record it or set pipeline.vessel_typing: none"
+  - id: detect-oracle-typing
+    area: recorded sweep (cross-key)
+    case: oracle vessel typing (the exact labels) on a recorded sweep
+    sweep: true
+    run: detect {dir}/sweep --set pipeline.vessel_typing=oracle --out {dir}/out
+    names: [pipeline.vessel_typing, oracle, "{dir}/sweep"]
+    expect: "bifurc: pipeline.vessel_typing: oracle types tracks by the exact labels, which a recorded sweep ({dir}/sweep) does not have; use doppler, compression or both, or none"

@@ -85,14 +85,22 @@ TEST_F(CliVesselTyping, ModulatedForceIsRecordedAndCompressionTypingReadsItBack)
                          P("detect"));
   ASSERT_EQ(det.code, 0) << det.err;
   EXPECT_EQ(WithoutTruth(TypingJson(P("detect/result.json"))["vessel_typing"]["tracks"]), WithoutTruth(vt["tracks"]));
-  // Without the modulation the straight sweep records no force and compression types nothing.
+  // Without the modulation a straight sweep records no force: compression typing is refused
+  // before anything runs, naming both keys; a sweep saved without force is refused by detect.
   const CliRun still = Cli(kPig + "--set pipeline.vessel_typing=compression --save masks --out " + P("still"));
-  ASSERT_EQ(still.code, 0) << still.err;
-  std::ifstream csv2(P("still/sweep/frames.csv"));
+  EXPECT_EQ(still.code, 2) << still.err;
+  EXPECT_NE(still.err.find("pipeline.vessel_typing: compression"), std::string::npos) << still.err;
+  EXPECT_NE(still.err.find("ultrasound.realism.compression.force_modulation_n: 0"), std::string::npos) << still.err;
+  EXPECT_FALSE(std::filesystem::exists(P("still/result.json")));
+  const CliRun plain = Cli(kPig + "--save masks --out " + P("plain"));
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  std::ifstream csv2(P("plain/sweep/frames.csv"));
   std::getline(csv2, header);
   EXPECT_EQ(header, "frame,time_s,px_mm,py_mm,pz_mm,qw,qx,qy,qz,mask,image");
-  const json still_result = TypingJson(P("still/result.json"));  // kept: the loop reads into it
-  for (const json& t : still_result["pipeline"]["vessel_typing"]["tracks"]) EXPECT_EQ(t["type"], "unknown");
+  const CliRun no_force = Cli("detect " + P("plain/sweep") + " --set pipeline.vessel_typing=compression --quiet --out " +
+                              P("no_force"));
+  EXPECT_EQ(no_force.code, 2) << no_force.err;
+  EXPECT_NE(no_force.err.find("no force_n column"), std::string::npos) << no_force.err;
 }
 
 }  // namespace
