@@ -219,18 +219,18 @@ void ApplyTortuosity(const Tortuosity& displace, PhantomScene* scene) {
 
 }  // namespace
 
-PhantomScene BuildFemoralScene(const PhantomConfig& c) {
-  const ArteryConfig& ac = c.artery;
-  const VeinConfig& vc = c.vein;
-  const GeometryConfig& gc = c.geometry;
-  const double step = 5 * kMm;
-  const double y0 = -gc.cranial_extent_mm * kMm;
-  const double y1 = gc.distal_extent_mm * kMm;
-  PhantomScene scene;
-  scene.scan_y_min_m = y0;
-  scene.scan_y_max_m = y1;
+namespace {
 
-  // Arterial tree: the CFA passes (0, 0, -depth) with its slope; it ends at the junction J.
+// The CFA's axis: it passes the ligament point (0, 0, -depth) with its slope and ends at the
+// junction J; its lumen's half-width and half-height.
+struct ArterialAxis {
+  Eigen::Vector3d p_lig, t_cfa, junction;
+  double aw = 0, ah = 0;
+};
+
+// The arterial tree: CFA to the junction, SFA and PFA from it, ending at y1 (or the PFA's length).
+VesselTree ArterialTree(const PhantomConfig& c, double y0, double y1, double step, ArterialAxis* axis) {
+  const ArteryConfig& ac = c.artery;
   const double slope = ac.cfa_slope_deg.mean * kDeg;
   const Eigen::Vector3d t_cfa(0, std::cos(slope), -std::sin(slope));
   const Eigen::Vector3d p_lig(0, 0, -ac.cfa_depth_mm.mean * kMm);
@@ -242,8 +242,9 @@ PhantomScene BuildFemoralScene(const PhantomConfig& c) {
                      Mm(ac.cfa_length_mm.mean * kMm) + ")");
   const double aw = 0.5 * ac.cfa_diameter_mm.mean * kMm;
   const double ah = aw * ac.aspect_ratio.mean;
+  *axis = {p_lig, t_cfa, junction, aw, ah};
   const std::string& amat = c.tissue.artery_material;
-  VesselTree arteries{"arterial_tree", {}, {}, gc.junction_blend_mm * kMm};
+  VesselTree arteries{"arterial_tree", {}, {}, c.geometry.junction_blend_mm * kMm};
   arteries.vessels.push_back(StraightVessel(kCfaId, "CFA", VesselKind::kArtery, amat, 0,
                                             cfa_start, junction, aw, ah, step));
   const Eigen::Vector3d t_sfa =
@@ -263,48 +264,41 @@ PhantomScene BuildFemoralScene(const PhantomConfig& c) {
                                             junction, junction + pfa_len * t_pfa, aw * rp, ah * rp,
                                             step));
   arteries.junctions.push_back({"femoral_bifurcation", kCfaId, {kSfaId, kPfaId}});
-  scene.trees.push_back(arteries);
+  return arteries;
+}
 
-  if (vc.enabled) scene.trees.push_back(VenousTree(c, p_lig, t_cfa, junction, y0, y1, step));
-
-  const Tortuosity displace = TortuosityOf(gc);
-  ApplyTortuosity(displace, &scene);
-
-  // Tissue layers.
-  const double skin = c.tissue.skin_thickness_mm.mean * kMm;
-  const double fat = c.tissue.fat_thickness_mm.mean * kMm;
-  scene.layers.push_back({kFirstLayerId, "skin", c.tissue.skin_material, 0, skin});
-  scene.layers.push_back({kFirstLayerId + 1, "fat", c.tissue.fat_material, skin, skin + fat});
-  scene.layers.push_back({kFirstLayerId + 2, "muscle", c.tissue.muscle_material, skin + fat,
-                          std::numeric_limits<double>::infinity()});
-
-  // Femoral head beneath the CFA, cranial of the bifurcation.
-  const Eigen::Vector3d j_disp = displace(junction);
+// The femoral head beneath the CFA, cranial of the bifurcation, and the plaque on the outside
+// of the CFA wall, each when enabled.
+void AddBoneAndPlaque(const PhantomConfig& c, const ArterialAxis& a, const Tortuosity& displace, PhantomScene* scene) {
   if (c.bone.enabled) {
     const double radius = 0.5 * c.bone.head_diameter_mm.mean * kMm;
-    const double yh = junction.y() - c.bone.above_bifurcation_mm.mean * kMm;
-    const Eigen::Vector3d above = displace(p_lig + t_cfa * (yh / t_cfa.y()));
+    const double yh = a.junction.y() - c.bone.above_bifurcation_mm.mean * kMm;
+    const Eigen::Vector3d above = displace(a.p_lig + a.t_cfa * (yh / a.t_cfa.y()));
     const Eigen::Vector3d centre(above.x(), yh,
                                  above.z() - c.bone.gap_below_artery_mm.mean * kMm - radius);
-    scene.bones.push_back({kBoneId, "femoral_head", c.bone.material, centre, radius, 0});
+    scene->bones.push_back({kBoneId, "femoral_head", c.bone.material, centre, radius, 0});
   }
-
-  // Plaque on the outside of the CFA wall.
   if (c.plaque.enabled) {
     const double s = c.plaque.position_mm.mean * kMm;
     const double az = c.plaque.azimuth_deg.mean * kDeg;
-    const Eigen::Vector3d axis = displace(junction + s * t_cfa);
-    const Eigen::Vector3d dev = Deviation(t_cfa, az);
+    const Eigen::Vector3d axis = displace(a.junction + s * a.t_cfa);
+    const Eigen::Vector3d dev = Deviation(a.t_cfa, az);
     // Lumen boundary along dev: the ellipse (aw along x_L, ah along the other normal).
     const double cx = std::sin(az), cz = std::cos(az);
-    const double rb = 1.0 / std::sqrt((cx / aw) * (cx / aw) + (cz / ah) * (cz / ah));
+    const double rb = 1.0 / std::sqrt((cx / a.aw) * (cx / a.aw) + (cz / a.ah) * (cz / a.ah));
     const double pr = 0.5 * c.plaque.diameter_mm.mean * kMm;
-    scene.plaques.push_back(
+    scene->plaques.push_back(
         {kFirstPlaqueId, "plaque", c.plaque.material, axis + (rb + pr) * dev, pr, kCfaId});
   }
+}
 
-  // Feasibility: the trees keep their distance, no lumen reaches the skin layer or the bone,
-  // the bifurcation lies within the imaging depth.
+// Feasibility: the trees keep their distance, no lumen reaches the skin layer or the bone, the
+// bifurcation (and the insertion range above it) lies within the imaging depth. Throws
+// InputError naming the key that places the offending structure.
+void CheckFeasible(const PhantomConfig& c, const PhantomScene& scene, const ArterialAxis& a,
+                   const Tortuosity& displace) {
+  const GeometryConfig& gc = c.geometry;
+  const double y0 = scene.scan_y_min_m, y1 = scene.scan_y_max_m;
   const double step_check = 2 * kMm;
   if (scene.trees.size() == 2) {
     const TreeField fa(scene.trees[0]), fv(scene.trees[1]);
@@ -323,8 +317,9 @@ PhantomScene BuildFemoralScene(const PhantomConfig& c) {
                        Mm(worst) + " mm close at y_L = " + Mm(where.y()) +
                        " mm, less than geometry.min_vessel_gap_mm = " +
                        ValidationError::ToText(gc.min_vessel_gap_mm) + " (got " +
-                       ValidationError::ToText(vc.medial_offset_mm.mean) + ")");
+                       ValidationError::ToText(c.vein.medial_offset_mm.mean) + ")");
   }
+  const double skin = c.tissue.skin_thickness_mm.mean * kMm;
   const double top_allowed = -(skin + gc.min_depth_mm * kMm);
   for (const VesselTree& tree : scene.trees) {
     for (const auto& s : LumenSamples(tree, step_check, 24)) {
@@ -333,9 +328,9 @@ PhantomScene BuildFemoralScene(const PhantomConfig& c) {
         const char* key = s.vessel_id == kGsvId   ? "phantom.vein.gsv_depth_mm"
                           : s.vessel_id >= kCfvId ? "phantom.vein.depth_offset_mm"
                                                   : "phantom.artery.cfa_depth_mm";
-        const double got = s.vessel_id == kGsvId   ? vc.gsv_depth_mm.mean
-                           : s.vessel_id >= kCfvId ? vc.depth_offset_mm.mean
-                                                   : ac.cfa_depth_mm.mean;
+        const double got = s.vessel_id == kGsvId   ? c.vein.gsv_depth_mm.mean
+                           : s.vessel_id >= kCfvId ? c.vein.depth_offset_mm.mean
+                                                   : c.artery.cfa_depth_mm.mean;
         throw InputError(std::string(key) + ": the " + VesselById(tree, s.vessel_id).name +
                          " lumen comes within " + Mm(-s.p.z()) + " mm of the skin surface at y_L = " +
                          Mm(s.p.y()) + " mm, above the skin layer plus geometry.min_depth_mm = " +
@@ -350,14 +345,41 @@ PhantomScene BuildFemoralScene(const PhantomConfig& c) {
       }
     }
   }
-  const double deepest = -(j_disp.z() - ah);
-  const double far_z = -(displace(junction - t_cfa * (c.insertion_range_mm[1] * kMm)).z() - ah);
+  const double deepest = -(displace(a.junction).z() - a.ah);
+  const double far_z = -(displace(a.junction - a.t_cfa * (c.insertion_range_mm[1] * kMm)).z() - a.ah);
   if (std::max(deepest, far_z) > gc.imaging_depth_mm * kMm)
     throw InputError("phantom.artery.cfa_depth_mm: the CFA lumen at the bifurcation or "
                      "insertion range reaches " + Mm(std::max(deepest, far_z)) +
                      " mm deep, below geometry.imaging_depth_mm = " +
                      ValidationError::ToText(gc.imaging_depth_mm) + " (got " +
-                     ValidationError::ToText(ac.cfa_depth_mm.mean) + ")");
+                     ValidationError::ToText(c.artery.cfa_depth_mm.mean) + ")");
+}
+
+}  // namespace
+
+PhantomScene BuildFemoralScene(const PhantomConfig& c) {
+  const GeometryConfig& gc = c.geometry;
+  const double step = 5 * kMm;
+  const double y0 = -gc.cranial_extent_mm * kMm;
+  const double y1 = gc.distal_extent_mm * kMm;
+  PhantomScene scene;
+  scene.scan_y_min_m = y0;
+  scene.scan_y_max_m = y1;
+  // The trees: arterial, then venous when enabled; both displaced by the tortuosity.
+  ArterialAxis axis;
+  scene.trees.push_back(ArterialTree(c, y0, y1, step, &axis));
+  if (c.vein.enabled) scene.trees.push_back(VenousTree(c, axis.p_lig, axis.t_cfa, axis.junction, y0, y1, step));
+  const Tortuosity displace = TortuosityOf(gc);
+  ApplyTortuosity(displace, &scene);
+  // Tissue layers.
+  const double skin = c.tissue.skin_thickness_mm.mean * kMm;
+  const double fat = c.tissue.fat_thickness_mm.mean * kMm;
+  scene.layers.push_back({kFirstLayerId, "skin", c.tissue.skin_material, 0, skin});
+  scene.layers.push_back({kFirstLayerId + 1, "fat", c.tissue.fat_material, skin, skin + fat});
+  scene.layers.push_back({kFirstLayerId + 2, "muscle", c.tissue.muscle_material, skin + fat,
+                          std::numeric_limits<double>::infinity()});
+  AddBoneAndPlaque(c, axis, displace, &scene);
+  CheckFeasible(c, scene, axis, displace);
   return scene;
 }
 

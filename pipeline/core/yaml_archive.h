@@ -150,6 +150,19 @@ YAML::Node ParseYamlFile(const std::string& path);
 void ApplyOverride(YAML::Node* root, const std::string& assignment, YamlSource* source);
 
 namespace internal {
+/// A std::array or std::vector field: a list value, not a struct to recurse into.
+template <typename T>
+struct IsList : std::false_type {};
+template <typename U, size_t N>
+struct IsList<std::array<U, N>> : std::true_type {};
+template <typename U>
+struct IsList<std::vector<U>> : std::true_type {};
+/// A nested config struct (with a Serialize): not a string, number, enum or list.
+template <typename T>
+constexpr bool IsConfigStruct() {
+  return std::is_class_v<T> && !std::is_same_v<T, std::string> && !IsList<T>::value;
+}
+
 template <typename T, typename = void>
 struct HasValidate : std::false_type {};
 template <typename T>
@@ -384,14 +397,8 @@ class KeyValueText {
   }
   template <typename T>
   static constexpr bool IsStruct() {
-    return std::is_class_v<T> && !std::is_same_v<T, std::string> && !IsList<T>::value;
+    return internal::IsConfigStruct<T>();
   }
-  template <typename T>
-  struct IsList : std::false_type {};
-  template <typename U, size_t N>
-  struct IsList<std::array<U, N>> : std::true_type {};
-  template <typename U>
-  struct IsList<std::vector<U>> : std::true_type {};
 
   void Append(double v);
   void Append(int v) { out_ += std::to_string(v); }

@@ -83,6 +83,47 @@ std::string SummaryLine(const SuiteRunResult& x) {
   return line.str();
 }
 
+// summary.txt's head: the suite and its aggregate.
+std::string AggregateSummary(const Suite& suite, const std::string& file, size_t runs, const json& agg) {
+  std::ostringstream summary;
+  summary << "suite " << suite.name << " (" << file << "): " << runs << " runs\n"
+          << "  target error (mm): mean " << Num(agg["target_error_mean_mm"]) << " +- "
+          << Num(agg["target_error_sd_mm"]) << ", median " << Num(agg["target_error_median_mm"]) << ", p90 "
+          << Num(agg["target_error_p90_mm"]) << " (" << agg["runs_target_found"].get<int>() << " of "
+          << agg["runs_target_covered"].get<int>() << " covered targets found)\n"
+          << "  success rate " << Num(agg["success_rate"], 3) << ", false positives per scan "
+          << Num(agg["false_positives_per_scan"], 3) << ", insertion-hit rate " << Num(agg["insertion_hit_rate"], 3) << " ("
+          << agg["runs_insertion_range_empty"].get<int>() << " runs with an empty insertion range, counted apart)"
+          << ", mean IoU " << Num(agg["mean_iou"], 3) << "\n";
+  return summary.str();
+}
+
+// The suite against its baseline: the aggregate's regressions and the runs' ("RUN METRIC",
+// counted only with per-run checks on), with their lines for summary.txt.
+struct BaselineVerdict {
+  std::vector<Regression> regressions;
+  std::vector<std::string> run_regressions;
+  std::string lines;
+};
+
+BaselineVerdict CompareSuite(const Suite& suite, const std::vector<SuiteRunResult>& results, const json& baseline,
+                             const SuiteOptions& o) {
+  BaselineVerdict v;
+  if (baseline.is_null()) return v;
+  std::ostringstream summary;
+  v.regressions = CompareWithBaseline(suite, results, baseline, o.baseline);
+  for (const Regression& reg : v.regressions) summary << "  REGRESSION aggregate " << reg.Describe() << "\n";
+  for (const SuiteRunResult& r : results)
+    for (const Regression& reg : RunRegressions(r, baseline["runs"][r.run.id], suite)) {
+      summary << "  " << (o.run_checks ? "REGRESSION" : "(not checked: --no-run-checks)") << " run " << r.run.id << ": "
+              << reg.Describe() << "\n";
+      if (o.run_checks) v.run_regressions.push_back(r.run.id + " " + reg.metric);
+    }
+  if (v.regressions.empty() && v.run_regressions.empty()) summary << "  baseline " << o.baseline << ": no regression\n";
+  v.lines = summary.str();
+  return v;
+}
+
 void Execute(const SuiteOptions& o) {
   // Before anything is read: a failed run never leaves an older result.json.
   PrepareOutputDir(o.out);
@@ -134,28 +175,11 @@ void Execute(const SuiteOptions& o) {
   WriteFileAtomic((out / "results.csv").string(), ResultsCsv(results));
   WriteFileAtomic((out / "aggregate.json").string(), agg.dump(2) + "\n");
   std::ostringstream summary;
-  summary << "suite " << suite.name << " (" << o.suite << "): " << results.size() << " runs\n"
-          << "  target error (mm): mean " << Num(agg["target_error_mean_mm"]) << " +- "
-          << Num(agg["target_error_sd_mm"]) << ", median " << Num(agg["target_error_median_mm"]) << ", p90 "
-          << Num(agg["target_error_p90_mm"]) << " (" << agg["runs_target_found"].get<int>() << " of "
-          << agg["runs_target_covered"].get<int>() << " covered targets found)\n"
-          << "  success rate " << Num(agg["success_rate"], 3) << ", false positives per scan "
-          << Num(agg["false_positives_per_scan"], 3) << ", insertion-hit rate " << Num(agg["insertion_hit_rate"], 3) << " ("
-          << agg["runs_insertion_range_empty"].get<int>() << " runs with an empty insertion range, counted apart)"
-          << ", mean IoU " << Num(agg["mean_iou"], 3) << "\n";
-  std::vector<Regression> regressions;
-  std::vector<std::string> run_regressions;  // "RUN METRIC", when per-run checks are on
-  if (!baseline.is_null()) {
-    regressions = CompareWithBaseline(suite, results, baseline, o.baseline);
-    for (const Regression& reg : regressions) summary << "  REGRESSION aggregate " << reg.Describe() << "\n";
-    for (const SuiteRunResult& r : results)
-      for (const Regression& reg : RunRegressions(r, baseline["runs"][r.run.id], suite)) {
-        summary << "  " << (o.run_checks ? "REGRESSION" : "(not checked: --no-run-checks)") << " run " << r.run.id
-                << ": " << reg.Describe() << "\n";
-        if (o.run_checks) run_regressions.push_back(r.run.id + " " + reg.metric);
-      }
-    if (regressions.empty() && run_regressions.empty()) summary << "  baseline " << o.baseline << ": no regression\n";
-  }
+  summary << AggregateSummary(suite, o.suite, results.size(), agg);
+  const BaselineVerdict verdict = CompareSuite(suite, results, baseline, o);
+  const std::vector<Regression>& regressions = verdict.regressions;
+  const std::vector<std::string>& run_regressions = verdict.run_regressions;
+  summary << verdict.lines;
   if (o.update_baseline) {
     WriteFileAtomic(o.baseline, BaselineJson(suite, results).dump(2) + "\n");
     summary << "  baseline written: " << o.baseline << "\n";

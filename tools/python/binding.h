@@ -52,13 +52,7 @@ YAML::Node YamlFromPython(py::handle value, const std::string& path);
 
 /// Visits a config struct (its Serialize) into a Python dict with typed values: numbers as
 /// float or int, enums as their names, lists, nested dicts.
-/// A std::array or std::vector field (written as a list, not recursed into as a struct).
-template <typename T>
-struct IsList : std::false_type {};
-template <typename U, size_t N>
-struct IsList<std::array<U, N>> : std::true_type {};
-template <typename U>
-struct IsList<std::vector<U>> : std::true_type {};
+using bifurc::internal::IsList;  // pipeline/core/yaml_archive.h
 
 class PyWriter {
  public:
@@ -108,7 +102,7 @@ class PyFlatWriter {
   template <typename T>
   void Visit(const char* key, T* value, const char* = "", Range = Range::Any()) {
     const std::string path = prefix_.empty() ? key : prefix_ + "." + key;
-    if constexpr (std::is_class_v<T> && !std::is_same_v<T, std::string> && !IsList<T>::value) {
+    if constexpr (bifurc::internal::IsConfigStruct<T>()) {
       Write(*value, path, out_);
     } else {
       (*out_)[py::str(path)] = PyWriter::ToPy(*value);

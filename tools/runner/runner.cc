@@ -202,23 +202,26 @@ void CheckTypingEvidence(const Scenario& s) {
 
 RunResult RunScenario(const Scenario& s, const RunOptions& o) { return RunScenario(s, o, KeysOf(s, o)); }
 
-RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& keys) {
-  ValidateForRun(s);
-  const auto t_run = std::chrono::steady_clock::now();
-  StageCache local(1);
-  StageCache* cache = o.cache ? o.cache : &local;
-  RunResult r;
-  r.scenario = s;
-  // A cached stage reports 0 s, unless it was loaded from the disk cache (the load time).
-  auto record = [&](const std::string& name, double seconds, bool cached) {
-    r.timing.push_back({name, seconds, cached});
-    if (o.on_stage) o.on_stage(r.timing.back());
-    if (o.cancel && o.cancel->load()) throw RunCancelled();
-  };
-  bool hit = false;
+namespace {
 
-  // The simulated scan: from memory, else from the disk cache, else anatomy + poses + frames.
-  bool simulated = false, from_disk = false;
+// Records each stage's time as a run ends it (progress lines through RunOptions::on_stage) and
+// stops a cancelled run between stages.
+struct StageRecorder {
+  const RunOptions& o;
+  RunResult* r;
+  void operator()(const std::string& name, double seconds, bool cached) const {
+    r->timing.push_back({name, seconds, cached});
+    if (o.on_stage) o.on_stage(r->timing.back());
+    if (o.cancel && o.cancel->load()) throw RunCancelled();
+  }
+};
+
+// The simulated scan (anatomy, poses, frames): from memory, else from the disk cache (bifurc
+// sweep --cache), else simulated. A cached stage reports 0 s, unless it was loaded from the disk
+// cache (the load time).
+void AcquireScan(const Scenario& s, const RunOptions& o, const StageKeys& keys, StageCache* cache, RunResult* r,
+                 const StageRecorder& record) {
+  bool hit = false, simulated = false, from_disk = false;
   double anatomy_s = 0, poses_s = 0, load_s = 0;
   bool anatomy_hit = true, poses_hit = true;
   std::shared_ptr<const PoseStage> disk_poses;
@@ -226,7 +229,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
   const std::string disk_file = o.disk_cache_dir.empty() || s.ultrasound.doppler.enabled
                                     ? std::string()
                                     : o.disk_cache_dir + "/" + HashHex(keys[Stage::kFrames]) + ".scan";
-  r.frames = cache->Get<Stage::kFrames>(
+  r->frames = cache->Get<Stage::kFrames>(
       keys[Stage::kFrames],
       [&]() -> std::shared_ptr<const FrameStage> {
         if (!disk_file.empty()) {
@@ -241,41 +244,59 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
           }
         }
         simulated = true;
-        r.anatomy = cache->Get<Stage::kAnatomy>(keys[Stage::kAnatomy], [&] { return MakeAnatomy(s, keys[Stage::kAnatomy], o.cancel); },
-                                             &anatomy_hit);
-        anatomy_s = anatomy_hit ? 0 : r.anatomy->seconds;
-        anatomy_hit = anatomy_hit || r.anatomy->loaded;  // reported as cached, with its load time
-        r.poses = cache->Get<Stage::kPoses>(keys[Stage::kPoses], [&] { return MakePoses(s, keys[Stage::kPoses]); }, &poses_hit);
-        poses_s = poses_hit ? 0 : r.poses->seconds;
-        auto frames = MakeFrames(s, *r.anatomy, *r.poses, o, keys[Stage::kFrames]);
-        if (!disk_file.empty()) SaveScanFile(disk_file, *r.poses, *frames);
+        r->anatomy = cache->Get<Stage::kAnatomy>(
+            keys[Stage::kAnatomy], [&] { return MakeAnatomy(s, keys[Stage::kAnatomy], o.cancel); }, &anatomy_hit);
+        anatomy_s = anatomy_hit ? 0 : r->anatomy->seconds;
+        anatomy_hit = anatomy_hit || r->anatomy->loaded;  // reported as cached, with its load time
+        r->poses = cache->Get<Stage::kPoses>(keys[Stage::kPoses], [&] { return MakePoses(s, keys[Stage::kPoses]); },
+                                             &poses_hit);
+        poses_s = poses_hit ? 0 : r->poses->seconds;
+        auto frames = MakeFrames(s, *r->anatomy, *r->poses, o, keys[Stage::kFrames]);
+        if (!disk_file.empty()) SaveScanFile(disk_file, *r->poses, *frames);
         return frames;
       },
       &hit);
-  if (!r.poses)
-    r.poses = cache->Get<Stage::kPoses>(
+  if (!r->poses)
+    r->poses = cache->Get<Stage::kPoses>(
         keys[Stage::kPoses], [&] { return disk_poses ? disk_poses : MakePoses(s, keys[Stage::kPoses]); }, &poses_hit);
-  if (!poses_hit && !disk_poses) poses_s = r.poses->seconds;
+  if (!poses_hit && !disk_poses) poses_s = r->poses->seconds;
   record("anatomy", anatomy_s, !simulated || anatomy_hit);
   record("poses", from_disk ? 0.0 : poses_s, from_disk || poses_hit);
-  record("frames", from_disk ? load_s : (hit ? 0.0 : r.frames->seconds), hit || from_disk);
+  record("frames", from_disk ? load_s : (hit ? 0.0 : r->frames->seconds), hit || from_disk);
+}
 
-  // The truth in W and what the sweep imaged.
-  r.truth = ToSweepTruth(r.frames->truth_L, r.poses->X_WL,
-                         ResolveInsertionClip(s.scoring.insertion_clip, s.phantom.preset));
-  r.extent.X_WI = r.poses->X_WI;
-  // The experts' labels, when the scenario models their uncertainty (scoring.label_*).
-  if (r.extent.X_WI.size() >= 2)
-    r.truth = WithLabelNoise(r.truth, r.extent.X_WI.back().translation() - r.extent.X_WI.front().translation(),
-                             s.scoring, s.seed);
+// The truth in W (with the experts' labels when scoring.label_* model their uncertainty) and
+// what the sweep imaged.
+void SetTruthAndExtent(const Scenario& s, RunResult* r) {
+  r->truth = ToSweepTruth(r->frames->truth_L, r->poses->X_WL,
+                          ResolveInsertionClip(s.scoring.insertion_clip, s.phantom.preset));
+  r->extent.X_WI = r->poses->X_WI;
+  if (r->extent.X_WI.size() >= 2)
+    r->truth = WithLabelNoise(r->truth, r->extent.X_WI.back().translation() - r->extent.X_WI.front().translation(),
+                              s.scoring, s.seed);
   const ProbeGeometry g = MakeProbeGeometry(s.probe);
-  r.extent.width_m = (g.out_width - 1) * g.pixel_x_m;
-  r.extent.depth_m = (g.out_height - 1) * g.pixel_y_m;
+  r->extent.width_m = (g.out_width - 1) * g.pixel_x_m;
+  r->extent.depth_m = (g.out_height - 1) * g.pixel_y_m;
+}
+
+}  // namespace
+
+RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& keys) {
+  ValidateForRun(s);
+  const auto t_run = std::chrono::steady_clock::now();
+  StageCache local(1);
+  StageCache* cache = o.cache ? o.cache : &local;
+  RunResult r;
+  r.scenario = s;
+  const StageRecorder record{o, &r};
+  AcquireScan(s, o, keys, cache, &r, record);
+  SetTruthAndExtent(s, &r);
   if (o.until == RunUntil::kFrames) {
     r.total_seconds = SecondsSince(t_run);
     return r;
   }
 
+  bool hit = false;
   r.segmentation = cache->Get<Stage::kSegmentation>(
       keys[Stage::kSegmentation],
       [&] { return MakeSegmentation(s, *r.poses, *r.frames, keys[Stage::kSegmentation], o); }, &hit);
@@ -296,6 +317,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
       &hit);
   record("detection", hit ? 0.0 : r.detection->seconds, hit);
 
+  // BIFURC after detection and the score: computed every run (milliseconds).
   auto t0 = std::chrono::steady_clock::now();
   const TypingEvidence evidence =
       TypingEvidenceOf(s, *r.poses, *r.frames, r.segmentation->output.masks, r.detection->detections);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <thread>
 
@@ -112,46 +113,98 @@ std::shared_ptr<const PoseStage> MakePoses(const Scenario& s, uint64_t key) {
   return p;
 }
 
+namespace {
+
+// What every frame of a sweep is rendered with (MakeFrames): the synthesizer, the realism's
+// look-alikes (once per anatomy) and the trees' flow for colour Doppler. A frame's bytes depend
+// on its pose, time, force and index only, so frames can be rendered in any order.
+class FrameRenderer {
+ public:
+  FrameRenderer(const Scenario& s, const AnatomyStage& anatomy, const PoseStage& poses, const RunOptions& o)
+      : s_(s), anatomy_(anatomy), poses_(poses), sim_(s.probe, s.ultrasound, s.seed), realism_(s.ultrasound.realism) {
+    options_.envelope = o.keep_envelope;
+    options_.mask = true;
+    if (realism_.enabled)
+      lookalikes_ = PlaceLookalikes(*anatomy.phantom, realism_.lookalikes, s.ultrasound.vessel_wall_mm * 1e-3, s.seed);
+    // Colour Doppler (ultrasound.doppler): the flow of the anatomy's trees; the B-mode is not touched.
+    if (s.ultrasound.doppler.enabled)
+      flow_ = std::make_unique<const TreeFlowField>(anatomy.drawn.scene, s.ultrasound.doppler.flow, realism_.pulsation,
+                                                    realism_.enabled && realism_.pulsation.enabled);
+  }
+
+  bool doppler() const { return flow_ != nullptr; }
+
+  // Frame k: its B-mode, label mask (and envelope, native image when kept).
+  void Render(int k, BModeWorkspace* workspace, BModeFrame* frame) const {
+    const uint64_t index = static_cast<uint64_t>(poses_.sweep.frames[k].frame);
+    if (!realism_.enabled) {
+      sim_.Render(*anatomy_.acoustic, poses_.X_LI[k], index, options_, workspace, frame);
+      return;
+    }
+    // The lumen deformation of the frame from its time and contact force (robot: MuJoCo's;
+    // straight sweep: the configured force).
+    const double force_n = k < static_cast<int>(poses_.contact_force_n.size())
+                               ? poses_.contact_force_n[k]
+                               : StraightSweepForce(realism_.compression, poses_.sweep.frames[k].time_s);
+    const FrameDeformation def = ComputeFrameDeformation(*anatomy_.phantom, realism_, poses_.X_LI[k],
+                                                         poses_.sweep.frames[k].time_s, force_n,
+                                                         s_.probe.aperture_width_mm * 1e-3);
+    const RealisticScene scene(*anatomy_.acoustic, lookalikes_, def);
+    sim_.Render(scene, poses_.X_LI[k], index, options_, workspace, frame);
+  }
+
+  // Frame k's colour Doppler velocity from its label mask (CV_32FC1).
+  cv::Mat Doppler(int k, const cv::Mat& labels) const {
+    return SimulateDoppler(s_.ultrasound.doppler, sim_.geometry(), labels, poses_.X_LI[k], *flow_,
+                           poses_.sweep.frames[k].time_s, s_.seed, static_cast<uint64_t>(poses_.sweep.frames[k].frame))
+        .velocity;
+  }
+
+ private:
+  const Scenario& s_;
+  const AnatomyStage& anatomy_;
+  const PoseStage& poses_;
+  const BModeSimulator sim_;
+  const RealismConfig& realism_;
+  RenderOptions options_;
+  Lookalikes lookalikes_;
+  std::unique_ptr<const TreeFlowField> flow_;
+};
+
+// Runs work(j) for j in [0, jobs), j = 0 on this thread, and waits for all; rethrows the first
+// exception any of them threw.
+void RunWorkers(int jobs, const std::function<void(int)>& work) {
+  std::vector<std::thread> threads;
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto guarded = [&](int j) {
+    try {
+      work(j);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+    }
+  };
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(guarded, j);
+  guarded(0);
+  for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace
+
 std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomyStage& anatomy,
                                              const PoseStage& poses, const RunOptions& o, uint64_t key) {
   const auto t0 = std::chrono::steady_clock::now();
   auto fs = std::make_shared<FrameStage>();
   fs->key = key;
-  const BModeSimulator sim(s.probe, s.ultrasound, s.seed);
+  const FrameRenderer renderer(s, anatomy, poses, o);
   const int n = static_cast<int>(poses.X_LI.size());
   fs->bmode.resize(n);
   fs->labels.resize(n);
   if (o.keep_envelope) fs->envelope.resize(n);
   if (o.keep_native) fs->native.resize(n);
-  RenderOptions ro;
-  ro.envelope = o.keep_envelope;
-  ro.mask = true;
-  // Realism: look-alikes once per anatomy, the lumen deformation per frame from its
-  // time and contact force (robot: MuJoCo's; straight sweep: the configured force).
-  const RealismConfig& realism = s.ultrasound.realism;
-  const double wall_m = s.ultrasound.vessel_wall_mm * 1e-3;
-  const Lookalikes lookalikes = realism.enabled
-                                    ? PlaceLookalikes(*anatomy.phantom, realism.lookalikes, wall_m, s.seed)
-                                    : Lookalikes{};
-  auto force_of = [&](int k) {
-    return k < static_cast<int>(poses.contact_force_n.size())
-               ? poses.contact_force_n[k]
-               : StraightSweepForce(realism.compression, poses.sweep.frames[k].time_s);
-  };
-  // Colour Doppler (ultrasound.doppler): the flow of the anatomy's trees, per frame from its
-  // label mask, pose and time; the B-mode is not touched.
-  const DopplerConfig& doppler = s.ultrasound.doppler;
-  std::unique_ptr<const TreeFlowField> flow;
-  if (doppler.enabled) {
-    flow = std::make_unique<const TreeFlowField>(anatomy.drawn.scene, doppler.flow, realism.pulsation,
-                                                 realism.enabled && realism.pulsation.enabled);
-    fs->doppler.resize(n);
-  }
-  // Frames in parallel: each frame's bytes depend on its pose, time, force and index only.
-  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int jobs = std::max(1, std::min(o.jobs > 0 ? o.jobs : hw, n));
-  std::vector<BModeWorkspace> workspaces(jobs);
-  std::atomic<size_t> rendered{0};
+  if (renderer.doppler()) fs->doppler.resize(n);
   // Each kind of frame goes into one block (ImageSlab), sized by the first frame rendered:
   // the Python module hands them to numpy without copying.
   std::once_flag slabs;
@@ -167,55 +220,27 @@ std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomySta
     slab(fs->labels, frame.mask);
     if (o.keep_envelope) slab(fs->envelope, frame.envelope);
     if (o.keep_native) slab(fs->native, frame.bmode_native);
-    if (flow) fs->doppler = ImageSlab(fs->doppler.size(), frame.mask.rows, frame.mask.cols, CV_32FC1);
+    if (renderer.doppler()) fs->doppler = ImageSlab(fs->doppler.size(), frame.mask.rows, frame.mask.cols, CV_32FC1);
   };
-  auto work = [&](int j) {
+  // Frames in parallel, frame k on worker k mod jobs: the bytes do not depend on the job count.
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = std::max(1, std::min(o.jobs > 0 ? o.jobs : hw, n));
+  std::vector<BModeWorkspace> workspaces(jobs);
+  std::atomic<size_t> rendered{0};
+  RunWorkers(jobs, [&](int j) {
     BModeFrame frame;
     for (int k = j; k < n; k += jobs) {
       if (o.cancel && o.cancel->load()) throw RunCancelled();
-      const uint64_t index = static_cast<uint64_t>(poses.sweep.frames[k].frame);
-      if (realism.enabled) {
-        const FrameDeformation def =
-            ComputeFrameDeformation(*anatomy.phantom, realism, poses.X_LI[k], poses.sweep.frames[k].time_s,
-                                    force_of(k), s.probe.aperture_width_mm * 1e-3);
-        const RealisticScene scene(*anatomy.acoustic, lookalikes, def);
-        sim.Render(scene, poses.X_LI[k], index, ro, &workspaces[j], &frame);
-      } else {
-        sim.Render(*anatomy.acoustic, poses.X_LI[k], index, ro, &workspaces[j], &frame);
-      }
+      renderer.Render(k, &workspaces[j], &frame);
       std::call_once(slabs, allocate, frame);
       into(fs->bmode, k, frame.bmode);
       into(fs->labels, k, frame.mask);
-      if (flow)
-        into(fs->doppler, k,
-             SimulateDoppler(doppler, sim.geometry(), fs->labels[k], poses.X_LI[k], *flow,
-                             poses.sweep.frames[k].time_s, s.seed, index)
-                 .velocity);
+      if (renderer.doppler()) into(fs->doppler, k, renderer.Doppler(k, fs->labels[k]));
       if (o.keep_envelope) into(fs->envelope, k, frame.envelope);
       if (o.keep_native) into(fs->native, k, frame.bmode_native);
       if (o.on_progress) o.on_progress("frames", ++rendered, static_cast<size_t>(n));
     }
-  };
-  std::vector<std::thread> threads;
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  for (int j = 1; j < jobs; ++j)
-    threads.emplace_back([&, j]() {
-      try {
-        work(j);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
-    });
-  try {
-    work(0);
-  } catch (...) {
-    std::lock_guard<std::mutex> lock(error_mutex);
-    if (!error) error = std::current_exception();
-  }
-  for (auto& t : threads) t.join();
-  if (error) std::rethrow_exception(error);
+  });
   for (const BModeWorkspace& w : workspaces) {
     for (int st = 0; st < BModeTimings::kNumStages; ++st) fs->timings.seconds[st] += w.timings.seconds[st];
     fs->timings.frames += w.timings.frames;

@@ -752,66 +752,93 @@ bool DownstreamOnly(const std::vector<ParamSpec>& params) {
   return true;
 }
 
-}  // namespace
-
-void RunSweep(const SweepPlan& plan, const std::string& dir_text, const SweepOptions& o) {
-  ValidateSweepOptions(o);
-  const fs::path dir(dir_text);
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw InputError("--out " + dir_text + ": cannot create directory");
-  fs::remove(dir / "result.json", ec);
-  const SweepMeta meta = MetaOf(plan, o);
-  ClaimFolder(dir, meta);
-  const std::string journal = (dir / "rows.journal").string();
-  std::map<size_t, std::string> done = ReadJournal(journal, meta);
-
-  // The rows of this shard not yet done, anatomy by anatomy (so that stages are shared).
+// The rows of this shard not yet done (the journal's), anatomy by anatomy so that a member's
+// stages are shared by its rows; `*shard_rows` gets how many rows the shard has in all.
+std::vector<size_t> RowsToDo(const SweepPlan& plan, const SweepOptions& o, const std::map<size_t, std::string>& done,
+                             size_t* shard_rows) {
   const size_t nm = plan.population.size(), nc = plan.configs.size();
   std::vector<size_t> todo;
-  size_t shard_rows = 0;
+  *shard_rows = 0;
   for (size_t m = 0; m < nm; ++m)
     for (size_t c = 0; c < nc; ++c) {
       const size_t row = c * nm + m;
       if (ShardOf(row, nm, o.shards) != o.shard) continue;
-      ++shard_rows;
+      ++*shard_rows;
       if (!done.count(row)) todo.push_back(row);
     }
-  // Parse each scenario file once; each member's scenario and stage keys once.
-  std::map<std::string, YAML::Node> files;
-  for (const PopulationMember& m : plan.population)
-    if (!files.count(m.file)) files[m.file] = ParseYamlFile(m.file);
-  // Rows whose swept keys only stages from the erosion trees on read (thresholds) re-read only
-  // their sections over the member's scenario and keep its upstream stage keys.
-  const bool downstream_only = DownstreamOnly(plan.config_params);
+  return todo;
+}
+
+// The scenario and stage keys of each row: each scenario file parsed once; when the swept keys
+// are read only by stages from the erosion trees on (thresholds: DownstreamOnly), each member's
+// scenario and keys are made once and a row re-reads only its pipeline and scoring sections.
+class RowScenarios {
+ public:
+  explicit RowScenarios(const SweepPlan& plan) : plan_(plan), downstream_only_(DownstreamOnly(plan.config_params)) {
+    for (const PopulationMember& m : plan.population)
+      if (!files_.count(m.file)) files_[m.file] = ParseYamlFile(m.file);
+    if (!downstream_only_) return;
+    bases_.resize(plan.population.size());
+    for (size_t mi = 0; mi < plan.population.size(); ++mi) {
+      bases_[mi].scenario = ScenarioFromYaml(files_.at(plan.population[mi].file), plan.population[mi].file,
+                                             MemberOverrides(mi));
+      bases_[mi].keys = KeysOf(bases_[mi].scenario);
+    }
+  }
+
+  // Row `row`'s scenario and keys for a run with `ro` (thread-safe).
+  void Of(size_t row, const RunOptions& ro, Scenario* s, StageKeys* keys) {
+    const size_t nm = plan_.population.size(), c = row / nm, mi = row % nm;
+    const PopulationMember& m = plan_.population[mi];
+    std::vector<std::string> ov = MemberOverrides(mi);
+    for (size_t p = 0; p < plan_.config_params.size(); ++p)
+      ov.push_back(plan_.config_params[p].key + "=" + plan_.configs[c][p]);
+    if (downstream_only_) {
+      DownstreamRow(bases_[mi].scenario, bases_[mi].keys, files_.at(m.file), m.file, ov, &yaml_mutex_, s, keys);
+      return;
+    }
+    YAML::Node root;
+    {
+      std::lock_guard<std::mutex> lock(yaml_mutex_);
+      root = YAML::Clone(files_.at(m.file));
+    }
+    *s = ScenarioFromYaml(root, m.file, ov);
+    *keys = KeysOf(*s, ro);
+  }
+
+ private:
+  std::vector<std::string> MemberOverrides(size_t mi) const {
+    std::vector<std::string> ov = plan_.population[mi].overrides;
+    ov.push_back("seed=" + std::to_string(plan_.population[mi].seed));
+    return ov;
+  }
   struct MemberBase {
     Scenario scenario;
     StageKeys keys;
   };
-  std::vector<MemberBase> bases(nm);
-  if (downstream_only)
-    for (size_t mi = 0; mi < nm; ++mi) {
-      const PopulationMember& m = plan.population[mi];
-      std::vector<std::string> ov = m.overrides;
-      ov.push_back("seed=" + std::to_string(m.seed));
-      bases[mi].scenario = ScenarioFromYaml(files.at(m.file), m.file, ov);
-      bases[mi].keys = KeysOf(bases[mi].scenario);
-    }
-  std::mutex yaml_mutex, io_mutex;
-  const int fd = ::open(journal.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  if (fd < 0) throw InputError(journal + ": cannot open for appending");
+  const SweepPlan& plan_;
+  const bool downstream_only_;
+  std::map<std::string, YAML::Node> files_;
+  std::vector<MemberBase> bases_;
+  std::mutex yaml_mutex_;  // yaml-cpp nodes share state: one reader at a time
+};
+
+// Runs the rows `todo` on the sweep's threads, each appended to the journal `fd` as one write
+// when it ends (a kill leaves at most one torn line, which the next run redoes). Throws the
+// first row's error naming the row; RunCancelled when o.cancel was set (the journal holds the
+// rows done: a rerun resumes).
+void RunRows(const SweepPlan& plan, const SweepMeta& meta, const SweepOptions& o, const std::vector<size_t>& todo,
+             int fd, const std::string& journal, Progress* progress) {
+  RowScenarios scenarios(plan);
+  const size_t nm = plan.population.size();
+  std::mutex io_mutex;
   StageCache cache(256);
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = std::max(1, std::min<int>(o.jobs > 0 ? o.jobs : hw, static_cast<int>(std::max<size_t>(1, todo.size()))));
   std::atomic<size_t> next{0};
-  std::atomic<bool> failed{false};
+  std::atomic<bool> failed{false}, cancelled{false};
   std::string error;
   bool error_is_input = true;
-  // Progress on a terminal (tools/runner/progress.h); rows done before a resume count, not in the rate.
-  Progress progress("bifurc sweep:", shard_rows, "rows", Progress::Wanted(o.quiet));
-  progress.SetOffset(done.size());
-  if (o.shards > 1) progress.SetSuffix(" of shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards));
-  std::atomic<bool> cancelled{false};
   auto work = [&]() {
     while (!failed && !cancelled) {
       if (o.cancel != nullptr && o.cancel->load()) {
@@ -820,13 +847,9 @@ void RunSweep(const SweepPlan& plan, const std::string& dir_text, const SweepOpt
       }
       const size_t i = next++;
       if (i >= todo.size()) return;
-      const size_t row = todo[i], c = row / nm, mi = row % nm;
-      const PopulationMember& m = plan.population[mi];
+      const size_t row = todo[i];
+      const PopulationMember& m = plan.population[row % nm];
       try {
-        std::vector<std::string> ov = m.overrides;
-        ov.push_back("seed=" + std::to_string(m.seed));
-        for (size_t p = 0; p < plan.config_params.size(); ++p)
-          ov.push_back(plan.config_params[p].key + "=" + plan.configs[c][p]);
         RunOptions ro;
         ro.jobs = jobs > 1 ? 1 : 0;
         ro.cache = &cache;
@@ -834,26 +857,15 @@ void RunSweep(const SweepPlan& plan, const std::string& dir_text, const SweepOpt
         ro.cancel = o.cancel;
         Scenario s;
         StageKeys keys;
-        if (downstream_only) {
-          DownstreamRow(bases[mi].scenario, bases[mi].keys, files.at(m.file), m.file, ov, &yaml_mutex, &s, &keys);
-        } else {
-          YAML::Node root;
-          {
-            std::lock_guard<std::mutex> lock(yaml_mutex);
-            root = YAML::Clone(files.at(m.file));
-          }
-          s = ScenarioFromYaml(root, m.file, ov);
-          keys = KeysOf(s, ro);
-        }
+        scenarios.Of(row, ro, &s, &keys);
         const RunResult r = RunScenario(s, ro, keys);
         const json metrics = RunMetricsJson(r.score, &r.segmentation->quality);
         const std::string body = std::to_string(row) + "\t" + RowLine(row, meta, m, metrics);
         const std::string line = body + "\t" + HashHex(HashText(body)) + "\n";
         std::lock_guard<std::mutex> lock(io_mutex);
-        // One write per row: a kill leaves at most one torn line, which the next run redoes.
         if (::write(fd, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
           throw InputError(journal + ": write failed");
-        progress.Add();
+        progress->Add();
       } catch (const RunCancelled&) {
         cancelled = true;
       } catch (const std::exception& e) {
@@ -870,36 +882,71 @@ void RunSweep(const SweepPlan& plan, const std::string& dir_text, const SweepOpt
   for (int j = 1; j < jobs; ++j) threads.emplace_back(work);
   work();
   for (auto& t : threads) t.join();
-  ::close(fd);
   if (failed) {
     if (error_is_input) throw InputError(error);
     throw std::runtime_error(error);
   }
-  if (cancelled) {
-    progress.Finish(false);
-    throw RunCancelled();  // the journal holds the rows done: a rerun resumes
-  }
-  progress.Finish(true);
-  done = ReadJournal(journal, meta);
-  std::map<size_t, std::string> mine;
-  for (const auto& [row, csv] : done)
-    if (ShardOf(row, nm, o.shards) == o.shard) mine.emplace(row, csv);
-  BIFURC_CHECK_MSG(mine.size() == shard_rows, "sweep: " << mine.size() << " of " << shard_rows << " rows done");
-  if (o.shards == 1) {
-    Finish(dir, meta, mine, o);
-    return;
-  }
-  // A shard: its rows and a completion marker; bifurc merge writes the rest.
+  if (cancelled) throw RunCancelled();
+}
+
+// A shard's outputs: its rows and a completion marker (bifurc merge writes the rest).
+void FinishShard(const fs::path& dir, const SweepMeta& meta, const std::map<size_t, std::string>& rows,
+                 const SweepOptions& o) {
   std::string results = ResultsHeader(meta);
-  for (const auto& [row, csv] : mine) results += csv + "\n";
+  for (const auto& [row, csv] : rows) results += csv + "\n";
   WriteFileAtomic((dir / "results.csv").string(), results);
   WriteFileAtomic((dir / "result.json").string(),
                   json{{"command", "sweep"}, {"hash", meta.hash}, {"shard", o.shard}, {"shards", o.shards},
-                       {"rows", mine.size()}, {"complete", true}}
+                       {"rows", rows.size()}, {"complete", true}}
                           .dump(2) + "\n");
   if (!o.quiet)
-    std::cout << "sweep shard " << o.shard << "/" << o.shards << ": " << mine.size() << " rows in "
+    std::cout << "sweep shard " << o.shard << "/" << o.shards << ": " << rows.size() << " rows in "
               << (dir / "results.csv").string() << " (combine the shards with bifurc merge)\n";
+}
+
+}  // namespace
+
+void RunSweep(const SweepPlan& plan, const std::string& dir_text, const SweepOptions& o) {
+  ValidateSweepOptions(o);
+  // The folder: claimed for this sweep, its journal of the rows done (a rerun resumes).
+  const fs::path dir(dir_text);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw InputError("--out " + dir_text + ": cannot create directory");
+  fs::remove(dir / "result.json", ec);
+  const SweepMeta meta = MetaOf(plan, o);
+  ClaimFolder(dir, meta);
+  const std::string journal = (dir / "rows.journal").string();
+  const std::map<size_t, std::string> done = ReadJournal(journal, meta);
+  size_t shard_rows = 0;
+  const std::vector<size_t> todo = RowsToDo(plan, o, done, &shard_rows);
+
+  // The rows, with progress on a terminal (rows done before a resume count, not in the rate).
+  const int fd = ::open(journal.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  if (fd < 0) throw InputError(journal + ": cannot open for appending");
+  Progress progress("bifurc sweep:", shard_rows, "rows", Progress::Wanted(o.quiet));
+  progress.SetOffset(done.size());
+  if (o.shards > 1) progress.SetSuffix(" of shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards));
+  try {
+    RunRows(plan, meta, o, todo, fd, journal, &progress);
+  } catch (const RunCancelled&) {
+    ::close(fd);
+    progress.Finish(false);
+    throw;
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  ::close(fd);
+  progress.Finish(true);
+
+  // This shard's rows, from the journal: the whole sweep's outputs, or a shard's.
+  std::map<size_t, std::string> mine;
+  for (const auto& [row, csv] : ReadJournal(journal, meta))
+    if (ShardOf(row, plan.population.size(), o.shards) == o.shard) mine.emplace(row, csv);
+  BIFURC_CHECK_MSG(mine.size() == shard_rows, "sweep: " << mine.size() << " of " << shard_rows << " rows done");
+  if (o.shards == 1) Finish(dir, meta, mine, o);
+  else FinishShard(dir, meta, mine, o);
 }
 
 void MergeSweeps(const std::vector<std::string>& dirs, const std::string& out, const SweepOptions& o) {
