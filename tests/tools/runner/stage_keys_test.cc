@@ -391,53 +391,42 @@ class Checker {
     }
   }
 
+  // The changes of `group` together: accepted by the scenario and leaving the stage's key as
+  // it is, the stage is computed once and compared; otherwise (or when it differs) the group is
+  // split in halves, down to the one key that changes the output.
   void Verify(Stage st, const std::vector<const Change*>& group, CheckResult* r) {
     if (group.empty()) return;
-    // Together, as many as the scenario accepts while the stage's key stays the same; the rest
-    // in a group of their own.
     std::vector<std::pair<std::string, std::string>> sets;
-    std::vector<const Change*> joined, rest;
-    Scenario joint = s0_;
-    for (const Change* c : group) {
-      auto trial = sets;
-      trial.push_back({c->key, c->value});
-      Scenario s;
-      if (Accepts(trial, &s) && keys_of_(s)[st] == k0_[st]) {
-        sets = trial;
-        joined.push_back(c);
-        joint = s;
-      } else {
-        rest.push_back(c);
-      }
-    }
-    if (joined.empty()) return;  // (cannot happen: a change alone is accepted and keeps the key)
+    for (const Change* c : group) sets.push_back({c->key, c->value});
+    Scenario joint;
+    const bool accepted = Accepts(sets, &joint) && keys_of_(joint)[st] == k0_[st];
     std::string digest, internal_error;
-    bool failed_to_compute = false;
-    try {
-      ++r->recomputed;
-      digest = Compute(joint, keys_of_(joint), {st}, o0_).DigestOf(st);
-    } catch (const InputError&) {
-      failed_to_compute = true;  // e.g. an anatomy the values make impossible together
-    } catch (const std::exception& e) {
-      internal_error = e.what();  // the stage refused the outputs it was given: stale, too
-    }
-    if (failed_to_compute || !internal_error.empty() || digest != d0_[st]) {
-      if (joined.size() == 1) {
-        const std::string what = joined[0]->key + "=" + joined[0]->value;
-        if (!internal_error.empty())
-          r->failures.push_back(base_.name + ": " + what + " makes " + DeclarationOf(st).name +
-                                " fail over the outputs of the stages it reads, whose keys did not change: " +
-                                internal_error + " (a read missing from a declaration)");
-        else if (!failed_to_compute)
-          r->failures.push_back(base_.name + ": " + what + " changes the output of " + DeclarationOf(st).name +
-                                " but not its key (a read missing from its declaration)");
-      } else {
-        const size_t half = joined.size() / 2;
-        Verify(st, {joined.begin(), joined.begin() + half}, r);
-        Verify(st, {joined.begin() + half, joined.end()}, r);
+    bool failed_to_compute = !accepted;
+    if (accepted) {
+      try {
+        ++r->recomputed;
+        digest = Compute(joint, keys_of_(joint), {st}, o0_).DigestOf(st);
+      } catch (const InputError&) {
+        failed_to_compute = true;  // e.g. an anatomy the values make impossible together
+      } catch (const std::exception& e) {
+        internal_error = e.what();  // the stage refused the outputs it was given: stale, too
       }
     }
-    if (rest.size() < group.size()) Verify(st, rest, r);
+    if (!failed_to_compute && internal_error.empty() && digest == d0_[st]) return;
+    if (group.size() > 1) {
+      const size_t half = group.size() / 2;
+      Verify(st, {group.begin(), group.begin() + half}, r);
+      Verify(st, {group.begin() + half, group.end()}, r);
+      return;
+    }
+    const std::string what = group[0]->key + "=" + group[0]->value;
+    if (!internal_error.empty())
+      r->failures.push_back(base_.name + ": " + what + " makes " + DeclarationOf(st).name +
+                            " fail over the outputs of the stages it reads, whose keys did not change: " +
+                            internal_error + " (a read missing from a declaration)");
+    else if (!failed_to_compute)
+      r->failures.push_back(base_.name + ": " + what + " changes the output of " + DeclarationOf(st).name +
+                            " but not its key (a read missing from its declaration)");
   }
 
   const Base& base_;
