@@ -6,6 +6,7 @@
 add_library(bifurc_scoring
   truth.cc
   scoring.cc
+  needle_outcome.cc
   metrics.cc
   score_json.cc
 )
