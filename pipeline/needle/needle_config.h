@@ -97,7 +97,8 @@ struct NeedleConfig {
     a->Visit("frames", &frames, "images at the insertion pose while the needle advances (--save needle)",
              Range::Closed(2, 200).Because("a few per mm of advance; the frames stay in memory"));
   }
-  /// Checks the gauge has an entry (NeedleOuterDiameterM) and that antegrade is out of plane.
+  /// Checks the gauge has an entry (NeedleOuterDiameterM); the in-plane / antegrade contradiction
+  /// is refused with the other cross-key checks (tools/runner/runner.h, CheckNeedleKeys).
   void Validate() const;
 };
 

@@ -59,6 +59,22 @@ Counts CountsOf(const Runs& runs) {
 
 json Rate(int a, int b) { return b > 0 ? json(double(a) / b) : json(nullptr); }
 
+// An end of the 95 % Wilson score interval (side -1 low, +1 high) of `flag`'s rate over the runs
+// that sent a needle; null without one.
+json WilsonBound(const std::vector<json>& runs, const std::string& flag, int side) {
+  int n = 0, k = 0;
+  for (const json& m : runs)
+    if (m.value("needle_sent", false)) {
+      ++n;
+      k += m[flag].is_boolean() && m[flag].get<bool>();
+    }
+  if (n == 0) return json(nullptr);
+  const double z = 1.959963984540054, p = double(k) / n;
+  const double centre = (p + z * z / (2 * n)) / (1 + z * z / n);
+  const double half = z / (1 + z * z / n) * std::sqrt(p * (1 - p) / n + z * z / (4.0 * n * n));
+  return json(std::clamp(centre + side * half, 0.0, 1.0));
+}
+
 double Mean(const std::vector<double>& v) {
   double mean = 0;
   for (double e : v) mean += e;
@@ -149,6 +165,60 @@ const std::vector<RunMetric>& RunMetricList() {
     typing->omit_when_null = true;
     typing->sweep_column = false;
     typing->Shown("vessel typing accuracy (tracks typed right)", "", 3);
+    // The needle (docs/needle.md), for runs that send one (needle.enabled); the outcome flags are
+    // null when the needle was not sent (no bifurcation, no insertion point, no artery found).
+    auto needle_flag = [&](const char* name, Better better, bool lost, const char* label, const char* column,
+                           bool NeedleOutcome::*field, const char* doc) {
+      RunMetric* x = add({name, MetricType::kBool, "", better, false,
+                          [field](const Score& s, const SegmentationQuality*) {
+                            return s.needle->sent ? json(*s.needle.*field) : json(nullptr);
+                          },
+                          lost, "", 0, doc});
+      x->applies = [](const Score& s) { return s.needle.has_value(); };
+      x->Shown(label, column);
+      return x;
+    };
+    RunMetric* sent = add({"needle_sent", MetricType::kBool, "", Better::kNeither, false,
+                           [](const Score& s, const SegmentationQuality*) { return json(s.needle->sent); }, false, "",
+                           0,
+                           "the robot sent a needle (false: no bifurcation, no insertion point, or no artery in the "
+                           "site image; counted apart in aggregates)"});
+    sent->applies = [](const Score& s) { return s.needle.has_value(); };
+    sent->Shown("needle sent");
+    needle_flag("cannulation_success", Better::kHigher, true, "cannulation success (first pass)", "needle",
+                &NeedleOutcome::cannulation_success,
+                "first pass: the needle entered the CFA between its carina and its cranial limit (ligament; pig and "
+                "phantom: the experts' range), no vein or other vessel crossed, the tip in the lumen");
+    needle_flag("low_stick", Better::kLower, false, "low stick (below the bifurcation)", "", &NeedleOutcome::low_stick,
+                "the arterial puncture lies caudal of the carina (into the SFA or PFA)");
+    needle_flag("high_stick", Better::kLower, false, "high stick (above the cranial limit)", "",
+                &NeedleOutcome::high_stick, "the arterial puncture lies cranial of the safe segment's limit");
+    needle_flag("vein_crossed", Better::kLower, false, "vein crossed", "", &NeedleOutcome::vein_crossed,
+                "the needle punctured or grazed a vein before its tip stopped");
+    needle_flag("back_wall_crossed", Better::kLower, false, "back wall crossed", "", &NeedleOutcome::back_wall_crossed,
+                "the tip passed through the punctured artery's back wall (or transfixed a pressed-flat lumen)");
+    needle_flag("needle_miss", Better::kLower, false, "needle missed the artery", "", &NeedleOutcome::needle_miss,
+                "no artery punctured (passed beside it, stopped short, or on its tented wall)");
+    RunMetric* dist = add({"puncture_to_carina_mm", MetricType::kNumber, "mm", Better::kNeither, false,
+                           [](const Score& s, const SegmentationQuality*) {
+                             return s.needle->sent && s.needle->artery_punctured
+                                        ? NumberOrNull(s.needle->puncture_to_carina_m * 1e3)
+                                        : json(nullptr);
+                           },
+                           false, "", 0,
+                           "signed distance along the parent artery from the carina to the arterial puncture (mm; "
+                           "negative: into a branch)"});
+    dist->applies = [](const Score& s) { return s.needle.has_value(); };
+    dist->Shown("puncture to the carina along the artery (mm)", "", 1);
+    RunMetric* head = add({"puncture_over_femoral_head", MetricType::kBool, "", Better::kHigher, false,
+                           [](const Score& s, const SegmentationQuality*) {
+                             return s.needle->over_femoral_head ? json(*s.needle->over_femoral_head) : json(nullptr);
+                           },
+                           false, "", 0,
+                           "the arterial puncture lies over the femoral head (compressible); null without a head or a "
+                           "puncture"});
+    head->applies = [](const Score& s) { return s.needle.has_value(); };
+    head->Shown("puncture over the femoral head");
     for (RunMetric& x : m) x.headline = x.name == "success";
     return m;
   }();
@@ -241,6 +311,63 @@ const std::vector<AggregateMetric>& AggregateMetricList() {
                            "mean typing accuracy over the runs that type vessels; only in suites that do"};
     typing.omit_when_null = true;
     add(typing)->Shown("mean vessel typing accuracy", "", 3);
+    // The needle: rates over the runs that sent one; those that did not are counted apart.
+    auto needle_rate = [&](const char* name, const char* flag, Better better, std::optional<double> tolerance,
+                           const char* label, const char* column, const char* doc) {
+      AggregateMetric x{name, "", better,
+                        [flag = std::string(flag)](const Runs& runs) {
+                          int sent = 0, yes = 0;
+                          for (const json& m : runs)
+                            if (m.value("needle_sent", false)) {
+                              ++sent;
+                              yes += m[flag].is_boolean() && m[flag].get<bool>();
+                            }
+                          return Rate(yes, sent);
+                        },
+                        tolerance, true, false, doc};
+      x.omit_when_null = true;
+      add(x)->Shown(label, column, 3);
+    };
+    auto needle_count = [&](const char* name, bool sent, const char* label, const char* doc) {
+      AggregateMetric x{name, "count", Better::kNeither,
+                        [sent](const Runs& runs) {
+                          int n = 0, any = 0;
+                          for (const json& m : runs)
+                            if (m.contains("needle_sent")) {
+                              ++any;
+                              n += m["needle_sent"].get<bool>() == sent;
+                            }
+                          return any ? json(n) : json(nullptr);
+                        },
+                        std::nullopt, true, false, doc};
+      x.omit_when_null = true;
+      add(x)->Shown(label);
+    };
+    needle_count("needle_runs_sent", true, "runs that sent a needle", "runs whose robot sent the needle");
+    needle_count("needle_runs_not_sent", false, "runs that sent no needle",
+                 "runs without a needle (no bifurcation, no insertion point, no artery found): counted apart");
+    needle_rate("cannulation_success_rate", "cannulation_success", Better::kHigher, 0.0, "cannulation success rate",
+                "cannulation", "first-pass CFA cannulations / needles sent (docs/needle.md)");
+    AggregateMetric low{"cannulation_success_ci95_low", "", Better::kNeither,
+                        [](const Runs& runs) { return WilsonBound(runs, "cannulation_success", -1); }, std::nullopt,
+                        true, false, "its 95 % Wilson interval, lower end"};
+    low.omit_when_null = true;
+    add(low)->Shown("cannulation success, 95 % interval low", "", 3);
+    AggregateMetric high{"cannulation_success_ci95_high", "", Better::kNeither,
+                         [](const Runs& runs) { return WilsonBound(runs, "cannulation_success", 1); }, std::nullopt,
+                         true, false, "its 95 % Wilson interval, upper end"};
+    high.omit_when_null = true;
+    add(high)->Shown("cannulation success, 95 % interval high", "", 3);
+    needle_rate("low_stick_rate", "low_stick", Better::kLower, std::nullopt, "low-stick rate", "",
+                "punctures below the carina / needles sent");
+    needle_rate("high_stick_rate", "high_stick", Better::kLower, std::nullopt, "high-stick rate", "",
+                "punctures above the cranial limit / needles sent");
+    needle_rate("vein_crossing_rate", "vein_crossed", Better::kLower, std::nullopt, "vein-crossing rate", "",
+                "needles that crossed a vein / needles sent");
+    needle_rate("back_wall_rate", "back_wall_crossed", Better::kLower, std::nullopt, "back-wall rate", "",
+                "needles through the artery's back wall / needles sent");
+    needle_rate("needle_miss_rate", "needle_miss", Better::kLower, std::nullopt, "needle-miss rate", "",
+                "needles that punctured no artery / needles sent");
     for (AggregateMetric& x : m) x.headline = x.name == "success_rate";
     return m;
   }();
@@ -251,6 +378,7 @@ json RunMetricsJson(const Score& score, const SegmentationQuality* segmentation)
   json m;
   for (const RunMetric& x : RunMetricList()) {
     if (x.needs_segmentation && !segmentation) continue;
+    if (x.applies && !x.applies(score)) continue;
     json v = x.compute(score, segmentation);
     if (!(x.omit_when_null && v.is_null())) m[x.name] = std::move(v);
   }

@@ -45,6 +45,10 @@ struct RunMetric {
   bool omit_when_null = false;
   /// A column of a sweep's results.csv.
   bool sweep_column = true;
+  /// When given and false for a run's Score, the metric is left out of that run's metrics (the
+  /// needle's, for runs without a needle): unlike omit_when_null, a run it applies to writes its
+  /// null (a needle not sent has no outcome).
+  std::function<bool(const Score&)> applies{};
   // How the report pages show it (tools/report/assets/*.js read these through the page data).
   std::string label{};   ///< what a reader is told it is ("target found"); empty: its name
   std::string column{};  ///< its heading in the pages' run tables (suite runs, sweep rows); empty: no column

@@ -68,6 +68,8 @@ NeedleOutcome ClassifyNeedle(const Eigen::Vector3d& entry_W, const Eigen::Vector
                              const std::vector<NeedleCrossing>& crossings, const NeedleTruth& truth,
                              const NeedleTenting& tenting) {
   NeedleOutcome o;
+  o.cranial_limit = truth.cranial_limit;
+  o.cranial_limit_m = truth.cranial_limit_m;
   o.sent = true;
   o.entry_W = entry_W;
   o.direction_W = direction_W.normalized();

@@ -79,6 +79,9 @@ struct NeedleOutcome {
   double puncture_to_carina_m = 0;
   /// Signed distance from the safe segment's cranial limit (m): positive above it (a high stick).
   double puncture_to_cranial_limit_m = 0;
+  /// The safe segment's cranial limit judged against (NeedleTruth's, copied).
+  std::string cranial_limit;
+  double cranial_limit_m = 0;
   std::optional<bool> over_femoral_head;  ///< none without a femoral head or a puncture
   bool tip_in_lumen = false;         ///< the tip lies in the punctured artery's lumen
   bool back_wall_crossed = false;    ///< the tip passed through the artery's back wall

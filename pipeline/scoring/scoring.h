@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "pipeline/method/bifurcation.h"
+#include "pipeline/scoring/needle_outcome.h"
 #include "pipeline/scoring/truth.h"
 #include "pipeline/core/yaml_archive.h"
 
@@ -146,6 +147,9 @@ struct Score {
   /// Per-track vessel typing accuracy against the truth (pipeline/method/vessel_typing.h), set
   /// by the runner when pipeline.vessel_typing is on; absent otherwise.
   std::optional<double> typing_accuracy;
+  /// The needle sent from the chosen site (pipeline/scoring/needle_outcome.h), set by the runner
+  /// when needle.enabled; absent otherwise (a recorded sweep has none).
+  std::optional<NeedleOutcome> needle;
 };
 
 /// Matches `found` (ordered as the pipeline reports them, earliest first) to `truth`.

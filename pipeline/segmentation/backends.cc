@@ -71,6 +71,9 @@ std::vector<SegmentationBackend> MakeBackends() {
     b.segment = [](const SegmentationConfig& c, const SegmentationInput& in, const OnFrame&) {
       return SegmentDegraded(in, c);
     };
+    b.extend = [](const SegmentationConfig& c, const SegmentationInput& in, const SegmentationOutput& scan) {
+      return DegradeMasks(in, c, scan.degraded_strength);
+    };
     list.push_back(std::move(b));
   }
   {
@@ -143,6 +146,13 @@ SegmentationOutput Segment(const SegmentationConfig& config, const SegmentationI
 const std::vector<SegmentationBackend>& SegmentationBackends() {
   static const std::vector<SegmentationBackend> kList = MakeBackends();
   return kList;
+}
+
+std::vector<cv::Mat> SegmentMore(const SegmentationConfig& config, const SegmentationInput& input,
+                                 const SegmentationOutput& scan) {
+  const SegmentationBackend& b = SegmentationBackendOf(config.backend);
+  if (b.extend) return b.extend(config, input, scan);
+  return b.segment(config, input, {}).masks;
 }
 
 const SegmentationBackend& SegmentationBackendOf(SegmentationBackendKind kind) {

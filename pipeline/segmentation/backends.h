@@ -46,6 +46,10 @@ struct SegmentationBackend {
   std::function<void(const SegmentationConfig&, const SegmentationOutput&, nlohmann::json*)> describe;
   /// The masks of a scan (one CV_8UC1 0/255 per frame); `input` has what `input` above says.
   std::function<SegmentationOutput(const SegmentationConfig&, const SegmentationInput&, const OnFrame&)> segment;
+  /// More frames of a scan `segment` already segmented (the needle's site images), the way that
+  /// scan was (degraded: its calibrated strength, not calibrated again). Empty: `segment`.
+  std::function<std::vector<cv::Mat>(const SegmentationConfig&, const SegmentationInput&, const SegmentationOutput& scan)>
+      extend;
 };
 
 /// Every backend, in the order `bifurc keys` lists them.
@@ -53,5 +57,9 @@ const std::vector<SegmentationBackend>& SegmentationBackends();
 
 /// The entry of `kind` (every kind has one: a test checks it).
 const SegmentationBackend& SegmentationBackendOf(SegmentationBackendKind kind);
+
+/// Masks of more frames of a scan segmented as `scan` (the backend's `extend`, else `segment`).
+std::vector<cv::Mat> SegmentMore(const SegmentationConfig& config, const SegmentationInput& input,
+                                 const SegmentationOutput& scan);
 
 }  // namespace bifurc

@@ -315,6 +315,12 @@ ScanResult SimulateScan(const RobotConfig& robot, const ScanConfig& scan, uint64
   return result;
 }
 
+Eigen::Isometry3d TrueImageInProbe(const RobotConfig& robot, const ScanConfig& scan, const ScanImageConfig& image) {
+  ScanResult r;
+  robot_sweep::SetImageCalibration(robot.probe, image, scan.faults, &r);
+  return r.X_PI_true;
+}
+
 RecordedSweep ToRecordedSweep(const ScanResult& result, const std::string& dir) {
   RecordedSweep sweep;
   sweep.dir = dir;

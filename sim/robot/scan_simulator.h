@@ -42,6 +42,10 @@ ScanResult SimulateScan(const RobotConfig& robot, const ScanConfig& scan, uint64
 /// images empty) for folder `dir`.
 RecordedSweep ToRecordedSweep(const ScanResult& result, const std::string& dir);
 
+/// X_PI as it truly is on the robot: the nominal image-in-probe pose with the scan's
+/// calibration faults (scan.faults.calibration_*), as SimulateScan images with it.
+Eigen::Isometry3d TrueImageInProbe(const RobotConfig& robot, const ScanConfig& scan, const ScanImageConfig& image);
+
 /// true_poses.csv rows: the true X_WI of the kept frames, in frames.csv format.
 std::vector<SweepFrame> TrueImagePoseRows(const ScanResult& result);
 

@@ -58,7 +58,7 @@ void Execute(const RunCommandOptions& o) {
   if (report.files.doppler && !s.ultrasound.doppler.enabled)
     throw InputError("--save doppler: writes the colour Doppler frames, which ultrasound.doppler.enabled: false does not "
                      "simulate; set ultrasound.doppler.enabled: true");
-  const int total = static_cast<int>(StageNames().size());
+  const int total = static_cast<int>(StageNames().size()) - (s.needle.enabled ? 0 : 1);  // the needle: when enabled
   int index = 0;
   // Frames done / total, elapsed and time left on a terminal (tools/runner/progress.h).
   auto progress = std::make_shared<StageProgress>("bifurc run:", Progress::Wanted(o.quiet));

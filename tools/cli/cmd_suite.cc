@@ -95,6 +95,15 @@ std::string AggregateSummary(const Suite& suite, const std::string& file, size_t
           << Num(agg["false_positives_per_scan"], 3) << ", insertion-hit rate " << Num(agg["insertion_hit_rate"], 3) << " ("
           << agg["runs_insertion_range_empty"].get<int>() << " runs with an empty insertion range, counted apart)"
           << ", mean IoU " << Num(agg["mean_iou"], 3) << "\n";
+  auto count = [&agg](const char* key) { return agg.contains(key) && agg[key].is_number() ? agg[key].get<int>() : 0; };
+  auto rate = [&agg](const char* key) { return Num(agg.contains(key) ? agg[key] : json(nullptr), 3); };
+  if (count("needle_runs_sent") + count("needle_runs_not_sent") > 0)
+    summary << "  needle (docs/needle.md): " << count("needle_runs_sent") << " sent ("
+            << count("needle_runs_not_sent") << " runs sent none, counted apart); cannulation success "
+            << rate("cannulation_success_rate") << " [95 % " << rate("cannulation_success_ci95_low") << ", "
+            << rate("cannulation_success_ci95_high") << "], low stick " << rate("low_stick_rate") << ", high stick "
+            << rate("high_stick_rate") << ", vein crossed " << rate("vein_crossing_rate") << ", back wall "
+            << rate("back_wall_rate") << ", miss " << rate("needle_miss_rate") << "\n";
   return summary.str();
 }
 

@@ -169,7 +169,7 @@ void BindRun(py::module_& m) {
           o.keep_native = native;
           o.cache = cache;
           o.cancel = &job.cancel;
-          const int total = static_cast<int>(StageNames().size());
+          const int total = static_cast<int>(StageNames().size()) - (s.value.needle.enabled ? 0 : 1);
           int index = 0;
           o.on_stage = [&](const StageTime& t) {
             job.Post({{"stage", t.stage}, {"seconds", t.seconds}, {"cached", t.cached}, {"index", ++index},

@@ -17,6 +17,7 @@
 #include "pipeline/method/result_io.h"
 #include "tools/runner/anatomy_truth.h"
 #include "tools/runner/image_files.h"
+#include "tools/runner/stage_make.h"
 #include "tools/report/run_figures.h"
 #include "tools/report/run_formats.h"
 
@@ -39,6 +40,78 @@ std::string Fixed(double v, int digits = 1) {
   os << std::fixed << std::setprecision(digits) << v;
   return os.str();
 }
+
+// The needle in result.json (docs/needle.md): the plan as the robot believed it, the needle as
+// executed, and its outcome.
+json NeedleJson(const NeedleStage& n, const NeedleOutcome& o) {
+  json plan = {{"sent", n.plan.sent}};
+  if (!n.plan.sent) plan["not_sent"] = n.plan.not_sent;
+  if (n.plan.sent) {
+    plan["bifurcation"] = n.plan.bifurcation;
+    plan["insertion_point_mm"] = internal::PointMmJson(n.plan.insertion_W);
+    plan["target_mm"] = internal::PointMmJson(n.plan.target_W);
+    plan["entry_mm"] = internal::PointMmJson(n.plan.entry_W);
+    plan["target_depth_mm"] = n.plan.target_depth_m * 1e3;
+    plan["advance_mm"] = n.plan.advance_m * 1e3;
+    plan["artery_area_px"] = n.plan.artery_area_px;
+  }
+  json j = {{"plan", plan}, {"sent", o.sent}};
+  if (!o.sent) return j;
+  auto mm_or_null = [](double m) { return std::isfinite(m) ? json(m * 1e3) : json(nullptr); };
+  j["executed"] = {{"entry_mm", internal::PointMmJson(o.entry_W)},
+                   {"direction", json::array({o.direction_W.x(), o.direction_W.y(), o.direction_W.z()})},
+                   {"advance_mm", o.advance_m * 1e3},
+                   {"depth_error_mm", n.depth_error_m * 1e3},
+                   {"tip_mm", internal::PointMmJson(o.tip_W)},
+                   {"hit_bone", o.hit_bone}};
+  j["lumens_entered"] = o.lumens_entered;
+  j["grazed"] = o.grazed;
+  j["artery_punctured"] = o.artery_punctured;
+  if (o.artery_punctured) {
+    j["punctured_artery"] = o.punctured_artery;
+    j["puncture_mm"] = internal::PointMmJson(o.puncture_W);
+    j["puncture_to_carina_mm"] = mm_or_null(o.puncture_to_carina_m);
+    j["puncture_to_cranial_limit_mm"] = mm_or_null(o.puncture_to_cranial_limit_m);
+  }
+  j["cranial_limit"] = {{"kind", o.cranial_limit}, {"cranial_of_carina_mm", o.cranial_limit_m * 1e3}};
+  j["over_femoral_head"] = o.over_femoral_head ? json(*o.over_femoral_head) : json(nullptr);
+  j["tip_in_lumen"] = o.tip_in_lumen;
+  j["back_wall_crossed"] = o.back_wall_crossed;
+  j["back_wall_overshoot_mm"] = o.back_wall_overshoot_m * 1e3;
+  j["vein_crossed"] = o.vein_crossed;
+  j["other_vessel_crossed"] = o.other_vessel_crossed;
+  j["outcome"] = {{"cannulation_success", o.cannulation_success}, {"low_stick", o.low_stick},
+                  {"high_stick", o.high_stick}, {"needle_miss", o.needle_miss}};
+  if (n.robot.checked)
+    j["robot"] = {{"reachable", n.robot.reachable}, {"position_error_mm", n.robot.position_error_mm},
+                  {"orientation_error_deg", n.robot.orientation_error_deg}, {"contacts", n.robot.contacts}};
+  return j;
+}
+
+// The needle's summary line.
+std::string NeedleSummary(const NeedleOutcome& o) {
+  if (!o.sent) return "not sent (" + o.not_sent + ")";
+  std::ostringstream os;
+  os << (o.cannulation_success ? "CFA cannulated" : o.low_stick ? "LOW STICK" : o.high_stick ? "HIGH STICK"
+                                                   : o.needle_miss ? "MISSED the artery" : "NOT a clean cannulation");
+  if (o.artery_punctured) {
+    os << ": " << o.punctured_artery << " punctured ";
+    if (std::isfinite(o.puncture_to_carina_m))
+      os << Fixed(o.puncture_to_carina_m * 1e3) << " mm " << (o.puncture_to_carina_m >= 0 ? "cranial" : "below")
+         << " of the carina";
+    if (o.over_femoral_head) os << (*o.over_femoral_head ? ", over the femoral head" : ", NOT over the femoral head");
+  }
+  if (!o.lumens_entered.empty()) {
+    os << "; lumens entered:";
+    for (const std::string& l : o.lumens_entered) os << " " << l;
+  }
+  if (o.vein_crossed) os << "; VEIN crossed";
+  if (o.back_wall_crossed) os << "; BACK WALL crossed by " << Fixed(o.back_wall_overshoot_m * 1e3) << " mm";
+  if (o.hit_bone) os << "; stopped on bone";
+  os << "; advance " << Fixed(o.advance_m * 1e3) << " mm";
+  return os.str();
+}
+
 
 std::string SegmentationCsv(const RunResult& r) {
   std::ostringstream os;
@@ -166,10 +239,12 @@ json RunResultJson(const RunResult& r, const std::string& scenario_file) {
   }
   j["frames"] = r.poses->sweep.frames.size();
   if (!r.poses->scan_stats.is_null()) j["scan"] = r.poses->scan_stats;
+  if (r.needle && r.score.needle) j["needle"] = NeedleJson(*r.needle, *r.score.needle);
   const StageKeys keys = KeysOf(s);
   j["stage_keys"] = {{"anatomy", HashHex(keys[Stage::kAnatomy])}, {"poses", HashHex(r.poses->key)},
                      {"frames", HashHex(r.frames->key)}, {"segmentation", HashHex(r.segmentation->key)},
                      {"detection", HashHex(r.detection->key)}};
+  if (r.needle) j["stage_keys"]["needle"] = HashHex(r.needle->key);
   j["resolved_scenario"] = ScenarioToYaml(s);
   return j;
 }
@@ -260,6 +335,7 @@ std::string RunSummary(const RunResult& r, const std::string& scenario_file) {
        << Fixed(r.segmentation->output.degraded_strength, 3) << ")";
   os << "\n";
   os << "  success (target found, no false positive): " << (sc.success ? "yes" : "NO") << "\n";
+  if (sc.needle) os << "  needle: " << NeedleSummary(*sc.needle) << "\n";
   os << "  time:";
   for (const StageTime& t : r.timing)
     os << " " << t.stage << " " << (t.cached ? std::string("cached") : Fixed(t.seconds, 3) + " s") << ",";

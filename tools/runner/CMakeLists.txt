@@ -21,6 +21,7 @@ add_library(bifurc_runner
   runner.cc
   stage_keys.cc
   stage_make.cc
+  needle_stage.cc
   image_files.cc
   scan_summary.cc
   scan_file.cc

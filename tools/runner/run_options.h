@@ -29,6 +29,7 @@ struct RunOptions {
   int jobs = 0;                 ///< frame-rendering threads; 0: all cores. Bytes do not depend on it.
   bool keep_envelope = false;   ///< FrameStage::envelope
   bool keep_native = false;     ///< FrameStage::native
+  bool keep_needle_frames = false;  ///< NeedleStage::frames_* (the needle advancing in the images)
   RunUntil until = RunUntil::kScore;
   StageCache* cache = nullptr;  ///< share stages between runs (null: none)
   /// Keep simulated scans (poses + frames) on disk, keyed by the frames key, and start from them

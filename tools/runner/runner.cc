@@ -42,44 +42,8 @@ bool AnyFault(const ScanFaultsConfig& f) {
          f.subject_motion != SubjectMotion::kNone || f.drop_probability != 0;
 }
 
-// Vessel typing evidence (pipeline.vessel_typing): each detection's colour and segment area,
-// the beam along the sweep, the recorded force per frame, and the truth type under each
-// detection centre (oracle and scoring). Empty for none.
-TypingEvidence TypingEvidenceOf(const Scenario& s, const PoseStage& poses, const FrameStage& frames,
-                                const std::vector<cv::Mat>& masks, const std::vector<FrameDetections>& detections) {
-  const PipelineConfig& p = s.pipeline;
-  TypingEvidence e;
-  if (p.vessel_typing == VesselTypingMode::kNone) return e;
-  e.beam_along_sweep = BeamAlongSweep(poses.sweep);
-  const bool compression = p.vessel_typing == VesselTypingMode::kCompression || p.vessel_typing == VesselTypingMode::kBoth;
-  if (compression) e.force_n = RecordedForces(s, poses);
-  for (size_t k = 0; k < detections.size(); ++k) {
-    e.flow.push_back(SampleDetectionFlow(k < frames.doppler.size() ? frames.doppler[k] : cv::Mat(), detections[k]));
-    if (compression) e.area_px.push_back(SampleDetectionArea(masks[k], detections[k]));
-    std::vector<VesselType> truth;
-    for (const Detection& d : detections[k].detections) {
-      const cv::Mat& labels = frames.labels[k];
-      const int u = std::clamp(static_cast<int>(std::lround(d.u_px)), 0, labels.cols - 1);
-      const int v = std::clamp(static_cast<int>(std::lround(d.v_px)), 0, labels.rows - 1);
-      const int label = labels.at<uint16_t>(v, u);
-      const bool artery = std::find(frames.artery_ids.begin(), frames.artery_ids.end(), label) != frames.artery_ids.end();
-      truth.push_back(label == 0 ? VesselType::kUnknown : artery ? VesselType::kArtery : VesselType::kVein);
-    }
-    e.truth.push_back(truth);
-  }
-  return e;
-}
-
 }  // namespace
 
-std::vector<double> RecordedForces(const Scenario& s, const PoseStage& poses) {
-  if (s.scan.poses == ScanPoses::kRobot) return poses.contact_force_n;
-  const CompressionConfig& c = s.ultrasound.realism.compression;
-  if (!s.ultrasound.realism.enabled || c.force_modulation_n == 0) return {};
-  std::vector<double> out;
-  for (const SweepFrame& f : poses.sweep.frames) out.push_back(StraightSweepForce(c, f.time_s));
-  return out;
-}
 
 // --- StageCache ---------------------------------------------------------------------------
 
@@ -158,8 +122,8 @@ std::shared_ptr<const void> StageCache::GetOrCompute(Stage kind, uint64_t key,
 // --- The run ------------------------------------------------------------------------------
 
 const std::vector<std::string>& StageNames() {
-  static const std::vector<std::string> k = {"anatomy", "poses",    "frames", "segmentation",
-                                             "detection", "pipeline", "scoring"};
+  static const std::vector<std::string> k = {"anatomy",  "poses",  "frames", "segmentation",
+                                             "detection", "pipeline", "needle", "scoring"};
   return k;
 }
 
@@ -171,10 +135,20 @@ void ValidateForRun(const Scenario& s) {
     throw InputError("calibration.scan_calibration: estimated needs scan.poses: robot (the estimate is "
                      "X_PI in the robot's flange frame; got scan.poses: straight)");
   CheckTypingEvidence(s);
+  CheckNeedleKeys(s);
   // What the backend needs beyond its keys (a learned model that loads) fails before anything
   // is simulated.
   const SegmentationBackend& backend = SegmentationBackendOf(s.segmentation.backend);
   if (backend.check) backend.check(s.segmentation);
+}
+
+void CheckNeedleKeys(const Scenario& s) {
+  const NeedleConfig& n = s.needle;
+  if (!n.enabled) return;
+  if (n.approach == NeedleApproach::kInPlane && n.direction == NeedleDirection::kAntegrade)
+    throw InputError("needle.direction: antegrade points an out-of-plane needle caudally, which needle.approach: "
+                     "in_plane does not have (it enters from the image's side); set needle.approach: out_of_plane "
+                     "or needle.direction: retrograde");
 }
 
 void CheckTypingEvidence(const Scenario& s) {
@@ -319,14 +293,23 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
 
   // BIFURC after detection and the score: computed every run (milliseconds).
   auto t0 = std::chrono::steady_clock::now();
-  const TypingEvidence evidence =
-      TypingEvidenceOf(s, *r.poses, *r.frames, r.segmentation->output.masks, r.detection->detections);
-  r.pipeline = RunPipelineOnDetections(r.poses->sweep, r.detection->detections, s.pipeline, evidence,
-                                       hit ? 0.0 : r.detection->seconds * 1e3);
+  r.pipeline = RunBifurc(s, *r.poses, *r.frames, *r.segmentation, *r.detection, hit ? 0.0 : r.detection->seconds * 1e3);
   record("pipeline", SecondsSince(t0), false);
+  // The needle from the chosen site: needs the anatomy, which a scan from the disk cache lacks.
+  if (s.needle.enabled) {
+    if (!r.anatomy)
+      r.anatomy = cache->Get<Stage::kAnatomy>(
+          keys[Stage::kAnatomy], [&] { return MakeAnatomy(s, keys[Stage::kAnatomy], o.cancel); }, &hit);
+    r.needle = cache->Get<Stage::kNeedle>(
+        keys[Stage::kNeedle],
+        [&] { return MakeNeedle(s, *r.anatomy, *r.poses, *r.segmentation, r.pipeline, o, keys[Stage::kNeedle]); },
+        &hit);
+    record("needle", hit ? 0.0 : r.needle->seconds, hit);
+  }
   t0 = std::chrono::steady_clock::now();
   r.score = ScoreDetections(r.pipeline.bifurcations.bifurcations, r.truth, &r.extent, s.scoring);
   if (s.pipeline.vessel_typing != VesselTypingMode::kNone) r.score.typing_accuracy = r.pipeline.typing_score.accuracy;
+  if (r.needle) r.score.needle = ScoreNeedle(*r.needle, r.score.insertion_range, s);
   record("scoring", SecondsSince(t0), false);
   r.total_seconds = SecondsSince(t_run);
   return r;

@@ -84,6 +84,8 @@ struct RunResult {
   std::shared_ptr<const DetectionStage> detection;        ///< null when until = kFrames
   /// The erosion trees the detections walked; null when the detections came from the cache.
   std::shared_ptr<const ErosionStage> erosion;
+  /// The needle's stage, when needle.enabled (null otherwise, and when until = kFrames).
+  std::shared_ptr<const NeedleStage> needle;
   PipelineResult pipeline;
   SweepTruth truth;      ///< in W
   SweepExtent extent;    ///< the true image planes
@@ -92,18 +94,16 @@ struct RunResult {
   double total_seconds = 0;
 };
 
-/// The probe force each kept frame recorded (N), for frames.csv's force_n and compression
-/// typing: a robot sweep's MuJoCo contact force; a straight sweep's configured force when
-/// ultrasound.realism.compression modulates it (force_modulation_n > 0); else empty (not
-/// recorded, as a scanner without a force sensor).
-std::vector<double> RecordedForces(const Scenario& scenario, const PoseStage& poses);
-
 /// Checks that the evidence pipeline.vessel_typing reads is simulated: colour Doppler
 /// (ultrasound.doppler.enabled) for doppler and both; the veins' compression
 /// (ultrasound.realism.enabled and its compression.enabled) and a recorded, changing force (a
 /// straight sweep's force_modulation_n > 0, or robot poses) for compression and both. Throws
 /// InputError naming both keys and the value that would make it work.
 void CheckTypingEvidence(const Scenario& scenario);
+
+/// The needle's keys that contradict each other (docs/needle.md): an antegrade needle in plane.
+/// InputError naming both keys.
+void CheckNeedleKeys(const Scenario& s);
 
 /// Checks what the runner needs beyond each section's own validation (e.g. faults need robot
 /// poses; a learned model must load and have the right shapes). Throws InputError naming the

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "pipeline/core/check.h"
+#include "pipeline/core/hash.h"
 #include "pipeline/core/image_io.h"
 
 namespace bifurc {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "pipeline/method/pipeline_config.h"
+#include "pipeline/needle/needle_config.h"
 #include "pipeline/scoring/scoring.h"
 #include "pipeline/segmentation/segmentation_config.h"
 #include "pipeline/core/yaml_archive.h"
@@ -36,6 +37,7 @@ struct Scenario {
   SegmentationConfig segmentation;  ///< frames -> vessel masks (pipeline/segmentation/segmentation.h)
   ScoringConfig scoring;            ///< detections vs ground truth (pipeline/scoring/scoring.h)
   CalibrationSectionConfig calibration;  ///< wire-phantom calibration (sim/calibration)
+  NeedleConfig needle;                   ///< the needle sent from BIFURC's site (pipeline/needle)
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -53,6 +55,7 @@ struct Scenario {
     a->Visit("scoring", &scoring, "scoring against the ground truth");
     a->Visit("calibration", &calibration,
              "wire-phantom calibration (bifurc calibrate); the calibration scans declare");
+    a->Visit("needle", &needle, "the needle sent from BIFURC's insertion site and its outcome (docs/needle.md)");
   }
 
   /// Cross-section checks, before anything is simulated: the sweep's frames (scan.length_mm /

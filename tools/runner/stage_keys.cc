@@ -93,6 +93,19 @@ std::vector<StageDeclaration> MakeDeclarations() {
                 {"pipeline.delta_n_px", nullptr},
                 {"pipeline.erosion_vanishing", nullptr}},
                {}});
+  // The needle: the plan from BIFURC's result (every pipeline key; the stages it runs on), the
+  // site images (rendered and segmented as the sweep's frames are: through the frames and
+  // segmentation stages' keys), the scan and robot that execute it, the needle's own keys.
+  d.push_back({Stage::kNeedle, "needle", "v1",
+               {Stage::kAnatomy, Stage::kPoses, Stage::kFrames, Stage::kSegmentation, Stage::kDetection},
+               {{"needle", nullptr},
+                {"pipeline", nullptr},
+                {"seed", nullptr},
+                {"scan", nullptr},
+                {"robot", RobotPoses}},
+               {{"kept_needle_frames", {}, [](const Scenario&, const RunOptions& o) {
+                   return std::string(o.keep_needle_frames ? "f" : "");
+                 }}}});
   for (size_t i = 0; i < d.size(); ++i) {
     BIFURC_CHECK_MSG(static_cast<size_t>(d[i].stage) == i, "StageDeclarations: stage " << d[i].name << " out of order");
     for (Stage a : d[i].after) BIFURC_CHECK_MSG(static_cast<size_t>(a) < i, d[i].name << " reads a later stage");

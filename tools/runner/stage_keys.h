@@ -32,8 +32,9 @@ enum class Stage {
   kSegmentation,  ///< the backend's masks and their quality (SegmentationStage)
   kErosion,       ///< every frame's erosion tree (ErosionStage)
   kDetection,     ///< every frame's detections (DetectionStage)
+  kNeedle,        ///< the needle's plan from BIFURC's site and its path through the anatomy (NeedleStage)
 };
-constexpr int kNumStages = 6;
+constexpr int kNumStages = 7;
 
 /// A scenario key or section a stage reads, when a condition on the scenario holds.
 struct StageRead {

@@ -20,6 +20,7 @@
 #include "sim/ultrasound/realistic_scene.h"
 #include "tools/runner/anatomy_cache.h"
 #include "tools/runner/scan_calibration.h"
+#include "tools/runner/frame_renderer.h"
 #include "tools/runner/scan_summary.h"
 
 namespace bifurc {
@@ -37,6 +38,53 @@ double MeanFrameSpacing(const std::vector<Eigen::Isometry3d>& X_WI) {
 }
 
 }  // namespace
+
+std::vector<double> RecordedForces(const Scenario& s, const PoseStage& poses) {
+  if (s.scan.poses == ScanPoses::kRobot) return poses.contact_force_n;
+  const CompressionConfig& c = s.ultrasound.realism.compression;
+  if (!s.ultrasound.realism.enabled || c.force_modulation_n == 0) return {};
+  std::vector<double> out;
+  for (const SweepFrame& f : poses.sweep.frames) out.push_back(StraightSweepForce(c, f.time_s));
+  return out;
+}
+
+namespace {
+
+// Vessel typing evidence (pipeline.vessel_typing): each detection's colour and segment area,
+// the beam along the sweep, the recorded force per frame, and the truth type under each
+// detection centre (oracle and scoring). Empty for none.
+TypingEvidence TypingEvidenceOf(const Scenario& s, const PoseStage& poses, const FrameStage& frames,
+                                const std::vector<cv::Mat>& masks, const std::vector<FrameDetections>& detections) {
+  const PipelineConfig& p = s.pipeline;
+  TypingEvidence e;
+  if (p.vessel_typing == VesselTypingMode::kNone) return e;
+  e.beam_along_sweep = BeamAlongSweep(poses.sweep);
+  const bool compression = p.vessel_typing == VesselTypingMode::kCompression || p.vessel_typing == VesselTypingMode::kBoth;
+  if (compression) e.force_n = RecordedForces(s, poses);
+  for (size_t k = 0; k < detections.size(); ++k) {
+    e.flow.push_back(SampleDetectionFlow(k < frames.doppler.size() ? frames.doppler[k] : cv::Mat(), detections[k]));
+    if (compression) e.area_px.push_back(SampleDetectionArea(masks[k], detections[k]));
+    std::vector<VesselType> truth;
+    for (const Detection& d : detections[k].detections) {
+      const cv::Mat& labels = frames.labels[k];
+      const int u = std::clamp(static_cast<int>(std::lround(d.u_px)), 0, labels.cols - 1);
+      const int v = std::clamp(static_cast<int>(std::lround(d.v_px)), 0, labels.rows - 1);
+      const int label = labels.at<uint16_t>(v, u);
+      const bool artery = std::find(frames.artery_ids.begin(), frames.artery_ids.end(), label) != frames.artery_ids.end();
+      truth.push_back(label == 0 ? VesselType::kUnknown : artery ? VesselType::kArtery : VesselType::kVein);
+    }
+    e.truth.push_back(truth);
+  }
+  return e;
+}
+
+}  // namespace
+
+PipelineResult RunBifurc(const Scenario& s, const PoseStage& poses, const FrameStage& frames,
+                         const SegmentationStage& segmentation, const DetectionStage& detection, double detection_ms) {
+  const TypingEvidence evidence = TypingEvidenceOf(s, poses, frames, segmentation.output.masks, detection.detections);
+  return RunPipelineOnDetections(poses.sweep, detection.detections, s.pipeline, evidence, detection_ms);
+}
 
 std::shared_ptr<const AnatomyStage> MakeAnatomy(const Scenario& s, uint64_t key, const std::atomic<bool>* cancel) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -114,62 +162,6 @@ std::shared_ptr<const PoseStage> MakePoses(const Scenario& s, uint64_t key) {
 }
 
 namespace {
-
-// What every frame of a sweep is rendered with (MakeFrames): the synthesizer, the realism's
-// look-alikes (once per anatomy) and the trees' flow for colour Doppler. A frame's bytes depend
-// on its pose, time, force and index only, so frames can be rendered in any order.
-class FrameRenderer {
- public:
-  FrameRenderer(const Scenario& s, const AnatomyStage& anatomy, const PoseStage& poses, const RunOptions& o)
-      : s_(s), anatomy_(anatomy), poses_(poses), sim_(s.probe, s.ultrasound, s.seed), realism_(s.ultrasound.realism) {
-    options_.envelope = o.keep_envelope;
-    options_.mask = true;
-    if (realism_.enabled)
-      lookalikes_ = PlaceLookalikes(*anatomy.phantom, realism_.lookalikes, s.ultrasound.vessel_wall_mm * 1e-3, s.seed);
-    // Colour Doppler (ultrasound.doppler): the flow of the anatomy's trees; the B-mode is not touched.
-    if (s.ultrasound.doppler.enabled)
-      flow_ = std::make_unique<const TreeFlowField>(anatomy.drawn.scene, s.ultrasound.doppler.flow, realism_.pulsation,
-                                                    realism_.enabled && realism_.pulsation.enabled);
-  }
-
-  bool doppler() const { return flow_ != nullptr; }
-
-  // Frame k: its B-mode, label mask (and envelope, native image when kept).
-  void Render(int k, BModeWorkspace* workspace, BModeFrame* frame) const {
-    const uint64_t index = static_cast<uint64_t>(poses_.sweep.frames[k].frame);
-    if (!realism_.enabled) {
-      sim_.Render(*anatomy_.acoustic, poses_.X_LI[k], index, options_, workspace, frame);
-      return;
-    }
-    // The lumen deformation of the frame from its time and contact force (robot: MuJoCo's;
-    // straight sweep: the configured force).
-    const double force_n = k < static_cast<int>(poses_.contact_force_n.size())
-                               ? poses_.contact_force_n[k]
-                               : StraightSweepForce(realism_.compression, poses_.sweep.frames[k].time_s);
-    const FrameDeformation def = ComputeFrameDeformation(*anatomy_.phantom, realism_, poses_.X_LI[k],
-                                                         poses_.sweep.frames[k].time_s, force_n,
-                                                         s_.probe.aperture_width_mm * 1e-3);
-    const RealisticScene scene(*anatomy_.acoustic, lookalikes_, def);
-    sim_.Render(scene, poses_.X_LI[k], index, options_, workspace, frame);
-  }
-
-  // Frame k's colour Doppler velocity from its label mask (CV_32FC1).
-  cv::Mat Doppler(int k, const cv::Mat& labels) const {
-    return SimulateDoppler(s_.ultrasound.doppler, sim_.geometry(), labels, poses_.X_LI[k], *flow_,
-                           poses_.sweep.frames[k].time_s, s_.seed, static_cast<uint64_t>(poses_.sweep.frames[k].frame))
-        .velocity;
-  }
-
- private:
-  const Scenario& s_;
-  const AnatomyStage& anatomy_;
-  const PoseStage& poses_;
-  const BModeSimulator sim_;
-  const RealismConfig& realism_;
-  RenderOptions options_;
-  Lookalikes lookalikes_;
-  std::unique_ptr<const TreeFlowField> flow_;
-};
 
 // Runs work(j) for j in [0, jobs), j = 0 on this thread, and waits for all; rethrows the first
 // exception any of them threw.

@@ -12,6 +12,7 @@
 
 #include "tools/runner/run_options.h"
 #include "tools/runner/scenario.h"
+#include "pipeline/method/pipeline.h"
 #include "tools/runner/stages.h"
 
 namespace bifurc {
@@ -37,11 +38,39 @@ std::shared_ptr<const SegmentationStage> MakeSegmentation(const Scenario& s, con
                                                           const FrameStage& frames, uint64_t key,
                                                           const RunOptions& options);
 
+/// The probe force each kept frame recorded (N), for frames.csv's force_n and compression
+/// typing: a robot sweep's MuJoCo contact force; a straight sweep's configured force when
+/// ultrasound.realism.compression modulates it (force_modulation_n > 0); else empty (not
+/// recorded, as a scanner without a force sensor).
+std::vector<double> RecordedForces(const Scenario& scenario, const PoseStage& poses);
+
+/// BIFURC after detection (pipeline/method/pipeline.h): tracking to bifurcations and the
+/// insertion point, with the vessel-typing evidence pipeline.vessel_typing reads (Doppler,
+/// forces, areas, the truth for oracle typing). Not cached: milliseconds.
+PipelineResult RunBifurc(const Scenario& s, const PoseStage& poses, const FrameStage& frames,
+                         const SegmentationStage& segmentation, const DetectionStage& detection,
+                         double detection_ms = 0);
+
 /// Every frame's erosion tree (pipeline/method/erosion_tree.h).
 std::shared_ptr<const ErosionStage> MakeErosion(const Scenario& s, const PoseStage& poses,
                                                 const SegmentationStage& segmentation, uint64_t key);
 
 /// Every frame's detections: the walk over the erosion trees with delta_s_px and delta_n_px.
 std::shared_ptr<DetectionStage> MakeDetection(const Scenario& s, const ErosionStage& erosion, uint64_t key);
+
+/// The needle's outcome (pipeline/scoring/needle_outcome.h) from its stage: the safe segment
+/// ends where scoring.insertion_clip (resolved for the anatomy kind) says: the inguinal ligament
+/// (human), the far end of the insertion range scored (`range`: pig, phantom; the experts' range
+/// on the sweep), or the parent's cranial end. Not sent: the plan's reason.
+NeedleOutcome ScoreNeedle(const NeedleStage& needle, const InsertionRange& scored_range, const Scenario& s);
+
+/// The needle (docs/needle.md): the plan the robot makes from `bifurc`'s chosen site, in the
+/// frame it believes, with site images rendered where the image truly is and segmented as the
+/// sweep was; executed in the true frame (depth-control error drawn from the seed, the leg where
+/// it is at the insertion); its crossings with the anatomy traced on the trees' implicit lumens
+/// and the bone. Throws InputError when the planned skin entry lies outside the modelled leg.
+std::shared_ptr<const NeedleStage> MakeNeedle(const Scenario& s, const AnatomyStage& anatomy, const PoseStage& poses,
+                                              const SegmentationStage& segmentation, const PipelineResult& bifurc,
+                                              const RunOptions& options, uint64_t key);
 
 }  // namespace bifurc

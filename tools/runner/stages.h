@@ -16,6 +16,8 @@
 #include "pipeline/core/recorded_sweep.h"
 #include "pipeline/method/detection.h"
 #include "pipeline/method/erosion_tree.h"
+#include "pipeline/needle/needle_plan.h"
+#include "pipeline/scoring/needle_outcome.h"
 #include "pipeline/segmentation/segmentation.h"
 #include "sim/ultrasound/bmode_simulator.h"
 #include "sim/ultrasound/phantom_scene.h"
@@ -92,6 +94,43 @@ struct DetectionStage {
   double seconds = 0;
 };
 
+/// The robot at the insertion pose (robot sweeps: sim/robot/insertion_reach.h).
+struct InsertionReachResult {
+  bool checked = false;      ///< false for straight sweeps (no robot)
+  bool reachable = false;    ///< an IK solution within the joint limits reaches the pose
+  double position_error_mm = 0, orientation_error_deg = 0;  ///< of the flange pose reached
+  std::vector<std::string> contacts;  ///< robot or guide geoms that touch the leg there
+  std::array<double, 6> q_rad{};      ///< the joint angles reached
+};
+
+/// Stage 6: the needle (docs/needle.md): the plan the robot makes from BIFURC's site in the
+/// frame it believes, the needle as executed in the true frame, its crossings with the anatomy
+/// (true, W at the insertion), the truth the outcome is judged against, and the site images.
+/// The outcome itself (pipeline/scoring/needle_outcome.h) is scored from these with the run's
+/// scoring keys.
+struct NeedleStage {
+  uint64_t key = 0;
+  NeedlePlan plan;  ///< believed; not sent: no bifurcation, no insertion point, no artery
+  Eigen::Vector3d entry_W = Eigen::Vector3d::Zero();  ///< true skin entry (sent plans)
+  Eigen::Vector3d direction_W = Eigen::Vector3d::UnitZ();
+  double advance_m = 0;        ///< executed advance from the skin entry (depth error applied)
+  double depth_error_m = 0;    ///< the drawn depth-control error
+  std::vector<NeedleCrossing> crossings;  ///< along the true line, beyond the tip (back walls)
+  NeedleTruth truth;           ///< its cranial limit set when scored (scoring.insertion_clip)
+  double ligament_arc_m = 0;   ///< cranial of the carina to the inguinal ligament along the parent (inf: none)
+  double parent_end_arc_m = 0; ///< cranial of the carina to the parent's cranial end
+  Eigen::Isometry3d X_WL = Eigen::Isometry3d::Identity();   ///< true leg pose at the insertion
+  Eigen::Isometry3d X_WI_site_true = Eigen::Isometry3d::Identity();  ///< where the site image truly was
+  cv::Mat site_bmode, site_labels, site_mask;  ///< site image 2 (the insertion pose) and its segmentation
+  InsertionReachResult robot;
+  /// Images at the insertion pose while the needle advances (RunOptions::keep_needle_frames):
+  /// B-mode, exact labels (the needle's label kNeedleLabel) and the true tip per frame.
+  std::vector<cv::Mat> frames_bmode, frames_labels;
+  std::vector<Eigen::Vector3d> frames_tip_W;
+  std::vector<double> frames_advance_m;
+  double seconds = 0;
+};
+
 /// The output type of each cached stage (StageCache::Get).
 template <Stage S>
 struct StageOutput;
@@ -107,5 +146,7 @@ template <>
 struct StageOutput<Stage::kErosion> { using type = ErosionStage; };
 template <>
 struct StageOutput<Stage::kDetection> { using type = DetectionStage; };
+template <>
+struct StageOutput<Stage::kNeedle> { using type = NeedleStage; };
 
 }  // namespace bifurc

@@ -4,6 +4,7 @@
     tools/scripts/results_tables.py [--bootstrap] SWEEP_DIR [SWEEP_DIR ...]
     tools/scripts/results_tables.py --brief SWEEP_DIR@KEY=V[,KEY=V...] [...]
     tools/scripts/results_tables.py --paired KEY=A,B SWEEP_DIR [...]
+    tools/scripts/results_tables.py --needle SWEEP_DIR [...]
 
 For each folder, one table: a row per configuration of aggregate.csv (the swept values, then
 runs, mean IoU, target error mean +- sd / median / p90, target found, success, false positives
@@ -18,6 +19,10 @@ those, and false positives per scan under each (a paired comparison, for a defau
 configuration named after `@` (e.g. the paper's thresholds) and the best configuration by success
 rate (ties: fewer false positives, then smaller mean error), and the leave-one-out summary of
 each folder below it.
+
+--needle: the needle's columns instead (docs/needle.md): runs, insertion hits, needles sent,
+cannulation success with its 95 % Wilson interval, low and high sticks, vein and back-wall
+crossings and misses over the needles sent (copied from aggregate.csv).
 
 --bootstrap: a second table per folder with 95 % percentile-bootstrap intervals of the success
 rate, false positives per scan, insertion-hit rate (over runs with a covered target and a
@@ -44,6 +49,21 @@ METRICS = [
     ("insertion_hit_rate", "insertion hits", "{:.2f}"),
 ]
 
+NEEDLE_METRICS = [
+    ("runs", "runs", "{:.0f}"),
+    ("success_rate", "success", "{:.2f}"),
+    ("insertion_hit_rate", "insertion hits", "{:.2f}"),
+    ("needle_runs_sent", "needles sent", "{:.0f}"),
+    ("cannulation_success_rate", "cannulation", "{:.2f}"),
+    ("cannulation_success_ci95_low", "95 % low", "{:.2f}"),
+    ("cannulation_success_ci95_high", "95 % high", "{:.2f}"),
+    ("low_stick_rate", "low stick", "{:.2f}"),
+    ("high_stick_rate", "high stick", "{:.2f}"),
+    ("vein_crossing_rate", "vein crossed", "{:.2f}"),
+    ("back_wall_rate", "back wall", "{:.2f}"),
+    ("needle_miss_rate", "miss", "{:.2f}"),
+]
+
 
 def fmt(spec, value):
     try:
@@ -52,17 +72,17 @@ def fmt(spec, value):
         return value or "-"
 
 
-def table(folder):
+def table(folder, metrics=METRICS):
     path = os.path.join(folder, "aggregate.csv")
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
     if not rows:
         sys.exit(f"results_tables: {path}: no configurations")
     swept = _swept(rows)
-    head = swept + [m[1] for m in METRICS]
+    head = swept + [m[1] for m in metrics]
     out = [f"`{folder}`", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
-        cells = [r[k] for k in swept] + [fmt(spec, r.get(key, "")) for key, _, spec in METRICS]
+        cells = [r[k] for k in swept] + [fmt(spec, r.get(key, "")) for key, _, spec in metrics]
         out.append("| " + " | ".join(cells) + " |")
     cv = os.path.join(folder, "cv.csv")
     if os.path.exists(cv):
@@ -225,7 +245,8 @@ def main(argv):
     args = argv[1:]
     boot = "--bootstrap" in args
     brief = "--brief" in args
-    args = [a for a in args if a not in ("--bootstrap", "--brief")]
+    needle = "--needle" in args
+    args = [a for a in args if a not in ("--bootstrap", "--brief", "--needle")]
     if not args:
         sys.exit(__doc__.strip())
     if args[0] == "--paired":
@@ -238,7 +259,7 @@ def main(argv):
         return
     parts = []
     for d in args:
-        parts.append(table(d))
+        parts.append(table(d, NEEDLE_METRICS if needle else METRICS))
         if boot:
             parts.append(bootstrap_table(d))
     print("\n\n".join(parts))

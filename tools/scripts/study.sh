@@ -3,7 +3,7 @@
 # picks up its finished rows (rows.journal), a suite or table is skipped when its result.json
 # exists. Rerun the script after an interruption; remove a step's folder to redo it.
 #
-#   tools/scripts/study.sh [STEP...]      steps: fit labels table1 eval populations bdt iou pairs lag tables
+#   tools/scripts/study.sh [STEP...]      steps: fit labels table1 eval populations bdt iou pairs lag needle tables
 #                                 (default: all, in this order)
 #
 # Seeds (docs/results.md, "Seeds"): fits 1001-1250 (pigs) and 1001-1016 (phantom); the learned
@@ -17,7 +17,7 @@ O=out/study
 C="--cache out/cache"
 mkdir -p "$O"
 steps=("$@")
-[ ${#steps[@]} -eq 0 ] && steps=(fit labels table1 eval populations bdt iou pairs lag tables)
+[ ${#steps[@]} -eq 0 ] && steps=(fit labels table1 eval populations bdt iou pairs lag needle tables)
 
 # The paper's Table I as targets of the fits (7 subjects: sd/sqrt(7) for means, the binomial and
 # Poisson standard errors for the rates, sd/sqrt(2(n-1)) for the sd).
@@ -164,6 +164,22 @@ lag() {
     $C --quiet --out "$O/lag-pig_paper"
 }
 
+needle() {
+  # The needle (issue 41, docs/needle.md): 30 paper-like pigs of the evaluation settings
+  # (paper_pigs_eval.yaml's keys), every preset with exact and degraded masks, and the guide's
+  # angle and target depth, on held-out anatomies 2001-2030.
+  local EVAL="--set segmentation.backend=degraded $PIG_PROFILE --set scoring.label_along_sweep_sd_mm=8 \
+    --set scoring.label_in_plane_sd_mm=0 $RULE"
+  "$b" sweep scenarios/pig_paper.yaml --param seed=2001..2030 $EVAL $C --no-figures --quiet --out "$O/needle-eval"
+  local B="--param segmentation.backend=oracle,degraded"
+  "$b" sweep scenarios/pig_paper.yaml --param seed=2001..2030 $B $PIG_PROFILE $C --no-figures --quiet --out "$O/needle-pig_paper"
+  "$b" sweep scenarios/pig.yaml --param seed=2001..2030 $B $PIG_PROFILE $C --no-figures --quiet --out "$O/needle-pig"
+  "$b" sweep scenarios/phantom.yaml --param seed=2001..2030 $B $PHANTOM_PROFILE $C --no-figures --quiet --out "$O/needle-phantom"
+  "$b" sweep scenarios/default.yaml --param seed=2001..2030 $B $PIG_PROFILE $C --no-figures --quiet --out "$O/needle-human"
+  "$b" sweep scenarios/pig_paper.yaml --param seed=2001..2030 --param needle.guide_angle_deg=30,45,60 \
+    --param needle.target=centre,anterior_wall $C --no-figures --quiet --out "$O/needle-guide"
+}
+
 tables() {
   tools/scripts/results_tables.py --bootstrap "$O"/pop-pig_paper "$O"/pop-pig "$O"/pop-phantom "$O"/pop-human > "$O/populations.md"
   tools/scripts/results_tables.py "$O"/bdt-pig_paper "$O"/bdt-pig "$O"/bdt-phantom "$O"/bdt-human > "$O/bdt.md"
@@ -179,6 +195,8 @@ tables() {
   tools/scripts/study_ruleout.py "$O"/fit1-pig "$O"/fit2-pig > "$O/ruleout.md"
   tools/scripts/results_tables.py --bootstrap "$O"/lag-pig_paper > "$O/lag.md"
   tools/scripts/results_tables.py "$O"/fit5-labels > "$O/labels.md"
+  tools/scripts/results_tables.py --needle "$O"/needle-eval "$O"/needle-pig_paper "$O"/needle-pig "$O"/needle-phantom \
+    "$O"/needle-human "$O"/needle-guide > "$O/needle.md"
   for p in pig_paper pig phantom human; do
     [ -f "$O/bdt-$p/sweep_heatmap.png" ] && cp "$O/bdt-$p/sweep_heatmap.png" "docs/figures/results_bdt_$p.png"
   done
@@ -201,7 +219,8 @@ for s in "${steps[@]}"; do
     pairs) pairs ;;
     lag) lag ;;
     labels) labels ;;
+    needle) needle ;;
     tables) tables ;;
-    *) echo "study: unknown step $s (fit labels table1 eval populations bdt iou pairs lag tables)"; exit 2 ;;
+    *) echo "study: unknown step $s (fit labels table1 eval populations bdt iou pairs lag needle tables)"; exit 2 ;;
   esac
 done

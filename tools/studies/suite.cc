@@ -315,8 +315,9 @@ std::vector<Regression> RunRegressions(const SuiteRunResult& run, const json& ba
   };
   for (const RunMetric& x : RunMetricList()) {
     const char* key = x.name.c_str();
+    // Lost: true in the baseline, now false or null (a needle no longer sent).
     if (x.regression_when_lost && base.contains(key) && base[key].is_boolean() && base[key].get<bool>() &&
-        !m[key].get<bool>())
+        !(m.contains(key) && m[key].is_boolean() && m[key].get<bool>()))
       out.push_back({x.name, 1, 0, 0});
     if (x.run_tolerance_key.empty()) continue;
     const double t = tolerance(x.run_tolerance_key);
@@ -364,8 +365,9 @@ void CheckBaseline(const Suite& suite, const json& baseline, const std::string& 
     if (!it->is_object()) throw InputError(where + ": must be an object of metrics (got " + short_text(*it) + ")");
     for (const RunMetric& x : RunMetricList()) {
       const std::string& key = x.name;
-      if (x.regression_when_lost && it->contains(key) && !(*it)[key].is_boolean())
-        throw InputError(where + "." + key + ": must be true or false (got " + short_text((*it)[key]) + ")");
+      // A run's flag is null where it does not apply (a needle not sent).
+      if (x.regression_when_lost && it->contains(key) && !(*it)[key].is_boolean() && !(*it)[key].is_null())
+        throw InputError(where + "." + key + ": must be true, false or null (got " + short_text((*it)[key]) + ")");
       if (!x.run_tolerance_key.empty() && it->contains(key) && !(*it)[key].is_number() && !(*it)[key].is_null())
         throw InputError(where + "." + key + ": must be a number or null (got " + short_text((*it)[key]) + ")");
     }

@@ -42,7 +42,12 @@ TEST(Metrics, NamesAreUniqueAndEveryRunMetricIsInTheJson) {
   q.mean_iou = 0.7;
   q.mean_dice = 0.8;
   const json with = RunMetricsJson(s, &q), without = RunMetricsJson(s, nullptr);
-  EXPECT_EQ(with.size(), RunMetricList().size() - 1);  // typing_accuracy only when typing is on
+  // typing_accuracy only when typing is on; the needle's metrics only when a needle was planned.
+  size_t needle_metrics = 0;
+  for (const RunMetric& m : RunMetricList()) needle_metrics += m.applies != nullptr;
+  EXPECT_EQ(needle_metrics, 9u);
+  EXPECT_EQ(with.size(), RunMetricList().size() - 1 - needle_metrics);
+  EXPECT_FALSE(with.contains("needle_sent"));
   EXPECT_FALSE(with.contains("typing_accuracy"));
   s.typing_accuracy = 0.75;
   EXPECT_EQ(RunMetricsJson(s, &q)["typing_accuracy"].get<double>(), 0.75);
@@ -51,6 +56,25 @@ TEST(Metrics, NamesAreUniqueAndEveryRunMetricIsInTheJson) {
   EXPECT_EQ(with["mean_dice"].get<double>(), 0.8);
   EXPECT_FALSE(without.contains("mean_iou"));
   EXPECT_TRUE(RunMetricsJson(Score{}, nullptr)["target_bifurcation_error_mm"].is_null());
+  // A needle not sent: needle_sent false, its outcome null; a sent one: its flags and distance.
+  Score n = s;
+  n.needle = NeedleOutcome{};
+  const json unsent = RunMetricsJson(n, &q);
+  EXPECT_EQ(unsent.size(), RunMetricList().size());  // typing_accuracy set above
+  EXPECT_FALSE(unsent["needle_sent"].get<bool>());
+  EXPECT_TRUE(unsent["cannulation_success"].is_null());
+  EXPECT_TRUE(unsent["puncture_to_carina_mm"].is_null());
+  n.needle->sent = n.needle->artery_punctured = n.needle->low_stick = n.needle->vein_crossed = true;
+  n.needle->puncture_to_carina_m = -0.004;
+  n.needle->over_femoral_head = false;
+  const json sent = RunMetricsJson(n, &q);
+  EXPECT_TRUE(sent["needle_sent"].get<bool>());
+  EXPECT_FALSE(sent["cannulation_success"].get<bool>());
+  EXPECT_TRUE(sent["low_stick"].get<bool>());
+  EXPECT_TRUE(sent["vein_crossed"].get<bool>());
+  EXPECT_FALSE(sent["high_stick"].get<bool>());
+  EXPECT_DOUBLE_EQ(sent["puncture_to_carina_mm"].get<double>(), -4.0);
+  EXPECT_FALSE(sent["puncture_over_femoral_head"].get<bool>());
 }
 
 TEST(Metrics, AggregatesEqualTheirHandComputedValues) {
@@ -73,12 +97,46 @@ TEST(Metrics, AggregatesEqualTheirHandComputedValues) {
   EXPECT_DOUBLE_EQ(a["insertion_hit_rate"].get<double>(), 1.0 / 3);
   EXPECT_EQ(a["runs_insertion_range_empty"].get<int>(), 1);
   EXPECT_DOUBLE_EQ(a["mean_iou"].get<double>(), (0.9 + 0.8 + 0.7 + 0.6 + 0.5) / 5);
-  EXPECT_EQ(a.size(), AggregateMetricList().size() - 1);  // no run typed vessels
+  // No run typed vessels or planned a needle: those aggregates are left out.
+  const size_t needle_aggregates = 10;
+  EXPECT_EQ(a.size(), AggregateMetricList().size() - 1 - needle_aggregates);
+  EXPECT_FALSE(a.contains("needle_runs_sent"));
   EXPECT_FALSE(a.contains("typing_accuracy_mean"));
   std::vector<json> typed = runs;
   typed[0]["typing_accuracy"] = 0.5;
   typed[2]["typing_accuracy"] = 1.0;
   EXPECT_DOUBLE_EQ(AggregateRunMetrics(typed)["typing_accuracy_mean"].get<double>(), 0.75);
+  // Needles: run 5 sent none; of the four sent, two cannulated, one low stick that crossed the
+  // vein, one miss. Rates over the four; the 95 % Wilson interval of 2 / 4 worked out here.
+  std::vector<json> needled = runs;
+  auto needle = [](json* m, bool sent, bool success, bool low, bool vein, bool miss) {
+    (*m)["needle_sent"] = sent;
+    (*m)["cannulation_success"] = sent ? json(success) : json(nullptr);
+    (*m)["low_stick"] = sent ? json(low) : json(nullptr);
+    (*m)["high_stick"] = sent ? json(false) : json(nullptr);
+    (*m)["vein_crossed"] = sent ? json(vein) : json(nullptr);
+    (*m)["back_wall_crossed"] = sent ? json(false) : json(nullptr);
+    (*m)["needle_miss"] = sent ? json(miss) : json(nullptr);
+  };
+  needle(&needled[0], true, true, false, false, false);
+  needle(&needled[1], true, true, false, false, false);
+  needle(&needled[2], true, false, true, true, false);
+  needle(&needled[3], true, false, false, false, true);
+  needle(&needled[4], false, false, false, false, false);
+  const json na = AggregateRunMetrics(needled);
+  EXPECT_EQ(na["needle_runs_sent"].get<int>(), 4);
+  EXPECT_EQ(na["needle_runs_not_sent"].get<int>(), 1);
+  EXPECT_DOUBLE_EQ(na["cannulation_success_rate"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(na["low_stick_rate"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(na["vein_crossing_rate"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(na["needle_miss_rate"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(na["high_stick_rate"].get<double>(), 0.0);
+  const double z = 1.959963984540054, nn = 4, p = 0.5;
+  const double centre = (p + z * z / (2 * nn)) / (1 + z * z / nn);
+  const double half = z * std::sqrt(p * (1 - p) / nn + z * z / (4 * nn * nn)) / (1 + z * z / nn);
+  EXPECT_NEAR(na["cannulation_success_ci95_low"].get<double>(), centre - half, 1e-9);  // 0.150
+  EXPECT_NEAR(na["cannulation_success_ci95_high"].get<double>(), centre + half, 1e-9);  // 0.850
+  EXPECT_NEAR(centre - half, 0.1500, 5e-4);
   const json none = AggregateRunMetrics({});
   EXPECT_TRUE(none["success_rate"].is_null());
   EXPECT_TRUE(none["target_error_mean_mm"].is_null());

@@ -567,7 +567,7 @@ cases:
     edit: [{file: "{dir}/s.yaml", write: "seed: 2\nscna:\n  length_mm: 30\n"}]
     run: run {dir}/s.yaml --out {dir}/out
     names: ["{dir}/s.yaml:2:1", scna]
-    expect: "bifurc: {dir}/s.yaml:2:1: scna: unknown key (known keys here: seed, pipeline, phantom, robot, scan, render, probe, ultrasound, segmentation, scoring, calibration)"
+    expect: "bifurc: {dir}/s.yaml:2:1: scna: unknown key (known keys here: seed, pipeline, phantom, robot, scan, render, probe, ultrasound, segmentation, scoring, calibration, needle)"
   - id: scenario-duplicate-section
     area: scenario
     case: a section twice (the second would replace the first)
@@ -705,6 +705,30 @@ cases:
     run: export scenarios/robot.yaml --robot --set "robot.leg.origin_in_base_mm=[-2000, 0, 0]" --out {dir}/out
     names: ["UR3e cannot reach", robot.leg.origin_in_base_mm]
     expect: "bifurc: scan: the UR3e cannot reach the approach (above the start) pose: face centre at p_W = (-2007.5, 0.0, 40.0) mm, p_L = (0.0, -7.5, 40.0) mm (IK residual 2.02e+03 mm, 120 deg); move robot.leg.origin_in_base_mm or scan.start_in_L_mm"
+  - id: needle-angle-out-of-range
+    area: needle
+    case: a guide angle steeper than the flange guide allows
+    run: run {src}/scenarios/default.yaml --set needle.guide_angle_deg=80 --out {dir}/out
+    names: ["--set needle.guide_angle_deg=80", needle.guide_angle_deg, "80"]
+    expect: "bifurc: --set needle.guide_angle_deg=80: needle.guide_angle_deg: must be in [20, 70] (got 80)"
+  - id: needle-gauge-too-wide
+    area: needle
+    case: a 13 G needle (wider than any vascular access needle in ISO 9626)
+    run: run {src}/scenarios/default.yaml --set needle.gauge=13 --out {dir}/out
+    names: ["--set needle.gauge=13", needle.gauge, "13"]
+    expect: "bifurc: --set needle.gauge=13: needle.gauge: must be in [14, 27] (got 13)"
+  - id: needle-gauge-too-fine
+    area: needle
+    case: a 28 G needle
+    run: run {src}/scenarios/default.yaml --set needle.gauge=28 --out {dir}/out
+    names: ["--set needle.gauge=28", needle.gauge, "28"]
+    expect: "bifurc: --set needle.gauge=28: needle.gauge: must be in [14, 27] (got 28)"
+  - id: needle-in-plane-antegrade
+    area: needle
+    case: an antegrade needle in plane (antegrade is a way of pointing an out-of-plane needle)
+    run: run {src}/scenarios/default.yaml --set needle.approach=in_plane --set needle.direction=antegrade --out {dir}/out
+    names: [needle.direction, needle.approach, out_of_plane]
+    expect: "bifurc: needle.direction: antegrade points an out-of-plane needle caudally, which needle.approach: in_plane does not have (it enters from the image's side); set needle.approach: out_of_plane or needle.direction: retrograde"
   - id: render-size-out-of-range
     area: bifurc render
     case: a render width of 0
@@ -832,7 +856,7 @@ cases:
     edit: [{file: "{dir}/suite.yaml", write: "name: s\nruns:\n  - scenario: {src}/scenarios/default.yaml\ntolerances:\n  speed: 1\n"}]
     run: suite {dir}/suite.yaml --out {dir}/out
     names: ["{dir}/suite.yaml:5:3", tolerances.speed]
-    expect: "bifurc: {dir}/suite.yaml:5:3: tolerances.speed: unknown metric, must be one of target_error_mean_mm | target_error_median_mm | target_error_p90_mm | target_found_rate | success_rate | false_positives_per_scan | insertion_hit_rate | mean_iou | run_target_error_mm | run_false_positives (got speed)"
+    expect: "bifurc: {dir}/suite.yaml:5:3: tolerances.speed: unknown metric, must be one of target_error_mean_mm | target_error_median_mm | target_error_p90_mm | target_found_rate | success_rate | false_positives_per_scan | insertion_hit_rate | mean_iou | cannulation_success_rate | run_target_error_mm | run_false_positives (got speed)"
   - id: suite-tolerance-negative
     area: suite
     case: a negative tolerance

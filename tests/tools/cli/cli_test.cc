@@ -335,7 +335,7 @@ TEST(CliRun, SavedSweepReproducesTheRunWithDetect) {
                        "--save images,segmentation --no-figures --out " + (out / "run").string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("target femoral_bifurcation: "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("[7/7] scoring"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[8/8] scoring"), std::string::npos) << r.out;
   EXPECT_EQ(r.err, "");
   const CliRun d = Cli("detect " + (out / "run/sweep").string() + " --out " + (out / "det").string());
   ASSERT_EQ(d.code, 0) << d.err;

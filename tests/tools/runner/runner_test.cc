@@ -77,8 +77,9 @@ TEST(Runner, DownstreamKeysReuseUpstreamStages) {
   std::vector<std::string> bd = shorter;
   bd.push_back("pipeline.delta_bd_mm=6");
   const RunResult b = RunScenario(Load("scenarios/default.yaml", bd), o);
+  // (The needle acts on BIFURC's result: it is sent again.)
   for (const StageTime& t : b.timing)
-    EXPECT_EQ(t.cached, t.stage != "pipeline" && t.stage != "scoring") << t.stage;
+    EXPECT_EQ(t.cached, t.stage != "pipeline" && t.stage != "needle" && t.stage != "scoring") << t.stage;
   // ... and gives what a cold run gives.
   const RunResult cold = RunScenario(Load("scenarios/default.yaml", bd));
   ASSERT_EQ(b.pipeline.bifurcations.bifurcations.size(), cold.pipeline.bifurcations.bifurcations.size());

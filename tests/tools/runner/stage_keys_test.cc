@@ -158,6 +158,32 @@ std::string Digest(const DetectionStage& s) {
   return HashHex(HashText(d));
 }
 
+void Add(std::string* d, const Eigen::Vector3d& v) { d->append(reinterpret_cast<const char*>(v.data()), 24); }
+
+// The needle: the plan, the executed line, its crossings, the truth and the site images.
+std::string Digest(const NeedleStage& n) {
+  std::string d = n.plan.not_sent;
+  AddPod(&d, n.plan.sent);
+  AddPod(&d, n.plan.bifurcation);
+  for (const Eigen::Vector3d& v : {n.plan.insertion_W, n.plan.target_W, n.plan.entry_W, n.plan.direction_W,
+                                   n.entry_W, n.direction_W, n.truth.carina_W, n.truth.head_centre_W})
+    Add(&d, v);
+  for (double v : {n.plan.advance_m, n.plan.target_depth_m, n.plan.artery_area_px, n.advance_m, n.depth_error_m,
+                   n.ligament_arc_m, n.parent_end_arc_m, n.truth.carina_arc_m, n.truth.head_radius_m})
+    AddPod(&d, v);
+  for (const NeedleCrossing& c : n.crossings) {
+    AddPod(&d, c.s_m);
+    Add(&d, c.p_W);
+    d += c.vessel + (c.entering ? "+" : "-") + (c.graze ? "g" : "") + (c.artery ? "a" : "");
+  }
+  for (const NeedleCentreline& c : n.truth.branches) d += c.vessel + std::to_string(c.points_W.size());
+  Add(&d, n.X_WL);
+  Add(&d, n.X_WI_site_true);
+  for (const cv::Mat& m : {n.site_bmode, n.site_labels, n.site_mask}) Add(&d, m);
+  Add(&d, n.frames_bmode);
+  return HashHex(HashText(d));
+}
+
 // ---- A scenario's stages, computed with the stage functions themselves ------------------------
 
 struct Outputs {
@@ -167,6 +193,7 @@ struct Outputs {
   std::shared_ptr<const SegmentationStage> segmentation;
   std::shared_ptr<const ErosionStage> erosion;
   std::shared_ptr<const DetectionStage> detection;
+  std::shared_ptr<const NeedleStage> needle;
 
   std::string DigestOf(Stage st) const {
     switch (st) {
@@ -176,6 +203,7 @@ struct Outputs {
       case Stage::kSegmentation: return Digest(*segmentation);
       case Stage::kErosion: return Digest(*erosion);
       case Stage::kDetection: return Digest(*detection);
+      case Stage::kNeedle: return needle ? Digest(*needle) : "off";
     }
     return "";
   }
@@ -194,6 +222,11 @@ Outputs Compute(const Scenario& s, const StageKeys& k, const std::set<Stage>& wh
     o.segmentation = MakeSegmentation(s, *o.poses, *o.frames, k[Stage::kSegmentation], ro);
   if (which.count(Stage::kErosion)) o.erosion = MakeErosion(s, *o.poses, *o.segmentation, k[Stage::kErosion]);
   if (which.count(Stage::kDetection)) o.detection = MakeDetection(s, *o.erosion, k[Stage::kDetection]);
+  if (which.count(Stage::kNeedle) && s.needle.enabled)
+    o.needle = MakeNeedle(s, *o.anatomy, *o.poses, *o.segmentation,
+                          RunBifurc(s, *o.poses, *o.frames, *o.segmentation, *o.detection), ro, k[Stage::kNeedle]);
+  else if (which.count(Stage::kNeedle))
+    o.needle = nullptr;
   return o;
 }
 
@@ -543,16 +576,17 @@ TEST(StageKeysCheck, ARunRecomputesExactlyTheStagesWhoseKeysChanged) {
   const Scenario s0 = LoadScenario(base.file, base.sets);
   RunScenario(s0, o);
   const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
-      {"pipeline.delta_bd_mm=9", {}},
+      {"pipeline.delta_bd_mm=9", {"needle"}},  // the needle acts on the bifurcation BIFURC found
       {"scoring.match_tolerance_mm=12", {}},
-      {"pipeline.delta_s_px=7", {"detection"}},
-      {"pipeline.erosion_stop=global", {"detection"}},  // the erosion trees are part of detection's time
-      {"segmentation.target_iou=0.7", {"segmentation", "detection"}},
+      {"needle.guide_angle_deg=40", {"needle"}},
+      {"pipeline.delta_s_px=7", {"detection", "needle"}},
+      {"pipeline.erosion_stop=global", {"detection", "needle"}},  // the erosion trees are part of detection's time
+      {"segmentation.target_iou=0.7", {"segmentation", "detection", "needle"}},
       {"segmentation.classical.median_px=7", {}},  // not read by the degraded backend
-      {"ultrasound.tgc_db_per_cm=1", {"frames", "segmentation", "detection"}},
-      {"scan.speed_mm_s=40", {"poses", "frames", "segmentation", "detection"}},
+      {"ultrasound.tgc_db_per_cm=1", {"frames", "segmentation", "detection", "needle"}},
+      {"scan.speed_mm_s=40", {"poses", "frames", "segmentation", "detection", "needle"}},
       {"robot.probe.length_mm=160", {}},  // a straight sweep reads no robot key
-      {"phantom.artery.cfa_diameter_mm.mean=7", {"anatomy", "frames", "segmentation", "detection"}},
+      {"phantom.artery.cfa_diameter_mm.mean=7", {"anatomy", "frames", "segmentation", "detection", "needle"}},
   };
   for (const auto& [set, expected] : cases) {
     std::vector<std::string> sets = base.sets;
