@@ -31,6 +31,7 @@ packages=(
   libjpeg-dev   # the report pages' frame images (tools/report/)
   chromium      # the report pages' tests drive it headless (tests/tools/report/)
   libinsighttoolkit5-dev  # ITK's MetaIO and NrrdIO for PLUS / Slicer files (pipeline/formats; ~45 s to install)
+  libexpat1-dev           # PLUS's XML files: device sets, calibration results (pipeline/formats/xml_document.cc)
   python3-vtk9            # the independent reader of those files in tests/tools/cli/formats_reader.py (~20 s)
   pybind11-dev python3-dev python3-pytest  # the `bifurc` Python module (tools/python/) and its pytest tests
 )

@@ -21,11 +21,11 @@ namespace bifurc {
 
 namespace {
 
-using Vec7 = Eigen::Matrix<double, 7, 1>;
-using Mat7 = Eigen::Matrix<double, 7, 7>;
+using Vec7 = CalibrationVector;  // every parameter (the name predates spacing and skew)
+using Mat7 = CalibrationMatrix;
 using internal::kDeg;
 using internal::kPi;
-constexpr int kOffset = 6;  // index of the time offset parameter
+constexpr int kOffset = kOffsetParam;
 
 Eigen::Matrix3d ExpRot(const Eigen::Vector3d& w) {
   const double a = w.norm();
@@ -40,9 +40,10 @@ Eigen::Isometry3d ToMm(const Eigen::Isometry3d& X_m) {
   return X;
 }
 
-// Where a wire (end points a, b; same length unit as X_WI and spacing) crosses the plane z_I = 0.
+// Where a wire (end points a, b; same length unit as X_WI and `px_per_unit`, the inverse of the
+// in-plane pixel map) crosses the plane z_I = 0; with `segment`, only between its end points.
 bool Crossing(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Isometry3d& X_WI,
-              double sx, double sy, Eigen::Vector2d* uv) {
+              const Eigen::Matrix2d& px_per_unit, Eigen::Vector2d* uv, bool segment = true) {
   const Eigen::Isometry3d X_IW = X_WI.inverse();
   const Eigen::Vector3d a_I = X_IW * a, b_I = X_IW * b;
   const Eigen::Vector3d d_I = b_I - a_I;
@@ -50,9 +51,9 @@ bool Crossing(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::I
   // Within about 3 degrees of the plane a wire is a line in the image, not a point.
   if (std::abs(d_I.z()) < 0.05 * len) return false;
   const double s = -a_I.z() / d_I.z();
-  if (s < 0 || s > 1) return false;
+  if (segment && (s < 0 || s > 1)) return false;
   const Eigen::Vector3d q = a_I + s * d_I;
-  *uv = Eigen::Vector2d(q.x() / sx, q.y() / sy);
+  *uv = px_per_unit * Eigen::Vector2d(q.x(), q.y());
   return true;
 }
 
@@ -83,7 +84,7 @@ struct Problem {
   const PoseSpline* spline = nullptr;  // mm
   std::vector<WireMm> wires;
   Eigen::Isometry3d X_PI0;  // mm
-  double sx = 0, sy = 0;    // mm per pixel
+  ImagePlane plane0;        // the prior's spacing and skew
 
   Eigen::Isometry3d ImagePose(const Vec7& d, int frame) const {
     Eigen::Isometry3d X_err = Eigen::Isometry3d::Identity();
@@ -93,9 +94,19 @@ struct Problem {
     return spline->At(t) * X_PI0 * X_err;
   }
 
+  // Pixels -> mm in the image plane at d.
+  Eigen::Matrix2d PixelMatrix(const Vec7& d) const {
+    ImagePlane q = plane0;
+    q.pixel_spacing_mm = {plane0.pixel_spacing_mm[0] * (1 + d[kSpacingXParam] * 1e-2),
+                          plane0.pixel_spacing_mm[1] * (1 + d[kSpacingYParam] * 1e-2)};
+    q.skew_deg = plane0.skew_deg + d[kSkewParam];
+    return q.PixelToPlaneMm();
+  }
+
   // Residuals (2 per observation, mm) of `obs` for parameters d.
   void Residuals(const Vec7& d, const std::vector<const WireObservation*>& obs,
                  Eigen::VectorXd* f) const {
+    const Eigen::Matrix2d M = PixelMatrix(d);
     int frame = -1;
     Eigen::Isometry3d X_WI;
     for (size_t i = 0; i < obs.size(); ++i) {
@@ -105,7 +116,8 @@ struct Problem {
         X_WI = ImagePose(d, frame);
       }
       const WireMm& w = wires[o.wire];
-      const Eigen::Vector3d r = X_WI * Eigen::Vector3d(o.u_px * sx, o.v_px * sy, 0) - w.a;
+      const Eigen::Vector2d q = M * Eigen::Vector2d(o.u_px, o.v_px);
+      const Eigen::Vector3d r = X_WI * Eigen::Vector3d(q.x(), q.y(), 0) - w.a;
       (*f)[2 * i] = w.e1.dot(r);
       (*f)[2 * i + 1] = w.e2.dot(r);
     }
@@ -195,10 +207,11 @@ double Rms(const std::vector<WireObservation>& obs) {
 std::vector<std::pair<int, Eigen::Vector2d>> Predict(const Problem& p, const Vec7& d, int k) {
   std::vector<std::pair<int, Eigen::Vector2d>> out;
   const Eigen::Isometry3d X_WI = p.ImagePose(d, k);
+  const Eigen::Matrix2d inverse = p.PixelMatrix(d).inverse();
   const double margin = 10;  // px beyond the image edge
   for (size_t w = 0; w < p.wires.size(); ++w) {
     Eigen::Vector2d uv;
-    if (!Crossing(p.wires[w].a, p.wires[w].b, X_WI, p.sx, p.sy, &uv)) continue;
+    if (!Crossing(p.wires[w].a, p.wires[w].b, X_WI, inverse, &uv)) continue;
     if (uv.x() < -margin || uv.y() < -margin || uv.x() > p.in->image_width_px + margin ||
         uv.y() > p.in->image_height_px + margin)
       continue;
@@ -222,11 +235,12 @@ Eigen::Vector2d VoteShift(const Problem& p, const Vec7& d,
   const int size = 2 * n + 1;
   Eigen::MatrixXd hist = Eigen::MatrixXd::Zero(size, size);
   std::vector<Eigen::Vector2d> offsets;
+  const Eigen::Matrix2d M = p.PixelMatrix(d);
   for (size_t k = 0; k < echoes.size(); ++k) {
     if (echoes[k].empty() || !PoseTimeInside(p, d, static_cast<int>(k))) continue;
     for (const auto& [w, uv] : Predict(p, d, static_cast<int>(k)))
       for (const WireEcho& e : echoes[k]) {
-        const Eigen::Vector2d o((e.u_px - uv.x()) * p.sx, (e.v_px - uv.y()) * p.sy);
+        const Eigen::Vector2d o = M * Eigen::Vector2d(e.u_px - uv.x(), e.v_px - uv.y());
         if (std::abs(o.x()) > range || std::abs(o.y()) > range) continue;
         hist(static_cast<int>(std::lround(o.x() / cell)) + n,
              static_cast<int>(std::lround(o.y() / cell)) + n) += 1;
@@ -259,6 +273,7 @@ std::vector<WireObservation> Associate(const Problem& p, const Vec7& d,
                                        const std::vector<std::vector<WireEcho>>& echoes,
                                        double gate, const Eigen::Vector2d& shift) {
   std::vector<WireObservation> out;
+  const Eigen::Matrix2d M = p.PixelMatrix(d);
   for (size_t k = 0; k < echoes.size(); ++k) {
     const std::vector<WireEcho>& es = echoes[k];
     if (es.empty() || !PoseTimeInside(p, d, static_cast<int>(k))) continue;
@@ -267,9 +282,8 @@ std::vector<WireObservation> Associate(const Problem& p, const Vec7& d,
     Eigen::MatrixXd cost(es.size(), pred.size());
     for (size_t i = 0; i < es.size(); ++i)
       for (size_t j = 0; j < pred.size(); ++j) {
-        const double du = (es[i].u_px - pred[j].second.x()) * p.sx - shift.x();
-        const double dv = (es[i].v_px - pred[j].second.y()) * p.sy - shift.y();
-        cost(i, j) = std::min(std::hypot(du, dv), 10 * gate);
+        const Eigen::Vector2d o = M * Eigen::Vector2d(es[i].u_px - pred[j].second.x(), es[i].v_px - pred[j].second.y()) - shift;
+        cost(i, j) = std::min(o.norm(), 10 * gate);
       }
     const std::vector<int> match = SolveAssignment(cost);
     for (size_t i = 0; i < es.size(); ++i) {
@@ -286,7 +300,7 @@ std::vector<WireObservation> Associate(const Problem& p, const Vec7& d,
   return out;
 }
 
-// Column-scaled SVD covariance of the parameters `cols` (indices into 7) for residual sigma.
+// Column-scaled SVD covariance of the parameters `cols` (indices into the parameters) for residual sigma.
 // Directions with singular value below 1e-10 of the largest get a variance of 1e20 (scaled).
 struct Covariance {
   Mat7 cov = Mat7::Zero();
@@ -322,7 +336,19 @@ Covariance CovarianceOf(const Problem& p, const Vec7& d, const std::vector<WireO
 }
 
 double Limit(const WireCalibrationSolverConfig& c, int i) {
-  return i < 3 ? c.max_std_translation_mm : i < 6 ? c.max_std_rotation_deg : c.max_std_offset_ms;
+  if (i < 3) return c.max_std_translation_mm;
+  if (i < 6) return c.max_std_rotation_deg;
+  if (i == kOffset) return c.max_std_offset_ms;
+  if (i == kSkewParam) return c.max_std_skew_deg;
+  return c.max_std_spacing_percent;
+}
+
+double PriorStd(const WireCalibrationSolverConfig& c, int i) {
+  if (i < 3) return c.prior_std_translation_mm;
+  if (i < 6) return c.prior_std_rotation_deg;
+  if (i == kOffset) return c.prior_std_offset_ms;
+  if (i == kSkewParam) return c.prior_std_skew_deg;
+  return c.prior_std_spacing_percent;
 }
 
 std::string Format(double v) {
@@ -341,14 +367,14 @@ void WireCalibrationSolverConfig::Validate() const {
 
 const std::array<const char*, kNumCalibrationParams>& CalibrationParamNames() {
   static const std::array<const char*, kNumCalibrationParams> kNames = {
-      "translation_x", "translation_y", "translation_z",   "rotation_x",
-      "rotation_y",    "rotation_z",    "pose_time_offset"};
+      "translation_x", "translation_y", "translation_z", "rotation_x", "rotation_y",
+      "rotation_z",    "pose_time_offset", "pixel_spacing_x", "pixel_spacing_y", "skew"};
   return kNames;
 }
 
 const std::array<const char*, kNumCalibrationParams>& CalibrationParamUnits() {
-  static const std::array<const char*, kNumCalibrationParams> kUnits = {"mm",  "mm",  "mm", "deg",
-                                                                        "deg", "deg", "ms"};
+  static const std::array<const char*, kNumCalibrationParams> kUnits = {"mm", "mm", "mm", "deg", "deg",
+                                                                        "deg", "ms", "%",  "%",   "deg"};
   return kUnits;
 }
 
@@ -359,13 +385,29 @@ Eigen::Isometry3d ApplyCalibrationDelta(const Eigen::Isometry3d& X_PI_prior, con
   return X_PI_prior * X_err;
 }
 
+ImagePlane ApplyCalibrationDelta(const ImagePlane& prior, const Vec7& delta) {
+  ImagePlane q;
+  q.X_PI = ApplyCalibrationDelta(prior.X_PI, delta);
+  q.pixel_spacing_mm = {prior.pixel_spacing_mm[0] * (1 + delta[kSpacingXParam] * 1e-2),
+                        prior.pixel_spacing_mm[1] * (1 + delta[kSpacingYParam] * 1e-2)};
+  q.skew_deg = prior.skew_deg + delta[kSkewParam];
+  return q;
+}
+
 Vec7 CalibrationDelta(const Eigen::Isometry3d& X_PI_a, const Eigen::Isometry3d& X_PI_b) {
   const Eigen::Isometry3d X_err = X_PI_a.inverse() * X_PI_b;
   const Eigen::AngleAxisd aa(X_err.linear());
-  Vec7 d;
+  Vec7 d = Vec7::Zero();
   d.head<3>() = X_err.translation() * 1e3;
   d.segment<3>(3) = aa.angle() * aa.axis() / kDeg;
-  d[kOffset] = 0;
+  return d;
+}
+
+Vec7 CalibrationDelta(const ImagePlane& a, const ImagePlane& b) {
+  Vec7 d = CalibrationDelta(a.X_PI, b.X_PI);
+  d[kSpacingXParam] = (b.pixel_spacing_mm[0] / a.pixel_spacing_mm[0] - 1) * 1e2;
+  d[kSpacingYParam] = (b.pixel_spacing_mm[1] / a.pixel_spacing_mm[1] - 1) * 1e2;
+  d[kSkewParam] = b.skew_deg - a.skew_deg;
   return d;
 }
 
@@ -385,7 +427,14 @@ WireCalibrationInput WireCalibrationInput::FromSweep(const RecordedSweep& sweep)
 
 bool WireCrossingPx(const Wire& w, const Eigen::Isometry3d& X_WI,
                     const std::array<double, 2>& spacing_mm, Eigen::Vector2d* uv_px) {
-  return Crossing(w.a_W, w.b_W, X_WI, spacing_mm[0] * 1e-3, spacing_mm[1] * 1e-3, uv_px);
+  const Eigen::Matrix2d px_per_m = Eigen::Vector2d(1e3 / spacing_mm[0], 1e3 / spacing_mm[1]).asDiagonal();
+  return Crossing(w.a_W, w.b_W, X_WI, px_per_m, uv_px);
+}
+
+bool WireCrossingPx(const Wire& w, const Eigen::Isometry3d& X_WI, const ImagePlane& plane, Eigen::Vector2d* uv_px,
+                    bool segment) {
+  const Eigen::Matrix2d px_per_m = plane.PixelToPlaneMm().inverse() * 1e3;
+  return Crossing(w.a_W, w.b_W, X_WI, px_per_m, uv_px, segment);
 }
 
 namespace {
@@ -432,32 +481,87 @@ void SummariseResidualsPerWire(const std::vector<WireObservation>& obs, size_t n
                                               : std::numeric_limits<double>::quiet_NaN();
 }
 
+bool Solved(SolveChoice c, bool stated) { return c == SolveChoice::kSolve || (c == SolveChoice::kAuto && !stated); }
+
+// What holding parameter `h` at d[h] costs: the regression of every free parameter on it in the
+// covariance of the fit with `h` free too (`with_h`), and where the data would put it (`freed`).
+HeldConfounding Confounding(int h, const Vec7& d, const Vec7& freed, const Covariance& with_h,
+                            const std::vector<int>& free, const WireCalibrationSolverConfig& config) {
+  HeldConfounding c;
+  c.name = CalibrationParamNames()[h];
+  c.unit = CalibrationParamUnits()[h];
+  c.preferred = freed[h];
+  const double var = with_h.cov(h, h);
+  c.std = std::sqrt(std::max(0.0, var));
+  if (!(var > 0) || !std::isfinite(var)) return c;
+  for (int j : free) {
+    if (j == h) continue;
+    const double rho = with_h.cov(j, h) / std::sqrt(with_h.cov(j, j) * var);
+    if (!std::isfinite(rho) || std::abs(rho) < 0.5) continue;
+    HeldConfounding::Moved m;
+    m.name = CalibrationParamNames()[j];
+    m.unit = CalibrationParamUnits()[j];
+    m.per_unit = with_h.cov(j, h) / var;
+    m.shift = freed[j] - d[j];
+    m.correlation = rho;
+    c.moved.push_back(m);
+    if (std::abs(m.shift) > Limit(config, j)) c.significant = true;
+  }
+  if (std::abs(c.preferred) > Limit(config, h)) c.significant = true;
+  if (!(std::abs(c.preferred) > 3 * c.std)) c.significant = false;
+  std::sort(c.moved.begin(), c.moved.end(),
+            [](const HeldConfounding::Moved& a, const HeldConfounding::Moved& b) { return std::abs(a.correlation) > std::abs(b.correlation); });
+  return c;
+}
+
 }  // namespace
 
-WireCalibrationResult SolveWireCalibration(const WireCalibrationInput& input,
+WireCalibrationResult SolveWireCalibration(const WireCalibrationInput& input_in,
                                            const std::vector<Wire>& wires,
                                            const std::vector<std::vector<WireEcho>>& echoes,
                                            const WireCalibrationSolverConfig& config,
-                                           const std::string& where) {
+                                           const std::string& where, const std::vector<NWire>& n_wires,
+                                           const NWireStartConfig& n_wire_config) {
   const auto t0 = std::chrono::steady_clock::now();
-  BIFURC_CHECK(echoes.size() == input.times_s.size() && input.X_WP.size() == input.times_s.size());
+  BIFURC_CHECK(echoes.size() == input_in.times_s.size() && input_in.X_WP.size() == input_in.times_s.size());
   BIFURC_CHECK(!wires.empty());
   WireCalibrationResult r;
-  r.X_PI_prior = input.X_PI_prior;
-  r.pose_time_offset_prior_s = input.pose_time_offset_prior_s;
-  r.image_width_px = input.image_width_px;
-  r.image_height_px = input.image_height_px;
-  r.pixel_spacing_mm = input.pixel_spacing_mm;
   for (const auto& e : echoes) {
     r.echoes += static_cast<int>(e.size());
     r.frames_with_echoes += !e.empty();
   }
   if (r.echoes == 0)
     throw InputError(where + ": no wire echoes found in " + std::to_string(echoes.size()) +
-                     " images (is this a wire-phantom sweep? see calibration.estimator.detection)");
-  if (input.times_s.size() < 2)
+                     " images (is this a wire-phantom sweep? see calibration.estimator.detection; the pixel spacing " +
+                     Format(input_in.pixel_spacing_mm[0]) + " x " + Format(input_in.pixel_spacing_mm[1]) +
+                     " mm sets the echo sizes searched for)");
+  if (input_in.times_s.size() < 2)
     throw InputError(where + ": a calibration needs at least 2 frames (got " +
-                     std::to_string(input.times_s.size()) + ")");
+                     std::to_string(input_in.times_s.size()) + ")");
+
+  // The start: the prior, or the N-wire closed form.
+  WireCalibrationInput input = input_in;
+  const bool n_wire_start = config.start == CalibrationStart::kNWire ||
+                            (config.start == CalibrationStart::kAuto && !input.has_prior);
+  if (config.start == CalibrationStart::kPrior && !input.has_prior)
+    throw InputError(where + ": calibration.estimator.solver.start is prior, but the sweep has no calibration (use auto or "
+                     "n_wire with a wires file of N-wires)");
+  if (n_wire_start) {
+    // Each image with its recorded pose (PLUS stores it synchronised to the image); the time
+    // offset is the refinement's.
+    r.start.kind = "n_wire";
+    r.start.n_wire = SolveNWireStart(input.X_WP, echoes, n_wires, input.pixel_spacing_mm, n_wire_config, where);
+    input.X_PI_prior = r.start.n_wire.plane.X_PI;
+    input.pixel_spacing_mm = r.start.n_wire.plane.pixel_spacing_mm;
+    input.skew_prior_deg = r.start.n_wire.plane.skew_deg;
+  }
+  r.X_PI_prior = input.X_PI_prior;
+  r.pose_time_offset_prior_s = input.pose_time_offset_prior_s;
+  r.image_width_px = input.image_width_px;
+  r.image_height_px = input.image_height_px;
+  r.prior_plane.X_PI = input.X_PI_prior;
+  r.prior_plane.pixel_spacing_mm = input.pixel_spacing_mm;
+  r.prior_plane.skew_deg = input.skew_prior_deg;
 
   // The problem in millimetres.
   std::vector<Eigen::Isometry3d> poses_mm;
@@ -468,33 +572,37 @@ WireCalibrationResult SolveWireCalibration(const WireCalibrationInput& input,
   p.spline = &spline;
   p.wires = WiresMm(wires);
   p.X_PI0 = ToMm(input.X_PI_prior);
-  p.sx = input.pixel_spacing_mm[0];
-  p.sy = input.pixel_spacing_mm[1];
+  p.plane0 = r.prior_plane;
 
+  // What is estimated: the pose always; the offset, spacing and skew as configured.
+  const bool spacing_stated = input_in.spacing_stated && !n_wire_start;
+  r.spacing_solved = Solved(config.pixel_spacing, spacing_stated);
+  r.skew_solved = config.skew == SolveChoice::kAuto ? r.spacing_solved : config.skew == SolveChoice::kSolve;
   std::vector<int> free;
-  for (int i = 0; i < kNumCalibrationParams; ++i)
-    if (i != kOffset || config.estimate_time_offset) free.push_back(i);
+  for (int i = 0; i < kNumCalibrationParams; ++i) {
+    if (i == kOffset && !config.estimate_time_offset) continue;
+    if ((i == kSpacingXParam || i == kSpacingYParam) && !r.spacing_solved) continue;
+    if (i == kSkewParam && !r.skew_solved) continue;
+    free.push_back(i);
+  }
   // The weak prior: a residual of min_noise_mm at one prior standard deviation.
   Vec7 prior_weight;
-  for (int i = 0; i < kNumCalibrationParams; ++i)
-    prior_weight[i] = config.min_noise_mm / (i < 3   ? config.prior_std_translation_mm
-                                             : i < 6 ? config.prior_std_rotation_deg
-                                                     : config.prior_std_offset_ms);
+  for (int i = 0; i < kNumCalibrationParams; ++i) prior_weight[i] = config.min_noise_mm / PriorStd(config, i);
 
   // Association rounds: shift vote, then each gate: associate, solve, trim outliers, re-solve.
   Vec7 d = Vec7::Zero();
   std::vector<WireObservation> obs;
   const int min_obs = config.min_observations;
-  auto solve_trimmed = [&](const std::vector<int>& cols) {
-    r.iterations += Solve(p, cols, obs, config.max_function_evaluations, prior_weight, &d);
-    UpdateResiduals(p, d, &obs);
-    const double cut = config.outlier_factor * std::max(Rms(obs), config.min_noise_mm);
+  auto solve_trimmed = [&](const std::vector<int>& cols, Vec7* x, std::vector<WireObservation>* o) {
+    r.iterations += Solve(p, cols, *o, config.max_function_evaluations, prior_weight, x);
+    UpdateResiduals(p, *x, o);
+    const double cut = config.outlier_factor * std::max(Rms(*o), config.min_noise_mm);
     bool dropped = false;
-    for (auto& o : obs)
-      if (o.used && o.residual_mm > cut) o.used = false, dropped = true;
+    for (auto& ob : *o)
+      if (ob.used && ob.residual_mm > cut) ob.used = false, dropped = true;
     if (dropped) {
-      r.iterations += Solve(p, cols, obs, config.max_function_evaluations, prior_weight, &d);
-      UpdateResiduals(p, d, &obs);
+      r.iterations += Solve(p, cols, *o, config.max_function_evaluations, prior_weight, x);
+      UpdateResiduals(p, *x, o);
     }
   };
   for (size_t round = 0; round < config.association_gates_mm.size(); ++round) {
@@ -506,9 +614,9 @@ WireCalibrationResult SolveWireCalibration(const WireCalibrationInput& input,
           where + ": only " + std::to_string(obs.size()) + " of " + std::to_string(r.echoes) +
           " wire echoes match a wire of the wires file within " +
           Format(config.association_gates_mm[round]) + " mm (need " + std::to_string(min_obs) +
-          "; check the wires file's X_WT, the sweep's X_PI prior and "
-          "calibration.estimator.solver.association_gates_mm)");
-    solve_trimmed(free);
+          "; check the wires file's X_WT, the sweep's X_PI prior, its pixel spacing (" + Format(p.plane0.pixel_spacing_mm[0]) +
+          " x " + Format(p.plane0.pixel_spacing_mm[1]) + " mm) and calibration.estimator.solver.association_gates_mm)");
+    solve_trimmed(free, &d, &obs);
     ++r.rounds;
   }
 
@@ -535,15 +643,33 @@ WireCalibrationResult SolveWireCalibration(const WireCalibrationInput& input,
   if (!held.empty()) {
     for (int i : held) d[i] = 0;
     for (auto& o : obs) o.used = true;
-    solve_trimmed(solved);
+    solve_trimmed(solved, &d, &obs);
   }
   const double sigma_final = std::max(Rms(obs), config.min_noise_mm);
   const Covariance fin = CovarianceOf(p, d, obs, solved, sigma_final);
+
+  // A held spacing or skew (by configuration or unobservable): what freeing it would change.
+  for (int h : {kSpacingXParam, kSpacingYParam, kSkewParam}) {
+    const bool by_config = std::find(free.begin(), free.end(), h) == free.end();
+    const bool unobservable = std::find(held.begin(), held.end(), h) != held.end();
+    if (!by_config && !unobservable) continue;
+    std::vector<int> with_h = solved;
+    with_h.push_back(h);
+    std::sort(with_h.begin(), with_h.end());
+    Vec7 freed = d;
+    std::vector<WireObservation> freed_obs = obs;
+    r.iterations += Solve(p, with_h, freed_obs, config.max_function_evaluations, prior_weight, &freed);
+    const Covariance cov_h = CovarianceOf(p, freed, freed_obs, with_h, sigma_final);
+    r.held_confounding.push_back(Confounding(h, d, freed, cov_h, solved, config));
+  }
 
   // The result.
   r.delta = d;
   r.X_PI = ApplyCalibrationDelta(input.X_PI_prior, d);
   r.pose_time_offset_s = input.pose_time_offset_prior_s + d[kOffset] * 1e-3;
+  r.plane = ApplyCalibrationDelta(r.prior_plane, d);
+  r.pixel_spacing_mm = r.plane.pixel_spacing_mm;
+  r.skew_deg = r.plane.skew_deg;
   r.covariance = fin.cov;
   for (int i : held)
     for (int j = 0; j < kNumCalibrationParams; ++j) {
@@ -560,11 +686,25 @@ WireCalibrationResult SolveWireCalibration(const WireCalibrationInput& input,
   return r;
 }
 
-WireCalibrationResult CalibrateFromSweep(const RecordedSweep& sweep, const std::vector<Wire>& wires,
-                                         const WireCalibrationConfig& config) {
+std::vector<std::vector<WireEcho>> DetectSweepEchoes(const RecordedSweep& sweep, const std::vector<cv::Mat>& images,
+                                                     const WireDetectionConfig& config, const std::string& where) {
+  BIFURC_CHECK(images.size() == sweep.frames.size());
+  std::vector<std::vector<WireEcho>> echoes;
+  for (size_t k = 0; k < images.size(); ++k) {
+    const cv::Mat& img = images[k];
+    if (img.channels() != 1 || (img.depth() != CV_8U && img.depth() != CV_16U) ||
+        img.cols != sweep.header.image_width_px || img.rows != sweep.header.image_height_px)
+      throw InputError(where + ": frame " + std::to_string(sweep.frames[k].frame) +
+                       ": image must be 8 or 16 bit, one channel, of the sweep's size");
+    echoes.push_back(DetectWireEchoes(img, sweep.header.pixel_spacing_mm, config));
+  }
+  return echoes;
+}
+
+std::vector<cv::Mat> LoadCalibrationImages(const RecordedSweep& sweep) {
   namespace fs = std::filesystem;
   const std::string csv = (fs::path(sweep.dir) / sweep.header.frames).string();
-  std::vector<std::vector<WireEcho>> echoes;
+  std::vector<cv::Mat> images;
   for (const SweepFrame& f : sweep.frames) {
     const std::string where = csv + ": frame " + std::to_string(f.frame);
     if (f.image.empty())
@@ -585,26 +725,24 @@ WireCalibrationResult CalibrateFromSweep(const RecordedSweep& sweep, const std::
                        std::to_string(sweep.header.image_height_px));
     if (img.depth() != CV_8U && img.depth() != CV_16U)
       throw InputError(where + ": image " + path + ": must be 8 or 16 bit");
-    echoes.push_back(DetectWireEchoes(img, sweep.header.pixel_spacing_mm, config.detection));
+    images.push_back(img);
   }
-  return SolveWireCalibration(WireCalibrationInput::FromSweep(sweep), wires, echoes, config.solver,
-                              csv);
+  return images;
+}
+
+WireCalibrationResult CalibrateFromSweep(const RecordedSweep& sweep, const std::vector<Wire>& wires,
+                                         const WireCalibrationConfig& config, const std::vector<NWire>& n_wires) {
+  const std::string csv = (std::filesystem::path(sweep.dir) / sweep.header.frames).string();
+  return CalibrateFromImages(sweep, LoadCalibrationImages(sweep), wires, config, csv, n_wires);
 }
 
 WireCalibrationResult CalibrateFromImages(const RecordedSweep& sweep, const std::vector<cv::Mat>& images,
                                           const std::vector<Wire>& wires, const WireCalibrationConfig& config,
-                                          const std::string& where) {
-  BIFURC_CHECK(images.size() == sweep.frames.size());
-  std::vector<std::vector<WireEcho>> echoes;
-  for (size_t k = 0; k < images.size(); ++k) {
-    const cv::Mat& img = images[k];
-    if (img.channels() != 1 || (img.depth() != CV_8U && img.depth() != CV_16U) ||
-        img.cols != sweep.header.image_width_px || img.rows != sweep.header.image_height_px)
-      throw InputError(where + ": frame " + std::to_string(sweep.frames[k].frame) +
-                       ": image must be 8 or 16 bit, one channel, of the sweep's size");
-    echoes.push_back(DetectWireEchoes(img, sweep.header.pixel_spacing_mm, config.detection));
-  }
-  return SolveWireCalibration(WireCalibrationInput::FromSweep(sweep), wires, echoes, config.solver, where);
+                                          const std::string& where, const std::vector<NWire>& n_wires,
+                                          const WireCalibrationInput* input) {
+  const std::vector<std::vector<WireEcho>> echoes = DetectSweepEchoes(sweep, images, config.detection, where);
+  return SolveWireCalibration(input ? *input : WireCalibrationInput::FromSweep(sweep), wires, echoes, config.solver, where,
+                              n_wires, config.n_wire_start);
 }
 
 }  // namespace bifurc

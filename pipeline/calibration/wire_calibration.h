@@ -8,7 +8,9 @@
 /// docs/calibration.md.
 ///
 /// Model. A wire echo at pixel (u, v) of the image taken at time t_k is the point
-///   p_W = X_WP(t_k + offset) * X_PI * (u * lateral, v * axial, 0),
+///   p_W = X_WP(t_k + offset) * X_PI * p_I(u, v),   p_I = u s_x e_x(k) + v s_y e_y(k)
+/// (image_plane.h: the spacings s_x, s_y and the skew k; k = 0 is the orthogonal image
+/// (u * lateral, v * axial, 0)),
 /// with X_WP(t) a smooth interpolation of the recorded probe poses (pose_spline.h). It lies on
 /// its wire. The unknowns are X_PI = X_PI_prior * X_err(t, r) (t a translation in the prior's
 /// image frame, r a rotation vector there; the same parametrisation as the simulator's
@@ -31,18 +33,40 @@
 /// its max_std_* limit is reported unobservable from this sweep and held at its prior (the pose
 /// time offset first: a constant-speed straight sweep cannot tell a delay from an elevation
 /// shift), and the rest is solved again; its correlations say what it is confounded with.
+/// A held pixel spacing is checked the same way: the fit is repeated with it free, and the
+/// report says how far the data would move it and which parameters it drags along (a tilt
+/// about the beam follows the lateral spacing: holding a wrong spacing tilts the estimate).
 
 #include <Eigen/Geometry>
 #include <array>
 #include <string>
 #include <vector>
 
+#include "pipeline/calibration/image_plane.h"
+#include "pipeline/calibration/n_wire.h"
 #include "pipeline/calibration/wire_echoes.h"
 #include "pipeline/calibration/wires_file.h"
 #include "pipeline/core/recorded_sweep.h"
 #include "pipeline/core/yaml_archive.h"
 
 namespace bifurc {
+
+/// Whether a group of parameters is estimated.
+enum class SolveChoice {
+  kAuto,   ///< pixel spacing and skew: solved when the sweep does not state its spacing
+  kSolve,  ///< estimated
+  kHold,   ///< held at the sweep's value
+};
+BIFURC_ENUM_NAMES(SolveChoice, {SolveChoice::kAuto, "auto"}, {SolveChoice::kSolve, "solve"}, {SolveChoice::kHold, "hold"});
+
+/// Where the solve starts.
+enum class CalibrationStart {
+  kAuto,   ///< the prior when the sweep has a calibration, else the N-wire closed form
+  kPrior,  ///< the sweep's X_PI, offset and spacing
+  kNWire,  ///< the N-wire closed form (n_wire.h), ignoring the sweep's X_PI
+};
+BIFURC_ENUM_NAMES(CalibrationStart, {CalibrationStart::kAuto, "auto"}, {CalibrationStart::kPrior, "prior"},
+                  {CalibrationStart::kNWire, "n_wire"});
 
 /// The solver and its observability limits (scenario `calibration.estimator.solver`).
 struct WireCalibrationSolverConfig {
@@ -59,6 +83,13 @@ struct WireCalibrationSolverConfig {
   double prior_std_rotation_deg = 30;
   double prior_std_offset_ms = 500;
   bool estimate_time_offset = true;  ///< false: hold pose_time_offset_s at the sweep's value
+  SolveChoice pixel_spacing = SolveChoice::kAuto;  ///< the lateral and axial spacing
+  SolveChoice skew = SolveChoice::kAuto;           ///< the angle between the image axes
+  CalibrationStart start = CalibrationStart::kAuto;
+  double max_std_spacing_percent = 0.2;  ///< above: spacing unobservable, held
+  double max_std_skew_deg = 0.25;        ///< above: skew unobservable, held
+  double prior_std_spacing_percent = 20; ///< weak prior around the start's spacing
+  double prior_std_skew_deg = 10;        ///< weak prior around zero skew
   int max_function_evaluations = 2000;
   int min_observations = 30;  ///< fewer after association is an error
 
@@ -86,6 +117,19 @@ struct WireCalibrationSolverConfig {
              Range::LeftOpen(0, 100000).Because("100 s: longer than a calibration recording"));
     a->Visit("estimate_time_offset", &estimate_time_offset,
              "estimate pose_time_offset_s (false: keep the sweep's value)");
+    a->Visit("pixel_spacing", &pixel_spacing,
+             "auto | solve | hold: estimate the lateral and axial pixel spacing (auto: when the sweep does not state it)");
+    a->Visit("skew", &skew, "auto | solve | hold: estimate the skew of the image axes (auto: as pixel_spacing)");
+    a->Visit("start", &start,
+             "auto | prior | n_wire: start from the sweep's calibration or the N-wire closed form (auto: the prior if any)");
+    a->Visit("max_std_spacing_percent", &max_std_spacing_percent, "larger std: a pixel spacing unobservable, held (%)",
+             Range::LeftOpen(0, 100).Because("a percentage"));
+    a->Visit("max_std_skew_deg", &max_std_skew_deg, "larger std: the skew unobservable, held (deg)",
+             Range::LeftOpen(0, 90).Because("axes between orthogonal and parallel"));
+    a->Visit("prior_std_spacing_percent", &prior_std_spacing_percent, "weak prior around the start's pixel spacing (%)",
+             Range::LeftOpen(0, 1000).Because("a weak prior: wider than any spacing error"));
+    a->Visit("prior_std_skew_deg", &prior_std_skew_deg, "weak prior around zero skew (deg)",
+             Range::LeftOpen(0, 90).Because("axes between orthogonal and parallel"));
     a->Visit("max_function_evaluations", &max_function_evaluations, "Levenberg-Marquardt evaluation budget per solve",
              Range::Closed(10, 1000000).Because("Levenberg-Marquardt converges in tens; a million is minutes"));
     a->Visit("min_observations", &min_observations, "fewer associated wire echoes is an error",
@@ -98,27 +142,44 @@ struct WireCalibrationSolverConfig {
 struct WireCalibrationConfig {
   WireDetectionConfig detection;
   WireCalibrationSolverConfig solver;
+  NWireStartConfig n_wire_start;
+  /// Pixel spacing (lateral, axial, mm) for a sweep that states none (a PLUS file with PLUS's
+  /// ElementSpacing 1 and no calibration); 0 0: a device set's nominal spacing.
+  std::array<double, 2> nominal_pixel_spacing_mm{0, 0};
 
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit("detection", &detection, "wire echo detection and Gaussian fitting");
     a->Visit("solver", &solver, "association, least squares and observability");
+    a->Visit("n_wire_start", &n_wire_start, "the N-wire closed form that starts a calibration without a prior");
+    a->Visit("nominal_pixel_spacing_mm", &nominal_pixel_spacing_mm,
+             "pixel spacing [lateral, axial] for a sweep that states none (0 0: the device set's nominal spacing)",
+             Range::Closed(0, 100).Because("no ultrasound pixel is larger than 100 mm"));
   }
 };
 
-/// Names, units and order of the 7 parameters: translation x, y, z (mm), rotation vector x, y, z
-/// (deg), both in the prior image frame, and the time offset change (ms).
-inline constexpr int kNumCalibrationParams = 7;
+/// Names, units and order of the 10 parameters: translation x, y, z (mm), rotation vector x, y, z
+/// (deg), both in the prior image frame, the time offset change (ms), the lateral and axial
+/// pixel spacing change (% of the prior's) and the skew change (deg).
+inline constexpr int kNumCalibrationParams = 10;
+inline constexpr int kOffsetParam = 6, kSpacingXParam = 7, kSpacingYParam = 8, kSkewParam = 9;
+using CalibrationVector = Eigen::Matrix<double, kNumCalibrationParams, 1>;
+using CalibrationMatrix = Eigen::Matrix<double, kNumCalibrationParams, kNumCalibrationParams>;
 const std::array<const char*, kNumCalibrationParams>& CalibrationParamNames();
 const std::array<const char*, kNumCalibrationParams>& CalibrationParamUnits();
 
 /// X_PI_prior * X_err(delta[0..2] mm, delta[3..5] deg rotation vector).
-Eigen::Isometry3d ApplyCalibrationDelta(const Eigen::Isometry3d& X_PI_prior,
-                                        const Eigen::Matrix<double, 7, 1>& delta);
+Eigen::Isometry3d ApplyCalibrationDelta(const Eigen::Isometry3d& X_PI_prior, const CalibrationVector& delta);
 
-/// The 6 calibration parameters of X_err = X_PI_a^-1 X_PI_b (mm, deg), and 0 for the offset.
-Eigen::Matrix<double, 7, 1> CalibrationDelta(const Eigen::Isometry3d& X_PI_a,
-                                             const Eigen::Isometry3d& X_PI_b);
+/// The image plane of `delta` from a prior plane: X_PI as ApplyCalibrationDelta, spacing
+/// s (1 + delta / 100), skew + delta.
+ImagePlane ApplyCalibrationDelta(const ImagePlane& prior, const CalibrationVector& delta);
+
+/// The 6 calibration parameters of X_err = X_PI_a^-1 X_PI_b (mm, deg), and 0 for the others.
+CalibrationVector CalibrationDelta(const Eigen::Isometry3d& X_PI_a, const Eigen::Isometry3d& X_PI_b);
+
+/// The 9 image-plane parameters of b relative to a (pose, spacing %, skew), 0 for the offset.
+CalibrationVector CalibrationDelta(const ImagePlane& a, const ImagePlane& b);
 
 /// One associated echo.
 struct WireObservation {
@@ -136,7 +197,32 @@ struct CalibrationParam {
   double std = 0;    ///< standard deviation (unit; inf when not determined)
   bool observable = true;
   bool held = false;                         ///< held at the prior because not observable
-  std::vector<std::string> correlated_with;  ///< |correlation| >= 0.95 (full 7-parameter fit)
+  std::vector<std::string> correlated_with;  ///< |correlation| >= 0.95 (full fit)
+};
+
+/// What a held parameter (a pixel spacing held at the sweep's value, or one held because it
+/// was unobservable) does to the others: the fit repeated with it free.
+struct HeldConfounding {
+  std::string name, unit;  ///< the held parameter
+  double preferred = 0;    ///< its value when freed (delta from the prior, unit)
+  double std = 0;          ///< its standard deviation when freed
+  /// The others it drags along, |correlation| >= 0.5, largest effect first.
+  struct Moved {
+    std::string name, unit;
+    double per_unit = 0;     ///< change per unit of the held parameter (cov / var)
+    double shift = 0;        ///< its change when the held parameter is freed (unit)
+    double correlation = 0;
+  };
+  std::vector<Moved> moved;
+  /// Freeing it matters: the data move it by more than 3 std and more than its observability
+  /// limit, or move a parameter it drags by more than that one's limit.
+  bool significant = false;
+};
+
+/// Where the solve started.
+struct CalibrationStartInfo {
+  std::string kind = "prior";  ///< "prior" | "n_wire"
+  NWireStart n_wire;           ///< for "n_wire"
 };
 
 /// The result.
@@ -145,10 +231,10 @@ struct WireCalibrationResult {
   double pose_time_offset_s = 0;                           ///< estimated
   Eigen::Isometry3d X_PI_prior = Eigen::Isometry3d::Identity();
   double pose_time_offset_prior_s = 0;
-  Eigen::Matrix<double, 7, 1> delta = Eigen::Matrix<double, 7, 1>::Zero();  ///< mm, deg, ms
-  /// Covariance of delta (mm, deg, ms); rows/columns of held parameters are those of the
-  /// full fit (possibly huge or inf).
-  Eigen::Matrix<double, 7, 7> covariance = Eigen::Matrix<double, 7, 7>::Zero();
+  CalibrationVector delta = CalibrationVector::Zero();  ///< mm, deg, ms, %, %, deg
+  /// Covariance of delta; rows/columns of held parameters are those of the full fit (possibly
+  /// huge or inf), zero for parameters not estimated by configuration.
+  CalibrationMatrix covariance = CalibrationMatrix::Zero();
   std::array<CalibrationParam, kNumCalibrationParams> params;
   bool all_observable = true;
   double condition_number = 0;      ///< of the column-scaled 7-parameter Jacobian
@@ -161,7 +247,13 @@ struct WireCalibrationResult {
   int rounds = 0, iterations = 0;
   double solve_time_s = 0;                      ///< association and least squares (not detection)
   int image_width_px = 0, image_height_px = 0;  ///< of the input (for image-point errors)
-  std::array<double, 2> pixel_spacing_mm{0, 0};
+  std::array<double, 2> pixel_spacing_mm{0, 0};  ///< estimated (or held)
+  double skew_deg = 0;                           ///< estimated (or held)
+  ImagePlane plane;                              ///< X_PI, spacing and skew together
+  ImagePlane prior_plane;                        ///< the start
+  bool spacing_solved = false, skew_solved = false;  ///< by configuration (before observability)
+  CalibrationStartInfo start;
+  std::vector<HeldConfounding> held_confounding;  ///< per held spacing or skew parameter
 };
 
 /// What the solver needs of a sweep: frame times, recorded probe poses, pixel size, the prior.
@@ -172,6 +264,9 @@ struct WireCalibrationInput {
   int image_width_px = 256, image_height_px = 256;
   Eigen::Isometry3d X_PI_prior = Eigen::Isometry3d::Identity();
   double pose_time_offset_prior_s = 0;
+  double skew_prior_deg = 0;
+  bool has_prior = true;       ///< X_PI_prior is a calibration (false: unknown, start from N-wires)
+  bool spacing_stated = true;  ///< pixel_spacing_mm is the sweep's stated spacing (false: nominal)
 
   static WireCalibrationInput FromSweep(const RecordedSweep& sweep);
 };
@@ -180,28 +275,48 @@ struct WireCalibrationInput {
 /// error messages.
 /// @throws InputError when fewer than solver.min_observations echoes can be associated with
 ///   a wire ("no wire echoes" when none was detected at all).
+/// `n_wires` (NWiresOf) are needed to start without a prior.
 WireCalibrationResult SolveWireCalibration(const WireCalibrationInput& input,
                                            const std::vector<Wire>& wires,
                                            const std::vector<std::vector<WireEcho>>& echoes,
                                            const WireCalibrationSolverConfig& config,
-                                           const std::string& where);
+                                           const std::string& where,
+                                           const std::vector<NWire>& n_wires = {},
+                                           const NWireStartConfig& n_wire_config = {});
 
 /// Detects the echoes of every frame of a recorded sweep (its B-mode images) and solves.
 /// @throws InputError for a frame without an image, an unreadable image, a size mismatch,
 ///   or too few echoes (as SolveWireCalibration).
 WireCalibrationResult CalibrateFromSweep(const RecordedSweep& sweep, const std::vector<Wire>& wires,
-                                         const WireCalibrationConfig& config);
+                                         const WireCalibrationConfig& config, const std::vector<NWire>& n_wires = {});
 
 /// The same on images already in memory (a sequence file, pipeline/formats/): images[i] is
 /// frames[i]'s B-mode, 8 or 16 bit, one channel, of the header's size (checked); `where`
 /// names the input in messages.
+/// `input` (optional) replaces WireCalibrationInput::FromSweep(sweep) (a sweep without a prior, a
+/// nominal spacing).
 WireCalibrationResult CalibrateFromImages(const RecordedSweep& sweep, const std::vector<cv::Mat>& images,
                                           const std::vector<Wire>& wires, const WireCalibrationConfig& config,
-                                          const std::string& where);
+                                          const std::string& where, const std::vector<NWire>& n_wires = {},
+                                          const WireCalibrationInput* input = nullptr);
+
+/// The B-mode images of a recorded-sweep folder (8 or 16 bit; colour converted to grey).
+/// @throws InputError for a frame without an image, an unreadable image, a size mismatch.
+std::vector<cv::Mat> LoadCalibrationImages(const RecordedSweep& sweep);
+
+/// The echoes of every image (DetectWireEchoes at the sweep's spacing), checked as
+/// CalibrateFromImages checks them.
+std::vector<std::vector<WireEcho>> DetectSweepEchoes(const RecordedSweep& sweep, const std::vector<cv::Mat>& images,
+                                                     const WireDetectionConfig& config, const std::string& where);
 
 /// Where wire `w` crosses the image plane X_WI, in pixels; false when the wire is (nearly)
 /// parallel to the plane or crosses it outside its end points.
 bool WireCrossingPx(const Wire& w, const Eigen::Isometry3d& X_WI,
                     const std::array<double, 2>& pixel_spacing_mm, Eigen::Vector2d* uv_px);
+
+/// The same for an image plane with skew: X_WI is X_WP * plane.X_PI; the line's crossing even
+/// beyond the wire's end points when `segment` is false.
+bool WireCrossingPx(const Wire& w, const Eigen::Isometry3d& X_WI, const ImagePlane& plane, Eigen::Vector2d* uv_px,
+                    bool segment = true);
 
 }  // namespace bifurc

@@ -139,11 +139,16 @@ std::vector<WireEcho> DetectWireEchoes(const cv::Mat& image,
     float value;
   };
   std::vector<Peak> peaks;
-  for (int v = 1; v + 1 < smooth.rows; ++v) {
+  const bool roi = c.roi_px[2] > 0 && c.roi_px[3] > 0;
+  const int u_lo = roi ? std::max(1, static_cast<int>(c.roi_px[0])) : 1;
+  const int v_lo = roi ? std::max(1, static_cast<int>(c.roi_px[1])) : 1;
+  const int u_hi = roi ? std::min(smooth.cols - 1, static_cast<int>(c.roi_px[0] + c.roi_px[2])) : smooth.cols - 1;
+  const int v_hi = roi ? std::min(smooth.rows - 1, static_cast<int>(c.roi_px[1] + c.roi_px[3])) : smooth.rows - 1;
+  for (int v = v_lo; v < v_hi; ++v) {
     const float* r0 = smooth.ptr<float>(v - 1);
     const float* r1 = smooth.ptr<float>(v);
     const float* r2 = smooth.ptr<float>(v + 1);
-    for (int u = 1; u + 1 < smooth.cols; ++u) {
+    for (int u = u_lo; u < u_hi; ++u) {
       const float x = r1[u];
       if (x < c.min_peak_grey) continue;
       if (x < r0[u - 1] || x < r0[u] || x < r0[u + 1] || x < r1[u - 1] || x <= r1[u + 1] ||

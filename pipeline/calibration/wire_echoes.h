@@ -30,6 +30,9 @@ struct WireDetectionConfig {
   double smoothing_px = 1.0;       ///< Gaussian sigma of the smoothing before peak search (px)
   double max_sigma_mm = 1.5;       ///< fits wider than this (a floor, a wall) are not wires
   int max_echoes = 64;             ///< strongest candidates kept per image
+  /// Region searched: x, y, width, height (px); width 0: the whole image (a PLUS device set's
+  /// Segmentation ClipRectangle applies when this is not set).
+  std::array<double, 4> roi_px{0, 0, 0, 0};
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -47,6 +50,8 @@ struct WireDetectionConfig {
              Range::LeftOpen(0, 100).Because("a window about a thin wire"));
     a->Visit("max_echoes", &max_echoes, "strongest candidates kept per image",
              Range::Closed(1, 10000).Because("more candidates than wires by far"));
+    a->Visit("roi_px", &roi_px, "region searched: x, y, width, height (px); width 0: whole image (or a device set's clip rectangle)",
+             Range::Closed(0, 16384).Because("the largest image of a recorded sweep"));
   }
 };
 

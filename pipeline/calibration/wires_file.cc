@@ -24,6 +24,19 @@ void WiresFile::Validate() const {
     if (!names.insert(wires[i].name).second)
       throw ValidationError("wires[" + std::to_string(i) + "].name", "must be unique",
                             wires[i].name);
+  std::set<std::string> in_pattern;
+  for (size_t i = 0; i < n_wires.size(); ++i) {
+    const NWirePatternConfig& p = n_wires[i];
+    const std::string at = "n_wires[" + std::to_string(i) + "].";
+    for (const auto& [key, name] : {std::pair<const char*, const std::string*>{"side_a", &p.side_a},
+                                    {"diagonal", &p.diagonal},
+                                    {"side_b", &p.side_b}}) {
+      if (!names.count(*name))
+        throw ValidationError(at + key, "must name a wire of the wires list", *name);
+      if (!in_pattern.insert(*name).second)
+        throw ValidationError(at + key, "names a wire already in an N-wire (each wire is in at most one)", *name);
+    }
+  }
 }
 
 std::vector<Wire> WiresInBase(const WiresFile& file) {

@@ -13,7 +13,13 @@
 ///     - name: n1_left
 ///       from_mm: [-10, -30, -20] # end points in T (mm)
 ///       to_mm: [-10, 30, -20]
+///   n_wires:                     # optional: N-wire patterns (for a calibration without a prior)
+///     - {side_a: n1_left, diagonal: n1_diagonal, side_b: n1_right}
 /// @endcode
+///
+/// An N-wire (PLUS's Pattern Type="NWire") is two parallel side wires and a middle wire between
+/// them in their plane: where an image cuts the three tells the 3D point of the middle wire's
+/// crossing (n_wire.h), which needs no prior calibration.
 
 #include <Eigen/Geometry>
 #include <array>
@@ -41,17 +47,32 @@ struct WireConfig {
   void Validate() const;
 };
 
+/// An N-wire pattern: the names of its three wires.
+struct NWirePatternConfig {
+  std::string side_a, diagonal, side_b;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("side_a", &side_a, "one side wire (name)");
+    a->Visit("diagonal", &diagonal, "the middle wire between the sides (name)");
+    a->Visit("side_b", &side_b, "the other side wire, parallel to side_a (name)");
+  }
+};
+
 /// The wires file.
 struct WiresFile {
   CalibrationConfig X_WT;  ///< phantom frame T in the robot base W
   std::vector<WireConfig> wires;
+  std::vector<NWirePatternConfig> n_wires;  ///< optional N-wire patterns over `wires`
 
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit("X_WT", &X_WT, "phantom frame T in the robot base frame W");
     a->Visit("wires", &wires, "the wires: name, from_mm, to_mm (in T)");
+    a->Visit("n_wires", &n_wires, "N-wire patterns: side_a, diagonal, side_b (wire names; optional)");
   }
-  /// Throws ValidationError for fewer than 2 wires or a repeated name.
+  /// Throws ValidationError for fewer than 2 wires, a repeated name, an N-wire naming a wire
+  /// that is not listed or one wire twice, or a wire in two N-wires.
   void Validate() const;
 };
 

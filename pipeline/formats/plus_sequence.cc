@@ -50,33 +50,18 @@ double ParseNumber(const std::string& text, const std::string& where) {
   return v;
 }
 
-Eigen::Matrix4d ParseMatrix(const std::string& text, const std::string& where) {
-  std::istringstream is(text);
-  std::vector<double> v;
-  std::string tok;
-  while (is >> tok) {
-    char* end = nullptr;
-    const double d = std::strtod(tok.c_str(), &end);
-    if (end != tok.c_str() + tok.size() || !std::isfinite(d))
-      throw InputError(where + ": must be 16 finite numbers (got " + Printable(Trim(text)) + ")");
-    v.push_back(d);
-    if (v.size() > 16) break;
-  }
-  if (v.size() != 16)
-    throw InputError(where + ": must be 16 finite numbers, a 4x4 matrix row by row (got " + Printable(Trim(text)) + ")");
-  Eigen::Matrix4d m;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) m(r, c) = v[4 * r + c];
-  if (std::abs(m(3, 0)) > 1e-9 || std::abs(m(3, 1)) > 1e-9 || std::abs(m(3, 2)) > 1e-9 || std::abs(m(3, 3) - 1) > 1e-9)
-    throw InputError(where + ": last row must be 0 0 0 1 (got " + Printable(Trim(text)) + ")");
-  return m;
-}
-
 bool ParseStatus(const std::string& text, const std::string& where) {
   const std::string t = Trim(text);
   if (t == "OK") return true;
   if (t == "INVALID") return false;
   throw InputError(where + ": must be OK or INVALID (got " + Printable(t) + ")");
+}
+
+// PLUS's B-mode orientations: Marked/Unmarked lateral, Far/Near axial, and for 3D images a
+// third letter, Ascending (M x F) or Descending elevation.
+bool ValidOrientation(const std::string& o) {
+  if (o.size() != 2 && o.size() != 3) return false;
+  return (o[0] == 'M' || o[0] == 'U') && (o[1] == 'F' || o[1] == 'N') && (o.size() == 2 || o[2] == 'A' || o[2] == 'D');
 }
 
 std::string FrameKey(int k) {
@@ -134,8 +119,9 @@ PlusSequence PlusSequenceFromMetaImage(const MetaImageFile& file, const std::str
       if (name == "UltrasoundImageOrientation") {
         s.orientation = Trim(value);
         has_orientation = true;
-        if (s.orientation != "MF" && s.orientation != "UF" && s.orientation != "MN" && s.orientation != "UN")
-          throw InputError(where + ": must be MF, UF, MN or UN for 2D B-mode frames (got " + Printable(s.orientation) + ")");
+        if (!ValidOrientation(s.orientation))
+          throw InputError(where + ": must be MF, UF, MN or UN for 2D B-mode frames, optionally followed by A or D "
+                           "(the elevation axis, as PLUS writes MFA) (got " + Printable(s.orientation) + ")");
       } else if (name == "UltrasoundImageType") {
         s.image_type = Trim(value);
       }
@@ -163,7 +149,7 @@ PlusSequence PlusSequenceFromMetaImage(const MetaImageFile& file, const std::str
       f.transforms[rest.substr(0, rest.size() - 15)].ok = ParseStatus(value, where);
     } else if (EndsWith(rest, "Transform") && rest.size() > 9) {
       PlusTransform& t = f.transforms[rest.substr(0, rest.size() - 9)];
-      t.matrix_mm = ParseMatrix(value, where);
+      t.matrix_mm = ParseMatrixText(value, where);
       t.present = true;
     } else {
       f.other_fields.emplace_back(rest, value);
@@ -212,11 +198,48 @@ MetaImageFile PlusSequenceToMetaImage(const PlusSequence& s) {
 
 void WritePlusSequence(const std::string& path, const PlusSequence& s) { WriteMetaImage(path, PlusSequenceToMetaImage(s)); }
 
+TransformRepository FrameTransforms(const PlusSequence& s, size_t k, const TransformRepository* fixed) {
+  TransformRepository repo;
+  if (fixed) repo = *fixed;
+  const std::string key = FrameKey(static_cast<int>(k));
+  for (const auto& [name, t] : s.frames[k].transforms) {
+    if (!t.present) continue;
+    const std::optional<TransformName> split = SplitTransformName(name);
+    if (split) repo.Set(*split, t.matrix_mm, t.ok, key + name + "Transform");
+  }
+  return repo;
+}
+
+namespace {
+
+// "ProbeToReference" as frames, or one line naming the option.
+TransformName NameOrThrow(const std::string& name, const std::string& option) {
+  const std::optional<TransformName> split = SplitTransformName(name);
+  if (!split)
+    throw InputError(option + " " + Printable(name) +
+                     ": not a PLUS transform name FromToTo (frames starting with an upper-case letter, one 'To' "
+                     "between them, e.g. ProbeToReference)");
+  return *split;
+}
+
+std::string StoredNames(const PlusFrame& f) {
+  std::string names;
+  for (const auto& [name, t] : f.transforms)
+    if (t.present) names += (names.empty() ? "" : ", ") + name;
+  return names.empty() ? "none" : names;
+}
+
+constexpr size_t kListedSkips = 12;  // frames named in the warning; the rest counted
+
+}  // namespace
+
 ImportedSweep SweepFromPlus(const PlusSequence& s, const std::string& path, const PlusImportOptions& o) {
   ImportedSweep out;
   RecordedSweep& sweep = out.sweep;
   sweep.dir = path;
   if (s.frames.empty()) throw InputError(path + ": no frames");
+  const TransformName pose_name = NameOrThrow(o.probe_to_world, "--probe-to-world");
+  const TransformName cal_name = o.calibration ? TransformName{} : NameOrThrow(o.image_to_probe, "--image-to-probe");
   const cv::Mat& first = s.frames[0].image;
   sweep.header.image_width_px = first.cols;
   sweep.header.image_height_px = first.rows;
@@ -224,45 +247,63 @@ ImportedSweep SweepFromPlus(const PlusSequence& s, const std::string& path, cons
   bool have_calibration = false;
   Eigen::Matrix4d image_to_probe = Eigen::Matrix4d::Identity();
   int calibration_frame = -1;
+  std::string calibration_where;
   double last_time = -INFINITY;
   for (size_t k = 0; k < s.frames.size(); ++k) {
     const PlusFrame& f = s.frames[k];
     const std::string key = path + ": " + FrameKey(static_cast<int>(k));
+    const TransformRepository repo = FrameTransforms(s, k, o.fixed);
     // The pose: required in every frame, even a skipped one (a file without it is not what the
-    // options name).
-    const auto pose = f.transforms.find(o.probe_to_world);
-    if (pose == f.transforms.end() || !pose->second.present)
-      throw InputError(key + o.probe_to_world + "Transform: missing (the probe pose; choose another with --probe-to-world)");
+    // options name), stored or composed from the stored transforms.
+    const std::optional<TransformRepository::Found> pose = repo.Get(pose_name);
+    if (!pose)
+      throw InputError(key + o.probe_to_world + "Transform: missing (the probe pose), and the frame's transforms (" +
+                       StoredNames(f) + ") do not connect " + pose_name.from + " to " + pose_name.to +
+                       "; choose another with --probe-to-world");
+    if (out.pose_path.empty()) out.pose_path = pose->path;
+    std::optional<TransformRepository::Found> cal;
+    if (!o.calibration) cal = repo.Get(cal_name);
+    // Why a frame is skipped, naming the status field (and, for a composed transform, which).
+    auto invalid = [](const std::string& name, const TransformRepository::Found& t) {
+      return t.invalid == name ? name + "TransformStatus INVALID" : name + " INVALID: " + t.invalid + "TransformStatus INVALID";
+    };
     std::string why;
     if (!f.image_ok) why = "ImageStatus INVALID";
-    else if (!pose->second.ok) why = o.probe_to_world + "TransformStatus INVALID";
+    else if (!pose->ok) why = invalid(o.probe_to_world, *pose);
+    else if (cal && !cal->ok) why = invalid(o.image_to_probe, *cal);
     if (!why.empty()) {
       out.skipped_frames.push_back(static_cast<int>(k));
-      skipped_text += (skipped_text.empty() ? "" : ", ") + std::to_string(k) + " (" + why + ")";
+      if (out.skipped_frames.size() <= kListedSkips)
+        skipped_text += (skipped_text.empty() ? "" : ", ") + std::to_string(k) + " (" + why + ")";
       continue;
     }
     if (!o.calibration) {
-      const auto cal = f.transforms.find(o.image_to_probe);
-      if (cal == f.transforms.end() || !cal->second.present)
+      if (!cal && (o.require_calibration || have_calibration))
         throw InputError(key + o.image_to_probe +
-                         "Transform: missing (the image-to-probe calibration; name it with --image-to-probe or give "
-                         "--calibration calibration.yaml)");
-      if (!cal->second.ok) throw InputError(key + o.image_to_probe + "TransformStatus: INVALID in a valid frame");
-      if (!have_calibration) {
-        image_to_probe = cal->second.matrix_mm;
+                         "Transform: missing (the image-to-probe calibration), and the frame's transforms (" +
+                         StoredNames(f) + ") do not connect " + cal_name.from + " to " + cal_name.to +
+                         "; name it with --image-to-probe or give --calibration calibration.yaml or a PLUS calibration "
+                         "(.xml)");
+      if (cal && !have_calibration) {
+        if (calibration_frame >= 0)
+          throw InputError(key + o.image_to_probe + "Transform: present here but not in frame " +
+                           std::to_string(calibration_frame) + " (one calibration per sweep)");
+        image_to_probe = cal->matrix_mm;
         calibration_frame = static_cast<int>(k);
+        calibration_where = cal->path == o.image_to_probe ? key + o.image_to_probe + "Transform" : path + ": " + o.image_to_probe + " (" + cal->path + ")";
         have_calibration = true;
-      } else if ((cal->second.matrix_mm - image_to_probe).cwiseAbs().maxCoeff() > 1e-6) {
+      } else if (cal && (cal->matrix_mm - image_to_probe).cwiseAbs().maxCoeff() > 1e-6) {
         throw InputError(key + o.image_to_probe + "Transform: differs from frame " + std::to_string(calibration_frame) +
                          "'s (one calibration per sweep)");
       }
+      if (!cal && calibration_frame < 0) calibration_frame = static_cast<int>(k);  // none in the first valid frame
     }
     // X_WP from the pose (mm -> m), rigid.
-    const Eigen::Matrix3d R = pose->second.matrix_mm.block<3, 3>(0, 0);
+    const Eigen::Matrix3d R = pose->matrix_mm.block<3, 3>(0, 0);
     const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
     if (err > 1e-3 || R.determinant() < 0)
       throw InputError(key + o.probe_to_world + "Transform: rotation must be orthonormal and right-handed (got " +
-                       Printable(MatrixText(pose->second.matrix_mm)) + ")");
+                       Printable(MatrixText(pose->matrix_mm)) + (pose->path == o.probe_to_world ? "" : ", computed as " + pose->path) + ")");
     if (!(f.timestamp_s > last_time))
       throw InputError(key + "Timestamp: must increase over the valid frames (got " + ExactText(f.timestamp_s) +
                        " after " + ExactText(last_time) + ")");
@@ -270,13 +311,13 @@ ImportedSweep SweepFromPlus(const PlusSequence& s, const std::string& path, cons
     Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
     X_WP.linear() = Eigen::Quaterniond(R).normalized().toRotationMatrix();
     if (err < 1e-12) X_WP.linear() = R;  // exact as written
-    X_WP.translation() = pose->second.matrix_mm.block<3, 1>(0, 3) * 1e-3;
+    X_WP.translation() = pose->matrix_mm.block<3, 1>(0, 3) * 1e-3;
     SweepFrame row;
     row.frame = static_cast<int>(k);
     row.time_s = f.timestamp_s;
     row.X_WP = X_WP;
     sweep.frames.push_back(row);
-    // The image, flipped to MF.
+    // The image, flipped to MF (the third letter, elevation, does not move a 2D frame's pixels).
     cv::Mat img = f.image.clone();
     const bool flip_x = s.orientation[0] == 'U', flip_y = s.orientation[1] == 'N';
     if (flip_x && flip_y) cv::flip(img, img, -1);
@@ -284,37 +325,80 @@ ImportedSweep SweepFromPlus(const PlusSequence& s, const std::string& path, cons
     else if (flip_y) cv::flip(img, img, 0);
     out.images.push_back(img);
   }
-  if (sweep.frames.empty()) throw InputError(path + ": no valid frame (every frame's image or probe pose is INVALID)");
-  if (!skipped_text.empty())
-    out.warning = path + ": skipped " + std::to_string(out.skipped_frames.size()) + " invalid frame" +
-                  (out.skipped_frames.size() == 1 ? "" : "s") + ": " + skipped_text;
+  if (sweep.frames.empty()) throw InputError(path + ": no valid frame (every frame's image, probe pose or calibration is INVALID)");
+  if (!skipped_text.empty()) {
+    const size_t n = out.skipped_frames.size();
+    out.warning = path + ": skipped " + std::to_string(n) + " invalid frame" + (n == 1 ? "" : "s") + ": " + skipped_text +
+                  (n > kListedSkips ? ", and " + std::to_string(n - kListedSkips) + " more" : "");
+  }
+  // The spacing a file states apart from a calibration: ElementSpacing, unless PLUS's 1 1.
+  const bool element_spacing_stated = !(s.element_spacing[0] == 1 && s.element_spacing[1] == 1);
+  const std::string element_spacing_text = ExactText(s.element_spacing[0]) + " " + ExactText(s.element_spacing[1]);
+  if (element_spacing_stated && (!(s.element_spacing[0] > 0) || !(s.element_spacing[1] > 0)))
+    throw InputError(path + ": ElementSpacing: must be positive mm per pixel, or PLUS's 1 1 1 (spacing in the calibration) (got " +
+                     element_spacing_text + ")");
   // The calibration and the spacing.
   if (o.calibration) {
     sweep.header.X_PI = o.calibration->X_PI;
     sweep.header.pose_time_offset_s = o.calibration->pose_time_offset_s;
-    sweep.header.pixel_spacing_mm = {s.element_spacing[0], s.element_spacing[1]};
-    if (!(s.element_spacing[0] > 0) || !(s.element_spacing[1] > 0))
-      throw InputError(path + ": ElementSpacing: must be positive mm per pixel with --calibration (got " +
-                       ExactText(s.element_spacing[0]) + " " + ExactText(s.element_spacing[1]) + ")");
-  } else {
-    const std::string where = path + ": " + FrameKey(calibration_frame) + o.image_to_probe + "Transform";
+    const auto& cs = o.calibration->pixel_spacing_mm;
+    if (cs[0] > 0 && cs[1] > 0) {
+      sweep.header.pixel_spacing_mm = cs;
+      out.spacing_source = "calibration file's pixel_spacing_mm";
+    } else if (element_spacing_stated) {
+      sweep.header.pixel_spacing_mm = {s.element_spacing[0], s.element_spacing[1]};
+      out.spacing_source = "the file's ElementSpacing";
+    } else {
+      throw InputError(path + ": ElementSpacing: " + element_spacing_text +
+                       " is PLUS's 'spacing in the calibration', and the calibration file has no pixel_spacing_mm "
+                       "(write pixel_spacing_mm: [lateral, axial] in it, as bifurc calibrate does, or give the file's "
+                       "ImageToProbe, or a PLUS calibration .xml with --calibration)");
+    }
+    out.image_plane.X_PI = o.calibration->X_PI.ToPose();
+    out.image_plane.pixel_spacing_mm = sweep.header.pixel_spacing_mm;
+  } else if (have_calibration) {
+    const std::string& where = calibration_where;
     const Eigen::Vector3d cx = image_to_probe.block<3, 1>(0, 0), cy = image_to_probe.block<3, 1>(0, 1);
-    const double sx = cx.norm(), sy = cy.norm();
-    if (!(sx > 1e-9) || !(sy > 1e-9))
-      throw InputError(where + ": its first two columns (mm per pixel) must be non-zero (got " +
+    if (!(cx.norm() > 1e-9) || !(cy.norm() > 1e-9) || cx.normalized().cross(cy.normalized()).norm() < 1e-6)
+      throw InputError(where + ": its first two columns (mm per pixel along the image axes) must be non-zero and not parallel (got " +
                        Printable(MatrixText(image_to_probe)) + ")");
-    const Eigen::Vector3d ex = cx / sx, ey = cy / sy;
-    if (std::abs(ex.dot(ey)) > 1e-3)
-      throw InputError(where + ": image axes must be orthogonal (got " + Printable(MatrixText(image_to_probe)) + ")");
-    Eigen::Matrix3d R;
-    R.col(0) = ex;
-    R.col(1) = (ey - ex.dot(ey) * ex).normalized();
-    R.col(2) = R.col(0).cross(R.col(1));
-    Eigen::Isometry3d X_PI = Eigen::Isometry3d::Identity();
-    X_PI.linear() = R;
-    X_PI.translation() = image_to_probe.block<3, 1>(0, 3) * 1e-3;
-    sweep.header.X_PI = CalibrationConfig::FromPose(X_PI);
-    sweep.header.pixel_spacing_mm = {sx, sy};
+    const ImagePlane plane = ImagePlane::FromPlusMatrix(image_to_probe);
+    if (std::abs(plane.skew_deg) > o.max_skew_deg)
+      throw InputError(where + ": image axes meet at " + ExactText(std::round((90 - plane.skew_deg) * 1000) / 1000) +
+                       " deg, a skew of " + ExactText(std::round(plane.skew_deg * 1000) / 1000) + " deg (at most " +
+                       ExactText(o.max_skew_deg) + " deg is read as spacing x rotation; PLUS warns beyond 1 deg too) (got " +
+                       Printable(MatrixText(image_to_probe)) + ")");
+    out.image_plane = plane;
+    sweep.header.X_PI = CalibrationConfig::FromPose(plane.X_PI);
+    sweep.header.pixel_spacing_mm = plane.pixel_spacing_mm;
+    out.spacing_source = o.image_to_probe + "'s columns";
+    if (std::abs(plane.skew_deg) > 1e-6) {
+      ImagePlane orthogonal = plane;
+      orthogonal.skew_deg = 0;
+      const double moved = ImagePointDistanceMm(plane, orthogonal, first.cols, first.rows);
+      out.notes.push_back(where + ": image axes " + ExactText(std::round(std::abs(plane.skew_deg) * 1000) / 1000) +
+                          " deg from orthogonal: read as spacing " + ExactText(std::round(plane.pixel_spacing_mm[0] * 1e6) / 1e6) + " x " +
+                          ExactText(std::round(plane.pixel_spacing_mm[1] * 1e6) / 1e6) +
+                          " mm and the rotation closest to it (image corners move by at most " +
+                          ExactText(std::round(moved * 1000) / 1000) + " mm)");
+    }
+  } else {
+    // No calibration (bifurc calibrate without a prior): the spacing is the file's, or nominal.
+    out.has_calibration = false;
+    if (element_spacing_stated) {
+      sweep.header.pixel_spacing_mm = {s.element_spacing[0], s.element_spacing[1]};
+      out.spacing_source = "the file's ElementSpacing";
+    } else if (o.nominal_spacing_mm[0] > 0 && o.nominal_spacing_mm[1] > 0) {
+      sweep.header.pixel_spacing_mm = o.nominal_spacing_mm;
+      out.spacing_stated = false;
+      out.spacing_source = o.nominal_spacing_source;
+    } else {
+      throw InputError(path + ": ElementSpacing: " + element_spacing_text +
+                       " is PLUS's 'spacing in the calibration', and there is no " + o.image_to_probe +
+                       "Transform (give a device set with a nominal spacing to --wires, or "
+                       "--set calibration.estimator.nominal_pixel_spacing_mm=[LATERAL,AXIAL])");
+    }
+    out.image_plane.pixel_spacing_mm = sweep.header.pixel_spacing_mm;
   }
   return out;
 }

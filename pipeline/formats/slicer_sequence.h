@@ -35,15 +35,27 @@ NrrdFile SlicerSequenceFromSweep(const RecordedSweep& sweep, const std::vector<c
 void WriteSlicerSequence(const std::string& path, const RecordedSweep& sweep, const std::vector<cv::Mat>& images,
                          bool label_map);
 
+/// How a `.seq.nrrd`'s items become a sweep.
+struct SlicerImportOptions {
+  std::string probe_to_world = "ProbeToReference";  ///< the item transform giving X_WP
+  std::string image_to_probe = "ImageToProbe";      ///< the item transform of the calibration
+  const TransformRepository* fixed = nullptr;       ///< fixed transforms beneath every item's
+  double max_skew_deg = 1.0;                        ///< as PlusImportOptions
+};
+
 /// Reads a `.seq.nrrd` this harness (or another program following the same fields) wrote, as
-/// a sweep: times from the index values, X_WP from `ProbeToReferenceTransform` (or the name
-/// given), X_PI from `ImageToProbeTransform`, the spacing from the space directions.
+/// a sweep: times from the index values, X_WP from the items' `ProbeToReferenceTransform` (or the
+/// name given; stored, or composed from the item's other `...Transform` attributes as PLUS's
+/// transform repository does, transform_repository.h), X_PI and the spacing from
+/// `ImageToProbeTransform` (rigid, or affine: spacing x skew x rigid, image_plane.h) times the
+/// space directions. An item whose `...TransformStatus` attribute of a needed transform is
+/// INVALID is skipped (listed in the warning, as a PLUS file's frames).
 /// @throws InputError naming the file and the field: not 4-D, sizes[2] != 1, kinds other than
-/// `domain domain domain list`, index values fewer than the items, a missing item transform.
-ImportedSweep ReadSlicerSequence(const std::string& path, const std::string& probe_to_world = "ProbeToReference");
+/// `domain domain domain list`, index values fewer than the items, an item transform missing and
+/// not computable, a skew beyond max_skew_deg.
+ImportedSweep ReadSlicerSequence(const std::string& path, const SlicerImportOptions& options = {});
 
 /// The same from an already read NRRD (fuzzing, tests).
-ImportedSweep SweepFromSlicerSequence(const NrrdFile& file, const std::string& path,
-                                      const std::string& probe_to_world = "ProbeToReference");
+ImportedSweep SweepFromSlicerSequence(const NrrdFile& file, const std::string& path, const SlicerImportOptions& options = {});
 
 }  // namespace bifurc::formats

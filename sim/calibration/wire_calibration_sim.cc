@@ -36,11 +36,11 @@ TrueCalibration TrueCalibrationOf(const RobotConfig& robot, const ScanConfig& sc
                                   const ProbeConfig& probe) {
   TrueCalibration t;
   t.X_PI_assumed = NominalImageInProbe(robot.probe, ImageGridOf(probe));
-  Eigen::Matrix<double, 7, 1> delta;
+  CalibrationVector delta = CalibrationVector::Zero();
   const auto& f = scan.faults;
-  delta << f.calibration_translation_mm[0], f.calibration_translation_mm[1],
+  delta.head<6>() << f.calibration_translation_mm[0], f.calibration_translation_mm[1],
       f.calibration_translation_mm[2], f.calibration_rotation_deg[0], f.calibration_rotation_deg[1],
-      f.calibration_rotation_deg[2], 0;
+      f.calibration_rotation_deg[2];
   t.X_PI = ApplyCalibrationDelta(t.X_PI_assumed, delta);
   t.pose_time_offset_s = -f.pose_delay_ms * 1e-3;
   return t;

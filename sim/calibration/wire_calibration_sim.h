@@ -51,6 +51,11 @@ struct TrueCalibration {
   Eigen::Isometry3d X_PI_assumed = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_PI = Eigen::Isometry3d::Identity();
   double pose_time_offset_s = 0;
+  /// The true pixel spacing and skew when they differ from what the sweep states (a freehand
+  /// recording with a spacing error and skew injected); spacing 0 0: the sweep's own.
+  std::array<double, 2> pixel_spacing_mm{0, 0};
+  double skew_deg = 0;
+  std::string source = "scenario scan.faults: calibration_translation_mm, calibration_rotation_deg, pose_delay_ms (offset = -delay)";
 };
 TrueCalibration TrueCalibrationOf(const RobotConfig& robot, const ScanConfig& scan,
                                   const ProbeConfig& probe);

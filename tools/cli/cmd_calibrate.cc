@@ -9,21 +9,31 @@
 ///    pixels), wires.yaml (the phantom as a wires file), calibration.yaml (the estimate:
 ///    sweep.yaml's X_PI and pose_time_offset_s), observations.csv, scenario.resolved.yaml and,
 ///    last, result.json (estimate, uncertainty, observability, residuals, truth and error).
-///  - `bifurc calibrate --sweep SWEEP --wires WIRES.yaml [--truth SCENARIO.yaml] [--set
-///    calibration.estimator.K=V]... --out DIR`: the same estimator on a recorded calibration
-///    sweep (real or simulated): calibration.yaml, observations.csv, result.json; with
-///    --truth the error against the scenario's injected calibration and delay.
+///  - `bifurc calibrate --sweep SWEEP --wires WIRES.yaml|DEVICESET.xml [--validation SWEEP]
+///    [--compare CALIBRATION] [--truth SCENARIO.yaml] [--set calibration.estimator.K=V]... --out DIR`:
+///    the same estimator on a recorded calibration sweep (real or simulated; a folder, or a PLUS
+///    or Slicer sequence file, with or without a prior calibration: without one, the N-wire
+///    closed form starts it): calibration.yaml, observations.csv, result.json; with --validation
+///    PLUS's errors on a second recording, with --compare the distance to another calibration
+///    (a PLUS result) and its errors, with --truth the error against the scenario's injected
+///    calibration and delay.
 
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include "pipeline/core/image_io.h"
 #include <optional>
+#include <sstream>
 
 #include "pipeline/calibration/calibration_file.h"
+#include "pipeline/calibration/calibration_validation.h"
+#include "pipeline/calibration/n_wire.h"
 #include "pipeline/calibration/wire_calibration.h"
 #include "pipeline/calibration/wires_file.h"
 #include "pipeline/core/check.h"
+#include "pipeline/core/pose.h"
+#include "pipeline/core/small_helpers.h"
+#include "pipeline/formats/plus_device_set.h"
 #include "pipeline/formats/sequence_input.h"
 #include "pipeline/core/recorded_sweep.h"
 #include "sim/calibration/wire_calibration_sim.h"
@@ -43,6 +53,8 @@ struct CalibrateOptions {
   std::string sweep;
   std::string wires;
   std::string truth;
+  std::string validation;
+  std::string compare;
   std::vector<std::string> sets;
   std::string out;
   bool quiet = false;
@@ -62,7 +74,7 @@ std::string WireTruthCsv(const WireCalibrationSim& sim, const std::vector<Wire>&
 
 void Report(const WireCalibrationResult& r, const std::vector<Wire>& wires,
             const std::optional<TrueCalibration>& truth, const RecordedSweep& sweep,
-            nlohmann::json extra, const std::string& out, bool quiet) {
+            nlohmann::json extra, const std::string& out, bool quiet, const std::vector<std::string>& lines = {}) {
   const fs::path dir(out);
   WriteFileAtomic((dir / "calibration.yaml").string(),
                   SweepCalibrationToYaml(ToSweepCalibration(r)));
@@ -72,7 +84,9 @@ void Report(const WireCalibrationResult& r, const std::vector<Wire>& wires,
   WriteFileAtomic((dir / "result.json").string(), j.dump(2) + "\n");
   for (const std::string& w : CalibrationWarnings(r))
     std::cerr << "bifurc calibrate: warning: " << w << "\n";
-  if (!quiet) std::cout << "bifurc calibrate: " << CalibrationSummary(r, truth) << " -> " << out << "\n";
+  if (quiet) return;
+  std::cout << "bifurc calibrate: " << CalibrationSummary(r, truth) << " -> " << out << "\n";
+  for (const std::string& line : lines) std::cout << "  " << line << "\n";
 }
 
 void RunScenario(const CalibrateOptions& o) {
@@ -113,37 +127,227 @@ void RunScenario(const CalibrateOptions& o) {
   Report(sim.result, wires, TrueCalibrationOf(s.robot, s.scan, s.probe), sim.sweep, extra, o.out, o.quiet);
 }
 
+// The phantom: a wires file, or a PLUS device set (its PhantomDefinition and registration).
+struct Phantom {
+  WiresFile file;
+  std::vector<Wire> wires;
+  std::vector<NWire> n_wires;
+  std::optional<formats::PlusDeviceSet> device_set;
+};
+
+Phantom ReadPhantom(const std::string& path) {
+  Phantom p;
+  if (formats::IsXmlFile(path)) {
+    p.device_set = formats::ReadPlusDeviceSet(path);
+    if (!p.device_set->has_phantom)
+      throw InputError(path + ": PhantomDefinition: missing (--wires needs the calibration phantom's wires)");
+    p.file = p.device_set->phantom;
+  } else {
+    p.file = ReadWiresFile(path);
+  }
+  p.wires = WiresInBase(p.file);
+  p.n_wires = NWiresOf(p.file, p.wires, path);
+  return p;
+}
+
+// A calibration recording as the estimator reads it.
+struct Recording {
+  RecordedSweep sweep;
+  std::vector<cv::Mat> images;
+  formats::ImportedSweep imported;  // a sequence file's
+  bool sequence = false;
+  WireCalibrationInput input;
+};
+
+Recording ReadRecording(const std::string& path, const CalibrateOptions& o, const Phantom& phantom,
+                        const WireCalibrationConfig& config) {
+  Recording rec;
+  rec.sequence = formats::IsSequenceFile(path);
+  if (rec.sequence) {
+    formats::SequenceInputOptions so = o.sequence;
+    so.require_calibration = false;
+    if (phantom.device_set) so.fixed = &phantom.device_set->coordinate_definitions;
+    // The spacing when the file states none: the key, or the device set's nominal spacing.
+    if (config.nominal_pixel_spacing_mm[0] > 0) {
+      so.nominal_spacing_mm = config.nominal_pixel_spacing_mm;
+      so.nominal_spacing_source = "calibration.estimator.nominal_pixel_spacing_mm";
+    } else if (phantom.device_set && phantom.device_set->transducer_spacing_mm[0] > 0) {
+      so.nominal_spacing_mm = phantom.device_set->transducer_spacing_mm;
+      so.nominal_spacing_source = phantom.device_set->path + ": TransducerOriginPixel to TransducerOrigin";
+    } else if (phantom.device_set && phantom.device_set->approximate_spacing_mm > 0) {
+      so.nominal_spacing_mm = {phantom.device_set->approximate_spacing_mm, phantom.device_set->approximate_spacing_mm};
+      so.nominal_spacing_source = phantom.device_set->path + ": Segmentation ApproximateSpacingMmPerPixel";
+    }
+    rec.imported = formats::ReadSequenceSweep(path, so);
+    rec.sweep = rec.imported.sweep;
+    rec.images = rec.imported.images;
+  } else {
+    rec.sweep = ReadSweep(path);
+    rec.images = LoadCalibrationImages(rec.sweep);
+  }
+  rec.input = WireCalibrationInput::FromSweep(rec.sweep);
+  if (rec.sequence) {
+    rec.input.has_prior = rec.imported.has_calibration;
+    rec.input.spacing_stated = rec.imported.spacing_stated;
+    rec.input.skew_prior_deg = rec.imported.image_plane.skew_deg;
+  }
+  // The device set's wires are in its reference frame: the probe pose must be given in it.
+  if (phantom.device_set && rec.sequence) {
+    const auto name = formats::SplitTransformName(o.sequence.probe_to_world);
+    if (name && name->to != phantom.device_set->reference_frame)
+      throw InputError("--probe-to-world " + o.sequence.probe_to_world + ": the device set's wires are in " +
+                       phantom.device_set->reference_frame + " (" + phantom.device_set->phantom_frame + " to " +
+                       phantom.device_set->reference_frame + "); name the probe pose in it, e.g. " + phantom.device_set->probe_frame +
+                       "To" + phantom.device_set->reference_frame);
+  }
+  return rec;
+}
+
+CalibrationRecording RecordingOf(const RecordedSweep& sweep) {
+  CalibrationRecording r;
+  for (const SweepFrame& f : sweep.frames) {
+    r.times_s.push_back(f.time_s);
+    r.X_WP.push_back(f.X_WP);
+  }
+  return r;
+}
+
+std::string Num(double v, int precision = 3) {
+  std::ostringstream os;
+  os.precision(precision);
+  os << v;
+  return os.str();
+}
+
+std::string ErrorsLine(const CalibrationErrors& e) {
+  return "3D reprojection " + Num(e.reprojection_3d_mean_mm) + " mm (std " + Num(e.reprojection_3d_std_mm) + ", " +
+         std::to_string(e.reprojection_3d_points) + " middle wires in " + std::to_string(e.labelled_frames) + " of " +
+         std::to_string(e.frames) + " images), point to wire " + Num(e.point_to_wire_mean_mm) + " mm";
+}
+
+// A calibration to compare with: a PLUS calibration (.xml) or calibration.yaml.
+struct Compared {
+  ImagePlane plane;
+  double pose_time_offset_s = 0;
+  std::optional<formats::PlusCalibrationReport> report;
+};
+
+Compared ReadCompared(const std::string& path, const WireCalibrationResult& r) {
+  Compared c;
+  if (formats::IsXmlFile(path)) {
+    const formats::PlusCalibrationFile f = formats::ReadPlusCalibration(path);
+    const Eigen::Vector3d cx = f.image_to_probe_mm.block<3, 1>(0, 0), cy = f.image_to_probe_mm.block<3, 1>(0, 1);
+    if (!(cx.norm() > 1e-9) || !(cy.norm() > 1e-9) || cx.normalized().cross(cy.normalized()).norm() < 1e-6)
+      throw InputError(path + ": ImageToProbe: its first two columns must be non-zero and not parallel");
+    c.plane = ImagePlane::FromPlusMatrix(f.image_to_probe_mm);
+    c.report = f.report;
+  } else {
+    const SweepCalibration s = ReadSweepCalibration(path);
+    c.plane.X_PI = s.X_PI.ToPose();
+    c.plane.pixel_spacing_mm = s.pixel_spacing_mm[0] > 0 ? s.pixel_spacing_mm : r.plane.pixel_spacing_mm;
+    c.pose_time_offset_s = s.pose_time_offset_s;
+  }
+  return c;
+}
+
 void RunSweep(const CalibrateOptions& o) {
   if (o.wires.empty())
-    throw InputError("--wires: required with --sweep (the wires file, docs/calibration.md)");
+    throw InputError("--wires: required with --sweep (a wires file or a PLUS device set, docs/calibration.md)");
   for (const std::string& set : o.sets)
     if (set.rfind("calibration.estimator.", 0) != 0)
       throw InputError("--set " + set + ": with --sweep only calibration.estimator.* keys apply");
   const Scenario defaults = ParseScenario("", "<defaults>", o.sets);
+  WireCalibrationConfig config = defaults.calibration.estimator;
   std::optional<TrueCalibration> truth;
   if (!o.truth.empty()) {
     const Scenario t = LoadScenario(o.truth, {});
     truth = TrueCalibrationOf(t.robot, t.scan, t.probe);
   }
-  // A recorded-sweep folder, or a sequence file (PLUS .mha/.mhd, Slicer .seq.nrrd) whose
-  // image-to-probe transform is the prior.
-  const bool sequence = formats::IsSequenceFile(o.sweep);
-  formats::ImportedSweep imported;
-  if (sequence) imported = formats::ReadSequenceSweep(o.sweep, o.sequence);
-  const RecordedSweep sweep = sequence ? imported.sweep : ReadSweep(o.sweep);
-  const WiresFile wires_file = ReadWiresFile(o.wires);
-  const std::vector<Wire> wires = WiresInBase(wires_file);
+  const Phantom phantom = ReadPhantom(o.wires);
+  // A device set's clip rectangle bounds the echo search unless the key does.
+  if (phantom.device_set && config.detection.roi_px[2] == 0 && phantom.device_set->clip_rectangle_px[2] > 0)
+    for (int i = 0; i < 4; ++i) config.detection.roi_px[i] = phantom.device_set->clip_rectangle_px[i];
+  // The calibration recording: a folder or a sequence file (its calibration, if any, the prior).
+  const Recording rec = ReadRecording(o.sweep, o, phantom, config);
+  std::optional<Recording> val;
+  if (!o.validation.empty()) val = ReadRecording(o.validation, o, phantom, config);
   PrepareOutputDir(o.out);
-  if (!imported.warning.empty()) std::cerr << "bifurc calibrate: warning: " << imported.warning << "\n";
+  for (const Recording* x : std::initializer_list<const Recording*>{&rec, val ? &*val : nullptr}) {
+    if (!x) continue;
+    if (!x->imported.warning.empty()) std::cerr << "bifurc calibrate: warning: " << x->imported.warning << "\n";
+    for (const std::string& note : x->imported.notes) std::cerr << "bifurc calibrate: note: " << note << "\n";
+  }
+  const std::string where = rec.sequence ? o.sweep : (std::filesystem::path(rec.sweep.dir) / rec.sweep.header.frames).string();
+  const std::vector<std::vector<WireEcho>> echoes = DetectSweepEchoes(rec.sweep, rec.images, config.detection, where);
   const WireCalibrationResult r =
-      sequence ? CalibrateFromImages(sweep, imported.images, wires, defaults.calibration.estimator, o.sweep)
-               : CalibrateFromSweep(sweep, wires, defaults.calibration.estimator);
+      SolveWireCalibration(rec.input, phantom.wires, echoes, config.solver, where, phantom.n_wires, config.n_wire_start);
   nlohmann::json extra;
   extra["mode"] = "recorded sweep";
   extra["sweep"] = o.sweep;
   extra["wires"] = o.wires;
-  extra["frames"] = sweep.frames.size();
-  Report(r, wires, truth, sweep, extra, o.out, o.quiet);
+  extra["frames"] = rec.sweep.frames.size();
+  if (rec.sequence) {
+    extra["frames_skipped"] = rec.imported.skipped_frames.size();
+    extra["probe_pose"] = {{"name", o.sequence.probe_to_world}, {"computed_as", rec.imported.pose_path}};
+    extra["spacing_source"] = rec.imported.spacing_source;
+  }
+  if (phantom.device_set) extra["phantom"] = phantom.device_set->phantom_name;
+  std::vector<std::string> lines;
+  // PLUS's errors on the calibration recording and, with --validation, on the second one.
+  if (!phantom.n_wires.empty()) {
+    const CalibrationErrors own = ValidateCalibration(r.plane, r.pose_time_offset_s, RecordingOf(rec.sweep), echoes,
+                                                      phantom.wires, phantom.n_wires, r.plane.pixel_spacing_mm, config.n_wire_start);
+    extra["calibration_errors"] = CalibrationErrorsJson(own);
+    lines.push_back("calibration recording: " + ErrorsLine(own));
+  }
+  std::vector<LabelledNWireFrame> val_frames;
+  std::vector<std::vector<WireEcho>> val_echoes;
+  if (val) {
+    if (phantom.n_wires.empty())
+      throw InputError("--validation " + o.validation + ": PLUS's validation errors need N-wires (n_wires in the wires file, or a device set)");
+    RecordedSweep vs = val->sweep;
+    vs.header.pixel_spacing_mm = r.plane.pixel_spacing_mm;  // echo sizes at the estimated spacing
+    val_echoes = DetectSweepEchoes(vs, val->images, config.detection, o.validation);
+    const CalibrationErrors v = ValidateCalibration(r.plane, r.pose_time_offset_s, RecordingOf(vs), val_echoes, phantom.wires,
+                                                    phantom.n_wires, r.plane.pixel_spacing_mm, config.n_wire_start, &val_frames);
+    extra["validation"] = CalibrationErrorsJson(v);
+    extra["validation"]["recording"] = o.validation;
+    extra["validation"]["frames_skipped"] = val->imported.skipped_frames.size();
+    lines.push_back("validation (" + o.validation + "): " + ErrorsLine(v));
+  }
+  if (!o.compare.empty()) {
+    const Compared c = ReadCompared(o.compare, r);
+    nlohmann::json cj;
+    cj["calibration"] = o.compare;
+    cj["image_to_probe_mm"] = nlohmann::json::array();
+    const Eigen::Matrix4d m = c.plane.ToPlusMatrix();
+    for (int i = 0; i < 4; ++i) cj["image_to_probe_mm"].push_back({m(i, 0), m(i, 1), m(i, 2), m(i, 3)});
+    cj["pixel_spacing_mm"] = c.plane.pixel_spacing_mm;
+    cj["skew_deg"] = c.plane.skew_deg;
+    const double mean = ImagePointMeanDistanceMm(r.plane, c.plane, r.image_width_px, r.image_height_px);
+    const double max = ImagePointDistanceMm(r.plane, c.plane, r.image_width_px, r.image_height_px);
+    cj["image_point_mean_mm"] = mean;
+    cj["image_point_max_mm"] = max;
+    cj["rotation_deg"] = RotationDistance(r.plane.X_PI, c.plane.X_PI) / internal::kDeg;
+    std::string line = "compared with " + o.compare + ": image corners and centre " + Num(mean) + " mm apart (mean; max " +
+                       Num(max) + " mm)";
+    if (val) {
+      const CalibrationErrors cv = EvaluateCalibration(c.plane, c.pose_time_offset_s, RecordingOf(val->sweep), val_frames,
+                                                       phantom.wires, phantom.n_wires);
+      cj["validation"] = CalibrationErrorsJson(cv);
+      line += "; its validation on the same echoes: " + ErrorsLine(cv);
+    }
+    if (c.report) {
+      cj["reported"] = {{"validation_3d_mean_mm", c.report->validation_mean_mm},
+                        {"validation_3d_std_mm", c.report->validation_std_mm},
+                        {"calibration_3d_mean_mm", c.report->calibration_mean_mm},
+                        {"calibration_3d_std_mm", c.report->calibration_std_mm}};
+      line += "; it reports validation " + Num(c.report->validation_mean_mm) + " mm";
+    }
+    extra["comparison"] = cj;
+    lines.push_back(line);
+  }
+  Report(r, phantom.wires, truth, rec.sweep, extra, o.out, o.quiet, lines);
 }
 
 void RunCalibrate(const CalibrateOptions& o) {
@@ -156,6 +360,10 @@ void RunCalibrate(const CalibrateOptions& o) {
                        ": only with --sweep (a scenario defines its phantom)");
     if (!o.truth.empty())
       throw InputError("--truth " + o.truth + ": only with --sweep (a scenario is its own truth)");
+    if (!o.validation.empty())
+      throw InputError("--validation " + o.validation + ": only with --sweep (a scenario simulates its own)");
+    if (!o.compare.empty())
+      throw InputError("--compare " + o.compare + ": only with --sweep");
     RunScenario(o);
   } else {
     RunSweep(o);
@@ -177,14 +385,24 @@ void AddCalibrateCommand(CLI::App* app) {
   AddInputArgument(cmd, "scenario", &o->scenario, "scenario YAML file (simulated calibration)", /*required=*/false);
   cmd->add_option("--sweep", o->sweep,
                   "recorded calibration sweep folder (B-mode images required), or a B-mode sequence file:\n"
-                  "PLUS .mha/.mhd or Slicer .seq.nrrd (docs/file-formats.md; its ImageToProbe is the prior)");
+                  "PLUS .mha/.mhd or Slicer .seq.nrrd (docs/file-formats.md; its ImageToProbe is the prior;\n"
+                  "without one the N-wire closed form starts the solve)");
+  cmd->add_option("--validation", o->validation,
+                  "a second recording of the phantom (folder or sequence file): PLUS's 3D and 2D reprojection\n"
+                  "errors of the estimate on it (with --sweep)");
+  cmd->add_option("--compare", o->compare,
+                  "another calibration (a PLUS result or device set .xml, or calibration.yaml): its distance to the\n"
+                  "estimate and its errors on the validation recording (with --sweep)");
   cmd->add_option("--probe-to-world", o->sequence.probe_to_world,
                   "sequence file: transform NAME of the probe pose (NAMETransform; default ProbeToReference)");
   cmd->add_option("--image-to-probe", o->sequence.image_to_probe,
                   "PLUS file: transform NAME of the calibration prior (default ImageToProbe)");
   cmd->add_option("--calibration", o->sequence.calibration_file,
-                  "PLUS file: calibration.yaml as the prior instead of the file's image-to-probe transform");
-  cmd->add_option("--wires", o->wires, "wires file of the phantom, in W (with --sweep)");
+                  "PLUS file: calibration.yaml or a PLUS calibration .xml as the prior instead of the file's\n"
+                  "image-to-probe transform");
+  cmd->add_option("--wires", o->wires,
+                  "wires file of the phantom, in W, or a PLUS device set .xml (its PhantomDefinition N-wires and\n"
+                  "Phantom to Reference registration) (with --sweep)");
   cmd->add_option(
       "--truth", o->truth,
       "scenario whose scan.faults are the true calibration of the sweep (with --sweep)");

@@ -21,10 +21,12 @@ nlohmann::json PoseJson(const Eigen::Isometry3d& X) {
   return {{"translation_mm", c.translation_mm}, {"rotation_wxyz", c.rotation_wxyz}};
 }
 
-nlohmann::json DeltaJson(const Eigen::Matrix<double, 7, 1>& d) {
+nlohmann::json DeltaJson(const CalibrationVector& d) {
   return {{"translation_mm", {d[0], d[1], d[2]}},
           {"rotation_deg", {d[3], d[4], d[5]}},
-          {"pose_time_offset_ms", d[6]}};
+          {"pose_time_offset_ms", d[kOffsetParam]},
+          {"pixel_spacing_percent", {d[kSpacingXParam], d[kSpacingYParam]}},
+          {"skew_deg", d[kSkewParam]}};
 }
 
 // JSON has no infinity: large or non-finite standard deviations become null.
@@ -33,22 +35,39 @@ nlohmann::json Finite(double v) {
 }
 
 struct Errors {
-  double translation_mm = 0, rotation_deg = 0, offset_ms = 0, image_point_max_mm = 0;
+  double translation_mm = 0, rotation_deg = 0, offset_ms = 0, image_point_max_mm = 0, image_point_mean_mm = 0;
+  double spacing_x_percent = 0, spacing_y_percent = 0, skew_deg = 0;
 };
+
+// The true image plane: the truth's X_PI with its spacing and skew, or the estimate's spacing
+// when the truth is the sweep's own.
+ImagePlane TruePlane(const WireCalibrationResult& r, const TrueCalibration& t) {
+  ImagePlane p;
+  p.X_PI = t.X_PI;
+  p.pixel_spacing_mm = t.pixel_spacing_mm[0] > 0 ? t.pixel_spacing_mm : r.prior_plane.pixel_spacing_mm;
+  p.skew_deg = t.pixel_spacing_mm[0] > 0 ? t.skew_deg : 0;
+  return p;
+}
 
 Errors ErrorsOf(const WireCalibrationResult& r, const TrueCalibration& t) {
   Errors e;
   e.translation_mm = (r.X_PI.translation() - t.X_PI.translation()).norm() * 1e3;
   e.rotation_deg = RotationDistance(r.X_PI, t.X_PI) * 180 / kPi;
   e.offset_ms = (r.pose_time_offset_s - t.pose_time_offset_s) * 1e3;
+  const ImagePlane truth = TruePlane(r, t);
+  e.spacing_x_percent = (r.plane.pixel_spacing_mm[0] / truth.pixel_spacing_mm[0] - 1) * 1e2;
+  e.spacing_y_percent = (r.plane.pixel_spacing_mm[1] / truth.pixel_spacing_mm[1] - 1) * 1e2;
+  e.skew_deg = r.plane.skew_deg - truth.skew_deg;
   // Where the estimate puts image points against where they are: corners and centre.
-  const double w = (r.image_width_px - 1) * r.pixel_spacing_mm[0] * 1e-3;
-  const double h = (r.image_height_px - 1) * r.pixel_spacing_mm[1] * 1e-3;
-  for (const Eigen::Vector3d& p :
-       {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(w, 0, 0), Eigen::Vector3d(0, h, 0),
-        Eigen::Vector3d(w, h, 0), Eigen::Vector3d(w / 2, h / 2, 0)})
-    e.image_point_max_mm = std::max(e.image_point_max_mm, (r.X_PI * p - t.X_PI * p).norm() * 1e3);
+  e.image_point_max_mm = ImagePointDistanceMm(r.plane, truth, r.image_width_px, r.image_height_px);
+  e.image_point_mean_mm = ImagePointMeanDistanceMm(r.plane, truth, r.image_width_px, r.image_height_px);
   return e;
+}
+
+nlohmann::json MatrixJson(const Eigen::Matrix4d& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < 4; ++i) rows.push_back({m(i, 0), m(i, 1), m(i, 2), m(i, 3)});
+  return rows;
 }
 
 std::string Num(double v, int precision = 3) {
@@ -79,6 +98,7 @@ std::string ApplyScanCalibration(const Scenario& s, SweepHeader* header) {
   }
   header->X_PI = c.X_PI;
   header->pose_time_offset_s = c.pose_time_offset_s;
+  if (c.pixel_spacing_mm[0] > 0) header->pixel_spacing_mm = c.pixel_spacing_mm;
   return "sweep.yaml declares the estimated calibration from " + source;
 }
 
@@ -101,7 +121,32 @@ SweepCalibration ToSweepCalibration(const WireCalibrationResult& r) {
   SweepCalibration c;
   c.X_PI = CalibrationConfig::FromPose(r.X_PI);
   c.pose_time_offset_s = r.pose_time_offset_s;
+  c.pixel_spacing_mm = r.plane.pixel_spacing_mm;
   return c;
+}
+
+nlohmann::json CalibrationErrorsJson(const CalibrationErrors& e) {
+  nlohmann::json wires = nlohmann::json::array();
+  for (const WireReprojection2d& w : e.per_wire_2d)
+    wires.push_back({{"name", w.name}, {"count", w.count}, {"mean_px", w.mean_px}, {"std_px", w.std_px}});
+  return {{"frames", e.frames},
+          {"labelled_frames", e.labelled_frames},
+          {"reprojection_3d_mm",
+           {{"mean", e.reprojection_3d_mean_mm},
+            {"std", e.reprojection_3d_std_mm},
+            {"max", e.reprojection_3d_max_mm},
+            {"points", e.reprojection_3d_points},
+            {"definition",
+             "PLUS's 3D reprojection error: middle wire's echo lifted by the calibration vs its N-wire crossing from "
+             "the three echoes' ratio; mean and std of the smallest 95 %"}}},
+          {"point_to_wire_mm",
+           {{"mean", e.point_to_wire_mean_mm},
+            {"rms", e.point_to_wire_rms_mm},
+            {"points", e.point_to_wire_points},
+            {"definition", "every labelled echo lifted into the phantom frame, distance to its wire's line"}}},
+          {"reprojection_2d_px",
+           {{"per_wire", wires},
+            {"definition", "PLUS's 2D reprojection error: echo pixel minus the wire's crossing of the image plane"}}}};
 }
 
 nlohmann::json CalibrationReportJson(const WireCalibrationResult& r, const std::vector<Wire>& wires,
@@ -111,12 +156,50 @@ nlohmann::json CalibrationReportJson(const WireCalibrationResult& r, const std::
   j["ok"] = true;
   j["estimate"] = {{"X_PI", PoseJson(r.X_PI)},
                    {"pose_time_offset_s", r.pose_time_offset_s},
+                   {"pixel_spacing_mm", r.plane.pixel_spacing_mm},
+                   {"skew_deg", r.plane.skew_deg},
+                   {"image_to_probe_mm", MatrixJson(r.plane.ToPlusMatrix())},
                    {"delta_from_prior", DeltaJson(r.delta)}};
   j["prior"] = {{"X_PI", PoseJson(r.X_PI_prior)},
-                {"pose_time_offset_s", r.pose_time_offset_prior_s}};
+                {"pose_time_offset_s", r.pose_time_offset_prior_s},
+                {"pixel_spacing_mm", r.prior_plane.pixel_spacing_mm},
+                {"skew_deg", r.prior_plane.skew_deg},
+                {"source", r.start.kind == "n_wire" ? "N-wire closed form" : "the sweep's calibration"}};
+  j["solved"] = {{"pixel_spacing", r.spacing_solved}, {"skew", r.skew_solved}};
+  if (r.start.kind == "n_wire") {
+    const NWireStart& n = r.start.n_wire;
+    j["start"] = {{"kind", "n_wire"},
+                  {"frames", n.frames},
+                  {"middle_points", n.points},
+                  {"outliers", n.outliers},
+                  {"rms_mm", n.rms_mm},
+                  {"next_best_labelling_rms_mm", Finite(n.next_best_rms_mm)},
+                  {"shallow_pattern_last", n.shallow_pattern_last},
+                  {"image_to_probe_mm", MatrixJson(n.image_to_probe_mm)}};
+  } else {
+    j["start"] = {{"kind", "prior"}};
+  }
   j["parameters_frame"] =
       "delta_from_prior: X_PI = X_PI_prior * (translation, rotation vector) in the prior image "
-      "frame; pose_time_offset_s = prior + pose_time_offset_ms";
+      "frame; pose_time_offset_s = prior + pose_time_offset_ms; pixel spacing = prior * (1 + percent / 100); "
+      "skew = prior + skew_deg (image axes at 90 - skew deg); image_to_probe_mm: PLUS's ImageToProbe (pixels -> mm)";
+  nlohmann::json held = nlohmann::json::array();
+  for (const HeldConfounding& h : r.held_confounding) {
+    nlohmann::json moved = nlohmann::json::array();
+    for (const auto& m : h.moved)
+      moved.push_back({{"name", m.name},
+                       {"unit", m.unit},
+                       {"per_unit", Finite(m.per_unit)},
+                       {"shift_if_freed", Finite(m.shift)},
+                       {"correlation", Finite(m.correlation)}});
+    held.push_back({{"name", h.name},
+                    {"unit", h.unit},
+                    {"preferred_if_freed", Finite(h.preferred)},
+                    {"std_if_freed", Finite(h.std)},
+                    {"significant", h.significant},
+                    {"moves", moved}});
+  }
+  j["held_parameters"] = held;
   std::vector<std::string> unobservable;
   for (const CalibrationParam& p : r.params) {
     j["parameters"].push_back({{"name", p.name},
@@ -156,25 +239,33 @@ nlohmann::json CalibrationReportJson(const WireCalibrationResult& r, const std::
   j["solve_time_s"] = r.solve_time_s;
   if (truth) {
     const Errors e = ErrorsOf(r, *truth);
-    Eigen::Matrix<double, 7, 1> true_delta = CalibrationDelta(r.X_PI_prior, truth->X_PI);
-    true_delta[6] = (truth->pose_time_offset_s - r.pose_time_offset_prior_s) * 1e3;
+    CalibrationVector true_delta = CalibrationDelta(r.X_PI_prior, truth->X_PI);
+    true_delta[kOffsetParam] = (truth->pose_time_offset_s - r.pose_time_offset_prior_s) * 1e3;
+    const ImagePlane true_plane = TruePlane(r, *truth);
+    true_delta[kSpacingXParam] = (true_plane.pixel_spacing_mm[0] / r.prior_plane.pixel_spacing_mm[0] - 1) * 1e2;
+    true_delta[kSpacingYParam] = (true_plane.pixel_spacing_mm[1] / r.prior_plane.pixel_spacing_mm[1] - 1) * 1e2;
+    true_delta[kSkewParam] = true_plane.skew_deg - r.prior_plane.skew_deg;
     j["truth"] = {{"X_PI", PoseJson(truth->X_PI)},
                   {"pose_time_offset_s", truth->pose_time_offset_s},
+                  {"pixel_spacing_mm", true_plane.pixel_spacing_mm},
+                  {"skew_deg", true_plane.skew_deg},
+                  {"image_to_probe_mm", MatrixJson(true_plane.ToPlusMatrix())},
                   {"delta_from_prior", DeltaJson(true_delta)},
-                  {"source",
-                   "scenario scan.faults: calibration_translation_mm, "
-                   "calibration_rotation_deg, pose_delay_ms (offset = -delay)"}};
+                  {"source", truth->source}};
     std::vector<double> delta_error;
     for (int i = 0; i < kNumCalibrationParams; ++i)
       delta_error.push_back(r.delta[i] - true_delta[i]);
     j["error"] = {{"translation_mm", e.translation_mm},
                   {"rotation_deg", e.rotation_deg},
                   {"pose_time_offset_ms", e.offset_ms},
+                  {"pixel_spacing_percent", {e.spacing_x_percent, e.spacing_y_percent}},
+                  {"skew_deg", e.skew_deg},
                   {"image_point_max_mm", e.image_point_max_mm},
+                  {"image_point_mean_mm", e.image_point_mean_mm},
                   {"delta_error", delta_error},
                   {"note",
                    "translation: |origin of I| difference in P; rotation: angle between "
-                   "the rotations; image_point_max: corners and centre of the image"}};
+                   "the rotations; image_point_max / mean: corners and centre of the image"}};
   }
   return j;
 }
@@ -199,11 +290,20 @@ std::string CalibrationSummary(const WireCalibrationResult& r,
   os << r.frames_with_echoes << " frames with echoes, " << r.echoes << " echoes, " << used
      << " used; residual rms " << Num(r.rms_mm) << " mm (max " << Num(r.max_mm) << "); solved in "
      << Num(r.solve_time_s) << " s";
+  if (r.start.kind == "n_wire")
+    os << "; started from the N-wire closed form (" << r.start.n_wire.frames << " images, rms "
+       << Num(r.start.n_wire.rms_mm) << " mm)";
+  if (r.spacing_solved)
+    os << "; pixel spacing " << Num(r.plane.pixel_spacing_mm[0], 5) << " x " << Num(r.plane.pixel_spacing_mm[1], 5) << " mm";
+  if (r.skew_solved) os << ", skew " << Num(r.plane.skew_deg) << " deg";
   if (truth) {
     const Errors e = ErrorsOf(r, *truth);
     os << "; error vs truth: X_PI " << Num(e.translation_mm) << " mm, " << Num(e.rotation_deg)
        << " deg (image points <= " << Num(e.image_point_max_mm) << " mm), time offset "
        << Num(e.offset_ms) << " ms";
+    if (truth->pixel_spacing_mm[0] > 0)
+      os << ", spacing " << Num(e.spacing_x_percent) << " % / " << Num(e.spacing_y_percent) << " %, skew "
+         << Num(e.skew_deg) << " deg";
   }
   return os.str();
 }
@@ -219,6 +319,19 @@ std::vector<std::string> CalibrationWarnings(const WireCalibrationResult& r) {
                   (corr.empty() ? "" : "; confounded with " + corr) +
                   "): held at its prior; the parameters confounded with it assume that prior "
                   "(add speed changes and tilts to the trajectory)");
+  }
+  // A held spacing (or skew) and the parameters it drags: what a wrong held value costs.
+  for (const HeldConfounding& h : r.held_confounding) {
+    std::string moved;
+    for (const auto& m : h.moved) {
+      if (std::abs(m.correlation) < 0.8) continue;
+      moved += (moved.empty() ? "" : "; ") + m.name + " by " + Num(m.per_unit) + " " + m.unit + " per " + h.unit +
+               " (correlation " + Num(m.correlation, 2) + ", " + Num(m.shift) + " " + m.unit + " if freed)";
+    }
+    if (!h.significant) continue;
+    out.push_back(h.name + " held: the data would move it by " + Num(h.preferred) + " " + h.unit + " (std " + Num(h.std) +
+                  " " + h.unit + ")" + (moved.empty() ? "" : "; it is confounded with " + moved) +
+                  " (solve it: --set calibration.estimator.solver." + (h.name == "skew" ? "skew" : "pixel_spacing") + "=solve)");
   }
   return out;
 }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "pipeline/calibration/calibration_file.h"
+#include "pipeline/calibration/calibration_validation.h"
 #include "pipeline/calibration/wire_calibration.h"
 #include "pipeline/core/recorded_sweep.h"
 #include "sim/calibration/wire_calibration_sim.h"
@@ -38,6 +39,9 @@ nlohmann::json CalibrationReportJson(const WireCalibrationResult& r, const std::
 /// observations.csv: frame, time, wire, pixel, residual, used.
 std::string ObservationsCsv(const WireCalibrationResult& r, const std::vector<Wire>& wires,
                             const RecordedSweep& sweep);
+
+/// A calibration's PLUS-style errors on a recording (result.json's "validation", "calibration_errors").
+nlohmann::json CalibrationErrorsJson(const CalibrationErrors& e);
 
 /// The estimate as calibration.yaml.
 SweepCalibration ToSweepCalibration(const WireCalibrationResult& r);

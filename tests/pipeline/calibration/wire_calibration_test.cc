@@ -93,7 +93,7 @@ struct Synthetic {
 // Frames at 30 Hz over [0, duration]: the robot reports the flange pose of t + delay at t; the
 // image at t shows the wires where the true image plane X_WP(t) X_PI_true cuts them, plus
 // Gaussian pixel noise.
-Synthetic Make(MotionFn motion, double duration_s, const Eigen::Matrix<double, 7, 1>& error,
+Synthetic Make(MotionFn motion, double duration_s, const CalibrationVector& error,
                double delay_s, double noise_px, uint64_t seed) {
   Synthetic s;
   const std::vector<Wire> wires = TestWires();
@@ -124,10 +124,10 @@ Synthetic Make(MotionFn motion, double duration_s, const Eigen::Matrix<double, 7
   return s;
 }
 
-Eigen::Matrix<double, 7, 1> Error(double tx, double ty, double tz, double rx, double ry,
+CalibrationVector Error(double tx, double ty, double tz, double rx, double ry,
                                   double rz) {
-  Eigen::Matrix<double, 7, 1> e;
-  e << tx, ty, tz, rx, ry, rz, 0;
+  CalibrationVector e = CalibrationVector::Zero();
+  e.head<6>() << tx, ty, tz, rx, ry, rz;
   return e;
 }
 
@@ -147,9 +147,9 @@ TEST(SolveWireCalibration, RecoversInjectedCalibrationAndDelay) {
   EXPECT_TRUE(r.all_observable);
   EXPECT_LT(r.rms_mm, 0.05);
   // Each parameter's error against the injected truth within 5 standard deviations.
-  Eigen::Matrix<double, 7, 1> truth = CalibrationDelta(AssumedXpi(), s.X_PI_true);
-  truth[6] = s.offset_true_s * 1e3;
-  for (int i = 0; i < kNumCalibrationParams; ++i) {
+  CalibrationVector truth = CalibrationDelta(AssumedXpi(), s.X_PI_true);
+  truth[kOffsetParam] = s.offset_true_s * 1e3;
+  for (int i = 0; i <= kOffsetParam; ++i) {  // the pixel spacing and skew are the sweep's (held)
     EXPECT_TRUE(r.params[i].observable) << r.params[i].name;
     EXPECT_GT(r.params[i].std, 0) << r.params[i].name;
     EXPECT_LT(std::abs(r.delta[i] - truth[i]), 5 * r.params[i].std + 1e-3) << r.params[i].name;
@@ -194,7 +194,8 @@ TEST(SolveWireCalibration, NoEchoesIsOneClearError) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
               "sweep/frames.csv: no wire echoes found in 31 images (is this a wire-phantom sweep? "
-              "see calibration.estimator.detection)");
+              "see calibration.estimator.detection; the pixel spacing 0.1484 x 0.1953 mm sets the echo sizes searched "
+              "for)");
   }
 }
 
@@ -215,9 +216,9 @@ TEST(SolveWireCalibration, EchoesThatMatchNoWireAreOneClearError) {
 }
 
 TEST(CalibrationDelta, InvertsApplyCalibrationDelta) {
-  const Eigen::Matrix<double, 7, 1> d = Error(1.5, -2, 0.3, 4, -1, 2);
+  const CalibrationVector d = Error(1.5, -2, 0.3, 4, -1, 2);
   const Eigen::Isometry3d X = ApplyCalibrationDelta(AssumedXpi(), d);
-  const Eigen::Matrix<double, 7, 1> back = CalibrationDelta(AssumedXpi(), X);
+  const CalibrationVector back = CalibrationDelta(AssumedXpi(), X);
   EXPECT_LT((back - d).norm(), 1e-9);
 }
 

@@ -72,7 +72,7 @@ TEST_F(WiresFileTest, BadFilesAreOneLineNamingFileKeyAndValue) {
   EXPECT_EQ(ErrorOf("X_WT: {translation_mm: [0, 0, 0]}\n"),
             "FILE: wires: missing (the list of wires: name, from_mm, to_mm)");
   EXPECT_EQ(ErrorOf(std::string(kTwoWires) + "colour: red\n"),
-            "FILE:11:1: colour: unknown key (known keys here: X_WT, wires)");
+            "FILE:11:1: colour: unknown key (known keys here: X_WT, wires, n_wires)");
   EXPECT_EQ(ErrorOf("wires:\n  - {name: a, from_mm: [0, 0, 0], to_mm: [0, 0, 0.5]}\n"
                     "  - {name: b, from_mm: [0, 0, 0], to_mm: [0, 9, 0]}\n"),
             "FILE:2:42: wires[0].to_mm: must be at least 1 mm from from_mm (a wire is a segment) "

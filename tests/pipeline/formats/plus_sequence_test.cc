@@ -100,8 +100,8 @@ TEST(PlusSequence, HandMadeFileIsReadWithItsNamesAndTheInvalidFrameSkipped) {
   EXPECT_EQ(s.images[1].at<uint8_t>(2, 3), 223);  // frame 2, v 2, u 3
   // The default name is not in the file: one line naming the field.
   EXPECT_EQ(Throws([&] { SweepFromPlus(ReadPlusSequence(path), path, {}); }),
-            path + ": Seq_Frame0000_ProbeToReferenceTransform: missing (the probe pose; choose another with "
-                   "--probe-to-world)");
+            path + ": Seq_Frame0000_ProbeToReferenceTransform: missing (the probe pose), and the frame's transforms "
+                   "(ImageToProbe, ProbeToTracker) do not connect Probe to Reference; choose another with --probe-to-world");
   fs::remove_all(dir);
 }
 
@@ -159,7 +159,8 @@ TEST(PlusSequence, BadFilesAreOneLineNamingTheFileAndField) {
   EXPECT_EQ(error_of(replace(good, "ElementType = MET_UCHAR", "ElementType = MET_FLOAT")),
             p + ": ElementType: must be MET_UCHAR or MET_USHORT (got MET_FLOAT)");
   EXPECT_EQ(error_of(replace(good, "Seq_Frame0002_ProbeToTrackerTransform = ", "Seq_Frame0002_Other = ")),
-            p + ": Seq_Frame0002_ProbeToTrackerTransform: missing (the probe pose; choose another with --probe-to-world)");
+            p + ": Seq_Frame0002_ProbeToTrackerTransform: missing (the probe pose), and the frame's transforms "
+                "(ImageToProbe) do not connect Probe to Tracker; choose another with --probe-to-world");
   EXPECT_EQ(error_of(replace(good, "Seq_Frame0002_ProbeToTrackerTransform = 1 0 0 20", "Seq_Frame0002_ProbeToTrackerTransform = 1 0 0 x")),
             p + ": Seq_Frame0002_ProbeToTrackerTransform: must be 16 finite numbers (got 1 0 0 x 0 1 0 100 0 0 1 -50 0 0 0 1)");
   EXPECT_EQ(error_of(replace(good, "Seq_Frame0002_Timestamp = 12.700000", "Seq_Frame0002_Timestamp = 12.000000")),

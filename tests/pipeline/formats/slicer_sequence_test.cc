@@ -78,8 +78,10 @@ TEST(SlicerSequence, BadFilesAreOneLineNamingTheFileAndField) {
   EXPECT_EQ(huge, path + ": sizes: 1 18446744073709551615 1 1 need 1.84467e+19 bytes, more than the file can hold");
   EXPECT_EQ(error_of("NRRD0004\ntype: float\ndimension: 1\nsizes: 2\nencoding: raw\nendian: little\n\n12345678"),
             path + ": type: must be uint8 or uint16 (got float)");
-  EXPECT_EQ(error_of(replace(bytes, "axis 3 item 2 ProbeToReferenceTransform:=", "axis 3 item 2 Other:=")),
-            path + ": axis 3 item 2 ProbeToReferenceTransform: missing");
+  EXPECT_EQ(error_of(replace(replace(bytes, "axis 3 item 2 ProbeToReferenceTransform:=", "axis 3 item 2 Other:="),
+                             "axis 3 item 2 ImageToReferenceTransform:=", "axis 3 item 2 Another:=")),
+            path + ": axis 3 item 2 ProbeToReferenceTransform: missing, and the item's transforms do not connect Probe to "
+                   "Reference");
   EXPECT_EQ(error_of(replace(bytes, "kinds: domain domain domain list", "kinds: domain domain domain domain")),
             path + ": kinds: must be domain domain domain list (got domain domain domain domain)");
   // Detached data files that are not regular files (NrrdIO would wait on a FIFO, or read "-"

@@ -1019,7 +1019,7 @@ cases:
     edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MF\nSeq_Frame0000_ImageToProbeTransform = 0.2 0 0 -19 0 0.2 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ImageToProbeTransform = 0.2 0 0 -19 0 0.2 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}]
     run: detect {dir}/s.mha --out {dir}/out
     names: ["{dir}/s.mha", Seq_Frame0000_ProbeToReferenceTransform]
-    expect: "bifurc: {dir}/s.mha: Seq_Frame0000_ProbeToReferenceTransform: missing (the probe pose; choose another with --probe-to-world)"
+    expect: "bifurc: {dir}/s.mha: Seq_Frame0000_ProbeToReferenceTransform: missing (the probe pose), and the frame's transforms (ImageToProbe, ProbeToTracker) do not connect Probe to Reference; choose another with --probe-to-world"
   - id: seq-nrrd-type
     area: Slicer .seq.nrrd
     case: float pixels

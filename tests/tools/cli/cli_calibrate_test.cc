@@ -163,9 +163,10 @@ TEST_F(CliCalibrate, BadInputIsOneLineExitTwoAndNoResult) {
       {"calibrate --sweep " + dark + " --wires " + wires + " --out " + out,
        "bifurc: " + dark +
            "/frames.csv: no wire echoes found in 6 images (is this a wire-phantom sweep? "
-           "see calibration.estimator.detection)\n"},
+           "see calibration.estimator.detection; the pixel spacing 0.1484 x 0.1953 mm sets the echo sizes searched "
+           "for)\n"},
       {"calibrate --sweep " + dark + " --out " + out,
-       "bifurc: --wires: required with --sweep (the wires file, docs/calibration.md)\n"},
+       "bifurc: --wires: required with --sweep (a wires file or a PLUS device set, docs/calibration.md)\n"},
       {"calibrate scenarios/default.yaml --sweep " + dark + " --out " + out,
        "bifurc: calibrate: give either a SCENARIO file or --sweep DIR (got both)\n"},
       {"calibrate --out " + out,

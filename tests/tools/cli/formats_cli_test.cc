@@ -154,8 +154,9 @@ TEST_F(CliFormats, HandMadePlusFileIsDetectedWithItsInvalidFrameSkipped) {
   const CliRun bad = Cli("detect " + P("fixture.mha") + " --out " + P("out"));
   EXPECT_EQ(bad.code, 2);
   EXPECT_EQ(bad.err, "bifurc: " + P("fixture.mha") +
-                         ": Seq_Frame0000_ProbeToReferenceTransform: missing (the probe pose; choose another with "
-                         "--probe-to-world)\n");
+                         ": Seq_Frame0000_ProbeToReferenceTransform: missing (the probe pose), and the frame's "
+                         "transforms (ImageToProbe, ProbeToTracker) do not connect Probe to Reference; choose another with "
+                         "--probe-to-world\n");
   EXPECT_FALSE(fs::exists(P("out/result.json")));
   const CliRun r = Cli("detect " + P("fixture.mha") + " --probe-to-world ProbeToTracker --image-to-probe ImageToProbe --out " +
                        P("out"));
@@ -200,7 +201,9 @@ TEST_F(CliFormats, BadSequenceFilesAreOneLineExitTwoNoResult) {
       {"truncated.seq.nrrd", nrrd.substr(0, nrrd.size() - 100), "data: "},
       {"lying.seq.nrrd", with(nrrd, "sizes: 256 256 1 ", "sizes: 256 257 1 "), "data: "},
       {"type.seq.nrrd", with(nrrd, "type: unsigned short", "type: float"), "type: must be uint8 or uint16 (got float)"},
-      {"transform.seq.nrrd", with(nrrd, "axis 3 item 2 ProbeToReferenceTransform:=", "axis 3 item 2 Nothing:="),
+      {"transform.seq.nrrd",
+       with(with(nrrd, "axis 3 item 2 ProbeToReferenceTransform:=", "axis 3 item 2 Nothing:="),
+            "axis 3 item 2 ImageToReferenceTransform:=", "axis 3 item 2 Other:="),
        "axis 3 item 2 ProbeToReferenceTransform: missing"},
   };
   for (const Case& c : cases) {
