@@ -196,7 +196,10 @@ PlusCalibrationReport ReadReport(const XmlElement& report, const std::string& pa
       PlusCalibrationReport::SegmentedFrame f;
       const XmlElement* tracked = frame->Child("TrackedFrame");
       if (!tracked) throw InputError(At(path, *frame) + ": TrackedFrame: missing (the frame's timestamp)");
+      // The frame field holds the full timestamp; the attribute is rounded to 6 digits.
       f.timestamp_s = number(*tracked, "Timestamp");
+      for (const XmlElement* field : tracked->Children("CustomFrameField"))
+        if (const std::string* n = field->Attribute("Name"); n && *n == "Timestamp") f.timestamp_s = number(*field, "Value");
       if (const XmlElement* points = frame->Child("SegmentedPoints"))
         for (const XmlElement* p : points->Children("Point")) {
           const std::vector<double> v = Numbers(Required(*p, "Position", path), 3, At(path, *p, "Position"));
