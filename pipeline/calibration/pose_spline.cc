@@ -1,6 +1,8 @@
 #include "pipeline/calibration/pose_spline.h"
 
 #include <algorithm>
+#include <utility>
+#include <vector>
 
 #include "pipeline/core/check.h"
 
@@ -80,6 +82,30 @@ Eigen::Isometry3d PoseSpline::At(double t, bool* outside) const {
   const Eigen::Vector3d phi = H.h10 * h * w0 + H.h01 * phi_1 + H.h11 * h * w1;
   X.linear() = R_[k] * Exp(phi);
   return X;
+}
+
+double PoseSpline::NoiseGain(double t) const {
+  const size_t n = times_.size();
+  if (t <= times_.front() || t >= times_.back()) return 1;
+  const size_t k = std::upper_bound(times_.begin(), times_.end(), t) - times_.begin() - 1;
+  const double h = times_[k + 1] - times_[k];
+  const Hermite H((t - times_[k]) / h);
+  // p(t) = h00 p_k + h10 h v_k + h01 p_k+1 + h11 h v_k+1 with the tangents' difference quotients.
+  const size_t a0 = k == 0 ? 0 : k - 1, b0 = k + 1;            // v_k's samples
+  const size_t a1 = k, b1 = k + 2 >= n ? n - 1 : k + 2;         // v_k+1's samples
+  std::vector<std::pair<size_t, double>> w{{k, H.h00}, {k + 1, H.h01}};
+  const double c0 = H.h10 * h / (times_[b0] - times_[a0]), c1 = H.h11 * h / (times_[b1] - times_[a1]);
+  w.push_back({b0, c0});
+  w.push_back({a0, -c0});
+  w.push_back({b1, c1});
+  w.push_back({a1, -c1});
+  std::sort(w.begin(), w.end());
+  double gain = 0, sum = 0;
+  for (size_t i = 0; i < w.size(); ++i) {
+    sum += w[i].second;
+    if (i + 1 == w.size() || w[i + 1].first != w[i].first) gain += sum * sum, sum = 0;
+  }
+  return gain;
 }
 
 }  // namespace bifurc

@@ -23,6 +23,13 @@ class PoseSpline {
   /// with the end tangents (smooth), and `outside` (optional) is set.
   Eigen::Isometry3d At(double t_s, bool* outside = nullptr) const;
 
+  /// Noise gain of the interpolated position at t: its variance for independent unit-variance
+  /// noise on every sample's position (the sum of the squared weights of the samples it blends;
+  /// 1 at a sample, about 0.64 half-way between uniform samples; 1 outside the span). Noisy
+  /// poses look less noisy between samples than at them, which would pull a time offset towards
+  /// half-frame shifts; the calibration solver weights its residuals by it (wire_calibration.h).
+  double NoiseGain(double t_s) const;
+
   double start_s() const { return times_.front(); }
   double end_s() const { return times_.back(); }
 

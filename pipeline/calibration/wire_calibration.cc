@@ -85,6 +85,16 @@ struct Problem {
   std::vector<WireMm> wires;
   Eigen::Isometry3d X_PI0;  // mm
   ImagePlane plane0;        // the prior's spacing and skew
+  // Pose noise against the rest (variance ratio) for the residual weights; 0: unweighted.
+  double pose_noise_ratio = 0;
+
+  // The weight of frame `frame`'s residuals at d: 1 at a sample, more between samples, where
+  // the interpolated pose carries less of the pose noise.
+  double FrameWeight(const Vec7& d, int frame) const {
+    if (pose_noise_ratio == 0) return 1;
+    const double t = in->times_s[frame] + in->pose_time_offset_prior_s + d[kOffset] * 1e-3;
+    return std::sqrt((1 + pose_noise_ratio) / (1 + pose_noise_ratio * spline->NoiseGain(t)));
+  }
 
   Eigen::Isometry3d ImagePose(const Vec7& d, int frame) const {
     Eigen::Isometry3d X_err = Eigen::Isometry3d::Identity();
@@ -103,23 +113,26 @@ struct Problem {
     return q.PixelToPlaneMm();
   }
 
-  // Residuals (2 per observation, mm) of `obs` for parameters d.
+  // Residuals (2 per observation, mm) of `obs` for parameters d; `weighted`: as the least
+  // squares sees them (FrameWeight).
   void Residuals(const Vec7& d, const std::vector<const WireObservation*>& obs,
-                 Eigen::VectorXd* f) const {
+                 Eigen::VectorXd* f, bool weighted = true) const {
     const Eigen::Matrix2d M = PixelMatrix(d);
     int frame = -1;
     Eigen::Isometry3d X_WI;
+    double weight = 1;
     for (size_t i = 0; i < obs.size(); ++i) {
       const WireObservation& o = *obs[i];
       if (o.frame_index != frame) {
         frame = o.frame_index;
         X_WI = ImagePose(d, frame);
+        weight = weighted ? FrameWeight(d, frame) : 1;
       }
       const WireMm& w = wires[o.wire];
       const Eigen::Vector2d q = M * Eigen::Vector2d(o.u_px, o.v_px);
       const Eigen::Vector3d r = X_WI * Eigen::Vector3d(q.x(), q.y(), 0) - w.a;
-      (*f)[2 * i] = w.e1.dot(r);
-      (*f)[2 * i + 1] = w.e2.dot(r);
+      (*f)[2 * i] = weight * w.e1.dot(r);
+      (*f)[2 * i + 1] = weight * w.e2.dot(r);
     }
   }
 };
@@ -190,7 +203,7 @@ void UpdateResiduals(const Problem& p, const Vec7& d, std::vector<WireObservatio
   std::vector<const WireObservation*> all;
   for (const auto& o : *obs) all.push_back(&o);
   Eigen::VectorXd f(2 * all.size());
-  p.Residuals(d, all, &f);
+  p.Residuals(d, all, &f, /*weighted=*/false);
   for (size_t i = 0; i < obs->size(); ++i)
     (*obs)[i].residual_mm = std::hypot(f[2 * i], f[2 * i + 1]);
 }
@@ -483,34 +496,40 @@ void SummariseResidualsPerWire(const std::vector<WireObservation>& obs, size_t n
 
 bool Solved(SolveChoice c, bool stated) { return c == SolveChoice::kSolve || (c == SolveChoice::kAuto && !stated); }
 
-// What holding parameter `h` at d[h] costs: the regression of every free parameter on it in the
-// covariance of the fit with `h` free too (`with_h`), and where the data would put it (`freed`).
-HeldConfounding Confounding(int h, const Vec7& d, const Vec7& freed, const Covariance& with_h,
+// What holding the parameters `group` at d costs: where the fit with them free too (`freed`,
+// its covariance `with`) puts them, and how far it moves the free ones.
+HeldConfounding Confounding(const std::vector<int>& group, const Vec7& d, const Vec7& freed, const Covariance& with,
                             const std::vector<int>& free, const WireCalibrationSolverConfig& config) {
   HeldConfounding c;
-  c.name = CalibrationParamNames()[h];
-  c.unit = CalibrationParamUnits()[h];
-  c.preferred = freed[h];
-  const double var = with_h.cov(h, h);
-  c.std = std::sqrt(std::max(0.0, var));
-  if (!(var > 0) || !std::isfinite(var)) return c;
+  for (int h : group) {
+    c.names.push_back(CalibrationParamNames()[h]);
+    c.units.push_back(CalibrationParamUnits()[h]);
+    c.preferred.push_back(freed[h]);
+    c.std.push_back(std::sqrt(std::max(0.0, with.cov(h, h))));
+    if (std::abs(freed[h]) > 3 * c.std.back() && std::abs(freed[h]) > Limit(config, h)) c.significant = true;
+  }
   for (int j : free) {
-    if (j == h) continue;
-    const double rho = with_h.cov(j, h) / std::sqrt(with_h.cov(j, j) * var);
-    if (!std::isfinite(rho) || std::abs(rho) < 0.5) continue;
     HeldConfounding::Moved m;
     m.name = CalibrationParamNames()[j];
     m.unit = CalibrationParamUnits()[j];
-    m.per_unit = with_h.cov(j, h) / var;
     m.shift = freed[j] - d[j];
-    m.correlation = rho;
+    m.std = std::sqrt(std::max(0.0, with.cov(j, j)));
+    for (int h : group) {
+      const double rho = with.cov(j, h) / std::sqrt(with.cov(j, j) * with.cov(h, h));
+      if (std::isfinite(rho) && std::abs(rho) > std::abs(m.correlation)) {
+        m.correlation = rho;
+        m.against = CalibrationParamNames()[h];
+        m.per_unit = with.cov(j, h) / with.cov(h, h);
+      }
+    }
+    m.significant = m.std > 0 && std::abs(m.shift) > 3 * m.std;
+    if (!m.significant && std::abs(m.correlation) < 0.5) continue;
+    if (m.significant) c.significant = true;
     c.moved.push_back(m);
-    if (std::abs(m.shift) > Limit(config, j)) c.significant = true;
   }
-  if (std::abs(c.preferred) > Limit(config, h)) c.significant = true;
-  if (!(std::abs(c.preferred) > 3 * c.std)) c.significant = false;
-  std::sort(c.moved.begin(), c.moved.end(),
-            [](const HeldConfounding::Moved& a, const HeldConfounding::Moved& b) { return std::abs(a.correlation) > std::abs(b.correlation); });
+  std::sort(c.moved.begin(), c.moved.end(), [](const HeldConfounding::Moved& a, const HeldConfounding::Moved& b) {
+    return std::abs(a.shift) / std::max(a.std, 1e-12) > std::abs(b.shift) / std::max(b.std, 1e-12);
+  });
   return c;
 }
 
@@ -546,14 +565,19 @@ WireCalibrationResult SolveWireCalibration(const WireCalibrationInput& input_in,
   if (config.start == CalibrationStart::kPrior && !input.has_prior)
     throw InputError(where + ": calibration.estimator.solver.start is prior, but the sweep has no calibration (use auto or "
                      "n_wire with a wires file of N-wires)");
+  // What is estimated: the pose always; the offset, spacing and skew as configured (auto: the
+  // spacing and skew when the sweep does not state its spacing).
+  r.spacing_solved = Solved(config.pixel_spacing, input_in.spacing_stated);
+  r.skew_solved = config.skew == SolveChoice::kAuto ? r.spacing_solved : config.skew == SolveChoice::kSolve;
   if (n_wire_start) {
     // Each image with its recorded pose (PLUS stores it synchronised to the image); the time
     // offset is the refinement's.
     r.start.kind = "n_wire";
     r.start.n_wire = SolveNWireStart(input.X_WP, echoes, n_wires, input.pixel_spacing_mm, n_wire_config, where);
     input.X_PI_prior = r.start.n_wire.plane.X_PI;
-    input.pixel_spacing_mm = r.start.n_wire.plane.pixel_spacing_mm;
-    input.skew_prior_deg = r.start.n_wire.plane.skew_deg;
+    // A held spacing or skew stays the sweep's (its stated or nominal value), not the fit's.
+    if (r.spacing_solved) input.pixel_spacing_mm = r.start.n_wire.plane.pixel_spacing_mm;
+    if (r.skew_solved) input.skew_prior_deg = r.start.n_wire.plane.skew_deg;
   }
   r.X_PI_prior = input.X_PI_prior;
   r.pose_time_offset_prior_s = input.pose_time_offset_prior_s;
@@ -574,10 +598,6 @@ WireCalibrationResult SolveWireCalibration(const WireCalibrationInput& input_in,
   p.X_PI0 = ToMm(input.X_PI_prior);
   p.plane0 = r.prior_plane;
 
-  // What is estimated: the pose always; the offset, spacing and skew as configured.
-  const bool spacing_stated = input_in.spacing_stated && !n_wire_start;
-  r.spacing_solved = Solved(config.pixel_spacing, spacing_stated);
-  r.skew_solved = config.skew == SolveChoice::kAuto ? r.spacing_solved : config.skew == SolveChoice::kSolve;
   std::vector<int> free;
   for (int i = 0; i < kNumCalibrationParams; ++i) {
     if (i == kOffset && !config.estimate_time_offset) continue;
@@ -593,9 +613,18 @@ WireCalibrationResult SolveWireCalibration(const WireCalibrationInput& input_in,
   Vec7 d = Vec7::Zero();
   std::vector<WireObservation> obs;
   const int min_obs = config.min_observations;
+  // The pose noise against the rest of the residual (its variance less the pose noise's).
+  const double pose_var = config.pose_noise_mm * config.pose_noise_mm;
+  auto update_noise_ratio = [&](const std::vector<WireObservation>& o) {
+    if (pose_var == 0) return;
+    const double rest = std::max(Rms(o) * Rms(o) - pose_var, config.min_noise_mm * config.min_noise_mm);
+    p.pose_noise_ratio = pose_var / rest;
+  };
+  if (pose_var > 0) p.pose_noise_ratio = pose_var / std::max(pose_var, config.min_noise_mm * config.min_noise_mm);
   auto solve_trimmed = [&](const std::vector<int>& cols, Vec7* x, std::vector<WireObservation>* o) {
     r.iterations += Solve(p, cols, *o, config.max_function_evaluations, prior_weight, x);
     UpdateResiduals(p, *x, o);
+    update_noise_ratio(*o);
     const double cut = config.outlier_factor * std::max(Rms(*o), config.min_noise_mm);
     bool dropped = false;
     for (auto& ob : *o)
@@ -648,19 +677,21 @@ WireCalibrationResult SolveWireCalibration(const WireCalibrationInput& input_in,
   const double sigma_final = std::max(Rms(obs), config.min_noise_mm);
   const Covariance fin = CovarianceOf(p, d, obs, solved, sigma_final);
 
-  // A held spacing or skew (by configuration or unobservable): what freeing it would change.
-  for (int h : {kSpacingXParam, kSpacingYParam, kSkewParam}) {
-    const bool by_config = std::find(free.begin(), free.end(), h) == free.end();
-    const bool unobservable = std::find(held.begin(), held.end(), h) != held.end();
-    if (!by_config && !unobservable) continue;
-    std::vector<int> with_h = solved;
-    with_h.push_back(h);
-    std::sort(with_h.begin(), with_h.end());
+  // Held spacings (together) and a held skew (by configuration or unobservable): what freeing
+  // them would change.
+  for (const std::vector<int>& candidates : {std::vector<int>{kSpacingXParam, kSpacingYParam}, std::vector<int>{kSkewParam}}) {
+    std::vector<int> group;
+    for (int h : candidates)
+      if (std::find(solved.begin(), solved.end(), h) == solved.end()) group.push_back(h);
+    if (group.empty()) continue;
+    std::vector<int> with = solved;
+    with.insert(with.end(), group.begin(), group.end());
+    std::sort(with.begin(), with.end());
     Vec7 freed = d;
     std::vector<WireObservation> freed_obs = obs;
-    r.iterations += Solve(p, with_h, freed_obs, config.max_function_evaluations, prior_weight, &freed);
-    const Covariance cov_h = CovarianceOf(p, freed, freed_obs, with_h, sigma_final);
-    r.held_confounding.push_back(Confounding(h, d, freed, cov_h, solved, config));
+    r.iterations += Solve(p, with, freed_obs, config.max_function_evaluations, prior_weight, &freed);
+    const Covariance cov = CovarianceOf(p, freed, freed_obs, with, sigma_final);
+    r.held_confounding.push_back(Confounding(group, d, freed, cov, solved, config));
   }
 
   // The result.

@@ -74,6 +74,11 @@ struct WireCalibrationSolverConfig {
   double shift_search_mm = 15;  ///< first round: largest common echo shift searched
   double outlier_factor = 4;    ///< drop residuals above this times the rms (then re-solve)
   double min_noise_mm = 0.02;   ///< floor of the residual rms used for the covariance
+  /// Noise of the recorded probe poses where they lift the echoes (mm, std per axis; a tracker's
+  /// position and rotation noise at the image): the residuals are weighted by how much of it the
+  /// interpolated pose keeps (PoseSpline::NoiseGain), so that it does not pull the time offset
+  /// towards half-frame shifts. 0: none.
+  double pose_noise_mm = 0;
   double max_std_translation_mm = 0.25;  ///< above: unobservable, held at the prior
   double max_std_rotation_deg = 0.25;
   double max_std_offset_ms = 2;
@@ -103,6 +108,10 @@ struct WireCalibrationSolverConfig {
              Range::LeftOpen(1, 100).Because("a multiple of the rms above 1"));
     a->Visit("min_noise_mm", &min_noise_mm, "floor of the residual rms in the covariance (mm)",
              Range::LeftOpen(0, 100).Because("residuals of mm"));
+    a->Visit("pose_noise_mm", &pose_noise_mm,
+             "noise of the recorded probe poses at the image (mm, std per axis): weights the residuals by how much of it "
+             "the interpolated pose keeps; 0: none",
+             Range::Closed(0, 10).Because("trackers and robots report poses within millimetres"));
     a->Visit("max_std_translation_mm", &max_std_translation_mm, "larger std: translation component unobservable, held at the prior (mm)",
              Range::LeftOpen(0, 1000).Because("no wider than a tank"));
     a->Visit("max_std_rotation_deg", &max_std_rotation_deg, "larger std: rotation component unobservable, held at the prior (deg)",
@@ -200,22 +209,27 @@ struct CalibrationParam {
   std::vector<std::string> correlated_with;  ///< |correlation| >= 0.95 (full fit)
 };
 
-/// What a held parameter (a pixel spacing held at the sweep's value, or one held because it
-/// was unobservable) does to the others: the fit repeated with it free.
+/// What held parameters cost (the two pixel spacings held at the sweep's values, or the skew,
+/// by configuration or because they were unobservable): the fit repeated with them free.
 struct HeldConfounding {
-  std::string name, unit;  ///< the held parameter
-  double preferred = 0;    ///< its value when freed (delta from the prior, unit)
-  double std = 0;          ///< its standard deviation when freed
-  /// The others it drags along, |correlation| >= 0.5, largest effect first.
+  std::vector<std::string> names, units;  ///< the held parameters, freed together
+  std::vector<double> preferred;          ///< their values when freed (delta from the prior)
+  std::vector<double> std;                ///< their standard deviations when freed
+  /// The free parameters they drag: moved by more than 3 of their standard deviations when the
+  /// held ones are freed, or correlated with one of them (|correlation| >= 0.5); largest move
+  /// (in standard deviations) first.
   struct Moved {
     std::string name, unit;
-    double per_unit = 0;     ///< change per unit of the held parameter (cov / var)
-    double shift = 0;        ///< its change when the held parameter is freed (unit)
-    double correlation = 0;
+    double shift = 0;        ///< its change when the held ones are freed and the fit repeated
+    double std = 0;          ///< its standard deviation in that fit
+    std::string against;     ///< the held parameter it correlates with most
+    double per_unit = 0;     ///< its change per unit of `against` (cov / var, linearised)
+    double correlation = 0;  ///< with `against`
+    bool significant = false;  ///< |shift| > 3 std
   };
   std::vector<Moved> moved;
-  /// Freeing it matters: the data move it by more than 3 std and more than its observability
-  /// limit, or move a parameter it drags by more than that one's limit.
+  /// Freeing them matters: the data move one of them beyond 3 std and its observability limit,
+  /// or a free parameter beyond 3 std.
   bool significant = false;
 };
 

@@ -3,11 +3,13 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "pipeline/calibration/n_wire.h"
 #include "pipeline/core/check.h"
+#include "pipeline/formats/containers.h"
 
 namespace bifurc::formats {
 
@@ -170,6 +172,72 @@ PlusDeviceSet PlusDeviceSetFromXml(const XmlElement& root, const std::string& pa
 }
 
 PlusDeviceSet ReadPlusDeviceSet(const std::string& path) { return PlusDeviceSetFromXml(ReadXmlFile(path), path); }
+
+namespace {
+
+std::string Escaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string Triple(const std::array<double, 3>& p) {
+  return ExactText(p[0]) + " " + ExactText(p[1]) + " " + ExactText(p[2]);
+}
+
+std::string MatrixAttribute(const Eigen::Matrix4d& m) {
+  std::string s;
+  for (int r = 0; r < 4; ++r) {
+    s += "\n        ";
+    for (int c = 0; c < 4; ++c) s += (c ? " " : "") + ExactText(m(r, c) == 0 ? 0.0 : m(r, c));
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string PlusDeviceSetXml(const PlusDeviceSetSpec& spec) {
+  const Eigen::Isometry3d X = spec.phantom.X_WT.ToPose();
+  Eigen::Matrix4d phantom_to_reference = X.matrix();
+  phantom_to_reference.block<3, 1>(0, 3) *= 1e3;
+  Eigen::Matrix4d scale = Eigen::Matrix4d::Identity();
+  scale(0, 0) = spec.nominal_spacing_mm[0];
+  scale(1, 1) = spec.nominal_spacing_mm[1];
+  scale(2, 2) = 0.5 * (spec.nominal_spacing_mm[0] + spec.nominal_spacing_mm[1]);
+  std::map<std::string, const WireConfig*> wires;
+  for (const WireConfig& w : spec.phantom.wires) wires[w.name] = &w;
+  std::string x = "<PlusConfiguration version=\"2.3\">\n";
+  x += "  <DataCollection StartupDelaySec=\"1.0\">\n    <DeviceSet Name=\"" + Escaped(spec.name) +
+       "\" Description=\"Written by bifurc calibrate (docs/calibration.md)\" />\n  </DataCollection>\n";
+  x += "  <CoordinateDefinitions>\n";
+  x += "    <Transform From=\"Phantom\" To=\"Reference\"\n      Matrix=\"" + MatrixAttribute(phantom_to_reference) + "\" />\n";
+  x += "    <Transform From=\"TransducerOriginPixel\" To=\"TransducerOrigin\"\n      Matrix=\"" + MatrixAttribute(scale) + "\" />\n";
+  x += "  </CoordinateDefinitions>\n";
+  x += "  <Segmentation ApproximateSpacingMmPerPixel=\"" + ExactText(spec.nominal_spacing_mm[0]) + "\" />\n";
+  x += "  <PhantomDefinition>\n    <Description Name=\"bifurc\" Type=\"Multi-N\" Version=\"1.0\" />\n    <Geometry>\n";
+  for (const NWirePatternConfig& p : spec.phantom.n_wires) {
+    x += "      <Pattern Type=\"NWire\">\n";
+    for (const std::string* name : {&p.side_a, &p.diagonal, &p.side_b}) {
+      const WireConfig& w = *wires.at(*name);
+      x += "        <Wire Name=\"" + Escaped(w.name) + "\" EndPointFront=\"" + Triple(w.from_mm) + "\" EndPointBack=\"" +
+           Triple(w.to_mm) + "\" />\n";
+    }
+    x += "      </Pattern>\n";
+  }
+  x += "    </Geometry>\n  </PhantomDefinition>\n";
+  x += "  <vtkPlusProbeCalibrationAlgo ImageCoordinateFrame=\"Image\" ProbeCoordinateFrame=\"Probe\"\n"
+       "    PhantomCoordinateFrame=\"Phantom\" ReferenceCoordinateFrame=\"Reference\" />\n";
+  x += "</PlusConfiguration>\n";
+  return x;
+}
 
 namespace {
 

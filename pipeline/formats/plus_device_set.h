@@ -84,6 +84,19 @@ struct PlusCalibrationFile {
 /// Reads either. @throws InputError naming the file and what is missing or malformed.
 PlusCalibrationFile ReadPlusCalibration(const std::string& path);
 
+/// What a device set written for a calibration recording states (PlusDeviceSetXml).
+struct PlusDeviceSetSpec {
+  std::string name = "bifurc: simulated freehand N-wire calibration";
+  WiresFile phantom;  ///< its N-wire patterns (wires outside them are not written); X_WT = Phantom to Reference
+  std::array<double, 2> nominal_spacing_mm{0, 0};  ///< TransducerOriginPixel to TransducerOrigin, and ApproximateSpacingMmPerPixel (lateral)
+};
+
+/// A PLUS device set (PlusConfiguration 2.3) with CoordinateDefinitions (Phantom to Reference,
+/// TransducerOriginPixel to TransducerOrigin), Segmentation's approximate spacing, the
+/// PhantomDefinition's NWire patterns (wires in the phantom frame, mm) and the
+/// vtkPlusProbeCalibrationAlgo frames: what ReadPlusDeviceSet reads back.
+std::string PlusDeviceSetXml(const PlusDeviceSetSpec& spec);
+
 /// True when the file's name ends in .xml (PLUS's XML files, as opposed to YAML).
 bool IsXmlFile(const std::string& path);
 

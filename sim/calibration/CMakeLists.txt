@@ -4,6 +4,8 @@ include(${PROJECT_SOURCE_DIR}/sim/robot/mujoco_target.cmake)
 target_sources(bifurc_sim PRIVATE
   calibration_config.cc
   wire_phantom.cc
+  face_path.cc
   calibration_scan.cc
   wire_calibration_sim.cc
+  freehand_calibration.cc
 )

@@ -36,6 +36,9 @@ struct NWireConfig {
   double depth_mm = 25;    ///< below the water surface (z_T = -depth)
   double width_mm = 20;    ///< distance between the side wires
   NWireDiagonal diagonal = NWireDiagonal::kRising;
+  /// The diagonal's ends this far inside the side wires (PLUS's fCal phantoms: 5 mm), so that
+  /// its echo never merges with a side wire's; 0: corner to corner.
+  double diagonal_inset_mm = 0;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -46,6 +49,8 @@ struct NWireConfig {
     a->Visit("width_mm", &width_mm, "distance between the side wires (mm)",
              Range::LeftOpen(0, 500).Because("a tank within the UR3e's 500 mm reach"));
     a->Visit("diagonal", &diagonal, "rising | falling: which way the middle wire runs");
+    a->Visit("diagonal_inset_mm", &diagonal_inset_mm, "the diagonal's ends this far inside the side wires (mm; fCal: 5)",
+             Range::RightOpen(0, 250).Because("less than half of the widest N"));
   }
 };
 
@@ -70,9 +75,9 @@ struct WirePhantomConfig {
   std::array<double, 3> origin_in_base_mm{-380, 0, 0};
   std::array<double, 3> rpy_deg{0, 0, -90};
   double wire_length_mm = 60;
-  std::vector<NWireConfig> n_wires{{-6, 16, 20, NWireDiagonal::kRising},
-                                   {6, 26, 20, NWireDiagonal::kFalling},
-                                   {0, 36, 20, NWireDiagonal::kRising}};
+  std::vector<NWireConfig> n_wires{{-6, 16, 20, NWireDiagonal::kRising, 0},
+                                   {6, 26, 20, NWireDiagonal::kFalling, 0},
+                                   {0, 36, 20, NWireDiagonal::kRising, 0}};
   std::vector<ParallelWireConfig> parallel_wires{{-14, 44}, {14, 44}};
   double water_depth_mm = 100;  ///< the tank floor (a muscle-like layer below it)
   double echo_amplitude = 0.1;  ///< wire echo relative to a perfect specular reflector
@@ -182,12 +187,73 @@ enum class ScanCalibration {
 BIFURC_ENUM_NAMES(ScanCalibration, {ScanCalibration::kAssumed, "assumed"},
                   {ScanCalibration::kEstimated, "estimated"});
 
+/// How the simulated calibration recording is acquired.
+enum class CalibrationAcquisition {
+  kRobot,     ///< the UR3e follows the trajectory (calibration_scan.h); poses from its encoders
+  kFreehand,  ///< a hand moves a tracked probe along it; a PLUS recording (freehand_calibration.h)
+};
+BIFURC_ENUM_NAMES(CalibrationAcquisition, {CalibrationAcquisition::kRobot, "robot"},
+                  {CalibrationAcquisition::kFreehand, "freehand"});
+
+/// A freehand tracked calibration recording as PLUS makes one (docs/calibration.md, "A
+/// simulated freehand recording"): an optical tracker sees a marker on the probe (frame P) and a
+/// reference marker fixed to the phantom; each image comes with ProbeToTracker and
+/// ReferenceToTracker. The true calibration is image_in_marker with scan.faults.calibration_*,
+/// the pose lags as scan.faults.pose_delay_ms says (the other faults are the robot's), and the
+/// image's true pixel spacing and skew differ from the nominal (probe) ones by the errors here.
+struct FreehandConfig {
+  /// Nominal image frame I in the probe marker frame P (what a CAD model of the marker mount says).
+  CalibrationConfig image_in_marker{{-20, 15, 120}, {0.9238795, 0, 0.3826834, 0}};
+  CalibrationConfig tracker_in_phantom{{100, -900, 600}, {0.8660254, -0.5, 0, 0}};  ///< the camera in T
+  CalibrationConfig reference_in_phantom{{-60, 0, 10}, {1, 0, 0, 0}};               ///< the reference marker in T
+  std::array<double, 2> pixel_spacing_error_percent{0, 0};  ///< true spacing = nominal * (1 + e / 100)
+  double skew_deg = 0;             ///< the true image axes meet at 90 - skew
+  double tracking_noise_mm = 0;    ///< per frame and marker, each axis (std)
+  double tracking_noise_deg = 0;   ///< per frame and marker, each axis of a rotation vector (std)
+  double invalid_tracking_fraction = 0;  ///< frames whose ReferenceToTracker is INVALID (occluded)
+  /// How the hand holds the probe against the trajectory's face orientation: a rotation vector
+  /// in the face frame (x lateral, y beam, z elevation; deg) applied throughout (fCal users hold
+  /// the probe turned so that the N-wires cross the image obliquely).
+  std::array<double, 3> hand_turn_deg{0, 0, 0};
+  double tremor_mm = 0.1;          ///< hand tremor: amplitude of each of 3 sines (3-9 Hz) per axis
+  double tremor_deg = 0.1;
+  bool validation_recording = true;  ///< a second recording: the segments' targets in reverse order
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("image_in_marker", &image_in_marker, "nominal image frame I in the probe marker frame P");
+    a->Visit("tracker_in_phantom", &tracker_in_phantom, "the tracker (camera) in the phantom frame T");
+    a->Visit("reference_in_phantom", &reference_in_phantom, "the reference marker fixed to the phantom, in T");
+    a->Visit("pixel_spacing_error_percent", &pixel_spacing_error_percent,
+             "true pixel spacing against the nominal one, lateral and axial (%)",
+             Range::Closed(-20, 20).Because("a scanner's spacing is off by a few percent at most"));
+    a->Visit("skew_deg", &skew_deg, "true image axes meet at 90 - skew (deg)",
+             Range::Closed(-1, 1).Because("PLUS warns beyond 1 deg of skew"));
+    a->Visit("tracking_noise_mm", &tracking_noise_mm, "tracking noise per frame and marker, each axis (mm, std)",
+             Range::Closed(0, 5).Because("optical and electromagnetic trackers: 0.1-1 mm"));
+    a->Visit("tracking_noise_deg", &tracking_noise_deg, "tracking noise per frame and marker, each axis (deg, std)",
+             Range::Closed(0, 5).Because("optical and electromagnetic trackers: 0.1-1 deg"));
+    a->Visit("invalid_tracking_fraction", &invalid_tracking_fraction,
+             "frames whose ReferenceToTracker is INVALID (the marker occluded)", Range::RightOpen(0, 1).Because("a fraction"));
+    a->Visit("hand_turn_deg", &hand_turn_deg,
+             "the probe turned in the hand throughout: rotation vector in the face frame (x lateral, y beam, z elevation; deg)",
+             Range::Closed(-45, 45).Because("the image must still cut the wires"));
+    a->Visit("tremor_mm", &tremor_mm, "hand tremor amplitude of each sine (mm)",
+             Range::Closed(0, 10).Because("physiological tremor is below a millimetre"));
+    a->Visit("tremor_deg", &tremor_deg, "hand tremor amplitude of each sine (deg)",
+             Range::Closed(0, 10).Because("physiological tremor is below a degree"));
+    a->Visit("validation_recording", &validation_recording, "record a second sweep (the segments' targets in reverse order) for validation");
+  }
+};
+
 /// Scenario section `calibration`.
 struct CalibrationSectionConfig {
   ScanCalibration scan_calibration = ScanCalibration::kAssumed;
   std::string estimate_file;  ///< calibration.yaml written by `bifurc calibrate` ("": solve)
+  CalibrationAcquisition acquisition = CalibrationAcquisition::kRobot;
   WirePhantomConfig phantom;
   CalibrationTrajectoryConfig trajectory;
+  FreehandConfig freehand;
   WireCalibrationConfig estimator;
 
   template <typename Archive>
@@ -197,8 +263,12 @@ struct CalibrationSectionConfig {
     a->Visit("estimate_file", &estimate_file,
              "calibration.yaml of bifurc calibrate for scan_calibration: estimated (empty: "
              "simulate and solve this scenario's calibration first)");
+    a->Visit("acquisition", &acquisition,
+             "robot | freehand: bifurc calibrate SCENARIO simulates the UR3e's recording or a freehand tracked "
+             "PLUS recording");
     a->Visit("phantom", &phantom, "the simulated wire phantom in its water tank");
-    a->Visit("trajectory", &trajectory, "the robot's calibration trajectory over the phantom");
+    a->Visit("trajectory", &trajectory, "the calibration trajectory over the phantom (the robot's, or the hand's)");
+    a->Visit("freehand", &freehand, "the freehand tracked recording (acquisition: freehand)");
     a->Visit("estimator", &estimator, "wire echo detection and the calibration solver");
   }
 };

@@ -4,11 +4,13 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <optional>
 #include <random>
 #include <sstream>
 
 #include "pipeline/core/check.h"
 #include "pipeline/core/small_helpers.h"
+#include "sim/calibration/face_path.h"
 #include "sim/calibration/wire_phantom.h"
 #include "sim/robot/internal/arm_control.h"
 #include "sim/robot/internal/mujoco_support.h"
@@ -25,31 +27,23 @@ using internal::kPi;
 // Random streams of the calibration recording's faults: distinct from the anatomy scan's
 // (11, 12, 13), so a calibration and a scan of one scenario draw independent noise.
 constexpr robot_sweep::FaultStreams kCalibrationFaultStreams{21, 22, 23};
-Eigen::Vector3d LogRot(const Eigen::Matrix3d& R) {
-  const Eigen::AngleAxisd aa(R);
-  return aa.angle() * aa.axis();
-}
-
 // A face pose of the plan.
 struct Waypoint {
   Eigen::Vector3d p_W;
   Eigen::Matrix3d R_WS;
 };
 
-// The desired face motion at time t.
 // The servo's target (joint-space or face pose, velocity and angular velocity) and where it is.
 struct Target : arm_control::ServoTarget {
   int segment = -1;  // index of the trajectory segment, -1 outside
 };
 
+// The desired face motion at time t: approach and descent, then the face path's segments.
 struct Plan {
   JointVector q_home{}, q_above{};
   Waypoint above, start;
-  std::vector<Waypoint> ends;  // end pose of each segment
-  std::vector<SegmentProfile> profiles;
-  std::vector<double> seg_start;  // start time of each segment; seg_start.back() + last = end
-  std::vector<double> seg_duration;
-  double t_approach = 0, t_hold = 0, t_descend = 0, t_segments = 0, t_end_segments = 0;
+  std::optional<FacePath> path;
+  double t_approach = 0, t_hold = 0, t_descend = 0;
 
   Target At(double t) const {
     Target x;
@@ -57,31 +51,12 @@ struct Plan {
     if (robot_sweep::ApproachAndDescend(t, q_home, q_above, t_approach, t_hold, t_descend, above.p_W,
                                         start.p_W, &x))
       return x;
-    if (t < t_segments) {
-      x.p_W = start.p_W;
-      return x;
-    }
-    if (t >= t_end_segments) {
-      x.p_W = ends.back().p_W;
-      x.R_WS = ends.back().R_WS;
-      return x;
-    }
-    int i = static_cast<int>(std::upper_bound(seg_start.begin(), seg_start.end(), t) -
-                             seg_start.begin()) -
-            1;
-    i = std::clamp(i, 0, static_cast<int>(ends.size()) - 1);
-    const Waypoint& a = i == 0 ? start : ends[i - 1];
-    const Waypoint& b = ends[i];
-    const double T = seg_duration[i], tau = std::clamp((t - seg_start[i]) / T, 0.0, 1.0);
-    const bool smooth = profiles[i] == SegmentProfile::kSmooth;
-    const double s = smooth ? Smooth(tau) : tau;
-    const double s_rate = (smooth ? SmoothRate(tau) : 1.0) / T;
-    const Eigen::Vector3d phi = LogRot(a.R_WS.transpose() * b.R_WS);
-    x.p_W = a.p_W + s * (b.p_W - a.p_W);
-    x.v_W = s_rate * (b.p_W - a.p_W);
-    x.R_WS = a.R_WS * ExpRot(s * phi);
-    x.w_W = s_rate * (a.R_WS * phi);
-    x.segment = i;
+    const FacePose f = path->At(t);
+    x.p_W = f.p;
+    x.R_WS = f.R;
+    x.v_W = f.v;
+    x.w_W = f.w;
+    x.segment = f.segment;
     return x;
   }
 };
@@ -117,21 +92,12 @@ ScanResult SimulateCalibrationScan(const RobotConfig& robot, const CalibrationSe
   result.X_WL_nominal = X_WT;
 
   // Waypoints: the start face frame S0 looks down (y_S = -z_T), lateral x_T, elevation y_T.
-  Eigen::Matrix3d R_TS0;
-  R_TS0.col(0) = Eigen::Vector3d::UnitX();
-  R_TS0.col(1) = -Eigen::Vector3d::UnitZ();
-  R_TS0.col(2) = Eigen::Vector3d::UnitY();
   Plan plan;
   for (int i = 0; i < 6; ++i) plan.q_home[i] = robot.home_joints_deg[i] * kDeg;
   const Eigen::Vector3d start_T = V3(tr.start_in_T_mm) * 1e-3;
   const Eigen::Vector3d up_W = X_WT.linear() * Eigen::Vector3d::UnitZ();
-  plan.start = {X_WT * start_T, X_WT.linear() * R_TS0};
+  plan.start = {X_WT * start_T, X_WT.linear() * StartFaceRotation()};
   plan.above = {plan.start.p_W + up_W * tr.approach_height_mm * 1e-3, plan.start.R_WS};
-  for (const TrajectorySegmentConfig& s : tr.segments) {
-    plan.ends.push_back({X_WT * (start_T + V3(s.offset_mm) * 1e-3),
-                         plan.start.R_WS * ExpRot(V3(s.rotation_deg) * kDeg)});
-    plan.profiles.push_back(s.profile);
-  }
 
   // Times: approach, hold, descend, settle, then the segments from a whole step.
   plan.t_approach = tr.approach_time_s;
@@ -139,15 +105,9 @@ ScanResult SimulateCalibrationScan(const RobotConfig& robot, const CalibrationSe
   plan.t_descend = plan.t_hold + 1.875 * tr.approach_height_mm / tr.descend_speed_mm_s;
   const long first_step =
       static_cast<long>(std::ceil((plan.t_descend + tr.settle_time_s) / dt - 1e-9));
-  plan.t_segments = first_step * dt;
-  double t = plan.t_segments;
-  for (const TrajectorySegmentConfig& s : tr.segments) {
-    plan.seg_start.push_back(t);
-    plan.seg_duration.push_back(s.duration_s);
-    t += s.duration_s;
-  }
-  plan.t_end_segments = t;
-  const double t_end = plan.t_end_segments + 0.5;
+  plan.path.emplace(tr, X_WT, first_step * dt);
+  const FacePath& path = *plan.path;
+  const double t_end = path.end_s() + 0.5;
 
   // Reachability: IK from home through above, start and 8 points of every segment.
   {
@@ -166,9 +126,9 @@ ScanResult SimulateCalibrationScan(const RobotConfig& robot, const CalibrationSe
     reach(plan.above.p_W, plan.above.R_WS, "approach (above the start)");
     plan.q_above = q;
     reach(plan.start.p_W, plan.start.R_WS, "start");
-    for (size_t i = 0; i < plan.ends.size(); ++i)
+    for (int i = 0; i < path.segments(); ++i)
       for (int k = 1; k <= 8; ++k) {
-        const Target x = plan.At(plan.seg_start[i] + plan.seg_duration[i] * k / 8.0);
+        const Target x = plan.At(path.SegmentStart(i) + path.SegmentDuration(i) * k / 8.0);
         reach(x.p_W, x.R_WS, "segments[" + std::to_string(i) + "]");
       }
   }
@@ -181,7 +141,7 @@ ScanResult SimulateCalibrationScan(const RobotConfig& robot, const CalibrationSe
   for (long k = 0;; ++k) {
     const long step = first_step + k * steps_per_frame;
     const double ti = step * dt;
-    if (ti > plan.t_end_segments + 1e-9) break;
+    if (ti > path.end_s() + 1e-9) break;
     const Target x = plan.At(ti);
     const int seg = x.segment >= 0 ? x.segment : static_cast<int>(tr.segments.size()) - 1;
     if (tr.segments[seg].record) image_steps.push_back(step);

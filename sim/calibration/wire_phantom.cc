@@ -20,6 +20,11 @@ void WirePhantomConfig::Validate() const {
     throw ValidationError("n_wires", "the phantom needs at least 2 wires (n_wires, parallel_wires)",
                           std::to_string(n_wires.size() * 3 + parallel_wires.size()) + " wires");
   for (size_t i = 0; i < n_wires.size(); ++i)
+    if (2 * n_wires[i].diagonal_inset_mm >= n_wires[i].width_mm)
+      throw ValidationError("n_wires[" + std::to_string(i) + "].diagonal_inset_mm",
+                            "must be less than half the width (" + ValidationError::ToText(n_wires[i].width_mm) + " mm)",
+                            n_wires[i].diagonal_inset_mm);
+  for (size_t i = 0; i < n_wires.size(); ++i)
     if (n_wires[i].depth_mm >= water_depth_mm)
       throw ValidationError("n_wires[" + std::to_string(i) + "].depth_mm",
                             "must be above the tank floor (water_depth_mm " +
@@ -54,12 +59,14 @@ WiresFile MakeWiresFile(const WirePhantomConfig& c) {
     const double xl = n.centre_x_mm - 0.5 * n.width_mm, xr = n.centre_x_mm + 0.5 * n.width_mm;
     const double z = -n.depth_mm;
     const std::string base = "n" + std::to_string(i + 1) + "_";
+    const double in = n.diagonal_inset_mm;
     file.wires.push_back({base + "left", {xl, y0, z}, {xl, y1, z}});
     if (n.diagonal == NWireDiagonal::kRising)
-      file.wires.push_back({base + "diagonal", {xl, y0, z}, {xr, y1, z}});
+      file.wires.push_back({base + "diagonal", {xl + in, y0, z}, {xr - in, y1, z}});
     else
-      file.wires.push_back({base + "diagonal", {xr, y0, z}, {xl, y1, z}});
+      file.wires.push_back({base + "diagonal", {xr - in, y0, z}, {xl + in, y1, z}});
     file.wires.push_back({base + "right", {xr, y0, z}, {xr, y1, z}});
+    file.n_wires.push_back({base + "left", base + "diagonal", base + "right"});
   }
   for (size_t i = 0; i < c.parallel_wires.size(); ++i) {
     const ParallelWireConfig& w = c.parallel_wires[i];

@@ -18,6 +18,7 @@
 ///    (a PLUS result) and its errors, with --truth the error against the scenario's injected
 ///    calibration and delay.
 
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -36,6 +37,7 @@
 #include "pipeline/formats/plus_device_set.h"
 #include "pipeline/formats/sequence_input.h"
 #include "pipeline/core/recorded_sweep.h"
+#include "sim/calibration/freehand_calibration.h"
 #include "sim/calibration/wire_calibration_sim.h"
 #include "tools/runner/scan_calibration.h"
 #include "tools/cli/cli_common.h"
@@ -89,8 +91,11 @@ void Report(const WireCalibrationResult& r, const std::vector<Wire>& wires,
   for (const std::string& line : lines) std::cout << "  " << line << "\n";
 }
 
+void RunFreehand(const CalibrateOptions& o, const Scenario& s);
+
 void RunScenario(const CalibrateOptions& o) {
   const Scenario s = LoadScenario(o.scenario, o.sets);
+  if (s.calibration.acquisition == CalibrationAcquisition::kFreehand) return RunFreehand(o, s);
   PrepareOutputDir(o.out);
   const fs::path dir(o.out);
   std::error_code ec;  // a folder that cannot be made shows at the first write, as one line naming it
@@ -250,19 +255,11 @@ Compared ReadCompared(const std::string& path, const WireCalibrationResult& r) {
   return c;
 }
 
-void RunSweep(const CalibrateOptions& o) {
-  if (o.wires.empty())
-    throw InputError("--wires: required with --sweep (a wires file or a PLUS device set, docs/calibration.md)");
-  for (const std::string& set : o.sets)
-    if (set.rfind("calibration.estimator.", 0) != 0)
-      throw InputError("--set " + set + ": with --sweep only calibration.estimator.* keys apply");
-  const Scenario defaults = ParseScenario("", "<defaults>", o.sets);
-  WireCalibrationConfig config = defaults.calibration.estimator;
-  std::optional<TrueCalibration> truth;
-  if (!o.truth.empty()) {
-    const Scenario t = LoadScenario(o.truth, {});
-    truth = TrueCalibrationOf(t.robot, t.scan, t.probe);
-  }
+// Solves the recordings o.sweep (with o.validation, o.compare) against the phantom o.wires and
+// writes the outputs into o.out: what `--sweep` does, and the simulated freehand run after it
+// wrote its PLUS files.
+void SolveRecordings(const CalibrateOptions& o, WireCalibrationConfig config, const std::optional<TrueCalibration>& truth,
+                     nlohmann::json extra) {
   const Phantom phantom = ReadPhantom(o.wires);
   // A device set's clip rectangle bounds the echo search unless the key does.
   if (phantom.device_set && config.detection.roi_px[2] == 0 && phantom.device_set->clip_rectangle_px[2] > 0)
@@ -281,8 +278,6 @@ void RunSweep(const CalibrateOptions& o) {
   const std::vector<std::vector<WireEcho>> echoes = DetectSweepEchoes(rec.sweep, rec.images, config.detection, where);
   const WireCalibrationResult r =
       SolveWireCalibration(rec.input, phantom.wires, echoes, config.solver, where, phantom.n_wires, config.n_wire_start);
-  nlohmann::json extra;
-  extra["mode"] = "recorded sweep";
   extra["sweep"] = o.sweep;
   extra["wires"] = o.wires;
   extra["frames"] = rec.sweep.frames.size();
@@ -348,6 +343,70 @@ void RunSweep(const CalibrateOptions& o) {
     lines.push_back(line);
   }
   Report(r, phantom.wires, truth, rec.sweep, extra, o.out, o.quiet, lines);
+}
+
+void RunSweep(const CalibrateOptions& o) {
+  if (o.wires.empty())
+    throw InputError("--wires: required with --sweep (a wires file or a PLUS device set, docs/calibration.md)");
+  for (const std::string& set : o.sets)
+    if (set.rfind("calibration.estimator.", 0) != 0)
+      throw InputError("--set " + set + ": with --sweep only calibration.estimator.* keys apply");
+  const Scenario defaults = ParseScenario("", "<defaults>", o.sets);
+  std::optional<TrueCalibration> truth;
+  if (!o.truth.empty()) {
+    const Scenario t = LoadScenario(o.truth, {});
+    truth = TrueCalibrationOf(t.robot, t.scan, t.probe);
+  }
+  SolveRecordings(o, defaults.calibration.estimator, truth, {{"mode", "recorded sweep"}});
+}
+
+// A freehand recording as PLUS writes it: MFA, ElementSpacing 1 1 1 (the spacing is the
+// calibration's), zlib, ProbeToTracker and ReferenceToTracker with their statuses, no
+// ImageToProbe (there is no calibration yet).
+formats::PlusSequence PlusOf(const FreehandRecording& r) {
+  formats::PlusSequence s;
+  s.orientation = "MFA";
+  s.compressed = true;
+  for (size_t k = 0; k < r.images.size(); ++k) {
+    formats::PlusFrame f;
+    f.image = r.images[k];
+    f.timestamp_s = r.times_s[k];
+    f.other_fields.emplace_back("FrameNumber", std::to_string(k));
+    f.transforms["ProbeToTracker"] = {r.probe_to_tracker_mm[k], true, true};
+    f.transforms["ReferenceToTracker"] = {r.reference_to_tracker_mm[k], static_cast<bool>(r.reference_ok[k]), true};
+    s.frames.push_back(f);
+  }
+  return s;
+}
+
+// calibrate SCENARIO with calibration.acquisition: freehand: the simulated recordings as PLUS
+// files and a device set in DIR/plus, then solved as --sweep solves real ones.
+void RunFreehand(const CalibrateOptions& o, const Scenario& s) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const FreehandCalibrationSim sim = SimulateFreehandCalibration(s.scan, s.probe, s.ultrasound, s.calibration, s.seed);
+  const double simulate_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  PrepareOutputDir(o.out);
+  const fs::path plus = fs::path(o.out) / "plus";
+  std::error_code ec;
+  fs::create_directories(plus, ec);  // a folder that cannot be made shows at the first write
+  CalibrateOptions run = o;
+  run.sweep = (plus / "calibration.igs.mha").string();
+  run.wires = (plus / "PlusDeviceSet_bifurc_freehand.xml").string();
+  formats::WritePlusSequence(run.sweep, PlusOf(sim.calibration));
+  if (!sim.validation.images.empty()) {
+    run.validation = (plus / "validation.igs.mha").string();
+    formats::WritePlusSequence(run.validation, PlusOf(sim.validation));
+  }
+  formats::PlusDeviceSetSpec spec;
+  spec.phantom = sim.phantom;
+  spec.nominal_spacing_mm = sim.nominal_spacing_mm;
+  WriteFileAtomic(run.wires, formats::PlusDeviceSetXml(spec));
+  WriteFileAtomic((fs::path(o.out) / "scenario.resolved.yaml").string(), ScenarioToYaml(s));
+  run.sequence.probe_to_world = "ProbeToReference";
+  nlohmann::json extra;
+  extra["mode"] = "simulated freehand (PLUS files)";
+  extra["timing_s"] = {{"simulation", simulate_s}, {"bmode_rendering", sim.render_s}};
+  SolveRecordings(run, s.calibration.estimator, sim.truth, extra);
 }
 
 void RunCalibrate(const CalibrateOptions& o) {

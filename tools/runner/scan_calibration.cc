@@ -189,15 +189,19 @@ nlohmann::json CalibrationReportJson(const WireCalibrationResult& r, const std::
     for (const auto& m : h.moved)
       moved.push_back({{"name", m.name},
                        {"unit", m.unit},
-                       {"per_unit", Finite(m.per_unit)},
                        {"shift_if_freed", Finite(m.shift)},
+                       {"std_if_freed", Finite(m.std)},
+                       {"significant", m.significant},
+                       {"correlated_most_with", m.against},
+                       {"per_unit", Finite(m.per_unit)},
                        {"correlation", Finite(m.correlation)}});
-    held.push_back({{"name", h.name},
-                    {"unit", h.unit},
-                    {"preferred_if_freed", Finite(h.preferred)},
-                    {"std_if_freed", Finite(h.std)},
-                    {"significant", h.significant},
-                    {"moves", moved}});
+    nlohmann::json members = nlohmann::json::array();
+    for (size_t i = 0; i < h.names.size(); ++i)
+      members.push_back({{"name", h.names[i]},
+                         {"unit", h.units[i]},
+                         {"preferred_if_freed", Finite(h.preferred[i])},
+                         {"std_if_freed", Finite(h.std[i])}});
+    held.push_back({{"parameters", members}, {"significant", h.significant}, {"moves", moved}});
   }
   j["held_parameters"] = held;
   std::vector<std::string> unobservable;
@@ -320,18 +324,25 @@ std::vector<std::string> CalibrationWarnings(const WireCalibrationResult& r) {
                   "): held at its prior; the parameters confounded with it assume that prior "
                   "(add speed changes and tilts to the trajectory)");
   }
-  // A held spacing (or skew) and the parameters it drags: what a wrong held value costs.
+  // Held spacings (or skew) and the parameters they drag: what a wrong held value costs.
   for (const HeldConfounding& h : r.held_confounding) {
+    if (!h.significant) continue;
+    std::string held;
+    for (size_t i = 0; i < h.names.size(); ++i)
+      held += (held.empty() ? "" : ", ") + h.names[i] + " by " + Num(h.preferred[i]) + " " + h.units[i] + " (std " +
+              Num(h.std[i]) + ")";
     std::string moved;
     for (const auto& m : h.moved) {
-      if (std::abs(m.correlation) < 0.8) continue;
-      moved += (moved.empty() ? "" : "; ") + m.name + " by " + Num(m.per_unit) + " " + m.unit + " per " + h.unit +
-               " (correlation " + Num(m.correlation, 2) + ", " + Num(m.shift) + " " + m.unit + " if freed)";
+      if (!m.significant && std::abs(m.correlation) < 0.7) continue;
+      moved += (moved.empty() ? "" : "; ") + m.name + " by " + Num(m.shift) + " " + m.unit + " (std " + Num(m.std) +
+               (m.against.empty() ? "" : "; " + Num(m.per_unit) + " " + m.unit + " per " + m.against + " unit, correlation " +
+                                             Num(m.correlation, 2)) +
+               ")";
     }
-    if (!h.significant) continue;
-    out.push_back(h.name + " held: the data would move it by " + Num(h.preferred) + " " + h.unit + " (std " + Num(h.std) +
-                  " " + h.unit + ")" + (moved.empty() ? "" : "; it is confounded with " + moved) +
-                  " (solve it: --set calibration.estimator.solver." + (h.name == "skew" ? "skew" : "pixel_spacing") + "=solve)");
+    const bool skew = h.names.size() == 1 && h.names[0] == "skew";
+    out.push_back(std::string(skew ? "skew" : "pixel spacing") + " held: freed, the data would move " + held +
+                  (moved.empty() ? "" : ", and with it " + moved) + " (solve it: --set calibration.estimator.solver." +
+                  (skew ? "skew" : "pixel_spacing") + "=solve)");
   }
   return out;
 }
