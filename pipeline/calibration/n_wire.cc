@@ -172,37 +172,51 @@ struct Fit {
   bool ok = false;
 };
 
-// Least squares of points against pixels, dropping points beyond `factor` x rms until none is.
+// Least squares of points against pixels, one coordinate (a matrix row) at a time as PLUS's
+// vtkPlusProbeCalibrationAlgo solves it: each row's equations whose residual is `factor`
+// standard deviations or more from the residuals' mean are dropped and the row solved again,
+// until none is (PlusMath::LSQRMinimize's rule). The rms is over the points no row dropped.
 Fit FitAffine(const std::vector<Eigen::Vector2d>& uv, const std::vector<Eigen::Vector3d>& p_mm, double factor) {
   Fit fit;
-  std::vector<bool> use(uv.size(), true);
-  for (int round = 0; round < 20; ++round) {
-    int n = 0;
-    for (bool u : use) n += u;
-    if (n < 4) return fit;
-    Eigen::MatrixXd M(n, 3), P(n, 3);
-    int r = 0;
-    for (size_t i = 0; i < uv.size(); ++i) {
-      if (!use[i]) continue;
-      M.row(r) << uv[i].x(), uv[i].y(), 1;
-      P.row(r) = p_mm[i].transpose();
-      ++r;
+  const size_t n = uv.size();
+  if (n < 4) return fit;
+  Eigen::MatrixXd M(n, 3);
+  for (size_t i = 0; i < n; ++i) M.row(i) << uv[i].x(), uv[i].y(), 1;
+  std::vector<bool> kept_all(n, true);
+  for (int row = 0; row < 3; ++row) {
+    std::vector<bool> use(n, true);
+    Eigen::Vector3d x = Eigen::Vector3d::Zero();
+    for (int round = 0; round < 100; ++round) {
+      std::vector<int> idx;
+      for (size_t i = 0; i < n; ++i)
+        if (use[i]) idx.push_back(static_cast<int>(i));
+      if (idx.size() < 4) return fit;
+      Eigen::MatrixXd Mk(idx.size(), 3);
+      Eigen::VectorXd bk(idx.size());
+      for (size_t j = 0; j < idx.size(); ++j) {
+        Mk.row(j) = M.row(idx[j]);
+        bk[j] = p_mm[idx[j]][row];
+      }
+      const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Mk);
+      if (qr.rank() < 3) return fit;
+      x = qr.solve(bk);
+      const Eigen::VectorXd diff = Mk * x - bk;
+      const double mean = diff.mean();
+      const double std = std::sqrt((diff.array() - mean).square().sum() / diff.size());
+      bool dropped = false;
+      for (size_t j = 0; j < idx.size(); ++j)
+        if (!(std::abs(diff[j] - mean) < factor * std)) use[idx[j]] = false, dropped = true;
+      if (!dropped) break;
     }
-    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(M);
-    if (qr.rank() < 3) return fit;
-    fit.A = qr.solve(P).transpose();
-    double s = 0;
-    for (size_t i = 0; i < uv.size(); ++i)
-      if (use[i]) s += (fit.A * Eigen::Vector3d(uv[i].x(), uv[i].y(), 1) - p_mm[i]).squaredNorm();
-    fit.rms = std::sqrt(s / n);
-    fit.kept = n;
-    bool dropped = false;
-    for (size_t i = 0; i < uv.size(); ++i)
-      if (use[i] && (fit.A * Eigen::Vector3d(uv[i].x(), uv[i].y(), 1) - p_mm[i]).norm() > factor * fit.rms)
-        use[i] = false, dropped = true;
-    if (!dropped) break;
+    fit.A.row(row) = x.transpose();
+    for (size_t i = 0; i < n; ++i) kept_all[i] = kept_all[i] && use[i];
   }
-  fit.dropped = static_cast<int>(uv.size()) - fit.kept;
+  double s = 0;
+  for (size_t i = 0; i < n; ++i)
+    if (kept_all[i]) s += (fit.A * Eigen::Vector3d(uv[i].x(), uv[i].y(), 1) - p_mm[i]).squaredNorm(), ++fit.kept;
+  if (fit.kept == 0) return fit;
+  fit.rms = std::sqrt(s / fit.kept);
+  fit.dropped = static_cast<int>(n) - fit.kept;
   fit.ok = true;
   return fit;
 }

@@ -11,7 +11,8 @@
 /// M_a + alpha (M_b - M_a), M_a and M_b the points where the middle wire's line meets the side
 /// wires' lines. With the tracked probe pose each such point is known in the probe frame; the
 /// affine image-to-probe map (two columns of mm per pixel and an origin, 9 numbers) is then the
-/// linear least-squares fit of the points against their pixels, and its spacing x skew x rigid
+/// linear least-squares fit of the points against their pixels (one probe coordinate at a time,
+/// each dropping its 3-sigma outliers, as PLUS does), and its spacing x skew x rigid
 /// decomposition (image_plane.h) starts the project's refinement (wire_calibration.h).
 ///
 /// Finding the N-wires in an image without a prior: triples of echoes on a line (the middle one
@@ -58,7 +59,7 @@ std::vector<NWire> NWiresOf(const WiresFile& file, const std::vector<Wire>& wire
 struct NWireStartConfig {
   double collinear_tolerance_mm = 0.6;  ///< PLUS's CollinearPointsMaxDistanceFromLineMm
   double max_line_angle_deg = 10;       ///< PLUS's MaxAngleDifferenceDegrees
-  double outlier_factor = 3;            ///< points farther than this times the rms are dropped (as PLUS)
+  double outlier_factor = 3;            ///< per coordinate, residuals this many std from their mean are dropped (PLUS's rule)
   int min_frames = 8;                   ///< fewer frames with every N-wire found is an error
   int max_candidates = 24;              ///< strongest echoes of an image searched for lines
 
@@ -68,8 +69,9 @@ struct NWireStartConfig {
              Range::LeftOpen(0, 20).Because("a wire echo is within a millimetre of its line"));
     a->Visit("max_line_angle_deg", &max_line_angle_deg, "largest angle between the N-wires' lines in one image (deg)",
              Range::LeftOpen(0, 90).Because("lines of parallel planes"));
-    a->Visit("outlier_factor", &outlier_factor, "drop middle points farther than this times the rms from the fit",
-             Range::LeftOpen(1, 100).Because("a multiple of the rms above 1"));
+    a->Visit("outlier_factor", &outlier_factor,
+             "per probe-frame coordinate, drop middle points whose residual is this many std from the mean (PLUS: 3)",
+             Range::LeftOpen(1, 100).Because("a multiple of the std above 1"));
     a->Visit("min_frames", &min_frames, "fewer images with every N-wire found is an error",
              Range::Closed(3, 100000).Because("3 images of 3 N-wires fix the 9 unknowns"));
     a->Visit("max_candidates", &max_candidates, "strongest echoes of an image searched for N-wire lines",

@@ -259,8 +259,11 @@ PlusCalibrationReport ReadReport(const XmlElement& report, const std::string& pa
   if (const XmlElement* s2 = report.Child("ReprojectionError2DStatistics"))
     for (const XmlElement* w : s2->Children("Wire"))
       r.wires_2d.push_back({Required(*w, "Name", path), pair(*w, "ValidationMeanPx"), pair(*w, "ValidationStdDevPx")});
-  if (const XmlElement* data = report.Child("ValidationData"))
+  auto frames = [&](const XmlElement* data, std::vector<PlusCalibrationReport::SegmentedFrame>* out) {
+    if (!data) return;
     for (const XmlElement* frame : data->Children("Frame")) {
+      // Frames PLUS could not segment hold nothing more.
+      if (const std::string* status = frame->Attribute("SegmentationStatus"); status && *status != "OK") continue;
       PlusCalibrationReport::SegmentedFrame f;
       const XmlElement* tracked = frame->Child("TrackedFrame");
       if (!tracked) throw InputError(At(path, *frame) + ": TrackedFrame: missing (the frame's timestamp)");
@@ -273,8 +276,11 @@ PlusCalibrationReport ReadReport(const XmlElement& report, const std::string& pa
           const std::vector<double> v = Numbers(Required(*p, "Position", path), 3, At(path, *p, "Position"));
           f.points.push_back({Required(*p, "WireName", path), {v[0], v[1]}});
         }
-      r.validation_frames.push_back(f);
+      out->push_back(f);
     }
+  };
+  frames(report.Child("ValidationData"), &r.validation_frames);
+  frames(report.Child("CalibrationData"), &r.calibration_frames);
   return r;
 }
 

@@ -65,12 +65,14 @@ struct PlusCalibrationReport {
     std::array<double, 2> validation_mean_px{0, 0}, validation_std_px{0, 0};
   };
   std::vector<Wire2d> wires_2d;  ///< ReprojectionError2DStatistics, in file order
-  /// ValidationData: per validated frame its timestamp (s) and segmented points (wire name, u, v px).
+  /// ValidationData: per segmented frame (SegmentationStatus OK) its timestamp (s) and segmented
+  /// points (wire name, u, v px).
   struct SegmentedFrame {
     double timestamp_s = 0;
     std::vector<std::pair<std::string, std::array<double, 2>>> points;
   };
   std::vector<SegmentedFrame> validation_frames;
+  std::vector<SegmentedFrame> calibration_frames;  ///< CalibrationData, the same
 };
 
 /// A PLUS calibration as an Image-to-Probe matrix (mm per pixel): from a calibration result

@@ -198,14 +198,15 @@ MetaImageFile PlusSequenceToMetaImage(const PlusSequence& s) {
 
 void WritePlusSequence(const std::string& path, const PlusSequence& s) { WriteMetaImage(path, PlusSequenceToMetaImage(s)); }
 
-TransformRepository FrameTransforms(const PlusSequence& s, size_t k, const TransformRepository* fixed) {
+TransformRepository FrameTransforms(const PlusSequence& s, size_t k, const TransformRepository* fixed,
+                                    const std::string& path) {
   TransformRepository repo;
   if (fixed) repo = *fixed;
   const std::string key = FrameKey(static_cast<int>(k));
   for (const auto& [name, t] : s.frames[k].transforms) {
     if (!t.present) continue;
     const std::optional<TransformName> split = SplitTransformName(name);
-    if (split) repo.Set(*split, t.matrix_mm, t.ok, key + name + "Transform");
+    if (split) repo.Set(*split, t.matrix_mm, t.ok, path + ": " + key + name + "Transform");
   }
   return repo;
 }
@@ -252,7 +253,7 @@ ImportedSweep SweepFromPlus(const PlusSequence& s, const std::string& path, cons
   for (size_t k = 0; k < s.frames.size(); ++k) {
     const PlusFrame& f = s.frames[k];
     const std::string key = path + ": " + FrameKey(static_cast<int>(k));
-    const TransformRepository repo = FrameTransforms(s, k, o.fixed);
+    const TransformRepository repo = FrameTransforms(s, k, o.fixed, path);
     // The pose: required in every frame, even a skipped one (a file without it is not what the
     // options name), stored or composed from the stored transforms.
     const std::optional<TransformRepository::Found> pose = repo.Get(pose_name);
@@ -290,7 +291,7 @@ ImportedSweep SweepFromPlus(const PlusSequence& s, const std::string& path, cons
                            std::to_string(calibration_frame) + " (one calibration per sweep)");
         image_to_probe = cal->matrix_mm;
         calibration_frame = static_cast<int>(k);
-        calibration_where = cal->path == o.image_to_probe ? key + o.image_to_probe + "Transform" : path + ": " + o.image_to_probe + " (" + cal->path + ")";
+        calibration_where = !cal->source.empty() ? cal->source : path + ": " + o.image_to_probe + " (" + cal->path + ")";
         have_calibration = true;
       } else if (cal && (cal->matrix_mm - image_to_probe).cwiseAbs().maxCoeff() > 1e-6) {
         throw InputError(key + o.image_to_probe + "Transform: differs from frame " + std::to_string(calibration_frame) +

@@ -124,8 +124,10 @@ struct ImportedSweep {
 /// non-increasing timestamps, no valid frame.
 ImportedSweep SweepFromPlus(const PlusSequence& sequence, const std::string& path, const PlusImportOptions& options);
 
-/// The transforms of frame `k` of `sequence` with `fixed` ones (may be null) beneath them.
-TransformRepository FrameTransforms(const PlusSequence& sequence, size_t k, const TransformRepository* fixed);
+/// The transforms of frame `k` of `sequence` with `fixed` ones (may be null) beneath them; each
+/// stored one's source is "PATH: Seq_FrameNNNN_NAMETransform".
+TransformRepository FrameTransforms(const PlusSequence& sequence, size_t k, const TransformRepository* fixed,
+                                    const std::string& path);
 
 /// A sequence of `images` (CV_8UC1 or CV_16UC1, one per frame of `sweep`), MF orientation, with
 /// per frame Timestamp = time_s, ImageToProbe = X_PI * spacing and ProbeToReference = the probe

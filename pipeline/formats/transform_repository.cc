@@ -112,6 +112,7 @@ std::optional<TransformRepository::Found> TransformRepository::Get(const Transfo
       found.invalid = s.edge->name.Name();
     }
   }
+  if (steps.size() == 1 && steps[0]->forward) found.source = steps[0]->edge->source;
   for (const Step* s : steps) {
     const std::string factor = s->forward ? s->edge->name.Name() : "inverse(" + s->edge->name.Name() + ")";
     found.path += (found.path.empty() ? "" : " * ") + factor;

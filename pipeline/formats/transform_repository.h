@@ -10,7 +10,8 @@
 ///
 /// Names follow PLUS: `FromToTo`, each frame name starting with an upper-case letter; a name
 /// splits at its one `To` followed by an upper-case letter (`TransducerOriginPixelToTransducerOrigin`
-/// splits once; `ToolToTracker` and `AToBToC` are ambiguous and refused, as PLUS refuses them).
+/// and `ToolToTracker` split once; `ImageToProbeToTracker` is ambiguous and refused, as PLUS
+/// refuses it).
 
 #include <Eigen/Core>
 #include <optional>
@@ -49,6 +50,7 @@ class TransformRepository {
     bool ok = true;                ///< every factor's status is OK
     std::string invalid;           ///< the first INVALID factor's name (when !ok)
     std::string path;              ///< how it was computed, e.g. "inverse(ReferenceToTracker) * ProbeToTracker"
+    std::string source;            ///< the stored transform's source when the path is one of them, as stored
   };
 
   /// The transform `name`: stored, or the product along the shortest path of stored transforms

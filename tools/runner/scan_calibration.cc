@@ -321,8 +321,9 @@ std::vector<std::string> CalibrationWarnings(const WireCalibrationResult& r) {
     out.push_back(p.name + " is not observable from this sweep (std " +
                   (std::isfinite(p.std) && p.std < 1e12 ? Num(p.std) + " " + p.unit : "unbounded") +
                   (corr.empty() ? "" : "; confounded with " + corr) +
-                  "): held at its prior; the parameters confounded with it assume that prior "
-                  "(add speed changes and tilts to the trajectory)");
+                  (r.start.kind == "n_wire" ? "): held at its start (the N-wire closed form's; the time offset: the sweep's); the parameters confounded with it assume that value "
+                                              : "): held at its prior; the parameters confounded with it assume that prior ") +
+                  std::string("(add speed changes and tilts to the trajectory)"));
   }
   // Held spacings (or skew) and the parameters they drag: what a wrong held value costs.
   for (const HeldConfounding& h : r.held_confounding) {

@@ -2,3 +2,5 @@
 bifurc_add_test(plus_sequence_test plus_sequence_test.cc bifurc::formats bifurc::sim)
 bifurc_add_test(slicer_sequence_test slicer_sequence_test.cc bifurc::formats bifurc::sim)
 bifurc_add_test(dataset_layouts_test dataset_layouts_test.cc bifurc::formats)
+bifurc_add_test(transform_repository_test transform_repository_test.cc bifurc::formats)
+bifurc_add_test(plus_device_set_test plus_device_set_test.cc bifurc::formats)

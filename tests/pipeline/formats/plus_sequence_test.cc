@@ -112,7 +112,9 @@ TEST(PlusSequence, OrientationsAreFlippedToMarkedFar) {
   const std::string mf = dir + "/mf.mha";
   WriteBytes(mf, HandMadePlus("MF", "OK"));
   const ImportedSweep ref = SweepFromPlus(ReadPlusSequence(mf), mf, o);
-  for (const std::string orientation : {"UF", "MN", "UN"}) {
+  // PLUS writes a third letter for the elevation axis (MFA, MFD): 2D frames lie at z = 0, so only
+  // the first two letters flip the pixels.
+  for (const std::string orientation : {"UF", "MN", "UN", "MFA", "MFD", "UFA", "MND", "UNA", "UND"}) {
     const std::string path = dir + "/" + orientation + ".mha";
     WriteBytes(path, HandMadePlus(orientation, "OK"));
     const ImportedSweep s = SweepFromPlus(ReadPlusSequence(path), path, o);
@@ -122,6 +124,121 @@ TEST(PlusSequence, OrientationsAreFlippedToMarkedFar) {
         EXPECT_EQ(s.images[2].at<uint8_t>(v, u), ref.images[2].at<uint8_t>(sv, su)) << orientation;
       }
   }
+  for (const std::string bad : {"FM", "MFX", "MFAA", "mf"}) {
+    const std::string path = dir + "/bad.mha";
+    WriteBytes(path, HandMadePlus(bad, "OK"));
+    EXPECT_EQ(Throws([&] { ReadPlusSequence(path); }),
+              path + ": UltrasoundImageOrientation: must be MF, UF, MN or UN for 2D B-mode frames, optionally followed by A "
+                     "or D (the elevation axis, as PLUS writes MFA) (got " + bad + ")");
+  }
+  fs::remove_all(dir);
+}
+
+// A tracked recording as PLUS's fCal writes it (MFA, ElementSpacing 1 1 1, ProbeToTracker and
+// ReferenceToTracker, no ImageToProbe), the reference marker occluded in frame `occluded`.
+std::string TrackedPlus(int occluded, const std::string& image_to_probe = "") {
+  std::string h =
+      "ObjectType = Image\nNDims = 3\nAnatomicalOrientation = RAI\nBinaryData = True\n"
+      "BinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 4 3 3\nElementSpacing = 1 1 1\n"
+      "Offset = 0 0 0\nTransformMatrix = 1 0 0 0 1 0 0 0 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MFA\n";
+  const std::vector<std::string> probe = {
+      "-0.0215859 0.20331 0.978876 264.765 -0.156876 0.966287 -0.204155 16.5199 -0.987382 -0.157969 0.0110363 -8.81807 0 0 0 1",
+      "-0.0212408 0.203836 0.978775 264.877 -0.156974 0.966173 -0.204618 16.5199 -0.987374 -0.157988 0.0114746 -8.81807 0 0 0 1",
+      "-0.0208243 0.204424 0.978661 264.877 -0.157086 0.966046 -0.205132 16.4083 -0.987365 -0.158006 0.011995 -8.81807 0 0 0 1"};
+  const std::vector<std::string> reference = {
+      "-0.106169 0.984401 -0.140294 249.585 -0.076174 -0.148729 -0.98594 82.5996 -0.991426 -0.0939896 0.0907762 -42.0812 0 0 0 1",
+      "-0.105917 0.984393 -0.140544 249.696 -0.0759356 -0.148934 -0.985927 82.7112 -0.991471 -0.0937538 0.0905251 -42.0812 0 0 0 1",
+      "-0.105665 0.984393 -0.14073 249.696 -0.0757039 -0.149075 -0.985924 82.5996 -0.991516 -0.0935239 0.0902744 -41.9695 0 0 0 1"};
+  for (int k = 0; k < 3; ++k) {
+    const std::string f = "Seq_Frame000" + std::to_string(k) + "_";
+    h += f + "ProbeToTrackerTransform = " + probe[k] + "\n" + f + "ProbeToTrackerTransformStatus = OK\n";
+    h += f + "ReferenceToTrackerTransform = " + reference[k] + "\n" + f + "ReferenceToTrackerTransformStatus = " +
+         (k == occluded ? "INVALID" : "OK") + "\n";
+    if (!image_to_probe.empty()) h += f + "ImageToProbeTransform = " + image_to_probe + "\n";
+    h += f + "Timestamp = " + std::to_string(425.4 + 0.08 * k) + "\n" + f + "ImageStatus = OK\n";
+  }
+  h += "ElementDataFile = LOCAL\n" + std::string(36, 'x');
+  return h;
+}
+
+// ProbeToReference is not stored: PLUS's transform repository computes it as
+// inverse(ReferenceToTracker) * ProbeToTracker; a frame whose reference marker is INVALID is
+// skipped and named.
+TEST(PlusSequence, ProbeToReferenceIsComposedFromTheTrackerTransformsAsPlusDoes) {
+  const std::string dir = TestDir("tracked");
+  const std::string path = dir + "/tracked.mha";
+  WriteBytes(path, TrackedPlus(1));
+  const PlusSequence seq = ReadPlusSequence(path);
+  EXPECT_EQ(seq.orientation, "MFA");
+  PlusImportOptions o;
+  o.require_calibration = false;
+  o.nominal_spacing_mm = {0.078, 0.078};
+  o.nominal_spacing_source = "test";
+  const ImportedSweep s = SweepFromPlus(seq, path, o);
+  ASSERT_EQ(s.sweep.frames.size(), 2u);
+  EXPECT_EQ(s.warning, path + ": skipped 1 invalid frame: 1 (ProbeToReference INVALID: ReferenceToTrackerTransformStatus INVALID)");
+  EXPECT_EQ(s.pose_path, "inverse(ReferenceToTracker) * ProbeToTracker");
+  EXPECT_FALSE(s.has_calibration);
+  EXPECT_FALSE(s.spacing_stated);
+  EXPECT_EQ(s.sweep.header.pixel_spacing_mm[0], 0.078);
+  for (const SweepFrame& f : s.sweep.frames) {
+    const PlusFrame& raw = seq.frames[f.frame];
+    const Eigen::Matrix4d expected =
+        raw.transforms.at("ReferenceToTracker").matrix_mm.inverse() * raw.transforms.at("ProbeToTracker").matrix_mm;
+    EXPECT_LT((f.X_WP.linear() - expected.topLeftCorner<3, 3>()).cwiseAbs().maxCoeff(), 1e-5) << f.frame;
+    EXPECT_LT((f.X_WP.translation() * 1e3 - expected.block<3, 1>(0, 3)).norm(), 1e-9) << f.frame;
+  }
+  // Without a calibration and ElementSpacing 1: the spacing is the calibration's, none is given.
+  o.nominal_spacing_mm = {0, 0};
+  EXPECT_EQ(Throws([&] { SweepFromPlus(seq, path, o); }),
+            path + ": ElementSpacing: 1 1 is PLUS's 'spacing in the calibration', and there is no ImageToProbeTransform "
+                   "(give a device set with a nominal spacing to --wires, or "
+                   "--set calibration.estimator.nominal_pixel_spacing_mm=[LATERAL,AXIAL])");
+  // bifurc detect needs a calibration: one line naming it and what would do.
+  EXPECT_EQ(Throws([&] { SweepFromPlus(seq, path, {}); }),
+            path + ": Seq_Frame0000_ImageToProbeTransform: missing (the image-to-probe calibration), and the frame's "
+                   "transforms (ProbeToTracker, ReferenceToTracker) do not connect Image to Probe; name it with "
+                   "--image-to-probe or give --calibration calibration.yaml or a PLUS calibration (.xml)");
+  PlusImportOptions tracker;
+  tracker.probe_to_world = "ProbeToTrackr";
+  EXPECT_EQ(Throws([&] { SweepFromPlus(seq, path, tracker); }),
+            path + ": Seq_Frame0000_ProbeToTrackrTransform: missing (the probe pose), and the frame's transforms "
+                   "(ProbeToTracker, ReferenceToTracker) do not connect Probe to Trackr; choose another with --probe-to-world");
+  tracker.probe_to_world = "probe";
+  EXPECT_EQ(Throws([&] { SweepFromPlus(seq, path, tracker); }),
+            "--probe-to-world probe: not a PLUS transform name FromToTo (frames starting with an upper-case letter, one "
+            "'To' between them, e.g. ProbeToReference)");
+  fs::remove_all(dir);
+}
+
+// PLUS's calibration is affine: its columns carry the spacing and a little skew. It is read as
+// spacing x rotation (the closest one) with the skew reported, and refused beyond 1 deg.
+TEST(PlusSequence, AffineImageToProbeIsReadAsSpacingTimesTheClosestRotation) {
+  const std::string dir = TestDir("affine");
+  const std::string path = dir + "/affine.mha";
+  // FreehandCalibration3NWires.results.xml's Image to Probe (fCal 1.2): 0.008 deg of skew.
+  WriteBytes(path, TrackedPlus(-1, "0.00183186 0.0729281 -0.0100928 11.1551 -0.0777188 0.00280788 0.00822424 45.9713 "
+                                  "0.008793 0.00953226 0.0747944 -7.35909 0 0 0 1"));
+  const ImportedSweep s = SweepFromPlus(ReadPlusSequence(path), path, {});
+  EXPECT_NEAR(s.sweep.header.pixel_spacing_mm[0], std::sqrt(0.00183186 * 0.00183186 + 0.0777188 * 0.0777188 + 0.008793 * 0.008793), 1e-12);
+  EXPECT_NEAR(s.sweep.header.pixel_spacing_mm[1], std::sqrt(0.0729281 * 0.0729281 + 0.00280788 * 0.00280788 + 0.00953226 * 0.00953226), 1e-12);
+  const Eigen::Vector3d c1(0.00183186, -0.0777188, 0.008793), c2(0.0729281, 0.00280788, 0.00953226);
+  const double skew = 90 - std::acos(c1.normalized().dot(c2.normalized())) * 180 / 3.14159265358979323846;
+  EXPECT_NEAR(s.image_plane.skew_deg, skew, 1e-9);
+  ASSERT_EQ(s.notes.size(), 1u);
+  EXPECT_EQ(s.notes[0], path + ": Seq_Frame0000_ImageToProbeTransform: image axes 0.008 deg from orthogonal: read as spacing "
+                         "0.078236 x 0.073602 mm and the rotation closest to it (image corners move by at most 0 mm)");
+  const Eigen::Matrix3d R = s.sweep.header.X_PI.ToPose().linear();
+  EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-9);
+  // 2 deg of skew: refused, naming the field, the value and what is accepted.
+  const double a = 1 * 3.14159265358979323846 / 180;  // each axis 1 deg towards the other
+  char matrix[256];
+  std::snprintf(matrix, sizeof(matrix), "%.12g %.12g 0 0 %.12g %.12g 0 0 0 0 1 0 0 0 0 1", 0.1 * std::cos(a), 0.1 * std::sin(a),
+                0.1 * std::sin(a), 0.1 * std::cos(a));
+  WriteBytes(path, TrackedPlus(-1, matrix));
+  const std::string error = Throws([&] { SweepFromPlus(ReadPlusSequence(path), path, {}); });
+  EXPECT_EQ(error.rfind(path + ": Seq_Frame0000_ImageToProbeTransform: image axes meet at 88 deg, a skew of 2 deg (at most 1 deg "
+                               "is read as spacing x rotation; PLUS warns beyond 1 deg too) (got ", 0), 0u) << error;
   fs::remove_all(dir);
 }
 
@@ -211,6 +328,48 @@ TEST(PlusSequence, BadFilesAreOneLineNamingTheFileAndField) {
               std::string::npos);
   }
   fs::remove_all(dir);
+}
+
+// ElementSpacing 1 1 1 is PLUS's "spacing in the calibration": with a calibration.yaml, its
+// pixel_spacing_mm (what bifurc calibrate writes) is the spacing, and without one the line
+// says so instead of reading 1 mm per pixel.
+TEST(SequenceInput, ElementSpacingOneMeansTheCalibrationsSpacing) {
+  const std::string dir = TestDir("spacing_one");
+  const std::string path = dir + "/fixture.mha";
+  WriteBytes(path, HandMadePlus("MF", "OK"));
+  const std::string cal = dir + "/calibration.yaml";
+  WriteBytes(cal, "X_PI:\n  translation_mm: [1, 2, 3]\n  rotation_wxyz: [1, 0, 0, 0]\npose_time_offset_s: 0\n");
+  SequenceInputOptions o;
+  o.probe_to_world = "ProbeToTracker";
+  o.calibration_file = cal;
+  EXPECT_EQ(Throws([&] { ReadSequenceSweep(path, o); }),
+            path + ": ElementSpacing: 1 1 is PLUS's 'spacing in the calibration', and the calibration file has no "
+                   "pixel_spacing_mm (write pixel_spacing_mm: [lateral, axial] in it, as bifurc calibrate does, or give "
+                   "the file's ImageToProbe, or a PLUS calibration .xml with --calibration)");
+  WriteBytes(cal, "X_PI:\n  translation_mm: [1, 2, 3]\n  rotation_wxyz: [1, 0, 0, 0]\npose_time_offset_s: 0\n"
+                  "pixel_spacing_mm: [0.0788, 0.0744]\n");
+  const ImportedSweep s = ReadSequenceSweep(path, o);
+  EXPECT_DOUBLE_EQ(s.sweep.header.pixel_spacing_mm[0], 0.0788);
+  EXPECT_DOUBLE_EQ(s.sweep.header.pixel_spacing_mm[1], 0.0744);
+  WriteBytes(cal, "X_PI:\n  translation_mm: [1, 2, 3]\n  rotation_wxyz: [1, 0, 0, 0]\npose_time_offset_s: 0\n"
+                  "pixel_spacing_mm: [0.0788, 0]\n");
+  EXPECT_EQ(Throws([&] { ReadSequenceSweep(path, o); }), cal + ": pixel_spacing_mm: both or neither must be given (got 0.0788, 0)");
+  fs::remove_all(dir);
+}
+
+// A PLUS calibration result (.xml) as --calibration: its Image to Probe replaces the file's.
+TEST(SequenceInput, PlusCalibrationResultGivesTheImageToProbe) {
+  SequenceInputOptions o;
+  o.calibration_file = "tests/data/plus/FreehandCalibration3NWires.results.xml";
+  o.probe_to_world = "ProbeToTracker";
+  const ImportedSweep s = ReadSequenceSweep("tests/data/plus/fCal_Test_Validation_3NWires.igs.mha", o);
+  EXPECT_EQ(s.sweep.frames.size(), 94u);
+  EXPECT_NEAR(s.sweep.header.pixel_spacing_mm[0], 0.078236, 1e-6);
+  EXPECT_NEAR(s.sweep.header.pixel_spacing_mm[1], 0.073602, 1e-6);
+  EXPECT_EQ(s.sweep.header.image_width_px, 820);
+  EXPECT_EQ(s.sweep.header.image_height_px, 616);
+  ASSERT_EQ(s.notes.size(), 1u);
+  EXPECT_EQ(s.notes[0].rfind(o.calibration_file + ": Image to Probe: image axes 0.008 deg from orthogonal", 0), 0u) << s.notes[0];
 }
 
 TEST(SequenceInput, CalibrationFileReplacesTheFilesTransformAndSpacingComesFromTheHeader) {

@@ -47,6 +47,46 @@ TEST(SlicerSequence, RoundTripKeepsPixelsPosesAndTimes) {
   fs::remove_all(dir);
 }
 
+// Items' transforms are composed as PLUS's repository composes a frame's: without
+// ProbeToReference, ImageToReference * inverse(ImageToProbe) gives it; an item whose needed
+// transform's status attribute is INVALID is skipped; an affine ImageToProbe (spacing and skew
+// in it, unit space directions) is read as spacing x rotation.
+TEST(SlicerSequence, ItemTransformsAreComposedAndStatusesApply) {
+  const TestSweep t = MakeTestSweep();
+  const std::string dir = TestDir("seqcompose");
+  const std::string path = dir + "/s.seq.nrrd";
+  NrrdFile f = SlicerSequenceFromSweep(t.sweep, t.bmode, false);
+  std::vector<std::pair<std::string, std::string>> kv;
+  for (const auto& [k, v] : f.key_values)
+    if (k.find("ProbeToReferenceTransform") == std::string::npos) kv.emplace_back(k, v);
+  kv.emplace_back("axis 3 item 3 ImageToReferenceTransformStatus", "INVALID");
+  f.key_values = kv;
+  WriteNrrd(path, f);
+  const ImportedSweep back = ReadSlicerSequence(path);
+  ASSERT_EQ(back.sweep.frames.size(), t.sweep.frames.size() - 1);
+  EXPECT_EQ(back.warning, path + ": skipped 1 invalid item: 3 (ProbeToReference INVALID)");
+  for (const SweepFrame& fr : back.sweep.frames)
+    EXPECT_LT((fr.X_WP.matrix() - t.sweep.frames[fr.frame].X_WP.matrix()).cwiseAbs().maxCoeff(), 1e-9) << fr.frame;
+  // The spacing in ImageToProbe instead of the space directions, with 0.2 deg of skew.
+  NrrdFile g = SlicerSequenceFromSweep(t.sweep, t.bmode, false);
+  g.space_directions[0] = Eigen::Vector3d(1, 0, 0);
+  g.space_directions[1] = Eigen::Vector3d(0, 1, 0);
+  const double a = 0.1 * 3.14159265358979323846 / 180;
+  Eigen::Matrix4d image_to_probe = MatrixMm(t.sweep.header.X_PI.ToPose());
+  const Eigen::Matrix3d R = image_to_probe.topLeftCorner<3, 3>();
+  image_to_probe.block<3, 1>(0, 0) = 0.15 * R * Eigen::Vector3d(std::cos(a), std::sin(a), 0);
+  image_to_probe.block<3, 1>(0, 1) = 0.2 * R * Eigen::Vector3d(std::sin(a), std::cos(a), 0);
+  for (auto& [k, v] : g.key_values)
+    if (k.find("ImageToProbeTransform") != std::string::npos) v = MatrixText(image_to_probe);
+  WriteNrrd(path, g);
+  const ImportedSweep skewed = ReadSlicerSequence(path);
+  EXPECT_NEAR(skewed.sweep.header.pixel_spacing_mm[0], 0.15, 1e-12);
+  EXPECT_NEAR(skewed.sweep.header.pixel_spacing_mm[1], 0.2, 1e-12);
+  EXPECT_NEAR(skewed.image_plane.skew_deg, 0.2, 1e-9);
+  EXPECT_LT((skewed.sweep.header.X_PI.ToPose().linear() - R).cwiseAbs().maxCoeff(), 1e-9);
+  fs::remove_all(dir);
+}
+
 TEST(SlicerSequence, BadFilesAreOneLineNamingTheFileAndField) {
   const TestSweep t = MakeTestSweep();
   const std::string dir = TestDir("seqbad");
