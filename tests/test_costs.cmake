@@ -13,6 +13,8 @@ foreach(pair
     "ReportPages.suite;32"
     "RegressionSuite.ALargeDeltaSFailsTheRegressionSuite;30"
     "CliCalibrate.SimulatesSolvesRecalibratesAndScansWithTheEstimate;28"
+    "CliCalibrate.PlusRecordingsCalibrateWithoutAPriorAsPlusDoes;35"
+    "CliCalibrate.FreehandPlusRecordingRecoversSpacingSkewPoseAndDelay;10"
     "ReportPages.sweep;28"
     "SlurmShardedSweep;26"
     "SweepCli.ADiskCacheHitGivesTheRowsOfAColdRun;16"

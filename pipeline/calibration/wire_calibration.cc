@@ -522,7 +522,8 @@ HeldConfounding Confounding(const std::vector<int>& group, const Vec7& d, const 
         m.per_unit = with.cov(j, h) / with.cov(h, h);
       }
     }
-    m.significant = m.std > 0 && std::abs(m.shift) > 3 * m.std;
+    // A move that matters: beyond 3 std and beyond half the parameter's observability limit.
+    m.significant = m.std > 0 && std::abs(m.shift) > 3 * m.std && std::abs(m.shift) > 0.5 * Limit(config, j);
     if (!m.significant && std::abs(m.correlation) < 0.5) continue;
     if (m.significant) c.significant = true;
     c.moved.push_back(m);

@@ -215,9 +215,9 @@ struct HeldConfounding {
   std::vector<std::string> names, units;  ///< the held parameters, freed together
   std::vector<double> preferred;          ///< their values when freed (delta from the prior)
   std::vector<double> std;                ///< their standard deviations when freed
-  /// The free parameters they drag: moved by more than 3 of their standard deviations when the
-  /// held ones are freed, or correlated with one of them (|correlation| >= 0.5); largest move
-  /// (in standard deviations) first.
+  /// The free parameters they drag: moved significantly when the held ones are freed, or
+  /// correlated with one of them (|correlation| >= 0.5); largest move (in standard deviations)
+  /// first.
   struct Moved {
     std::string name, unit;
     double shift = 0;        ///< its change when the held ones are freed and the fit repeated
@@ -225,11 +225,11 @@ struct HeldConfounding {
     std::string against;     ///< the held parameter it correlates with most
     double per_unit = 0;     ///< its change per unit of `against` (cov / var, linearised)
     double correlation = 0;  ///< with `against`
-    bool significant = false;  ///< |shift| > 3 std
+    bool significant = false;  ///< |shift| > 3 std and > half its max_std_* limit
   };
   std::vector<Moved> moved;
   /// Freeing them matters: the data move one of them beyond 3 std and its observability limit,
-  /// or a free parameter beyond 3 std.
+  /// or a free parameter significantly.
   bool significant = false;
 };
 

@@ -81,3 +81,36 @@ TEST(PoseSpline, ExtrapolatesSmoothlyAndFlagsOutside) {
 
 }  // namespace
 }  // namespace bifurc
+
+namespace bifurc {
+namespace {
+
+// The noise gain is the sum of the squared weights the interpolation gives the samples: measured
+// here by moving each sample by 1 mm and seeing how far the interpolated position moves.
+TEST(PoseSpline, NoiseGainIsTheSumOfTheSquaredSampleWeights) {
+  std::vector<double> t;
+  std::vector<Eigen::Isometry3d> X;
+  for (int k = 0; k < 8; ++k) {
+    t.push_back(0.1 * k + (k == 4 ? 0.03 : 0));  // one uneven interval
+    Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+    x.translation() = Eigen::Vector3d(0.01 * k * k, 0, 0);
+    X.push_back(x);
+  }
+  const PoseSpline spline(t, X);
+  EXPECT_NEAR(spline.NoiseGain(0.2), 1, 1e-12);
+  EXPECT_NEAR(spline.NoiseGain(0.15), 164.0 / 256, 1e-12);  // half-way, uniform: (-1, 9, 9, -1) / 16
+  EXPECT_EQ(spline.NoiseGain(-1), 1);
+  for (const double at : {0.05, 0.25, 0.37, 0.41, 0.66}) {
+    double gain = 0;
+    for (size_t j = 0; j < X.size(); ++j) {
+      std::vector<Eigen::Isometry3d> moved = X;
+      moved[j].translation().y() += 1e-3;
+      const double w = (PoseSpline(t, moved).At(at).translation().y() - spline.At(at).translation().y()) / 1e-3;
+      gain += w * w;
+    }
+    EXPECT_NEAR(spline.NoiseGain(at), gain, 1e-9) << at;
+  }
+}
+
+}  // namespace
+}  // namespace bifurc

@@ -215,6 +215,65 @@ TEST(SolveWireCalibration, EchoesThatMatchNoWireAreOneClearError) {
   }
 }
 
+// The spacing and skew as unknowns: echoes of an image whose true spacing is 1 % wider and
+// 0.5 % shorter than the sweep states, and whose axes meet at 89.7 deg, are fitted with the
+// spacing and skew solved (pose, delay, spacing and skew recovered), or with them held, which
+// the report flags with where the data would put them.
+TEST(SolveWireCalibration, SpacingAndSkewSolvedOrHeldAndReported) {
+  const std::vector<Wire> wires = TestWires();
+  WireCalibrationInput input;
+  input.pixel_spacing_mm = {38.0 / 256, 50.0 / 256};
+  input.X_PI_prior = AssumedXpi();
+  ImagePlane truth;
+  truth.X_PI = ApplyCalibrationDelta(AssumedXpi(), Error(2, -1, 1, 1.5, -2, 1));
+  truth.pixel_spacing_mm = {input.pixel_spacing_mm[0] * 1.01, input.pixel_spacing_mm[1] * 0.995};
+  truth.skew_deg = 0.3;
+  const double delay = 0.04;
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> n(0, 0.1);
+  std::vector<std::vector<WireEcho>> echoes;
+  for (int k = 0; k / 30.0 <= 6; ++k) {
+    const double t = k / 30.0;
+    auto flange = [&](double tt) { return Eigen::Isometry3d(RichMotion(tt) * AssumedXpi().inverse()); };
+    input.times_s.push_back(t);
+    input.X_WP.push_back(flange(t + delay));
+    const Eigen::Isometry3d X_WI = flange(t) * truth.X_PI;
+    std::vector<WireEcho> frame;
+    for (const Wire& w : wires) {
+      Eigen::Vector2d uv;
+      if (!WireCrossingPx(w, X_WI, truth, &uv) || uv.x() < 0 || uv.y() < 0 || uv.x() > 255 || uv.y() > 255) continue;
+      WireEcho e;
+      e.u_px = uv.x() + n(rng);
+      e.v_px = uv.y() + n(rng);
+      frame.push_back(e);
+    }
+    echoes.push_back(frame);
+  }
+  WireCalibrationSolverConfig solve;
+  solve.pixel_spacing = SolveChoice::kSolve;
+  const WireCalibrationResult r = SolveWireCalibration(input, wires, echoes, solve, "synthetic");
+  EXPECT_TRUE(r.spacing_solved && r.skew_solved);  // skew auto: as the spacing
+  EXPECT_NEAR(r.plane.pixel_spacing_mm[0] / truth.pixel_spacing_mm[0], 1, 2e-4);
+  EXPECT_NEAR(r.plane.pixel_spacing_mm[1] / truth.pixel_spacing_mm[1], 1, 2e-4);
+  EXPECT_NEAR(r.plane.skew_deg, 0.3, 0.02);
+  EXPECT_LT(ImagePointDistanceMm(r.plane, truth, 256, 256), 0.05);
+  EXPECT_NEAR(r.pose_time_offset_s, -delay, 0.5e-3);
+  EXPECT_TRUE(r.held_confounding.empty());
+  // Held (auto: the sweep states its spacing): the estimate is off, and the report says by how much
+  // the data would move the spacing and the skew.
+  const WireCalibrationResult h = SolveWireCalibration(input, wires, echoes, WireCalibrationSolverConfig{}, "synthetic");
+  EXPECT_FALSE(h.spacing_solved);
+  ASSERT_EQ(h.held_confounding.size(), 2u);
+  const HeldConfounding& spacing = h.held_confounding[0];
+  ASSERT_EQ(spacing.names, (std::vector<std::string>{"pixel_spacing_x", "pixel_spacing_y"}));
+  EXPECT_TRUE(spacing.significant);
+  EXPECT_NEAR(spacing.preferred[0], 1.0, 0.05);
+  EXPECT_NEAR(spacing.preferred[1], -0.5, 0.05);
+  EXPECT_EQ(h.held_confounding[1].names, (std::vector<std::string>{"skew"}));
+  EXPECT_NEAR(h.held_confounding[1].preferred[0], 0.3, 0.05);
+  EXPECT_GT(ImagePointDistanceMm(h.plane, truth, 256, 256), 0.2);
+}
+
 TEST(CalibrationDelta, InvertsApplyCalibrationDelta) {
   const CalibrationVector d = Error(1.5, -2, 0.3, 4, -1, 2);
   const Eigen::Isometry3d X = ApplyCalibrationDelta(AssumedXpi(), d);

@@ -121,6 +121,95 @@ TEST_F(CliCalibrate, EstimatedWithoutAFileCalibratesInline) {
   EXPECT_NEAR(header.X_PI.translation_mm[2], 150 - 3, 0.1);
 }
 
+// PLUS's own recordings as PLUS wrote them (tests/data/plus): MFA, ElementSpacing 1 1 1,
+// ProbeToTracker and ReferenceToTracker, no calibration; the device set's N-wires and
+// registration; no prior. The estimate's Image to Probe lies within 1 mm of PLUS's over the
+// image's corners and centre and its validation error (PLUS's definition, on the validation
+// recording) within 10 % of the one PLUS reports. Measured (docs/calibration.md): 0.34 / 0.59 mm,
+// 1.28 vs 1.25 mm and 0.554 vs 0.540 mm for fCal 1.2 / 2.0.
+TEST_F(CliCalibrate, PlusRecordingsCalibrateWithoutAPriorAsPlusDoes) {
+  const std::string d = "tests/data/plus/";
+  struct Set {
+    std::string tag, calibration, validation, device_set, result;
+    int frames;
+  };
+  for (const Set& set :
+       {Set{"fcal12", "fCal_Test_Calibration_3NWires", "fCal_Test_Validation_3NWires", "PlusDeviceSet_fCal_Sim_SpatialCalibration_1.2",
+            "FreehandCalibration3NWires", 188},
+        Set{"fcal20", "fCal_Test_Calibration_3NWires_fCal2.0", "fCal_Test_Validation_3NWires_fCal2.0",
+            "PlusDeviceSet_fCal_Sim_SpatialCalibration_2.0", "FreehandCalibration3NWires_fCal2.0", 190}}) {
+    const std::string out = P(set.tag);
+    const CliRun r = Cli("calibrate --sweep " + d + set.calibration + ".igs.mha --wires " + d + set.device_set +
+                         ".xml --validation " + d + set.validation + ".igs.mha --compare " + d + set.result +
+                         ".results.xml --out " + out);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = Json(fs::path(out) / "result.json");
+    EXPECT_EQ(j["frames"].get<int>(), set.frames) << set.tag;
+    EXPECT_EQ(j["probe_pose"]["computed_as"], "inverse(ReferenceToTracker) * ProbeToTracker") << set.tag;
+    EXPECT_EQ(j["start"]["kind"], "n_wire") << set.tag;
+    EXPECT_TRUE(j["solved"]["pixel_spacing"].get<bool>()) << set.tag;
+    EXPECT_LT(j["comparison"]["image_point_mean_mm"].get<double>(), 1.0) << set.tag;
+    EXPECT_LT(j["comparison"]["image_point_max_mm"].get<double>(), 1.0) << set.tag;
+    const double ours = j["validation"]["reprojection_3d_mm"]["mean"].get<double>();
+    const double plus = j["comparison"]["reported"]["validation_3d_mean_mm"].get<double>();
+    EXPECT_NEAR(ours / plus, 1, 0.1) << set.tag << ": " << ours << " vs PLUS's " << plus;
+    EXPECT_EQ(j["validation"]["reprojection_2d_px"]["per_wire"].size(), 9u);
+    // calibration.yaml carries the spacing: the recording reads with it, ElementSpacing 1 being
+    // PLUS's "spacing in the calibration".
+    const SweepCalibration c = ReadSweepCalibration(out + "/calibration.yaml");
+    EXPECT_NEAR(c.pixel_spacing_mm[0], j["estimate"]["pixel_spacing_mm"][0].get<double>(), 1e-9);
+    EXPECT_GT(c.pixel_spacing_mm[0], 0.07);
+    EXPECT_LT(c.pixel_spacing_mm[0], 0.09);
+  }
+  // The run: the fCal 2.0 recording with the spacing held at the device set's nominal one:
+  // the estimate tilts about the beam, and the report says the tilt follows the lateral spacing.
+  const std::string held = P("held");
+  const CliRun h = Cli("calibrate --sweep " + d + "fCal_Test_Calibration_3NWires_fCal2.0.igs.mha --wires " + d +
+                       "PlusDeviceSet_fCal_Sim_SpatialCalibration_2.0.xml --set calibration.estimator.solver.pixel_spacing=hold "
+                       "--set calibration.estimator.solver.skew=hold --out " + held);
+  ASSERT_EQ(h.code, 0) << h.err;
+  EXPECT_NE(h.err.find("warning: pixel spacing held: freed, the data would move pixel_spacing_x by -0.4"), std::string::npos) << h.err;
+  EXPECT_NE(h.err.find("rotation_y by 1.2"), std::string::npos) << h.err;
+  EXPECT_NE(h.err.find("per pixel_spacing_x unit"), std::string::npos) << h.err;
+}
+
+// The simulated freehand recording (scenarios/calibration_freehand.yaml: spacing 1 % off,
+// 0.3 deg of skew, 40 ms delay, no prior) goes through the PLUS files it writes: spacing to
+// 0.1 %, pose to 0.1 mm and 0.1 deg, delay to 1 ms. With the hand turned 15 deg about the beam
+// and the spacing held at the wrong nominal value, the report names the tilt it confounds.
+TEST_F(CliCalibrate, FreehandPlusRecordingRecoversSpacingSkewPoseAndDelay) {
+  const CliRun r = Cli("calibrate scenarios/calibration_freehand.yaml --out " + P("fh"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"plus/calibration.igs.mha", "plus/validation.igs.mha", "plus/PlusDeviceSet_bifurc_freehand.xml",
+                        "calibration.yaml", "observations.csv", "scenario.resolved.yaml"})
+    EXPECT_TRUE(fs::exists(P("fh") + "/" + f)) << f;
+  const formats::PlusSequence seq = formats::ReadPlusSequence(P("fh/plus/calibration.igs.mha"));
+  EXPECT_EQ(seq.orientation, "MFA");
+  EXPECT_EQ(seq.element_spacing[0], 1);
+  EXPECT_TRUE(seq.frames[0].transforms.count("ProbeToTracker") && seq.frames[0].transforms.count("ReferenceToTracker"));
+  EXPECT_FALSE(seq.frames[0].transforms.count("ImageToProbe"));
+  EXPECT_NE(r.err.find("(ProbeToReference INVALID: ReferenceToTrackerTransformStatus INVALID)"), std::string::npos) << r.err;
+  const nlohmann::json j = Json(P("fh/result.json"));
+  const nlohmann::json& e = j["error"];
+  EXPECT_LT(e["translation_mm"].get<double>(), 0.1);
+  EXPECT_LT(e["rotation_deg"].get<double>(), 0.1);
+  EXPECT_LT(std::abs(e["pose_time_offset_ms"].get<double>()), 1.0);
+  EXPECT_LT(std::abs(e["pixel_spacing_percent"][0].get<double>()), 0.1);
+  EXPECT_LT(std::abs(e["pixel_spacing_percent"][1].get<double>()), 0.1);
+  EXPECT_LT(std::abs(e["skew_deg"].get<double>()), 0.05);
+  EXPECT_EQ(j["start"]["kind"], "n_wire");
+  EXPECT_LT(j["validation"]["reprojection_3d_mm"]["mean"].get<double>(), 0.2);
+  const CliRun held = Cli("calibrate scenarios/calibration_freehand.yaml --set calibration.freehand.hand_turn_deg=[0,15,0] "
+                          "--set calibration.estimator.solver.pixel_spacing=hold --set calibration.estimator.solver.skew=solve "
+                          "--out " + P("held"));
+  ASSERT_EQ(held.code, 0) << held.err;
+  EXPECT_NE(held.err.find("warning: pixel spacing held: freed, the data would move pixel_spacing_x by 1."), std::string::npos)
+      << held.err;
+  EXPECT_NE(held.err.find("rotation_y by 1."), std::string::npos) << held.err;
+  const nlohmann::json h = Json(P("held/result.json"));
+  EXPECT_GT(h["error"]["rotation_deg"].get<double>(), 1.0);  // what holding the wrong spacing costs
+}
+
 TEST_F(CliCalibrate, HelpExplainsEveryOption) {
   const CliRun r = Cli("calibrate --help");
   EXPECT_EQ(r.code, 0);
