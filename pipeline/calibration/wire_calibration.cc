@@ -546,6 +546,13 @@ WireCalibrationResult SolveWireCalibration(const WireCalibrationInput& input_in,
   BIFURC_CHECK(echoes.size() == input_in.times_s.size() && input_in.X_WP.size() == input_in.times_s.size());
   BIFURC_CHECK(!wires.empty());
   WireCalibrationResult r;
+  const bool n_wire_start = config.start == CalibrationStart::kNWire ||
+                            (config.start == CalibrationStart::kAuto && !input_in.has_prior);
+  if (n_wire_start && n_wires.empty())
+    throw InputError(where + ": " + (input_in.has_prior ? std::string("calibration.estimator.solver.start is n_wire")
+                                                         : std::string("the sweep has no calibration")) +
+                     ": a calibration without a prior needs N-wire patterns in the wires file (n_wires, or a PLUS "
+                     "device set's PhantomDefinition)");
   for (const auto& e : echoes) {
     r.echoes += static_cast<int>(e.size());
     r.frames_with_echoes += !e.empty();
@@ -561,8 +568,6 @@ WireCalibrationResult SolveWireCalibration(const WireCalibrationInput& input_in,
 
   // The start: the prior, or the N-wire closed form.
   WireCalibrationInput input = input_in;
-  const bool n_wire_start = config.start == CalibrationStart::kNWire ||
-                            (config.start == CalibrationStart::kAuto && !input.has_prior);
   if (config.start == CalibrationStart::kPrior && !input.has_prior)
     throw InputError(where + ": calibration.estimator.solver.start is prior, but the sweep has no calibration (use auto or "
                      "n_wire with a wires file of N-wires)");

@@ -334,7 +334,8 @@ ImportedSweep SweepFromPlus(const PlusSequence& s, const std::string& path, cons
   }
   // The spacing a file states apart from a calibration: ElementSpacing, unless PLUS's 1 1.
   const bool element_spacing_stated = !(s.element_spacing[0] == 1 && s.element_spacing[1] == 1);
-  const std::string element_spacing_text = ExactText(s.element_spacing[0]) + " " + ExactText(s.element_spacing[1]);
+  const std::string element_spacing_text =
+      ExactText(s.element_spacing[0]) + " " + ExactText(s.element_spacing[1]) + " " + ExactText(s.element_spacing[2]);
   if (element_spacing_stated && (!(s.element_spacing[0] > 0) || !(s.element_spacing[1] > 0)))
     throw InputError(path + ": ElementSpacing: must be positive mm per pixel, or PLUS's 1 1 1 (spacing in the calibration) (got " +
                      element_spacing_text + ")");

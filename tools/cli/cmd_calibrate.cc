@@ -168,6 +168,15 @@ Recording ReadRecording(const std::string& path, const CalibrateOptions& o, cons
                         const WireCalibrationConfig& config) {
   Recording rec;
   rec.sequence = formats::IsSequenceFile(path);
+  // The device set's wires are in its reference frame: the probe pose must be given in it.
+  if (phantom.device_set && rec.sequence) {
+    const auto name = formats::SplitTransformName(o.sequence.probe_to_world);
+    if (name && name->to != phantom.device_set->reference_frame)
+      throw InputError("--probe-to-world " + o.sequence.probe_to_world + ": the device set's wires are in " +
+                       phantom.device_set->reference_frame + " (" + phantom.device_set->phantom_frame + " to " +
+                       phantom.device_set->reference_frame + "); name the probe pose in it, e.g. " + phantom.device_set->probe_frame +
+                       "To" + phantom.device_set->reference_frame);
+  }
   if (rec.sequence) {
     formats::SequenceInputOptions so = o.sequence;
     so.require_calibration = false;
@@ -195,15 +204,6 @@ Recording ReadRecording(const std::string& path, const CalibrateOptions& o, cons
     rec.input.has_prior = rec.imported.has_calibration;
     rec.input.spacing_stated = rec.imported.spacing_stated;
     rec.input.skew_prior_deg = rec.imported.image_plane.skew_deg;
-  }
-  // The device set's wires are in its reference frame: the probe pose must be given in it.
-  if (phantom.device_set && rec.sequence) {
-    const auto name = formats::SplitTransformName(o.sequence.probe_to_world);
-    if (name && name->to != phantom.device_set->reference_frame)
-      throw InputError("--probe-to-world " + o.sequence.probe_to_world + ": the device set's wires are in " +
-                       phantom.device_set->reference_frame + " (" + phantom.device_set->phantom_frame + " to " +
-                       phantom.device_set->reference_frame + "); name the probe pose in it, e.g. " + phantom.device_set->probe_frame +
-                       "To" + phantom.device_set->reference_frame);
   }
   return rec;
 }
@@ -260,7 +260,12 @@ Compared ReadCompared(const std::string& path, const WireCalibrationResult& r) {
 // wrote its PLUS files.
 void SolveRecordings(const CalibrateOptions& o, WireCalibrationConfig config, const std::optional<TrueCalibration>& truth,
                      nlohmann::json extra) {
+  // First, so that a failed run never leaves an older result.json that looks like its own.
+  PrepareOutputDir(o.out);
   const Phantom phantom = ReadPhantom(o.wires);
+  if (!o.validation.empty() && phantom.n_wires.empty())
+    throw InputError("--validation " + o.validation + ": PLUS's validation errors need N-wires (n_wires in the wires file " +
+                     o.wires + ", or a PLUS device set)");
   // A device set's clip rectangle bounds the echo search unless the key does.
   if (phantom.device_set && config.detection.roi_px[2] == 0 && phantom.device_set->clip_rectangle_px[2] > 0)
     for (int i = 0; i < 4; ++i) config.detection.roi_px[i] = phantom.device_set->clip_rectangle_px[i];
@@ -268,7 +273,6 @@ void SolveRecordings(const CalibrateOptions& o, WireCalibrationConfig config, co
   const Recording rec = ReadRecording(o.sweep, o, phantom, config);
   std::optional<Recording> val;
   if (!o.validation.empty()) val = ReadRecording(o.validation, o, phantom, config);
-  PrepareOutputDir(o.out);
   for (const Recording* x : std::initializer_list<const Recording*>{&rec, val ? &*val : nullptr}) {
     if (!x) continue;
     if (!x->imported.warning.empty()) std::cerr << "bifurc calibrate: warning: " << x->imported.warning << "\n";
@@ -298,8 +302,6 @@ void SolveRecordings(const CalibrateOptions& o, WireCalibrationConfig config, co
   std::vector<LabelledNWireFrame> val_frames;
   std::vector<std::vector<WireEcho>> val_echoes;
   if (val) {
-    if (phantom.n_wires.empty())
-      throw InputError("--validation " + o.validation + ": PLUS's validation errors need N-wires (n_wires in the wires file, or a device set)");
     RecordedSweep vs = val->sweep;
     vs.header.pixel_spacing_mm = r.plane.pixel_spacing_mm;  // echo sizes at the estimated spacing
     val_echoes = DetectSweepEchoes(vs, val->images, config.detection, o.validation);
@@ -346,6 +348,7 @@ void SolveRecordings(const CalibrateOptions& o, WireCalibrationConfig config, co
 }
 
 void RunSweep(const CalibrateOptions& o) {
+  PrepareOutputDir(o.out);
   if (o.wires.empty())
     throw InputError("--wires: required with --sweep (a wires file or a PLUS device set, docs/calibration.md)");
   for (const std::string& set : o.sets)
@@ -382,10 +385,10 @@ formats::PlusSequence PlusOf(const FreehandRecording& r) {
 // calibrate SCENARIO with calibration.acquisition: freehand: the simulated recordings as PLUS
 // files and a device set in DIR/plus, then solved as --sweep solves real ones.
 void RunFreehand(const CalibrateOptions& o, const Scenario& s) {
+  PrepareOutputDir(o.out);
   const auto t0 = std::chrono::steady_clock::now();
   const FreehandCalibrationSim sim = SimulateFreehandCalibration(s.scan, s.probe, s.ultrasound, s.calibration, s.seed);
   const double simulate_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  PrepareOutputDir(o.out);
   const fs::path plus = fs::path(o.out) / "plus";
   std::error_code ec;
   fs::create_directories(plus, ec);  // a folder that cannot be made shows at the first write

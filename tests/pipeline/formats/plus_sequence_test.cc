@@ -191,7 +191,7 @@ TEST(PlusSequence, ProbeToReferenceIsComposedFromTheTrackerTransformsAsPlusDoes)
   // Without a calibration and ElementSpacing 1: the spacing is the calibration's, none is given.
   o.nominal_spacing_mm = {0, 0};
   EXPECT_EQ(Throws([&] { SweepFromPlus(seq, path, o); }),
-            path + ": ElementSpacing: 1 1 is PLUS's 'spacing in the calibration', and there is no ImageToProbeTransform "
+            path + ": ElementSpacing: 1 1 1 is PLUS's 'spacing in the calibration', and there is no ImageToProbeTransform "
                    "(give a device set with a nominal spacing to --wires, or "
                    "--set calibration.estimator.nominal_pixel_spacing_mm=[LATERAL,AXIAL])");
   // bifurc detect needs a calibration: one line naming it and what would do.
@@ -343,7 +343,7 @@ TEST(SequenceInput, ElementSpacingOneMeansTheCalibrationsSpacing) {
   o.probe_to_world = "ProbeToTracker";
   o.calibration_file = cal;
   EXPECT_EQ(Throws([&] { ReadSequenceSweep(path, o); }),
-            path + ": ElementSpacing: 1 1 is PLUS's 'spacing in the calibration', and the calibration file has no "
+            path + ": ElementSpacing: 1 1 1 is PLUS's 'spacing in the calibration', and the calibration file has no "
                    "pixel_spacing_mm (write pixel_spacing_mm: [lateral, axial] in it, as bifurc calibrate does, or give "
                    "the file's ImageToProbe, or a PLUS calibration .xml with --calibration)");
   WriteBytes(cal, "X_PI:\n  translation_mm: [1, 2, 3]\n  rotation_wxyz: [1, 0, 0, 0]\npose_time_offset_s: 0\n"

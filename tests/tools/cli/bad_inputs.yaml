@@ -1020,6 +1020,146 @@ cases:
     run: detect {dir}/s.mha --out {dir}/out
     names: ["{dir}/s.mha", Seq_Frame0000_ProbeToReferenceTransform]
     expect: "bifurc: {dir}/s.mha: Seq_Frame0000_ProbeToReferenceTransform: missing (the probe pose), and the frame's transforms (ImageToProbe, ProbeToTracker) do not connect Probe to Reference; choose another with --probe-to-world"
+  # --- PLUS files as PLUS writes them, PLUS device sets and calibration (issue 44; docs/file-formats.md, docs/calibration.md) ---
+  - id: plus-orientation-rf
+    area: PLUS sequence file
+    case: an RF orientation (FM) where 2D B-mode frames are read
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = FM\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}]
+    run: detect {dir}/s.mha --out {dir}/out
+    names: ["{dir}/s.mha", UltrasoundImageOrientation, FM]
+    expect: "bifurc: {dir}/s.mha: UltrasoundImageOrientation: must be MF, UF, MN or UN for 2D B-mode frames, optionally followed by A or D (the elevation axis, as PLUS writes MFA) (got FM)"
+  - id: plus-probe-to-world-name
+    area: PLUS sequence file
+    case: --probe-to-world is not a PLUS transform name
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MFA\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}]
+    run: detect {dir}/s.mha --probe-to-world probe --out {dir}/out
+    names: [--probe-to-world, probe]
+    expect: "bifurc: --probe-to-world probe: not a PLUS transform name FromToTo (frames starting with an upper-case letter, one 'To' between them, e.g. ProbeToReference)"
+  - id: plus-no-calibration-for-detect
+    area: PLUS sequence file
+    case: a tracked recording without any calibration given to detect (ProbeToReference is composed; ImageToProbe cannot be)
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MFA\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}]
+    run: detect {dir}/s.mha --out {dir}/out
+    names: ["{dir}/s.mha", Seq_Frame0000_ImageToProbeTransform, --calibration]
+    expect: "bifurc: {dir}/s.mha: Seq_Frame0000_ImageToProbeTransform: missing (the image-to-probe calibration), and the frame's transforms (ProbeToTracker, ReferenceToTracker) do not connect Image to Probe; name it with --image-to-probe or give --calibration calibration.yaml or a PLUS calibration (.xml)"
+  - id: plus-skew-beyond-tolerance
+    area: PLUS sequence file
+    case: an affine ImageToProbe whose image axes meet at 88 deg (read as spacing x rotation up to 1 deg of skew)
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MF\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nSeq_Frame0000_ImageToProbeTransform = 0.099984769 0.0017452406 0 0 0.0017452406 0.099984769 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_ImageToProbeTransform = 0.099984769 0.0017452406 0 0 0.0017452406 0.099984769 0 0 0 0 1 0 0 0 0 1\nElementDataFile = LOCAL\nabcdefgh"}]
+    run: detect {dir}/s.mha --probe-to-world ProbeToTracker --out {dir}/out
+    names: ["{dir}/s.mha", Seq_Frame0000_ImageToProbeTransform, skew]
+    expect: "bifurc: {dir}/s.mha: Seq_Frame0000_ImageToProbeTransform: image axes meet at 88 deg, a skew of 2 deg (at most 1 deg is read as spacing x rotation; PLUS warns beyond 1 deg too) (got 0.099984769 0.0017452406 0 0 0.0017452406 0.099984769 0 0 0 0 1 0 0 0 0 1)"
+  - id: plus-element-spacing-one
+    area: PLUS sequence file
+    case: ElementSpacing 1 1 1 (PLUS's "spacing in the calibration") with a calibration.yaml that has no pixel_spacing_mm
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MFA\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}, {file: "{dir}/cal.yaml", write: "X_PI:\n  translation_mm: [1, 2, 3]\n  rotation_wxyz: [1, 0, 0, 0]\npose_time_offset_s: 0\n"}]
+    run: detect {dir}/s.mha --probe-to-world ProbeToTracker --calibration {dir}/cal.yaml --out {dir}/out
+    names: ["{dir}/s.mha", ElementSpacing, pixel_spacing_mm]
+    expect: "bifurc: {dir}/s.mha: ElementSpacing: 1 1 1 is PLUS's 'spacing in the calibration', and the calibration file has no pixel_spacing_mm (write pixel_spacing_mm: [lateral, axial] in it, as bifurc calibrate does, or give the file's ImageToProbe, or a PLUS calibration .xml with --calibration)"
+  - id: calibration-yaml-half-spacing
+    area: calibration.yaml
+    case: pixel_spacing_mm with one of its two values zero
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MFA\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}, {file: "{dir}/cal.yaml", write: "X_PI:\n  translation_mm: [1, 2, 3]\n  rotation_wxyz: [1, 0, 0, 0]\npose_time_offset_s: 0\npixel_spacing_mm: [0.1, 0]\n"}]
+    run: detect {dir}/s.mha --probe-to-world ProbeToTracker --calibration {dir}/cal.yaml --out {dir}/out
+    names: ["{dir}/cal.yaml", pixel_spacing_mm]
+    expect: "bifurc: {dir}/cal.yaml: pixel_spacing_mm: both or neither must be given (got 0.1, 0)"
+  - id: plus-calibration-xml-without-image-to-probe
+    area: PLUS calibration (.xml)
+    case: --calibration names a device set that holds no Image to Probe transform
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MFA\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}, {file: "{dir}/d.xml", write: "<PlusConfiguration><CoordinateDefinitions><Transform From=\"Phantom\" To=\"Reference\" Matrix=\"1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\"/></CoordinateDefinitions><PhantomDefinition><Geometry><Pattern Type=\"NWire\"><Wire Name=\"a\" EndPointFront=\"0 0 0\" EndPointBack=\"0 40 0\"/><Wire Name=\"m\" EndPointFront=\"5 0 0\" EndPointBack=\"25 40 0\"/><Wire Name=\"b\" EndPointFront=\"30 0 0\" EndPointBack=\"30 40 0\"/></Pattern></Geometry></PhantomDefinition></PlusConfiguration>"}]
+    run: detect {dir}/s.mha --probe-to-world ProbeToTracker --calibration {dir}/d.xml --out {dir}/out
+    names: ["{dir}/d.xml", CoordinateDefinitions, Image to Probe]
+    expect: "bifurc: {dir}/d.xml: CoordinateDefinitions: no Image to Probe transform (the calibration; a device set holds one after PLUS's probe calibration)"
+  - id: devset-not-xml
+    area: PLUS device set
+    case: --wires names a device set that is not well-formed XML
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MFA\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}, {file: "{dir}/d.xml", write: "<PlusConfiguration><Pattern></PlusConfiguration>"}]
+    run: calibrate --sweep {dir}/s.mha --wires {dir}/d.xml --out {dir}/out
+    names: ["{dir}/d.xml:1"]
+    expect: "bifurc: {dir}/d.xml:1: not well-formed XML: mismatched tag"
+  - id: devset-root
+    area: PLUS device set
+    case: --wires names an XML file that is not a device set (a calibration result)
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MFA\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}, {file: "{dir}/d.xml", write: "<ProbeCalibrationResult/>"}]
+    run: calibrate --sweep {dir}/s.mha --wires {dir}/d.xml --out {dir}/out
+    names: ["{dir}/d.xml", PlusConfiguration, ProbeCalibrationResult]
+    expect: "bifurc: {dir}/d.xml:1: root element must be PlusConfiguration, a PLUS device set (got ProbeCalibrationResult)"
+  - id: devset-doctype
+    area: PLUS device set
+    case: a DOCTYPE with entities (not read; no entity expansion)
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MFA\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}, {file: "{dir}/d.xml", write: "<!DOCTYPE x [<!ENTITY a \"aaaa\">]>\n<PlusConfiguration>&a;</PlusConfiguration>"}]
+    run: calibrate --sweep {dir}/s.mha --wires {dir}/d.xml --out {dir}/out
+    names: ["{dir}/d.xml:1", DOCTYPE]
+    expect: "bifurc: {dir}/d.xml:1: not read: a DOCTYPE declaration (PLUS's files have none; entities are not read)"
+  - id: devset-pattern-type
+    area: PLUS device set
+    case: a wire pattern other than NWire
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MFA\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}, {file: "{dir}/d.xml", write: "<PlusConfiguration><CoordinateDefinitions><Transform From=\"Phantom\" To=\"Reference\" Matrix=\"1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\"/></CoordinateDefinitions><PhantomDefinition><Geometry><Pattern Type=\"CIRS5\"><Wire Name=\"a\" EndPointFront=\"0 0 0\" EndPointBack=\"0 40 0\"/><Wire Name=\"m\" EndPointFront=\"5 0 0\" EndPointBack=\"25 40 0\"/><Wire Name=\"b\" EndPointFront=\"30 0 0\" EndPointBack=\"30 40 0\"/></Pattern></Geometry></PhantomDefinition></PlusConfiguration>"}]
+    run: calibrate --sweep {dir}/s.mha --wires {dir}/d.xml --out {dir}/out
+    names: ["{dir}/d.xml:1", Pattern Type, CIRS5]
+    expect: "bifurc: {dir}/d.xml:1: Pattern Type: must be NWire, the only pattern a freehand calibration reads (got CIRS5)"
+  - id: devset-no-registration
+    area: PLUS device set
+    case: a phantom definition without the Phantom to Reference registration
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MFA\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}, {file: "{dir}/d.xml", write: "<PlusConfiguration><CoordinateDefinitions></CoordinateDefinitions><PhantomDefinition><Geometry><Pattern Type=\"NWire\"><Wire Name=\"a\" EndPointFront=\"0 0 0\" EndPointBack=\"0 40 0\"/><Wire Name=\"m\" EndPointFront=\"5 0 0\" EndPointBack=\"25 40 0\"/><Wire Name=\"b\" EndPointFront=\"30 0 0\" EndPointBack=\"30 40 0\"/></Pattern></Geometry></PhantomDefinition></PlusConfiguration>"}]
+    run: calibrate --sweep {dir}/s.mha --wires {dir}/d.xml --out {dir}/out
+    names: ["{dir}/d.xml", Phantom to Reference]
+    expect: "bifurc: {dir}/d.xml: CoordinateDefinitions: no Phantom to Reference transform (the phantom registration the wires need)"
+  - id: devset-sides-not-parallel
+    area: PLUS device set
+    case: an N-wire whose side wires are not parallel
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MFA\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}, {file: "{dir}/d.xml", write: "<PlusConfiguration><CoordinateDefinitions><Transform From=\"Phantom\" To=\"Reference\" Matrix=\"1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\"/></CoordinateDefinitions><PhantomDefinition><Geometry><Pattern Type=\"NWire\"><Wire Name=\"a\" EndPointFront=\"0 0 0\" EndPointBack=\"0 40 0\"/><Wire Name=\"m\" EndPointFront=\"5 0 0\" EndPointBack=\"25 40 0\"/><Wire Name=\"b\" EndPointFront=\"30 0 0\" EndPointBack=\"35 40 0\"/></Pattern></Geometry></PhantomDefinition></PlusConfiguration>"}]
+    run: calibrate --sweep {dir}/s.mha --wires {dir}/d.xml --out {dir}/out
+    names: ["{dir}/d.xml:1", PhantomDefinition, "7.13 deg"]
+    expect: "bifurc: {dir}/d.xml:1: PhantomDefinition: n_wires[0] (a, m, b): side wires must be parallel (they are 7.13 deg apart)"
+  - id: devset-no-phantom
+    area: PLUS device set
+    case: --wires names a device set without a PhantomDefinition
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MFA\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}, {file: "{dir}/d.xml", write: "<PlusConfiguration/>"}]
+    run: calibrate --sweep {dir}/s.mha --wires {dir}/d.xml --out {dir}/out
+    names: ["{dir}/d.xml", PhantomDefinition]
+    expect: "bifurc: {dir}/d.xml: PhantomDefinition: missing (--wires needs the calibration phantom's wires)"
+  - id: calibrate-probe-frame
+    area: bifurc calibrate
+    case: the probe pose named in another frame than the device set's wires
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MFA\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}, {file: "{dir}/d.xml", write: "<PlusConfiguration><CoordinateDefinitions><Transform From=\"Phantom\" To=\"Reference\" Matrix=\"1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\"/></CoordinateDefinitions><PhantomDefinition><Geometry><Pattern Type=\"NWire\"><Wire Name=\"a\" EndPointFront=\"0 0 0\" EndPointBack=\"0 40 0\"/><Wire Name=\"m\" EndPointFront=\"5 0 0\" EndPointBack=\"25 40 0\"/><Wire Name=\"b\" EndPointFront=\"30 0 0\" EndPointBack=\"30 40 0\"/></Pattern></Geometry></PhantomDefinition></PlusConfiguration>"}]
+    run: calibrate --sweep {dir}/s.mha --wires {dir}/d.xml --probe-to-world ProbeToTracker --out {dir}/out
+    names: [--probe-to-world, ProbeToTracker, Reference]
+    expect: "bifurc: --probe-to-world ProbeToTracker: the device set's wires are in Reference (Phantom to Reference); name the probe pose in it, e.g. ProbeToReference"
+  - id: calibrate-no-spacing
+    area: bifurc calibrate
+    case: a PLUS recording without calibration, ElementSpacing 1 1 1, and no nominal spacing anywhere
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MFA\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}, {file: "{dir}/d.xml", write: "<PlusConfiguration><CoordinateDefinitions><Transform From=\"Phantom\" To=\"Reference\" Matrix=\"1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\"/></CoordinateDefinitions><PhantomDefinition><Geometry><Pattern Type=\"NWire\"><Wire Name=\"a\" EndPointFront=\"0 0 0\" EndPointBack=\"0 40 0\"/><Wire Name=\"m\" EndPointFront=\"5 0 0\" EndPointBack=\"25 40 0\"/><Wire Name=\"b\" EndPointFront=\"30 0 0\" EndPointBack=\"30 40 0\"/></Pattern></Geometry></PhantomDefinition></PlusConfiguration>"}]
+    run: calibrate --sweep {dir}/s.mha --wires {dir}/d.xml --out {dir}/out
+    names: ["{dir}/s.mha", ElementSpacing, nominal_pixel_spacing_mm]
+    expect: "bifurc: {dir}/s.mha: ElementSpacing: 1 1 1 is PLUS's 'spacing in the calibration', and there is no ImageToProbeTransform (give a device set with a nominal spacing to --wires, or --set calibration.estimator.nominal_pixel_spacing_mm=[LATERAL,AXIAL])"
+  - id: calibrate-no-prior-no-n-wires
+    area: bifurc calibrate
+    case: a recording without calibration and a wires file without N-wire patterns (nothing to start from)
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MFA\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}, {file: "{dir}/w.yaml", write: "X_WT:\n  translation_mm: [0, 0, 0]\n  rotation_wxyz: [1, 0, 0, 0]\nwires:\n  - {name: a, from_mm: [0, 0, 0], to_mm: [0, 40, 0]}\n  - {name: b, from_mm: [30, 0, 0], to_mm: [30, 40, 0]}\n"}]
+    run: calibrate --sweep {dir}/s.mha --wires {dir}/w.yaml --set calibration.estimator.nominal_pixel_spacing_mm=[0.1,0.1] --out {dir}/out
+    names: ["{dir}/s.mha", N-wire, n_wires]
+    expect: "bifurc: {dir}/s.mha: the sweep has no calibration: a calibration without a prior needs N-wire patterns in the wires file (n_wires, or a PLUS device set's PhantomDefinition)"
+  - id: calibrate-validation-without-n-wires
+    area: bifurc calibrate
+    case: --validation with a wires file without N-wire patterns (PLUS's errors are N-wire errors)
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MFA\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}, {file: "{dir}/w.yaml", write: "X_WT:\n  translation_mm: [0, 0, 0]\n  rotation_wxyz: [1, 0, 0, 0]\nwires:\n  - {name: a, from_mm: [0, 0, 0], to_mm: [0, 40, 0]}\n  - {name: b, from_mm: [30, 0, 0], to_mm: [30, 40, 0]}\n"}]
+    run: calibrate --sweep {dir}/s.mha --wires {dir}/w.yaml --validation {dir}/s.mha --out {dir}/out
+    names: [--validation, "{dir}/s.mha", N-wires]
+    expect: "bifurc: --validation {dir}/s.mha: PLUS's validation errors need N-wires (n_wires in the wires file {dir}/w.yaml, or a PLUS device set)"
+  - id: wires-n-wire-unknown-name
+    area: wires file
+    case: an N-wire pattern naming a wire that is not listed
+    edit: [{file: "{dir}/s.mha", write: "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\nDimSize = 2 2 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nUltrasoundImageOrientation = MFA\nSeq_Frame0000_ProbeToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0000_Timestamp = 0\nSeq_Frame0001_ProbeToTrackerTransform = 1 0 0 0 0 1 0 1 0 0 1 0 0 0 0 1\nSeq_Frame0001_ReferenceToTrackerTransform = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nSeq_Frame0001_Timestamp = 1\nElementDataFile = LOCAL\nabcdefgh"}, {file: "{dir}/w.yaml", write: "X_WT:\n  translation_mm: [0, 0, 0]\n  rotation_wxyz: [1, 0, 0, 0]\nwires:\n  - {name: a, from_mm: [0, 0, 0], to_mm: [0, 40, 0]}\n  - {name: b, from_mm: [30, 0, 0], to_mm: [30, 40, 0]}\nn_wires:\n  - {side_a: a, diagonal: m, side_b: b}\n"}]
+    run: calibrate --sweep {dir}/s.mha --wires {dir}/w.yaml --out {dir}/out
+    names: ["{dir}/w.yaml:8:27", n_wires, diagonal]
+    expect: "bifurc: {dir}/w.yaml:8:27: n_wires[0].diagonal: must name a wire of the wires list (got m)"
+  - id: freehand-parallel-wires
+    area: bifurc calibrate (freehand)
+    case: a simulated freehand recording of a phantom with parallel wires (a PLUS phantom definition holds N-wires only)
+    run: "calibrate {src}/scenarios/calibration_freehand.yaml --set 'calibration.phantom.parallel_wires=[{x_mm: 14, depth_mm: 44}]' --out {dir}/out"
+    names: [calibration.phantom.parallel_wires]
+    expect: "bifurc: calibration.phantom.parallel_wires: a PLUS phantom definition holds N-wires only (set parallel_wires: [] for calibration.acquisition: freehand)"
   - id: seq-nrrd-type
     area: Slicer .seq.nrrd
     case: float pixels

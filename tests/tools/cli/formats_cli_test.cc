@@ -17,6 +17,8 @@
 #include "pipeline/core/image_io.h"
 #include "pipeline/core/recorded_sweep.h"
 #include "sim/analytic_tubes.h"
+#include "pipeline/calibration/calibration_file.h"
+#include "pipeline/core/file_io.h"
 #include "tests/tools/cli/cli_run.h"
 
 namespace bifurc {
@@ -84,6 +86,51 @@ TEST_F(CliFormats, ExportedFilesReadIndependentlyAndDetectAsTheFolder) {
     ASSERT_EQ(fb.code + pb.code, 0) << fb.err << pb.err;
     ExpectSameDetections(Json(P("b_folder/result.json")), Json(P("b_plus/result.json")), scenario + " B-mode, classical");
   }
+}
+
+// A label sequence as a tracked PLUS recording stores it (MFA, ElementSpacing 1 1 1,
+// ProbeToTracker and ReferenceToTracker, no ImageToProbe) and the calibration as bifurc
+// calibrate writes it (calibration.yaml with pixel_spacing_mm): detect composes ProbeToReference
+// and finds the folder's bifurcations; without the spacing in calibration.yaml it says why.
+TEST_F(CliFormats, TrackedPlusRecordingIsDetectedAsTheFolder) {
+  const std::string out = P("export");
+  const CliRun e = Cli("export scenarios/robot.yaml --set scan.length_mm=60 --format plus --out " + out);
+  ASSERT_EQ(e.code, 0) << e.err;
+  formats::PlusSequence seq = formats::ReadPlusSequence(out + "/plus/labels.mha");
+  Eigen::Matrix4d reference_to_tracker = Eigen::Matrix4d::Identity();
+  reference_to_tracker.topLeftCorner<3, 3>() = Eigen::AngleAxisd(0.8, Eigen::Vector3d(1, -2, 0.3).normalized()).toRotationMatrix();
+  reference_to_tracker.block<3, 1>(0, 3) = Eigen::Vector3d(250, -80, 900);
+  seq.orientation = "MFA";
+  for (formats::PlusFrame& f : seq.frames) {
+    const Eigen::Matrix4d probe_to_reference = f.transforms.at("ProbeToReference").matrix_mm;
+    f.transforms.clear();
+    f.transforms["ProbeToTracker"] = {reference_to_tracker * probe_to_reference, true, true};
+    f.transforms["ReferenceToTracker"] = {reference_to_tracker, true, true};
+  }
+  formats::WritePlusSequence(P("tracked.mha"), seq);
+  const RecordedSweep folder = ReadSweep(out);
+  SweepCalibration cal;
+  cal.X_PI = folder.header.X_PI;
+  cal.pose_time_offset_s = folder.header.pose_time_offset_s;
+  WriteFileAtomic(P("no_spacing.yaml"), SweepCalibrationToYaml(cal));
+  cal.pixel_spacing_mm = folder.header.pixel_spacing_mm;
+  WriteFileAtomic(P("calibration.yaml"), SweepCalibrationToYaml(cal));
+  const CliRun f = Cli("detect " + out + " --quiet --out " + P("d_folder"));
+  const CliRun t = Cli("detect " + P("tracked.mha") + " --calibration " + P("calibration.yaml") + " --quiet --out " + P("d_tracked"));
+  ASSERT_EQ(f.code + t.code, 0) << f.err << t.err;
+  const json a = Json(P("d_folder/result.json")), b = Json(P("d_tracked/result.json"));
+  ASSERT_EQ(a["bifurcations"].size(), b["bifurcations"].size());
+  ASSERT_GE(a["bifurcations"].size(), 1u);
+  for (size_t i = 0; i < a["bifurcations"].size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(a["bifurcations"][i]["position_mm"][c].get<double>(), b["bifurcations"][i]["position_mm"][c].get<double>(), 1e-6);
+  EXPECT_EQ(a["counts"], b["counts"]);
+  const CliRun bad = Cli("detect " + P("tracked.mha") + " --calibration " + P("no_spacing.yaml") + " --out " + P("d_bad"));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.err, "bifurc: " + P("tracked.mha") +
+                         ": ElementSpacing: 1 1 1 is PLUS's 'spacing in the calibration', and the calibration file has no "
+                         "pixel_spacing_mm (write pixel_spacing_mm: [lateral, axial] in it, as bifurc calibrate does, or give "
+                         "the file's ImageToProbe, or a PLUS calibration .xml with --calibration)\n");
 }
 
 // run --save images,masks,plus,slicer: the sweep's sequences and the detections as markups.

@@ -85,3 +85,33 @@ def test_bad_detect_keys_raise_the_cli_message(bifurc, sweep_dir, tmp_path):
         bifurc.detect(sweep_dir, set={"pipeline.delta_s_px": -1})
     assert p.stderr == f"bifurc: {e.value}\n"
     assert e.value.key == "pipeline.delta_s_px" and e.value.value == "-1"
+
+
+def _plus_header_transforms(path, name):
+    """A PLUS file's per-frame NAMETransform matrices (4x4, mm), read from its text header."""
+    header = open(path, "rb").read().split(b"ElementDataFile", 1)[0].decode()
+    out = {}
+    for line in header.splitlines():
+        key, _, value = line.partition(" = ")
+        if key.startswith("Seq_Frame") and key.endswith("_" + name + "Transform"):
+            out[int(key[9:13])] = np.array([float(x) for x in value.split()]).reshape(4, 4)
+    return [out[k] for k in sorted(out)]
+
+
+def test_read_sweep_of_a_plus_recording_composes_probe_to_reference(bifurc):
+    # PLUS's own fCal recording: ProbeToTracker and ReferenceToTracker, MFA, no calibration; with
+    # PLUS's calibration result as --calibration, ProbeToReference = inv(ReferenceToTracker) *
+    # ProbeToTracker, as PLUS's transform repository computes it.
+    import os
+    from conftest import SOURCE
+    data = os.path.join(SOURCE, "tests/data/plus")
+    path = os.path.join(data, "fCal_Test_Validation_3NWires.igs.mha")
+    s = bifurc.read_sweep(path, calibration=os.path.join(data, "FreehandCalibration3NWires.results.xml"))
+    probe = _plus_header_transforms(path, "ProbeToTracker")
+    reference = _plus_header_transforms(path, "ReferenceToTracker")
+    assert s["poses"].shape == (len(probe), 4, 4) and s["images"].shape == (len(probe), 616, 820)
+    for k in (0, 40, len(probe) - 1):
+        expected = np.linalg.inv(reference[k]) @ probe[k]
+        assert np.allclose(s["poses"][k][:3, 3] * 1e3, expected[:3, 3], atol=1e-9)
+        assert np.allclose(s["poses"][k][:3, :3], expected[:3, :3], atol=1e-5)
+    assert np.allclose(s["pixel_spacing_mm"], (0.078236, 0.073602), atol=1e-6)

@@ -318,7 +318,11 @@ def read_sweep(path, *, images=True, probe_to_world="", image_to_probe="", calib
     """A recorded sweep (folder or sequence file) as arrays: {"masks": uint16 N x H x W or None,
     "images": uint8 N x H x W or None, "poses": N x 4 x 4 X_WP (metres), "time_s", "frame",
     "pixel_spacing_mm", "image_size_px", "image_to_probe", "pose_time_offset_s", "warning"}:
-    what detect_arrays takes."""
+    what detect_arrays takes. A PLUS file is read as PLUS writes it (docs/file-formats.md): the
+    probe pose `probe_to_world` stored or composed from the stored transforms (ProbeToReference =
+    inverse(ReferenceToTracker) * ProbeToTracker), frames with an INVALID needed transform skipped
+    (named in "warning"), an affine ImageToProbe read as spacing x rotation; `calibration` is a
+    calibration.yaml or a PLUS calibration (.xml) replacing the file's."""
     return _bifurc.read_sweep(_os.fspath(path), images, probe_to_world, image_to_probe,
                               _os.fspath(calibration) if calibration else "")
 
