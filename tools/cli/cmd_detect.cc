@@ -55,6 +55,7 @@ void RunDetect(const DetectOptions& o) {
   if (sequence) imported = formats::ReadSequenceSweep(o.sweep_dir, o.sequence);
   const RecordedSweep sweep = sequence ? imported.sweep : ReadSweep(o.sweep_dir);
   if (!imported.warning.empty()) std::cerr << "bifurc detect: warning: " << imported.warning << "\n";
+  for (const std::string& note : imported.notes) std::cerr << "bifurc detect: note: " << note << "\n";
   std::vector<cv::Mat> masks;
   if (segmentation) {
     masks = SegmentSweepImages(sweep, sequence ? imported.images : LoadSweepImages(sweep), *segmentation, o.sweep_dir);
