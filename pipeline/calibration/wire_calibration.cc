@@ -348,20 +348,19 @@ Covariance CovarianceOf(const Problem& p, const Vec7& d, const std::vector<WireO
   return c;
 }
 
+// Parameter i's value of a per-group setting (translation, rotation, offset, spacing, skew).
+double ByGroup(int i, double translation, double rotation, double offset, double spacing, double skew) {
+  return i < 3 ? translation : i < 6 ? rotation : i == kOffset ? offset : i == kSkewParam ? skew : spacing;
+}
+
 double Limit(const WireCalibrationSolverConfig& c, int i) {
-  if (i < 3) return c.max_std_translation_mm;
-  if (i < 6) return c.max_std_rotation_deg;
-  if (i == kOffset) return c.max_std_offset_ms;
-  if (i == kSkewParam) return c.max_std_skew_deg;
-  return c.max_std_spacing_percent;
+  return ByGroup(i, c.max_std_translation_mm, c.max_std_rotation_deg, c.max_std_offset_ms, c.max_std_spacing_percent,
+                 c.max_std_skew_deg);
 }
 
 double PriorStd(const WireCalibrationSolverConfig& c, int i) {
-  if (i < 3) return c.prior_std_translation_mm;
-  if (i < 6) return c.prior_std_rotation_deg;
-  if (i == kOffset) return c.prior_std_offset_ms;
-  if (i == kSkewParam) return c.prior_std_skew_deg;
-  return c.prior_std_spacing_percent;
+  return ByGroup(i, c.prior_std_translation_mm, c.prior_std_rotation_deg, c.prior_std_offset_ms,
+                 c.prior_std_spacing_percent, c.prior_std_skew_deg);
 }
 
 std::string Format(double v) {

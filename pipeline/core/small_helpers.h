@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <Eigen/Core>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace bifurc::internal {
@@ -25,6 +26,21 @@ inline nlohmann::json NumberOrNull(double v) { return std::isfinite(v) ? nlohman
 /// A point in metres as a JSON array in millimetres.
 inline nlohmann::json PointMmJson(const Eigen::Vector3d& p_m) {
   return {p_m.x() * 1e3, p_m.y() * 1e3, p_m.z() * 1e3};
+}
+
+/// `text` with & < > " escaped, for HTML text and HTML or XML attribute values in double quotes.
+inline std::string EscapeMarkup(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
 }
 
 }  // namespace bifurc::internal

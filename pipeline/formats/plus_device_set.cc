@@ -9,6 +9,7 @@
 
 #include "pipeline/calibration/n_wire.h"
 #include "pipeline/core/check.h"
+#include "pipeline/core/small_helpers.h"
 #include "pipeline/formats/containers.h"
 
 namespace bifurc::formats {
@@ -175,20 +176,6 @@ PlusDeviceSet ReadPlusDeviceSet(const std::string& path) { return PlusDeviceSetF
 
 namespace {
 
-std::string Escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string Triple(const std::array<double, 3>& p) {
   return ExactText(p[0]) + " " + ExactText(p[1]) + " " + ExactText(p[2]);
 }
@@ -215,7 +202,7 @@ std::string PlusDeviceSetXml(const PlusDeviceSetSpec& spec) {
   std::map<std::string, const WireConfig*> wires;
   for (const WireConfig& w : spec.phantom.wires) wires[w.name] = &w;
   std::string x = "<PlusConfiguration version=\"2.3\">\n";
-  x += "  <DataCollection StartupDelaySec=\"1.0\">\n    <DeviceSet Name=\"" + Escaped(spec.name) +
+  x += "  <DataCollection StartupDelaySec=\"1.0\">\n    <DeviceSet Name=\"" + internal::EscapeMarkup(spec.name) +
        "\" Description=\"Written by bifurc calibrate (docs/calibration.md)\" />\n  </DataCollection>\n";
   x += "  <CoordinateDefinitions>\n";
   x += "    <Transform From=\"Phantom\" To=\"Reference\"\n      Matrix=\"" + MatrixAttribute(phantom_to_reference) + "\" />\n";
@@ -227,7 +214,7 @@ std::string PlusDeviceSetXml(const PlusDeviceSetSpec& spec) {
     x += "      <Pattern Type=\"NWire\">\n";
     for (const std::string* name : {&p.side_a, &p.diagonal, &p.side_b}) {
       const WireConfig& w = *wires.at(*name);
-      x += "        <Wire Name=\"" + Escaped(w.name) + "\" EndPointFront=\"" + Triple(w.from_mm) + "\" EndPointBack=\"" +
+      x += "        <Wire Name=\"" + internal::EscapeMarkup(w.name) + "\" EndPointFront=\"" + Triple(w.from_mm) + "\" EndPointBack=\"" +
            Triple(w.to_mm) + "\" />\n";
     }
     x += "      </Pattern>\n";

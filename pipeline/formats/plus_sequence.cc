@@ -198,6 +198,20 @@ MetaImageFile PlusSequenceToMetaImage(const PlusSequence& s) {
 
 void WritePlusSequence(const std::string& path, const PlusSequence& s) { WriteMetaImage(path, PlusSequenceToMetaImage(s)); }
 
+ImagePlane ImagePlaneOf(const Eigen::Matrix4d& m, double max_skew_deg, const std::string& where, const Eigen::Matrix4d& shown) {
+  const Eigen::Vector3d cx = m.block<3, 1>(0, 0), cy = m.block<3, 1>(0, 1);
+  if (!(cx.norm() > 1e-9) || !(cy.norm() > 1e-9) || cx.normalized().cross(cy.normalized()).norm() < 1e-6)
+    throw InputError(where + ": its image axes (mm per pixel in the first two columns) must be non-zero and not parallel (got " +
+                     Printable(MatrixText(shown)) + ")");
+  const ImagePlane plane = ImagePlane::FromPlusMatrix(m);
+  if (std::abs(plane.skew_deg) > max_skew_deg)
+    throw InputError(where + ": image axes meet at " + ExactText(std::round((90 - plane.skew_deg) * 1000) / 1000) +
+                     " deg, a skew of " + ExactText(std::round(plane.skew_deg * 1000) / 1000) + " deg (at most " +
+                     ExactText(max_skew_deg) + " deg is read as spacing x rotation; PLUS warns beyond 1 deg too) (got " +
+                     Printable(MatrixText(shown)) + ")");
+  return plane;
+}
+
 TransformRepository FrameTransforms(const PlusSequence& s, size_t k, const TransformRepository* fixed,
                                     const std::string& path) {
   TransformRepository repo;
@@ -360,16 +374,7 @@ ImportedSweep SweepFromPlus(const PlusSequence& s, const std::string& path, cons
     out.image_plane.pixel_spacing_mm = sweep.header.pixel_spacing_mm;
   } else if (have_calibration) {
     const std::string& where = calibration_where;
-    const Eigen::Vector3d cx = image_to_probe.block<3, 1>(0, 0), cy = image_to_probe.block<3, 1>(0, 1);
-    if (!(cx.norm() > 1e-9) || !(cy.norm() > 1e-9) || cx.normalized().cross(cy.normalized()).norm() < 1e-6)
-      throw InputError(where + ": its first two columns (mm per pixel along the image axes) must be non-zero and not parallel (got " +
-                       Printable(MatrixText(image_to_probe)) + ")");
-    const ImagePlane plane = ImagePlane::FromPlusMatrix(image_to_probe);
-    if (std::abs(plane.skew_deg) > o.max_skew_deg)
-      throw InputError(where + ": image axes meet at " + ExactText(std::round((90 - plane.skew_deg) * 1000) / 1000) +
-                       " deg, a skew of " + ExactText(std::round(plane.skew_deg * 1000) / 1000) + " deg (at most " +
-                       ExactText(o.max_skew_deg) + " deg is read as spacing x rotation; PLUS warns beyond 1 deg too) (got " +
-                       Printable(MatrixText(image_to_probe)) + ")");
+    const ImagePlane plane = ImagePlaneOf(image_to_probe, o.max_skew_deg, where, image_to_probe);
     out.image_plane = plane;
     sweep.header.X_PI = CalibrationConfig::FromPose(plane.X_PI);
     sweep.header.pixel_spacing_mm = plane.pixel_spacing_mm;

@@ -124,6 +124,13 @@ struct ImportedSweep {
 /// non-increasing timestamps, no valid frame.
 ImportedSweep SweepFromPlus(const PlusSequence& sequence, const std::string& path, const PlusImportOptions& options);
 
+/// An affine pixels-to-probe map (mm per pixel in its first two columns, mm in its translation) as
+/// spacing x skew x rigid (image_plane.h). @throws InputError "WHERE: ..." (`shown`, the matrix as
+/// the file gives it, in the message) for image axes that are zero or parallel, or a skew beyond
+/// `max_skew_deg`.
+ImagePlane ImagePlaneOf(const Eigen::Matrix4d& pixel_to_probe_mm, double max_skew_deg, const std::string& where,
+                        const Eigen::Matrix4d& shown);
+
 /// The transforms of frame `k` of `sequence` with `fixed` ones (may be null) beneath them; each
 /// stored one's source is "PATH: Seq_FrameNNNN_NAMETransform".
 TransformRepository FrameTransforms(const PlusSequence& sequence, size_t k, const TransformRepository* fixed,

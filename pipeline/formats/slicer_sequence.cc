@@ -218,15 +218,7 @@ ImportedSweep SweepFromSlicerSequence(const NrrdFile& f, const std::string& path
   pixel_to_probe.block<3, 1>(0, 0) = image_to_probe.topLeftCorner<3, 3>() * dir_x;
   pixel_to_probe.block<3, 1>(0, 1) = image_to_probe.topLeftCorner<3, 3>() * dir_y;
   const std::string where = path + ": " + ItemKey(calibration_item, o.image_to_probe + "Transform");
-  const Eigen::Vector3d cx = pixel_to_probe.block<3, 1>(0, 0), cy = pixel_to_probe.block<3, 1>(0, 1);
-  if (!(cx.norm() > 1e-9) || !(cy.norm() > 1e-9) || cx.normalized().cross(cy.normalized()).norm() < 1e-6)
-    throw InputError(where + ": with the space directions, the image axes must be non-zero and not parallel (got " +
-                     Printable(MatrixText(image_to_probe)) + ")");
-  const ImagePlane plane = ImagePlane::FromPlusMatrix(pixel_to_probe);
-  if (std::abs(plane.skew_deg) > o.max_skew_deg)
-    throw InputError(where + ": image axes meet at " + ExactText(std::round((90 - plane.skew_deg) * 1000) / 1000) +
-                     " deg, a skew of " + ExactText(std::round(plane.skew_deg * 1000) / 1000) + " deg (at most " +
-                     ExactText(o.max_skew_deg) + " deg is read as spacing x rotation)");
+  const ImagePlane plane = ImagePlaneOf(pixel_to_probe, o.max_skew_deg, where, image_to_probe);
   out.image_plane = plane;
   sweep.header.X_PI = CalibrationConfig::FromPose(plane.X_PI);
   sweep.header.pixel_spacing_mm = plane.pixel_spacing_mm;

@@ -5,6 +5,7 @@
 
 #include "pipeline/core/check.h"
 #include "pipeline/core/file_io.h"
+#include "pipeline/core/small_helpers.h"
 #include "tools/report/assets.h"
 #include "tools/report/page_data.h"
 
@@ -106,19 +107,7 @@ std::string ScriptJson(const json& data) {
   return out;
 }
 
-std::string EscapeHtml(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string EscapeHtml(const std::string& s) { return bifurc::internal::EscapeMarkup(s); }
 
 std::string Html(PageKind kind, const json& data, const PageOptions& options) {
   const char* script = kind == PageKind::kRun ? "run.js" : kind == PageKind::kSuite ? "suite.js" : "sweep.js";
