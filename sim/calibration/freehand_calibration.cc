@@ -3,10 +3,10 @@
 #include <chrono>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
-#include <random>
 
 #include "pipeline/calibration/wire_calibration.h"
 #include "pipeline/core/check.h"
+#include "pipeline/core/random.h"
 #include "pipeline/core/small_helpers.h"
 #include "sim/calibration/face_path.h"
 #include "sim/calibration/wire_phantom.h"
@@ -36,12 +36,11 @@ struct Tremor {
   double amplitude_m = 0, amplitude_rad = 0;
 
   Tremor(uint64_t seed, double mm, double deg) : amplitude_m(mm * 1e-3), amplitude_rad(deg * kDeg) {
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> f(3, 9), p(0, 2 * kPi);
+    SplitMix64Stream rng{seed};
     for (auto& axis : hz)
-      for (double& x : axis) x = f(rng);
+      for (double& x : axis) x = 3 + 6 * rng.Uniform();
     for (auto& axis : phase)
-      for (double& x : axis) x = p(rng);
+      for (double& x : axis) x = 2 * kPi * rng.Uniform();
   }
   // The tremor at t: a translation (m) and a rotation vector (rad) in the face frame.
   Eigen::Isometry3d At(double t) const {
@@ -60,10 +59,11 @@ struct Tremor {
 };
 
 // A pose perturbed by tracking noise (each axis: `mm` and a rotation vector of `deg`).
-Eigen::Isometry3d Noisy(const Eigen::Isometry3d& X, double mm, double deg, std::mt19937_64* rng) {
+Eigen::Isometry3d Noisy(const Eigen::Isometry3d& X, double mm, double deg, SplitMix64Stream* rng) {
   if (mm == 0 && deg == 0) return X;
-  std::normal_distribution<double> n(0, 1);
-  Eigen::Vector3d t(n(*rng), n(*rng), n(*rng)), w(n(*rng), n(*rng), n(*rng));
+  const double t0 = rng->Normal(), t1 = rng->Normal(), t2 = rng->Normal();
+  const double w0 = rng->Normal(), w1 = rng->Normal(), w2 = rng->Normal();
+  Eigen::Vector3d t(t0, t1, t2), w(w0, w1, w2);
   Eigen::Isometry3d E = Eigen::Isometry3d::Identity();
   E.translation() = t * mm * 1e-3;
   w *= deg * kDeg;
@@ -109,9 +109,9 @@ FreehandRecording Record(const Setup& s, const ScanConfig& scan, const Calibrati
                          uint64_t seed, uint64_t streams, double* render_s) {
   const FreehandConfig& fh = cal.freehand;
   const FacePath path(cal.trajectory, Eigen::Isometry3d::Identity(), 0, &segments);
-  const Tremor tremor(seed ^ (streams + kTremorStream), fh.tremor_mm, fh.tremor_deg);
-  std::mt19937_64 noise(seed ^ (streams + kNoiseStream)), occlusion(seed ^ (streams + kOcclusionStream));
-  std::uniform_real_distribution<double> u01(0, 1);
+  const Tremor tremor(Mix64(seed ^ (streams + kTremorStream)), fh.tremor_mm, fh.tremor_deg);
+  // Counter-based streams (pipeline/core/random.h): tremor, noise and occlusions drawn apart.
+  SplitMix64Stream noise{Mix64(seed ^ (streams + kNoiseStream))}, occlusion{Mix64(seed ^ (streams + kOcclusionStream))};
   // The true image pose at t: the face path, the hand's tremor, the image in the face.
   Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
   const Eigen::Vector3d w(fh.hand_turn_deg[0] * kDeg, fh.hand_turn_deg[1] * kDeg, fh.hand_turn_deg[2] * kDeg);
@@ -147,7 +147,7 @@ FreehandRecording Record(const Setup& s, const ScanConfig& scan, const Calibrati
     // The tracker's report at the image's time: the probe pose of t + delay, each marker noisy.
     const Eigen::Isometry3d X_TP = X_TI(t + s.delay_s) * s.truth.X_PI.inverse();
     r.probe_to_tracker_mm.push_back(Mm(Noisy(X_tracker_T * X_TP, fh.tracking_noise_mm, fh.tracking_noise_deg, &noise)));
-    const bool ok = u01(occlusion) >= fh.invalid_tracking_fraction;
+    const bool ok = occlusion.Uniform() > fh.invalid_tracking_fraction;
     r.reference_ok.push_back(ok);
     r.reference_to_tracker_mm.push_back(
         ok ? Mm(Noisy(X_tracker_T * s.X_T_reference, fh.tracking_noise_mm, fh.tracking_noise_deg, &noise))
