@@ -8,7 +8,7 @@
 #include "tests/pipeline/calibration/plus_recordings.h"
 
 namespace bifurc {
-namespace {
+namespace calibration_validation_test {
 
 // One N-wire in the plane z = 0 of W: sides along y at x = 0 and x = 30 mm, the middle wire from
 // (5, 0) to (25, 40) mm.
@@ -123,5 +123,5 @@ TEST(EvaluateCalibration, ReproducesPlusReportedErrorsOnItsOwnPoints) {
   }
 }
 
-}  // namespace
+}  // namespace calibration_validation_test
 }  // namespace bifurc

@@ -8,7 +8,7 @@
 #include "pipeline/core/small_helpers.h"
 
 namespace bifurc {
-namespace {
+namespace image_plane_test {
 
 using internal::kDeg;
 
@@ -64,5 +64,5 @@ TEST(ImagePlane, ImagePointDistancesAreOfTheCornersAndTheCentre) {
   EXPECT_NEAR(ImagePointMeanDistanceMm(a, c, 101, 51), (0 + 1 + 0 + 1 + 0.5) / 5, 1e-12);
 }
 
-}  // namespace
+}  // namespace image_plane_test
 }  // namespace bifurc

@@ -12,7 +12,7 @@
 #include "tests/pipeline/calibration/plus_recordings.h"
 
 namespace bifurc {
-namespace {
+namespace n_wire_test {
 
 using internal::kDeg;
 
@@ -169,5 +169,5 @@ TEST(NWiresOf, RefusesPatternsThatAreNotNWires) {
   }
 }
 
-}  // namespace
+}  // namespace n_wire_test
 }  // namespace bifurc

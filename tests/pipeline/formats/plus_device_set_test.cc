@@ -10,7 +10,7 @@
 #include "tests/pipeline/formats/test_sweep.h"
 
 namespace bifurc::formats {
-namespace {
+namespace plus_device_set_test {
 
 namespace fs = std::filesystem;
 
@@ -150,5 +150,5 @@ TEST(PlusDeviceSet, BadFilesAreOneLineNamingTheFileTheElementAndTheValue) {
   fs::remove_all(dir);
 }
 
-}  // namespace
+}  // namespace plus_device_set_test
 }  // namespace bifurc::formats

@@ -7,7 +7,7 @@
 #include "pipeline/core/check.h"
 
 namespace bifurc::formats {
-namespace {
+namespace transform_repository_test {
 
 Eigen::Matrix4d Pose(double angle, const Eigen::Vector3d& axis, const Eigen::Vector3d& t_mm) {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
@@ -106,5 +106,5 @@ TEST(ParseMatrixText, SixteenNumbersAndTheLastRow) {
   EXPECT_EQ(error("1 0 0 0 0 1 0 0 0 0 1 0 0 0 1 1"), "F: last row must be 0 0 0 1 (got 1 0 0 0 0 1 0 0 0 0 1 0 0 0 1 1)");
 }
 
-}  // namespace
+}  // namespace transform_repository_test
 }  // namespace bifurc::formats

@@ -13,7 +13,7 @@
 #include "sim/calibration/wire_phantom.h"
 
 namespace bifurc {
-namespace {
+namespace freehand_calibration_test {
 
 // An fCal-like phantom: three stacked N-wires, 30 mm wide, diagonals 5 mm inside.
 CalibrationSectionConfig FcalLike() {
@@ -118,5 +118,5 @@ TEST(SimulateFreehandCalibration, OcclusionsAndItsRefusals) {
   }
 }
 
-}  // namespace
+}  // namespace freehand_calibration_test
 }  // namespace bifurc
