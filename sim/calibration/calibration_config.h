@@ -195,6 +195,18 @@ enum class CalibrationAcquisition {
 BIFURC_ENUM_NAMES(CalibrationAcquisition, {CalibrationAcquisition::kRobot, "robot"},
                   {CalibrationAcquisition::kFreehand, "freehand"});
 
+/// A rigid pose a freehand recording's scenario gives (a marker, the tracker, the image in a
+/// frame): CalibrationConfig's translation_mm and rotation_wxyz, bounded as scenario keys are.
+struct TrackedPoseConfig : CalibrationConfig {
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("translation_mm", &translation_mm, "origin in the parent frame (mm)",
+             Range::Closed(-3000, 3000).Because("an optical tracker sees about 3 m; what it relates lies within that"));
+    a->Visit("rotation_wxyz", &rotation_wxyz, "rotation in the parent frame as a unit quaternion w, x, y, z",
+             Range::Closed(-1, 1).Because("the components of a unit quaternion"));
+  }
+};
+
 /// A freehand tracked calibration recording as PLUS makes one (docs/calibration.md, "A
 /// simulated freehand recording"): an optical tracker sees a marker on the probe (frame P) and a
 /// reference marker fixed to the phantom; each image comes with ProbeToTracker and
@@ -203,9 +215,9 @@ BIFURC_ENUM_NAMES(CalibrationAcquisition, {CalibrationAcquisition::kRobot, "robo
 /// image's true pixel spacing and skew differ from the nominal (probe) ones by the errors here.
 struct FreehandConfig {
   /// Nominal image frame I in the probe marker frame P (what a CAD model of the marker mount says).
-  CalibrationConfig image_in_marker{{-20, 15, 120}, {0.9238795, 0, 0.3826834, 0}};
-  CalibrationConfig tracker_in_phantom{{100, -900, 600}, {0.8660254, -0.5, 0, 0}};  ///< the camera in T
-  CalibrationConfig reference_in_phantom{{-60, 0, 10}, {1, 0, 0, 0}};               ///< the reference marker in T
+  TrackedPoseConfig image_in_marker{{{-20, 15, 120}, {0.9238795, 0, 0.3826834, 0}}};
+  TrackedPoseConfig tracker_in_phantom{{{100, -900, 600}, {0.8660254, -0.5, 0, 0}}};  ///< the camera in T
+  TrackedPoseConfig reference_in_phantom{{{-60, 0, 10}, {1, 0, 0, 0}}};               ///< the reference marker in T
   std::array<double, 2> pixel_spacing_error_percent{0, 0};  ///< true spacing = nominal * (1 + e / 100)
   double skew_deg = 0;             ///< the true image axes meet at 90 - skew
   double tracking_noise_mm = 0;    ///< per frame and marker, each axis (std)

@@ -141,6 +141,8 @@ TEST(KeyBounds, JustInsideEachBoundLoads) {
       "segmentation.classical.min_area_mm2", "segmentation.classical.max_area_mm2",  // min < max
       "segmentation.classical.min_depth_mm", "segmentation.classical.max_depth_mm",
       "calibration.phantom.water_depth_mm",                       // below the wires
+      // A component at +-1 with the other defaults is no unit quaternion (Validate).
+      "calibration.freehand.image_in_marker.rotation_wxyz", "calibration.freehand.tracker_in_phantom.rotation_wxyz",
   };
   for (const KeyDoc& k : rows) {
     for (const bool low : {true, false}) {
