@@ -55,6 +55,7 @@ void RunDetect(const DetectOptions& o) {
   if (sequence) imported = formats::ReadSequenceSweep(o.sweep_dir, o.sequence);
   const RecordedSweep sweep = sequence ? imported.sweep : ReadSweep(o.sweep_dir);
   if (!imported.warning.empty()) std::cerr << "bifurc detect: warning: " << imported.warning << "\n";
+  for (const std::string& note : imported.notes) std::cerr << "bifurc detect: note: " << note << "\n";
   // Typing evidence the sweep lacks fails before its frames are read.
   if (config.vessel_typing != VesselTypingMode::kNone) CheckRecordedTyping(sweep, config, o.sweep_dir);
   std::vector<cv::Mat> masks;
