@@ -1,7 +1,8 @@
 # bifurc::core — the foundations every target uses: errors and the always-on check macro
 # (check.h), file reading and atomic writes (file_io.h), strict YAML (yaml_archive.h) and JSON
 # (strict_json.h), poses (pose.h), image files (image_io.h), recorded sweeps (recorded_sweep.h),
-# the counter-based random source (random.h), the lazy loader of optional libraries (lazy_library.h)
+# the counter-based random source (random.h), the lazy loader of optional libraries (lazy_library.h),
+# commands from outside run without a shell in a process group with a timeout (command.h)
 # and small shared helpers (small_helpers.h). Uses no other target of the project.
 # Image files (image_io.cc): libpng, libdeflate (the direct grayscale PNG path), and libtiff,
 # which is dlopen'ed by its soname on first use (its headers only at build time), so that it
@@ -18,6 +19,7 @@ add_library(bifurc_core
   pose.cc
   image_io.cc
   lazy_library.cc
+  command.cc
   recorded_sweep.cc
 )
 add_library(bifurc::core ALIAS bifurc_core)

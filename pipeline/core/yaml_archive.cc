@@ -340,6 +340,16 @@ void YamlReader::ReadValue(const YAML::Node& n, const std::string& path, std::st
   *v = n.Scalar();
 }
 
+void YamlReader::ReadValue(const YAML::Node& n, const std::string& path, std::vector<std::string>* v,
+                           const Range&) {
+  if (!n.IsSequence()) Fail(path, n, "must be a list of strings", Describe(n));
+  v->clear();
+  for (size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar()) Fail(path + "[" + std::to_string(i) + "]", n[i], "must be a string", Describe(n[i]));
+    v->push_back(n[i].Scalar());
+  }
+}
+
 void KeyValueText::Append(double v) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.17g", v);

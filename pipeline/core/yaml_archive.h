@@ -230,6 +230,7 @@ class YamlReader {
   void ReadValue(const YAML::Node& n, const std::string& path, uint64_t* v, const Range& r);
   void ReadValue(const YAML::Node& n, const std::string& path, bool* v, const Range&);
   void ReadValue(const YAML::Node& n, const std::string& path, std::string* v, const Range&);
+  void ReadValue(const YAML::Node& n, const std::string& path, std::vector<std::string>* v, const Range&);
   template <size_t N>
   void ReadValue(const YAML::Node& n, const std::string& path, std::array<double, N>* v,
                  const Range& r) {
@@ -318,6 +319,12 @@ class YamlWriter {
   static YAML::Node ToNode(const std::vector<double>& v) {
     YAML::Node n(YAML::NodeType::Sequence);
     for (double x : v) n.push_back(ToNode(x));
+    n.SetStyle(YAML::EmitterStyle::Flow);
+    return n;
+  }
+  static YAML::Node ToNode(const std::vector<std::string>& v) {
+    YAML::Node n(YAML::NodeType::Sequence);
+    for (const std::string& x : v) n.push_back(YAML::Node(x));
     n.SetStyle(YAML::EmitterStyle::Flow);
     return n;
   }
@@ -524,6 +531,7 @@ class KeyDocWriter {
     return "[" + std::to_string(N) + " numbers]";
   }
   static std::string TypeName(const std::vector<double>*) { return "[numbers]"; }
+  static std::string TypeName(const std::vector<std::string>*) { return "[strings]"; }
   template <typename T>
   static std::string TypeName(const T*) {
     if constexpr (std::is_enum_v<T>) return "enum";

@@ -47,6 +47,8 @@ struct Bifurcation {
   int source_track_a = 0, source_track_b = 0;            ///< of the earliest pair
   int pair_count = 0;
   std::optional<InsertionPoint> insertion;               ///< none if no cranial point exists
+  /// How sure a method from outside is of it (predictions.json; higher: surer); BIFURC gives none.
+  std::optional<double> confidence;
 };
 
 /// All pairs and the bifurcations they form, ordered by time.

@@ -1,18 +1,21 @@
 # bifurc::segmentation — vessel masks from B-mode frames: the backends oracle (the exact labels),
 # degraded (the labels with measured-looking errors), classical (thresholds and shape filters)
 # and learned (a U-Net run by OpenCV DNN through a plugin), with their configuration
-# (segmentation_config.h), the backend table (backends.h) and the shipped model (models/).
-# Uses bifurc::core only.
+# (segmentation_config.h), the backend table (backends.h) and the shipped model (models/); and
+# segmentations from outside: command (a program run once per sweep) and python (a function the
+# Python module gives), segmentation_command.h. Uses bifurc::core, and bifurc::formats for the
+# command's file layouts (nnU-Net's names, PLUS and Slicer sequence files).
 add_library(bifurc_segmentation
   backends.cc
   segmentation.cc
   segmentation_degraded.cc
   segmentation_classical.cc
   learned_model.cc
+  segmentation_command.cc
 )
 add_library(bifurc::segmentation ALIAS bifurc_segmentation)
 target_include_directories(bifurc_segmentation PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bifurc_segmentation PUBLIC bifurc::core PRIVATE opencv_imgproc ${CMAKE_DL_LIBS})
+target_link_libraries(bifurc_segmentation PUBLIC bifurc::core PRIVATE bifurc::formats opencv_imgproc ${CMAKE_DL_LIBS})
 # Where the learned backend finds its plugin and the shipped model (also looked up beside the
 # executable: learned_model.cc).
 target_compile_definitions(bifurc_segmentation PRIVATE

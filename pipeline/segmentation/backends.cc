@@ -9,6 +9,7 @@
 #include "pipeline/core/check.h"
 #include "pipeline/core/hash.h"
 #include "pipeline/segmentation/learned_model.h"
+#include "pipeline/segmentation/segmentation_command.h"
 
 namespace bifurc {
 
@@ -120,6 +121,40 @@ std::vector<SegmentationBackend> MakeBackends() {
     b.segment = [](const SegmentationConfig& c, const SegmentationInput& in, const OnFrame& on_frame) {
       LearnedSegmenter net(ModelPathOf(c), c.threshold);
       return PerFrame(in, on_frame, [&](const cv::Mat& frame) { return net.Segment(frame); });
+    };
+    list.push_back(std::move(b));
+  }
+  {
+    SegmentationBackend b;
+    b.kind = SegmentationBackendKind::kCommand;
+    b.name = "command";
+    b.doc = "from the B-mode images: an outside program run once per sweep (docs/your-method.md)";
+    b.input = BackendInput::kBmode;
+    // Not command_timeout_s: a command that ends in time gives the same masks for any timeout
+    // (one that does not is no result and is not cached).
+    b.reads = {"command", "command_layout"};
+    b.check = CheckSegmentationCommand;
+    b.external_inputs = SegmentationCommandInputs;  // the bytes of the files the command names
+    b.describe = [](const SegmentationConfig& c, const SegmentationOutput&, nlohmann::json* j) {
+      (*j)["command"] = c.command;
+      (*j)["command_layout"] = EnumName(c.command_layout);
+    };
+    b.segment = [](const SegmentationConfig& c, const SegmentationInput& in, const OnFrame&) {
+      return SegmentWithCommand(c, in);
+    };
+    list.push_back(std::move(b));
+  }
+  {
+    SegmentationBackend b;
+    b.kind = SegmentationBackendKind::kPython;
+    b.name = "python";
+    b.doc = "from the B-mode images: a Python function, bifurc.run(..., segmenter=fn) (docs/your-method.md)";
+    b.input = BackendInput::kBmode;
+    b.describe = [](const SegmentationConfig&, const SegmentationOutput& out, nlohmann::json* j) {
+      (*j)["function"] = out.external_name;
+    };
+    b.segment = [](const SegmentationConfig& c, const SegmentationInput& in, const OnFrame&) {
+      return SegmentWithExternal(c, in);
     };
     list.push_back(std::move(b));
   }

@@ -6,14 +6,28 @@
 /// `classical`, `learned` (an ONNX network: learned_model.h). Model and measured
 /// quality: docs/segmentation.md.
 
+#include <atomic>
 #include <cstdint>
 #include <opencv2/core.hpp>
 #include <functional>
+#include <string>
 #include <vector>
 
+#include "pipeline/core/recorded_sweep.h"
 #include "pipeline/segmentation/segmentation_config.h"
 
 namespace bifurc {
+
+struct SegmentationInput;
+
+/// A segmenter a caller gives in memory (backend `python`: the Python module's
+/// `segmenter=fn`; docs/your-method.md). Its masks are checked like a command's
+/// (BinaryMasksFromOutside, segmentation_command.h).
+struct ExternalSegmenter {
+  std::string name;  ///< what result.json calls it (the function's qualified name)
+  /// One mask per B-mode frame of `input` (CV_8UC1 or CV_16UC1, non-zero = vessel).
+  std::function<std::vector<cv::Mat>(const SegmentationInput& input)> segment;
+};
 
 /// What a backend sees of a scan. `bmode` is needed by image-based backends (classical, learned),
 /// `labels` by the label-based ones (oracle, degraded) and by IoU; either may be empty when
@@ -27,12 +41,21 @@ struct SegmentationInput {
   /// Mean distance between consecutive image planes (degraded: converts split_lag_mm to frames).
   double frame_spacing_m = 0.05 / 30;
   uint64_t seed = 1;            ///< randomness of the degraded backend
+  // What the backends from outside (command, python) also get:
+  std::string name = "sweep";       ///< the sweep's name: the nnunet layout's case ids are NAME_fNNNNN
+  std::vector<int> frame_numbers;   ///< frames.csv's frame numbers (empty: 0, 1, ...)
+  /// The sweep's header and poses (the plus and slicer layouts write them); null: identity
+  /// poses at 30 frames a second.
+  const RecordedSweep* sweep = nullptr;
+  const ExternalSegmenter* external = nullptr;  ///< backend python: the caller's function
+  const std::atomic<bool>* cancel = nullptr;    ///< backend command: stops the command (CommandCancelled)
 };
 
 /// A backend's output.
 struct SegmentationOutput {
   std::vector<cv::Mat> masks;  ///< CV_8UC1 per frame, 255 vessel, 0 background
   double degraded_strength = 0;  ///< degraded: the strength the calibration chose
+  std::string external_name;     ///< python: the function's name
 };
 
 /// Per-frame and mean quality of masks against the exact binary masks.

@@ -6,6 +6,7 @@
 /// parameters of each. Data only; the backends are in segmentation.h. Model and sources: docs/segmentation.md.
 
 #include <string>
+#include <vector>
 
 #include "pipeline/core/yaml_archive.h"
 
@@ -18,6 +19,8 @@ enum class SegmentationBackendKind {
   kDegraded,   ///< the exact mask with the paper's kinds of error, calibrated to target_iou
   kClassical,  ///< from the B-mode image alone: speckle reduction, dark regions, morphology, filters
   kLearned,    ///< from the B-mode image alone: an ONNX network (a U-Net) run by OpenCV DNN
+  kCommand,    ///< from the B-mode images: an outside program run once per sweep (segmentation_command.h)
+  kPython,     ///< from the B-mode images: a Python function given to bifurc.run(..., segmenter=fn)
 };
 /// The YAML names, from the backend table (backends.cc).
 template <>
@@ -176,6 +179,17 @@ struct ClassicalConfig {
   }
 };
 
+/// How the `command` backend hands a sweep's frames to its program and reads the masks back
+/// (segmentation.command_layout; pipeline/segmentation/segmentation_command.h).
+enum class CommandLayout {
+  kPng,     ///< $IN/NNNNN.png 8-bit B-mode per frame -> $OUT/NNNNN.png masks, same names
+  kNnunet,  ///< nnU-Net v2's names: $IN/CASE_0000.png -> $OUT/CASE.png (nnUNetv2_predict -i $IN -o $OUT)
+  kPlus,    ///< $IN/bmode.mha, a PLUS sequence file -> one .mha sequence of masks in $OUT
+  kSlicer,  ///< $IN/bmode.seq.nrrd, a 3D Slicer volume sequence -> one .seq.nrrd of masks in $OUT
+};
+BIFURC_ENUM_NAMES(CommandLayout, {CommandLayout::kPng, "png"}, {CommandLayout::kNnunet, "nnunet"},
+                  {CommandLayout::kPlus, "plus"}, {CommandLayout::kSlicer, "slicer"});
+
 /// Scenario section `segmentation`.
 struct SegmentationConfig {
   SegmentationBackendKind backend = SegmentationBackendKind::kOracle;
@@ -187,6 +201,11 @@ struct SegmentationConfig {
   /// A relative path is taken from the current directory.
   std::string model;
   double threshold = 0.5;  ///< learned: a pixel is vessel where the network's probability exceeds this
+  /// command: the program and its arguments (run without a shell, once per sweep), with the
+  /// placeholders $IN, $OUT, $SPACING_X_MM, $SPACING_Y_MM (docs/your-method.md).
+  std::vector<std::string> command;
+  CommandLayout command_layout = CommandLayout::kPng;  ///< command: how frames go in and masks come out
+  double command_timeout_s = 600;  ///< command: killed with its process group when it runs longer
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -199,6 +218,14 @@ struct SegmentationConfig {
     a->Visit("model", &model, "learned: ONNX model file (empty: the shipped model)");
     a->Visit("threshold", &threshold, "learned: probability above which a pixel is vessel",
              Range::Open(0, 1).Because("a probability strictly inside: 0 or 1 keeps all or nothing"));
+    a->Visit("command", &command,
+             "command: the segmenter's argv, run without a shell once per sweep; $IN, $OUT, $SPACING_X_MM, "
+             "$SPACING_Y_MM are replaced (docs/your-method.md)");
+    a->Visit("command_layout", &command_layout,
+             "command: png (NNNNN.png in and out) | nnunet (CASE_0000.png in, CASE.png out) | plus (bmode.mha in, "
+             "a .mha of masks out) | slicer (bmode.seq.nrrd in, a .seq.nrrd of masks out)");
+    a->Visit("command_timeout_s", &command_timeout_s, "command: seconds before it is killed with its process group",
+             Range::LeftOpen(0, 86400).Because("a day: a command that runs longer on one sweep has hung"));
   }
   void Validate() const;
 };

@@ -20,6 +20,7 @@ add_library(bifurc_cli STATIC
   cmd_sweep.cc
   cmd_merge.cc
   cmd_report.cc
+  cmd_score.cc
   render_command.cc
 )
 add_library(bifurc::cli ALIAS bifurc_cli)

@@ -27,6 +27,7 @@ std::unique_ptr<CLI::App> MakeApp(bool parse_only) {
   AddMergeCommand(app.get());
   AddReportCommand(app.get());
   AddCacheCommand(app.get());
+  AddScoreCommand(app.get());
   // The top-level app's parse-complete callback runs after every check and before the
   // subcommands' callbacks (CLI11 App::run_callback).
   if (parse_only) app->parse_complete_callback([] { throw ParsedOnly{}; });

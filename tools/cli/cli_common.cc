@@ -1,5 +1,8 @@
 #include "tools/cli/cli_common.h"
 
+#include <cmath>
+#include <cstdlib>
+
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -83,6 +86,21 @@ CLI::Option* AddOutOption(CLI::App* cmd, std::string* out, const std::string& he
 
 CLI::Option* AddJobsOption(CLI::App* cmd, int* jobs, const std::string& help) {
   return cmd->add_option("--jobs", *jobs, help)->check(CLI::Range(0, 1024));
+}
+
+void AddMatchOptions(CLI::App* cmd, double* match_mm, std::string* matching) {
+  cmd->add_option("--match-mm", *match_mm, "a detection within this distance of a true carina matches it")
+      ->check(CLI::Validator(
+          [](std::string& v) -> std::string {
+            char* end = nullptr;
+            const double d = std::strtod(v.c_str(), &end);
+            if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(d) || !(d > 0))
+              return "must be a positive number of millimetres (got " + v + ")";
+            return "";
+          },
+          "MM > 0"));
+  cmd->add_option("--matching", *matching, "hungarian | nearest_first: one-to-one matching rule")
+      ->check(CLI::IsMember({"hungarian", "nearest_first"}));
 }
 
 CLI::Option* AddQuietFlag(CLI::App* cmd, bool* quiet, const std::string& help) {

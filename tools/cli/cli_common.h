@@ -48,6 +48,10 @@ CLI::Option* AddOutOption(CLI::App* cmd, std::string* out, const std::string& he
 /// `--jobs N`: threads in [0, 1024]; 0 means all cores.
 CLI::Option* AddJobsOption(CLI::App* cmd, int* jobs, const std::string& help);
 
+/// `--match-mm MM` (a positive number of millimetres) and `--matching hungarian|nearest_first`:
+/// how detections are matched to true carinas when a command scores (detect --truth, score).
+void AddMatchOptions(CLI::App* cmd, double* match_mm, std::string* matching);
+
 /// `--quiet`, a flag.
 CLI::Option* AddQuietFlag(CLI::App* cmd, bool* quiet, const std::string& help = "print nothing on success");
 

@@ -48,6 +48,7 @@ void RunDetect(const DetectOptions& o) {
   PrepareOutputDir(o.out);
   const PipelineConfig config = ResolveDetectConfig(o.preset, o.config_file, o.sets);
   const std::optional<SegmentationConfig> segmentation = DetectSegmentationOf(o.sets);
+  const std::optional<MethodConfig> method = DetectMethodOf(o.sets);  // a method from outside
   // A recorded-sweep folder, or one sequence file (PLUS .mha/.mhd, Slicer .seq.nrrd) of masks
   // or, with a segmentation backend, of B-mode images.
   const bool sequence = formats::IsSequenceFile(o.sweep_dir);
@@ -68,7 +69,24 @@ void RunDetect(const DetectOptions& o) {
   info.sweep_dir = o.sweep_dir;
   info.load_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  const PipelineResult result = DetectRecordedSweep(sweep, masks, config, o.sweep_dir);
+  PipelineResult result;
+  if (method) {
+    // The method from outside on the sweep: its B-mode when the sweep has them, the masks.
+    MethodInput in;
+    in.sweep = sweep;
+    bool images = !sequence;
+    for (const SweepFrame& f : sweep.frames) images = images && !f.image.empty();
+    if (images) in.bmode = LoadSweepImages(sweep);
+    else if (sequence && !imported.images.empty() && imported.images.front().type() == CV_8UC1 && segmentation)
+      in.bmode = imported.images;
+    in.masks = masks;
+    const Predictions predictions = RunOutsideMethod(*method, in);
+    result = PipelineResultOf(sweep, predictions);
+    WriteFileAtomic((std::filesystem::path(o.out) / "predictions.json").string(),
+                    PredictionsJson(predictions, &sweep).dump(2) + "\n");
+  } else {
+    result = DetectRecordedSweep(sweep, masks, config, o.sweep_dir);
+  }
   nlohmann::json score;
   if (!o.truth.empty()) {
     score = ScoreRecordedSweep(sweep, result.bifurcations.bifurcations, truth, o.match_mm, o.matching);
@@ -156,24 +174,13 @@ void AddDetectCommand(CLI::App* app) {
                   "YAML file with a 'pipeline:' section (keys: bifurc keys pipeline)");
   AddSetOption(cmd, &o->sets,
                "override one key: pipeline.KEY=VALUE (repeatable); segmentation.KEY=VALUE segments the\n"
-               "sweep's B-mode images with that backend (classical | learned) instead of reading masks");
+               "sweep's B-mode images with that backend (classical | learned | command) instead of reading masks;\n"
+               "method.KEY=VALUE runs a method from outside on the sweep instead of BIFURC (docs/your-method.md)");
   AddOutOption(cmd, &o->out, "output folder (created)");
   cmd->add_option("--truth", o->truth,
                   "ground_truth.json to score against (bifurcations[].carina_mm, junction_mm; in W, or\n"
                   "in L with an X_WL pose as bifurc export --robot writes): adds 'score' to result.json");
-  cmd->add_option("--match-mm", o->match_mm,
-                  "a detection within this distance of a true carina matches it")
-      ->check(CLI::Validator(
-          [](std::string& v) -> std::string {
-            char* end = nullptr;
-            const double d = std::strtod(v.c_str(), &end);
-            if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(d) || !(d > 0))
-              return "must be a positive number of millimetres (got " + v + ")";
-            return "";
-          },
-          "MM > 0"));
-  cmd->add_option("--matching", o->matching, "hungarian | nearest_first: one-to-one matching rule")
-      ->check(CLI::IsMember({"hungarian", "nearest_first"}));
+  AddMatchOptions(cmd, &o->match_mm, &o->matching);
   AddQuietFlag(cmd, &o->quiet);
   // Every pipeline key, with its default (pigs preset) and meaning, for --set and --config;
   // built when --help asks for it, not for every command line (each default is emitted as YAML).

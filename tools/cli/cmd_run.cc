@@ -4,6 +4,7 @@
 /// outputs are those of tools/report/run_report.h, then report.html (tools/report/report.h) with its
 /// viewer data (report_data/, tools/report/viewer_data.h).
 
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -37,6 +38,8 @@ void Execute(const RunCommandOptions& o) {
   const Scenario s = LoadScenario(o.scenario, o.overrides);
   RunOptions ro;
   ro.jobs = o.jobs;
+  // As bifurc dataset names the anatomy (the nnunet command layout's case ids).
+  ro.name = std::filesystem::path(o.scenario).stem().string() + "-seed" + std::to_string(s.seed);
   ReportOptions report;
   report.figures = !o.no_figures;
   if (!o.save.empty()) {
@@ -58,7 +61,7 @@ void Execute(const RunCommandOptions& o) {
   if (report.files.doppler && !s.ultrasound.doppler.enabled)
     throw InputError("--save doppler: writes the colour Doppler frames, which ultrasound.doppler.enabled: false does not "
                      "simulate; set ultrasound.doppler.enabled: true");
-  const int total = static_cast<int>(StageNames().size());
+  const int total = static_cast<int>(StageNamesOf(s).size());
   int index = 0;
   // Frames done / total, elapsed and time left on a terminal (tools/runner/progress.h).
   auto progress = std::make_shared<StageProgress>("bifurc run:", Progress::Wanted(o.quiet));

@@ -20,6 +20,7 @@
 #include "tools/report/suite_data.h"
 #include "tools/report/viewer_data.h"
 #include "tools/report/run_report.h"
+#include "tools/studies/comparison.h"
 #include "tools/studies/suite.h"
 
 namespace bifurc::cli {
@@ -174,8 +175,11 @@ void Execute(const SuiteOptions& o) {
   const fs::path out(o.out);
   WriteFileAtomic((out / "results.csv").string(), ResultsCsv(results));
   WriteFileAtomic((out / "aggregate.json").string(), agg.dump(2) + "\n");
+  // Methods side by side when the runs differ by method or segmentation (tools/studies/comparison.h).
+  const json comparison = CompareMethods(results);
+  if (!comparison.is_null()) WriteFileAtomic((out / "comparison.json").string(), comparison.dump(2) + "\n");
   std::ostringstream summary;
-  summary << AggregateSummary(suite, o.suite, results.size(), agg);
+  summary << AggregateSummary(suite, o.suite, results.size(), agg) << ComparisonText(comparison);
   const BaselineVerdict verdict = CompareSuite(suite, results, baseline, o);
   const std::vector<Regression>& regressions = verdict.regressions;
   const std::vector<std::string>& run_regressions = verdict.run_regressions;
@@ -196,6 +200,7 @@ void Execute(const SuiteOptions& o) {
   for (const Regression& reg : regressions) result["regressions"].push_back(reg.Describe());
   result["run_regressions"] = run_regressions;
   result["run_checks"] = o.run_checks;
+  result["comparison"] = comparison;
   WriteFileAtomic((out / "result.json").string(), result.dump(2) + "\n");  // last of the results
   std::string page;  // drawn from the files
   AfterResult(o.out, [&] { page = bifurc::report::WriteReportPage(o.out, {false, ""}); });

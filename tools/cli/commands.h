@@ -22,5 +22,6 @@ void AddSweepCommand(CLI::App* app);   ///< bifurc sweep BASE --param K=SPEC --o
 void AddMergeCommand(CLI::App* app);   ///< bifurc merge SHARD_DIR... --out DIR
 void AddReportCommand(CLI::App* app);  ///< bifurc report DIR (report.html of an output folder)
 void AddCacheCommand(CLI::App* app);   ///< bifurc cache [--clear] (the on-disk anatomy cache)
+void AddScoreCommand(CLI::App* app);   ///< bifurc score PREDICTIONS.json --truth F --out DIR
 
 }  // namespace bifurc::cli

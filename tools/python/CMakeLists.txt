@@ -24,7 +24,8 @@ pybind11_add_module(bifurc_python MODULE NO_EXTRAS
   detect_bindings.cc
   phantom_bindings.cc
   batch_bindings.cc
-  stream_bindings.cc)
+  stream_bindings.cc
+  outside_bindings.cc)
 set_target_properties(bifurc_python PROPERTIES
   OUTPUT_NAME _bifurc
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/bifurc)

@@ -6,6 +6,7 @@
 #include "pipeline/scoring/scoring.h"
 #include "tools/python/binding.h"
 #include "tools/runner/runner.h"
+#include "tools/studies/comparison.h"
 #include "tools/studies/suite.h"
 #include "tools/studies/sweep.h"
 
@@ -14,12 +15,18 @@ namespace bifurc::python {
 void BindBatch(py::module_& m) {
   m.def(
       "suite",
-      [](const std::string& path, const std::vector<std::string>& overrides, int jobs, py::object progress) {
+      [](const std::string& path, const std::vector<std::string>& overrides, int jobs, py::object progress,
+         py::object segmenter, py::object method) {
         const Suite suite = LoadSuite(path, overrides);
+        const PyOutside outside = OutsideFunctions(segmenter, method);  // for the runs whose backend is python
         std::vector<SuiteRunResult> results = RunJob(progress, [&](Job& job) {
           // The suite as `bifurc suite` runs it (tools/studies/suite.h), each run posted as it ends.
           SuiteRunOptions so;
           so.jobs = jobs;
+          so.segmenter = outside.segmenter.get();
+          so.segmenter_token = outside.segmenter_token;
+          so.method = outside.method.get();
+          so.method_token = outside.method_token;
           so.cancel = &job.cancel;
           so.on_run_done = [&](size_t i, const RunResult&, SuiteRunResult* x) {
             job.Post({{"run", x->run.id}, {"index", i + 1}, {"total", suite.runs.size()},
@@ -44,9 +51,12 @@ void BindBatch(py::module_& m) {
         out["file"] = suite.file;
         out["runs"] = runs;
         out["aggregate"] = JsonToPython(AggregateMetrics(results));
+        const nlohmann::json comparison = CompareMethods(results);
+        out["comparison"] = comparison.is_null() ? py::object(py::none()) : JsonToPython(comparison);
         return out;
       },
-      py::arg("path"), py::arg("overrides"), py::arg("jobs") = 0, py::arg("progress") = py::none());
+      py::arg("path"), py::arg("overrides"), py::arg("jobs") = 0, py::arg("progress") = py::none(),
+      py::arg("segmenter") = py::none(), py::arg("method") = py::none());
 
   m.def(
       "sweep",

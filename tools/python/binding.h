@@ -20,6 +20,7 @@
 #include <deque>
 #include <exception>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -32,6 +33,9 @@
 #include "pipeline/method/pipeline.h"
 #include "pipeline/core/recorded_sweep.h"
 #include "pipeline/core/yaml_archive.h"
+#include "pipeline/method/outside_method.h"
+#include "pipeline/segmentation/segmentation.h"
+#include "tools/runner/run_options.h"
 #include "tools/runner/scenario.h"
 
 namespace bifurc::python {
@@ -268,6 +272,26 @@ auto RunJob(const py::object& progress, F&& work) -> decltype(work(std::declval<
   if constexpr (!std::is_void_v<R>) return std::move(*value);
 }
 
+// --- Methods and segmentations from Python (outside_bindings.cc) ------------------------------
+
+/// A Python value (dict, list, tuple, str, bool, int, float, None, numpy arrays and scalars) as
+/// JSON, NaN kept as a number (the library's checks name it). @throws InputError naming `path`.
+nlohmann::json JsonFromPython(py::handle value, const std::string& path);
+
+/// The functions of segmenter=fn and method=fn as the library's backends `python` take them,
+/// with their stage-key identities (a new one per call). Made and destroyed with the GIL held.
+struct PyOutside {
+  std::shared_ptr<ExternalSegmenter> segmenter;
+  std::string segmenter_token;
+  std::shared_ptr<ExternalMethod> method;
+  std::string method_token;
+  /// Sets RunOptions::segmenter, method and their tokens.
+  void ApplyTo(RunOptions* options) const;
+};
+
+/// None for either: none. @throws InputError for a value that is not callable.
+PyOutside OutsideFunctions(const py::object& segmenter, const py::object& method);
+
 // --- Registration (one function per binding file) ---------------------------------------------
 
 void BindRun(py::module_& m);
@@ -275,5 +299,6 @@ void BindDetect(py::module_& m);
 void BindPhantom(py::module_& m);
 void BindBatch(py::module_& m);
 void BindStream(py::module_& m);
+void BindOutside(py::module_& m);
 
 }  // namespace bifurc::python

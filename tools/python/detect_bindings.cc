@@ -49,10 +49,11 @@ void CheckRequest(const DetectRequest& q) {
 // The frames loaded (masks, or B-mode when the request segments): the pipeline and the score,
 // as RunDetect (tools/cli/cmd_detect.cc) does.
 void DetectInMemory(const DetectRequest& q, std::vector<cv::Mat> frames, const std::string& source,
-                    std::chrono::steady_clock::time_point t0, PyDetectResult* out) {
+                    std::chrono::steady_clock::time_point t0, const ExternalSegmenter* segmenter, PyDetectResult* out) {
   const std::optional<SegmentationConfig> segmentation = DetectSegmentationOf(q.sets);
-  std::vector<cv::Mat> masks =
-      segmentation ? SegmentSweepImages(out->sweep, std::move(frames), *segmentation, source) : std::move(frames);
+  std::vector<cv::Mat> masks = segmentation ? SegmentSweepImages(out->sweep, std::move(frames), *segmentation, source,
+                                                                 segmenter)
+                                            : std::move(frames);
   SweepTruth truth;
   const bool scored = !q.truth_file.empty() || !q.truth_text.empty();
   if (!q.truth_file.empty()) truth = ReadTruth(q.truth_file);
@@ -161,8 +162,10 @@ void BindDetect(py::module_& m) {
       [](const std::string& path, const std::string& preset, const std::string& config_file,
          const std::vector<std::string>& sets, const std::string& truth_file, const std::string& truth_text,
          double match_mm, const std::string& matching, const std::string& probe_to_world,
-         const std::string& image_to_probe, const std::string& calibration, py::object progress) {
+         const std::string& image_to_probe, const std::string& calibration, py::object progress,
+         py::object segmenter) {
         const DetectRequest q = RequestOf(preset, config_file, sets, truth_file, truth_text, match_mm, matching);
+        const PyOutside outside = OutsideFunctions(segmenter, py::none());
         return RunJob(progress, [&](Job&) {
           const auto t0 = std::chrono::steady_clock::now();
           PyDetectResult d;
@@ -178,13 +181,13 @@ void BindDetect(py::module_& m) {
             d.sweep = ReadSweep(path);
             frames = segmenting ? LoadSweepImages(d.sweep) : LoadSweepMasks(d.sweep);
           }
-          DetectInMemory(q, std::move(frames), path, t0, &d);
+          DetectInMemory(q, std::move(frames), path, t0, outside.segmenter.get(), &d);
           return d;
         });
       },
       py::arg("path"), py::arg("preset"), py::arg("config_file"), py::arg("sets"), py::arg("truth_file"),
       py::arg("truth_text"), py::arg("match_mm"), py::arg("matching"), py::arg("probe_to_world"),
-      py::arg("image_to_probe"), py::arg("calibration"), py::arg("progress"));
+      py::arg("image_to_probe"), py::arg("calibration"), py::arg("progress"), py::arg("segmenter") = py::none());
 
   m.def(
       "detect_arrays",
@@ -192,9 +195,10 @@ void BindDetect(py::module_& m) {
          py::handle image_to_probe, double pose_time_offset_s, std::vector<int> frame_numbers,
          const std::string& preset, const std::string& config_file, const std::vector<std::string>& sets,
          const std::string& truth_file, const std::string& truth_text, double match_mm, const std::string& matching,
-         py::object progress) {
+         py::object progress, py::object segmenter) {
         const auto t0 = std::chrono::steady_clock::now();
         const DetectRequest q = RequestOf(preset, config_file, sets, truth_file, truth_text, match_mm, matching);
+        const PyOutside outside = OutsideFunctions(segmenter, py::none());
         // With the GIL: the arrays' memory as frames (no copy), the poses and the sweep.
         std::vector<cv::Mat> mats = FramesFromArray(frames, "frames");
         const std::vector<Eigen::Isometry3d> X_WP = PosesFromPython(poses, "poses");
@@ -211,14 +215,14 @@ void BindDetect(py::module_& m) {
                                 times_s, frame_numbers, pixel_spacing_mm, X_PI, pose_time_offset_s);
         return RunJob(progress, [&](Job&) {
           d.config = ResolveDetectConfig(q.preset, q.config_file, q.sets);
-          DetectInMemory(q, std::move(mats), "(arrays)", t0, &d);
+          DetectInMemory(q, std::move(mats), "(arrays)", t0, outside.segmenter.get(), &d);
           return std::move(d);
         });
       },
       py::arg("frames"), py::arg("poses"), py::arg("times_s"), py::arg("pixel_spacing_mm"),
       py::arg("image_to_probe"), py::arg("pose_time_offset_s"), py::arg("frame_numbers"), py::arg("preset"),
       py::arg("config_file"), py::arg("sets"), py::arg("truth_file"), py::arg("truth_text"), py::arg("match_mm"),
-      py::arg("matching"), py::arg("progress"));
+      py::arg("matching"), py::arg("progress"), py::arg("segmenter") = py::none());
 
   // A recorded sweep (folder or sequence file) as arrays: what detect_arrays takes.
   m.def(

@@ -92,5 +92,6 @@ PYBIND11_MODULE(_bifurc, m) {
   BindDetect(m);
   BindPhantom(m);
   BindBatch(m);
+  BindOutside(m);
   BindStream(m);
 }

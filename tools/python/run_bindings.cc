@@ -157,11 +157,17 @@ void BindRun(py::module_& m) {
       .def("frame_detections",
            [](const PyRunResult& p) { return DetectionsTable(p.r->poses->sweep, p.r->pipeline); })
       .def("labels_info", [](const PyRunResult& p) { return JsonToPython(p.r->frames->label_info); })
-      .def("artery_ids", [](const PyRunResult& p) { return p.r->frames->artery_ids; });
+      .def("artery_ids", [](const PyRunResult& p) { return p.r->frames->artery_ids; })
+      .def("predictions", [](const PyRunResult& p) {
+        return JsonToPython(PredictionsJson(RunPredictions(*p.r), &p.r->poses->sweep));
+      });
 
   m.def(
       "run",
-      [](const PyScenario& s, StageCache* cache, int jobs, bool envelope, bool native, py::object progress) {
+      [](const PyScenario& s, StageCache* cache, int jobs, bool envelope, bool native, py::object progress,
+         py::object segmenter, py::object method, const std::string& name) {
+        // The functions of segmenter=fn and method=fn (the backends python), made with the GIL.
+        const PyOutside outside = OutsideFunctions(segmenter, method);
         auto r = RunJob(progress, [&](Job& job) {
           RunOptions o;
           o.jobs = jobs;
@@ -169,7 +175,9 @@ void BindRun(py::module_& m) {
           o.keep_native = native;
           o.cache = cache;
           o.cancel = &job.cancel;
-          const int total = static_cast<int>(StageNames().size());
+          o.name = name;
+          outside.ApplyTo(&o);
+          const int total = static_cast<int>(StageNamesOf(s.value).size());
           int index = 0;
           o.on_stage = [&](const StageTime& t) {
             job.Post({{"stage", t.stage}, {"seconds", t.seconds}, {"cached", t.cached}, {"index", ++index},
@@ -180,7 +188,8 @@ void BindRun(py::module_& m) {
         return PyRunResult{std::move(r), s.name};
       },
       py::arg("scenario"), py::arg("cache") = nullptr, py::arg("jobs") = 0, py::arg("envelope") = false,
-      py::arg("native") = false, py::arg("progress") = py::none());
+      py::arg("native") = false, py::arg("progress") = py::none(), py::arg("segmenter") = py::none(),
+      py::arg("method") = py::none(), py::arg("name") = "");
 }
 
 }  // namespace bifurc::python

@@ -15,6 +15,8 @@
 #include "pipeline/segmentation/backends.h"
 #include "pipeline/core/pose.h"
 #include "pipeline/method/result_io.h"
+#include "pipeline/core/command.h"
+#include "pipeline/method/outside_method.h"
 #include "tools/runner/anatomy_truth.h"
 #include "tools/runner/image_files.h"
 #include "tools/report/run_figures.h"
@@ -115,6 +117,26 @@ void WriteRunSweep(const std::string& dir, const RunResult& r, const SweepFiles&
                     SequenceFormats{files.plus, files.slicer});
 }
 
+json MethodJson(const RunResult& r) {
+  const MethodConfig& m = r.scenario.method;
+  json j = {{"backend", EnumName(m.backend)}, {"predictions", "predictions.json"}};
+  if (m.backend == MethodBackendKind::kBifurc) j["preset"] = r.scenario.pipeline.preset;
+  if (m.backend == MethodBackendKind::kCommand) j["command"] = m.command;
+  if (r.method != nullptr) {
+    if (!r.method->function.empty()) j["function"] = r.method->function;
+    j["name"] = r.method->predictions.method;
+  }
+  return j;
+}
+
+Predictions RunPredictions(const RunResult& r) {
+  if (r.method != nullptr) return r.method->predictions;
+  Predictions p;
+  p.method = "BIFURC (pipeline preset " + r.scenario.pipeline.preset + ")";
+  p.bifurcations = r.pipeline.bifurcations.bifurcations;
+  return p;
+}
+
 json RunResultJson(const RunResult& r, const std::string& scenario_file) {
   const Scenario& s = r.scenario;
   json j;
@@ -140,6 +162,7 @@ json RunResultJson(const RunResult& r, const std::string& scenario_file) {
     d["position_mm"] = PointMmJson(found[i].position_W);
     d["time_s"] = found[i].time_s;
     d["insertion_point_mm"] = found[i].insertion ? PointMmJson(found[i].insertion->point.p_W) : json(nullptr);
+    if (found[i].confidence) d["confidence"] = *found[i].confidence;
     dets.push_back(d);
   }
   j["detections"] = dets;
@@ -155,21 +178,25 @@ json RunResultJson(const RunResult& r, const std::string& scenario_file) {
   // What the backend adds (its target IoU, its model): pipeline/segmentation/backends.h.
   const SegmentationBackend& backend = SegmentationBackendOf(s.segmentation.backend);
   if (backend.describe) backend.describe(s.segmentation, r.segmentation->output, &j["segmentation"]);
-  RunInfo info;
-  info.sweep_dir = "(in memory)";
-  json pipeline = PipelineResultJsonObject(r.poses->sweep, s.pipeline, r.pipeline, info);
-  j["pipeline"] = {{"preset", pipeline["preset"]}, {"counts", pipeline["counts"]},
-                   {"timings_ms", pipeline["timings_ms"]}, {"bifurcations", pipeline["bifurcations"]}};
-  // Vessel typing: only when pipeline.vessel_typing is on.
-  if (pipeline.contains("vessel_typing")) {
-    j["pipeline"]["vessel_typing"] = pipeline["vessel_typing"];
+  j["method"] = MethodJson(r);
+  if (r.method == nullptr) {  // BIFURC's pipeline; an outside method's is its predictions
+    RunInfo info;
+    info.sweep_dir = "(in memory)";
+    json pipeline = PipelineResultJsonObject(r.poses->sweep, s.pipeline, r.pipeline, info);
+    j["pipeline"] = {{"preset", pipeline["preset"]}, {"counts", pipeline["counts"]},
+                     {"timings_ms", pipeline["timings_ms"]}, {"bifurcations", pipeline["bifurcations"]}};
+    // Vessel typing: only when pipeline.vessel_typing is on.
+    if (pipeline.contains("vessel_typing")) {
+      j["pipeline"]["vessel_typing"] = pipeline["vessel_typing"];
+    }
   }
   j["frames"] = r.poses->sweep.frames.size();
   if (!r.poses->scan_stats.is_null()) j["scan"] = r.poses->scan_stats;
   const StageKeys keys = KeysOf(s);
   j["stage_keys"] = {{"anatomy", HashHex(keys[Stage::kAnatomy])}, {"poses", HashHex(r.poses->key)},
-                     {"frames", HashHex(r.frames->key)}, {"segmentation", HashHex(r.segmentation->key)},
-                     {"detection", HashHex(r.detection->key)}};
+                     {"frames", HashHex(r.frames->key)}, {"segmentation", HashHex(r.segmentation->key)}};
+  if (r.detection) j["stage_keys"]["detection"] = HashHex(r.detection->key);
+  if (r.method) j["stage_keys"]["method"] = HashHex(r.method->key);
   j["resolved_scenario"] = ScenarioToYaml(s);
   return j;
 }
@@ -201,7 +228,16 @@ std::string RunSummary(const RunResult& r, const std::string& scenario_file) {
   std::ostringstream os;
   os << "bifurc run " << scenario_file << ": " << EnumName(s.phantom.preset) << " anatomy, seed " << s.seed
      << "; " << EnumName(s.scan.poses) << " sweep, " << r.poses->sweep.frames.size() << " frames; "
-     << EnumName(s.segmentation.backend) << " segmentation; pipeline " << s.pipeline.preset << "\n";
+     << EnumName(s.segmentation.backend) << " segmentation; ";
+  if (r.method == nullptr) {
+    os << "pipeline " << s.pipeline.preset << "\n";
+  } else {
+    os << "method " << EnumName(s.method.backend);
+    if (s.method.backend == MethodBackendKind::kCommand) os << " " << CommandText(s.method.command);
+    if (!r.method->function.empty()) os << " " << r.method->function;
+    if (!r.method->predictions.method.empty()) os << " (" << Printable(r.method->predictions.method, 60) << ")";
+    os << "\n";
+  }
   // The target.
   os << "  target " << r.truth.target << ": ";
   if (!sc.target_covered) {
@@ -275,6 +311,8 @@ ReportFigures WriteRunReport(const std::string& dir, const RunResult& r, const s
   WriteFileAtomic((d / "ground_truth.json").string(), RunGroundTruthJson(r).dump(2) + "\n");
   WritePipelineIntermediates(dir, r.poses->sweep, r.scenario.pipeline, r.pipeline);
   WriteFileAtomic((d / "segmentation.csv").string(), SegmentationCsv(r));
+  // The method's predictions in the form of an outside method's (bifurc score reads them).
+  WriteFileAtomic((d / "predictions.json").string(), PredictionsJson(RunPredictions(r), &r.poses->sweep).dump(2) + "\n");
   if (options.save_sweep) WriteRunSweep((d / "sweep").string(), r, options.files);
   ReportFigures figures;
   if (options.figures) figures = WriteRunFigures(dir, r);

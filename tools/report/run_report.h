@@ -34,6 +34,13 @@ struct SweepFiles {
 /// `result.frames` (and `result.segmentation` for SweepFiles::segmentation).
 void WriteRunSweep(const std::string& dir, const RunResult& result, const SweepFiles& files);
 
+/// result.json `method` of a run: the backend, its command or function, predictions.json.
+nlohmann::json MethodJson(const RunResult& result);
+
+/// The run's predictions in predictions.json's form (pipeline/method/outside_method.h): an outside
+/// method's as it gave them, BIFURC's bifurcations and insertion point.
+Predictions RunPredictions(const RunResult& result);
+
 /// result.json of a run (without writing it).
 nlohmann::json RunResultJson(const RunResult& result, const std::string& scenario_file);
 

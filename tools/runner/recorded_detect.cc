@@ -9,6 +9,8 @@
 #include "pipeline/core/image_io.h"
 #include "pipeline/segmentation/segmentation.h"
 #include "pipeline/core/yaml_archive.h"
+#include "pipeline/core/file_io.h"
+#include "pipeline/method/outside_method.h"
 
 namespace bifurc {
 
@@ -27,9 +29,10 @@ PipelineConfig ResolveDetectConfig(const std::string& preset, const std::string&
                        ": unknown key (a --config file holds only a 'pipeline' section)");
   }
   for (const auto& s : sets) {
-    if (s.rfind("segmentation.", 0) == 0) continue;  // DetectSegmentationOf
+    if (s.rfind("segmentation.", 0) == 0 || s.rfind("method.", 0) == 0) continue;  // DetectSegmentationOf, DetectMethodOf
     if (s.rfind("pipeline.", 0) != 0)
-      throw InputError("--set " + s + ": detect takes only pipeline.KEY=VALUE and segmentation.KEY=VALUE overrides");
+      throw InputError("--set " + s + ": detect takes only pipeline.KEY=VALUE, segmentation.KEY=VALUE and "
+                       "method.KEY=VALUE overrides");
     ApplyOverride(&root, s, &source);
   }
   return ReadPipelineConfig(root["pipeline"], "pipeline", preset, &source);
@@ -99,6 +102,24 @@ std::optional<SegmentationConfig> DetectSegmentationOf(const std::vector<std::st
   return config;
 }
 
+std::optional<MethodConfig> DetectMethodOf(const std::vector<std::string>& sets) {
+  YamlSource source{"<command line>", {}, {}};
+  YAML::Node root(YAML::NodeType::Map);
+  bool any = false;
+  for (const auto& s : sets)
+    if (s.rfind("method.", 0) == 0) {
+      ApplyOverride(&root, s, &source);
+      any = true;
+    }
+  if (!any) return std::nullopt;
+  MethodConfig config;
+  ReadConfig(root["method"], "method", &source, &config);
+  if (config.backend == MethodBackendKind::kBifurc) return std::nullopt;
+  const MethodBackend& m = MethodBackendOf(config.backend);
+  if (m.check) m.check(config);
+  return config;
+}
+
 std::vector<cv::Mat> LoadSweepImages(const RecordedSweep& sweep) {
   std::vector<cv::Mat> images;
   const std::string csv = (std::filesystem::path(sweep.dir) / sweep.header.frames).string();
@@ -111,7 +132,8 @@ std::vector<cv::Mat> LoadSweepImages(const RecordedSweep& sweep) {
 }
 
 std::vector<cv::Mat> SegmentSweepImages(const RecordedSweep& sweep, std::vector<cv::Mat> bmode,
-                                        const SegmentationConfig& config, const std::string& source) {
+                                        const SegmentationConfig& config, const std::string& source,
+                                        const ExternalSegmenter* external) {
   SegmentationInput input;
   input.bmode = std::move(bmode);
   for (const cv::Mat& m : input.bmode)
@@ -123,6 +145,12 @@ std::vector<cv::Mat> SegmentSweepImages(const RecordedSweep& sweep, std::vector<
   if (sweep.frames.size() > 1)
     input.frame_spacing_m = (sweep.frames.back().X_WP.translation() - sweep.frames.front().X_WP.translation()).norm() /
                             double(sweep.frames.size() - 1);
+  // What the backends from outside also get (pipeline/segmentation/segmentation_command.h).
+  const std::string stem = std::filesystem::path(source).filename().string();
+  input.name = stem.empty() || stem == "(arrays)" ? "sweep" : stem.substr(0, stem.find('.'));
+  for (const SweepFrame& f : sweep.frames) input.frame_numbers.push_back(f.frame);
+  input.sweep = &sweep;
+  input.external = external;
   return Segment(config, input).masks;
 }
 
@@ -142,6 +170,61 @@ nlohmann::json ScoreRecordedSweep(const RecordedSweep& sweep, const std::vector<
   scoring.matching = matching == "nearest_first" ? Matching::kNearestFirst : Matching::kHungarian;
   const SweepExtent extent = RecordedExtent(sweep);
   return ScoreJson(ScoreDetections(bifurcations, truth, &extent, scoring), truth, scoring);
+}
+
+SweepExtent ScoringExtentOf(const RecordedSweep& sweep) {
+  SweepExtent e = RecordedExtent(sweep);
+  const std::string true_poses = (std::filesystem::path(sweep.dir) / "true_poses.csv").string();
+  if (CheckRegularFile(true_poses)) return e;
+  const std::vector<SweepFrame> rows = ParseFramesCsv(ReadTextFile(true_poses), true_poses);
+  if (rows.size() != sweep.frames.size())
+    throw InputError(true_poses + ": " + std::to_string(rows.size()) + " rows for the sweep's " +
+                     std::to_string(sweep.frames.size()) + " frames (true image-plane poses, one per frame)");
+  e.X_WI.clear();
+  for (const SweepFrame& f : rows) e.X_WI.push_back(f.X_WP);  // its pose columns are X_WI
+  return e;
+}
+
+nlohmann::json ScorePredictions(const nlohmann::json& document, const SweepTruth& truth, const ScoreRequest& q) {
+  using json = nlohmann::json;
+  ScoringConfig scoring;
+  scoring.match_tolerance_mm = q.match_mm;
+  scoring.matching = q.matching == "nearest_first" ? Matching::kNearestFirst : Matching::kHungarian;
+  json out{{"command", "score"}, {"predictions", q.predictions_name}, {"truth", q.truth_name}};
+  Predictions p;
+  Score score;
+  if (q.sweep_dir.empty()) {
+    p = PredictionsFromJson(document, q.predictions_name, nullptr);
+    score = ScoreDetections(p.bifurcations, truth, nullptr, scoring);
+    out["sweep"] = nullptr;
+    out["coverage"] = "none: every true bifurcation counts as covered, the insertion range is not clipped to a sweep";
+  } else {
+    const RecordedSweep sweep = ReadSweep(q.sweep_dir);
+    p = PredictionsFromJson(document, q.predictions_name, &sweep);
+    const SweepExtent extent = ScoringExtentOf(sweep);
+    score = ScoreDetections(p.bifurcations, truth, &extent, scoring);
+    out["sweep"] = q.sweep_dir;
+    out["coverage"] = CheckRegularFile((std::filesystem::path(sweep.dir) / "true_poses.csv").string())
+                          ? "the sweep's recorded image planes (frames.csv and sweep.yaml)"
+                          : "the sweep's true image planes (true_poses.csv)";
+  }
+  out["method"] = p.method;
+  out["metrics"] = ScoreMetricsJson(score);
+  const json s = ScoreJson(score, truth, scoring);
+  json dets = json::array();
+  for (size_t i = 0; i < p.bifurcations.size(); ++i) {
+    json d = s["detections"][i];
+    const Bifurcation& b = p.bifurcations[i];
+    d["position_mm"] = {b.position_W.x() * 1e3, b.position_W.y() * 1e3, b.position_W.z() * 1e3};
+    d["time_s"] = std::isfinite(b.time_s) ? json(b.time_s) : json(nullptr);
+    if (b.confidence) d["confidence"] = *b.confidence;
+    const Eigen::Vector3d q_W = b.insertion ? b.insertion->point.p_W : Eigen::Vector3d::Zero();
+    d["insertion_point_mm"] = b.insertion ? json{q_W.x() * 1e3, q_W.y() * 1e3, q_W.z() * 1e3} : json(nullptr);
+    dets.push_back(d);
+  }
+  out["detections"] = dets;
+  out["score"] = s;
+  return out;
 }
 
 }  // namespace bifurc

@@ -11,18 +11,20 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/method/outside_method.h"
 #include "pipeline/method/pipeline.h"
 #include "pipeline/core/recorded_sweep.h"
 #include "pipeline/scoring/scoring.h"
-#include "pipeline/segmentation/segmentation_config.h"
+#include "pipeline/segmentation/segmentation.h"
 #include "pipeline/scoring/truth.h"
 
 namespace bifurc {
 
 /// The pipeline section of `bifurc detect`: defaults, then `preset` (pigs | phantom | pig4),
 /// then the `pipeline:` section of `config_file` (may be empty: none), then the
-/// `pipeline.KEY=VALUE` entries of `sets` (`segmentation.KEY=VALUE` entries are skipped: see
-/// DetectSegmentationOf). Any other key is an InputError naming it.
+/// `pipeline.KEY=VALUE` entries of `sets` (`segmentation.KEY=VALUE` and `method.KEY=VALUE`
+/// entries are skipped: see DetectSegmentationOf, DetectMethodOf). Any other key is an
+/// InputError naming it.
 PipelineConfig ResolveDetectConfig(const std::string& preset, const std::string& config_file,
                                    const std::vector<std::string>& sets);
 
@@ -30,14 +32,22 @@ PipelineConfig ResolveDetectConfig(const std::string& preset, const std::string&
 /// images are then B-mode, segmented by that backend, instead of masks); nullopt without.
 std::optional<SegmentationConfig> DetectSegmentationOf(const std::vector<std::string>& sets);
 
+/// The method section when `sets` holds `method.KEY=VALUE` entries (a method from outside runs on
+/// the sweep instead of BIFURC; outside_method.h); nullopt without. Its check (a command that can
+/// run) is made here.
+std::optional<MethodConfig> DetectMethodOf(const std::vector<std::string>& sets);
+
 /// The sweep's B-mode images (a folder's image column, as 8-bit grey); a frame without an
 /// image is an InputError naming frames.csv and the frame.
 std::vector<cv::Mat> LoadSweepImages(const RecordedSweep& sweep);
 
 /// Segments a sweep's B-mode frames (CV_8UC1, one per frame; `source` names them in messages)
-/// with `config`'s backend at the sweep's pixel spacing: binary masks (0/255).
+/// with `config`'s backend at the sweep's pixel spacing: binary masks (0/255). A backend from
+/// outside gets the sweep's poses and frame numbers, `source`'s file stem as the sweep's name,
+/// and, for python, `external`.
 std::vector<cv::Mat> SegmentSweepImages(const RecordedSweep& sweep, std::vector<cv::Mat> bmode,
-                                        const SegmentationConfig& config, const std::string& source);
+                                        const SegmentationConfig& config, const std::string& source,
+                                        const ExternalSegmenter* external = nullptr);
 
 /// Checks that the sweep has the evidence `config.vessel_typing` reads: a Doppler column for
 /// doppler and both, a force_n column for compression and both; oracle (the exact labels) is
@@ -59,5 +69,29 @@ SweepExtent RecordedExtent(const RecordedSweep& sweep);
 /// `match_mm` by `matching` (hungarian | nearest_first), coverage from RecordedExtent.
 nlohmann::json ScoreRecordedSweep(const RecordedSweep& sweep, const std::vector<Bifurcation>& bifurcations,
                                   const SweepTruth& truth, double match_mm, const std::string& matching);
+
+/// What `bifurc score` scores predictions against besides the truth.
+struct ScoreRequest {
+  std::string predictions_name = "predictions";  ///< names the predictions in messages
+  std::string truth_name = "ground_truth";       ///< names the truth in result.json
+  /// A recorded sweep folder the predictions were made on (empty: none). With it, the
+  /// predictions are checked against its scene and frames as the harness checks them, and
+  /// coverage and the scanned insertion range come from its image planes (ScoringExtentOf);
+  /// without it, every true bifurcation counts as covered and the range is not clipped to a sweep.
+  std::string sweep_dir;
+  double match_mm = 20;
+  std::string matching = "hungarian";
+};
+
+/// The image planes a recorded sweep folder scores with: its true_poses.csv when it has one (a
+/// simulated sweep, `bifurc run --save`: the true planes, as the harness scores its runs), else
+/// RecordedExtent (the recorded poses and calibration).
+SweepExtent ScoringExtentOf(const RecordedSweep& sweep);
+
+/// `bifurc score` and bifurc.score: predictions.json's document (outside_method.h) scored
+/// against `truth` with the run's matching, metrics and insertion rule: result.json's document
+/// {command, predictions, truth, sweep, coverage, metrics, score, detections}. Throws InputError
+/// naming the predictions, the field and the value (as the harness refuses them).
+nlohmann::json ScorePredictions(const nlohmann::json& predictions, const SweepTruth& truth, const ScoreRequest& request);
 
 }  // namespace bifurc

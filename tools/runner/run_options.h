@@ -12,7 +12,9 @@
 
 namespace bifurc {
 
-class StageCache;  // runner.h
+class StageCache;            // runner.h
+struct ExternalSegmenter;    // pipeline/segmentation/segmentation.h
+struct ExternalMethod;       // pipeline/method/outside_method.h
 
 /// Wall-clock seconds of one stage of a run, and whether it came from the cache.
 struct StageTime {
@@ -43,6 +45,19 @@ struct RunOptions {
   /// sets it, the run throws RunCancelled before its next frame is rendered or after the stage
   /// that is running ends; a stage it stops is not cached. May be null.
   const std::atomic<bool>* cancel = nullptr;
+  /// The run's name, LABEL-seedN as `bifurc dataset` names an anatomy (a suite run's label, a
+  /// scenario file's stem): the case ids of segmentation.command_layout nnunet. Empty:
+  /// "sweep-seedN". Not part of any stage key (a command's masks do not depend on file names).
+  std::string name;
+  /// segmentation.backend: python: the caller's function (the Python module's segmenter=fn), and
+  /// its identity for the segmentation stage's key (a new one for every call that passes a
+  /// function, so that nothing it segmented is taken for another function's). The caller keeps
+  /// it alive through the run.
+  const ExternalSegmenter* segmenter = nullptr;
+  std::string segmenter_token;
+  /// method.backend: python: the caller's function (method=fn) and its identity for the method stage's key.
+  const ExternalMethod* method = nullptr;
+  std::string method_token;
 };
 
 /// Thrown by RunScenario when RunOptions::cancel was set.

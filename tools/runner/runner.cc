@@ -15,6 +15,7 @@
 #include "pipeline/core/check.h"
 #include "pipeline/core/small_helpers.h"
 #include "pipeline/core/image_io.h"
+#include "pipeline/method/outside_method.h"
 #include "pipeline/segmentation/backends.h"
 #include "sim/robot/scan_simulator.h"
 #include "sim/ultrasound/doppler.h"
@@ -158,9 +159,15 @@ std::shared_ptr<const void> StageCache::GetOrCompute(Stage kind, uint64_t key,
 // --- The run ------------------------------------------------------------------------------
 
 const std::vector<std::string>& StageNames() {
-  static const std::vector<std::string> k = {"anatomy", "poses",    "frames", "segmentation",
-                                             "detection", "pipeline", "scoring"};
+  static const std::vector<std::string> k = {"anatomy",   "poses",  "frames",   "segmentation",
+                                             "detection", "method", "pipeline", "scoring"};
   return k;
+}
+
+std::vector<std::string> StageNamesOf(const Scenario& s) {
+  if (s.method.backend == MethodBackendKind::kBifurc)
+    return {"anatomy", "poses", "frames", "segmentation", "detection", "pipeline", "scoring"};
+  return {"anatomy", "poses", "frames", "segmentation", "method", "scoring"};
 }
 
 void ValidateForRun(const Scenario& s) {
@@ -175,6 +182,26 @@ void ValidateForRun(const Scenario& s) {
   // is simulated.
   const SegmentationBackend& backend = SegmentationBackendOf(s.segmentation.backend);
   if (backend.check) backend.check(s.segmentation);
+  // A method from outside: a command that can run; BIFURC's own options do not apply to it.
+  const MethodBackend& method = MethodBackendOf(s.method.backend);
+  if (method.check) method.check(s.method);
+  if (s.method.backend != MethodBackendKind::kBifurc && s.pipeline.vessel_typing != VesselTypingMode::kNone)
+    throw InputError(std::string("pipeline.vessel_typing: ") + EnumName(s.pipeline.vessel_typing) +
+                     " types BIFURC's tracks, which method.backend: " + method.name +
+                     " does not make; set pipeline.vessel_typing: none (or method.backend: bifurc)");
+}
+
+void ValidateForRun(const Scenario& s, const RunOptions& o) {
+  ValidateForRun(s);
+  // The python backends take their function from the run (the Python module).
+  const bool python_segmentation = s.segmentation.backend == SegmentationBackendKind::kPython;
+  if (python_segmentation && o.segmenter == nullptr)
+    throw InputError("segmentation.backend: python segments with a Python function: bifurc.run(..., segmenter=fn) or "
+                     "bifurc.suite(..., segmenter=fn); on the command line use segmentation.backend: command");
+  const bool python_method = s.method.backend == MethodBackendKind::kPython;
+  if (python_method && o.method == nullptr)
+    throw InputError("method.backend: python runs a Python function: bifurc.run(..., method=fn) or "
+                     "bifurc.suite(..., method=fn); on the command line use method.backend: command");
 }
 
 void CheckTypingEvidence(const Scenario& s) {
@@ -279,10 +306,38 @@ void SetTruthAndExtent(const Scenario& s, RunResult* r) {
   r->extent.depth_m = (g.out_height - 1) * g.pixel_y_m;
 }
 
+// BIFURC after segmentation: the cached detection stage (over the erosion trees), then the
+// pipeline after detection (milliseconds, not cached).
+void RunBifurc(const Scenario& s, const RunOptions& o, const StageKeys& keys, StageCache* cache, RunResult* r,
+               const StageRecorder& record) {
+  bool hit = false;
+  // Detection walks the frames' erosion trees, which rows that differ only in delta_s_px or
+  // delta_n_px share; its time includes building them when they were not cached.
+  r->detection = cache->Get<Stage::kDetection>(
+      keys[Stage::kDetection],
+      [&]() -> std::shared_ptr<const DetectionStage> {
+        bool erosion_hit = false;
+        r->erosion = cache->Get<Stage::kErosion>(
+            keys[Stage::kErosion], [&] { return MakeErosion(s, *r->poses, *r->segmentation, keys[Stage::kErosion]); },
+            &erosion_hit);
+        std::shared_ptr<DetectionStage> d = MakeDetection(s, *r->erosion, keys[Stage::kDetection]);
+        if (!erosion_hit) d->seconds += r->erosion->seconds;
+        return d;
+      },
+      &hit);
+  record("detection", hit ? 0.0 : r->detection->seconds, hit);
+  const auto t0 = std::chrono::steady_clock::now();
+  const TypingEvidence evidence =
+      TypingEvidenceOf(s, *r->poses, *r->frames, r->segmentation->output.masks, r->detection->detections);
+  r->pipeline = RunPipelineOnDetections(r->poses->sweep, r->detection->detections, s.pipeline, evidence,
+                                        hit ? 0.0 : r->detection->seconds * 1e3);
+  record("pipeline", SecondsSince(t0), false);
+}
+
 }  // namespace
 
 RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& keys) {
-  ValidateForRun(s);
+  ValidateForRun(s, o);
   const auto t_run = std::chrono::steady_clock::now();
   StageCache local(1);
   StageCache* cache = o.cache ? o.cache : &local;
@@ -301,30 +356,21 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
       keys[Stage::kSegmentation],
       [&] { return MakeSegmentation(s, *r.poses, *r.frames, keys[Stage::kSegmentation], o); }, &hit);
   record("segmentation", hit ? 0.0 : r.segmentation->seconds, hit);
-  // Detection walks the frames' erosion trees, which rows that differ only in delta_s_px or
-  // delta_n_px share; its time includes building them when they were not cached.
-  r.detection = cache->Get<Stage::kDetection>(
-      keys[Stage::kDetection],
-      [&]() -> std::shared_ptr<const DetectionStage> {
-        bool erosion_hit = false;
-        r.erosion = cache->Get<Stage::kErosion>(
-            keys[Stage::kErosion], [&] { return MakeErosion(s, *r.poses, *r.segmentation, keys[Stage::kErosion]); },
-            &erosion_hit);
-        std::shared_ptr<DetectionStage> d = MakeDetection(s, *r.erosion, keys[Stage::kDetection]);
-        if (!erosion_hit) d->seconds += r.erosion->seconds;
-        return d;
-      },
-      &hit);
-  record("detection", hit ? 0.0 : r.detection->seconds, hit);
-
-  // BIFURC after detection and the score: computed every run (milliseconds).
+  if (s.method.backend == MethodBackendKind::kBifurc) {
+    RunBifurc(s, o, keys, cache, &r, record);
+  } else {
+    // A method from outside: its predictions become the bifurcations BIFURC would have reported.
+    r.method = cache->Get<Stage::kMethod>(
+        keys[Stage::kMethod],
+        [&] {
+          return MakeMethod(s, *r.poses, *r.frames, *r.segmentation, RecordedForces(s, *r.poses),
+                            keys[Stage::kMethod], o);
+        },
+        &hit);
+    record("method", hit ? 0.0 : r.method->seconds, hit);
+    r.pipeline = PipelineResultOf(r.poses->sweep, r.method->predictions);
+  }
   auto t0 = std::chrono::steady_clock::now();
-  const TypingEvidence evidence =
-      TypingEvidenceOf(s, *r.poses, *r.frames, r.segmentation->output.masks, r.detection->detections);
-  r.pipeline = RunPipelineOnDetections(r.poses->sweep, r.detection->detections, s.pipeline, evidence,
-                                       hit ? 0.0 : r.detection->seconds * 1e3);
-  record("pipeline", SecondsSince(t0), false);
-  t0 = std::chrono::steady_clock::now();
   r.score = ScoreDetections(r.pipeline.bifurcations.bifurcations, r.truth, &r.extent, s.scoring);
   if (s.pipeline.vessel_typing != VesselTypingMode::kNone) r.score.typing_accuracy = r.pipeline.typing_score.accuracy;
   record("scoring", SecondsSince(t0), false);

@@ -81,9 +81,12 @@ struct RunResult {
   std::shared_ptr<const PoseStage> poses;
   std::shared_ptr<const FrameStage> frames;
   std::shared_ptr<const SegmentationStage> segmentation;  ///< null when until = kFrames
-  std::shared_ptr<const DetectionStage> detection;        ///< null when until = kFrames
+  std::shared_ptr<const DetectionStage> detection;        ///< null when until = kFrames or for a method from outside
   /// The erosion trees the detections walked; null when the detections came from the cache.
   std::shared_ptr<const ErosionStage> erosion;
+  /// A method from outside (method.backend command or python): its predictions, which
+  /// `pipeline.bifurcations` holds as BIFURC's would be; null for BIFURC (then `detection` is set).
+  std::shared_ptr<const MethodStage> method;
   PipelineResult pipeline;
   SweepTruth truth;      ///< in W
   SweepExtent extent;    ///< the true image planes
@@ -110,6 +113,10 @@ void CheckTypingEvidence(const Scenario& scenario);
 /// key and value.
 void ValidateForRun(const Scenario& scenario);
 
+/// The same with the run's options: a python backend (segmentation or method) needs its
+/// function in the options (RunOptions::segmenter, method).
+void ValidateForRun(const Scenario& scenario, const RunOptions& options);
+
 /// Runs the scenario. Throws InputError for impossible anatomy, unreachable robot poses and
 /// inputs a backend cannot use (one line naming the key and value).
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options = {});
@@ -121,7 +128,11 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options, const
 /// ground_truth.json of a run (the scored truth in W, the phantom's labels, the image grid).
 nlohmann::json RunGroundTruthJson(const RunResult& result);
 
-/// The stages a run can print, in order.
+/// The stages a run can print, in order (BIFURC's and an outside method's together).
 const std::vector<std::string>& StageNames();
+
+/// The stages a run of `scenario` records, in order: BIFURC's detection and pipeline, or an
+/// outside method's method stage.
+std::vector<std::string> StageNamesOf(const Scenario& scenario);
 
 }  // namespace bifurc

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/method/method_config.h"
 #include "pipeline/method/pipeline_config.h"
 #include "pipeline/scoring/scoring.h"
 #include "pipeline/segmentation/segmentation_config.h"
@@ -34,6 +35,7 @@ struct Scenario {
   ProbeConfig probe;            ///< the linear array and image grid (sim/ultrasound)
   UltrasoundConfig ultrasound;  ///< the B-mode synthesizer (sim/ultrasound)
   SegmentationConfig segmentation;  ///< frames -> vessel masks (pipeline/segmentation/segmentation.h)
+  MethodConfig method;              ///< which method finds the bifurcations (pipeline/method/outside_method.h)
   ScoringConfig scoring;            ///< detections vs ground truth (pipeline/scoring/scoring.h)
   CalibrationSectionConfig calibration;  ///< wire-phantom calibration (sim/calibration)
 
@@ -50,6 +52,7 @@ struct Scenario {
     a->Visit("probe", &probe, "linear ultrasound probe and image grid");
     a->Visit("ultrasound", &ultrasound, "B-mode ultrasound synthesizer");
     a->Visit("segmentation", &segmentation, "segmentation backend: frames to vessel masks");
+    a->Visit("method", &method, "the method: BIFURC or one from outside (docs/your-method.md)");
     a->Visit("scoring", &scoring, "scoring against the ground truth");
     a->Visit("calibration", &calibration,
              "wire-phantom calibration (bifurc calibrate); the calibration scans declare");

@@ -5,6 +5,7 @@
 
 #include "pipeline/core/check.h"
 #include "pipeline/core/hash.h"
+#include "pipeline/method/outside_method.h"
 #include "pipeline/segmentation/backends.h"
 #include "tools/runner/run_options.h"
 
@@ -13,6 +14,7 @@ namespace bifurc {
 namespace {
 
 bool RobotPoses(const Scenario& s) { return s.scan.poses == ScanPoses::kRobot; }
+bool OutsideMethod(const Scenario& s) { return s.method.backend != MethodBackendKind::kBifurc; }
 bool EstimatedCalibration(const Scenario& s) { return s.calibration.scan_calibration != ScanCalibration::kAssumed; }
 // An estimated calibration made by a calibration scan run inline (no estimate file).
 bool InlineCalibration(const Scenario& s) { return EstimatedCalibration(s) && s.calibration.estimate_file.empty(); }
@@ -80,6 +82,13 @@ std::vector<StageDeclaration> MakeDeclarations() {
                               return s.segmentation.backend == kind ? f(s.segmentation) : std::string();
                             }});
   }
+  // The python backend's function, named by the run's options (a new identity per call).
+  seg.values.push_back({"python_segmenter",
+                        {"segmentation.backend"},
+                        [](const Scenario& s, const RunOptions& o) {
+                          return s.segmentation.backend == SegmentationBackendKind::kPython ? o.segmenter_token
+                                                                                            : std::string();
+                        }});
   d.push_back(std::move(seg));
   // Erosion trees: what erosion computes before delta_s_px is known (pipeline/method/erosion_tree.h).
   d.push_back({Stage::kErosion, "erosion", "v3", {Stage::kSegmentation, Stage::kPoses},
@@ -93,6 +102,31 @@ std::vector<StageDeclaration> MakeDeclarations() {
                 {"pipeline.delta_n_px", nullptr},
                 {"pipeline.erosion_vanishing", nullptr}},
                {}});
+  // A method from outside (method.backend command or python): the recorded sweep it is given
+  // (the poses, B-mode frames, the segmentation, the recorded force: scan.poses and the straight
+  // sweep's modulated force, RecordedForces) and its own keys and files; BIFURC reads nothing here.
+  StageDeclaration method{Stage::kMethod, "method", "v1", {Stage::kPoses, Stage::kFrames, Stage::kSegmentation},
+                          {{"method.backend", nullptr},
+                           {"scan.poses", OutsideMethod},
+                           {"ultrasound.realism.enabled", OutsideMethod},
+                           {"ultrasound.realism.compression", OutsideMethod}},
+                          {{"python_method",
+                            {"method.backend"},
+                            [](const Scenario& s, const RunOptions& o) {
+                              return s.method.backend == MethodBackendKind::kPython ? o.method_token : std::string();
+                            }}}};
+  for (const MethodBackend& m : MethodBackends()) {
+    const MethodBackendKind kind = m.kind;
+    auto active = [kind](const Scenario& s) { return s.method.backend == kind; };
+    for (const std::string& key : m.reads) method.reads.push_back({"method." + key, active});
+    if (m.external_inputs)
+      method.values.push_back({m.name + "_external_inputs",
+                               {"method"},
+                               [kind, f = m.external_inputs](const Scenario& s, const RunOptions&) {
+                                 return s.method.backend == kind ? f(s.method) : std::string();
+                               }});
+  }
+  d.push_back(std::move(method));
   for (size_t i = 0; i < d.size(); ++i) {
     BIFURC_CHECK_MSG(static_cast<size_t>(d[i].stage) == i, "StageDeclarations: stage " << d[i].name << " out of order");
     for (Stage a : d[i].after) BIFURC_CHECK_MSG(static_cast<size_t>(a) < i, d[i].name << " reads a later stage");

@@ -32,8 +32,9 @@ enum class Stage {
   kSegmentation,  ///< the backend's masks and their quality (SegmentationStage)
   kErosion,       ///< every frame's erosion tree (ErosionStage)
   kDetection,     ///< every frame's detections (DetectionStage)
+  kMethod,        ///< a method from outside: its predictions (MethodStage); BIFURC has none
 };
-constexpr int kNumStages = 6;
+constexpr int kNumStages = 7;
 
 /// A scenario key or section a stage reads, when a condition on the scenario holds.
 struct StageRead {

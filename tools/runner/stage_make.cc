@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "pipeline/core/check.h"
+#include "pipeline/core/command.h"
 #include "pipeline/core/small_helpers.h"
 #include "pipeline/core/image_io.h"
 #include "pipeline/method/pipeline.h"
@@ -267,9 +268,19 @@ std::shared_ptr<const SegmentationStage> MakeSegmentation(const Scenario& s, con
   in.pixel_y_m = g.pixel_y_m;
   in.seed = s.seed;
   in.frame_spacing_m = MeanFrameSpacing(poses.X_WI);
+  // What the backends from outside also get (segmentation_command.h).
+  in.name = o.name.empty() ? "sweep-seed" + std::to_string(s.seed) : o.name;
+  for (const SweepFrame& f : poses.sweep.frames) in.frame_numbers.push_back(f.frame);
+  in.sweep = &poses.sweep;
+  in.external = o.segmenter;
+  in.cancel = o.cancel;
   std::function<void(size_t, size_t)> on_frame;
   if (o.on_progress) on_frame = [&o](size_t done, size_t total) { o.on_progress("segmentation", done, total); };
-  seg->output = Segment(s.segmentation, in, on_frame);
+  try {
+    seg->output = Segment(s.segmentation, in, on_frame);
+  } catch (const CommandCancelled&) {
+    throw RunCancelled();  // RunOptions::cancel was set while the command ran
+  }
   std::vector<cv::Mat> exact;
   exact.reserve(frames.labels.size());
   for (const cv::Mat& l : frames.labels)
@@ -279,6 +290,32 @@ std::shared_ptr<const SegmentationStage> MakeSegmentation(const Scenario& s, con
   return seg;
 }
 
+
+std::shared_ptr<const MethodStage> MakeMethod(const Scenario& s, const PoseStage& poses, const FrameStage& frames,
+                                              const SegmentationStage& segmentation, const std::vector<double>& forces,
+                                              uint64_t key, const RunOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto m = std::make_shared<MethodStage>();
+  m->key = key;
+  // The recorded sweep a robot would have written: reported poses, B-mode, the segmentation,
+  // colour Doppler when simulated, the force when recorded; no truth.
+  MethodInput in;
+  in.sweep = poses.sweep;
+  for (size_t k = 0; k < in.sweep.frames.size() && k < forces.size(); ++k) in.sweep.frames[k].force_n = forces[k];
+  in.bmode = frames.bmode;
+  in.masks = segmentation.output.masks;
+  in.doppler = frames.doppler;
+  in.external = o.method;
+  in.cancel = o.cancel;
+  try {
+    m->predictions = RunOutsideMethod(s.method, in);
+  } catch (const CommandCancelled&) {
+    throw RunCancelled();
+  }
+  if (o.method != nullptr) m->function = o.method->name;
+  m->seconds = SecondsSince(t0);
+  return m;
+}
 
 std::shared_ptr<const ErosionStage> MakeErosion(const Scenario& s, const PoseStage& poses,
                                                 const SegmentationStage& segmentation, uint64_t key) {

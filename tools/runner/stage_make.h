@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "tools/runner/run_options.h"
 #include "tools/runner/scenario.h"
@@ -36,6 +37,14 @@ std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomySta
 std::shared_ptr<const SegmentationStage> MakeSegmentation(const Scenario& s, const PoseStage& poses,
                                                           const FrameStage& frames, uint64_t key,
                                                           const RunOptions& options);
+
+/// A method from outside (method.backend command or python): its predictions on the recorded
+/// sweep of the poses (with `forces`, RecordedForces, in the force_n column), the B-mode frames,
+/// colour Doppler and the segmentation's masks. Throws InputError for a command or function that
+/// fails or predicts what predictions.json does not allow (outside_method.h), RunCancelled.
+std::shared_ptr<const MethodStage> MakeMethod(const Scenario& s, const PoseStage& poses, const FrameStage& frames,
+                                              const SegmentationStage& segmentation, const std::vector<double>& forces,
+                                              uint64_t key, const RunOptions& options);
 
 /// Every frame's erosion tree (pipeline/method/erosion_tree.h).
 std::shared_ptr<const ErosionStage> MakeErosion(const Scenario& s, const PoseStage& poses,

@@ -16,6 +16,7 @@
 #include "pipeline/core/recorded_sweep.h"
 #include "pipeline/method/detection.h"
 #include "pipeline/method/erosion_tree.h"
+#include "pipeline/method/outside_method.h"
 #include "pipeline/segmentation/segmentation.h"
 #include "sim/ultrasound/bmode_simulator.h"
 #include "sim/ultrasound/phantom_scene.h"
@@ -92,6 +93,16 @@ struct DetectionStage {
   double seconds = 0;
 };
 
+/// Stage 6: a method from outside (method.backend command or python; outside_method.h): its
+/// predictions on the recorded sweep of the run's poses, B-mode frames and segmentation. Not
+/// computed for BIFURC, which runs through the detection stage and the pipeline.
+struct MethodStage {
+  uint64_t key = 0;
+  Predictions predictions;
+  std::string function;  ///< python: the function's name
+  double seconds = 0;
+};
+
 /// The output type of each cached stage (StageCache::Get).
 template <Stage S>
 struct StageOutput;
@@ -107,5 +118,7 @@ template <>
 struct StageOutput<Stage::kErosion> { using type = ErosionStage; };
 template <>
 struct StageOutput<Stage::kDetection> { using type = DetectionStage; };
+template <>
+struct StageOutput<Stage::kMethod> { using type = MethodStage; };
 
 }  // namespace bifurc

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "pipeline/core/check.h"
+#include "pipeline/core/hash.h"
 #include "pipeline/scoring/scoring.h"
 #include "pipeline/core/yaml_archive.h"
 #include "tools/runner/scenario.h"
@@ -237,24 +238,37 @@ std::vector<SuiteRunResult> RunSuite(const Suite& suite, const SuiteRunOptions& 
   std::map<uint64_t, size_t> last_use;
   RunOptions ko;
   ko.jobs = o.jobs;
+  ko.segmenter = o.segmenter;
+  ko.segmenter_token = o.segmenter_token;
+  ko.method = o.method;
+  ko.method_token = o.method_token;
+  bool segmenter_used = false, method_used = false;
   for (const SuiteRun& run : suite.runs) {
     scenarios.push_back(LoadScenario(run.scenario_file, run.overrides));  // names file:line:col
     try {
-      ValidateForRun(scenarios.back());
+      ValidateForRun(scenarios.back(), ko);
     } catch (const InputError& e) {
       throw InputError("run " + run.id + " (" + run.scenario_file + "): " + e.what());
     }
+    segmenter_used = segmenter_used || scenarios.back().segmentation.backend == SegmentationBackendKind::kPython;
+    method_used = method_used || scenarios.back().method.backend == MethodBackendKind::kPython;
     keys.push_back(KeysOf(scenarios.back(), ko));
     for (uint64_t key : keys.back().of) last_use[key] = scenarios.size() - 1;
   }
+  if (o.segmenter != nullptr && !segmenter_used)
+    throw InputError("segmenter: a function was given, but no run of suite " + suite.name +
+                     " has segmentation.backend: python (set it in the runs that should use it)");
+  if (o.method != nullptr && !method_used)
+    throw InputError("method: a function was given, but no run of suite " + suite.name +
+                     " has method.backend: python (set it in the runs that should use it)");
   StageCache cache(16);
   std::vector<SuiteRunResult> results;
   for (size_t i = 0; i < suite.runs.size(); ++i) {
     const SuiteRun& run = suite.runs[i];
     if (o.on_run_start) o.on_run_start(i, run);
-    RunOptions ro;
-    ro.jobs = o.jobs;
+    RunOptions ro = ko;
     ro.cache = &cache;
+    ro.name = run.label + "-seed" + std::to_string(run.seed);  // as bifurc dataset names the anatomy
     ro.cancel = o.cancel;
     if (o.on_progress)
       ro.on_progress = [&o, i](const std::string& stage, size_t done, size_t n) { o.on_progress(i, stage, done, n); };
@@ -274,11 +288,37 @@ std::vector<SuiteRunResult> RunSuite(const Suite& suite, const SuiteRunOptions& 
   return results;
 }
 
+namespace {
+// The leaves under `n` as dotted key -> value text (lists as lists of text).
+void FlattenYaml(const YAML::Node& n, const std::string& prefix, json* out) {
+  if (n.IsMap()) {
+    for (auto it = n.begin(); it != n.end(); ++it)
+      FlattenYaml(it->second, prefix + "." + it->first.as<std::string>(), out);
+  } else if (n.IsSequence()) {
+    json list = json::array();
+    for (const auto& x : n) list.push_back(x.IsScalar() ? json(x.Scalar()) : json(EmitYaml(x)));
+    (*out)[prefix] = list;
+  } else {
+    (*out)[prefix] = n.IsScalar() ? n.Scalar() : std::string();
+  }
+}
+}  // namespace
+
 SuiteRunResult SuiteRunResultOf(const SuiteRun& run, const RunResult& result) {
   SuiteRunResult x;
   x.run = run;
   x.metrics = RunMetricsJson(result.score, &result.segmentation->quality);
   x.seconds = result.total_seconds;
+  // The run's arm (method and segmentation) and anatomy (everything else) for comparisons.
+  const YAML::Node resolved = YamlWriter::Write(result.scenario);
+  x.arm_settings = json::object();
+  FlattenYaml(resolved["method"], "method", &x.arm_settings);
+  FlattenYaml(resolved["segmentation"], "segmentation", &x.arm_settings);
+  x.arm = x.arm_settings.dump();
+  Scenario rest = result.scenario;
+  rest.method = MethodConfig{};
+  rest.segmentation = SegmentationConfig{};
+  x.anatomy = HashHex(HashText(ScenarioToYaml(rest)));
   return x;
 }
 

@@ -55,6 +55,14 @@ struct SuiteRunResult {
   nlohmann::json metrics;  ///< RunMetricsJson (pipeline/scoring/metrics.h)
   double seconds = 0;
   std::string summary_line;
+  /// The method and segmentation the run used (its resolved `method` and `segmentation`
+  /// sections), as dotted key -> value text, and as one text: runs with the same `arm` ran the
+  /// same method (comparison.h).
+  nlohmann::json arm_settings;
+  std::string arm;
+  /// What the run scored apart from them: a hash of the rest of its resolved scenario. Runs of two
+  /// methods on one anatomy (scenario, seed and every other key alike) share it.
+  std::string anatomy;
 };
 
 /// How a suite runs (nothing here changes its results).
@@ -65,6 +73,12 @@ struct SuiteRunOptions {
   std::function<void(size_t index, const SuiteRun& run)> on_run_start;
   /// Run `index`'s long stages as they advance (RunOptions::on_progress); may be empty.
   std::function<void(size_t index, const std::string& stage, size_t done, size_t total)> on_progress;
+  /// The Python module's functions for the runs whose segmentation.backend or method.backend is
+  /// python (RunOptions::segmenter, method, with their stage-key identities); null: none.
+  const ExternalSegmenter* segmenter = nullptr;
+  std::string segmenter_token;
+  const ExternalMethod* method = nullptr;
+  std::string method_token;
   /// Called after run `index`, in order, with all it computed (to write its files) and what the
   /// suite keeps of it (its summary_line may be set here); may be empty.
   std::function<void(size_t index, const RunResult& result, SuiteRunResult* kept)> on_run_done;

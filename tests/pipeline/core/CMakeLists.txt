@@ -5,3 +5,4 @@ bifurc_add_test(image_io_test image_io_test.cc bifurc::pipeline opencv_imgcodecs
 bifurc_add_test(recorded_sweep_test recorded_sweep_test.cc bifurc::pipeline bifurc::sim opencv_imgcodecs)
 bifurc_add_test(random_test random_test.cc bifurc::pipeline)
 bifurc_add_test(lazy_library_test lazy_library_test.cc bifurc::pipeline)
+bifurc_add_test(command_test command_test.cc bifurc::pipeline)

@@ -7,6 +7,8 @@ bifurc_add_test(preset_matrix_test preset_matrix_test.cc bifurc::phantoms)
 bifurc_add_test(cli_calibrate_test cli_calibrate_test.cc bifurc::pipeline bifurc::formats bifurc::sim opencv_imgcodecs nlohmann_json::nlohmann_json)
 bifurc_add_test(learned_test learned_test.cc bifurc::runner)
 bifurc_add_test(bad_inputs_test bad_inputs_test.cc yaml-cpp opencv_imgcodecs)
+# Methods and segmentations from outside through the CLI (docs/your-method.md).
+bifurc_add_test(outside_cli_test outside_cli_test.cc nlohmann_json::nlohmann_json)
 # The field's file formats: PLUS, 3D Slicer, nnU-Net, MONAI (docs/file-formats.md); runs
 # formats_reader.py (Debian's python3-vtk9) as the independent reader.
 bifurc_add_test(formats_cli_test formats_cli_test.cc bifurc::formats bifurc::sim nlohmann_json::nlohmann_json)

@@ -567,7 +567,7 @@ cases:
     edit: [{file: "{dir}/s.yaml", write: "seed: 2\nscna:\n  length_mm: 30\n"}]
     run: run {dir}/s.yaml --out {dir}/out
     names: ["{dir}/s.yaml:2:1", scna]
-    expect: "bifurc: {dir}/s.yaml:2:1: scna: unknown key (known keys here: seed, pipeline, phantom, robot, scan, render, probe, ultrasound, segmentation, scoring, calibration)"
+    expect: "bifurc: {dir}/s.yaml:2:1: scna: unknown key (known keys here: seed, pipeline, phantom, robot, scan, render, probe, ultrasound, segmentation, method, scoring, calibration)"
   - id: scenario-duplicate-section
     area: scenario
     case: a section twice (the second would replace the first)
@@ -1074,3 +1074,181 @@ cases:
     run: detect {dir}/sweep --set pipeline.vessel_typing=oracle --out {dir}/out
     names: [pipeline.vessel_typing, oracle, "{dir}/sweep"]
     expect: "bifurc: pipeline.vessel_typing: oracle types tracks by the exact labels, which a recorded sweep ({dir}/sweep) does not have; use doppler, compression or both, or none"
+  # --- segmentations from outside (segmentation.backend: command | python; docs/your-method.md) ---
+  - id: segmentation-command-empty
+    area: segmentation command
+    case: the command backend without a command
+    run: run scenarios/default.yaml --set segmentation.backend=command --out {dir}/out
+    names: [segmentation.command, empty]
+    expect: "bifurc: segmentation.command: empty: give the command as a list of arguments, e.g. [my_program, $IN, $OUT] (placeholders $IN, $OUT, $SPACING_X_MM, $SPACING_Y_MM)"
+  - id: segmentation-command-unknown-placeholder
+    area: segmentation command
+    case: a placeholder the harness does not know
+    run: run scenarios/default.yaml --set segmentation.backend=command --set 'segmentation.command=[seg.py, $INPUT, $OUT]' --out {dir}/out
+    names: [segmentation.command, $INPUT]
+    expect: "bifurc: segmentation.command: unknown placeholder $INPUT in [seg.py $INPUT $OUT] (known: $IN, $OUT, $SPACING_X_MM, $SPACING_Y_MM; $$ is a literal $)"
+  - id: segmentation-command-no-out
+    area: segmentation command
+    case: a command that does not name the output folder
+    run: run scenarios/default.yaml --set segmentation.backend=command --set 'segmentation.command=[/bin/true, $IN]' --out {dir}/out
+    names: [segmentation.command, $OUT]
+    expect: "bifurc: segmentation.command: [/bin/true $IN] does not name $OUT (the harness's folders are made for each run: the command must take them as arguments)"
+  - id: segmentation-command-not-found
+    area: segmentation command
+    case: a program that is not on PATH
+    run: run scenarios/default.yaml --set segmentation.backend=command --set 'segmentation.command=[no-such-segmenter, $IN, $OUT]' --out {dir}/out
+    names: [segmentation.command, no-such-segmenter]
+    expect: "bifurc: segmentation.command: [no-such-segmenter $IN $OUT]: cannot run no-such-segmenter: no executable of that name on PATH"
+  - id: segmentation-command-exit-status
+    area: segmentation command
+    case: the command exits with status 3 (the tail of its stderr is shown)
+    edit: [{file: "{dir}/s.yaml", write: "scan: {length_mm: 4}\nprobe: {num_scanlines: 64, samples_per_line: 128, image_width_px: 64, image_height_px: 64}\nsegmentation: {backend: command, command: ['/bin/sh', '-c', 'echo loading the model >&2; echo model weights missing >&2; exit 3', '$IN', '$OUT']}\n"}]
+    run: run {dir}/s.yaml --out {dir}/out --quiet
+    names: [segmentation.command, "status 3", "model weights missing"]
+    expect: "bifurc: segmentation.command: [/bin/sh -c \"echo loading the model >&2; echo model weights missing >&2; exit 3\" $IN $OUT] exited with status 3 (stderr ends: loading the model | model weights missing)"
+  - id: segmentation-command-timeout
+    area: segmentation command
+    case: the command outlives segmentation.command_timeout_s (killed with its process group)
+    edit: [{file: "{dir}/s.yaml", write: "scan: {length_mm: 4}\nprobe: {num_scanlines: 64, samples_per_line: 128, image_width_px: 64, image_height_px: 64}\nsegmentation: {backend: command, command_timeout_s: 0.5, command: ['/bin/sh', '-c', 'sleep 60 & sleep 60', '$IN', '$OUT']}\n"}]
+    run: run {dir}/s.yaml --out {dir}/out --quiet
+    names: [segmentation.command, segmentation.command_timeout_s, "0.5 s"]
+    expect: "bifurc: segmentation.command: [/bin/sh -c \"sleep 60 & sleep 60\" $IN $OUT] outlived its timeout of 0.5 s (segmentation.command_timeout_s) and was killed with its process group (nothing on stderr)"
+  - id: segmentation-command-masks-missing
+    area: segmentation command
+    case: the command writes no masks
+    edit: [{file: "{dir}/s.yaml", write: "scan: {length_mm: 4}\nprobe: {num_scanlines: 64, samples_per_line: 128, image_width_px: 64, image_height_px: 64}\nsegmentation: {backend: command, command: ['/bin/sh', '-c', 'true', '$IN', '$OUT']}\n"}]
+    run: run {dir}/s.yaml --out {dir}/out --quiet
+    names: [segmentation.command, $OUT/00000.png, missing]
+    expect: "bifurc: segmentation.command: $OUT/00000.png: file missing (the command wrote 0 of the 3 masks of the png layout)"
+  - id: segmentation-command-mask-size
+    area: segmentation command
+    case: masks of another size than the frames
+    edit:
+      - {file: "{dir}/small.png", image: {width: 8, height: 8, type: 8UC1}}
+      - {file: "{dir}/s.yaml", write: "scan: {length_mm: 4}\nprobe: {num_scanlines: 64, samples_per_line: 128, image_width_px: 64, image_height_px: 64}\nsegmentation: {backend: command, command: ['/bin/sh', '-c', 'for f in \"$$0\"/*.png; do cp {dir}/small.png \"$$1/$$(basename $$f)\"; done', '$IN', '$OUT']}\n"}
+    run: run {dir}/s.yaml --out {dir}/out --quiet
+    names: [segmentation.command, $OUT/00000.png, 64x64, 8x8]
+    expect: "bifurc: segmentation.command: $OUT/00000.png: must be 64x64 like its frame (got 8x8)"
+  - id: segmentation-command-mask-type
+    area: segmentation command
+    case: colour masks (3 channels)
+    edit:
+      - {file: "{dir}/colour.png", image: {width: 64, height: 64, type: 8UC3}}
+      - {file: "{dir}/s.yaml", write: "scan: {length_mm: 4}\nprobe: {num_scanlines: 64, samples_per_line: 128, image_width_px: 64, image_height_px: 64}\nsegmentation: {backend: command, command: ['/bin/sh', '-c', 'for f in \"$$0\"/*.png; do cp {dir}/colour.png \"$$1/$$(basename $$f)\"; done', '$IN', '$OUT']}\n"}
+    run: run {dir}/s.yaml --out {dir}/out --quiet
+    names: [segmentation.command, $OUT/00000.png, 3 channels]
+    expect: "bifurc: segmentation.command: $OUT/00000.png: must be a single-channel 8- or 16-bit image, non-zero = vessel (got 3 channels of 8-bit)"
+  - id: segmentation-command-mask-count
+    area: segmentation command
+    case: a sequence of one mask for a sweep of three frames (slicer layout)
+    edit:
+      - {file: "{dir}/one.nrrd", write: "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 64 64 1\nencoding: raw\n\n"}
+      - {file: "{dir}/w.sh", write: "cp {dir}/one.nrrd \"$2\"/m.nrrd\nhead -c 4096 /dev/zero >> \"$2\"/m.nrrd\n"}
+      - {file: "{dir}/s.yaml", write: "scan: {length_mm: 4}\nprobe: {num_scanlines: 64, samples_per_line: 128, image_width_px: 64, image_height_px: 64}\nsegmentation: {backend: command, command_layout: slicer, command: ['/bin/sh', '{dir}/w.sh', '$IN', '$OUT']}\n"}
+    run: run {dir}/s.yaml --out {dir}/out --quiet
+    names: [segmentation.command, 1 mask, 3 frames]
+    expect: "bifurc: segmentation.command [/bin/sh {dir}/w.sh $IN $OUT] returned 1 mask for 3 frames (one mask per frame, in frame order)"
+  - id: segmentation-python-on-the-command-line
+    area: segmentation command
+    case: the python backend outside the Python module
+    run: run scenarios/default.yaml --set segmentation.backend=python --out {dir}/out
+    names: [segmentation.backend, python]
+    expect: "bifurc: segmentation.backend: python segments with a Python function: bifurc.run(..., segmenter=fn) or bifurc.suite(..., segmenter=fn); on the command line use segmentation.backend: command"
+  # --- methods from outside (method.backend: command | python; predictions.json; docs/your-method.md) ---
+  - id: method-command-empty
+    area: method command
+    case: the command method without a command
+    sweep: true
+    run: detect {dir}/sweep --set method.backend=command --out {dir}/out
+    names: [method.command, empty]
+    expect: "bifurc: method.command: empty: give the command as a list of arguments, e.g. [my_program, $IN, $OUT] (placeholders $IN, $OUT)"
+  - id: method-command-exit-status
+    area: method command
+    case: the method exits with status 4 (the tail of its stderr is shown)
+    sweep: true
+    run: detect {dir}/sweep --set method.backend=command --set 'method.command=[/bin/sh, -c, "echo cannot find the model >&2; exit 4", $IN, $OUT]' --out {dir}/out
+    names: [method.command, "status 4", "cannot find the model"]
+    expect: "bifurc: method.command: [/bin/sh -c \"echo cannot find the model >&2; exit 4\" $IN $OUT] exited with status 4 (stderr ends: cannot find the model)"
+  - id: method-command-timeout
+    area: method command
+    case: the method outlives method.command_timeout_s (killed with its process group)
+    sweep: true
+    run: detect {dir}/sweep --set method.backend=command --set method.command_timeout_s=0.5 --set 'method.command=[/bin/sh, -c, "sleep 60", $IN, $OUT]' --out {dir}/out
+    names: [method.command, method.command_timeout_s]
+    expect: "bifurc: method.command: [/bin/sh -c \"sleep 60\" $IN $OUT] outlived its timeout of 0.5 s (method.command_timeout_s) and was killed with its process group (nothing on stderr)"
+  - id: method-no-predictions
+    area: method command
+    case: the method writes no predictions.json
+    sweep: true
+    run: detect {dir}/sweep --set method.backend=command --set 'method.command=[/bin/sh, -c, true, $IN, $OUT]' --out {dir}/out
+    names: [method.command, $OUT/predictions.json]
+    expect: "bifurc: method.command: [/bin/sh -c true $IN $OUT] wrote no predictions.json ($OUT/predictions.json: file missing)"
+  - id: method-predictions-malformed
+    area: predictions.json
+    case: malformed JSON (cut short)
+    sweep: true
+    edit: [{file: "{dir}/p.json", write: "{\"bifurcations\": ["}]
+    run: detect {dir}/sweep --set method.backend=command --set 'method.command=[/bin/sh, -c, "cp {dir}/p.json $$1/predictions.json", $IN, $OUT]' --out {dir}/out
+    names: [method.command, $OUT/predictions.json, invalid JSON]
+    expect: "bifurc: method.command: $OUT/predictions.json: invalid JSON: [json.exception.parse_error.101] parse error at line 1, column 19: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"
+  - id: method-predictions-nan
+    area: predictions.json
+    case: a NaN position (NaN is no JSON number)
+    sweep: true
+    edit: [{file: "{dir}/p.json", write: "{\"bifurcations\": [{\"position_mm\": [1, NaN, 3]}]}"}]
+    run: detect {dir}/sweep --set method.backend=command --set 'method.command=[/bin/sh, -c, "cp {dir}/p.json $$1/predictions.json", $IN, $OUT]' --out {dir}/out
+    names: [method.command, $OUT/predictions.json, NaN]
+    expect: "bifurc: method.command: $OUT/predictions.json: invalid JSON: [json.exception.parse_error.101] parse error at line 1, column 39: syntax error while parsing value - invalid literal; last read: '1, N'"
+  - id: method-predictions-out-of-scene
+    area: predictions.json
+    case: a position 100 m away (metres taken for millimetres, or another frame)
+    sweep: true
+    edit: [{file: "{dir}/p.json", write: "{\"bifurcations\": [{\"position_mm\": [100000, 2, 3]}]}"}]
+    run: detect {dir}/sweep --set method.backend=command --set 'method.command=[/bin/sh, -c, "cp {dir}/p.json $$1/predictions.json", $IN, $OUT]' --out {dir}/out
+    names: [$OUT/predictions.json, "bifurcations[0].position_mm", outside the scene]
+    expect: "bifurc: method.command: $OUT/predictions.json: bifurcations[0].position_mm: lies outside the scene: more than 50 mm outside the box of the sweep's image planes (-18.93..18.93, 0..8.333, -49.8..0 mm in W; got [100000, 2, 3]): positions are millimetres in the frame of frames.csv's poses"
+  - id: method-predictions-unknown-field
+    area: predictions.json
+    case: an unknown field (insertion_point for insertion_point_mm)
+    sweep: true
+    edit: [{file: "{dir}/p.json", write: "{\"bifurcations\": [], \"insertion_point\": [1, 2, 3]}"}]
+    run: detect {dir}/sweep --set method.backend=command --set 'method.command=[/bin/sh, -c, "cp {dir}/p.json $$1/predictions.json", $IN, $OUT]' --out {dir}/out
+    names: [$OUT/predictions.json, insertion_point, unknown field]
+    expect: "bifurc: method.command: $OUT/predictions.json: insertion_point: unknown field (predictions.json has bifurcations, insertion_point_mm, method, vessel_centres)"
+  - id: method-python-on-the-command-line
+    area: method command
+    case: the python method outside the Python module
+    run: run scenarios/default.yaml --set method.backend=python --out {dir}/out
+    names: [method.backend, python]
+    expect: "bifurc: method.backend: python runs a Python function: bifurc.run(..., method=fn) or bifurc.suite(..., method=fn); on the command line use method.backend: command"
+  - id: method-command-with-vessel-typing
+    area: scenario (cross-key)
+    case: BIFURC's vessel typing with a method from outside
+    run: run scenarios/default.yaml --set ultrasound.doppler.enabled=true --set pipeline.vessel_typing=doppler --set method.backend=command --set 'method.command=[tools/examples/split_baseline.py, $IN, $OUT]' --out {dir}/out
+    names: [pipeline.vessel_typing, method.backend, none]
+    expect: "bifurc: pipeline.vessel_typing: doppler types BIFURC's tracks, which method.backend: command does not make; set pipeline.vessel_typing: none (or method.backend: bifurc)"
+  # --- bifurc score ---
+  - id: score-predictions-unknown-field
+    area: bifurc score
+    case: predictions with an unknown field of a bifurcation
+    sweep: true
+    edit: [{file: "{dir}/p.json", write: "{\"bifurcations\": [{\"position_mm\": [1, 2, 3], \"score\": 0.9}]}"}]
+    run: score {dir}/p.json --truth {dir}/sweep/ground_truth.json --out {dir}/out
+    names: ["{dir}/p.json", "bifurcations[0].score", unknown field]
+    expect: "bifurc: {dir}/p.json: bifurcations[0].score: unknown field (bifurcations[0] has confidence, position_mm, time_s)"
+  - id: score-predictions-without-bifurcations
+    area: bifurc score
+    case: predictions without their bifurcations list
+    sweep: true
+    edit: [{file: "{dir}/p.json", write: "{\"insertion_point_mm\": [1, 2, 3]}"}]
+    run: score {dir}/p.json --truth {dir}/sweep/ground_truth.json --out {dir}/out
+    names: ["{dir}/p.json", bifurcations]
+    expect: "bifurc: {dir}/p.json: bifurcations: missing or not a list (expected [{position_mm, time_s, confidence}, ...], [] for none)"
+  - id: score-predictions-out-of-the-sweeps-scene
+    area: bifurc score
+    case: a position outside the scene of the sweep given with --sweep
+    sweep: true
+    edit: [{file: "{dir}/p.json", write: "{\"bifurcations\": [{\"position_mm\": [1, 2, 300]}]}"}]
+    run: score {dir}/p.json --truth {dir}/sweep/ground_truth.json --sweep {dir}/sweep --out {dir}/out
+    names: ["{dir}/p.json", "bifurcations[0].position_mm", outside the scene]
+    expect: "bifurc: {dir}/p.json: bifurcations[0].position_mm: lies outside the scene: more than 50 mm outside the box of the sweep's image planes (-18.93..18.93, 0..8.333, -49.8..0 mm in W; got [1, 2, 300]): positions are millimetres in the frame of frames.csv's poses"

@@ -3,7 +3,7 @@
 # Debian's /usr/bin/python3 and python3-pytest, and build/bin/bifurc as the reference.
 # NAME:COST: the cost (seconds measured on the 2-core machine under load) makes a parallel
 # ctest start the slow ones first (tests/test_costs.cmake says why).
-foreach(pair run:12 detect:6 stream:12 phantom:3 batch:8)
+foreach(pair run:12 detect:6 stream:12 phantom:3 batch:8 outside:40)
   string(REPLACE ":" ";" pair "${pair}")
   list(GET pair 0 name)
   list(GET pair 1 cost)

@@ -5,9 +5,10 @@
 //    byte for byte: no stage reads a key it does not declare, so a cached output is never stale;
 //  - a stage whose key changed must be one that declares the key (or reads a stage that does):
 //    no stage is recomputed for a key it does not read.
-// Three small scenarios (a straight sweep with the degraded backend and compression typing, a
+// Four small scenarios (a straight sweep with the degraded backend and compression typing, a
 // robot sweep with faults and the classical backend, a tilted Doppler sweep with the learned
-// backend and Doppler typing) cover the conditional reads; each section of keys is its own
+// backend and Doppler typing, a straight sweep with a segmentation and a method from outside,
+// the examples of tools/examples/ as commands) cover the conditional reads; each section of keys is its own
 // test case, so that ctest runs them side by side. A declaration removed from stage_keys.cc
 // makes a case fail (StageKeysCheck.ADroppedDeclarationIsCaught shows it for several).
 #include "tools/runner/stage_keys.h"
@@ -158,6 +159,10 @@ std::string Digest(const DetectionStage& s) {
   return HashHex(HashText(d));
 }
 
+std::string Digest(const MethodStage& m) {
+  return HashHex(HashText(PredictionsJson(m.predictions, nullptr).dump() + "|" + m.function));
+}
+
 // ---- A scenario's stages, computed with the stage functions themselves ------------------------
 
 struct Outputs {
@@ -167,6 +172,7 @@ struct Outputs {
   std::shared_ptr<const SegmentationStage> segmentation;
   std::shared_ptr<const ErosionStage> erosion;
   std::shared_ptr<const DetectionStage> detection;
+  std::shared_ptr<const MethodStage> method;  ///< null for BIFURC (the stage is not computed)
 
   std::string DigestOf(Stage st) const {
     switch (st) {
@@ -176,6 +182,7 @@ struct Outputs {
       case Stage::kSegmentation: return Digest(*segmentation);
       case Stage::kErosion: return Digest(*erosion);
       case Stage::kDetection: return Digest(*detection);
+      case Stage::kMethod: return method ? Digest(*method) : "bifurc";
     }
     return "";
   }
@@ -194,6 +201,10 @@ Outputs Compute(const Scenario& s, const StageKeys& k, const std::set<Stage>& wh
     o.segmentation = MakeSegmentation(s, *o.poses, *o.frames, k[Stage::kSegmentation], ro);
   if (which.count(Stage::kErosion)) o.erosion = MakeErosion(s, *o.poses, *o.segmentation, k[Stage::kErosion]);
   if (which.count(Stage::kDetection)) o.detection = MakeDetection(s, *o.erosion, k[Stage::kDetection]);
+  if (which.count(Stage::kMethod))
+    o.method = s.method.backend == MethodBackendKind::kBifurc
+                   ? nullptr
+                   : MakeMethod(s, *o.poses, *o.frames, *o.segmentation, RecordedForces(s, *o.poses), k[Stage::kMethod], ro);
   return o;
 }
 
@@ -306,6 +317,15 @@ const std::vector<Base>& Bases() {
       {"doppler", "scenarios/pig.yaml",
        {"scan.length_mm=8", "probe.samples_per_line=256", "scan.tilt_deg=15",
         "ultrasound.doppler.enabled=true", "segmentation.backend=learned", "pipeline.vessel_typing=doppler"}},
+      // Methods from outside: the example segmentation and landmark method as commands
+      // (tools/examples/, docs/your-method.md), on a straight sweep with a modulated force.
+      {"outside", "scenarios/default.yaml",
+       {"scan.length_mm=10", "probe.num_scanlines=64", "probe.samples_per_line=128", "probe.image_width_px=64",
+        "probe.image_height_px=64", "ultrasound.realism.compression.force_modulation_n=2",
+        "segmentation.backend=command",
+        "segmentation.command=[tools/examples/segment_threshold.py, $IN, $OUT, --spacing-mm, $SPACING_X_MM, "
+        "$SPACING_Y_MM]",
+        "method.backend=command", "method.command=[tools/examples/split_baseline.py, $IN, $OUT]"}},
   };
   return k;
 }
@@ -461,11 +481,11 @@ TEST_P(StageKeysEveryKey, AStageWhoseKeyStaysTheSameGivesTheSameOutput) {
   EXPECT_GT(r.tested, static_cast<int>(rows.size()) * 3 / 4);
 }
 
-INSTANTIATE_TEST_SUITE_P(All, StageKeysEveryKey, ::testing::Values("straight", "robot", "doppler"),
+INSTANTIATE_TEST_SUITE_P(All, StageKeysEveryKey, ::testing::Values("straight", "robot", "doppler", "outside"),
                          [](const auto& info) { return info.param; });
 
-// Every key but the strings (file paths) and lists of structs has another value that one of
-// the scenarios accepts, so that the check above changes it somewhere.
+// Every key but the strings (file paths), lists of strings (commands) and lists of structs has
+// another value that one of the scenarios accepts, so that the check above changes it somewhere.
 TEST(StageKeysCheck, EveryKeyIsChangedInSomeScenario) {
   std::set<std::string> changed;
   for (const Base& base : Bases()) {
@@ -483,7 +503,8 @@ TEST(StageKeysCheck, EveryKeyIsChangedInSomeScenario) {
   }
   std::vector<std::string> never;
   for (const KeyDoc& row : KeyDocWriter::List(Scenario{}, ""))
-    if (!changed.count(row.key) && row.type != "string" && row.type != "list") never.push_back(row.key);
+    if (!changed.count(row.key) && row.type != "string" && row.type != "[strings]" && row.type != "list")
+      never.push_back(row.key);
   EXPECT_TRUE(never.empty()) << "never changed: " << ::testing::PrintToString(never);
 }
 

@@ -29,14 +29,15 @@ Scenario = _bifurc.Scenario
 __all__ = [
     "InputError", "UnknownKeyError", "Scenario", "StageCache", "RunResult", "DetectResult", "Stream",
     "scenario", "keys", "run", "detect", "detect_arrays", "read_sweep", "phantom", "suite", "sweep",
-    "stream", "__version__",
+    "score", "stream", "__version__",
 ]
 
 
 # --- scenarios -----------------------------------------------------------------------------
 
-def _override_text(value):
-    """A Python value as the VALUE of a KEY=VALUE override (YAML flow text)."""
+def _override_text(value, inside=False):
+    """A Python value as the VALUE of a KEY=VALUE override (YAML flow text); strings inside a list
+    are quoted (a command's arguments may hold spaces, commas or brackets)."""
     if isinstance(value, bool):
         return "true" if value else "false"
     if value is None:
@@ -44,9 +45,12 @@ def _override_text(value):
     if isinstance(value, float):
         return repr(value)
     if isinstance(value, (list, tuple)):
-        return "[" + ", ".join(_override_text(v) for v in value) + "]"
+        return "[" + ", ".join(_override_text(v, True) for v in value) + "]"
     if hasattr(value, "item") and not isinstance(value, str):  # numpy scalars
-        return _override_text(value.item())
+        return _override_text(value.item(), inside)
+    if inside and isinstance(value, str):
+        import json
+        return json.dumps(value)  # a JSON string is a YAML flow scalar
     return str(value)
 
 
@@ -198,15 +202,36 @@ class RunResult:
         """Robot sweeps: the probe-skin force per frame (N); else empty."""
         return self._r.contact_force_n()
 
+    def predictions(self):
+        """The method's predictions as predictions.json has them (docs/your-method.md): an
+        outside method's as it gave them, BIFURC's bifurcations and insertion point."""
+        return self._r.predictions()
+
     def __repr__(self):
         m = self.metrics
         return (f"<bifurc.RunResult frames={self.result.get('frames')} success={m.get('success')} "
                 f"target_found={m.get('target_found')} false_positives={m.get('false_positives')}>")
 
 
-def run(scenario_or_path, set=None, *, cache=None, jobs=0, envelope=False, native=False, progress=None):
+def _run_name(s):
+    """A run's name as `bifurc dataset` names its anatomy: the scenario file's stem and the seed."""
+    stem = _os.path.splitext(_os.path.basename(s.name))[0] if s.name and not s.name.startswith("<") else "sweep"
+    return f"{stem}-seed{s.seed}"
+
+
+def run(scenario_or_path, set=None, *, cache=None, jobs=0, envelope=False, native=False, progress=None,
+        segmenter=None, method=None):
     """Runs a scenario end to end as `bifurc run` does (no files): anatomy -> poses -> frames
-    -> segmentation -> BIFURC -> score.
+    -> segmentation -> BIFURC (or another method) -> score.
+
+    segmenter: fn(frames, info) -> masks, your segmentation (segmentation.backend: python): frames
+    is the N x H x W uint8 B-mode, info has pixel_spacing_mm (lateral, axial), frame, time_s,
+    poses, image_to_probe, name; it returns N x H x W masks (uint8, uint16 or bool; non-zero is
+    vessel) or a list of H x W arrays. method: fn(sweep) -> predictions dict, your whole method
+    (method.backend: python): sweep has what bifurc.read_sweep gives (images, masks = the
+    segmentation, poses, time_s, frame, pixel_spacing_mm, image_to_probe, force_n, doppler); it
+    returns predictions.json's document (docs/your-method.md). An exception either raises
+    propagates; the GIL is held only while they run.
 
     scenario_or_path: a Scenario, a file, or a dict (see scenario()); set: more overrides.
     cache: a StageCache shared between runs (only stages downstream of a changed key are
@@ -218,7 +243,11 @@ def run(scenario_or_path, set=None, *, cache=None, jobs=0, envelope=False, nativ
     """
     s = scenario_or_path if isinstance(scenario_or_path, Scenario) and set is None \
         else scenario(scenario_or_path, set)
-    return RunResult(_bifurc.run(s, cache, jobs, envelope, native, progress))
+    backends = ([] if segmenter is None else ["segmentation.backend=python"]) + \
+        ([] if method is None else ["method.backend=python"])
+    if backends:
+        s = _bifurc.with_overrides(s, backends)
+    return RunResult(_bifurc.run(s, cache, jobs, envelope, native, progress, segmenter, method, _run_name(s)))
 
 
 # --- detection -----------------------------------------------------------------------------
@@ -272,8 +301,12 @@ def _truth_args(truth):
     return _os.fspath(truth), ""
 
 
+def _with_segmenter(set, segmenter):
+    return _overrides(set) + ([] if segmenter is None else ["segmentation.backend=python"])
+
+
 def detect(path, *, preset="pigs", config=None, set=None, truth=None, match_mm=20.0, matching="hungarian",
-           probe_to_world="", image_to_probe="", calibration="", progress=None):
+           probe_to_world="", image_to_probe="", calibration="", progress=None, segmenter=None):
     """`bifurc detect` on a recorded sweep folder (docs/recorded-sweep-format.md) or a sequence
     file (PLUS .mha/.mhd, Slicer .seq.nrrd): returns a DetectResult.
 
@@ -290,7 +323,7 @@ def detect(path, *, preset="pigs", config=None, set=None, truth=None, match_mm=2
 
 def detect_arrays(frames, poses, times_s, pixel_spacing_mm, *, image_to_probe=None, pose_time_offset_s=0.0,
                   frame_numbers=None, preset="pigs", config=None, set=None, truth=None, match_mm=20.0,
-                  matching="hungarian", progress=None):
+                  matching="hungarian", progress=None, segmenter=None):
     """BIFURC on a sweep in memory (your own data): the same as detect() on a folder holding
     the same frames and poses.
 
@@ -298,7 +331,8 @@ def detect_arrays(frames, poses, times_s, pixel_spacing_mm, *, image_to_probe=No
     binary masks), or uint8 B-mode with set={"segmentation.backend": ...}. C-contiguous;
     read in place (no copy). poses: N x 4 x 4 probe poses X_WP (metres). times_s: N increasing
     times (s). pixel_spacing_mm: (lateral, axial) mm per pixel. image_to_probe: X_PI (4 x 4,
-    metres; default identity). frame_numbers: N increasing ints (default 0..N-1).
+    metres; default identity). frame_numbers: N increasing ints (default 0..N-1). segmenter:
+    fn(frames, info) -> masks segments uint8 B-mode frames (as run()'s).
     """
     import numpy as np
     frames = np.ascontiguousarray(frames)
@@ -310,8 +344,8 @@ def detect_arrays(frames, poses, times_s, pixel_spacing_mm, *, image_to_probe=No
         raise InputError(f"pixel_spacing_mm: must be two numbers, lateral and axial (got {len(spacing)})")
     return DetectResult(_bifurc.detect_arrays(
         frames, poses, times, spacing, image_to_probe, float(pose_time_offset_s), numbers, preset,
-        _os.fspath(config) if config else "", _overrides(set), truth_file, truth_text, float(match_mm), matching,
-        progress))
+        _os.fspath(config) if config else "", _with_segmenter(set, segmenter), truth_file, truth_text,
+        float(match_mm), matching, progress, segmenter))
 
 
 def read_sweep(path, *, images=True, probe_to_world="", image_to_probe="", calibration=""):
@@ -334,11 +368,26 @@ def phantom(scenario_or_path, set=None, *, progress=None):
     return _bifurc.phantom(s, progress)
 
 
-def suite(path, set=None, *, jobs=0, progress=None):
+def suite(path, set=None, *, jobs=0, progress=None, segmenter=None, method=None):
     """A suite's runs (docs/suites.md) in memory: {"name", "file", "runs": [{"id", "label",
-    "scenario", "seed", "overrides", "seconds", "metrics"}], "aggregate"}: the metrics of
-    results.csv and aggregate.json of `bifurc suite`. progress: called per run."""
-    return _bifurc.suite(_os.fspath(path), _overrides(set), jobs, progress)
+    "scenario", "seed", "overrides", "seconds", "metrics"}], "aggregate", "comparison"}: the
+    metrics of results.csv and aggregate.json of `bifurc suite`, and its methods side by side
+    (comparison.json; None when every run uses one method and segmentation). progress: called
+    per run. segmenter, method: the functions of the runs whose segmentation.backend or
+    method.backend is python (see run())."""
+    return _bifurc.suite(_os.fspath(path), _overrides(set), jobs, progress, segmenter, method)
+
+
+def score(predictions, ground_truth, *, sweep=None, match_mm=20.0, matching="hungarian"):
+    """`bifurc score`: predictions made anywhere scored against a ground truth with a run's
+    matching, metrics and insertion rule (docs/your-method.md). predictions: predictions.json's
+    document (a dict) or its file; ground_truth: a ground_truth.json file or its dict; sweep: the
+    recorded sweep folder the predictions were made on (coverage and the scanned insertion range
+    from its image planes; without it every true bifurcation counts as covered). Returns the
+    result.json document of `bifurc score`: {"metrics", "score", "detections", ...}."""
+    p_file, p_doc = ("", predictions) if isinstance(predictions, dict) else (_os.fspath(predictions), None)
+    t_file, t_doc = ("", ground_truth) if isinstance(ground_truth, dict) else (_os.fspath(ground_truth), None)
+    return _bifurc.score(p_file, p_doc, t_file, t_doc, _os.fspath(sweep) if sweep else "", float(match_mm), matching)
 
 
 def _number(text):

@@ -40,6 +40,13 @@ function ordered(keys, preferred) {
 }
 const STEP_ORDER = ['load', 'detection', 'lifting', 'tracking', 'denoising', 'interpolation', 'merging', 'bifurcation'];
 
+// result.json `method`: BIFURC, or a method from outside with its command or function.
+function methodText(m) {
+  if (!m) return 'bifurc';
+  const what = m.command ? m.command.join(' ') : (m.function || '');
+  return m.backend + (what ? ': ' + what : '') + (m.name ? ' (' + m.name + ')' : '');
+}
+
 function metricsSection() {
   const rows = inRegistryOrder(Object.keys(M)).map((k) => h('tr', {},
     h('th', {scope: 'row'}, metricLabel(k), ' ', h('code', {class: 'muted'}, k)),
@@ -50,6 +57,7 @@ function metricsSection() {
     ['scenario', h('code', {}, R.scenario_file || DASH)],
     ['frames', String(R.frames)],
     ['segmentation', (seg.backend || DASH) + (seg.target_iou !== null && seg.target_iou !== undefined ? ' (target IoU ' + fmt(seg.target_iou, 3) + ')' : '')],
+    ['method', methodText(R.method)],
     ['pipeline preset', pipeline.preset || DASH],
     ['truth target', (R.ground_truth && R.ground_truth.target) || DASH],
   ]);

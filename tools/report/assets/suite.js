@@ -91,12 +91,40 @@ function runsSection() {
     h('p', {class: 'note'}, 'Click a column heading to sort. Each run links to its own page (runs/LABEL/seedN/report.html). Every metric of every run: results.csv.'));
 }
 
+// Methods side by side (result.json `comparison`, tools/studies/comparison.h): each arm's mean
+// with its 95 % interval per metric, and each other arm's paired difference from arm 1.
+function comparisonSection() {
+  const C = R.comparison;
+  if (!C) return null;
+  const digits = (m) => (RUN_METRICS.has(m.name) ? digitsFor(m.name) : 3);
+  const interval = (x, d) => h('span', {}, fmt(x.mean, d), ' ', h('span', {class: 'muted'}, '[' + fmt(x.lo, d) + ', ' + fmt(x.hi, d) + ']'));
+  const head = h('tr', {}, h('th', {scope: 'col'}, 'metric'),
+    ...C.arms.map((a, i) => h('th', {scope: 'col', title: JSON.stringify(a.settings)}, 'arm ' + (i + 1) + ': ' + a.name,
+      h('div', {class: 'muted'}, a.runs + ' runs' + (i ? ' (difference from arm 1, paired test)' : ' (reference)')))));
+  const rows = C.metrics.map((m) => h('tr', {'data-metric': m.name},
+    h('th', {scope: 'row'}, metricLabel(m.name), ' ', h('code', {class: 'muted'}, m.name),
+      h('div', {class: 'muted'}, (m.better === 'higher' ? 'higher' : 'lower') + ' is better')),
+    ...m.arms.map((x, i) => {
+      const p = m.paired[i];
+      const d = digits(m);
+      return h('td', {class: 'num', 'data-arm': String(i)}, interval(x, d), ' ', h('span', {class: 'muted'}, 'n ' + x.n),
+        p ? h('div', {class: 'note'}, '\u0394 ' + fmt(p.mean_difference, d) + ' [' + fmt(p.lo, d) + ', ' + fmt(p.hi, d) + '], ' +
+          (p.test === 'mcnemar_exact' ? 'McNemar' : 'paired t') + ' p ' + fmt(p.p_value, 3) + ', ' + p.n + ' pairs') : null);
+    })));
+  return section('comparison', 'Methods side by side',
+    h('table', {class: 'data', id: 'comparison-table'}, h('thead', {}, head), h('tbody', {}, rows)),
+    h('p', {class: 'note'}, C.arms.length + ' arms (runs that differ by method or segmentation) over ' + C.anatomies +
+      ' anatomies. Means with 95 % intervals (Wilson for rates, Student\u2019s t for numbers); \u0394: the mean paired ' +
+      'difference from arm 1 on the anatomies both ran, with McNemar\u2019s exact test for flags and the paired t test ' +
+      'for numbers (docs/your-method.md). comparison.json holds the table.'));
+}
+
 function page() {
   const title = 'Suite: ' + (R.suite || '?');
   const sub = [S && S.file ? 'file ' + S.file : null, 'folder ' + D.folder, ROWS.length + ' runs', S && S.description ? S.description : null].filter((x) => x).join(' \u00b7 ');
   APP.append(...header(title, sub),
-    h('nav', {class: 'toc', 'aria-label': 'sections'}, [['aggregate', 'Aggregate'], ['runs', 'Runs'], ['files', 'Files']].map(([id, t]) => h('a', {href: '#' + id}, t))),
-    verdict(), aggregateSection(), runsSection(),
+    h('nav', {class: 'toc', 'aria-label': 'sections'}, [['aggregate', 'Aggregate'], ...(R.comparison ? [['comparison', 'Methods']] : []), ['runs', 'Runs'], ['files', 'Files']].map(([id, t]) => h('a', {href: '#' + id}, t))),
+    verdict(), aggregateSection(), comparisonSection(), runsSection(),
     D.summary ? section('summary', 'Summary', h('pre', {}, D.summary)) : null,
     section('files', 'Files', fileList(D.files, 'each run\u2019s files are on its page')),
     footer());
