@@ -1,5 +1,7 @@
 #include "pipeline/core/strict_json.h"
 
+#include <algorithm>
+#include <cctype>
 #include <set>
 #include <vector>
 
@@ -29,6 +31,17 @@ std::string PathOf(const std::vector<Frame>& stack) {
     }
   }
   return p.empty() ? "(top level)" : p;
+}
+
+// The word (letters, a leading '-') around byte `byte` (1-based, as json::parse_error counts) of text.
+std::string LiteralAt(const std::string& text, size_t byte) {
+  size_t end = std::min(byte, text.size());
+  auto letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; };
+  size_t start = end;
+  while (start > 0 && letter(text[start - 1])) --start;
+  if (start > 0 && text[start - 1] == '-') --start;
+  while (end < text.size() && letter(text[end])) ++end;
+  return text.substr(start, end - start);
 }
 
 // An element of the innermost container ended.
@@ -68,6 +81,15 @@ json ParseJsonStrict(const std::string& text, const std::string& name) {
   };
   try {
     return json::parse(text, check);
+  } catch (const json::parse_error& e) {
+    // NaN and infinities are no JSON numbers, but Python's json.dump writes them by default:
+    // name the literal and where it is rather than the parser's "invalid literal".
+    const std::string literal = LiteralAt(text, e.byte);
+    if (literal == "NaN" || literal == "Infinity" || literal == "-Infinity")
+      throw InputError(name + ": " + PathOf(stack) + ": " + literal +
+                       " is not a JSON number (write finite numbers; Python: json.dump(..., allow_nan=False) "
+                       "finds them)");
+    throw InputError(name + ": invalid JSON: " + Printable(e.what(), 160));
   } catch (const json::exception& e) {
     throw InputError(name + ": invalid JSON: " + Printable(e.what(), 160));
   }

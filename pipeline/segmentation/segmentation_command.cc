@@ -1,5 +1,6 @@
 #include "pipeline/segmentation/segmentation_command.h"
 
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -23,11 +24,11 @@ namespace fs = std::filesystem;
 
 constexpr const char* kKey = "segmentation.command";
 
+// The shortest text that reads back as v (0.15, not 0.14999999999999999).
 std::string Number(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
+  char buf[64];
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof(buf), v);
+  return std::string(buf, r.ptr);
 }
 
 std::string Frame5(int frame) {

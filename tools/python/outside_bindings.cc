@@ -44,11 +44,7 @@ cv::Mat MaskOf(const py::array& a, const std::string& what) {
   if (a.ndim() != 2) throw InputError(what + ": must be an H x W array (got " + std::to_string(a.ndim()) + " dimensions)");
   const py::dtype dt = a.dtype();
   int type = -1;
-  py::array c;
-  if (dt.is(py::dtype::of<bool>())) {
-    c = py::array_t<uint8_t, py::array::c_style | py::array::forcecast>::ensure(a);
-    type = CV_8UC1;
-  } else if (dt.is(py::dtype::of<uint8_t>())) type = CV_8UC1;
+  if (dt.is(py::dtype::of<bool>()) || dt.is(py::dtype::of<uint8_t>())) type = CV_8UC1;
   else if (dt.is(py::dtype::of<uint16_t>())) type = CV_16UC1;
   else if (dt.is(py::dtype::of<int8_t>())) type = CV_8SC1;
   else if (dt.is(py::dtype::of<int16_t>())) type = CV_16SC1;
@@ -58,7 +54,12 @@ cv::Mat MaskOf(const py::array& a, const std::string& what) {
   else
     throw InputError(what + ": must be a single-channel 8- or 16-bit image, non-zero = vessel (got dtype " +
                      py::str(py::handle(dt)).cast<std::string>() + ")");
-  if (!c) c = py::array::ensure(a, py::array::c_style);
+  // C-contiguous pixels (bool as 0/1 bytes). Not a default-constructed py::array, which is an
+  // empty 1-D array rather than none.
+  const py::array c = dt.is(py::dtype::of<bool>())
+                          ? py::array(py::array_t<uint8_t, py::array::c_style | py::array::forcecast>::ensure(a))
+                          : py::array::ensure(a, py::array::c_style);
+  if (!c) throw InputError(what + ": cannot be read as a C-contiguous array");
   const cv::Mat view(static_cast<int>(c.shape(0)), static_cast<int>(c.shape(1)), type, const_cast<void*>(c.data()));
   return view.clone();
 }

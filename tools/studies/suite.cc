@@ -131,6 +131,21 @@ class SuiteReader {
     return seeds;
   }
 
+  // A `set` value as --set takes it: a scalar, or a list of scalars in YAML's flow style (a
+  // command's argv: method.command: [prog, $IN, $OUT]).
+  std::string OverrideValue(const YAML::Node& v, const std::string& key) {
+    if (v.IsScalar()) return v.Scalar();
+    bool scalars = v.IsSequence();
+    if (scalars)
+      for (const auto& x : v) scalars = scalars && x.IsScalar();
+    if (!scalars) Fail(v, key, "must be a scalar value or a list of scalars");
+    YAML::Node flow = YAML::Clone(v);
+    flow.SetStyle(YAML::EmitterStyle::Flow);
+    YAML::Emitter out;
+    out << flow;
+    return out.c_str();
+  }
+
   void ReadEntry(const YAML::Node& e, const std::string& key, const std::vector<std::string>& extra, Suite* s,
                  std::set<std::string>* ids) {
     if (!e.IsMap()) Fail(e, key, "must be a mapping {scenario, seeds, set, label}");
@@ -149,8 +164,7 @@ class SuiteReader {
       if (set.IsMap()) {
         for (auto it = set.begin(); it != set.end(); ++it) {
           const std::string k = it->first.as<std::string>();
-          if (!it->second.IsScalar()) Fail(it->second, key + ".set." + k, "must be a scalar value");
-          overrides.push_back(k + "=" + it->second.Scalar());
+          overrides.push_back(k + "=" + OverrideValue(it->second, key + ".set." + k));
         }
       } else if (set.IsSequence()) {
         for (const auto& x : set) {

@@ -93,7 +93,7 @@ TEST(SegmentationCommand, ThePlaceholdersGetTheFoldersAndTheSpacing) {
                                                     "$OUT", "$SPACING_X_MM", "$SPACING_Y_MM"}),
                        in);
   });
-  EXPECT_NE(e.find("(stderr ends: 0.15 0.2 00010.png 00013.png)"), std::string::npos) << e;
+  EXPECT_NE(e.find("(stderr ends: 0.15 0.2 00010.png | 00013.png)"), std::string::npos) << e;
 }
 
 TEST(SegmentationCommand, MasksOfTheWrongCountSizeOrTypeAreOneLineEach) {

@@ -402,7 +402,7 @@ cases:
     sweep: true
     run: detect {dir}/sweep --set scan.length_mm=3 --out {dir}/out
     names: ["--set scan.length_mm=3"]
-    expect: "bifurc: --set scan.length_mm=3: detect takes only pipeline.KEY=VALUE and segmentation.KEY=VALUE overrides"
+    expect: "bifurc: --set scan.length_mm=3: detect takes only pipeline.KEY=VALUE, segmentation.KEY=VALUE and method.KEY=VALUE overrides"
   - id: detect-set-out-of-range
     area: detect --set
     case: a negative distance
@@ -668,7 +668,7 @@ cases:
     case: a segmentation backend that does not exist
     run: run scenarios/default.yaml --set segmentation.backend=cnn --out {dir}/out
     names: ["--set segmentation.backend=cnn", segmentation.backend, cnn]
-    expect: "bifurc: --set segmentation.backend=cnn: segmentation.backend: must be one of oracle | degraded | classical | learned (got cnn)"
+    expect: "bifurc: --set segmentation.backend=cnn: segmentation.backend: must be one of oracle | degraded | classical | learned | command | python (got cnn)"
   - id: run-save-unknown
     area: bifurc run
     case: an unknown --save item
@@ -930,7 +930,7 @@ cases:
     stale: false
     run: analyse {dir}/sweep
     names: [analyse]
-    expect: "bifurc: analyse: unknown command (commands: detect, tubes, keys, export, phantom, scan, render, run, calibrate, suite, dataset, sweep, merge, report, cache)"
+    expect: "bifurc: analyse: unknown command (commands: detect, tubes, keys, export, phantom, scan, render, run, calibrate, suite, dataset, sweep, merge, report, cache, score)"
   - id: cli-missing-out
     area: command line
     case: --out missing
@@ -1198,7 +1198,7 @@ cases:
     edit: [{file: "{dir}/p.json", write: "{\"bifurcations\": [{\"position_mm\": [1, NaN, 3]}]}"}]
     run: detect {dir}/sweep --set method.backend=command --set 'method.command=[/bin/sh, -c, "cp {dir}/p.json $$1/predictions.json", $IN, $OUT]' --out {dir}/out
     names: [method.command, $OUT/predictions.json, NaN]
-    expect: "bifurc: method.command: $OUT/predictions.json: invalid JSON: [json.exception.parse_error.101] parse error at line 1, column 39: syntax error while parsing value - invalid literal; last read: '1, N'"
+    expect: "bifurc: method.command: $OUT/predictions.json: bifurcations[0].position_mm[1]: NaN is not a JSON number (write finite numbers; Python: json.dump(..., allow_nan=False) finds them)"
   - id: method-predictions-out-of-scene
     area: predictions.json
     case: a position 100 m away (metres taken for millimetres, or another frame)

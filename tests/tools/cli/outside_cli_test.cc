@@ -28,6 +28,27 @@ json WithoutSegmentation(json m) {
   return m;
 }
 
+// a == b, numbers within `tol` (a predictions.json holds millimetre text: read back, a position
+// differs from the run's metres in its last bits), everything else exactly.
+void ExpectSameJson(const json& a, const json& b, double tol, const std::string& path = "") {
+  if (a.is_number_float() || b.is_number_float()) {
+    ASSERT_TRUE(a.is_number() && b.is_number()) << path << ": " << a << " vs " << b;
+    EXPECT_NEAR(a.get<double>(), b.get<double>(), tol) << path;
+  } else if (a.is_object()) {
+    ASSERT_TRUE(b.is_object()) << path;
+    ASSERT_EQ(a.size(), b.size()) << path << ": " << a << " vs " << b;
+    for (auto it = a.begin(); it != a.end(); ++it) {
+      ASSERT_TRUE(b.contains(it.key())) << path << "." << it.key();
+      ExpectSameJson(it.value(), b[it.key()], tol, path + "." + it.key());
+    }
+  } else if (a.is_array()) {
+    ASSERT_TRUE(b.is_array() && a.size() == b.size()) << path;
+    for (size_t i = 0; i < a.size(); ++i) ExpectSameJson(a[i], b[i], tol, path + "[" + std::to_string(i) + "]");
+  } else {
+    EXPECT_EQ(a, b) << path;
+  }
+}
+
 const std::string kShort = " --set scan.length_mm=30 --set probe.image_width_px=128 --set probe.image_height_px=128";
 
 class OutsideCli : public CliTempDir {};
@@ -77,7 +98,7 @@ TEST_F(OutsideCli, ScoreGivesARunsMetricsFromItsPredictionsAndSweep) {
   EXPECT_NE(s.out.find("coverage: the sweep's true image planes (true_poses.csv)"), std::string::npos) << s.out;
   const json run = LoadJson(P("run") + "/result.json");
   const json score = LoadJson(P("score") + "/result.json");
-  EXPECT_EQ(score["metrics"], WithoutSegmentation(run["metrics"]));
+  ExpectSameJson(score["metrics"], WithoutSegmentation(run["metrics"]), 1e-9, "metrics");
   EXPECT_EQ(score["score"]["truth"], run["score"]["truth"]);
   // Without the sweep: every truth counts as covered; the target's outcome is the same here.
   const CliRun n = Cli("score " + P("run") + "/predictions.json --truth " + P("run") + "/ground_truth.json --out " +

@@ -40,6 +40,26 @@ def shifted(mask, k):
     return out
 
 
+def assert_same_json(a, b, tol, path="predictions"):
+    """a == b, numbers within tol (absolute), everything else exactly."""
+    if isinstance(a, dict):
+        assert isinstance(b, dict) and a.keys() == b.keys(), path
+        for k in a:
+            assert_same_json(a[k], b[k], tol, f"{path}.{k}")
+    elif isinstance(a, list):
+        assert isinstance(b, list) and len(a) == len(b), path
+        for i, (x, y) in enumerate(zip(a, b)):
+            assert_same_json(x, y, tol, f"{path}[{i}]")
+    elif isinstance(a, float) and not isinstance(a, bool):
+        assert isinstance(b, (int, float)) and abs(a - b) <= tol, f"{path}: {a} != {b}"
+    else:
+        assert a == b, f"{path}: {a!r} != {b!r}"
+
+
+def assert_same_metrics(a, b, tol):
+    assert_same_json(a, b, tol, "metrics")
+
+
 def test_a_segmenter_of_shifted_labels_gives_the_iou_computed_here(bifurc, base):
     exact = base.labels() > 0  # segmentation.classes: vessels
     k = 3
@@ -171,8 +191,10 @@ def test_the_example_segmentation_gives_the_same_masks_as_a_command_in_both_layo
 def test_the_example_method_scores_the_same_through_the_command_python_and_bifurc_score(bifurc, tmp_path):
     cmd = bifurc.run(DEFAULT, set={**SWEEP, "method.backend": "command", "method.command": METHOD_CMD}, jobs=2)
     py = bifurc.run(DEFAULT, set=SWEEP, jobs=2, method=split_baseline.method)
-    assert cmd.metrics == py.metrics
-    assert cmd.predictions() == py.predictions()
+    # The command reads the poses from frames.csv's millimetre text, the function gets the doubles:
+    # the same up to the rounding of that text (1e-12 mm here, far below anything scored).
+    assert_same_metrics(cmd.metrics, py.metrics, tol=1e-9)
+    assert_same_json(cmd.predictions(), py.predictions(), tol=1e-9)
     assert py.predictions()["bifurcations"], "the baseline finds a split on the default scenario"
     # The same code on the recorded sweep `bifurc run --save` writes, scored by bifurc score.
     out = tmp_path / "run"
@@ -181,11 +203,11 @@ def test_the_example_method_scores_the_same_through_the_command_python_and_bifur
     predictions = split_baseline.method(split_baseline.read_sweep(str(out / "sweep")))
     direct = bifurc.score(predictions, str(out / "ground_truth.json"), sweep=str(out / "sweep"))
     harness = {k: v for k, v in py.metrics.items() if k not in ("mean_iou", "mean_dice")}
-    assert direct["metrics"] == harness
+    assert_same_metrics(direct["metrics"], harness, tol=1e-9)
     # And the run's own predictions.json (BIFURC's) through bifurc score equal the run's metrics.
     run_metrics = load_json(out / "result.json")["metrics"]
     again = bifurc.score(str(out / "predictions.json"), str(out / "ground_truth.json"), sweep=str(out / "sweep"))
-    assert again["metrics"] == {k: v for k, v in run_metrics.items() if k not in ("mean_iou", "mean_dice")}
+    assert_same_metrics(again["metrics"], {k: v for k, v in run_metrics.items() if k not in ("mean_iou", "mean_dice")}, tol=1e-9)
 
 
 def test_a_suite_of_two_methods_compares_them_on_the_same_anatomies(bifurc, tmp_path):
