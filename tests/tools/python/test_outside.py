@@ -125,6 +125,30 @@ def test_a_method_given_the_true_insertion_range_hits_it(bifurc, base):
     assert hit.result["detections"][0]["insertion_point_mm"] == pytest.approx(middle)
 
 
+def test_detect_segments_a_recorded_sweep_with_the_function(bifurc, tmp_path):
+    """bifurc.detect and detect_arrays with segmenter=fn: the function gets the B-mode images and
+    BIFURC runs on its masks, as on the same masks given directly."""
+    out = tmp_path / "run"
+    cli("run", DEFAULT, "--set", "scan.length_mm=60", "--out", str(out), "--save", "images,segmentation",
+        "--no-figures", "--quiet")
+    s = bifurc.read_sweep(str(out / "sweep"))
+    masks = np.stack([segment_threshold.segment_frame(f, s["pixel_spacing_mm"]) for f in s["images"]])
+    seen = []
+
+    def segmenter(frames, info):
+        seen.append(frames.shape)
+        assert np.array_equal(frames, s["images"])
+        return segment_threshold.segment(frames, info)
+
+    args = dict(image_to_probe=s["image_to_probe"], pose_time_offset_s=s["pose_time_offset_s"], frame_numbers=s["frame"])
+    direct = bifurc.detect_arrays(masks, s["poses"], s["time_s"], s["pixel_spacing_mm"], **args)
+    arrays = bifurc.detect_arrays(s["images"], s["poses"], s["time_s"], s["pixel_spacing_mm"], segmenter=segmenter,
+                                  **args)
+    folder = bifurc.detect(str(out / "sweep"), segmenter=segmenter)
+    assert len(seen) == 2 and seen[0] == s["images"].shape
+    assert arrays.bifurcations == direct.bifurcations == folder.bifurcations
+
+
 def test_exceptions_of_the_functions_propagate_and_bad_answers_are_refused(bifurc):
     class Boom(RuntimeError):
         pass

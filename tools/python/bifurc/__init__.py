@@ -313,12 +313,13 @@ def detect(path, *, preset="pigs", config=None, set=None, truth=None, match_mm=2
     preset: pigs | phantom | pig4; config: a YAML file with a `pipeline:` section; set:
     pipeline.KEY / segmentation.KEY overrides (with segmentation.* the images are B-mode and
     are segmented by that backend); truth: a ground_truth.json file or dict to score against.
+    segmenter: fn(frames, info) -> masks segments the sweep's B-mode images (as run()'s).
     """
     truth_file, truth_text = _truth_args(truth)
     return DetectResult(_bifurc.detect_file(
-        _os.fspath(path), preset, _os.fspath(config) if config else "", _overrides(set), truth_file, truth_text,
-        float(match_mm), matching, probe_to_world, image_to_probe, _os.fspath(calibration) if calibration else "",
-        progress))
+        _os.fspath(path), preset, _os.fspath(config) if config else "", _with_segmenter(set, segmenter), truth_file,
+        truth_text, float(match_mm), matching, probe_to_world, image_to_probe,
+        _os.fspath(calibration) if calibration else "", progress, segmenter))
 
 
 def detect_arrays(frames, poses, times_s, pixel_spacing_mm, *, image_to_probe=None, pose_time_offset_s=0.0,
