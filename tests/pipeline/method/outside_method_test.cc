@@ -59,8 +59,9 @@ TEST(Predictions, ADocumentBecomesTheBifurcationsBifurcReports) {
   ASSERT_EQ(p.bifurcations.size(), 2u);
   EXPECT_TRUE(p.bifurcations[0].position_W.isApprox(Eigen::Vector3d(0.010, 0.005, 0.0071)));
   EXPECT_EQ(*p.bifurcations[0].confidence, 0.75);
-  // No time given: the frame whose plane is closest (z = 7.1 mm: frame 3 at 6 mm, at 0.3 s).
-  EXPECT_DOUBLE_EQ(p.bifurcations[0].time_s, 0.3);
+  // No time given: the frame whose plane is closest (z = 7.1 mm: frame 4 at 8 mm, 0.9 mm away
+  // against frame 3's 1.1 mm; at 0.4 s).
+  EXPECT_DOUBLE_EQ(p.bifurcations[0].time_s, 0.4);
   EXPECT_DOUBLE_EQ(p.bifurcations[1].time_s, 0.55);
   EXPECT_FALSE(p.bifurcations[1].confidence.has_value());
   // The insertion point belongs to the first bifurcation (the method's choice).

@@ -32,9 +32,10 @@ TEST(Backends, EveryKindHasOneEntryWhoseNameReadsBack) {
     ReadConfig(ParseYamlText("backend: " + b.name, "test"), "segmentation", &source, &c);
     EXPECT_EQ(c.backend, b.kind) << b.name;
   }
-  // The four the project ships, and the kinds are the enum's values 0..3 without a gap.
-  EXPECT_EQ(names, (std::set<std::string>{"oracle", "degraded", "classical", "learned"}));
-  EXPECT_EQ(kinds, (std::set<int>{0, 1, 2, 3}));
+  // The four the project ships and the two from outside (segmentation_command.h), and the
+  // kinds are the enum's values 0..5 without a gap.
+  EXPECT_EQ(names, (std::set<std::string>{"oracle", "degraded", "classical", "learned", "command", "python"}));
+  EXPECT_EQ(kinds, (std::set<int>{0, 1, 2, 3, 4, 5}));
   // An unknown name is refused with the table's names.
   SegmentationConfig c;
   YamlSource source{"test", {}, {}};
@@ -42,7 +43,7 @@ TEST(Backends, EveryKindHasOneEntryWhoseNameReadsBack) {
     ReadConfig(ParseYamlText("backend: unet", "test"), "segmentation", &source, &c);
     FAIL() << "accepted an unknown backend";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("must be one of oracle | degraded | classical | learned (got unet)"),
+    EXPECT_NE(std::string(e.what()).find("must be one of oracle | degraded | classical | learned | command | python (got unet)"),
               std::string::npos)
         << e.what();
   }
