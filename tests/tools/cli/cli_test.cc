@@ -304,7 +304,7 @@ TEST(CliRun, BadSegmentationKeysAreOneLineExitTwoNoResult) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"--set segmentation.backend=unet",
        "bifurc: --set segmentation.backend=unet: segmentation.backend: must be one of oracle | degraded | "
-       "classical | learned (got unet)\n"},
+       "classical | learned | command | python (got unet)\n"},
       {"--set segmentation.backend=learned --set segmentation.model=/nonexistent/m.onnx",
        "bifurc: segmentation.model: /nonexistent/m.onnx: cannot open file\n"},
       {"--set segmentation.backend=learned --set segmentation.model=scenarios/default.yaml",

@@ -26,7 +26,7 @@ TEST(Runner, DefaultScenarioWithTheOracleFindsTheTarget) {
   ASSERT_TRUE(s.insertion.has_value());
   EXPECT_TRUE(s.insertion->hit) << s.insertion->distance_to_range_mm << " mm from the range";
   EXPECT_DOUBLE_EQ(r.segmentation->quality.mean_iou, 1.0);
-  EXPECT_EQ(r.timing.size(), StageNames().size());
+  EXPECT_EQ(r.timing.size(), StageNamesOf(r.scenario).size());  // BIFURC: no method stage
 }
 
 TEST(Runner, ClassicalSegmentationIouOnTheDefaultScenario) {
