@@ -32,9 +32,10 @@ enum class Stage {
   kSegmentation,  ///< the backend's masks and their quality (SegmentationStage)
   kErosion,       ///< every frame's erosion tree (ErosionStage)
   kDetection,     ///< every frame's detections (DetectionStage)
+  kMethod,        ///< a method from outside: its predictions (MethodStage); BIFURC has none
   kNeedle,        ///< the needle's plan from BIFURC's site and its path through the anatomy (NeedleStage)
 };
-constexpr int kNumStages = 7;
+constexpr int kNumStages = 8;
 
 /// A scenario key or section a stage reads, when a condition on the scenario holds.
 struct StageRead {

@@ -18,6 +18,7 @@
 #include "pipeline/method/erosion_tree.h"
 #include "pipeline/needle/needle_plan.h"
 #include "pipeline/scoring/needle_outcome.h"
+#include "pipeline/method/outside_method.h"
 #include "pipeline/segmentation/segmentation.h"
 #include "sim/ultrasound/bmode_simulator.h"
 #include "sim/ultrasound/phantom_scene.h"
@@ -103,7 +104,7 @@ struct InsertionReachResult {
   std::array<double, 6> q_rad{};      ///< the joint angles reached
 };
 
-/// Stage 6: the needle (docs/needle.md): the plan the robot makes from BIFURC's site in the
+/// Stage 7: the needle (docs/needle.md): the plan the robot makes from BIFURC's site in the
 /// frame it believes, the needle as executed in the true frame, its crossings with the anatomy
 /// (true, W at the insertion), the truth the outcome is judged against, and the site images.
 /// The outcome itself (pipeline/scoring/needle_outcome.h) is scored from these with the run's
@@ -131,6 +132,16 @@ struct NeedleStage {
   double seconds = 0;
 };
 
+/// Stage 6: a method from outside (method.backend command or python; outside_method.h): its
+/// predictions on the recorded sweep of the run's poses, B-mode frames and segmentation. Not
+/// computed for BIFURC, which runs through the detection stage and the pipeline.
+struct MethodStage {
+  uint64_t key = 0;
+  Predictions predictions;
+  std::string function;  ///< python: the function's name
+  double seconds = 0;
+};
+
 /// The output type of each cached stage (StageCache::Get).
 template <Stage S>
 struct StageOutput;
@@ -146,6 +157,8 @@ template <>
 struct StageOutput<Stage::kErosion> { using type = ErosionStage; };
 template <>
 struct StageOutput<Stage::kDetection> { using type = DetectionStage; };
+template <>
+struct StageOutput<Stage::kMethod> { using type = MethodStage; };
 template <>
 struct StageOutput<Stage::kNeedle> { using type = NeedleStage; };
 

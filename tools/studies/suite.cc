@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "pipeline/core/check.h"
+#include "pipeline/core/hash.h"
 #include "pipeline/scoring/scoring.h"
 #include "pipeline/core/yaml_archive.h"
 #include "tools/runner/scenario.h"
@@ -130,6 +131,21 @@ class SuiteReader {
     return seeds;
   }
 
+  // A `set` value as --set takes it: a scalar, or a list of scalars in YAML's flow style (a
+  // command's argv: method.command: [prog, $IN, $OUT]).
+  std::string OverrideValue(const YAML::Node& v, const std::string& key) {
+    if (v.IsScalar()) return v.Scalar();
+    bool scalars = v.IsSequence();
+    if (scalars)
+      for (const auto& x : v) scalars = scalars && x.IsScalar();
+    if (!scalars) Fail(v, key, "must be a scalar value or a list of scalars");
+    YAML::Node flow = YAML::Clone(v);
+    flow.SetStyle(YAML::EmitterStyle::Flow);
+    YAML::Emitter out;
+    out << flow;
+    return out.c_str();
+  }
+
   void ReadEntry(const YAML::Node& e, const std::string& key, const std::vector<std::string>& extra, Suite* s,
                  std::set<std::string>* ids) {
     if (!e.IsMap()) Fail(e, key, "must be a mapping {scenario, seeds, set, label}");
@@ -148,8 +164,7 @@ class SuiteReader {
       if (set.IsMap()) {
         for (auto it = set.begin(); it != set.end(); ++it) {
           const std::string k = it->first.as<std::string>();
-          if (!it->second.IsScalar()) Fail(it->second, key + ".set." + k, "must be a scalar value");
-          overrides.push_back(k + "=" + it->second.Scalar());
+          overrides.push_back(k + "=" + OverrideValue(it->second, key + ".set." + k));
         }
       } else if (set.IsSequence()) {
         for (const auto& x : set) {
@@ -237,24 +252,37 @@ std::vector<SuiteRunResult> RunSuite(const Suite& suite, const SuiteRunOptions& 
   std::map<uint64_t, size_t> last_use;
   RunOptions ko;
   ko.jobs = o.jobs;
+  ko.segmenter = o.segmenter;
+  ko.segmenter_token = o.segmenter_token;
+  ko.method = o.method;
+  ko.method_token = o.method_token;
+  bool segmenter_used = false, method_used = false;
   for (const SuiteRun& run : suite.runs) {
     scenarios.push_back(LoadScenario(run.scenario_file, run.overrides));  // names file:line:col
     try {
-      ValidateForRun(scenarios.back());
+      ValidateForRun(scenarios.back(), ko);
     } catch (const InputError& e) {
       throw InputError("run " + run.id + " (" + run.scenario_file + "): " + e.what());
     }
+    segmenter_used = segmenter_used || scenarios.back().segmentation.backend == SegmentationBackendKind::kPython;
+    method_used = method_used || scenarios.back().method.backend == MethodBackendKind::kPython;
     keys.push_back(KeysOf(scenarios.back(), ko));
     for (uint64_t key : keys.back().of) last_use[key] = scenarios.size() - 1;
   }
+  if (o.segmenter != nullptr && !segmenter_used)
+    throw InputError("segmenter: a function was given, but no run of suite " + suite.name +
+                     " has segmentation.backend: python (set it in the runs that should use it)");
+  if (o.method != nullptr && !method_used)
+    throw InputError("method: a function was given, but no run of suite " + suite.name +
+                     " has method.backend: python (set it in the runs that should use it)");
   StageCache cache(16);
   std::vector<SuiteRunResult> results;
   for (size_t i = 0; i < suite.runs.size(); ++i) {
     const SuiteRun& run = suite.runs[i];
     if (o.on_run_start) o.on_run_start(i, run);
-    RunOptions ro;
-    ro.jobs = o.jobs;
+    RunOptions ro = ko;
     ro.cache = &cache;
+    ro.name = run.label + "-seed" + std::to_string(run.seed);  // as bifurc dataset names the anatomy
     ro.cancel = o.cancel;
     if (o.on_progress)
       ro.on_progress = [&o, i](const std::string& stage, size_t done, size_t n) { o.on_progress(i, stage, done, n); };
@@ -274,11 +302,37 @@ std::vector<SuiteRunResult> RunSuite(const Suite& suite, const SuiteRunOptions& 
   return results;
 }
 
+namespace {
+// The leaves under `n` as dotted key -> value text (lists as lists of text).
+void FlattenYaml(const YAML::Node& n, const std::string& prefix, json* out) {
+  if (n.IsMap()) {
+    for (auto it = n.begin(); it != n.end(); ++it)
+      FlattenYaml(it->second, prefix + "." + it->first.as<std::string>(), out);
+  } else if (n.IsSequence()) {
+    json list = json::array();
+    for (const auto& x : n) list.push_back(x.IsScalar() ? json(x.Scalar()) : json(EmitYaml(x)));
+    (*out)[prefix] = list;
+  } else {
+    (*out)[prefix] = n.IsScalar() ? n.Scalar() : std::string();
+  }
+}
+}  // namespace
+
 SuiteRunResult SuiteRunResultOf(const SuiteRun& run, const RunResult& result) {
   SuiteRunResult x;
   x.run = run;
   x.metrics = RunMetricsJson(result.score, &result.segmentation->quality);
   x.seconds = result.total_seconds;
+  // The run's arm (method and segmentation) and anatomy (everything else) for comparisons.
+  const YAML::Node resolved = YamlWriter::Write(result.scenario);
+  x.arm_settings = json::object();
+  FlattenYaml(resolved["method"], "method", &x.arm_settings);
+  FlattenYaml(resolved["segmentation"], "segmentation", &x.arm_settings);
+  x.arm = x.arm_settings.dump();
+  Scenario rest = result.scenario;
+  rest.method = MethodConfig{};
+  rest.segmentation = SegmentationConfig{};
+  x.anatomy = HashHex(HashText(ScenarioToYaml(rest)));
   return x;
 }
 
