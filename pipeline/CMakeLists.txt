@@ -4,6 +4,7 @@
 #   segmentation/  bifurc::segmentation  masks from B-mode: oracle, degraded, classical, learned (core)
 #   method/        bifurc::method        erosion ... insertion point, the paper's METHODS (core)
 #   scoring/       bifurc::scoring       anatomy truth files and scores against them (core, method)
+#   diagnosis/     bifurc::diagnosis     why a run failed, from the exact labels (core, method, scoring)
 #   calibration/   bifurc::calibration   the wire-phantom calibration estimator (core)
 #   formats/       bifurc::formats       PLUS, 3D Slicer, nnU-Net, MONAI files (core)
 # Nothing under pipeline/ uses phantoms/, sim/ or tools/: it must serve real recorded sweeps.
@@ -12,10 +13,11 @@ add_subdirectory(core)
 add_subdirectory(segmentation)
 add_subdirectory(method)
 add_subdirectory(scoring)
+add_subdirectory(diagnosis)
 add_subdirectory(calibration)
 add_subdirectory(formats)
 
 add_library(bifurc_pipeline INTERFACE)
 add_library(bifurc::pipeline ALIAS bifurc_pipeline)
 target_link_libraries(bifurc_pipeline INTERFACE bifurc::core bifurc::segmentation bifurc::method
-  bifurc::scoring bifurc::calibration)
+  bifurc::scoring bifurc::diagnosis bifurc::calibration)

@@ -1,12 +1,14 @@
 # bifurc::scoring — an anatomy's truth as a file (truth.h: ground_truth.json), the scores of a
 # detection against it (scoring.h: target and carina errors, false positives, insertion-range
 # hits, matching; docs/scoring.md), the metric registry every metric is declared in (metrics.h:
-# per run and aggregated; docs/metrics.md) and a score as JSON (score_json.h). Uses bifurc::core,
+# per run and aggregated; docs/metrics.md), a score as JSON (score_json.h) and the words and
+# tables of why runs failed (causes.h; pipeline/diagnosis finds the causes). Uses bifurc::core,
 # bifurc::method and bifurc::segmentation (a run's segmentation quality).
 add_library(bifurc_scoring
   truth.cc
   scoring.cc
   metrics.cc
+  causes.cc
   score_json.cc
 )
 add_library(bifurc::scoring ALIAS bifurc_scoring)

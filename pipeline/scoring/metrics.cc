@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <tuple>
 
 #include "pipeline/core/small_helpers.h"
 #include <sstream>
@@ -149,6 +151,61 @@ const std::vector<RunMetric>& RunMetricList() {
     typing->omit_when_null = true;
     typing->sweep_column = false;
     typing->Shown("vessel typing accuracy (tracks typed right)", "", 3);
+    // Why the run failed (pipeline/diagnosis, docs/diagnosis.md): null without exact labels.
+    add({"failure_cause", MetricType::kCategory, "", Better::kNeither, false,
+         [](const Score& s, const SegmentationQuality*) {
+           if (!s.causes) return json(nullptr);
+           const std::string f = s.causes->Failure(s.success);
+           return f.empty() ? json(nullptr) : json(f);
+         },
+         false, "", 0,
+         "why the run failed: `target:STAGE` when the target was lost (see `target_lost_at`), else `fp:CAUSE` of "
+         "its most frequent false-positive cause; null on success or without exact labels"})
+        ->Shown("why it failed", "cause");
+    add({"target_lost_at", MetricType::kCategory, "", Better::kNeither, false,
+         [](const Score& s, const SegmentationQuality*) {
+           return s.causes && !s.causes->target.empty() ? json(s.causes->target) : json(nullptr);
+         },
+         false, "", 0,
+         "the first stage at which a covered, missed target is no longer represented: segmentation | erosion | "
+         "tracking | denoising | typing | merging | pairing | grouping | matching | method (an outside method) | "
+         "unknown; null when found or not covered"})
+        ->Shown("stage that lost the target");
+    const std::map<std::string, std::string> fp_docs = {
+        {"artery_vein", "an artery paired with a vein"},
+        {"split", "two pieces of one vessel"},
+        {"spurious", "a region of no vessel"},
+        {"lookalike", "a look-alike (lymph node, nerve) taken for a vessel"},
+        {"parallel", "two vessels of one kind side by side"},
+        {"duplicate", "a true bifurcation's vessels paired again away from it"},
+        {"unknown", "undecided"}};
+    for (const std::string& cause : FalsePositiveCauses()) {
+      add({"fp_" + cause, MetricType::kInt, "count", Better::kLower, false,
+           [cause](const Score& s, const SegmentationQuality*) {
+             if (!s.causes) return json(nullptr);
+             const auto it = s.causes->false_positives.find(cause);
+             return json(it == s.causes->false_positives.end() ? 0 : it->second);
+           },
+           false, "", 0, "false positives whose cause is " + fp_docs.at(cause)})
+          ->Shown("false positives: " + fp_docs.at(cause));
+    }
+    const std::vector<std::tuple<std::string, double ErrorParts::*, std::string>> parts = {
+        {"pair_time", &ErrorParts::pair_time_mm, "the pair's frames away from the carina (the branch appearing late or early)"},
+        {"segmentation", &ErrorParts::segmentation_mm, "the segmented lumens' centroids off the true ones"},
+        {"erosion", &ErrorParts::erosion_mm, "the eroded pieces' MEC centres off the segmented centroids"},
+        {"track_fit", &ErrorParts::track_fit_mm, "interpolated gap points off the true centres"},
+        {"pose", &ErrorParts::pose_mm, "the reported poses and calibration off the true image planes"},
+        {"label", &ErrorParts::label_mm, "the expert label off the carina"}};
+    for (const auto& [name, field, doc] : parts) {
+      add({"error_" + name + "_mm", MetricType::kNumber, "mm", Better::kNeither, false,
+           [field = field](const Score& s, const SegmentationQuality*) {
+             return s.causes && s.causes->error ? NumberOrNull((*s.causes->error).*field) : json(nullptr);
+           },
+           false, "", 0,
+           "the part of the target error from " + doc + " (its projection on the error; the parts sum to "
+           "`target_bifurcation_error_mm`); null when not found"})
+          ->Shown("target error from " + name + " (mm)", "", 2);
+    }
     for (RunMetric& x : m) x.headline = x.name == "success";
     return m;
   }();
@@ -241,6 +298,11 @@ const std::vector<AggregateMetric>& AggregateMetricList() {
                            "mean typing accuracy over the runs that type vessels; only in suites that do"};
     typing.omit_when_null = true;
     add(typing)->Shown("mean vessel typing accuracy", "", 3);
+    add({"unknown_cause_share", "", Better::kLower,
+         [](const Runs& r) { return CauseTable(r, {})["total"]["unknown_share"]; }, std::nullopt, true, false,
+         "failed runs whose cause the diagnosis could not decide (or that had no exact labels) / failed runs "
+         "(docs/diagnosis.md)"})
+        ->Shown("failed runs of unknown cause", "unknown cause", 3);
     for (AggregateMetric& x : m) x.headline = x.name == "success_rate";
     return m;
   }();
@@ -284,6 +346,7 @@ const char* TypeName(MetricType t) {
     case MetricType::kBool: return "flag";
     case MetricType::kInt: return "count";
     case MetricType::kNumber: return "number";
+    case MetricType::kCategory: return "category";
   }
   return "";
 }

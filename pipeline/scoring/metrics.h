@@ -20,7 +20,8 @@
 
 namespace bifurc {
 
-enum class MetricType { kBool, kInt, kNumber };
+/// kCategory: a word of a fixed vocabulary (a string in result.json and results.csv, null when none).
+enum class MetricType { kBool, kInt, kNumber, kCategory };
 enum class Better { kHigher, kLower, kNeither };
 
 /// A metric of one run. `compute` gets the run's Score and, for runs that segmented B-mode

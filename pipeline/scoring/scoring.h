@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "pipeline/method/bifurcation.h"
+#include "pipeline/scoring/causes.h"
 #include "pipeline/scoring/truth.h"
 #include "pipeline/core/yaml_archive.h"
 
@@ -146,6 +147,9 @@ struct Score {
   /// Per-track vessel typing accuracy against the truth (pipeline/method/vessel_typing.h), set
   /// by the runner when pipeline.vessel_typing is on; absent otherwise.
   std::optional<double> typing_accuracy;
+  /// Why the run failed (pipeline/diagnosis/diagnosis.h), set by the runner when the run has
+  /// exact labels; absent otherwise (its metrics are then null).
+  std::optional<RunCauses> causes;
 };
 
 /// Matches `found` (ordered as the pipeline reports them, earliest first) to `truth`.

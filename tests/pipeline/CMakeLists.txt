@@ -4,6 +4,7 @@ add_subdirectory(core)
 add_subdirectory(segmentation)
 add_subdirectory(method)
 add_subdirectory(scoring)
+add_subdirectory(diagnosis)
 
 # the wire-phantom calibration estimator
 add_subdirectory(calibration)

@@ -164,6 +164,8 @@ json RunResultJson(const RunResult& r, const std::string& scenario_file) {
   if (pipeline.contains("vessel_typing")) {
     j["pipeline"]["vessel_typing"] = pipeline["vessel_typing"];
   }
+  // Why it failed (docs/diagnosis.md).
+  if (r.diagnosis) j["diagnosis"] = DiagnosisJson(*r.diagnosis);
   j["frames"] = r.poses->sweep.frames.size();
   if (!r.poses->scan_stats.is_null()) j["scan"] = r.poses->scan_stats;
   const StageKeys keys = KeysOf(s);
@@ -260,6 +262,7 @@ std::string RunSummary(const RunResult& r, const std::string& scenario_file) {
        << Fixed(r.segmentation->output.degraded_strength, 3) << ")";
   os << "\n";
   os << "  success (target found, no false positive): " << (sc.success ? "yes" : "NO") << "\n";
+  if (r.diagnosis) os << "  " << DiagnosisLine(*r.diagnosis) << "\n";
   os << "  time:";
   for (const StageTime& t : r.timing)
     os << " " << t.stage << " " << (t.cached ? std::string("cached") : Fixed(t.seconds, 3) + " s") << ",";
@@ -275,6 +278,8 @@ ReportFigures WriteRunReport(const std::string& dir, const RunResult& r, const s
   WriteFileAtomic((d / "ground_truth.json").string(), RunGroundTruthJson(r).dump(2) + "\n");
   WritePipelineIntermediates(dir, r.poses->sweep, r.scenario.pipeline, r.pipeline);
   WriteFileAtomic((d / "segmentation.csv").string(), SegmentationCsv(r));
+  if (r.diagnosis && r.diagnosis->diagnosed)
+    WriteFileAtomic((d / "attribution.csv").string(), AttributionCsv(*r.diagnosis));
   if (options.save_sweep) WriteRunSweep((d / "sweep").string(), r, options.files);
   ReportFigures figures;
   if (options.figures) figures = WriteRunFigures(dir, r);

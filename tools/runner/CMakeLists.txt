@@ -12,7 +12,8 @@ bifurc_fuzz_coverage_target(bifurc_scenario)
 # the stages as functions in stage_make.h),
 # the stage cache and its scan files (scan_file.h),
 # the on-disk anatomy cache (anatomy_cache.h), the anatomy truth of a run (anatomy_truth.h), the scan's calibration and summary
-# (scan_calibration.h, scan_summary.h), detection on recorded sweeps (recorded_detect.h),
+# (scan_calibration.h, scan_summary.h), detection on recorded sweeps (recorded_detect.h), the
+# diagnosis of a run (run_diagnosis.h),
 # image files (image_files.h), progress lines (progress.h) and text helpers (text_helpers.h).
 # Uses pipeline/, phantoms/, sim/ and bifurc::scenario.
 add_library(bifurc_runner
@@ -26,6 +27,7 @@ add_library(bifurc_runner
   scan_file.cc
   scan_calibration.cc
   recorded_detect.cc
+  run_diagnosis.cc
   progress.cc
 )
 add_library(bifurc::runner ALIAS bifurc_runner)

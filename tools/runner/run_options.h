@@ -31,6 +31,10 @@ struct RunOptions {
   bool keep_native = false;     ///< FrameStage::native
   RunUntil until = RunUntil::kScore;
   StageCache* cache = nullptr;  ///< share stages between runs (null: none)
+  /// Diagnose the run (RunResult::diagnosis, docs/diagnosis.md): the stage that lost a missed
+  /// target, each false positive's cause. False leaves it out (its metrics are then null): for
+  /// measuring what it costs.
+  bool diagnose = true;
   /// Keep simulated scans (poses + frames) on disk, keyed by the frames key, and start from them
   /// when present (bifurc sweep --cache). Empty: no disk cache.
   std::string disk_cache_dir;

@@ -26,6 +26,7 @@
 #include "tools/runner/anatomy_truth.h"
 #include "tools/runner/scan_calibration.h"
 #include "tools/runner/scan_summary.h"
+#include "tools/runner/run_diagnosis.h"
 #include "tools/runner/scan_file.h"
 #include "tools/runner/stage_make.h"
 
@@ -158,8 +159,8 @@ std::shared_ptr<const void> StageCache::GetOrCompute(Stage kind, uint64_t key,
 // --- The run ------------------------------------------------------------------------------
 
 const std::vector<std::string>& StageNames() {
-  static const std::vector<std::string> k = {"anatomy", "poses",    "frames", "segmentation",
-                                             "detection", "pipeline", "scoring"};
+  static const std::vector<std::string> k = {"anatomy",  "poses",   "frames",   "segmentation",
+                                             "detection", "pipeline", "scoring", "diagnosis"};
   return k;
 }
 
@@ -328,6 +329,16 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
   r.score = ScoreDetections(r.pipeline.bifurcations.bifurcations, r.truth, &r.extent, s.scoring);
   if (s.pipeline.vessel_typing != VesselTypingMode::kNone) r.score.typing_accuracy = r.pipeline.typing_score.accuracy;
   record("scoring", SecondsSince(t0), false);
+  // Why it failed: from the exact labels, after the score (docs/diagnosis.md).
+  if (o.diagnose) {
+    t0 = std::chrono::steady_clock::now();
+    const std::vector<cv::Mat>& masks = r.segmentation->output.masks;
+    r.diagnosis = DiagnoseRun(r, [&](const std::vector<FrameDetections>& detections) {
+      return TypingEvidenceOf(s, *r.poses, *r.frames, masks, detections);
+    });
+    if (r.diagnosis->diagnosed) r.score.causes = r.diagnosis->causes;
+    record("diagnosis", SecondsSince(t0), false);
+  }
   r.total_seconds = SecondsSince(t_run);
   return r;
 }

@@ -26,6 +26,7 @@
 #include "phantoms/femoral_scene.h"
 #include "phantoms/ground_truth.h"
 #include "phantoms/phantom.h"
+#include "pipeline/diagnosis/diagnosis.h"
 #include "pipeline/method/pipeline.h"
 #include "pipeline/scoring/scoring.h"
 #include "pipeline/segmentation/segmentation.h"
@@ -88,6 +89,8 @@ struct RunResult {
   SweepTruth truth;      ///< in W
   SweepExtent extent;    ///< the true image planes
   Score score;
+  /// Why the run failed (docs/diagnosis.md); null with RunOptions::diagnose false or until = kFrames.
+  std::shared_ptr<const Diagnosis> diagnosis;
   std::vector<StageTime> timing;
   double total_seconds = 0;
 };

@@ -109,6 +109,10 @@ void SaveScanFile(const std::string& path, const PoseStage& poses, const FrameSt
   h["truth"] = TruthToJson(frames.truth_L);
   h["artery_ids"] = frames.artery_ids;
   h["label_info"] = frames.label_info;
+  json lookalikes = json::array();
+  for (const LookalikeEllipsoid& e : frames.lookalikes)
+    lookalikes.push_back({Vec(e.centre_L), Vec(e.semi_axes_m), static_cast<int>(e.tissue)});
+  h["lookalikes"] = lookalikes;
   h["timings"] = {{"seconds", frames.timings.seconds}, {"frames", frames.timings.frames}};
   h["seconds"] = frames.seconds;
   h["rows"] = frames.bmode[0].rows;
@@ -194,6 +198,14 @@ bool LoadScanFile(const std::string& path, uint64_t poses_key, uint64_t frames_k
     f.truth_L = TruthFromJson(h.at("truth"));
     f.artery_ids = h.at("artery_ids").get<std::vector<int>>();
     f.label_info = h.at("label_info");
+    // Files written before the look-alikes were kept have none (the diagnosis then names no
+    // look-alike).
+    if (h.contains("lookalikes"))
+      for (const json& e : h.at("lookalikes")) {
+        const int tissue = e.at(2).get<int>();
+        if (tissue < 0 || tissue >= kNumTissues) return false;
+        f.lookalikes.push_back({VecFrom(e.at(0)), VecFrom(e.at(1)), static_cast<Tissue>(tissue)});
+      }
     f.timings.seconds = h.at("timings").at("seconds").get<std::array<double, BModeTimings::kNumStages>>();
     f.timings.frames = h.at("timings").at("frames").get<int>();
     f.seconds = h.at("seconds").get<double>();

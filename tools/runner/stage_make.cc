@@ -133,6 +133,7 @@ class FrameRenderer {
   }
 
   bool doppler() const { return flow_ != nullptr; }
+  const Lookalikes& lookalikes() const { return lookalikes_; }
 
   // Frame k: its B-mode, label mask (and envelope, native image when kept).
   void Render(int k, BModeWorkspace* workspace, BModeFrame* frame) const {
@@ -248,6 +249,7 @@ std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomySta
   fs->truth_L = anatomy.truth_L;
   fs->artery_ids = anatomy.artery_ids;
   fs->label_info = PhantomLabelsJson(*anatomy.phantom);
+  fs->lookalikes = renderer.lookalikes().ellipsoids;
   fs->seconds = SecondsSince(t0);
   return fs;
 }

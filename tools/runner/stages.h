@@ -18,6 +18,7 @@
 #include "pipeline/method/erosion_tree.h"
 #include "pipeline/segmentation/segmentation.h"
 #include "sim/ultrasound/bmode_simulator.h"
+#include "sim/ultrasound/frame_deformation.h"
 #include "sim/ultrasound/phantom_scene.h"
 #include "tools/runner/stage_keys.h"
 
@@ -64,6 +65,10 @@ struct FrameStage {
   GroundTruth truth_L;            ///< the anatomy's ground truth (frame L)
   std::vector<int> artery_ids;    ///< label ids of arterial vessels
   nlohmann::json label_info;      ///< PhantomLabelsJson: what each label id is
+  /// The realism's look-alike ellipsoids in L (lymph nodes, their hila, the femoral nerve) the
+  /// frames were rendered with; empty without realism. The diagnosis names what a spurious
+  /// detection lies on (tools/runner/run_diagnosis.h).
+  std::vector<LookalikeEllipsoid> lookalikes;
   double seconds = 0;
 };
 

@@ -34,7 +34,7 @@ using json = nlohmann::json;
 
 namespace {
 
-constexpr const char* kSweepVersion = "sweep-v2";  // v2: insertion_range_empty columns
+constexpr const char* kSweepVersion = "sweep-v3";  // v2: insertion_range_empty columns; v3: diagnosis columns
 
 // The per-row metrics written to results.csv, in order, with their types (the metric registry,
 // pipeline/scoring/metrics.h).
@@ -88,6 +88,7 @@ std::string MetricCell(const json& v, MetricType t) {
     case MetricType::kBool: return v.get<bool>() ? "1" : "0";
     case MetricType::kInt: return std::to_string(v.get<int>());
     case MetricType::kNumber: return FormatValue(v.get<double>());
+    case MetricType::kCategory: return CsvCell(v.get<std::string>());
   }
   return "";
 }
@@ -97,6 +98,7 @@ json MetricFromCell(const std::string& s, MetricType t) {
     case MetricType::kBool: return s == "1";
     case MetricType::kInt: return std::stoi(s);
     case MetricType::kNumber: return std::stod(s);
+    case MetricType::kCategory: return s;
   }
   return nullptr;
 }
