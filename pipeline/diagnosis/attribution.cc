@@ -52,12 +52,12 @@ Attribution FromCounts(const std::vector<std::pair<int, int>>& counts) {
   return a;
 }
 
-// The region (1-based component label, as stored) under the first pixel of a piece.
-int RegionOf(const cv::Mat& regions, const cv::Mat& pixels, const cv::Rect& roi) {
+// The region (0-based) under the first pixel of a piece; `regions` covers `box` of the frame.
+int RegionOf(const cv::Mat& regions, const cv::Rect& box, const cv::Mat& pixels, const cv::Rect& roi) {
   for (int y = 0; y < pixels.rows; ++y) {
     const uint8_t* p = pixels.ptr<uint8_t>(y);
     for (int x = 0; x < pixels.cols; ++x) {
-      const int fx = roi.x + x, fy = roi.y + y;
+      const int fx = roi.x + x - box.x, fy = roi.y + y - box.y;
       if (p[x] && fx >= 0 && fy >= 0 && fx < regions.cols && fy < regions.rows) return regions.at<int>(fy, fx) - 1;
     }
   }
@@ -95,27 +95,58 @@ Attribution AttributePixels(const cv::Mat& labels, const cv::Mat& pixels, const 
   return FromCounts(v);
 }
 
+cv::Rect NonZeroBox(const cv::Mat& labels, const cv::Mat& mask) {
+  int x0 = labels.cols, y0 = labels.rows, x1 = -1, y1 = -1;
+  for (int y = 0; y < labels.rows; ++y) {
+    const uint16_t* l = labels.ptr<uint16_t>(y);
+    const uint8_t* m = mask.ptr<uint8_t>(y);
+    int first = -1, last = -1;
+    for (int x = 0; x < labels.cols; ++x)
+      if (l[x] | m[x]) {
+        if (first < 0) first = x;
+        last = x;
+      }
+    if (first < 0) continue;
+    x0 = std::min(x0, first), x1 = std::max(x1, last), y0 = std::min(y0, y), y1 = y;
+  }
+  return x1 < 0 ? cv::Rect() : cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+}
+
+int MaskRegions(const cv::Mat& mask, const cv::Rect& box, cv::Mat* regions, cv::Mat* stats) {
+  if (box.area() == 0) {
+    *regions = cv::Mat();
+    return 0;
+  }
+  cv::Mat centroids, local_stats;
+  const int n = cv::connectedComponentsWithStats(mask(box) != 0, *regions, stats ? *stats : local_stats, centroids, 8,
+                                                 CV_32S) - 1;
+  return n;
+}
+
 FrameAttribution AttributeFrame(const cv::Mat& labels, const cv::Mat& mask, const ErosionTree* tree,
                                 const FrameDetections& detections, const PipelineConfig& config, bool pieces) {
   BIFURC_CHECK(labels.type() == CV_16UC1 && mask.type() == CV_8UC1 && labels.size() == mask.size());
   FrameAttribution f;
-  // Regions of the mask and components of the exact vessel mask.
+  // Regions of the mask and components of the exact vessel mask, inside the box of every
+  // non-zero pixel of either (most of a frame is background).
+  const cv::Rect box = NonZeroBox(labels, mask);
+  f.box = box;
   cv::Mat regions, exact, stats, centroids;
-  const int n_regions = cv::connectedComponentsWithStats(mask != 0, regions, stats, centroids, 8, CV_32S) - 1;
-  const int n_exact = cv::connectedComponents(labels != 0, exact, 8, CV_32S) - 1;
+  const int n_regions = MaskRegions(mask, box, &regions, &stats);
+  const int n_exact = box.area() ? cv::connectedComponents(labels(box) != 0, exact, 8, CV_32S) - 1 : 0;
   double max_label = 0;
-  cv::minMaxLoc(labels, nullptr, &max_label);
+  if (box.area()) cv::minMaxLoc(labels(box), nullptr, &max_label);
   const int ml = static_cast<int>(max_label);
   // One pass: each region's labels, each exact component's labels, each vessel's regions.
   Histograms region_labels(n_regions + 1, ml), exact_labels(n_exact + 1, ml);
   std::vector<int> true_px(ml + 1, 0), covered(ml + 1, 0);
   std::map<int, std::map<int, int>> vessel_regions;  // vessel -> region -> covered pixels
-  for (int y = 0; y < labels.rows; ++y) {
-    const uint16_t* l = labels.ptr<uint16_t>(y);
-    const uint8_t* m = mask.ptr<uint8_t>(y);
+  for (int y = 0; y < box.height; ++y) {
+    const uint16_t* l = labels.ptr<uint16_t>(box.y + y) + box.x;
+    const uint8_t* m = mask.ptr<uint8_t>(box.y + y) + box.x;
     const int* r = regions.ptr<int>(y);
     const int* e = exact.ptr<int>(y);
-    for (int x = 0; x < labels.cols; ++x) {
+    for (int x = 0; x < box.width; ++x) {
       if (l[x]) {
         ++true_px[l[x]];
         exact_labels.Add(e[x], l[x]);
@@ -133,6 +164,8 @@ FrameAttribution AttributeFrame(const cv::Mat& labels, const cv::Mat& mask, cons
   for (int i = 1; i <= n_regions; ++i) {
     f.regions[i - 1].of = FromCounts(region_labels.Of(i));
     region_px[i] = f.regions[i - 1].of.pixels;
+    f.regions[i - 1].box = cv::Rect(box.x + stats.at<int>(i, cv::CC_STAT_LEFT), box.y + stats.at<int>(i, cv::CC_STAT_TOP),
+                                    stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
   }
   // Each exact component's majority vessel, and each vessel's component by its pixels.
   std::map<int, std::pair<int, int>> vessel_component;  // vessel -> (component, pixels)
@@ -157,10 +190,6 @@ FrameAttribution AttributeFrame(const cv::Mat& labels, const cv::Mat& mask, cons
     if (vessel_component.count(v)) x.exact_component = vessel_component[v].first;
     f.vessels.push_back(x);
   }
-  // Region boxes (for the page's links and the merge evidence).
-  for (int i = 1; i <= n_regions; ++i)
-    f.regions[i - 1].box = cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-                                    stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
   if (!pieces) return f;
 
   // The pieces erosion stops at: from the tree when it has the hierarchy, else eroded again.
@@ -172,7 +201,7 @@ FrameAttribution AttributeFrame(const cv::Mat& labels, const cv::Mat& mask, cons
     p.mec = mec;
     p.iterations = iterations;
     p.converged = converged;
-    p.region = RegionOf(regions, px, roi);
+    p.region = RegionOf(regions, box, px, roi);
     f.pieces.push_back(std::move(p));
   };
   const bool exact_tree = tree != nullptr && tree->exact() && tree->BuiltFor(config);

@@ -82,6 +82,7 @@ struct FrameAttribution {
   std::vector<PieceAttribution> pieces;  ///< in erosion order; vanished pieces after the others
   std::vector<int> detection_piece;      ///< per detection: its piece
   std::vector<VesselInFrame> vessels;    ///< every vessel with true or covered pixels, by label id
+  cv::Rect box;                          ///< of every non-zero pixel of the labels or the mask
   /// The vessel's entry, or null when it is not in the frame.
   const VesselInFrame* Vessel(int vessel) const;
   /// Attribution of detection `i`.
@@ -95,6 +96,14 @@ struct FrameAttribution {
 /// detections of this mask (checked by count).
 FrameAttribution AttributeFrame(const cv::Mat& labels, const cv::Mat& mask, const ErosionTree* tree,
                                 const FrameDetections& detections, const PipelineConfig& config, bool pieces = true);
+
+/// The box of every non-zero pixel of `labels` (CV_16UC1) or `mask` (CV_8UC1); empty when none.
+cv::Rect NonZeroBox(const cv::Mat& labels, const cv::Mat& mask);
+
+/// The 8-connected regions of `mask` inside `box` (CV_32S labels over the box, 1-based; region
+/// i of FrameAttribution::regions is label i + 1) and their count; `stats` as
+/// cv::connectedComponentsWithStats gives them (box coordinates), may be null.
+int MaskRegions(const cv::Mat& mask, const cv::Rect& box, cv::Mat* regions, cv::Mat* stats);
 
 /// The true vessels under a piece's pixels (CV_8U, non-zero on the piece, covering `roi` of the frame).
 Attribution AttributePixels(const cv::Mat& labels, const cv::Mat& pixels, const cv::Rect& roi);

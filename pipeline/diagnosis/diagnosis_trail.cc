@@ -500,7 +500,7 @@ std::optional<ErrorParts> ErrorPartsOf(const Context& c, int detection) {
       *out = {su / n, sv / n};
       return true;
     };
-    const cv::Rect all(0, 0, labels.cols, labels.rows);
+    const cv::Rect all = c.d->frames[k].box;  // every vessel pixel lies inside it
     Eigen::Vector2d c_true;
     const bool has_true = v != 0 && centroid([&](int u, int y) { return labels.at<uint16_t>(y, u) == v; }, all, &c_true);
     if (q.interpolated || q.detection_index < 0) {
@@ -518,10 +518,10 @@ std::optional<ErrorParts> ErrorPartsOf(const Context& c, int detection) {
     if (c.in.masks && piece.region >= 0) {
       // The same components AttributeFrame numbered the regions by.
       cv::Mat comps;
-      cv::connectedComponents((*c.in.masks)[k] != 0, comps, 8, CV_32S);
+      MaskRegions((*c.in.masks)[k], f.box, &comps, nullptr);
       const int want = piece.region + 1;
       centroid([&](int u, int y) {
-        if (comps.at<int>(y, u) != want) return false;
+        if (comps.at<int>(y - f.box.y, u - f.box.x) != want) return false;
         const int l = labels.at<uint16_t>(y, u);
         return l == v || l == 0;
       }, f.regions[piece.region].box, &c_seg);
