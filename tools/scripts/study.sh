@@ -4,7 +4,7 @@
 # exists. Rerun the script after an interruption; remove a step's folder to redo it.
 #
 #   tools/scripts/study.sh [STEP...]      steps: fit labels table1 eval populations bdt iou pairs lag tables
-#                                 (default: all, in this order)
+#                                 vanishing (default: all, in this order)
 #
 # Seeds (docs/results.md, "Seeds"): fits 1001-1250 (pigs) and 1001-1016 (phantom); the learned
 # model's training 11-34 and its held-out test 1-5; the Table I analog 3001-3006 (pigs) and
@@ -17,7 +17,7 @@ O=out/study
 C="--cache out/cache"
 mkdir -p "$O"
 steps=("$@")
-[ ${#steps[@]} -eq 0 ] && steps=(fit labels table1 eval populations bdt iou pairs lag tables)
+[ ${#steps[@]} -eq 0 ] && steps=(fit labels table1 eval populations bdt iou pairs lag vanishing tables)
 
 # The paper's Table I as targets of the fits (7 subjects: sd/sqrt(7) for means, the binomial and
 # Poisson standard errors for the rates, sd/sqrt(2(n-1)) for the sd).
@@ -156,6 +156,23 @@ pairs() {
   "$b" sweep scenarios/default.yaml --param seed=2001..2050 $P $PIG_PROFILE $C --no-figures --quiet --out "$O/bp-human"
 }
 
+vanishing() {
+  # pipeline.erosion_vanishing: drop vs keep_last (issue 43), paired on held-out anatomies (the
+  # keep_last recommendation came from the typing study's seeds 13-62), every preset x backend,
+  # untyped (the current default rule, branch_start) and Doppler-typed (15 deg tilt). The
+  # diagnosis columns of results.csv give the cause tables. VANISHING_SEEDS (default 2001..2020).
+  local S="--param seed=${VANISHING_SEEDS:-2001..2020}"
+  local V="--param pipeline.erosion_vanishing=drop,keep_last --param segmentation.backend=oracle,classical,learned,degraded"
+  local D="--set scan.tilt_deg=15 --set ultrasound.doppler.enabled=true --set pipeline.vessel_typing=doppler"
+  for t in none doppler; do
+    local T=""; [ "$t" = doppler ] && T="$D"
+    "$b" sweep scenarios/pig_paper.yaml $T $S $V $PIG_PROFILE $C --no-figures --quiet --out "$O/ev-$t-pig_paper"
+    "$b" sweep scenarios/pig.yaml $T $S $V $PIG_PROFILE $C --no-figures --quiet --out "$O/ev-$t-pig"
+    "$b" sweep scenarios/phantom.yaml $T $S $V $PHANTOM_PROFILE $C --no-figures --quiet --out "$O/ev-$t-phantom"
+    "$b" sweep scenarios/default.yaml $T $S $V $PIG_PROFILE $C --no-figures --quiet --out "$O/ev-$t-human"
+  done
+}
+
 lag() {
   # Late splits as the other explanation of the paper's error: the profile with splits late by
   # 0-8 mm, exact truth, calibration pigs 1001-1050.
@@ -201,7 +218,8 @@ for s in "${steps[@]}"; do
     pairs) pairs ;;
     lag) lag ;;
     labels) labels ;;
+    vanishing) vanishing ;;
     tables) tables ;;
-    *) echo "study: unknown step $s (fit labels table1 eval populations bdt iou pairs lag tables)"; exit 2 ;;
+    *) echo "study: unknown step $s (fit labels table1 eval populations bdt iou pairs lag vanishing tables)"; exit 2 ;;
   esac
 done
