@@ -12,7 +12,7 @@
 # Needs a build (tools/setup.sh). About 2 to 3 hours on 2 cores, most of it the fits.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-b=build/bin/bifurc
+b=${BIFURC:-build/bin/bifurc}  # BIFURC=FILE: another binary (a copy, while build/ is rebuilt)
 O=out/study
 C="--cache out/cache"
 mkdir -p "$O"
@@ -160,11 +160,12 @@ vanishing() {
   # pipeline.erosion_vanishing: drop vs keep_last (issue 43), paired on held-out anatomies (the
   # keep_last recommendation came from the typing study's seeds 13-62), every preset x backend,
   # untyped (the current default rule, branch_start) and Doppler-typed (15 deg tilt). The
-  # diagnosis columns of results.csv give the cause tables. VANISHING_SEEDS (default 2001..2020).
+  # diagnosis columns of results.csv give the cause tables. VANISHING_SEEDS (default 2001..2020);
+  # VANISHING_TYPING=none or doppler runs one half (both halves may run at once).
   local S="--param seed=${VANISHING_SEEDS:-2001..2020}"
   local V="--param pipeline.erosion_vanishing=drop,keep_last --param segmentation.backend=oracle,classical,learned,degraded"
   local D="--set scan.tilt_deg=15 --set ultrasound.doppler.enabled=true --set pipeline.vessel_typing=doppler"
-  for t in none doppler; do
+  for t in ${VANISHING_TYPING:-none doppler}; do
     local T=""; [ "$t" = doppler ] && T="$D"
     "$b" sweep scenarios/pig_paper.yaml $T $S $V $PIG_PROFILE $C --no-figures --quiet --out "$O/ev-$t-pig_paper"
     "$b" sweep scenarios/pig.yaml $T $S $V $PIG_PROFILE $C --no-figures --quiet --out "$O/ev-$t-pig"

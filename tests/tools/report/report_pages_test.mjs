@@ -161,6 +161,40 @@ async function runShots(page, dir) {
 
 // --- Run ------------------------------------------------------------------------------------------
 
+// The diagnosis section against result.json's `diagnosis`: the target's stage, one row per false
+// positive with its cause, one per frame of the trail; a frame link shows that frame in the
+// viewer, a track link highlights that track in the 3D view (its trace drawn widest).
+async function checkDiagnosis(page, result, frames) {
+  const G = result.diagnosis;
+  assert.ok(G && G.diagnosed, 'the run has a diagnosis');
+  const text = await page.evaluate(`document.getElementById('diagnosis-target').textContent`);
+  const stage = G.target.stage === 'found' ? 'Target found' : G.target.stage === 'not_covered' ? 'not covered' : 'lost at ' + G.target.stage;
+  assert.ok(text.includes(stage), `diagnosis says "${text}", result.json ${G.target.stage}`);
+  const causes = await page.evaluate(`[...document.querySelectorAll('#diagnosis-fps [data-fp-cause]')].map((e) => e.dataset.fpCause)`);
+  assert.deepEqual(causes.sort(), G.false_positives.map((f) => f.cause).sort(), 'one row per false positive with its cause');
+  const trail = await page.evaluate(`document.querySelectorAll('#diagnosis-trail tbody tr').length`);
+  assert.equal(trail, G.target.frames.length, 'one row per frame of the trail');
+  const frameLinks = await page.evaluate(`[...document.querySelectorAll('#diagnosis .frame-link')].map((a) => Number(a.dataset.frame))`);
+  assert.ok(frameLinks.length > 0, 'the diagnosis links to frames');
+  const want = frameLinks[frameLinks.length - 1];
+  await page.evaluate(`[...document.querySelectorAll('#diagnosis .frame-link')].pop().click()`);
+  const shownNumber = Number(await page.evaluate(`document.getElementById('frame-number').textContent`));
+  const nearest = frames.reduce((b, f) => (Math.abs(Number(f.frame) - want) < Math.abs(Number(b.frame) - want) ? f : b), frames[0]);
+  assert.equal(shownNumber, Number(nearest.frame), `the link to frame ${want} shows frame ${shownNumber}`);
+  const trackLinks = await page.evaluate(`[...document.querySelectorAll('#diagnosis .track-link')].map((a) => [a.dataset.trackKind, a.dataset.track])`);
+  assert.ok(trackLinks.length > 0, 'the diagnosis links to tracks');
+  for (const [kindOf, id] of [trackLinks[0], trackLinks.find(([k]) => k === 'merged')].filter((x) => x)) {
+    await page.evaluate(`document.querySelector('#diagnosis .track-link[data-track-kind=${kindOf}][data-track="${id}"]').click()`);
+    const wide = await page.evaluate(`new Promise((resolve) => { const t0 = Date.now(); const poll = () => {
+      const e = document.getElementById('tracks-3d');
+      const w = e.data ? e.data.filter((t) => t.line && t.line.width === 12 && t.visible !== false).map((t) => t.hovertemplate) : [];
+      if (w.length || Date.now() - t0 > 20000) resolve(w); else setTimeout(poll, 50); }; poll(); })`);
+    const name = (kindOf === 'merged' ? 'merged track ' : 'tracking track ') + id + '<br>';
+    assert.ok(wide.length === 1 && wide[0].startsWith(name), `${kindOf} track ${id}: highlighted traces ${JSON.stringify(wide)}`);
+  }
+  await page.evaluate(`document.querySelector('input[name=tracks-view][value=after]').click()`);
+}
+
 async function checkRunPage(browser, stats, dir, { full = true, shared = false } = {}) {
   const page = await browser.newPage();
   const load = await page.open(url(join(dir, 'report.html')));
@@ -250,6 +284,7 @@ async function checkRunPage(browser, stats, dir, { full = true, shared = false }
   assert.equal(await visibleTracks(), new Set(tracks.map((t) => t.track)).size, 'after merging: one trace per merged track');
   await page.evaluate(`document.querySelector('input[name=tracks-view][value=before]').click()`);
   assert.equal(await visibleTracks(), new Set(tracks.map((t) => t.source_track)).size, 'before merging: one trace per tracking track');
+  await checkDiagnosis(page, result, frames);
   // Links: every file of the folder, each pointing at a file.
   const hrefs = await checkLinks(page, dir, 'run page');
   const files = walk(dir).filter((f) => f !== 'report.html');

@@ -144,6 +144,13 @@ function frameViewer() {
     playing = setInterval(() => { if (current >= frames.length - 1) play(); else step(1); }, 1000 / 15);
   }
   slider.addEventListener('input', () => show(Number(slider.value)));
+  goToFrame = (n) => {
+    let k = 0;
+    frames.forEach((f, i) => { if (Math.abs(f.frame - n) < Math.abs(frames[k].frame - n)) k = i; });
+    show(k);
+    viewer.scrollIntoView({block: 'start'});
+    viewer.focus({preventScroll: true});
+  };
   const playButton = h('button', {type: 'button', onclick: play, id: 'frame-play'}, 'play');
   const controls = h('div', {class: 'controls'},
     h('button', {type: 'button', onclick: () => show(0), title: 'first frame (Home)'}, '\u00AB first'),
@@ -223,6 +230,7 @@ function view3d() {
   const el = h('div', {class: 'plot3d', id: 'tracks-3d', role: 'img', 'aria-label': '3D view of the tracks and the true vessels'});
   const traces = [];
   const groups = {truth: [], before: [], after: [], found: []};
+  const traceOf = {tracking: new Map(), merged: new Map()};  // track id -> trace
   const add = (group, t) => { groups[group].push(traces.length); traces.push(t); };
   // True centrelines: arteries solid, veins dashed; one legend entry per kind.
   const C = D.centrelines;
@@ -268,6 +276,7 @@ function view3d() {
       x: list.map((p) => p.x_mm), y: list.map((p) => p.y_mm), z: list.map((p) => p.z_mm),
       hovertemplate: 'tracking track ' + id + '<br>frame %{text}<extra></extra>', text: list.map((p) => p.frame),
       line: {color: PALETTE[i % PALETTE.length], width: 2}, marker: {size: 2, symbol: SYMBOLS3D[i % SYMBOLS3D.length], color: PALETTE[i % PALETTE.length]}, visible: false});
+    traceOf.tracking.set(Number(id), traces.length - 1);
     i++;
   }
   // A merged track is its tracking tracks joined: each drawn as its own piece (they run side by
@@ -285,6 +294,7 @@ function view3d() {
       legendgroup: 'tracks-after-' + id, x: x, y: y, z: z, connectgaps: false,
       hovertemplate: 'merged track ' + id + '<br>frame %{text}<extra></extra>', text: text,
       line: {color: PALETTE[i % PALETTE.length], width: 6, dash: DASHES[i % DASHES.length]}});
+    traceOf.merged.set(Number(id), traces.length - 1);
     i++;
   }
   // BIFURC's findings.
@@ -311,11 +321,30 @@ function view3d() {
 
   const choice = (value, label, checked) => h('label', {}, h('input', {type: 'radio', name: 'tracks-view', value: value, checked: checked,
     onchange: () => setView(value)}), ' ' + label);
+  let view = 'after';
   function setView(v) {
-    if (typeof Plotly === 'undefined') return;
+    view = v;
+    if (typeof Plotly === 'undefined' || !el.data) return;
     const vis = traces.map((_, k) => (groups.before.includes(k) ? v !== 'after' : groups.after.includes(k) ? v !== 'before' : true));
     Plotly.restyle(el, {visible: vis});
   }
+  // The diagnosis's track links: the view that shows the track, the track drawn wide, the others thin.
+  let highlighted = null;
+  showTrack = (kind, id) => {
+    const k = traceOf[kind].get(Number(id));
+    el.dataset.highlighted = kind + ' ' + id;
+    el.scrollIntoView({block: 'start'});
+    const want = kind === 'merged' ? 'after' : 'before';
+    const radio = document.querySelector('input[name=tracks-view][value=' + (view === 'both' ? 'both' : want) + ']');
+    if (radio) radio.checked = true;
+    highlighted = k === undefined ? null : k;
+    const apply = () => {
+      setView(view === 'both' ? 'both' : want);
+      const tracks = groups.before.concat(groups.after);
+      Plotly.restyle(el, {'line.width': tracks.map((t) => (t === highlighted ? 12 : groups.after.includes(t) ? 6 : 2)), opacity: tracks.map((t) => (highlighted === null || t === highlighted ? 1 : 0.35))}, tracks);
+    };
+    if (el.data) apply(); else drawLazy(LAZY.find((x) => x.el === el)).then(apply);
+  };
   const ready = () => plot(el, traces, {
     scene: {aspectmode: 'data', xaxis: {title: {text: 'x (mm)'}}, yaxis: {title: {text: 'y (mm)'}}, zaxis: {title: {text: 'z (mm)'}},
             camera: {eye: {x: 1.45, y: -1.05, z: 0.75}}, domain: {x: [0.24, 1], y: [0, 1]}},
@@ -342,6 +371,91 @@ function view3d() {
       choice('before', 'before merging (tracking tracks)', false), choice('both', 'both', false)),
     el,
     h('p', {class: 'note'}, 'Frame W, mm. Drag to rotate, scroll to zoom; click a legend entry to hide it. ' + notes.join('; ')));
+}
+
+// --- Diagnosis (docs/diagnosis.md) -------------------------------------------------------
+
+// Shows frame number `n` in the frame viewer (the nearest stored frame) and scrolls to it.
+let goToFrame = () => {};
+// Shows and highlights a track in the 3D view: kind 'merged' (after merging) or 'tracking'.
+let showTrack = () => {};
+
+function frameLink(n) {
+  if (n === null || n === undefined) return h('span', {class: 'muted'}, DASH);
+  return h('a', {href: '#frames', class: 'frame-link', 'data-frame': n, onclick: (e) => { e.preventDefault(); goToFrame(n); }}, 'frame ' + n);
+}
+function trackLink(kind, id) {
+  return h('a', {href: '#tracks', class: 'track-link', 'data-track': id, 'data-track-kind': kind,
+    onclick: (e) => { e.preventDefault(); showTrack(kind, id); }}, (kind === 'merged' ? 'merged track ' : 'track ') + id);
+}
+const joined = (items) => items.reduce((a, x, i) => (i ? a.concat([', ', x]) : [x]), []);
+const change = (p) => (p ? h('span', {}, h('code', {}, p.key + '=' + p.value), ' (' + (p.removes ? 'removes it' : 'keeps it') +
+  (p.target_found === true ? ', target found' : p.target_found === false ? ', target missed' : '') + ', ' + p.false_positives + ' false positive' + (p.false_positives === 1 ? '' : 's') + ')') : DASH);
+
+function diagnosisSection() {
+  const G = R.diagnosis;
+  if (!G) return null;
+  if (!G.diagnosed)
+    return section('diagnosis', 'Why it failed', h('p', {class: 'missing', id: 'diagnosis-none'}, 'No diagnosis: ' + (G.note || 'no exact labels') + '.'));
+  const T = G.target || {};
+  const parts = [];
+  // The target: the stage that lost it with its evidence, or the parts of a found target's error.
+  const stage = T.stage === 'found' ? 'found' : T.stage === 'not_covered' ? 'not covered by the sweep' : 'lost at ' + T.stage;
+  parts.push(h('p', {id: 'diagnosis-target'}, h('strong', {}, 'Target ' + stage + (T.why ? ': ' : '.')), T.why || ''));
+  const links = [];
+  for (const t of T.tracks || []) links.push(trackLink('tracking', t));
+  for (const t of T.merged_tracks || []) links.push(trackLink('merged', t));
+  if (links.length) parts.push(h('p', {}, 'Tracks involved: ', ...joined(links)));
+  const E = T.error_parts;
+  if (E)
+    parts.push(kv([['pair\u2019s frames (mm)', fmt(E.pair_time_mm, 2)], ['segmentation (mm)', fmt(E.segmentation_mm, 2)], ['erosion (mm)', fmt(E.erosion_mm, 2)],
+      ['track fit (mm)', fmt(E.track_fit_mm, 2)], ['pose (mm)', fmt(E.pose_mm, 2)], ['label (mm)', fmt(E.label_mm, 2)]]));
+  const fr = T.frames || [];
+  if (fr.length) {
+    const branch = (b) => b.vessel + ': ' + b.state + (b.with ? ' with ' + b.with : '') + ' (coverage ' + fmt(b.coverage, 2) + ', IoU ' + fmt(b.region_iou, 2) +
+      (b.detections && b.detections.length ? ', detection ' + b.detections.join(', ') : '') + ')';
+    parts.push(h('h3', {}, 'The branches in the frames around the carina'),
+      sortableTable([
+        {key: 'frame', label: 'frame', num: true, cell: (r) => frameLink(r.frame)},
+        {key: 'distance_mm', label: 'past the carina (mm)', num: true, digits: 1},
+        {key: 'branches', label: 'branches', cell: (r) => (r.branches || []).map(branch).join('; '), value: (r) => (r.branches || []).length},
+        {key: 'lost_at', label: 'lost at', cell: (r) => r.lost_at || DASH},
+      ], fr, {id: 'diagnosis-trail', scroll: fr.length > 12}));
+  }
+  if ((T.fixes || []).length)
+    parts.push(h('h3', {}, 'Changes tried'), h('ul', {id: 'diagnosis-fixes'}, T.fixes.map((p) => h('li', {}, change(p)))));
+  // Every false positive.
+  const F = G.false_positives || [];
+  if (F.length) {
+    parts.push(h('h3', {}, 'False positives'),
+      sortableTable([
+        {key: 'detection', label: 'detection', num: true},
+        {key: 'cause', label: 'cause', cell: (r) => h('code', {'data-fp-cause': r.cause}, r.cause)},
+        {key: 'vessels', label: 'vessels', cell: (r) => r.vessels.join(' \u2013 ') + (r.structure ? ' (' + r.structure + ')' : ''), value: (r) => r.vessels.join('-')},
+        {key: 'tracks', label: 'tracks', cell: (r) => h('span', {}, ...joined(r.tracks.map((t) => trackLink('tracking', t)).concat(r.merged_track >= 0 ? [trackLink('merged', r.merged_track)] : []))), value: (r) => r.tracks[0]},
+        {key: 'frames', label: 'frames', cell: (r) => h('span', {}, ...joined(r.frames.map(frameLink))), value: (r) => r.frames[0]},
+        {key: 'distance_mm', label: 'distance (mm)', num: true, digits: 2},
+        {key: 'dt_s', label: '\u0394t (s)', num: true, digits: 3},
+        {key: 'smallest_change', label: 'smallest change that removes it', cell: (r) => change(r.smallest_change), value: (r) => (r.smallest_change ? r.smallest_change.relative_change : null)},
+      ], F, {id: 'diagnosis-fps'}),
+      h('details', {}, h('summary', {}, 'why, in words'), h('ul', {}, F.map((f) => h('li', {}, f.detection + ': ' + f.why)))));
+  }
+  // What each track is (majority vessel and its share).
+  const tr = G.tracks || {};
+  const trackRows = (kind, list) => (list || []).map((t) => Object.assign({kind: kind}, t));
+  const rows = trackRows('merged', tr.merged).concat(trackRows('tracking', tr.tracking));
+  if (rows.length)
+    parts.push(h('details', {}, h('summary', {}, 'The vessels of every track (' + rows.length + ')'),
+      sortableTable([
+        {key: 'track', label: 'track', num: true, cell: (r) => trackLink(r.kind, r.track)},
+        {key: 'vessels', label: 'vessels (share of points)', cell: (r) => (r.vessels || []).map((v) => v.vessel + ' ' + fmt(v.share, 2)).join(', '), value: (r) => r.vessel},
+        {key: 'points', label: 'points', num: true},
+        {key: 'first_frame', label: 'first', num: true, cell: (r) => frameLink(r.first_frame)},
+        {key: 'last_frame', label: 'last', num: true, cell: (r) => frameLink(r.last_frame)},
+      ], rows, {id: 'diagnosis-tracks', scroll: rows.length > 20})));
+  parts.push(h('p', {class: 'note'}, 'From the exact labels (docs/diagnosis.md). Every region, erosion piece and detection with its vessel: ',
+    h('a', {href: G.attribution || 'attribution.csv'}, G.attribution || 'attribution.csv'), '.'));
+  return section('diagnosis', 'Why it ' + (M.success ? 'succeeded' : 'failed'), ...parts);
 }
 
 // --- Detections, stage times, files ---------------------------------------------------------
@@ -400,10 +514,10 @@ function figuresSection() {
 }
 
 function page() {
-  const toc = h('nav', {class: 'toc', 'aria-label': 'sections'}, [['metrics', 'Metrics'], ['frames', 'Frames'], ['tracks', '3D'], ['detections', 'Detections'],
+  const toc = h('nav', {class: 'toc', 'aria-label': 'sections'}, [['diagnosis', 'Why'], ['metrics', 'Metrics'], ['frames', 'Frames'], ['tracks', '3D'], ['detections', 'Detections'],
     ['times', 'Stage times'], ['figures', 'Figures'], ['files', 'Files'], ['scenario', 'Scenario']].map(([id, t]) => h('a', {href: '#' + id}, t)));
   APP.append(...header('Run: ' + (R.scenario_file || D.folder), 'Folder ' + D.folder + ' \u00b7 ' + R.frames + ' frames \u00b7 bifurc ' + (R.bifurc_version || '')),
-    toc, verdict(), metricsSection(), frameViewer(), view3d(), detectionsSection(), timesSection(), figuresSection(),
+    toc, verdict(), diagnosisSection(), metricsSection(), frameViewer(), view3d(), detectionsSection(), timesSection(), figuresSection(),
     section('files', 'Files', fileList(D.files)),
     section('scenario', 'Resolved scenario', h('details', {}, h('summary', {}, 'scenario.resolved.yaml (bifurc run it to reproduce this run)'), h('pre', {}, D.resolved_scenario))),
     footer());
