@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "pipeline/core/check.h"
+#include "pipeline/scoring/causes.h"
 #include "pipeline/core/strict_json.h"
 #include "tools/cli/cli_common.h"
 #include "tools/cli/commands.h"
@@ -171,11 +172,15 @@ void Execute(const SuiteOptions& o) {
     throw;
   }
   const json agg = AggregateMetrics(results);
+  const json causes = SuiteCauses(results);  // why runs failed, per label (docs/diagnosis.md)
   const fs::path out(o.out);
   WriteFileAtomic((out / "results.csv").string(), ResultsCsv(results));
-  WriteFileAtomic((out / "aggregate.json").string(), agg.dump(2) + "\n");
+  json agg_file = agg;
+  agg_file["causes"] = causes;
+  WriteFileAtomic((out / "aggregate.json").string(), agg_file.dump(2) + "\n");
   std::ostringstream summary;
-  summary << AggregateSummary(suite, o.suite, results.size(), agg);
+  summary << AggregateSummary(suite, o.suite, results.size(), agg)
+          << CauseTableText(causes, "  causes of failure per label (docs/diagnosis.md):");
   const BaselineVerdict verdict = CompareSuite(suite, results, baseline, o);
   const std::vector<Regression>& regressions = verdict.regressions;
   const std::vector<std::string>& run_regressions = verdict.run_regressions;

@@ -43,7 +43,9 @@ void BindBatch(py::module_& m) {
         out["name"] = suite.name;
         out["file"] = suite.file;
         out["runs"] = runs;
-        out["aggregate"] = JsonToPython(AggregateMetrics(results));
+        nlohmann::json aggregate = AggregateMetrics(results);
+        aggregate["causes"] = SuiteCauses(results);  // as aggregate.json has them
+        out["aggregate"] = JsonToPython(aggregate);
         return out;
       },
       py::arg("path"), py::arg("overrides"), py::arg("jobs") = 0, py::arg("progress") = py::none());

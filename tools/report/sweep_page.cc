@@ -112,6 +112,7 @@ json SweepPageData(const fs::path& dir, const json& result) {
     if (fs::exists(dir / f, ec)) figures.push_back(f);
   d["figures"] = figures;
   d["summary"] = TextIfPresent(dir / "summary.txt");
+  d["causes"] = ReadJsonIfPresent(dir / "causes.json");  // why runs failed, per configuration
   d["files"] = FileList(dir, {"runs"});
   d["metric_registry"] = MetricRegistryJson();  // labels, headings, order, decimals
   return d;

@@ -168,9 +168,9 @@ vanishing() {
   for t in ${VANISHING_TYPING:-none doppler}; do
     local T=""; [ "$t" = doppler ] && T="$D"
     "$b" sweep scenarios/pig_paper.yaml $T $S $V $PIG_PROFILE $C --no-figures --quiet --out "$O/ev-$t-pig_paper"
+    "$b" sweep scenarios/default.yaml $T $S $V $PIG_PROFILE $C --no-figures --quiet --out "$O/ev-$t-human"
     "$b" sweep scenarios/pig.yaml $T $S $V $PIG_PROFILE $C --no-figures --quiet --out "$O/ev-$t-pig"
     "$b" sweep scenarios/phantom.yaml $T $S $V $PHANTOM_PROFILE $C --no-figures --quiet --out "$O/ev-$t-phantom"
-    "$b" sweep scenarios/default.yaml $T $S $V $PIG_PROFILE $C --no-figures --quiet --out "$O/ev-$t-human"
   done
 }
 

@@ -282,6 +282,13 @@ SuiteRunResult SuiteRunResultOf(const SuiteRun& run, const RunResult& result) {
   return x;
 }
 
+json SuiteCauses(const std::vector<SuiteRunResult>& runs) {
+  std::vector<json> metrics;
+  std::vector<std::string> labels;
+  for (const SuiteRunResult& r : runs) metrics.push_back(r.metrics), labels.push_back(r.run.label);
+  return CauseTable(metrics, labels);
+}
+
 json AggregateMetrics(const std::vector<SuiteRunResult>& runs) {
   std::vector<json> metrics;
   metrics.reserve(runs.size());

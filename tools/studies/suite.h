@@ -88,6 +88,10 @@ SuiteRunResult SuiteRunResultOf(const SuiteRun& run, const RunResult& result);
 /// range, mean IoU).
 nlohmann::json AggregateMetrics(const std::vector<SuiteRunResult>& runs);
 
+/// The causes of failure of the runs per label (CauseTable, pipeline/scoring/causes.h): the
+/// `causes` of aggregate.json, summary.txt's table and the suite page's.
+nlohmann::json SuiteCauses(const std::vector<SuiteRunResult>& runs);
+
 /// A regressed metric.
 struct Regression {
   std::string metric;  ///< aggregate metric, or "<run id>: <metric>"

@@ -19,6 +19,7 @@
 #include <sstream>
 #include <thread>
 
+#include "pipeline/scoring/causes.h"
 #include "pipeline/core/check.h"
 #include "pipeline/core/file_io.h"
 #include "pipeline/core/yaml_archive.h"
@@ -608,6 +609,13 @@ std::string CrossValidate(const fs::path& dir, const SweepMeta& m, const std::ma
   return os.str();
 }
 
+// A configuration's name in the cause tables: "config C: KEY=VALUE ...".
+std::string ConfigName(const SweepMeta& m, size_t c) {
+  std::string s = "config " + std::to_string(c) + ":";
+  for (size_t p = 0; p < m.param_keys.size(); ++p) s += " " + m.param_keys[p] + "=" + m.configs[c][p];
+  return s;
+}
+
 // Everything written from the rows of a whole sweep.
 void Finish(const fs::path& dir, const SweepMeta& m, const std::map<size_t, std::string>& lines,
             const SweepOptions& o) {
@@ -642,6 +650,17 @@ void Finish(const fs::path& dir, const SweepMeta& m, const std::map<size_t, std:
     acsv << "\n";
   }
   WriteFileAtomic((dir / "aggregate.csv").string(), acsv.str());
+  // Why runs failed, per configuration (docs/diagnosis.md): causes.json.
+  std::vector<json> row_metrics;
+  std::vector<std::string> row_config;
+  for (size_t c = 0; c < nc; ++c)
+    for (size_t k = 0; k < nm; ++k) row_metrics.push_back(rows.at(c * nm + k)), row_config.push_back(ConfigName(m, c));
+  json causes = CauseTable(row_metrics, row_config);
+  for (size_t c = 0; c < nc; ++c) {
+    causes["groups"][c]["config"] = c;
+    for (size_t p = 0; p < m.param_keys.size(); ++p) causes["groups"][c]["params"][m.param_keys[p]] = m.configs[c][p];
+  }
+  WriteFileAtomic((dir / "causes.json").string(), causes.dump(2) + "\n");
   const std::vector<size_t> rank = Rank(agg, o.objective);
   std::ostringstream summary;
   summary << "sweep: " << nc << " configuration(s) x " << nm << " anatom" << (nm == 1 ? "y" : "ies") << " = "
@@ -663,9 +682,10 @@ void Finish(const fs::path& dir, const SweepMeta& m, const std::map<size_t, std:
       summary << "\n";
     }
   }
+  summary << CauseTableText(causes, "causes of failure per configuration (causes.json, docs/diagnosis.md):");
   json result{{"command", "sweep"}, {"hash", m.hash}, {"rows", nc * nm}, {"configurations", nc},
               {"population", nm}, {"objective", o.objective}, {"best_config", rank.front()},
-              {"best_aggregate", agg[rank.front()]}};
+              {"best_aggregate", agg[rank.front()]}, {"causes", "causes.json"}};
   if (o.figures) summary << WriteSweepFigures(dir, m, agg, o.objective) << "\n";
   if (o.cv_leave_one_out) {
     const std::string cv = CrossValidate(dir, m, rows, o, rank);

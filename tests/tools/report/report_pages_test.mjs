@@ -78,6 +78,7 @@ function expectShown(text, value, what) {
   text = text.trim();
   if (value === null || value === undefined) return assert.equal(text, '\u2014', `${what}: null shown as ${text}`);
   if (typeof value === 'boolean') return assert.equal(text, value ? 'yes' : 'no', `${what}: ${value} shown as ${text}`);
+  if (typeof value === 'string') return assert.equal(text, value, `${what}: ${value} shown as ${text}`);  // a category
   const shown = Number.parseFloat(text);
   assert.ok(Number.isFinite(shown), `${what}: ${value} shown as "${text}"`);
   const decimals = (text.split('.')[1] || '').replace(/[^0-9].*$/, '').length;
@@ -320,7 +321,8 @@ async function suiteCase(browser, stats) {
   const verdict = await page.evaluate(`document.getElementById('verdict-text').textContent`);
   assert.ok(result.regressions.length > 0 && /REGRESSION/.test(verdict) && !/NO REGRESSION/.test(verdict), `verdict "${verdict}"`);
   const shown = await page.evaluate(`Object.fromEntries([...document.querySelectorAll('[data-aggregate]')].map((e) => [e.dataset.aggregate, e.textContent]))`);
-  for (const [k, v] of Object.entries(aggregate)) expectShown(shown[k], v, `aggregate ${k}`);
+  for (const [k, v] of Object.entries(aggregate)) if (k !== 'causes') expectShown(shown[k], v, `aggregate ${k}`);
+  await checkCauses(page, runs, (r) => r.run.split('/')[0], aggregate.causes);
   // Per run: failed in JUnit <=> FAIL on the page.
   const xml = readFileSync(junit, 'utf8');
   // <testcase classname="SUITE.LABEL" name="seedN">, with a <failure> when the run regressed.
@@ -357,6 +359,41 @@ async function suiteCase(browser, stats) {
   }
 }
 
+// The cause table of a suite or sweep page against the runs' own failure_cause in results.csv,
+// counted here per group (`groupOf` of a row): one row per group and one for all, each failed
+// run under its cause, and the JSON's counts the same.
+async function checkCauses(page, rows, groupOf, causes) {
+  const want = new Map();
+  for (const r of rows) {
+    const g = groupOf(r);
+    if (!want.has(g)) want.set(g, { runs: 0, failed: 0, failure: {} });
+    const w = want.get(g);
+    w.runs++;
+    if (r.success === '1' || r.success === 'true') continue;
+    w.failed++;
+    const f = r.failure_cause || 'not_diagnosed';
+    w.failure[f] = (w.failure[f] || 0) + 1;
+  }
+  assert.deepEqual(causes.groups.map((g) => g.group), [...want.keys()], 'the cause table has one group per label or configuration');
+  for (const g of causes.groups) {
+    const w = want.get(g.group);
+    assert.deepEqual([g.runs, g.failed, g.failure], [w.runs, w.failed, w.failure], `causes of ${g.group}`);
+  }
+  const shown = await page.evaluate(`[...document.querySelectorAll('#causes-table tbody tr')].map((tr) => ({group: tr.cells[0].textContent,
+    runs: Number(tr.cells[1].textContent), failed: Number(tr.cells[2].textContent),
+    failure: Object.fromEntries([...tr.querySelectorAll('[data-cause]')].map((e) => [e.dataset.cause, parseInt(e.textContent, 10)]).filter(([, n]) => n > 0))}))`);
+  const expected = [...want.entries()].map(([group, w]) => ({ group, ...w }));
+  if (want.size > 1) {
+    const all = { group: 'all', runs: 0, failed: 0, failure: {} };
+    for (const w of want.values()) {
+      all.runs += w.runs; all.failed += w.failed;
+      for (const [k, n] of Object.entries(w.failure)) all.failure[k] = (all.failure[k] || 0) + n;
+    }
+    expected.push(all);
+  }
+  assert.deepEqual(shown, expected, 'the page\'s cause table');
+}
+
 // --- Sweep ----------------------------------------------------------------------------------------
 
 async function sweepCase(browser, stats) {
@@ -388,6 +425,11 @@ async function sweepCase(browser, stats) {
     const a = aggregate.find((x) => x.config === config);
     expectShown(text, a.success_rate === '' ? null : Number(a.success_rate), `config ${config} success rate`);
   }
+  // Why runs failed, per configuration: causes.json against results.csv's failure_cause.
+  const causes = readJson(join(dir, 'causes.json'));
+  const nameOf = new Map(causes.groups.map((g) => [String(g.config), g.group]));
+  assert.equal(nameOf.size, aggregate.length, 'causes.json has every configuration');
+  await checkCauses(page, results, (r) => nameOf.get(r.config), causes);
   // The heatmap (two keys) and, with y = none, the line plots.
   await drawn(page, stats, '#sweep-plot-0', { minSaturated: 300, minColours: 20 });
   await saveShot(page, 'report_sweep.png');

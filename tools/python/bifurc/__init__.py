@@ -337,7 +337,8 @@ def phantom(scenario_or_path, set=None, *, progress=None):
 def suite(path, set=None, *, jobs=0, progress=None):
     """A suite's runs (docs/suites.md) in memory: {"name", "file", "runs": [{"id", "label",
     "scenario", "seed", "overrides", "seconds", "metrics"}], "aggregate"}: the metrics of
-    results.csv and aggregate.json of `bifurc suite`. progress: called per run."""
+    results.csv and aggregate.json of `bifurc suite` (with its "causes": why runs failed, per
+    label, docs/diagnosis.md). progress: called per run."""
     return _bifurc.suite(_os.fspath(path), _overrides(set), jobs, progress)
 
 
@@ -352,6 +353,12 @@ def _number(text):
     return {"true": True, "false": False}.get(text, text)
 
 
+def _read_json(path):
+    import json
+    with open(path) as f:
+        return json.load(f)
+
+
 def _read_csv(path):
     import csv
     with open(path, newline="") as f:
@@ -362,7 +369,8 @@ def sweep(base, out, params, *, set=None, random=0, random_seed=1, objective="su
           figures=False, progress=None):
     """`bifurc sweep` (docs/sweeps.md) into the folder `out` (resumable: a rerun continues).
     params: {"pipeline.delta_s_px": "4:8:1", ...} or ["KEY=SPEC", ...]. Returns {"rows":
-    results.csv as a list of dicts, "aggregate": aggregate.csv as a list of dicts, "dir": out}.
+    results.csv as a list of dicts, "aggregate": aggregate.csv as a list of dicts, "causes":
+    causes.json (why runs failed, per configuration: docs/diagnosis.md), "dir": out}.
     A KeyboardInterrupt stops the rows running and starts no more; the rows done stay in the
     folder's journal, so the same call again resumes the sweep."""
     specs = [f"{k}={v}" for k, v in params.items()] if isinstance(params, dict) else list(params)
@@ -370,8 +378,10 @@ def sweep(base, out, params, *, set=None, random=0, random_seed=1, objective="su
                   objective, jobs, figures, progress)
     out = _os.fspath(out)
     agg = _os.path.join(out, "aggregate.csv")
+    causes = _os.path.join(out, "causes.json")
     return {"rows": _read_csv(_os.path.join(out, "results.csv")),
-            "aggregate": _read_csv(agg) if _os.path.exists(agg) else [], "dir": out}
+            "aggregate": _read_csv(agg) if _os.path.exists(agg) else [],
+            "causes": _read_json(causes) if _os.path.exists(causes) else None, "dir": out}
 
 
 # --- the training stream -------------------------------------------------------------------

@@ -179,6 +179,31 @@ function sortableTable(columns, rows, opts) {
   return h('div', {class: opts.scroll ? 'scroll' : 'tablewrap'}, table);
 }
 
+// A table of the causes of failure (pipeline/scoring/causes.h CauseTable: per suite label or
+// sweep configuration): runs, failed runs, each stage that lost a target and each cause that
+// was a run's failure as a count and a share of the failed runs, the false positives by cause
+// (counts), the share of unknown causes. Only the causes that occur get columns.
+function causesSection(table, groupLabel, note) {
+  if (!table || !table.groups || !table.groups.length) return null;
+  const groups = table.groups.concat(table.groups.length > 1 ? [Object.assign({group: 'all'}, table.total)] : []);
+  const keys = (field) => [...new Set(groups.flatMap((g) => Object.keys(g[field] || {})))];
+  const share = (n, of) => (n ? n + ' (' + fmt(of ? n / of : null, 2) + ')' : h('span', {class: 'muted'}, '0'));
+  const columns = [
+    {key: 'group', label: groupLabel, cell: (g) => (g.group === 'all' ? h('strong', {}, 'all') : g.group)},
+    {key: 'runs', label: 'runs', num: true},
+    {key: 'failed', label: 'failed', num: true},
+    ...keys('failure').map((k) => ({key: 'failure:' + k, label: k.replace(/^target:/, 'target lost at ').replace(/^fp:/, 'false positives: '),
+      num: true, title: 'runs whose failure is ' + k + ' (share of the failed runs)', value: (g) => (g.failure || {})[k] || 0,
+      cell: (g) => h('span', {'data-cause': k}, share((g.failure || {})[k] || 0, g.failed))})),
+    ...keys('false_positives').map((k) => ({key: 'fp:' + k, label: 'FP ' + k, num: true, title: 'false positives caused by ' + k + ' (count over the runs)',
+      value: (g) => (g.false_positives || {})[k] || 0})),
+    {key: 'unknown_share', label: 'unknown', num: true, digits: 2, title: 'failed runs of unknown cause (or without a diagnosis) / failed runs'},
+  ];
+  return section('causes', 'Why runs failed', sortableTable(columns, groups, {id: 'causes-table', scroll: groups.length > 25}),
+    h('p', {class: 'note'}, 'Each failed run counts once, under the stage that lost its target or else its most frequent false-positive cause; ' +
+      'the FP columns count every false positive. Shares are of the failed runs (docs/diagnosis.md). ' + (note || '')));
+}
+
 // The folder's files as links, folders of many files folded.
 function fileList(files, note) {
   const groups = new Map();

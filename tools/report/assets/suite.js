@@ -51,7 +51,7 @@ function aggregateSection() {
   const tol = new Map(((S && S.tolerances) || []).map((t) => [t.metric, t]));
   const regressed = new Set(((B && B.regressions) || []).map((r) => r.metric));
   // The metrics with a tolerance first, in the suite's order, then the counts.
-  const keys = [...tol.keys()].filter((k) => k in A).concat(Object.keys(A).filter((k) => !tol.has(k)));
+  const keys = [...tol.keys()].filter((k) => k in A).concat(Object.keys(A).filter((k) => !tol.has(k) && k !== 'causes'));
   const rows = keys.map((k) => ({metric: k, value: A[k], baseline: B && B.aggregate ? B.aggregate[k] : undefined, tol: tol.get(k)}));
   const columns = [
     {key: 'metric', label: 'aggregate', cell: (r) => h('span', {}, metricLabel(r.metric, true), ' ', h('code', {class: 'muted'}, r.metric))},
@@ -95,8 +95,8 @@ function page() {
   const title = 'Suite: ' + (R.suite || '?');
   const sub = [S && S.file ? 'file ' + S.file : null, 'folder ' + D.folder, ROWS.length + ' runs', S && S.description ? S.description : null].filter((x) => x).join(' \u00b7 ');
   APP.append(...header(title, sub),
-    h('nav', {class: 'toc', 'aria-label': 'sections'}, [['aggregate', 'Aggregate'], ['runs', 'Runs'], ['files', 'Files']].map(([id, t]) => h('a', {href: '#' + id}, t))),
-    verdict(), aggregateSection(), runsSection(),
+    h('nav', {class: 'toc', 'aria-label': 'sections'}, [['aggregate', 'Aggregate'], ['causes', 'Why'], ['runs', 'Runs'], ['files', 'Files']].map(([id, t]) => h('a', {href: '#' + id}, t))),
+    verdict(), aggregateSection(), causesSection((D.aggregate || {}).causes, 'label', 'From aggregate.json’s causes; each run’s own on its page.'), runsSection(),
     D.summary ? section('summary', 'Summary', h('pre', {}, D.summary)) : null,
     section('files', 'Files', fileList(D.files, 'each run\u2019s files are on its page')),
     footer());

@@ -219,8 +219,8 @@ function page() {
   const sub = ['base ' + def.base, (def.params || []).map((p) => '--param ' + p).join(' '), (def.set || []).map((p) => '--set ' + p).join(' '),
     R.configurations + ' configurations \u00d7 ' + R.population + ' anatom' + (R.population === 1 ? 'y' : 'ies') + ' = ' + R.rows + ' rows'].filter((x) => x).join(' \u00b7 ');
   APP.append(...header('Sweep: ' + (def.base || D.folder), sub),
-    h('nav', {class: 'toc', 'aria-label': 'sections'}, [['best', 'Best'], ['plots', 'Plots'], ['aggregate', 'Aggregate'], ['saved', 'Saved runs'], ['files', 'Files']].map(([id, t]) => h('a', {href: '#' + id}, t))),
-    verdict(), bestSection(), plotsSection(), aggregateSection(), savedSection(),
+    h('nav', {class: 'toc', 'aria-label': 'sections'}, [['best', 'Best'], ['plots', 'Plots'], ['aggregate', 'Aggregate'], ['causes', 'Why'], ['saved', 'Saved runs'], ['files', 'Files']].map(([id, t]) => h('a', {href: '#' + id}, t))),
+    verdict(), bestSection(), plotsSection(), aggregateSection(), causesSection(D.causes, 'configuration', 'From causes.json.'), savedSection(),
     D.figures.length ? section('figures', 'Figures (gnuplot)', D.figures.map((f) => h('figure', {class: 'figure'}, h('a', {href: f}, h('img', {src: f, alt: f, loading: 'lazy'})), h('figcaption', {class: 'note'}, f)))) : null,
     D.summary ? section('summary', 'Summary', h('pre', {}, D.summary)) : null,
     section('files', 'Files', fileList(D.files, 'saved runs are on their own pages')),
