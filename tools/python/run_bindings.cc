@@ -127,12 +127,6 @@ void BindRun(py::module_& m) {
   py::class_<PyRunResult>(m, "RunResult", "A finished run (use bifurc.run)")
       .def("result_json", [](const PyRunResult& p) { return JsonToPython(RunResultJson(*p.r, p.scenario_file)); })
       .def("ground_truth", [](const PyRunResult& p) { return JsonToPython(RunGroundTruthJson(*p.r)); })
-      .def("diagnosis",
-           [](const PyRunResult& p) -> py::object {
-             // result.json's `diagnosis` (docs/diagnosis.md); None when the run was not diagnosed.
-             if (!p.r->diagnosis) return py::none();
-             return JsonToPython(DiagnosisJson(*p.r->diagnosis));
-           })
       .def("summary", [](const PyRunResult& p) { return RunSummary(*p.r, p.scenario_file); })
       .def("scenario_yaml", [](const PyRunResult& p) { return ScenarioToYaml(p.r->scenario); })
       .def("frames", [](py::object self) { return StackFrames(Self(self).r->frames->bmode, CV_8UC1, 1, self); })

@@ -29,6 +29,8 @@ def test_suite_metrics_equal_the_cli_tables(bifurc, suite_file, tmp_path):
     with open(out / "results.csv") as f:
         rows = list(csv.DictReader(f))
     assert len(rows) == 2
+    assert s["aggregate"]["causes"]["total"]["runs"] == 2
+    assert s["aggregate"]["causes"]["total"]["failed"] == sum(1 for x in rows if x["success"] != "1")
     # Every metric of a run is the run's own result.json metric.
     one = bifurc.run(DEFAULT, set=SHORT_SET + ["seed=2"], jobs=2)
     for k, v in one.metrics.items():
@@ -44,6 +46,11 @@ def test_sweep_rows_are_its_results_csv(bifurc, tmp_path):
         rows = list(csv.DictReader(f))
     assert [str(x["pipeline.delta_s_px"]) for x in r["rows"]] == [row["pipeline.delta_s_px"] for row in rows]
     assert r["aggregate"] and "success_rate" in r["aggregate"][0]
+    # Why rows failed, per configuration: the failed rows of results.csv.
+    assert [g["config"] for g in r["causes"]["groups"]] == [0, 1]
+    for g in r["causes"]["groups"]:
+        failed = [x for x in rows if x["config"] == str(g["config"]) and x["success"] != "1"]
+        assert g["runs"] == 1 and g["failed"] == len(failed)
     with pytest.raises(bifurc.InputError, match="pipeline.nope"):
         bifurc.sweep(DEFAULT, tmp_path / "bad", {"pipeline.nope": "1,2"})
 

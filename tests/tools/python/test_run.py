@@ -46,6 +46,11 @@ def test_result_json_equals_the_cli_after_a_json_round_trip(cli_run, py_run):
     assert json.dumps(stripped(py_run.result), sort_keys=True) == json.dumps(stripped(on_disk), sort_keys=True)
     assert set(py_run.times) == set(on_disk["timing_s"])
     assert py_run.ground_truth == load_json(cli_run / "ground_truth.json")
+    # The diagnosis: the target's stage agrees with the score, one cause per false positive.
+    d = py_run.diagnosis
+    assert d == on_disk["diagnosis"] and d["diagnosed"]
+    assert (d["target"]["stage"] == "found") == py_run.metrics["target_found"]
+    assert len(d["false_positives"]) == py_run.metrics["false_positives"]
 
 
 def png_stack(folder):

@@ -93,6 +93,7 @@ class RunResult:
     Attributes (dicts and lists, as json.load gives them):
       result        the whole result.json document (timing_s holds this run's times)
       metrics       result["metrics"]; score: result["score"]; detections: result["detections"]
+      diagnosis     result["diagnosis"]: why the run failed (docs/diagnosis.md); None when not diagnosed
       ground_truth  ground_truth.json of the run (frame W, millimetres)
       times         per-stage wall-clock seconds {"anatomy": ..., "total": ...}
       stage_keys    the stage keys (hex)
@@ -104,6 +105,7 @@ class RunResult:
         self.metrics = self.result["metrics"]
         self.score = self.result["score"]
         self.detections = self.result["detections"]
+        self.diagnosis = self.result.get("diagnosis")
         self.times = self.result["timing_s"]
         self.stage_keys = self.result["stage_keys"]
         self._truth = None
