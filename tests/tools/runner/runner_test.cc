@@ -78,7 +78,7 @@ TEST(Runner, DownstreamKeysReuseUpstreamStages) {
   bd.push_back("pipeline.delta_bd_mm=6");
   const RunResult b = RunScenario(Load("scenarios/default.yaml", bd), o);
   for (const StageTime& t : b.timing)
-    EXPECT_EQ(t.cached, t.stage != "pipeline" && t.stage != "scoring") << t.stage;
+    EXPECT_EQ(t.cached, t.stage != "pipeline" && t.stage != "scoring" && t.stage != "diagnosis") << t.stage;  // those three always run
   // ... and gives what a cold run gives.
   const RunResult cold = RunScenario(Load("scenarios/default.yaml", bd));
   ASSERT_EQ(b.pipeline.bifurcations.bifurcations.size(), cold.pipeline.bifurcations.bifurcations.size());

@@ -560,7 +560,7 @@ TEST(StageKeysCheck, ARunRecomputesExactlyTheStagesWhoseKeysChanged) {
     const RunResult r = RunScenario(LoadScenario(base.file, sets), o);
     std::vector<std::string> recomputed;
     for (const StageTime& t : r.timing)
-      if (!t.cached && t.stage != "pipeline" && t.stage != "scoring") recomputed.push_back(t.stage);
+      if (!t.cached && t.stage != "pipeline" && t.stage != "scoring" && t.stage != "diagnosis") recomputed.push_back(t.stage);
     EXPECT_EQ(recomputed, expected) << set;
   }
 }
