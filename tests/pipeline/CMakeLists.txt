@@ -5,6 +5,7 @@ add_subdirectory(segmentation)
 add_subdirectory(method)
 add_subdirectory(scoring)
 add_subdirectory(diagnosis)
+add_subdirectory(needle)
 
 # the wire-phantom calibration estimator
 add_subdirectory(calibration)
