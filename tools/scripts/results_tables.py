@@ -4,6 +4,7 @@
     tools/scripts/results_tables.py [--bootstrap] SWEEP_DIR [SWEEP_DIR ...]
     tools/scripts/results_tables.py --brief SWEEP_DIR@KEY=V[,KEY=V...] [...]
     tools/scripts/results_tables.py --paired KEY=A,B SWEEP_DIR [...]
+    tools/scripts/results_tables.py --causes SWEEP_DIR [...]
 
 For each folder, one table: a row per configuration of aggregate.csv (the swept values, then
 runs, mean IoU, target error mean +- sd / median / p90, target found, success, false positives
@@ -12,7 +13,13 @@ The numbers are copied from aggregate.csv, never recomputed.
 
 --paired KEY=A,B: the same anatomies under two values of KEY, per value of the other swept keys:
 successes under each, anatomies that succeed under one only, the exact two-sided sign test over
-those, and false positives per scan under each (a paired comparison, for a default's choice).
+those, false positives per scan under each (a paired comparison, for a default's choice), and
+the causes (failure_cause, docs/diagnosis.md) of the runs each value loses: the anatomies that
+succeed under the other value only, with the cause of their failure under this one.
+
+--causes: why runs failed, from results.csv's failure_cause (docs/diagnosis.md): one row per
+folder and configuration: runs, failed runs, then each cause that occurs in any row as a count
+with its share of the failed runs, and the share of unknown causes.
 
 --brief (for grids such as delta_bd x delta_t): one table with two rows per folder, the
 configuration named after `@` (e.g. the paper's thresholds) and the best configuration by success
@@ -90,7 +97,8 @@ def paired_table(spec, folders):
     if not key or not a or not b:
         sys.exit(f"results_tables: --paired {spec}: expected KEY=A,B")
     head = ["folder", "other keys", "anatomies", f"success {a}", f"success {b}", f"{a} only",
-            f"{b} only", "sign test p", f"FP/scan {a}", f"FP/scan {b}"]
+            f"{b} only", "sign test p", f"FP/scan {a}", f"FP/scan {b}", f"{a} loses (cause under {a})",
+            f"{b} loses (cause under {b})"]
     out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for folder in folders:
         with open(os.path.join(folder, "results.csv"), newline="") as f:
@@ -116,9 +124,58 @@ def paired_table(spec, folders):
             fa = sum(float(by[a][x]["false_positives"]) for x in seeds) / len(seeds)
             fb = sum(float(by[b][x]["false_positives"]) for x in seeds) / len(seeds)
             other = ", ".join(f"{k2.split('.')[-1]}={v}" for k2, v in zip(others, g)) or "-"
+            lost_a = _cause_counts(by[a][x] for x, y, z in zip(seeds, sa, sb) if z and not y)
+            lost_b = _cause_counts(by[b][x] for x, y, z in zip(seeds, sa, sb) if y and not z)
             out.append("| " + " | ".join([f"`{os.path.basename(folder)}`", other, str(len(seeds)),
                                           str(sum(sa)), str(sum(sb)), str(only_a), str(only_b),
-                                          f"{p:.3f}", f"{fa:.2f}", f"{fb:.2f}"]) + " |")
+                                          f"{p:.3f}", f"{fa:.2f}", f"{fb:.2f}", lost_a, lost_b]) + " |")
+    return "\n".join(out)
+
+
+def _cause_counts(rows):
+    """'target:erosion 3, fp:artery_vein 1' over the rows' failure_cause ('-' when none)."""
+    counts = {}
+    for r in rows:
+        c = r.get("failure_cause") or "not_diagnosed"
+        counts[c] = counts.get(c, 0) + 1
+    return ", ".join(f"{c} {n}" for c, n in sorted(counts.items(), key=lambda x: (-x[1], x[0]))) or "-"
+
+
+def causes_table(folders):
+    """Per folder and configuration: runs, failed, each cause as count (share of failed), unknown share."""
+    groups = []
+    for folder in folders:
+        with open(os.path.join(folder, "results.csv"), newline="") as f:
+            rows = list(csv.DictReader(f))
+        if not rows or "failure_cause" not in rows[0]:
+            sys.exit(f"results_tables: {folder}/results.csv: no column failure_cause (a sweep before the diagnosis)")
+        keys = [k for k in rows[0] if "." in k]
+        by = {}
+        for r in rows:
+            by.setdefault(tuple(r[k] for k in keys), []).append(r)
+        for g, rs in by.items():
+            other = ", ".join(f"{k.split('.')[-1]}={v}" for k, v in zip(keys, g)) or "-"
+            groups.append((f"`{os.path.basename(folder)}`", other, rs))
+    causes = []
+    for _, _, rs in groups:
+        for r in rs:
+            c = r.get("failure_cause") or ("not_diagnosed" if r["success"] != "1" else "")
+            if c and c not in causes:
+                causes.append(c)
+    order = {"target:" + s: i for i, s in enumerate(["segmentation", "erosion", "tracking", "denoising", "typing",
+                                                     "merging", "pairing", "grouping", "matching", "method", "unknown"])}
+    causes.sort(key=lambda c: (0, order[c]) if c in order else (1, c))
+    head = ["folder", "configuration", "runs", "failed"] + causes + ["unknown"]
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for folder, other, rs in groups:
+        failed = [r for r in rs if r["success"] != "1"]
+        cells = [folder, other, str(len(rs)), str(len(failed))]
+        for c in causes:
+            n = sum(1 for r in failed if (r.get("failure_cause") or "not_diagnosed") == c)
+            cells.append(f"{n} ({n / len(failed):.2f})" if n else "0")
+        unknown = sum(1 for r in failed if "unknown" in (r.get("failure_cause") or "unknown"))
+        cells.append(f"{unknown / len(failed):.2f}" if failed else "-")
+        out.append("| " + " | ".join(cells) + " |")
     return "\n".join(out)
 
 
@@ -228,6 +285,11 @@ def main(argv):
     args = [a for a in args if a not in ("--bootstrap", "--brief")]
     if not args:
         sys.exit(__doc__.strip())
+    if args[0] == "--causes":
+        if len(args) < 2:
+            sys.exit(__doc__.strip())
+        print(causes_table(args[1:]))
+        return
     if args[0] == "--paired":
         if len(args) < 3:
             sys.exit(__doc__.strip())

@@ -203,6 +203,14 @@ tables() {
   for p in pig_paper phantom; do
     [ -f "$O/iou-$p/sweep_lines.png" ] && cp "$O/iou-$p/sweep_lines.png" "docs/figures/results_iou_$p.png"
   done
+  # erosion_vanishing (the finished sweeps): cause tables and the paired comparison.
+  for t in none doppler; do
+    local ev=()
+    for p in pig_paper human pig phantom; do [ -f "$O/ev-$t-$p/results.csv" ] && ev+=("$O/ev-$t-$p"); done
+    [ ${#ev[@]} -eq 0 ] && continue
+    tools/scripts/results_tables.py --causes "${ev[@]}" > "$O/ev_causes_$t.md"
+    tools/scripts/results_tables.py --paired pipeline.erosion_vanishing=drop,keep_last "${ev[@]}" > "$O/ev_paired_$t.md"
+  done
   tools/scripts/study_fill.py docs/results.md "$O"
   echo "study: tables in $O/*.md and docs/results.md, figures in docs/figures/"
 }
