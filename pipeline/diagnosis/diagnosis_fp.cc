@@ -225,8 +225,11 @@ FalsePositiveDiagnosis FalsePositiveOf(const Context& c, int detection) {
   const std::string a = cat.Name(f.vessels[0]), b = cat.Name(f.vessels[1]);
   if (f.cause == "split")
     os << "two pieces of the " << a << " (tracks " << f.tracks[0] << " and " << f.tracks[1] << ")";
+  else if ((f.cause == "spurious" || f.cause == "lookalike") && !f.vessels[0] && !f.vessels[1])
+    os << "two regions of no vessel" << (f.structure.empty() ? std::string() : " (one a " + f.structure + ")")
+       << " paired (tracks " << f.tracks[0] << " and " << f.tracks[1] << ")";
   else if (f.cause == "spurious" || f.cause == "lookalike")
-    os << "the " << (f.vessels[0] ? a : f.vessels[1] ? b : std::string("nothing")) << " paired with "
+    os << "the " << (f.vessels[0] ? a : b) << " paired with "
        << (f.structure.empty() ? std::string("a region of no vessel") : "a " + f.structure) << " (tracks "
        << f.tracks[0] << " and " << f.tracks[1] << ")";
   else if (f.cause == "duplicate")
