@@ -299,9 +299,14 @@ const std::vector<AggregateMetric>& AggregateMetricList() {
     typing.omit_when_null = true;
     add(typing)->Shown("mean vessel typing accuracy", "", 3);
     add({"unknown_cause_share", "", Better::kLower,
-         [](const Runs& r) { return CauseTable(r, {})["total"]["unknown_share"]; }, std::nullopt, true, false,
-         "failed runs whose cause the diagnosis could not decide (or that had no exact labels) / failed runs "
-         "(docs/diagnosis.md)"})
+         [](const Runs& r) {
+           // 0 without a failed run: a suite that stops failing has not lost the metric.
+           const json v = CauseTable(r, {})["total"]["unknown_share"];
+           return v.is_null() ? json(0.0) : v;
+         },
+         0.0, true, false,
+         "failed runs whose cause the diagnosis could not decide (or that had no exact labels) / failed runs; 0 "
+         "without a failed run (docs/diagnosis.md)"})
         ->Shown("failed runs of unknown cause", "unknown cause", 3);
     for (AggregateMetric& x : m) x.headline = x.name == "success_rate";
     return m;

@@ -46,3 +46,4 @@ tolerances:
   false_positives_per_scan: 0.0
   insertion_hit_rate: 0.0
   mean_iou: 0.01
+  unknown_cause_share: 0.0   # every failing run has a cause the diagnosis names (docs/diagnosis.md)
