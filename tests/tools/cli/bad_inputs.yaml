@@ -832,7 +832,7 @@ cases:
     edit: [{file: "{dir}/suite.yaml", write: "name: s\nruns:\n  - scenario: {src}/scenarios/default.yaml\ntolerances:\n  speed: 1\n"}]
     run: suite {dir}/suite.yaml --out {dir}/out
     names: ["{dir}/suite.yaml:5:3", tolerances.speed]
-    expect: "bifurc: {dir}/suite.yaml:5:3: tolerances.speed: unknown metric, must be one of target_error_mean_mm | target_error_median_mm | target_error_p90_mm | target_found_rate | success_rate | false_positives_per_scan | insertion_hit_rate | mean_iou | run_target_error_mm | run_false_positives (got speed)"
+    expect: "bifurc: {dir}/suite.yaml:5:3: tolerances.speed: unknown metric, must be one of target_error_mean_mm | target_error_median_mm | target_error_p90_mm | target_found_rate | success_rate | false_positives_per_scan | insertion_hit_rate | mean_iou | unknown_cause_share | run_target_error_mm | run_false_positives (got speed)"
   - id: suite-tolerance-negative
     area: suite
     case: a negative tolerance

@@ -62,7 +62,8 @@ TEST(Suite, BadFilesAreOneLineNamingKeyAndValue) {
   EXPECT_EQ(SuiteErrorOf("name: t\nruns:\n  - {scenario: ../default.yaml}\ntolerances: {speed: 1}\n"),
             "s.yaml:4:14: tolerances.speed: unknown metric, must be one of target_error_mean_mm | "
             "target_error_median_mm | target_error_p90_mm | target_found_rate | success_rate | "
-            "false_positives_per_scan | insertion_hit_rate | mean_iou | run_target_error_mm | run_false_positives (got speed)");
+            "false_positives_per_scan | insertion_hit_rate | mean_iou | unknown_cause_share | run_target_error_mm | "
+            "run_false_positives (got speed)");
   // A bad value inside a run's overrides fails before anything runs.
   EXPECT_NE(SuiteErrorOf("name: t\nruns:\n  - {scenario: ../default.yaml, set: {segmentation.target_iou: 1.5}}\n")
                 .find("segmentation.target_iou: must be in (0, 1] (got 1.5)"),
