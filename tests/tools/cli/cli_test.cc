@@ -335,7 +335,8 @@ TEST(CliRun, SavedSweepReproducesTheRunWithDetect) {
                        "--save images,segmentation --no-figures --out " + (out / "run").string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("target femoral_bifurcation: "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("[7/7] scoring"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[7/8] scoring"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[8/8] diagnosis"), std::string::npos) << r.out;
   EXPECT_EQ(r.err, "");
   const CliRun d = Cli("detect " + (out / "run/sweep").string() + " --out " + (out / "det").string());
   ASSERT_EQ(d.code, 0) << d.err;
@@ -347,7 +348,7 @@ TEST(CliRun, SavedSweepReproducesTheRunWithDetect) {
                         "false_positives", "false_negatives", "success", "insertion_hit",
                         "insertion_distance_to_range_mm", "mean_iou", "mean_dice"})
     EXPECT_TRUE(j["metrics"].contains(k)) << k;
-  for (const char* k : {"anatomy", "poses", "frames", "segmentation", "detection", "pipeline", "scoring", "total"})
+  for (const char* k : {"anatomy", "poses", "frames", "segmentation", "detection", "pipeline", "scoring", "diagnosis", "total"})
     EXPECT_TRUE(j["timing_s"].contains(k)) << k;
   EXPECT_TRUE(j.contains("ground_truth") && j.contains("resolved_scenario") && j.contains("detections"));
   fs::remove_all(out);
