@@ -6,7 +6,7 @@
 # pipeline/, no simulator: a recorded sweep with exact label masks is diagnosed the same way.
 add_library(bifurc_diagnosis
   attribution.cc
-  diagnosis.cc
+  diagnosis_run.cc  # Diagnose (diagnosis.h) with the internal pieces (diagnosis_internal.h)
   diagnosis_trail.cc
   diagnosis_fp.cc
   diagnosis_json.cc

@@ -1,6 +1,5 @@
 #include "tools/runner/run_diagnosis.h"
 
-#include "tools/runner/runner.h"
 
 namespace bifurc {
 
@@ -12,19 +11,19 @@ std::vector<BifurcationVessels> TruthVesselsOf(const GroundTruth& truth_L, const
 }
 
 std::shared_ptr<const Diagnosis> DiagnoseRun(
-    const RunResult& r, const std::function<TypingEvidence(const std::vector<FrameDetections>&)>& evidence_for) {
+    const RunStages& r, const std::function<TypingEvidence(const std::vector<FrameDetections>&)>& evidence_for) {
   DiagnosisInput in;
   in.sweep = &r.poses->sweep;
   in.X_WI = r.poses->X_WI;
   in.labels = &r.frames->labels;
   in.masks = r.segmentation ? &r.segmentation->output.masks : nullptr;
   in.trees = r.erosion ? &r.erosion->trees : nullptr;
-  in.pipeline = &r.pipeline;
-  in.truth = &r.truth;
-  in.score = &r.score;
-  in.extent = &r.extent;
-  in.config = r.scenario.pipeline;
-  in.scoring = r.scenario.scoring;
+  in.pipeline = r.pipeline;
+  in.truth = r.truth;
+  in.score = r.score;
+  in.extent = r.extent;
+  in.config = r.scenario->pipeline;
+  in.scoring = r.scenario->scoring;
   in.catalogue = VesselCatalogueFromLabels(r.frames->label_info);
   in.truth_vessels = TruthVesselsOf(r.frames->truth_L, in.catalogue);
   in.evidence_for = evidence_for;

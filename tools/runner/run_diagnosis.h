@@ -11,15 +11,31 @@
 
 #include "phantoms/ground_truth.h"
 #include "pipeline/diagnosis/diagnosis.h"
+#include "pipeline/scoring/scoring.h"
+#include "pipeline/scoring/truth.h"
+#include "tools/runner/scenario.h"
+#include "tools/runner/stages.h"
 
 namespace bifurc {
 
-struct RunResult;  // runner.h
+/// A scored run's stages, as the diagnosis reads them (RunResult's, tools/runner/runner.h);
+/// `segmentation` and `erosion` may be null.
+struct RunStages {
+  const Scenario* scenario = nullptr;
+  const PoseStage* poses = nullptr;
+  const FrameStage* frames = nullptr;
+  const SegmentationStage* segmentation = nullptr;
+  const ErosionStage* erosion = nullptr;
+  const PipelineResult* pipeline = nullptr;
+  const SweepTruth* truth = nullptr;
+  const SweepExtent* extent = nullptr;
+  const Score* score = nullptr;
+};
 
 /// Diagnoses a scored run. `evidence_for` gives the typing evidence of a set of detections (the
 /// runner's, for the reruns); may be empty when the run does not type vessels.
 std::shared_ptr<const Diagnosis> DiagnoseRun(
-    const RunResult& result, const std::function<TypingEvidence(const std::vector<FrameDetections>&)>& evidence_for);
+    const RunStages& run, const std::function<TypingEvidence(const std::vector<FrameDetections>&)>& evidence_for);
 
 /// The label ids of each true bifurcation's parent and branches (by the vessels' names).
 std::vector<BifurcationVessels> TruthVesselsOf(const GroundTruth& truth_L, const VesselCatalogue& catalogue);

@@ -333,7 +333,9 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
   if (o.diagnose) {
     t0 = std::chrono::steady_clock::now();
     const std::vector<cv::Mat>& masks = r.segmentation->output.masks;
-    r.diagnosis = DiagnoseRun(r, [&](const std::vector<FrameDetections>& detections) {
+    const RunStages stages{&r.scenario,     r.poses.get(), r.frames.get(), r.segmentation.get(), r.erosion.get(),
+                           &r.pipeline,     &r.truth,      &r.extent,      &r.score};
+    r.diagnosis = DiagnoseRun(stages, [&](const std::vector<FrameDetections>& detections) {
       return TypingEvidenceOf(s, *r.poses, *r.frames, masks, detections);
     });
     if (r.diagnosis->diagnosed) r.score.causes = r.diagnosis->causes;

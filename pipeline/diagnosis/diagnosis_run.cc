@@ -1,3 +1,5 @@
+// Diagnose (diagnosis.h): the frames attributed, the target's trail and every false positive, from
+// the pieces of diagnosis_internal.h; the vessel catalogue.
 #include "pipeline/diagnosis/diagnosis.h"
 
 #include <algorithm>
