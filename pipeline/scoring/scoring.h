@@ -14,6 +14,7 @@
 
 #include "pipeline/method/bifurcation.h"
 #include "pipeline/scoring/needle_outcome.h"
+#include "pipeline/scoring/causes.h"
 #include "pipeline/scoring/truth.h"
 #include "pipeline/core/yaml_archive.h"
 
@@ -150,6 +151,9 @@ struct Score {
   /// The needle sent from the chosen site (pipeline/scoring/needle_outcome.h), set by the runner
   /// when needle.enabled; absent otherwise (a recorded sweep has none).
   std::optional<NeedleOutcome> needle;
+  /// Why the run failed (pipeline/diagnosis/diagnosis.h), set by the runner when the run has
+  /// exact labels; absent otherwise (its metrics are then null).
+  std::optional<RunCauses> causes;
 };
 
 /// Matches `found` (ordered as the pipeline reports them, earliest first) to `truth`.

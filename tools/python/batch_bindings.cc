@@ -50,7 +50,9 @@ void BindBatch(py::module_& m) {
         out["name"] = suite.name;
         out["file"] = suite.file;
         out["runs"] = runs;
-        out["aggregate"] = JsonToPython(AggregateMetrics(results));
+        nlohmann::json aggregate = AggregateMetrics(results);
+        aggregate["causes"] = SuiteCauses(results);  // as aggregate.json has them
+        out["aggregate"] = JsonToPython(aggregate);
         const nlohmann::json comparison = CompareMethods(results);
         out["comparison"] = comparison.is_null() ? py::object(py::none()) : JsonToPython(comparison);
         return out;

@@ -263,6 +263,8 @@ json RunResultJson(const RunResult& r, const std::string& scenario_file) {
       j["pipeline"]["vessel_typing"] = pipeline["vessel_typing"];
     }
   }
+  // Why it failed (docs/diagnosis.md).
+  if (r.diagnosis) j["diagnosis"] = DiagnosisJson(*r.diagnosis);
   j["frames"] = r.poses->sweep.frames.size();
   if (!r.poses->scan_stats.is_null()) j["scan"] = r.poses->scan_stats;
   if (r.needle && r.score.needle) j["needle"] = NeedleJson(*r.needle, *r.score.needle);
@@ -372,6 +374,7 @@ std::string RunSummary(const RunResult& r, const std::string& scenario_file) {
   os << "\n";
   os << "  success (target found, no false positive): " << (sc.success ? "yes" : "NO") << "\n";
   if (sc.needle) os << "  needle: " << NeedleSummary(*sc.needle) << "\n";
+  if (r.diagnosis) os << "  " << DiagnosisLine(*r.diagnosis) << "\n";
   os << "  time:";
   for (const StageTime& t : r.timing)
     os << " " << t.stage << " " << (t.cached ? std::string("cached") : Fixed(t.seconds, 3) + " s") << ",";
@@ -389,6 +392,8 @@ ReportFigures WriteRunReport(const std::string& dir, const RunResult& r, const s
   WriteFileAtomic((d / "segmentation.csv").string(), SegmentationCsv(r));
   // The method's predictions in the form of an outside method's (bifurc score reads them).
   WriteFileAtomic((d / "predictions.json").string(), PredictionsJson(RunPredictions(r), &r.poses->sweep).dump(2) + "\n");
+  if (r.diagnosis && r.diagnosis->diagnosed)
+    WriteFileAtomic((d / "attribution.csv").string(), AttributionCsv(*r.diagnosis));
   if (options.save_sweep) WriteRunSweep((d / "sweep").string(), r, options.files);
   ReportFigures figures;
   if (options.figures) figures = WriteRunFigures(dir, r);

@@ -38,6 +38,7 @@ class FrameRenderer {
   }
 
   bool doppler() const { return flow_ != nullptr; }
+  const Lookalikes& lookalikes() const { return lookalikes_; }
 
   // Frame k: its B-mode, label mask (and envelope, native image when kept). The lumen
   // deformation from its time and contact force (robot: MuJoCo's; straight sweep: the

@@ -27,6 +27,7 @@
 #include "tools/runner/anatomy_truth.h"
 #include "tools/runner/scan_calibration.h"
 #include "tools/runner/scan_summary.h"
+#include "tools/runner/run_diagnosis.h"
 #include "tools/runner/scan_file.h"
 #include "tools/runner/stage_make.h"
 
@@ -123,8 +124,8 @@ std::shared_ptr<const void> StageCache::GetOrCompute(Stage kind, uint64_t key,
 // --- The run ------------------------------------------------------------------------------
 
 const std::vector<std::string>& StageNames() {
-  static const std::vector<std::string> k = {"anatomy",  "poses",    "frames", "segmentation", "detection",
-                                             "method",   "pipeline", "needle", "scoring"};
+  static const std::vector<std::string> k = {"anatomy", "poses",  "frames", "segmentation", "detection",
+                                             "method",  "pipeline", "needle", "scoring", "diagnosis"};
   return k;
 }
 
@@ -136,6 +137,7 @@ std::vector<std::string> StageNamesOf(const Scenario& s) {
     names.push_back("method");
   if (s.needle.enabled) names.push_back("needle");
   names.push_back("scoring");
+  if (s.method.backend == MethodBackendKind::kBifurc) names.push_back("diagnosis");  // with RunOptions::diagnose
   return names;
 }
 
@@ -364,6 +366,18 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
   if (s.pipeline.vessel_typing != VesselTypingMode::kNone) r.score.typing_accuracy = r.pipeline.typing_score.accuracy;
   if (r.needle) r.score.needle = ScoreNeedle(*r.needle, r.score.insertion_range, s);
   record("scoring", SecondsSince(t0), false);
+  // Why it failed: from the exact labels, after the score (docs/diagnosis.md).
+  if (o.diagnose && r.detection) {  // BIFURC's stages (an outside method has none to attribute)
+    t0 = std::chrono::steady_clock::now();
+    const std::vector<cv::Mat>& masks = r.segmentation->output.masks;
+    const RunStages stages{&r.scenario,     r.poses.get(), r.frames.get(), r.segmentation.get(), r.erosion.get(),
+                           &r.pipeline,     &r.truth,      &r.extent,      &r.score};
+    r.diagnosis = DiagnoseRun(stages, [&](const std::vector<FrameDetections>& detections) {
+      return TypingEvidenceOf(s, *r.poses, *r.frames, masks, detections);
+    });
+    if (r.diagnosis->diagnosed) r.score.causes = r.diagnosis->causes;
+    record("diagnosis", SecondsSince(t0), false);
+  }
   r.total_seconds = SecondsSince(t_run);
   return r;
 }

@@ -26,6 +26,7 @@
 #include "phantoms/femoral_scene.h"
 #include "phantoms/ground_truth.h"
 #include "phantoms/phantom.h"
+#include "pipeline/diagnosis/diagnosis.h"
 #include "pipeline/method/pipeline.h"
 #include "pipeline/scoring/scoring.h"
 #include "pipeline/segmentation/segmentation.h"
@@ -93,6 +94,8 @@ struct RunResult {
   SweepTruth truth;      ///< in W
   SweepExtent extent;    ///< the true image planes
   Score score;
+  /// Why the run failed (docs/diagnosis.md); null with RunOptions::diagnose false or until = kFrames.
+  std::shared_ptr<const Diagnosis> diagnosis;
   std::vector<StageTime> timing;
   double total_seconds = 0;
 };
@@ -132,7 +135,8 @@ nlohmann::json RunGroundTruthJson(const RunResult& result);
 const std::vector<std::string>& StageNames();
 
 /// The stages a run of `scenario` records, in order: BIFURC's detection and pipeline, or an
-/// outside method's method stage; the needle when needle.enabled.
+/// outside method's method stage; the needle when needle.enabled; the diagnosis of BIFURC's
+/// runs (when RunOptions::diagnose).
 std::vector<std::string> StageNamesOf(const Scenario& scenario);
 
 }  // namespace bifurc

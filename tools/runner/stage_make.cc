@@ -49,11 +49,6 @@ std::vector<double> RecordedForces(const Scenario& s, const PoseStage& poses) {
   return out;
 }
 
-namespace {
-
-// Vessel typing evidence (pipeline.vessel_typing): each detection's colour and segment area,
-// the beam along the sweep, the recorded force per frame, and the truth type under each
-// detection centre (oracle and scoring). Empty for none.
 TypingEvidence TypingEvidenceOf(const Scenario& s, const PoseStage& poses, const FrameStage& frames,
                                 const std::vector<cv::Mat>& masks, const std::vector<FrameDetections>& detections) {
   const PipelineConfig& p = s.pipeline;
@@ -78,8 +73,6 @@ TypingEvidence TypingEvidenceOf(const Scenario& s, const PoseStage& poses, const
   }
   return e;
 }
-
-}  // namespace
 
 PipelineResult RunBifurc(const Scenario& s, const PoseStage& poses, const FrameStage& frames,
                          const SegmentationStage& segmentation, const DetectionStage& detection, double detection_ms) {
@@ -241,6 +234,7 @@ std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomySta
   fs->truth_L = anatomy.truth_L;
   fs->artery_ids = anatomy.artery_ids;
   fs->label_info = PhantomLabelsJson(*anatomy.phantom);
+  fs->lookalikes = renderer.lookalikes().ellipsoids;
   fs->seconds = SecondsSince(t0);
   return fs;
 }

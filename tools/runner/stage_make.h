@@ -45,6 +45,12 @@ std::shared_ptr<const SegmentationStage> MakeSegmentation(const Scenario& s, con
 /// recorded, as a scanner without a force sensor).
 std::vector<double> RecordedForces(const Scenario& scenario, const PoseStage& poses);
 
+/// Vessel typing evidence (pipeline.vessel_typing): each detection's colour and segment area,
+/// the beam along the sweep, the recorded force per frame, and the truth type under each
+/// detection centre (oracle and scoring). Empty for none.
+TypingEvidence TypingEvidenceOf(const Scenario& s, const PoseStage& poses, const FrameStage& frames,
+                                const std::vector<cv::Mat>& masks, const std::vector<FrameDetections>& detections);
+
 /// BIFURC after detection (pipeline/method/pipeline.h): tracking to bifurcations and the
 /// insertion point, with the vessel-typing evidence pipeline.vessel_typing reads (Doppler,
 /// forces, areas, the truth for oracle typing). Not cached: milliseconds.

@@ -79,7 +79,8 @@ TEST(Runner, DownstreamKeysReuseUpstreamStages) {
   const RunResult b = RunScenario(Load("scenarios/default.yaml", bd), o);
   // (The needle acts on BIFURC's result: it is sent again.)
   for (const StageTime& t : b.timing)
-    EXPECT_EQ(t.cached, t.stage != "pipeline" && t.stage != "needle" && t.stage != "scoring") << t.stage;
+    EXPECT_EQ(t.cached, t.stage != "pipeline" && t.stage != "needle" && t.stage != "scoring" && t.stage != "diagnosis")
+        << t.stage;  // the pipeline, scoring and diagnosis always run; the needle acts on the pipeline's result
   // ... and gives what a cold run gives.
   const RunResult cold = RunScenario(Load("scenarios/default.yaml", bd));
   ASSERT_EQ(b.pipeline.bifurcations.bifurcations.size(), cold.pipeline.bifurcations.bifurcations.size());

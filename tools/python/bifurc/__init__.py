@@ -97,6 +97,7 @@ class RunResult:
     Attributes (dicts and lists, as json.load gives them):
       result        the whole result.json document (timing_s holds this run's times)
       metrics       result["metrics"]; score: result["score"]; detections: result["detections"]
+      diagnosis     result["diagnosis"]: why the run failed (docs/diagnosis.md); None when not diagnosed
       ground_truth  ground_truth.json of the run (frame W, millimetres)
       times         per-stage wall-clock seconds {"anatomy": ..., "total": ...}
       stage_keys    the stage keys (hex)
@@ -108,6 +109,7 @@ class RunResult:
         self.metrics = self.result["metrics"]
         self.score = self.result["score"]
         self.detections = self.result["detections"]
+        self.diagnosis = self.result.get("diagnosis")
         self.times = self.result["timing_s"]
         self.stage_keys = self.result["stage_keys"]
         self._truth = None
@@ -376,7 +378,8 @@ def phantom(scenario_or_path, set=None, *, progress=None):
 def suite(path, set=None, *, jobs=0, progress=None, segmenter=None, method=None):
     """A suite's runs (docs/suites.md) in memory: {"name", "file", "runs": [{"id", "label",
     "scenario", "seed", "overrides", "seconds", "metrics"}], "aggregate", "comparison"}: the
-    metrics of results.csv and aggregate.json of `bifurc suite`, and its methods side by side
+    metrics of results.csv and aggregate.json of `bifurc suite` (with its "causes": why runs
+    failed, per label, docs/diagnosis.md), and its methods side by side
     (comparison.json; None when every run uses one method and segmentation). progress: called
     per run. segmenter, method: the functions of the runs whose segmentation.backend or
     method.backend is python (see run())."""
@@ -406,6 +409,12 @@ def _number(text):
     return {"true": True, "false": False}.get(text, text)
 
 
+def _read_json(path):
+    import json
+    with open(path) as f:
+        return json.load(f)
+
+
 def _read_csv(path):
     import csv
     with open(path, newline="") as f:
@@ -416,7 +425,8 @@ def sweep(base, out, params, *, set=None, random=0, random_seed=1, objective="su
           figures=False, progress=None):
     """`bifurc sweep` (docs/sweeps.md) into the folder `out` (resumable: a rerun continues).
     params: {"pipeline.delta_s_px": "4:8:1", ...} or ["KEY=SPEC", ...]. Returns {"rows":
-    results.csv as a list of dicts, "aggregate": aggregate.csv as a list of dicts, "dir": out}.
+    results.csv as a list of dicts, "aggregate": aggregate.csv as a list of dicts, "causes":
+    causes.json (why runs failed, per configuration: docs/diagnosis.md), "dir": out}.
     A KeyboardInterrupt stops the rows running and starts no more; the rows done stay in the
     folder's journal, so the same call again resumes the sweep."""
     specs = [f"{k}={v}" for k, v in params.items()] if isinstance(params, dict) else list(params)
@@ -424,8 +434,10 @@ def sweep(base, out, params, *, set=None, random=0, random_seed=1, objective="su
                   objective, jobs, figures, progress)
     out = _os.fspath(out)
     agg = _os.path.join(out, "aggregate.csv")
+    causes = _os.path.join(out, "causes.json")
     return {"rows": _read_csv(_os.path.join(out, "results.csv")),
-            "aggregate": _read_csv(agg) if _os.path.exists(agg) else [], "dir": out}
+            "aggregate": _read_csv(agg) if _os.path.exists(agg) else [],
+            "causes": _read_json(causes) if _os.path.exists(causes) else None, "dir": out}
 
 
 # --- the training stream -------------------------------------------------------------------
