@@ -1,6 +1,7 @@
 bifurc_add_test(ultrasound_config_test ultrasound_config_test.cc bifurc::sim)
 bifurc_add_test(analytic_scene_test analytic_scene_test.cc bifurc::sim)
 bifurc_add_test(bmode_simulator_test bmode_simulator_test.cc bifurc::sim opencv_imgproc)
+bifurc_add_test(speckle_statistics_test speckle_statistics_test.cc bifurc::ultrasound_phantom opencv_imgproc)
 bifurc_add_test(phantom_scene_test phantom_scene_test.cc bifurc::ultrasound_phantom opencv_imgproc)
 bifurc_add_test(realism_test realism_test.cc bifurc::sim opencv_imgproc)
 bifurc_add_test(realistic_scene_test realistic_scene_test.cc bifurc::ultrasound_phantom opencv_imgproc)
