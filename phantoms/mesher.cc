@@ -171,9 +171,20 @@ class FacetCriteria {
     bool operator<(const Quality& o) const { return q < o.q; }
   };
 
-  FacetCriteria(double angle_bound_deg, double radius_bound, double distance_bound)
-      : radius_bound_sq_(radius_bound * radius_bound),
-        distance_bound_sq_(distance_bound * distance_bound) {
+  // Bounds in millimetres (the mesher's coordinates); the fine ones apply to facets whose
+  // surface centre lies in a fine zone.
+  explicit FacetCriteria(const MeshSizing& sizing)
+      : radius_bound_sq_(Sq(sizing.facet_size_m * 1e3)),
+        distance_bound_sq_(Sq(sizing.facet_distance_m * 1e3)),
+        zones_(sizing.fine_zones) {
+    for (FineZone& z : zones_) {
+      z.p0 *= 1e3;
+      z.p1 *= 1e3;
+      z.radius_m *= 1e3;
+      z.facet_size_m *= 1e3;
+      z.facet_distance_m *= 1e3;
+    }
+    const double angle_bound_deg = sizing.facet_angle_deg;
     if (angle_bound_deg == 0) {
       sin_angle_sq_ = 0;
     } else {
@@ -184,7 +195,10 @@ class FacetCriteria {
 
   bool is_bad(const Facet& fh, Quality& quality) const {
     double* q = quality.q.data();
-    return AspectRatioIsBad(fh, &q[0]) || UniformSizeIsBad(fh, &q[1]) || CurvatureSizeIsBad(fh, &q[2]);
+    double radius_bound_sq = radius_bound_sq_, distance_bound_sq = distance_bound_sq_;
+    Bounds(fh.first->get_facet_surface_center(fh.second), &radius_bound_sq, &distance_bound_sq);
+    return AspectRatioIsBad(fh, &q[0]) || UniformSizeIsBad(fh, radius_bound_sq, &q[1]) ||
+           CurvatureSizeIsBad(fh, distance_bound_sq, &q[2]);
   }
 
  private:
@@ -208,21 +222,31 @@ class FacetCriteria {
     *q = aspect_ratio;
     return aspect_ratio < sin_angle_sq_;
   }
+  static double Sq(double x) { return x * x; }
+  // The squared bounds at surface centre c: the least of the zones holding it.
+  void Bounds(const Point3& c, double* radius_bound_sq, double* distance_bound_sq) const {
+    const Eigen::Vector3d p(c.x(), c.y(), c.z());
+    for (const FineZone& z : zones_)
+      if (z.Contains(p)) {
+        *radius_bound_sq = std::min(*radius_bound_sq, Sq(z.facet_size_m));
+        *distance_bound_sq = std::min(*distance_bound_sq, Sq(z.facet_distance_m));
+      }
+  }
   // CGAL::Surface_mesher::Uniform_size_criterion.
-  bool UniformSizeIsBad(const Facet& fh, double* q) const {
-    if (radius_bound_sq_ == 0) {
+  bool UniformSizeIsBad(const Facet& fh, double radius_bound_sq, double* q) const {
+    if (radius_bound_sq == 0) {
       *q = 1;
       return false;
     }
     GT gt;
     const Point3& p1 = fh.first->vertex((fh.second + 1) & 3)->point();
-    *q = radius_bound_sq_ /
+    *q = radius_bound_sq /
          gt.compute_squared_distance_3_object()(p1, fh.first->get_facet_surface_center(fh.second));
     return *q < 1;
   }
   // CGAL::Surface_mesher::Curvature_size_criterion.
-  bool CurvatureSizeIsBad(const Facet& fh, double* q) const {
-    if (distance_bound_sq_ == 0) {
+  bool CurvatureSizeIsBad(const Facet& fh, double distance_bound_sq, double* q) const {
+    if (distance_bound_sq == 0) {
       *q = 1;
       return false;
     }
@@ -233,11 +257,12 @@ class FacetCriteria {
     const Point3 c = gt.construct_circumcenter_3_object()(p1, p2, p3);
     const double denom =
         gt.compute_squared_distance_3_object()(c, fh.first->get_facet_surface_center(fh.second));
-    *q = denom == 0 ? 1 : distance_bound_sq_ / denom;
+    *q = denom == 0 ? 1 : distance_bound_sq / denom;
     return *q < 1;
   }
 
   double sin_angle_sq_ = 0, radius_bound_sq_ = 0, distance_bound_sq_ = 0;
+  std::vector<FineZone> zones_;  // millimetres
 };
 
 // The implicit function in millimetres inside a ball: CGAL's predicates and our tolerances
@@ -655,16 +680,19 @@ Eigen::Vector3d UnitGradient(const std::function<double(const Eigen::Vector3d&)>
   return *norm > 0 ? Eigen::Vector3d(g / *norm) : Eigen::Vector3d::Zero();
 }
 
-// Centres the mesh on the surface. With its vertices on the surface, a mesh lies inside it where
-// the surface is convex (deepest inside each facet, between its vertices) and outside where it
-// is concave. Each facet's deviation is sampled at its centroid and edge midpoints (signed
-// distance f / |grad f|); each vertex moves along the surface normal by minus half the sum of
-// the most inside and the most outside sample of its facets (each 0 when none is on that side).
-// Around convex vertices, the vertices then end at most half the deepest deviation outside the
-// surface and the facets' deepest points at most half inside it.
-void CentreOnSurface(const std::function<double(const Eigen::Vector3d&)>& f, TriangleMesh* mesh) {
+// Moves the mesh just outside the surface, so that it encloses the lumen. With its vertices on
+// the surface, a mesh lies inside it where the surface is convex (deepest inside each facet,
+// between its vertices) and outside where it is concave. Each facet's deviation is sampled at
+// its centroid and edge midpoints (signed distance f / |grad f|); each vertex moves outward
+// along the surface normal by kEncloseMargin times the deepest inside sample of its facets
+// (0 when none is inside), plus kEncloseSlack. Every facet then moves outward by at least its
+// own deepest sample, so the mesh contains the lumen: a ray that passes through the lumen
+// crosses the mesh (Phantom projects the crossings onto the surface, docs/phantoms.md).
+constexpr double kEncloseMargin = 1.25, kEncloseSlack = 1e-6;
+
+void EncloseSurface(const std::function<double(const Eigen::Vector3d&)>& f, TriangleMesh* mesh) {
   const size_t n = mesh->vertices.size();
-  std::vector<double> most_inside(n, 0.0), most_outside(n, 0.0);
+  std::vector<double> most_inside(n, 0.0);
   for (const auto& t : mesh->faces) {
     const Eigen::Vector3d& a = mesh->vertices[t[0]];
     const Eigen::Vector3d& b = mesh->vertices[t[1]];
@@ -673,40 +701,41 @@ void CentreOnSurface(const std::function<double(const Eigen::Vector3d&)>& f, Tri
     double norm = 0;
     UnitGradient(f, centroid, &norm);
     if (norm <= 0) continue;
-    double lo = 0, hi = 0;
-    for (const Eigen::Vector3d& q : {centroid, Eigen::Vector3d(0.5 * (a + b)),
-                                     Eigen::Vector3d(0.5 * (b + c)), Eigen::Vector3d(0.5 * (c + a))}) {
-      const double distance = f(q) / norm;
-      lo = std::min(lo, distance);
-      hi = std::max(hi, distance);
-    }
-    for (int k = 0; k < 3; ++k) {
-      most_inside[t[k]] = std::min(most_inside[t[k]], lo);
-      most_outside[t[k]] = std::max(most_outside[t[k]], hi);
-    }
+    double lo = 0;
+    // Barycentric samples on a grid of spacing 1/4 (the vertices excluded).
+    for (int i = 0; i <= 4; ++i)
+      for (int j = 0; i + j <= 4; ++j) {
+        if ((i == 4) || (j == 4) || (i + j == 0)) continue;
+        const Eigen::Vector3d q = a + (i / 4.0) * (b - a) + (j / 4.0) * (c - a);
+        lo = std::min(lo, f(q) / norm);
+      }
+    for (int k = 0; k < 3; ++k) most_inside[t[k]] = std::min(most_inside[t[k]], lo);
   }
   for (size_t i = 0; i < n; ++i) {
     double norm = 0;
     const Eigen::Vector3d normal = UnitGradient(f, mesh->vertices[i], &norm);
     if (norm <= 0) continue;
-    mesh->vertices[i] -= (0.5 * (most_inside[i] + most_outside[i])) * normal;
+    mesh->vertices[i] += (kEncloseSlack - kEncloseMargin * most_inside[i]) * normal;
   }
 }
 
 }  // namespace
 
+bool FineZone::Contains(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d a = p1 - p0;
+  const double len2 = a.squaredNorm();
+  const double s = len2 > 0 ? std::clamp((p - p0).dot(a) / len2, 0.0, 1.0) : 0.0;
+  return (p - (p0 + s * a)).squaredNorm() <= radius_m * radius_m;
+}
+
 TriangleMesh MeshImplicit(const std::function<double(const Eigen::Vector3d&)>& f,
                           const Eigen::Vector3d& centre, double radius_m,
-                          const std::vector<Eigen::Vector3d>& seed_points,
-                          double facet_angle_deg, double facet_size_m, double facet_distance_m) {
+                          const std::vector<Eigen::Vector3d>& seed_points, const MeshSizing& sizing) {
   BIFURC_CHECK_MSG(f(centre) < 0, "mesher centre must be inside the surface");
   BIFURC_CHECK_MSG(!seed_points.empty(), "the mesher needs surface seed points");
   const Eigen::Vector3d c_mm = centre * 1e3;
   const FieldSurface surface(f, Point3(c_mm.x(), c_mm.y(), c_mm.z()), radius_m * 1e3);
-  // Centring about halves the deviation, so the refinement runs at kRefinementDistanceFactor
-  // times the asked distance (mesher.h).
-  const FacetCriteria criteria(facet_angle_deg, facet_size_m * 1e3,
-                               kRefinementDistanceFactor * facet_distance_m * 1e3);
+  const FacetCriteria criteria(sizing);
 
   // The plain restricted-Delaunay refinement is almost always a closed manifold at these
   // resolutions; CGAL's manifold mode guarantees it but scans every edge of the 3D
@@ -729,9 +758,9 @@ TriangleMesh MeshImplicit(const std::function<double(const Eigen::Vector3d&)>& f
       const bool oriented = ExtractOutward(tr, surface, 1e-3, &mesh.vertices, &mesh.faces);
       if (!IsClosedManifold(mesh.faces, static_cast<int>(mesh.vertices.size()))) continue;
       if (oriented && IsConsistentlyOutward(mesh.vertices, mesh.faces)) {
-        // Canonical order before and after centring: the result depends on the surface only.
+        // Canonical order before and after the offset: the result depends on the surface only.
         mesh = Canonical(mesh);
-        CentreOnSurface(f, &mesh);
+        EncloseSurface(f, &mesh);
         return Canonical(mesh);
       }
       // The cells did not orient the facets: CGAL's extraction, from a complex with edges.
@@ -746,9 +775,9 @@ TriangleMesh MeshImplicit(const std::function<double(const Eigen::Vector3d&)>& f
     BIFURC_CHECK_MSG(sm.number_of_faces() > 0, "CGAL produced an empty mesh");
     BIFURC_CHECK_MSG(CGAL::is_closed(sm), "CGAL produced an open mesh");
     if (!PMP::is_outward_oriented(sm)) PMP::reverse_face_orientations(sm);
-    // Canonical order before and after centring: the result depends on the surface only.
+    // Canonical order before and after the offset: the result depends on the surface only.
     TriangleMesh mesh = Canonical(FromSurfaceMesh(sm, 1e-3));
-    CentreOnSurface(f, &mesh);
+    EncloseSurface(f, &mesh);
     return Canonical(mesh);
   }
   BIFURC_CHECK_MSG(false, "unreachable");

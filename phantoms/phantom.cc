@@ -10,7 +10,6 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_slicer.h>
-#include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <sched.h>
@@ -21,6 +20,7 @@
 #include <exception>
 #include <limits>
 #include <thread>
+#include <unordered_map>
 
 #include "phantoms/internal/mesher.h"
 #include "phantoms/vessel_tree.h"
@@ -35,7 +35,6 @@ using SurfaceMesh = CGAL::Surface_mesh<Point3>;
 using Primitive = CGAL::AABB_face_graph_triangle_primitive<SurfaceMesh>;
 using AabbTraits = CGAL::AABB_traits<K, Primitive>;
 using AabbTree = CGAL::AABB_tree<AabbTraits>;
-using SideOf = CGAL::Side_of_triangle_mesh<SurfaceMesh, K>;
 using Slicer = CGAL::Polygon_mesh_slicer<SurfaceMesh, K>;
 
 Point3 ToCgal(const Eigen::Vector3d& p) { return Point3(p.x(), p.y(), p.z()); }
@@ -108,6 +107,210 @@ bool SurelyInside(const Tri& tri, const TriHit& h, double max_t) {
          h.u + h.v <= 1 - margin && h.t >= margin_t && (!std::isfinite(max_t) || h.t <= max_t - margin_t);
 }
 
+// Moves a tree's mesh crossings along the ray onto its lumen surface (the field's zero set):
+// the mesh encloses the lumen (internal/mesher.h), so between a mesh entry and the next exit
+// the field dips below zero where the ray passes through the lumen, and each of its two roots
+// there is found by bracketing and the Illinois variant of regula falsi to kRootTolerance;
+// a pair whose interval never reaches the lumen (a ray grazing the mesh outside the lumen's
+// silhouette) is dropped. A crossing without its partner (the ray starts inside the mesh, or
+// its exit lies beyond max_t) is moved to the root next to it. Where no root is found within
+// kRootSearch of a crossing (beyond a cut mesh's caps, outside the extent it was meshed for)
+// the mesh crossing is kept. `hits` holds the tree's crossings sorted by distance; the
+// result is sorted too. Normals stay those interpolated on the mesh face.
+class RayOnField {
+ public:
+  RayOnField(const TreeField& field, const Eigen::Vector3d& o, const Eigen::Vector3d& d)
+      : field_(field), o_(o), d_(d) {}
+  double operator()(double t) const { return field_(o_ + t * d_); }
+
+  // A root of F in [lo, hi] given F(lo) = flo, F(hi) = fhi of opposite signs.
+  double Root(double lo, double flo, double hi, double fhi) const {
+    int stale = 0;  // last end kept twice in a row: -1 lo, +1 hi
+    for (int it = 0; it < 60; ++it) {
+      double t = it % 4 == 3 ? 0.5 * (lo + hi) : (lo * fhi - hi * flo) / (fhi - flo);
+      if (!(t > lo && t < hi)) t = 0.5 * (lo + hi);
+      const double ft = (*this)(t);
+      if (std::abs(ft) < kRootTolerance || hi - lo < kRootTolerance) return t;
+      if ((ft < 0) == (flo < 0)) {
+        lo = t;
+        flo = ft;
+        if (stale == +1) fhi *= 0.5;
+        stale = +1;
+      } else {
+        hi = t;
+        fhi = ft;
+        if (stale == -1) flo *= 0.5;
+        stale = -1;
+      }
+    }
+    return 0.5 * (lo + hi);
+  }
+
+  // The root next to t0 (F(t0) = f0) searched in direction `dir` (+1 / -1) within kRootSearch,
+  // or NaN. First the Newton step from the slope |n . d| the mesh normal gives (a sign change
+  // there brackets an odd number of roots, in practice the one), then steps that cannot jump
+  // over a root: the field changes by at most kLipschitz per metre (about a signed distance;
+  // the gradient of an elliptical lumen's field is at most sqrt(a_w / a_h) < 2 along its
+  // short axis), so no root lies within |F| / kLipschitz of a point.
+  double RootFrom(double t0, double f0, int dir, double slope) const {
+    const double newton = t0 + dir * 1.1 * std::abs(f0) / std::max(slope, 0.1);
+    if (std::abs(newton - t0) < kRootSearch) {
+      const double fn = (*this)(newton);
+      if ((fn < 0) != (f0 < 0)) return dir > 0 ? Root(t0, f0, newton, fn) : Root(newton, fn, t0, f0);
+    }
+    double t_prev = t0, f_prev = f0;
+    for (int it = 0; it < 200 && std::abs(t_prev - t0) < kRootSearch; ++it) {
+      const double t = t_prev + dir * std::max(std::abs(f_prev) / kLipschitz, 2 * kRootTolerance);
+      const double f = (*this)(t);
+      if ((f < 0) != (f_prev < 0)) return dir > 0 ? Root(t_prev, f_prev, t, f) : Root(t, f, t_prev, f_prev);
+      t_prev = t;
+      f_prev = f;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+
+  static constexpr double kRootTolerance = 1e-7;  // 0.1 um, on the field (about a distance) or the bracket
+  static constexpr double kRootSearch = 2e-3;     // how far from a mesh crossing a root is sought
+  static constexpr double kLipschitz = 2;
+
+ private:
+  const TreeField& field_;
+  Eigen::Vector3d o_, d_;
+};
+
+// The lumen crossings of F on [a, b] (F(a) = fa, F(b) = fb) by a march whose steps cannot
+// jump over a dip deeper than kStep kLipschitz / 2 (0.05 mm): max(|F| / kLipschitz, kStep),
+// each sign change then refined by regula falsi. Appends (t, entering) to `out`.
+void MarchCrossings(const RayOnField& F, double a, double fa, double b, std::vector<std::pair<double, bool>>* out) {
+  constexpr double kStep = 0.05e-3;
+  double t = a, f = fa;
+  while (t < b) {
+    const double tn = std::min(b, t + std::max(std::abs(f) / RayOnField::kLipschitz, kStep));
+    const double fn = F(tn);
+    if ((fn < 0) != (f < 0)) out->push_back({F.Root(t, f, tn, fn), fn < 0});
+    t = tn;
+    f = fn;
+  }
+}
+
+// The entry of the lumen on [a, b] from a (dir +1) or its exit from b (dir -1): F(t0) = f0 >= 0
+// at that end, steps toward the lumen until F changes sign, each the secant of the last two
+// values (the first from the slope |n . d| of the mesh normal), each at most half the way to
+// the far end; then regula falsi in the last step. False when that does not reach the lumen
+// in 6 steps.
+bool NewtonCrossing(const RayOnField& F, double a, double b, double t0, double f0, double slope, int dir,
+                    double* t) {
+  double tp = t0, fp = f0, step = f0 / std::max(slope, 0.05);
+  for (int it = 0; it < 6; ++it) {
+    // At most half the way to the interval's far end.
+    const double room = dir > 0 ? b - tp : tp - a;
+    const double tn = tp + dir * std::min(step, 0.5 * room);
+    const double fn = F(tn);
+    if (fn < 0) {
+      *t = dir > 0 ? F.Root(tp, fp, tn, fn) : F.Root(tn, fn, tp, fp);
+      return true;
+    }
+    if (fn < RayOnField::kRootTolerance) {  // on the surface, reached from outside
+      *t = tn;
+      return true;
+    }
+    if (!(fn < fp)) return false;
+    step = std::abs(tn - tp) * fn / (fp - fn);
+    tp = tn;
+    fp = fn;
+  }
+  return false;
+}
+
+void ProjectOntoField(const TreeField& field, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_t,
+                      std::vector<RayHit>* hits, size_t first) {
+  const RayOnField F(field, o, d);
+  constexpr double kOn = RayOnField::kRootTolerance;
+  // The field at each mesh crossing; an exit followed by an entry both inside the lumen is a
+  // fold of the mesh into it (a coarse mesh at a junction's crotch), not a gap: both dropped.
+  std::vector<RayHit> in;
+  std::vector<double> fin;
+  for (size_t k = first; k < hits->size(); ++k) {
+    const RayHit& h = (*hits)[k];
+    const double f = F(h.distance_m);
+    if (h.entering && f < -kOn && !in.empty() && !in.back().entering && fin.back() < -kOn) {
+      in.pop_back();
+      fin.pop_back();
+      continue;
+    }
+    in.push_back(h);
+    fin.push_back(f);
+  }
+  hits->resize(first);
+  auto keep = [&](const RayHit& h, double t) {
+    if (std::isnan(t)) {
+      hits->push_back(h);  // no root near it: the mesh crossing
+      return;
+    }
+    if (!(t > 0 && t <= max_t)) return;
+    RayHit moved = h;
+    moved.distance_m = t;
+    moved.point_L = o + t * d;
+    hits->push_back(moved);
+  };
+  auto single = [&](const RayHit& h, double f) {
+    // Entering: the lumen lies ahead (f >= 0 here) or behind (f < 0); leaving, the reverse.
+    const int dir = (f >= 0) == h.entering ? +1 : -1;
+    keep(h, F.RootFrom(h.distance_m, f, dir, std::abs(h.normal_L.dot(d))));
+  };
+  std::vector<std::pair<double, bool>> marched;
+  for (size_t i = 0; i < in.size();) {
+    const RayHit& a = in[i];
+    if (!(a.entering && i + 1 < in.size() && !in[i + 1].entering)) {
+      single(a, fin[i]);
+      ++i;
+      continue;
+    }
+    const RayHit& b = in[i + 1];
+    const double ta = a.distance_m, tb = b.distance_m;
+    double fa = fin[i], fb = fin[i + 1];
+    i += 2;
+    const double sa = std::abs(a.normal_L.dot(d)), sb = std::abs(b.normal_L.dot(d));
+    // An end inside the lumen (the mesh does not quite enclose it there): its root lies beyond
+    // that end, the other between the two ends if that one is outside. An end on the surface
+    // to the root tolerance counts as outside.
+    if (fa < -kOn || fb < -kOn) {
+      keep(a, fa < 0 ? F.RootFrom(ta, fa, -1, sa) : F.Root(ta, fa, tb, fb));
+      keep(b, fb < 0 ? F.RootFrom(tb, fb, +1, sb) : F.Root(ta, fa, tb, fb));
+      continue;
+    }
+    fa = std::max(fa, 0.0);
+    fb = std::max(fb, 0.0);
+    // Entered and left through faces of one vessel: one lumen chord, its ends found from the
+    // mesh crossings. Otherwise (or when that fails) the mesh chord may hold two lumens of the
+    // tree with a gap between them (near a junction, where one enclosing mesh chord can span
+    // both): the march finds every crossing.
+    double e = 0, x = 0;
+    if (a.structure_id == b.structure_id && NewtonCrossing(F, ta, tb, ta, fa, sa, +1, &e) &&
+        NewtonCrossing(F, ta, tb, tb, fb, sb, -1, &x) && e < x) {
+      keep(a, e);
+      keep(b, x);
+      continue;
+    }
+    marched.clear();
+    MarchCrossings(F, ta, fa, tb, &marched);
+    for (size_t k = 0; k < marched.size(); ++k) {
+      const auto& [t, entering] = marched[k];
+      RayHit h = entering ? a : b;
+      if (k > 0 && k + 1 < marched.size()) {
+        // A crossing between the mesh's two: the vessel and the normal from the field there.
+        const Eigen::Vector3d p = o + t * d;
+        h.structure_id = field.NearestVesselId(p);
+        h.normal_L = FieldNormal(field, p);
+        h.entering = entering;
+      }
+      keep(h, t);
+    }
+  }
+  std::stable_sort(hits->begin() + first, hits->end(),
+                   [](const RayHit& x, const RayHit& y) { return x.distance_m < y.distance_m; });
+}
+
 // The triangles of each vessel tree that cross one image plane (z_I = 0 of X_LI), in the order
 // of the tree's primitives, binned by their extent along x_I. Per thread (PrepareSlice).
 struct SliceIndex {
@@ -127,6 +330,9 @@ struct SliceIndex {
     }
   };
   std::vector<Tree> trees;
+  // The vessel crossings of the plane's lines cast so far (Impl::AddVesselHits), by x_I in
+  // nanometres: distances from the line's start above the vessels.
+  std::unordered_map<int64_t, std::vector<RayHit>> lines;
 };
 thread_local SliceIndex t_slice;
 thread_local bool t_slice_enabled = true;
@@ -146,7 +352,6 @@ struct Phantom::Impl {
     std::vector<Tri> tris;
     SurfaceMesh sm;
     std::unique_ptr<AabbTree> aabb;
-    std::unique_ptr<SideOf> side;
     std::unique_ptr<TreeField> field;
   };
   PhantomScene scene;
@@ -159,6 +364,10 @@ struct Phantom::Impl {
 
   void AddVesselHits(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_t,
                      std::vector<RayHit>* hits) const;
+  // The vessel crossings of one ray (AddVesselHits without the slice cache): the slice index's
+  // candidates when `slice` is set (the ray in its plane at x_I = x_ray), else the AABB trees.
+  void RayHits(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_t, const SliceIndex* slice,
+               double x_ray, std::vector<RayHit>* hits) const;
   void AddAnalyticHits(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_t,
                        unsigned targets, std::vector<RayHit>* hits) const;
   int TreeContaining(const Eigen::Vector3d& p) const;
@@ -260,6 +469,75 @@ int UsableProcessors() {
   return std::max(1, CPU_COUNT(&set));
 }
 
+// Closest distance between segments p0-p1 and q0-q1 (Ericson, Real-Time Collision Detection,
+// 5.1.9).
+double SegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
+                       const Eigen::Vector3d& q1) {
+  const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  double s = 0, t = 0;
+  if (a <= 1e-30 && e <= 1e-30) return r.norm();
+  if (a <= 1e-30) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= 1e-30) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      s = denom > 0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0) {
+        t = 0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1) {
+        t = 1;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return ((p0 + s * d1) - (q0 + t * d2)).norm();
+}
+
+// The fine zones of a tree (internal/mesher.h): around every centreline segment that comes
+// within `gap_m` (wall to wall, by the segments' largest semi-axes) of a segment of another
+// vessel of the tree, or whose lumen is thinner than `thin_m` (a semi-axis), a capsule of its
+// largest semi-axis plus the gap and the blend radius: the junctions (a branch's first segment
+// touches its parent's last), the stretch where two branches run side by side, and thin
+// vessels, where a coarse mesh could join, cut or miss lumens.
+std::vector<internal::FineZone> FineZones(const VesselTree& tree, const MeshConfig& mesh) {
+  std::vector<internal::FineZone> zones;
+  const double gap_m = mesh.fine_gap_mm * 1e-3, size_m = mesh.facet_size_mm * 1e-3;
+  const double distance_m = mesh.facet_distance_mm * 1e-3;
+  auto semi = [](const CentrelineNode& a, const CentrelineNode& b) {
+    return std::max({a.semi_width_m, a.semi_height_m, b.semi_width_m, b.semi_height_m});
+  };
+  for (size_t va = 0; va < tree.vessels.size(); ++va) {
+    const std::vector<CentrelineNode>& na = tree.vessels[va].nodes;
+    for (size_t i = 0; i + 1 < na.size(); ++i) {
+      const double ra = semi(na[i], na[i + 1]);
+      bool crowded = false;
+      for (size_t vb = 0; vb < tree.vessels.size() && !crowded; ++vb) {
+        if (vb == va) continue;
+        const std::vector<CentrelineNode>& nb = tree.vessels[vb].nodes;
+        for (size_t j = 0; j + 1 < nb.size() && !crowded; ++j)
+          crowded = SegmentDistance(na[i].p_L, na[i + 1].p_L, nb[j].p_L, nb[j + 1].p_L) - ra -
+                        semi(nb[j], nb[j + 1]) <
+                    gap_m;
+      }
+      const double radius = ra + gap_m + tree.blend_m;
+      if (crowded)
+        zones.push_back({na[i].p_L, na[i + 1].p_L, radius, mesh.fine_facet_size_mm * 1e-3,
+                         mesh.fine_facet_distance_mm * 1e-3});
+      // A thin lumen: facets no larger than its smallest semi-axis.
+      const double thinnest = std::min({na[i].semi_width_m, na[i].semi_height_m, na[i + 1].semi_width_m,
+                                        na[i + 1].semi_height_m});
+      if (thinnest < size_m) zones.push_back({na[i].p_L, na[i + 1].p_L, radius, thinnest, distance_m});
+    }
+  }
+  return zones;
+}
+
 // Meshes one tree (its part inside `extent`): the implicit function inside a ball around it,
 // seeded with surface points along every vessel.
 TriangleMesh MeshTree(const VesselTree& tree, const TreeField& full_field, const MeshConfig& mesh,
@@ -288,7 +566,12 @@ TriangleMesh MeshTree(const VesselTree& tree, const TreeField& full_field, const
     radius = std::max(radius, (corner - centre).norm());
   }
   radius += 0.005 + t->blend_m;
-  const double size_m = mesh.facet_size_mm * 1e-3;
+  internal::MeshSizing sizing;
+  sizing.facet_angle_deg = mesh.facet_angle_deg;
+  sizing.facet_size_m = mesh.facet_size_mm * 1e-3;
+  sizing.facet_distance_m = mesh.facet_distance_mm * 1e-3;
+  sizing.fine_zones = FineZones(*t, mesh);
+  const double size_m = std::min(sizing.facet_size_m, mesh.fine_facet_size_mm * 1e-3);
   const auto seeds = SurfaceSeeds(*t, *field, std::max(4 * size_m, 0.004));
   // The mesher's only callback is the field: it checks `cancel` every 4096 evaluations (well
   // under a millisecond) and unwinds the mesher with PhantomBuildCancelled.
@@ -299,7 +582,7 @@ TriangleMesh MeshTree(const VesselTree& tree, const TreeField& full_field, const
           throw PhantomBuildCancelled();
         return (*field)(p);
       },
-      centre, radius, seeds, mesh.facet_angle_deg, size_m, mesh.facet_distance_mm * 1e-3);
+      centre, radius, seeds, sizing);
 }
 
 }  // namespace
@@ -356,14 +639,11 @@ Phantom Phantom::Assemble(const PhantomScene& scene, const MeshExtent& extent,
   // bytes do not depend on the threads.
   std::vector<std::unique_ptr<Impl::TreeData>> trees(num_trees);
   auto build_tree = [&](int ti) {
-    const VesselTree& tree = scene.trees[ti];
     auto td = std::make_unique<Impl::TreeData>();
     TreeSurface surface = mesh_tree(ti, *fields[ti]);
     td->mesh = std::move(surface.mesh);
     td->field = std::move(fields[ti]);
     const TreeField& field = *td->field;
-    const Vessel& root = tree.vessels.front();
-    const Eigen::Vector3d centre = root.nodes[root.nodes.size() / 2].p_L;
 
     // Per-vertex lumen normal and per-face vessel id (from the field unless given), triangle
     // data, CGAL structures.
@@ -400,8 +680,6 @@ Phantom Phantom::Assemble(const PhantomScene& scene, const MeshExtent& extent,
     td->aabb = std::make_unique<AabbTree>(faces(td->sm).first, faces(td->sm).second, td->sm);
     td->aabb->build();
     td->aabb->accelerate_distance_queries();
-    td->side = std::make_unique<SideOf>(td->sm);
-    (void)(*td->side)(ToCgal(centre));  // builds its tree now, not on the first query
     trees[ti] = std::move(td);
   };
   if (num_trees > 1 && UsableProcessors() > 1) {
@@ -468,17 +746,43 @@ void Phantom::Impl::AddVesselHits(const Eigen::Vector3d& o, const Eigen::Vector3
   // along y_I (PrepareSlice): then only the triangles whose x_I extent holds the ray's are
   // tested, in the tree's primitive order (the order in which CGAL lists them), and a hit near
   // a triangle's edge or the ray's ends is confirmed by CGAL's exact test as before. Same hits.
-  const SliceIndex* slice = nullptr;
-  double x_ray = 0;
   if (t_slice.owner == uid && !bounds.isEmpty()) {
     const double reach = std::min(max_t, (o - bounds.center()).norm() + 0.5 * bounds.diagonal().norm());
     const Eigen::Vector3d oc = o - t_slice.c;
     if (std::abs(oc.dot(t_slice.ez)) + reach * std::abs(d.dot(t_slice.ez)) <= kSliceRayTolerance &&
         reach * std::abs(d.dot(t_slice.ex)) <= kSliceRayTolerance && d.dot(t_slice.ey) > 0) {
-      slice = &t_slice;
-      x_ray = oc.dot(t_slice.ex);
+      // Such rays along one line of the plane (a scanline and the label-mask column on it)
+      // share its crossings: they are cast once, from above the vessels along the plane's line
+      // at that x_I (to 1 nm), and kept per thread with the slice; each ray takes those past
+      // its origin and within its length.
+      const int64_t key = std::llround(oc.dot(t_slice.ex) * 1e9);
+      const Eigen::Vector3d ey = t_slice.ey;
+      const Eigen::Vector3d line = t_slice.c + (static_cast<double>(key) * 1e-9) * t_slice.ex;
+      auto [it, fresh] = t_slice.lines.try_emplace(key);
+      std::vector<RayHit>& cached = it->second;
+      const double s_start = (bounds.center() - line).dot(ey) - 0.5 * bounds.diagonal().norm() - 1e-3;
+      if (fresh) {
+        const Eigen::Vector3d start = line + s_start * ey;
+        RayHits(start, ey, std::numeric_limits<double>::infinity(), &t_slice, static_cast<double>(key) * 1e-9,
+                &cached);
+      }
+      const double s0 = (o - line).dot(ey) - s_start;  // the ray's origin on the cached ray
+      for (const RayHit& h : cached) {
+        const double t = h.distance_m - s0;
+        if (!(t > 0 && t <= max_t)) continue;
+        RayHit r = h;
+        r.distance_m = t;
+        r.point_L = o + t * d;
+        hits->push_back(r);
+      }
+      return;
     }
   }
+  RayHits(o, d, max_t, nullptr, 0, hits);
+}
+
+void Phantom::Impl::RayHits(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_t,
+                            const SliceIndex* slice, double x_ray, std::vector<RayHit>* hits) const {
   std::vector<SurfaceMesh::Face_index> faces_hit;
   for (int ti = 0; ti < static_cast<int>(trees.size()); ++ti) {
     const TreeData& td = *trees[ti];
@@ -546,6 +850,7 @@ void Phantom::Impl::AddVesselHits(const Eigen::Vector3d& o, const Eigen::Vector3
       (*hits)[out++] = (*hits)[i];
     }
     hits->resize(out);
+    ProjectOntoField(*td.field, o, d, max_t, hits, first);
   }
 }
 
@@ -603,6 +908,7 @@ void Phantom::PrepareSlice(const Eigen::Isometry3d& X_LI) const {
   SliceIndex& s = t_slice;
   if (s.owner == impl_->uid && s.key == X_LI.matrix().topRows<3>()) return;
   s.owner = 0;
+  s.lines.clear();
   s.key = X_LI.matrix().topRows<3>();
   s.c = X_LI.translation();
   s.ex = X_LI.linear().col(0).normalized();
@@ -692,10 +998,9 @@ std::vector<RayHit> Phantom::CastRay(const Eigen::Vector3d& origin_L, const Eige
 }
 
 int Phantom::Impl::TreeContaining(const Eigen::Vector3d& p) const {
-  for (int ti = 0; ti < static_cast<int>(trees.size()); ++ti) {
-    if (!bounds.contains(p)) return -1;
-    if ((*trees[ti]->side)(ToCgal(p)) == CGAL::ON_BOUNDED_SIDE) return ti;
-  }
+  if (!bounds.contains(p)) return -1;
+  for (int ti = 0; ti < static_cast<int>(trees.size()); ++ti)
+    if (trees[ti]->field->IsInside(p)) return ti;
   return -1;
 }
 
@@ -723,8 +1028,7 @@ double Phantom::SignedDistance(const Eigen::Vector3d& p_L) const {
   double best = std::numeric_limits<double>::infinity();
   for (const auto& td : impl_->trees) {
     const double d = std::sqrt(td->aabb->squared_distance(ToCgal(p_L)));
-    const bool inside = (*td->side)(ToCgal(p_L)) == CGAL::ON_BOUNDED_SIDE;
-    best = std::min(best, inside ? -d : d);
+    best = std::min(best, td->field->IsInside(p_L) ? -d : d);
   }
   return best;
 }

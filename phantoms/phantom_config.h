@@ -238,16 +238,30 @@ struct GeometryConfig {
 
 /// Surface meshing resolution (CGAL Surface_mesher criteria).
 struct MeshConfig {
-  double facet_distance_mm = 0.05;  ///< the mesh lies within about this of the lumen surface (phantoms/internal/mesher.h)
-  double facet_size_mm = 1.5;       ///< max radius of surface Delaunay balls
-  double facet_angle_deg = 25;      ///< min facet angle
+  double facet_distance_mm = 0.3;        ///< CGAL's facet distance bound away from the fine zones
+  double facet_size_mm = 4;              ///< max radius of surface Delaunay balls there
+  double fine_facet_distance_mm = 0.1;   ///< the same where vessels of one tree come close
+  double fine_facet_size_mm = 2;
+  double fine_gap_mm = 1;                ///< vessels of one tree closer than this are in a fine zone
+  double facet_angle_deg = 25;           ///< min facet angle
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit("facet_distance_mm", &facet_distance_mm, "surface approximation bound; 0.05 keeps imaged diameters within 0.1 mm (mm)",
+    a->Visit("facet_distance_mm", &facet_distance_mm,
+             "facet distance bound (mm): the mesh encloses the lumen within about 1.25 x this; imaged lumen "
+             "crossings are projected onto the lumen surface whatever the mesh (docs/phantoms.md)",
              Range::Closed(0.001, 1).Because("finer costs hours of meshing; coarser misdraws a 4 mm lumen"));
     a->Visit("facet_size_mm", &facet_size_mm, "largest facet radius (mm)",
              Range::Closed(0.05, 10).Because("finer costs hours of meshing; coarser misdraws a 4 mm lumen"));
+    a->Visit("fine_facet_distance_mm", &fine_facet_distance_mm,
+             "facet distance bound (mm) in the fine zones: where a vessel comes within fine_gap_mm of another "
+             "vessel of its tree (junctions, branches side by side)",
+             Range::Closed(0.001, 1).Because("finer costs hours of meshing; coarser misdraws a 4 mm lumen"));
+    a->Visit("fine_facet_size_mm", &fine_facet_size_mm, "largest facet radius in the fine zones (mm)",
+             Range::Closed(0.05, 10).Because("finer costs hours of meshing; coarser misdraws a 4 mm lumen"));
+    a->Visit("fine_gap_mm", &fine_gap_mm,
+             "wall-to-wall gap (mm) below which two vessels of one tree are meshed with the fine bounds",
+             Range::Closed(0, 50).Because("0: no fine zone beyond the junctions' touching segments; 50 mm covers a whole scene"));
     a->Visit("facet_angle_deg", &facet_angle_deg, "smallest facet angle (deg)",
              Range::Closed(1, 30).Because("CGAL guarantees termination up to 30 deg"));
   }

@@ -11,17 +11,29 @@
 
 namespace bifurc::internal {
 
-/// The facet distance CGAL refines to, as a multiple of the asked one. Refined meshes with
-/// their vertices on the surface deviate one way by up to about the refinement distance;
-/// centring them on the surface (mesher.cc) splits that both ways. Measured on round tubes of
-/// 2.5 to 4 mm radius at the default 0.05 mm: with 1.7 the largest deviation is 0.062 mm and
-/// the largest imaged-diameter error 0.08 mm, against 0.084 and 0.09 mm for the uncentred
-/// mesh refined at 0.05 mm, with 40 % fewer vertices (docs/phantoms.md).
-inline constexpr double kRefinementDistanceFactor = 1.7;
+/// A capsule (segment p0-p1 grown by radius_m, metres) where the mesh is refined to its own
+/// facet size and distance bounds.
+struct FineZone {
+  Eigen::Vector3d p0, p1;
+  double radius_m = 0;
+  double facet_size_m = 0, facet_distance_m = 0;
+  /// Whether p (metres) lies in the capsule.
+  bool Contains(const Eigen::Vector3d& p) const;
+};
+
+/// The refinement criteria: facet angle everywhere; facet size (largest surface Delaunay ball
+/// radius) and facet distance (CGAL's circumcentre-to-surface bound): a facet whose surface
+/// centre lies in fine zones takes the least of their bounds, any other facet these.
+struct MeshSizing {
+  double facet_angle_deg = 25;
+  double facet_size_m = 3e-3, facet_distance_m = 0.2e-3;
+  std::vector<FineZone> fine_zones;
+};
 
 /// Meshes the zero level set of `f` (< 0 inside) with CGAL's Surface_mesher: refinement to
-/// facet angle, facet size and kRefinementDistanceFactor x facet distance, then the vertices
-/// moved along the surface normal so that the mesh straddles the surface (mesher.cc).
+/// `sizing`, then the vertices moved outward along the surface normal so that the mesh
+/// encloses the lumen, lying outside the surface by at most about 1.25 x the facet distance
+/// (mesher.cc, EncloseSurface).
 /// `centre` must be inside (f < 0) and the surface inside the ball (centre, radius_m).
 /// `seed_points` (not empty) are points on the surface inserted before refinement, so that
 /// every part of a long thin tree is found. Deterministic within and across processes: the
@@ -29,8 +41,7 @@ inline constexpr double kRefinementDistanceFactor = 1.7;
 /// Returns an outward-oriented closed 2-manifold mesh (checked).
 TriangleMesh MeshImplicit(const std::function<double(const Eigen::Vector3d&)>& f,
                           const Eigen::Vector3d& centre, double radius_m,
-                          const std::vector<Eigen::Vector3d>& seed_points,
-                          double facet_angle_deg, double facet_size_m, double facet_distance_m);
+                          const std::vector<Eigen::Vector3d>& seed_points, const MeshSizing& sizing);
 
 /// CGAL's checks of a triangle mesh.
 MeshCheck CheckMesh(const TriangleMesh& mesh);

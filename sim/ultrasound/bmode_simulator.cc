@@ -696,23 +696,25 @@ void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d
   SpeckleSum(ray, columns, table_.data(), wtable.front().data(), w, re, im, ns);
 }
 
-// The synthesizer's kernel: every stage of one frame in order (ray cast, speckle, attenuation,
-// PSFs, envelope, compression, resampling) over the workspace's per-line buffers, kept as one
-// function so that those buffers stay local to one pass (the per-stage times in BModeTimings
-// are taken here).
+// The synthesizer's kernel: every stage of one frame (ray cast, march, speckle, point
+// targets, axial PSF; then, as soon as its neighbours are through the axial PSF, a line's
+// lateral PSF, envelope and log compression; last the output image), line by line, so that a
+// line's buffers are still in the cache when its next stage reads them. Each stage does the
+// same arithmetic in the same order as one pass over the whole frame would (the per-stage times
+// in BModeTimings are taken here).
 void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d& X_LI,
                             uint64_t frame_index, const RenderOptions& options,
                             BModeWorkspace* ws, BModeFrame* out) const {
   const int nl = geo_.num_lines, ns = geo_.num_samples;
   const size_t n = static_cast<size_t>(nl) * ns;
   auto& sec = ws->timings.seconds;
-  ws->re.assign(n, 0.f);
-  ws->im.assign(n, 0.f);
+  ws->re.resize(n);
+  ws->im.resize(n);
   ws->tmp_re.resize(n);
   ws->tmp_im.resize(n);
   ws->att.resize(n);
   ws->tissue.resize(n);
-  ws->power.resize(n);
+  ws->power.resize(options.envelope ? n : static_cast<size_t>(ns));
   ws->speckle_weight.resize(ns);
   if (num_texture_slots_ > 0 && (ws->texture.size() != n * num_texture_slots_ ||
                                  ws->texture_owner.size() != static_cast<size_t>(nl))) {
@@ -743,28 +745,18 @@ void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d&
     for (int k = 0; k < 4; ++k) wtable[q][k] = static_cast<float>(w[k] / std::sqrt(e2));
   }
 
-  // Per scanline: ray cast, march (attenuation, transmission, interface echoes), speckle.
   {
     const auto ts = Clock::now();
     scene.PrepareSlice(X_LI);  // counted with the ray casts it serves
     sec[BModeTimings::kRayCast] += Since(ts);
   }
-  for (int i = 0; i < nl; ++i) {
-    const Eigen::Vector3d o = X_LI * Eigen::Vector3d(geo_.LineX(i), top, 0);
-    auto t0 = Clock::now();
-    scene.CastRay(o, d, max_dist, &ws->hits);
-    auto t1 = Clock::now();
-    sec[BModeTimings::kRayCast] += std::chrono::duration<double>(t1 - t0).count();
-    MarchLine(scene, o, d, i, ws);
-    auto t2 = Clock::now();
-    sec[BModeTimings::kAttenuation] += std::chrono::duration<double>(t2 - t1).count();
-    if (config_.physics.speckle) SpeckleLine(o, d, i, wtable, ws);
-    sec[BModeTimings::kSpeckle] += Since(t2);
-  }
-
-  // Point targets: deposited at the nearest native sample, weighted by the slice profile and
-  // the two-way loss on their scanline.
-  auto t0 = Clock::now();
+  // Point targets, in the scene's order, by scanline: nearest native sample, slice-profile
+  // weight (deposited on their line after its speckle, weighted by its two-way loss there).
+  struct PointDeposit {
+    int line, sample;
+    double amplitude, phase;
+  };
+  std::vector<PointDeposit> points;
   const Eigen::Isometry3d X_IL = X_LI.inverse();
   for (const PointTarget& pt : scene.PointTargets()) {
     const Eigen::Vector3d p_I = X_IL * pt.p_L;
@@ -775,68 +767,110 @@ void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d&
     if (i < 0 || i >= nl || j < 0 || j >= ns) continue;
     const double e = p_I.z();
     const double w = std::exp(-e * e / (2 * sigma_e * sigma_e));
-    const double amp = pt.amplitude * point_amp_ * w * ws->att[static_cast<size_t>(i) * ns + j];
-    const double phase = two_k_ * ((j + 0.5) * geo_.sample_spacing_m - dist);
-    ws->re[static_cast<size_t>(i) * ns + j] += static_cast<float>(amp * std::cos(phase));
-    ws->im[static_cast<size_t>(i) * ns + j] += static_cast<float>(amp * std::sin(phase));
+    points.push_back({i, j, pt.amplitude * point_amp_ * w, two_k_ * ((j + 0.5) * geo_.sample_spacing_m - dist)});
   }
-  sec[BModeTimings::kAttenuation] += Since(t0);
 
-  // Axial PSF: complex convolution along each scanline (re, im -> tmp).
-  t0 = Clock::now();
-  for (int i = 0; i < nl; ++i) {
-    const size_t base = static_cast<size_t>(i) * ns;
-    AxialLine(axial_re_.data(), axial_im_.data(), ha_, ws->re.data() + base, ws->im.data() + base,
-              ws->tmp_re.data() + base, ws->tmp_im.data() + base, ns);
-  }
-  sec[BModeTimings::kPsfAxial] += Since(t0);
-
-  // Lateral PSF: real Gaussian across scanlines (tmp -> re, im), taps -hl..hl in that order,
-  // those whose source line lies outside the image left out.
-  t0 = Clock::now();
+  // The lateral taps of each output line: -hl..hl in that order, those whose source line lies
+  // outside the image left out.
   std::vector<float> taps(2 * hl_ + 1);
   std::vector<const float*> src_re(2 * hl_ + 1), src_im(2 * hl_ + 1);
-  for (int i = 0; i < nl; ++i) {
+  std::vector<float> lat_re(ns), lat_im(ns);
+  const uint64_t noise_salt = Mix64(Mix64(seed_ * 2 + 2) ^ frame_index);
+  const float nrms = static_cast<float>(noise_rms_);
+  ws->db_lines.create(nl, ns, CV_32FC1);
+  // Lateral PSF (tmp -> lat), receiver noise (keyed by seed, frame, sample), TGC, envelope
+  // power, log compression: 10 log10(power), of line l.
+  auto finish_line = [&](int l) {
+    auto t0 = Clock::now();
     int m = 0;
     for (int k = -hl_; k <= hl_; ++k) {
-      const int src = i - k;
+      const int src = l - k;
       if (src < 0 || src >= nl) continue;
       taps[m] = lateral_[k + hl_];
       src_re[m] = ws->tmp_re.data() + static_cast<size_t>(src) * ns;
       src_im[m] = ws->tmp_im.data() + static_cast<size_t>(src) * ns;
       ++m;
     }
-    const size_t base = static_cast<size_t>(i) * ns;
-    LateralLine(taps.data(), src_re.data(), src_im.data(), m, ws->re.data() + base, ws->im.data() + base, ns);
-  }
-  sec[BModeTimings::kPsfLateral] += Since(t0);
+    LateralLine(taps.data(), src_re.data(), src_im.data(), m, lat_re.data(), lat_im.data(), ns);
+    auto t1 = Clock::now();
+    sec[BModeTimings::kPsfLateral] += std::chrono::duration<double>(t1 - t0).count();
+    const size_t base = static_cast<size_t>(l) * ns;
+    float* power = ws->power.data() + (options.envelope ? base : 0);
+    EnvelopeLine(lat_re.data(), lat_im.data(), tgc_.data(), nrms, base, noise_salt, power, ns);
+    auto t2 = Clock::now();
+    sec[BModeTimings::kEnvelope] += std::chrono::duration<double>(t2 - t1).count();
+    PowerToDb(power, ws->db_lines.ptr<float>(l), ns);
+    sec[BModeTimings::kCompression] += Since(t2);
+  };
 
-  // Receiver noise (keyed by seed, frame, sample), TGC, envelope power.
-  t0 = Clock::now();
-  const uint64_t noise_salt = Mix64(Mix64(seed_ * 2 + 2) ^ frame_index);
-  const float nrms = static_cast<float>(noise_rms_);
+  // Per scanline: ray cast, march (attenuation, transmission, interface echoes), speckle,
+  // point targets, axial PSF (re, im -> tmp); then the lines whose lateral neighbours are done.
+  size_t next_point = 0;
+  std::stable_sort(points.begin(), points.end(),
+                   [](const PointDeposit& a, const PointDeposit& b) { return a.line < b.line; });
   for (int i = 0; i < nl; ++i) {
     const size_t base = static_cast<size_t>(i) * ns;
-    EnvelopeLine(ws->re.data() + base, ws->im.data() + base, tgc_.data(), nrms, base, noise_salt,
-                 ws->power.data() + base, ns);
+    const Eigen::Vector3d o = X_LI * Eigen::Vector3d(geo_.LineX(i), top, 0);
+    auto t0 = Clock::now();
+    scene.CastRay(o, d, max_dist, &ws->hits);
+    auto t1 = Clock::now();
+    sec[BModeTimings::kRayCast] += std::chrono::duration<double>(t1 - t0).count();
+    std::fill(ws->re.begin() + base, ws->re.begin() + base + ns, 0.f);
+    std::fill(ws->im.begin() + base, ws->im.begin() + base + ns, 0.f);
+    MarchLine(scene, o, d, i, ws);
+    auto t2 = Clock::now();
+    sec[BModeTimings::kAttenuation] += std::chrono::duration<double>(t2 - t1).count();
+    if (config_.physics.speckle) SpeckleLine(o, d, i, wtable, ws);
+    auto t3 = Clock::now();
+    sec[BModeTimings::kSpeckle] += std::chrono::duration<double>(t3 - t2).count();
+    for (; next_point < points.size() && points[next_point].line == i; ++next_point) {
+      const PointDeposit& pd = points[next_point];
+      const double amp = pd.amplitude * ws->att[base + pd.sample];
+      ws->re[base + pd.sample] += static_cast<float>(amp * std::cos(pd.phase));
+      ws->im[base + pd.sample] += static_cast<float>(amp * std::sin(pd.phase));
+    }
+    auto t4 = Clock::now();
+    sec[BModeTimings::kAttenuation] += std::chrono::duration<double>(t4 - t3).count();
+    AxialLine(axial_re_.data(), axial_im_.data(), ha_, ws->re.data() + base, ws->im.data() + base,
+              ws->tmp_re.data() + base, ws->tmp_im.data() + base, ns);
+    sec[BModeTimings::kPsfAxial] += Since(t4);
+    if (i >= hl_) finish_line(i - hl_);
   }
-  sec[BModeTimings::kEnvelope] += Since(t0);
+  for (int l = std::max(0, nl - hl_); l < nl; ++l) finish_line(l);
 
-  // Log compression: 10 log10(power) mapped from [max - range, max] to [0, 255].
-  t0 = Clock::now();
-  ws->db_lines.create(nl, ns, CV_32FC1);
+  // The 8-bit native image (samples x lines), if asked for.
+  auto t0 = Clock::now();
   const float lo = static_cast<float>(config_.display_max_db - config_.dynamic_range_db);
   const float scale = static_cast<float>(255.0 / config_.dynamic_range_db);
-  for (int i = 0; i < nl; ++i)
-    PowerToDb(ws->power.data() + static_cast<size_t>(i) * ns, ws->db_lines.ptr<float>(i), ns);
-  cv::transpose(ws->db_lines, ws->db);
-  ws->db.convertTo(out->bmode_native, CV_8UC1, scale, -lo * scale);
+  const int kx = nl / geo_.out_width, ky = ns / geo_.out_height;
+  const bool whole_factors = kx >= 1 && ky >= 1 && kx * geo_.out_width == nl && ky * geo_.out_height == ns;
+  if (options.native || !whole_factors) cv::transpose(ws->db_lines, ws->db);
+  if (options.native) {
+    ws->db.convertTo(out->bmode_native, CV_8UC1, scale, -lo * scale);
+  } else {
+    out->bmode_native.release();
+  }
   sec[BModeTimings::kCompression] += Since(t0);
 
-  // Resample to the output grid (area average in dB; both grids edge to edge).
+  // Resample to the output grid (area average in dB; both grids edge to edge). When the native
+  // grid is a whole multiple of the output grid, the average of each block of kx lines by ky
+  // samples, summed line by line and sample by sample as cv::resize's INTER_AREA sums them,
+  // from the line-major image; otherwise cv::resize.
   t0 = Clock::now();
-  cv::Mat db_out;
-  cv::resize(ws->db, db_out, cv::Size(geo_.out_width, geo_.out_height), 0, 0, cv::INTER_AREA);
+  cv::Mat& db_out = ws->db_out;
+  if (whole_factors) {
+    db_out.create(geo_.out_height, geo_.out_width, CV_32FC1);
+    const float inv = 1.0f / static_cast<float>(kx * ky);
+    for (int u = 0; u < geo_.out_width; ++u)
+      for (int v = 0; v < geo_.out_height; ++v) {
+        float sum = 0;
+        for (int a = 0; a < ky; ++a)
+          for (int b = 0; b < kx; ++b) sum += ws->db_lines.at<float>(u * kx + b, v * ky + a);
+        db_out.at<float>(v, u) = sum * inv;
+      }
+  } else {
+    cv::resize(ws->db, db_out, cv::Size(geo_.out_width, geo_.out_height), 0, 0, cv::INTER_AREA);
+  }
   db_out.convertTo(out->bmode, CV_8UC1, scale, -lo * scale);
   sec[BModeTimings::kResample] += Since(t0);
 

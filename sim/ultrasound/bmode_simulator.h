@@ -28,7 +28,7 @@ namespace bifurc {
 /// One simulated frame.
 struct BModeFrame {
   cv::Mat bmode;         ///< CV_8UC1, out_height x out_width (the segmentation grid)
-  cv::Mat bmode_native;  ///< CV_8UC1, samples_per_line x num_scanlines
+  cv::Mat bmode_native;  ///< CV_8UC1, samples_per_line x num_scanlines (only if requested)
   cv::Mat envelope;      ///< CV_32FC1 native, linear envelope after TGC (only if requested)
   cv::Mat mask;          ///< CV_16UC1 on the output grid, the scene's labels (only if requested)
 };
@@ -37,6 +37,7 @@ struct BModeFrame {
 struct RenderOptions {
   bool envelope = false;  ///< fill BModeFrame::envelope
   bool mask = true;       ///< fill BModeFrame::mask
+  bool native = true;     ///< fill BModeFrame::bmode_native (released otherwise)
 };
 
 /// Wall-clock seconds spent in each stage, accumulated over Render calls.
@@ -61,12 +62,13 @@ struct BModeTimings {
 /// Scratch buffers of one rendering thread.
 struct BModeWorkspace {
   std::vector<float> re, im, tmp_re, tmp_im;  ///< lines x samples, line-major
-  std::vector<float> power;                   ///< |s|^2 after TGC, lines x samples
+  std::vector<float> power;                   ///< |s|^2 after TGC, lines x samples (one line without envelope)
   std::vector<float> att;                     ///< two-way amplitude loss, lines x samples
   std::vector<uint8_t> tissue;                ///< tissue of each sample, lines x samples
   std::vector<float> speckle_weight;          ///< speckle weight of each sample of one line
   cv::Mat db_lines;                           ///< native log image (dB), lines x samples
   cv::Mat db;                                 ///< native log image (dB), samples x lines
+  cv::Mat db_out;                             ///< output log image (dB)
   std::vector<Interface> hits;
   /// Realism texture cache (BModeSimulator::SpeckleLine): per scanline, the simulator and the
   /// exact origin and step in x_L, z_L of its samples; per textured tissue and sample (that

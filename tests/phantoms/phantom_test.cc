@@ -15,10 +15,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "phantoms/vessel_tree.h"
+#include "tests/test_size.h"
 
 namespace bifurc {
 namespace {
@@ -220,8 +222,10 @@ TEST(Phantom, LabelMaskMatchesTheCircleAndTheInsideTest) {
       if (std::abs(r - kR) > 6e-5) {
         EXPECT_EQ(label, r < kR ? 1 : 0) << u << "," << v;
       }
-      // Brute force: CGAL's inside test on the same mesh, per pixel centre.
-      if (label != Tube().LabelAt(p)) ++mismatches_inside_test;
+      // Brute force: the phantom's inside test (the tree field's sign) per pixel centre, but
+      // for the centres on the lumen surface to the crossings' tolerance (0.1 um: this tube's
+      // integer points of the circle).
+      if (label != Tube().LabelAt(p) && std::abs(r - kR) > 1e-7) ++mismatches_inside_test;
       inside_count += label == 1;
     }
   }
@@ -322,8 +326,10 @@ TEST(Phantom, MeshExtentKeepsTheSurfaceInsideTheRange) {
   EXPECT_EQ(c.components, 1);
   const double margin = TreeField(TubeScene().trees[0]).cut_margin_m();
   for (const auto& v : p.tree_mesh(0).vertices) {
-    EXPECT_GT(v.y(), extent.y_min_m - margin - kR - 1e-4);
-    EXPECT_LT(v.y(), extent.y_max_m + margin + kR + 1e-4);
+    // Beyond the cut's rounded caps by at most the enclosing offset (internal/mesher.h).
+    const double offset = 1.25 * MeshConfig{}.facet_distance_mm * 1e-3 + 1e-4;
+    EXPECT_GT(v.y(), extent.y_min_m - margin - kR - offset);
+    EXPECT_LT(v.y(), extent.y_max_m + margin + kR + offset);
   }
   const double s = 0.01e-3;
   for (double y = 0.0301; y < 0.05; y += 0.0023) {
@@ -368,12 +374,18 @@ TEST(Phantom, MeshExtentAgreesWithTheWholeSceneInsideTheRange) {
 // phantoms, in transverse planes along the whole scan and tilted about every axis, the label
 // masks and every scanline's hits (finite and infinite rays, all targets) are the same, field
 // for field, with the index and without it; a ray outside the prepared plane is unaffected.
-void ExpectSameHits(const std::vector<RayHit>& a, const std::vector<RayHit>& b, const std::string& where) {
+// The same crossings: the mesh candidates agree exactly; the slice index casts each line of its
+// plane once from above the vessels (Phantom::PrepareSlice), so the crossings projected onto
+// the lumen surface from there agree with a ray's own to the projection's tolerance (0.1 um)
+// and its normals to rounding. `exact`: bit for bit (two queries by the same path).
+void ExpectSameHits(const std::vector<RayHit>& a, const std::vector<RayHit>& b, const std::string& where,
+                    bool exact = false) {
   ASSERT_EQ(a.size(), b.size()) << where;
+  const double t_tol = exact ? 0 : 2e-7, n_tol = exact ? 0 : 1e-9;
   for (size_t k = 0; k < a.size(); ++k) {
-    EXPECT_EQ(a[k].distance_m, b[k].distance_m) << where << " hit " << k;
-    EXPECT_EQ(a[k].point_L, b[k].point_L) << where << " hit " << k;
-    EXPECT_EQ(a[k].normal_L, b[k].normal_L) << where << " hit " << k;
+    EXPECT_NEAR(a[k].distance_m, b[k].distance_m, t_tol) << where << " hit " << k;
+    EXPECT_LE((a[k].point_L - b[k].point_L).norm(), t_tol) << where << " hit " << k;
+    EXPECT_LE((a[k].normal_L - b[k].normal_L).norm(), n_tol) << where << " hit " << k;
     EXPECT_EQ(a[k].structure_id, b[k].structure_id) << where << " hit " << k;
     EXPECT_EQ(a[k].tree, b[k].tree) << where << " hit " << k;
     EXPECT_EQ(a[k].entering, b[k].entering) << where << " hit " << k;
@@ -437,12 +449,107 @@ TEST(Phantom, SliceIndexGivesTheSameHitsAndMasks) {
       const auto off_ref = p.CastRay(o, d, 0.1, kRayVessels);
       Phantom::UseSliceIndex(true);
       p.PrepareSlice(X);
-      ExpectSameHits(off_ref, p.CastRay(o, d, 0.1, kRayVessels), where + " off-plane ray");
+      ExpectSameHits(off_ref, p.CastRay(o, d, 0.1, kRayVessels), where + " off-plane ray", true);
       ++planes;
     }
   }
   EXPECT_EQ(planes, 24);
   EXPECT_GT(hits_seen, 5000);
+}
+
+// The imaged lumen contours against the implicit surface (issue 45: a mesh may be coarser
+// where nothing is imaged as long as the imaged contours stay within 0.05 mm of the field).
+// The label mask's contour along each of its columns is where the column's ray crosses a
+// vessel mesh (LabelMask switches labels there): at every such crossing in the image the
+// field's first-order distance |f| / |grad f| must be <= 0.05 mm, and every column must
+// cross a tree's mesh exactly when it passes through that tree's lumen by more than 0.05 mm
+// (the field's minimum along the column, sampled every 0.1 mm, < -0.05 mm: crossed; > +0.05
+// mm: not crossed), so that no lumen is missed or added at its lateral silhouette either.
+struct ContourStats {
+  double max_distance_m = 0;
+  int crossings = 0, far = 0, missed = 0, extra = 0, columns = 0;
+};
+
+ContourStats ImagedContours(const Phantom& p, int width_px, double width_m, double depth_m, double step_y_m) {
+  ContourStats s;
+  std::vector<TreeField> fields;
+  for (const VesselTree& t : p.scene().trees) fields.emplace_back(t);
+  auto distance = [&](int tree, const Eigen::Vector3d& q) {
+    const TreeField& f = fields[tree];
+    Eigen::Vector3d g;
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d e = Eigen::Vector3d::Zero();
+      e[k] = 1e-7;
+      g[k] = (f(q + e) - f(q - e)) / 2e-7;
+    }
+    return f(q) / g.norm();
+  };
+  const double px = width_m / width_px;
+  const Eigen::Vector3d d(0, 0, -1);
+  for (double y = p.scene().scan_y_min_m; y <= p.scene().scan_y_max_m; y += step_y_m) {
+    const Eigen::Isometry3d X = TransversePlane(y, -0.5 * (width_px - 1) * px);
+    p.PrepareSlice(X);
+    for (int u = 0; u < width_px; ++u) {
+      const Eigen::Vector3d o = X * Eigen::Vector3d(u * px, 0, 0);
+      const std::vector<RayHit> hits = p.CastRay(o, d, depth_m, kRayVessels);
+      ++s.columns;
+      for (const RayHit& h : hits) {
+        const double dist = std::abs(distance(h.tree, h.point_L));
+        s.max_distance_m = std::max(s.max_distance_m, dist);
+        ++s.crossings;
+        if (dist > 0.05e-3) ++s.far;
+      }
+      for (int ti = 0; ti < p.num_trees(); ++ti) {
+        const Eigen::Vector3d lo = fields[ti].box_min(), hi = fields[ti].box_max();
+        if (o.x() < lo.x() - 1e-3 || o.x() > hi.x() + 1e-3) continue;
+        // The tree's lumen intervals on the column by the mesh: (entry, exit) pairs.
+        std::vector<std::pair<double, double>> runs;
+        double open = -1;
+        for (const RayHit& h : hits) {
+          if (h.tree != ti) continue;
+          if (h.entering) {
+            open = h.distance_m;
+          } else {
+            runs.push_back({std::max(open, 0.0), h.distance_m});
+            open = -1;
+          }
+        }
+        if (open >= 0) runs.push_back({open, depth_m});
+        // The field sampled every 0.1 mm: every sample more than 0.05 mm inside lies in a run,
+        // and every run holds a sample less than 0.05 mm outside.
+        std::vector<bool> near(runs.size(), false);
+        for (double t = std::max(0.0, -hi.z() - 1e-3); t <= std::min(depth_m, -lo.z() + 1e-3); t += 0.1e-3) {
+          const double f = fields[ti](o + t * d);
+          bool in_run = false;
+          for (size_t r = 0; r < runs.size(); ++r)
+            if (t >= runs[r].first && t <= runs[r].second) {
+              in_run = true;
+              if (f < 0.05e-3) near[r] = true;
+            }
+          if (f < -0.05e-3 && !in_run) ++s.missed;
+        }
+        for (size_t r = 0; r < runs.size(); ++r)
+          if (!near[r] && runs[r].second - runs[r].first > 0.1e-3) ++s.extra;
+      }
+    }
+  }
+  return s;
+}
+
+TEST(Phantom, ImagedLumenContoursStayWithinFiftyMicrometresOfTheField) {
+  for (const PhantomPreset preset : {PhantomPreset::kHuman, PhantomPreset::kPig, PhantomPreset::kPhantom})
+    for (uint64_t seed : {1, 2, 3}) {
+      const PhantomConfig c = PresetPhantomConfig(preset);
+      const Phantom p = Phantom::Build(MakeFemoralScene(c, seed).scene, c.mesh);
+      const ContourStats s = ImagedContours(p, 256, 0.038, 0.05, testing_size::Size(2.5e-3, 10e-3));
+      std::cout << "measured imaged contours, " << EnumName(preset) << " seed " << seed << ": " << s.crossings
+                << " crossings, largest distance " << s.max_distance_m * 1e3 << " mm, " << s.far
+                << " beyond 0.05 mm; " << s.missed << " lumen samples outside, " << s.extra << " runs outside the lumen, "
+                << s.columns << " columns\n";
+      EXPECT_LE(s.max_distance_m, 0.05e-3);
+      EXPECT_EQ(s.missed, 0);
+      EXPECT_EQ(s.extra, 0);
+    }
 }
 
 }  // namespace

@@ -33,7 +33,8 @@ namespace {
 
 // Bump when a stage's code changes what it produces, so that caches on disk (bifurc sweep
 // --cache) never serve stale stages.
-constexpr const char* kStageVersion = "stages-v3";  // v3: the truth's ranges are no longer clipped at the ligament
+constexpr const char* kStageVersion = "stages-v4";  // v4 (issue 45): meshes enclose the lumen and its crossings are projected onto the field; the synthesizer's frames changed (docs/benchmarks.md)
+// v3: the truth's ranges are no longer clipped at the ligament
 
 enum StageKind { kAnatomy, kPoses, kFrames, kSegmentation, kDetection, kErosion };
 
@@ -169,6 +170,7 @@ std::shared_ptr<const FrameStage> MakeFrames(const Scenario& s, const AnatomySta
   RenderOptions ro;
   ro.envelope = o.keep_envelope;
   ro.mask = true;
+  ro.native = o.keep_native;
   // Realism: look-alikes once per anatomy, the lumen deformation per frame from its
   // time and contact force (robot: MuJoCo's; straight sweep: the configured force).
   const RealismConfig& realism = s.ultrasound.realism;

@@ -75,7 +75,14 @@ TEST_F(PhantomSceneTest, WallPrecedesEveryLumenEntry) {
       ASSERT_EQ(hits[k].before, Tissue::kVesselWall) << "x=" << x;
       ASSERT_EQ(hits[k - 1].after, Tissue::kVesselWall);
       const double len = hits[k].distance_m - hits[k - 1].distance_m;
-      EXPECT_GE(len, 0.999 * w) << "x=" << x;
+      // Clipped: the crossing before the wall lies within 2 walls of the lumen entry, and the
+      // wall starts halfway to it.
+      const bool clipped = k >= 2 && hits[k].distance_m - hits[k - 2].distance_m < 2 * w;
+      if (clipped) {
+        EXPECT_NEAR(len, 0.5 * (hits[k].distance_m - hits[k - 2].distance_m), 1e-9) << "x=" << x;
+      } else {
+        EXPECT_GE(len, 0.999 * w) << "x=" << x;
+      }
       EXPECT_LE(len, 3.001 * w) << "x=" << x;
     }
   }
