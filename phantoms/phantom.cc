@@ -228,8 +228,12 @@ void ProjectOntoField(const TreeField& field, const Eigen::Vector3d& o, const Ei
   constexpr double kOn = RayOnField::kRootTolerance;
   // The field at each mesh crossing; an exit followed by an entry both inside the lumen is a
   // fold of the mesh into it (a coarse mesh at a junction's crotch), not a gap: both dropped.
-  std::vector<RayHit> in;
-  std::vector<double> fin;
+  // Per-thread scratch (no allocation per ray).
+  thread_local std::vector<RayHit> in;
+  thread_local std::vector<double> fin;
+  thread_local std::vector<std::pair<double, bool>> marched;
+  in.clear();
+  fin.clear();
   for (size_t k = first; k < hits->size(); ++k) {
     const RayHit& h = (*hits)[k];
     const double f = F(h.distance_m);
@@ -258,7 +262,6 @@ void ProjectOntoField(const TreeField& field, const Eigen::Vector3d& o, const Ei
     const int dir = (f >= 0) == h.entering ? +1 : -1;
     keep(h, F.RootFrom(h.distance_m, f, dir, std::abs(h.normal_L.dot(d))));
   };
-  std::vector<std::pair<double, bool>> marched;
   for (size_t i = 0; i < in.size();) {
     const RayHit& a = in[i];
     if (!(a.entering && i + 1 < in.size() && !in[i + 1].entering)) {
@@ -331,8 +334,14 @@ struct SliceIndex {
   };
   std::vector<Tree> trees;
   // The vessel crossings of the plane's lines cast so far (Impl::AddVesselHits), by x_I in
-  // nanometres: distances from the line's start above the vessels.
-  std::unordered_map<int64_t, std::vector<RayHit>> lines;
+  // nanometres: distances from the line's start above the vessels, line_hits[begin, end).
+  struct Line {
+    static constexpr int kTrees = 4;  // lines of phantoms with more trees are not kept
+    size_t begin[kTrees] = {}, end[kTrees] = {};
+    bool cast[kTrees] = {};
+  };
+  std::unordered_map<int64_t, Line> lines;
+  std::vector<RayHit> line_hits;
 };
 thread_local SliceIndex t_slice;
 thread_local bool t_slice_enabled = true;
@@ -362,12 +371,13 @@ struct Phantom::Impl {
   // Names this Impl for the per-thread slice index (an address could be reused).
   const uint64_t uid = NextPhantomUid();
 
+  // The vessel crossings of tree `only_tree` (all: -1).
   void AddVesselHits(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_t,
-                     std::vector<RayHit>* hits) const;
+                     std::vector<RayHit>* hits, int only_tree = -1) const;
   // The vessel crossings of one ray (AddVesselHits without the slice cache): the slice index's
   // candidates when `slice` is set (the ray in its plane at x_I = x_ray), else the AABB trees.
   void RayHits(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_t, const SliceIndex* slice,
-               double x_ray, std::vector<RayHit>* hits) const;
+               double x_ray, std::vector<RayHit>* hits, int only_tree = -1) const;
   void AddAnalyticHits(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_t,
                        unsigned targets, std::vector<RayHit>* hits) const;
   int TreeContaining(const Eigen::Vector3d& p) const;
@@ -741,50 +751,58 @@ int Phantom::num_trees() const { return static_cast<int>(impl_->trees.size()); }
 Eigen::AlignedBox3d Phantom::vessel_bounds() const { return impl_->bounds; }
 
 void Phantom::Impl::AddVesselHits(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
-                                  double max_t, std::vector<RayHit>* hits) const {
+                                  double max_t, std::vector<RayHit>* hits, int only_tree) const {
   // The slice index of this thread, if it is this phantom's and the ray lies in its plane
   // along y_I (PrepareSlice): then only the triangles whose x_I extent holds the ray's are
   // tested, in the tree's primitive order (the order in which CGAL lists them), and a hit near
   // a triangle's edge or the ray's ends is confirmed by CGAL's exact test as before. Same hits.
-  if (t_slice.owner == uid && !bounds.isEmpty()) {
+  const int num_trees = static_cast<int>(trees.size());
+  if (t_slice.owner == uid && !bounds.isEmpty() && num_trees <= SliceIndex::Line::kTrees) {
     const double reach = std::min(max_t, (o - bounds.center()).norm() + 0.5 * bounds.diagonal().norm());
     const Eigen::Vector3d oc = o - t_slice.c;
     if (std::abs(oc.dot(t_slice.ez)) + reach * std::abs(d.dot(t_slice.ez)) <= kSliceRayTolerance &&
         reach * std::abs(d.dot(t_slice.ex)) <= kSliceRayTolerance && d.dot(t_slice.ey) > 0) {
       // Such rays along one line of the plane (a scanline and the label-mask column on it)
-      // share its crossings: they are cast once, from above the vessels along the plane's line
-      // at that x_I (to 1 nm), and kept per thread with the slice; each ray takes those past
-      // its origin and within its length.
+      // share its crossings: they are cast once per tree, from above the vessels along the
+      // plane's line at that x_I (to 1 nm), and kept per thread with the slice; each ray takes
+      // those past its origin and within its length.
       const int64_t key = std::llround(oc.dot(t_slice.ex) * 1e9);
       const Eigen::Vector3d ey = t_slice.ey;
       const Eigen::Vector3d line = t_slice.c + (static_cast<double>(key) * 1e-9) * t_slice.ex;
-      auto [it, fresh] = t_slice.lines.try_emplace(key);
-      std::vector<RayHit>& cached = it->second;
+      SliceIndex::Line& entry = t_slice.lines[key];
       const double s_start = (bounds.center() - line).dot(ey) - 0.5 * bounds.diagonal().norm() - 1e-3;
-      if (fresh) {
-        const Eigen::Vector3d start = line + s_start * ey;
-        RayHits(start, ey, std::numeric_limits<double>::infinity(), &t_slice, static_cast<double>(key) * 1e-9,
-                &cached);
-      }
       const double s0 = (o - line).dot(ey) - s_start;  // the ray's origin on the cached ray
-      for (const RayHit& h : cached) {
-        const double t = h.distance_m - s0;
-        if (!(t > 0 && t <= max_t)) continue;
-        RayHit r = h;
-        r.distance_m = t;
-        r.point_L = o + t * d;
-        hits->push_back(r);
+      for (int ti = 0; ti < num_trees; ++ti) {
+        if (only_tree >= 0 && ti != only_tree) continue;
+        if (!entry.cast[ti]) {
+          entry.begin[ti] = t_slice.line_hits.size();
+          RayHits(line + s_start * ey, ey, std::numeric_limits<double>::infinity(), &t_slice,
+                  static_cast<double>(key) * 1e-9, &t_slice.line_hits, ti);
+          entry.end[ti] = t_slice.line_hits.size();
+          entry.cast[ti] = true;
+        }
+        for (size_t k = entry.begin[ti]; k < entry.end[ti]; ++k) {
+          const RayHit& h = t_slice.line_hits[k];
+          const double t = h.distance_m - s0;
+          if (!(t > 0 && t <= max_t)) continue;
+          RayHit r = h;
+          r.distance_m = t;
+          r.point_L = o + t * d;
+          hits->push_back(r);
+        }
       }
       return;
     }
   }
-  RayHits(o, d, max_t, nullptr, 0, hits);
+  RayHits(o, d, max_t, nullptr, 0, hits, only_tree);
 }
 
 void Phantom::Impl::RayHits(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double max_t,
-                            const SliceIndex* slice, double x_ray, std::vector<RayHit>* hits) const {
-  std::vector<SurfaceMesh::Face_index> faces_hit;
+                            const SliceIndex* slice, double x_ray, std::vector<RayHit>* hits,
+                            int only_tree) const {
+  thread_local std::vector<SurfaceMesh::Face_index> faces_hit;
   for (int ti = 0; ti < static_cast<int>(trees.size()); ++ti) {
+    if (only_tree >= 0 && ti != only_tree) continue;
     const TreeData& td = *trees[ti];
     const size_t first = hits->size();
     auto add = [&](int f, const TriHit& r) {
@@ -909,6 +927,7 @@ void Phantom::PrepareSlice(const Eigen::Isometry3d& X_LI) const {
   if (s.owner == impl_->uid && s.key == X_LI.matrix().topRows<3>()) return;
   s.owner = 0;
   s.lines.clear();
+  s.line_hits.clear();
   s.key = X_LI.matrix().topRows<3>();
   s.c = X_LI.translation();
   s.ex = X_LI.linear().col(0).normalized();
@@ -985,11 +1004,11 @@ void Phantom::Impl::AddAnalyticHits(const Eigen::Vector3d& o, const Eigen::Vecto
 }
 
 std::vector<RayHit> Phantom::CastRay(const Eigen::Vector3d& origin_L, const Eigen::Vector3d& dir_L,
-                                     double max_distance_m, unsigned targets) const {
+                                     double max_distance_m, unsigned targets, int tree) const {
   BIFURC_CHECK_MSG(dir_L.norm() > 0, "ray direction must be non-zero");
   const Eigen::Vector3d d = dir_L.normalized();
   std::vector<RayHit> hits;
-  if (targets & kRayVessels) impl_->AddVesselHits(origin_L, d, max_distance_m, &hits);
+  if (targets & kRayVessels) impl_->AddVesselHits(origin_L, d, max_distance_m, &hits, tree);
   impl_->AddAnalyticHits(origin_L, d, max_distance_m, targets, &hits);
   std::stable_sort(hits.begin(), hits.end(), [](const RayHit& a, const RayHit& b) {
     return a.distance_m < b.distance_m;

@@ -151,9 +151,11 @@ class Phantom {
 
   /// Every surface crossing along origin_L + s * dir_L for 0 < s <= max_distance_m, sorted by
   /// distance, duplicates (a ray through a shared mesh edge or vertex) removed. `dir_L` need not
-  /// be unit; distances are in metres along its normalised direction.
+  /// be unit; distances are in metres along its normalised direction. A vessel crossing lies on
+  /// its tree's lumen surface (the tree field's zero set) to 0.1 um: the mesh crossing moved
+  /// along the ray onto it (docs/phantoms.md). `tree` >= 0: of the vessel trees only that one.
   std::vector<RayHit> CastRay(const Eigen::Vector3d& origin_L, const Eigen::Vector3d& dir_L,
-                              double max_distance_m, unsigned targets = kRayAll) const;
+                              double max_distance_m, unsigned targets = kRayAll, int tree = -1) const;
 
   /// A hint for speed, never for results: the calling thread's next ray queries (CastRay,
   /// LabelMask, which calls it itself) lie in the image plane z_I = 0 of X_LI and run along

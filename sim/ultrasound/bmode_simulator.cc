@@ -62,7 +62,10 @@ inline int32_t FastFloor(double x) {
   return static_cast<int32_t>(x + kShift) - (1 << 30);
 }
 
-constexpr uint32_t kColumnStride = 0x9e3779b1U;  // odd: iy * stride permutes the table
+// A column's nodes are consecutive table entries: node iy of the column with hash H is entry
+// (H + iy) mod 2^15. The table holds kTablePad entries more, the first ones again, so that
+// the four nodes around a sample are read from four consecutive entries without wrapping.
+constexpr uint32_t kTablePad = 4;
 
 // log2 for x > 0 via the exponent and the atanh series of the mantissa (|error| < 2e-5).
 inline float FastLog2(float x) {
@@ -207,31 +210,25 @@ inline uint32_t ColumnHashOf(int32_t ix, int32_t iz, uint32_t seed32) {
   return Mix32(static_cast<uint32_t>(ix) * 0x8da6b343U ^ static_cast<uint32_t>(iz) * 0xd8163841U ^ seed32);
 }
 
-// *re += w s, *im likewise, for the scatterer sum s of the four column nodes from table index k0
-// (kColumnStride apart, wrapped) weighted by w0..w3 and summed in that order.
-__attribute__((always_inline)) inline void AddColumn(const float* __restrict table, uint32_t k0, float w0,
-                                                     float w1, float w2, float w3, float w, float* re,
-                                                     float* im) {
-  constexpr uint32_t kMask = (1u << 15) - 1;
-  const uint32_t k1 = (k0 + kColumnStride) & kMask, k2 = (k0 + 2 * kColumnStride) & kMask,
-                 k3 = (k0 + 3 * kColumnStride) & kMask;
-  const float sr = w0 * table[2 * k0] + w1 * table[2 * k1] + w2 * table[2 * k2] + w3 * table[2 * k3];
-  const float si = w0 * table[2 * k0 + 1] + w1 * table[2 * k1 + 1] + w2 * table[2 * k2 + 1] + w3 * table[2 * k3 + 1];
-  *re += w * sr;
-  *im += w * si;
+// The scatterer sum of the four column nodes from table index k0 (the next four entries),
+// weighted by w0..w3: (w0 t0 + w2 t2) + (w1 t1 + w3 t3), real and imaginary parts alike.
+// From the eight floats of the four entries times (w0, w0, w1, w1, w2, w2, w3, w3).
+__attribute__((always_inline)) inline void ColumnSum(const float* __restrict entries, const float* __restrict w8,
+                                                     float* sr, float* si) {
+  Float8 t, wv;
+  Load8(&t, entries);
+  Load8(&wv, w8);
+  const Float8 p = t * wv;
+  *sr = (p[0] + p[4]) + (p[2] + p[6]);
+  *si = (p[1] + p[5]) + (p[3] + p[7]);
 }
 
-// sums[2k], sums[2k + 1]: AddColumn's (sr, si) of table index k0 = k for weights w0..w3, the
-// same operations in the same order (so the same bits).
+// sums[i] for i < 2 n: ColumnSum's (sr, si) of table index k0 = i / 2, interleaved, for weights
+// w0..w3: the same operations in the same order (so the same bits).
 BIFURC_SIMD_CLONES void ColumnSums(const float* __restrict table, float w0, float w1, float w2, float w3,
                                    float* __restrict sums, uint32_t n) {
-  const uint32_t mask = n - 1;
-  for (uint32_t k = 0; k < n; ++k) {
-    const uint32_t k1 = (k + kColumnStride) & mask, k2 = (k + 2 * kColumnStride) & mask,
-                   k3 = (k + 3 * kColumnStride) & mask;
-    sums[2 * k] = w0 * table[2 * k] + w1 * table[2 * k1] + w2 * table[2 * k2] + w3 * table[2 * k3];
-    sums[2 * k + 1] = w0 * table[2 * k + 1] + w1 * table[2 * k1 + 1] + w2 * table[2 * k2 + 1] + w3 * table[2 * k3 + 1];
-  }
+  for (uint32_t i = 0; i < 2 * n; ++i)
+    sums[i] = (w0 * table[i] + w2 * table[i + 4]) + (w1 * table[i + 2] + w3 * table[i + 6]);
 }
 
 // SpeckleSum's branch for a scanline at constant y_L, from the column sums of its weights:
@@ -240,7 +237,7 @@ BIFURC_SIMD_CLONES void SpeckleSumFromColumns(const SpeckleRay& g, const float* 
                                               const float* __restrict w, float* __restrict re,
                                               float* __restrict im, int n) {
   constexpr uint32_t kMask = (1u << 15) - 1;
-  const uint32_t dk = static_cast<uint32_t>(FastFloor(g.gy0) - 1) * kColumnStride;
+  const uint32_t dk = static_cast<uint32_t>(FastFloor(g.gy0) - 1);
   for (int j = 0; j < n; ++j) {
     const uint32_t h = ColumnHashOf(FastFloor(g.gx0 + j * g.gdx), FastFloor(g.gz0 + j * g.gdz), g.seed32);
     const uint32_t k0 = (h + dk) & kMask;
@@ -254,23 +251,35 @@ BIFURC_SIMD_CLONES void SpeckleSumFromColumns(const SpeckleRay& g, const float* 
 // gy past iy0 in kWeightBins bins) and summed in that order, else the node at floor(gy).
 // `table` holds the scatterer table interleaved (re, im). A zero w[j] adds an exact +-0.
 BIFURC_SIMD_CLONES void SpeckleSum(const SpeckleRay& g, bool columns, const float* __restrict table,
-                                   const float* __restrict wtable, const float* __restrict w,
+                                   const float* __restrict wtable8, const float* __restrict w,
                                    float* __restrict re, float* __restrict im, int n) {
   constexpr uint32_t kMask = (1u << 15) - 1;
   if (columns) {
-    for (int j = 0; j < n; ++j) {
-      const uint32_t h = ColumnHashOf(FastFloor(g.gx0 + j * g.gdx), FastFloor(g.gz0 + j * g.gdz), g.seed32);
-      const double gy = g.gy0 + j * g.gdy;
-      const int32_t iy0 = FastFloor(gy);
-      const int q = 4 * std::min(kWeightBins - 1, static_cast<int>((gy - iy0) * kWeightBins));
-      const float w0 = wtable[q], w1 = wtable[q + 1], w2 = wtable[q + 2], w3 = wtable[q + 3];
-      const uint32_t k0 = (h + static_cast<uint32_t>(iy0 - 1) * kColumnStride) & kMask;
-      AddColumn(table, k0, w0, w1, w2, w3, w[j], &re[j], &im[j]);
+    // The table index and weight bin of each sample (vectorised), then the sums.
+    constexpr int kChunk = 64;
+    uint32_t k0[kChunk];
+    int q[kChunk];
+    for (int j0 = 0; j0 < n; j0 += kChunk) {
+      const int m = std::min(kChunk, n - j0);
+      for (int c = 0; c < m; ++c) {
+        const int j = j0 + c;
+        const uint32_t h = ColumnHashOf(FastFloor(g.gx0 + j * g.gdx), FastFloor(g.gz0 + j * g.gdz), g.seed32);
+        const double gy = g.gy0 + j * g.gdy;
+        const int32_t iy0 = FastFloor(gy);
+        q[c] = 8 * std::min(kWeightBins - 1, static_cast<int>((gy - iy0) * kWeightBins));
+        k0[c] = (h + static_cast<uint32_t>(iy0 - 1)) & kMask;
+      }
+      for (int c = 0; c < m; ++c) {
+        float sr, si;
+        ColumnSum(table + 2 * k0[c], wtable8 + q[c], &sr, &si);
+        re[j0 + c] += w[j0 + c] * sr;
+        im[j0 + c] += w[j0 + c] * si;
+      }
     }
   } else {
     for (int j = 0; j < n; ++j) {
       const uint32_t h = ColumnHashOf(FastFloor(g.gx0 + j * g.gdx), FastFloor(g.gz0 + j * g.gdz), g.seed32);
-      const uint32_t k = (h + static_cast<uint32_t>(FastFloor(g.gy0 + j * g.gdy)) * kColumnStride) & kMask;
+      const uint32_t k = (h + static_cast<uint32_t>(FastFloor(g.gy0 + j * g.gdy))) & kMask;
       re[j] += w[j] * table[2 * k];
       im[j] += w[j] * table[2 * k + 1];
     }
@@ -312,6 +321,30 @@ BIFURC_SIMD_CLONES void PowerToDb(const float* __restrict p, float* __restrict d
     float x;
     std::memcpy(&x, &bits, 4);
     db[j] = kTenLog10Of2 * FastLog2(x);
+  }
+}
+
+// att[k] = a p[k + 1] tt for k < n: the two-way loss along a run of one tissue from its step
+// loss's powers p.
+BIFURC_SIMD_CLONES void AttenuationRun(double a, const double* __restrict p, double tt, float* __restrict att, int n) {
+  for (int k = 0; k < n; ++k) att[k] = static_cast<float>(a * p[k + 1] * tt);
+}
+
+// out[v] = (sum over a < ky, b < kx, in that order, of in[b * stride + v * ky + a]) / (kx ky):
+// the area average of a block of kx lines by ky samples (lines `stride` apart), summed as
+// cv::resize's INTER_AREA sums a whole-factor block, so the same floats.
+BIFURC_SIMD_CLONES void AreaLine(const float* __restrict in, size_t stride, int kx, int ky, float* __restrict out,
+                                 int n) {
+  const float inv = 1.0f / static_cast<float>(kx * ky);
+  if (kx == 1 && ky == 2) {
+    for (int v = 0; v < n; ++v) out[v] = (in[2 * v] + in[2 * v + 1]) * inv;
+    return;
+  }
+  for (int v = 0; v < n; ++v) {
+    float sum = 0;
+    for (int a = 0; a < ky; ++a)
+      for (int b = 0; b < kx; ++b) sum += in[b * stride + static_cast<size_t>(v) * ky + a];
+    out[v] = sum * inv;
   }
 }
 
@@ -386,6 +419,13 @@ BModeSimulator::BModeSimulator(const ProbeConfig& probe, const UltrasoundConfig&
     impedance_[t] = p.impedance_mrayl;
     shadows_[t] = p.shadows;
   }
+  // Powers 0..ns of each tissue's two-way loss per sample.
+  atten_powers_.resize(static_cast<size_t>(kNumTissues) * (geo_.num_samples + 1));
+  for (int t = 0; t < kNumTissues; ++t) {
+    double* p = atten_powers_.data() + static_cast<size_t>(t) * (geo_.num_samples + 1);
+    p[0] = 1;
+    for (int k = 1; k <= geo_.num_samples; ++k) p[k] = p[k - 1] * step_atten_[t];
+  }
   // Realism (docs/ultrasound.md "Realism"): bright walls, lumen haze, texture,
   // reverberation and edge shadows.
   const RealismConfig& rc = config_.realism;
@@ -416,9 +456,10 @@ BModeSimulator::BModeSimulator(const ProbeConfig& probe, const UltrasoundConfig&
   }
 
   // Scatterer table: kTableSize circular complex values with E|a|^2 = 1, from the seed.
-  table_.resize(2 * kTableSize);
+  table_.resize(2 * (kTableSize + kTablePad));
   const uint64_t tsalt = Mix64(seed_ * 2 + 1);
   for (uint32_t k = 0; k < kTableSize; ++k) ComplexFromHash(Mix64(k ^ tsalt), &table_[2 * k], &table_[2 * k + 1]);
+  std::copy(table_.begin(), table_.begin() + 2 * kTablePad, table_.begin() + 2 * kTableSize);
   seed32_ = static_cast<uint32_t>(Mix64(seed_ * 2 + 3));
 
   noise_rms_ = ph.noise ? std::pow(10.0, config_.noise_db / 20) : 0;
@@ -460,7 +501,7 @@ uint32_t BModeSimulator::ColumnHash(int32_t ix, int32_t iz) const {
 }
 
 std::complex<float> BModeSimulator::ScattererAt(int32_t ix, int32_t iy, int32_t iz) const {
-  const uint32_t k = (ColumnHash(ix, iz) + static_cast<uint32_t>(iy) * kColumnStride) & (kTableSize - 1);
+  const uint32_t k = (ColumnHash(ix, iz) + static_cast<uint32_t>(iy)) & (kTableSize - 1);
   return {table_[2 * k], table_[2 * k + 1]};
 }
 
@@ -616,11 +657,10 @@ void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d
       while (j1 > j + 1 && reached(j1 - 1)) --j1;
       while (j1 < ns && !reached(j1)) ++j1;
     }
-    const double s = step_atten_[m], tt = t_trans;
-    for (int k = j; k < j1; ++k) {
-      a *= s;
-      att[k] = static_cast<float>(a * tt);
-    }
+    // a s^(k - j + 1) at sample k, from the powers of this tissue's step loss (independent
+    // products instead of a chain of dependent ones).
+    AttenuationRun(a, atten_powers_.data() + static_cast<size_t>(m) * (ns + 1), t_trans, att + j, j1 - j);
+    a *= atten_powers_[static_cast<size_t>(m) * (ns + 1) + (j1 - j)];
     std::memset(tissue + j, m, j1 - j);
     j = j1 - 1;
   }
@@ -628,7 +668,7 @@ void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d
 
 void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d& d, int line,
                                  const std::vector<std::array<float, 4>>& wtable,
-                                 BModeWorkspace* ws) const {
+                                 const std::vector<float>& wtable8, BModeWorkspace* ws) const {
   const int ns = geo_.num_samples;
   const double dz = geo_.sample_spacing_m;
   const float* att = ws->att.data() + static_cast<size_t>(line) * ns;
@@ -693,7 +733,7 @@ void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d
     SpeckleSumFromColumns(ray, ws->column_sums.data(), w, re, im, ns);
     return;
   }
-  SpeckleSum(ray, columns, table_.data(), wtable.front().data(), w, re, im, ns);
+  SpeckleSum(ray, columns, table_.data(), wtable8.data(), w, re, im, ns);
 }
 
 // The synthesizer's kernel: every stage of one frame (ray cast, march, speckle, point
@@ -744,6 +784,10 @@ void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d&
     }
     for (int k = 0; k < 4; ++k) wtable[q][k] = static_cast<float>(w[k] / std::sqrt(e2));
   }
+  // The same, each weight twice (real and imaginary parts of a node): ColumnSum's layout.
+  std::vector<float> wtable8(8 * kWeightBins);
+  for (int q = 0; q < kWeightBins; ++q)
+    for (int k = 0; k < 8; ++k) wtable8[8 * q + k] = wtable[q][k / 2];
 
   {
     const auto ts = Clock::now();
@@ -820,7 +864,7 @@ void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d&
     MarchLine(scene, o, d, i, ws);
     auto t2 = Clock::now();
     sec[BModeTimings::kAttenuation] += std::chrono::duration<double>(t2 - t1).count();
-    if (config_.physics.speckle) SpeckleLine(o, d, i, wtable, ws);
+    if (config_.physics.speckle) SpeckleLine(o, d, i, wtable, wtable8, ws);
     auto t3 = Clock::now();
     sec[BModeTimings::kSpeckle] += std::chrono::duration<double>(t3 - t2).count();
     for (; next_point < points.size() && points[next_point].line == i; ++next_point) {
@@ -859,19 +903,17 @@ void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d&
   t0 = Clock::now();
   cv::Mat& db_out = ws->db_out;
   if (whole_factors) {
-    db_out.create(geo_.out_height, geo_.out_width, CV_32FC1);
-    const float inv = 1.0f / static_cast<float>(kx * ky);
+    // Line-major (output column u, row v), converted to 8 bits, then transposed.
+    db_out.create(geo_.out_width, geo_.out_height, CV_32FC1);
     for (int u = 0; u < geo_.out_width; ++u)
-      for (int v = 0; v < geo_.out_height; ++v) {
-        float sum = 0;
-        for (int a = 0; a < ky; ++a)
-          for (int b = 0; b < kx; ++b) sum += ws->db_lines.at<float>(u * kx + b, v * ky + a);
-        db_out.at<float>(v, u) = sum * inv;
-      }
+      AreaLine(ws->db_lines.ptr<float>(u * kx), static_cast<size_t>(ns), kx, ky, db_out.ptr<float>(u),
+               geo_.out_height);
+    db_out.convertTo(ws->bmode_lines, CV_8UC1, scale, -lo * scale);
+    cv::transpose(ws->bmode_lines, out->bmode);
   } else {
     cv::resize(ws->db, db_out, cv::Size(geo_.out_width, geo_.out_height), 0, 0, cv::INTER_AREA);
+    db_out.convertTo(out->bmode, CV_8UC1, scale, -lo * scale);
   }
-  db_out.convertTo(out->bmode, CV_8UC1, scale, -lo * scale);
   sec[BModeTimings::kResample] += Since(t0);
 
   if (options.envelope) {

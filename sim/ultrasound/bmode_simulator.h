@@ -69,6 +69,7 @@ struct BModeWorkspace {
   cv::Mat db_lines;                           ///< native log image (dB), lines x samples
   cv::Mat db;                                 ///< native log image (dB), samples x lines
   cv::Mat db_out;                             ///< output log image (dB)
+  cv::Mat bmode_lines;                        ///< output image, lines x rows (before transposing)
   std::vector<Interface> hits;
   /// Realism texture cache (BModeSimulator::SpeckleLine): per scanline, the simulator and the
   /// exact origin and step in x_L, z_L of its samples; per textured tissue and sample (that
@@ -106,7 +107,7 @@ class BModeSimulator {
   /// The complex speckle scatterer amplitude of lattice node (ix, iy, iz): a deterministic
   /// function of the seed and the node, E|a|^2 = 1. Node (ix, iy, iz) sits at (ix c, iy dy,
   /// iz c) in L (c = inplane_node_spacing_m, dy = elevation_node_spacing_m); its value is entry
-  /// (H(ix, iz) + iy * stride) mod 2^15 of a seeded table of circular complex values.
+  /// (H(ix, iz) + iy) mod 2^15 of a seeded table of circular complex values.
   std::complex<float> ScattererAt(int32_t ix, int32_t iy, int32_t iz) const;
 
   /// Spacing (m) of the scatterer lattice along y_L (elevation columns) and in x_L, z_L.
@@ -117,7 +118,8 @@ class BModeSimulator {
   void MarchLine(const AcousticScene& scene, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
                  int line, BModeWorkspace* ws) const;
   void SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d& d, int line,
-                   const std::vector<std::array<float, 4>>& wtable, BModeWorkspace* ws) const;
+                   const std::vector<std::array<float, 4>>& wtable, const std::vector<float>& wtable8,
+                   BModeWorkspace* ws) const;
 
   uint32_t ColumnHash(int32_t ix, int32_t iz) const;
   // Backscatter modulation (amplitude factor) of textured tissue t at (x_L, z_L) (realism
@@ -136,10 +138,11 @@ class BModeSimulator {
   int ha_ = 0, hl_ = 0;
   std::array<float, kNumTissues> scatter_amp_{};  ///< speckle amplitude per tissue
   std::array<float, kNumTissues> step_atten_{};   ///< two-way amplitude factor per sample
+  std::vector<double> atten_powers_;  ///< per tissue, step_atten_^k for k = 0..num_samples
   std::array<double, kNumTissues> impedance_{};
   std::array<bool, kNumTissues> shadows_{};
   double interface_amp_ = 1, point_amp_ = 1, noise_rms_ = 0;
-  std::vector<float> table_;  ///< scatterer table: kTableSize complex entries, (re, im) interleaved
+  std::vector<float> table_;  ///< scatterer table: kTableSize complex entries, (re, im) interleaved, then the first 4 again
   uint32_t seed32_ = 0;
   std::vector<float> tgc_;  ///< per-sample amplitude gain (TGC and overall gain)
   // Realism (ultrasound.realism): which tissues are textured, and the artefact parameters in

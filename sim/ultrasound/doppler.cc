@@ -78,9 +78,14 @@ DopplerFrame SimulateDoppler(const DopplerConfig& config, const ProbeGeometry& g
   const int w = g.out_width, h = g.out_height;
   DopplerFrame out;
   out.velocity = cv::Mat(h, w, CV_32FC1, cv::Scalar(kNoColour));
+  // The frame's randomness: a SplitMix64 state from the seed and the frame index; each pixel's
+  // draws come from a generator of its own, seeded from that state and its index, so that a
+  // pixel draws only what it needs (the estimator noise of a lumen pixel, the velocity of a
+  // noise-coloured one) and the frame's draws need no order.
   SplitMix64 rng{seed ^ kDopplerStream};
   rng.state ^= rng.Next() + frame_index * 0x9E3779B97F4A7C15ull;
   rng.Next();
+  const uint64_t frame_state = rng.Next();
 
   const double v_n = NyquistVelocity(config, g), v_wall = WallFilterVelocity(config, g);
   const Eigen::Vector3d beam_L = X_LI.linear().col(1);  // y_I: into the tissue
@@ -112,7 +117,8 @@ DopplerFrame SimulateDoppler(const DopplerConfig& config, const ProbeGeometry& g
     const uint16_t* lab = labels.ptr<uint16_t>(v);
     float* vel = out.velocity.ptr<float>(v);
     for (int u = u0; u < u1; ++u) {
-      const double draw = rng.Uniform(), noise = rng.Normal();
+      SplitMix64 pixel{frame_state ^ (static_cast<uint64_t>(v) * static_cast<uint64_t>(w) + u) * 0xD1B54A32D192ED03ull};
+      const double draw = pixel.Uniform();
       double v_axial = 0;
       bool moving = false;
       if (lab[u] > 0) {
@@ -126,43 +132,69 @@ DopplerFrame SimulateDoppler(const DopplerConfig& config, const ProbeGeometry& g
       // The wall filter removes what the slow-time high-pass sees as slow (after aliasing).
       const double v_seen = WrapVelocity(v_axial, v_n);
       if (moving && std::abs(v_seen) >= v_wall) {
-        if (draw < p_blood) vel[u] = static_cast<float>(WrapVelocity(v_seen + sigma * noise, v_n));
+        if (draw < p_blood) vel[u] = static_cast<float>(WrapVelocity(v_seen + sigma * pixel.Normal(), v_n));
       } else if (draw < p_noise) {
         // Noise colour: the phase of noise is uniform.
-        const double v_noise = (2 * rng.Uniform() - 1) * v_n;
+        const double v_noise = (2 * pixel.Uniform() - 1) * v_n;
         if (std::abs(v_noise) >= v_wall) vel[u] = static_cast<float>(v_noise);
       }
     }
   }
 
   // Blooming: lumen colour bleeds outward, one pixel ring at a time, each new pixel the mean of
-  // its coloured lumen neighbours.
+  // its coloured lumen neighbours. A ring grows only next to the pixels the last one added (the
+  // first: next to the coloured lumen), so only those are visited; within a ring a pixel reads
+  // only pixels coloured before it, so the order of the visits changes nothing.
   const int rings = static_cast<int>(std::lround(config.blooming_mm * 1e-3 / std::min(g.pixel_x_m, g.pixel_y_m)));
   if (rings > 0) {
     cv::Mat source = out.velocity.clone();
     cv::Mat from_lumen(h, w, CV_8UC1, cv::Scalar(0));
-    for (int v = 0; v < h; ++v)
+    std::vector<int> added;  // pixel indices v * w + u coloured by the last step
+    for (int v = 0; v < h; ++v) {
+      const uint16_t* lab = labels.ptr<uint16_t>(v);
+      const float* src = source.ptr<float>(v);
+      uint8_t* fl = from_lumen.ptr<uint8_t>(v);
       for (int u = 0; u < w; ++u)
-        if (labels.at<uint16_t>(v, u) > 0 && !std::isnan(source.at<float>(v, u))) from_lumen.at<uint8_t>(v, u) = 1;
-    for (int r = 0; r < rings; ++r) {
-      cv::Mat grown = from_lumen.clone();
-      for (int v = v0; v < v1; ++v)
-        for (int u = u0; u < u1; ++u) {
-          if (from_lumen.at<uint8_t>(v, u)) continue;
-          double sum = 0;
-          int count = 0;
-          const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
-          for (int k = 0; k < 4; ++k) {
-            const int uu = u + du[k], vv = v + dv[k];
-            if (uu < 0 || vv < 0 || uu >= w || vv >= h || !from_lumen.at<uint8_t>(vv, uu)) continue;
-            sum += source.at<float>(vv, uu);
-            ++count;
-          }
-          if (count == 0) continue;
-          source.at<float>(v, u) = static_cast<float>(sum / count);
-          grown.at<uint8_t>(v, u) = 1;
+        if (lab[u] > 0 && !std::isnan(src[u])) {
+          fl[u] = 1;
+          added.push_back(v * w + u);
         }
-      from_lumen = grown;
+    }
+    const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+    std::vector<uint8_t> queued(static_cast<size_t>(w) * h, 0);
+    std::vector<int> candidates, grown;
+    for (int r = 0; r < rings && !added.empty(); ++r) {
+      // The pixels of the box next to the last ring, not coloured yet, each once.
+      candidates.clear();
+      for (const int p : added) {
+        const int v = p / w, u = p % w;
+        for (int k = 0; k < 4; ++k) {
+          const int uu = u + du[k], vv = v + dv[k];
+          if (uu < u0 || vv < v0 || uu >= u1 || vv >= v1) continue;
+          const int q = vv * w + uu;
+          if (from_lumen.data[q] || queued[q]) continue;
+          queued[q] = 1;
+          candidates.push_back(q);
+        }
+      }
+      grown.clear();
+      for (const int q : candidates) {
+        queued[q] = 0;
+        const int v = q / w, u = q % w;
+        double sum = 0;
+        int count = 0;
+        for (int k = 0; k < 4; ++k) {
+          const int uu = u + du[k], vv = v + dv[k];
+          if (uu < 0 || vv < 0 || uu >= w || vv >= h || !from_lumen.at<uint8_t>(vv, uu)) continue;
+          sum += source.at<float>(vv, uu);
+          ++count;
+        }
+        if (count == 0) continue;
+        source.at<float>(v, u) = static_cast<float>(sum / count);
+        grown.push_back(q);
+      }
+      for (const int q : grown) from_lumen.data[q] = 1;
+      added.swap(grown);
     }
     for (int v = v0; v < v1; ++v)
       for (int u = u0; u < u1; ++u)

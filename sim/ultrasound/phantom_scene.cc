@@ -237,7 +237,7 @@ std::vector<RayHit> PhantomAcousticScene::VesselHits(const FrameDeformation* def
     const double len = d_r_I.norm();
     const Eigen::Vector3d o_r = def->X_LI * o_r_I, d_r = R * (d_r_I / len);
     const double reach = std::isfinite(max_dist) ? max_dist * len : max_dist;
-    for (RayHit h : phantom_.CastRay(o_r, d_r, reach, kRayVessels)) {
+    for (RayHit h : phantom_.CastRay(o_r, d_r, reach, kRayVessels, c.tree)) {
       if (h.tree != c.tree || OwnerCluster(*def, h.tree, X_IL * h.point_L) != static_cast<int>(k)) continue;
       const double t = h.distance_m / len;
       if (t <= 0 || t > max_dist) continue;
