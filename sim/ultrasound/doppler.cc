@@ -6,29 +6,11 @@
 #include <vector>
 
 #include "pipeline/core/check.h"
+#include "pipeline/core/random.h"
 
 namespace bifurc {
 
 namespace {
-
-// SplitMix64: a small counter-based generator, portable (the same bytes on every standard
-// library), seeded per frame from the scenario seed and the frame index.
-struct SplitMix64 {
-  uint64_t state;
-  uint64_t Next() {
-    uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  /// Uniform in (0, 1).
-  double Uniform() { return (static_cast<double>(Next() >> 11) + 0.5) * (1.0 / 9007199254740992.0); }
-  /// Standard normal (Box-Muller, one of the pair).
-  double Normal() {
-    const double u1 = Uniform(), u2 = Uniform();
-    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
-  }
-};
 
 // Regularised upper incomplete gamma Q(n, x) for integer n >= 1: exp(-x) sum_{k<n} x^k / k!.
 double UpperGammaQ(int n, double x) {
@@ -82,8 +64,8 @@ DopplerFrame SimulateDoppler(const DopplerConfig& config, const ProbeGeometry& g
   // draws come from a generator of its own, seeded from that state and its index, so that a
   // pixel draws only what it needs (the estimator noise of a lumen pixel, the velocity of a
   // noise-coloured one) and the frame's draws need no order.
-  SplitMix64 rng{seed ^ kDopplerStream};
-  rng.state ^= rng.Next() + frame_index * 0x9E3779B97F4A7C15ull;
+  SplitMix64Stream rng{seed ^ kDopplerStream};
+  rng.state ^= rng.Next() + frame_index * kGoldenGamma;
   rng.Next();
   const uint64_t frame_state = rng.Next();
 
@@ -117,7 +99,7 @@ DopplerFrame SimulateDoppler(const DopplerConfig& config, const ProbeGeometry& g
     const uint16_t* lab = labels.ptr<uint16_t>(v);
     float* vel = out.velocity.ptr<float>(v);
     for (int u = u0; u < u1; ++u) {
-      SplitMix64 pixel{frame_state ^ (static_cast<uint64_t>(v) * static_cast<uint64_t>(w) + u) * 0xD1B54A32D192ED03ull};
+      SplitMix64Stream pixel{frame_state ^ (static_cast<uint64_t>(v) * static_cast<uint64_t>(w) + u) * 0xD1B54A32D192ED03ull};
       const double draw = pixel.Uniform();
       double v_axial = 0;
       bool moving = false;
