@@ -7,9 +7,11 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "pipeline/core/check.h"
+#include "pipeline/core/file_io.h"
 #include "tools/cli/cli_common.h"
 #include "tools/cli/commands.h"
 #include "tools/runner/progress.h"
@@ -76,9 +78,15 @@ void Execute(const RunCommandOptions& o) {
       std::cout << line.str() << std::endl;
     };
   const RunResult r = RunScenario(s, ro);
-  // The page's data first, result.json last of the run's files, then the page drawn from them.
+  // gnuplot draws the tracks figure while the run's other files are written. The page's data
+  // first, result.json last of the run's files, then the page drawn from them.
+  std::unique_ptr<TracksFigure> tracks;
+  if (report.figures) {
+    PrepareOutputDir(o.out);
+    tracks = std::make_unique<TracksFigure>(o.out, r);
+  }
   bifurc::report::WriteRunViewerData(o.out, r);
-  WriteRunReport(o.out, r, o.scenario, report);
+  WriteRunReport(o.out, r, o.scenario, report, tracks.get());
   std::string page;
   AfterResult(o.out, [&] { page = bifurc::report::WriteReportPage(o.out); });
   if (o.quiet) return;

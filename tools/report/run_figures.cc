@@ -2,11 +2,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <memory>
 #include <thread>
+#include <unistd.h>
 
 #include "pipeline/core/check.h"
 #include "pipeline/core/file_io.h"
@@ -170,23 +173,35 @@ std::string WriteFrameStrip(const fs::path& dir, const RunResult& r) {
   return path;
 }
 
+// Whether an executable `name` lies on the PATH (what `command -v` answers, without a shell).
+bool OnPath(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return false;
+  std::string dirs(path);
+  size_t start = 0;
+  while (start <= dirs.size()) {
+    const size_t end = std::min(dirs.find(':', start), dirs.size());
+    const std::string dir = end > start ? dirs.substr(start, end - start) : ".";
+    const std::string file = dir + "/" + name;
+    std::error_code ec;
+    if (::access(file.c_str(), X_OK) == 0 && !fs::is_directory(file, ec)) return true;
+    start = end + 1;
+  }
+  return false;
+}
+
 }  // namespace
 
-ReportFigures WriteRunFigures(const std::string& dir_text, const RunResult& r) {
-  ReportFigures out;
-  const fs::path dir(dir_text), fig = dir / "figures";
+TracksFigure::TracksFigure(const std::string& dir, const RunResult& r) : dir_(dir) {
+  const fs::path fig = fs::path(dir) / "figures";
   std::error_code ec;
   fs::create_directories(fig, ec);
   if (ec) throw InputError(fig.string() + ": cannot create directory: " + ec.message());
   const std::string script = WriteTracksData(fig, r);
-  // gnuplot draws the tracks (about 0.15 s, a process of its own) while this thread draws the
-  // frame strip; the two write different files.
-  std::string tracks_note;
-  bool tracks_drawn = false;
-  std::thread plot([&]() {
-    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-      tracks_note = "fig_tracks.png skipped: gnuplot not found (tools/setup.sh installs gnuplot-nox); "
-                    "data and script are in figures/";
+  plot_ = std::thread([this, fig, script]() {
+    if (!OnPath("gnuplot")) {
+      tracks_note_ = "fig_tracks.png skipped: gnuplot not found (tools/setup.sh installs gnuplot-nox); "
+                     "data and script are in figures/";
       return;
     }
     const std::string cmd = "cd " + ShellQuote(fig.string()) + " && gnuplot " + script + " > gnuplot.log 2>&1";
@@ -194,22 +209,37 @@ ReportFigures WriteRunFigures(const std::string& dir_text, const RunResult& r) {
       std::ifstream log(fig / "gnuplot.log");
       std::string first;
       std::getline(log, first);
-      tracks_note = "fig_tracks.png failed: gnuplot: " + first + " (figures/gnuplot.log)";
+      tracks_note_ = "fig_tracks.png failed: gnuplot: " + first + " (figures/gnuplot.log)";
       return;
     }
     std::error_code remove_error;
     fs::remove(fig / "gnuplot.log", remove_error);
-    tracks_drawn = true;
+    drawn_ = true;
   });
-  try {
-    out.frames = WriteFrameStrip(dir, r);
-  } catch (...) {
-    plot.join();
-    throw;
+}
+
+TracksFigure::~TracksFigure() {
+  if (plot_.joinable()) plot_.join();
+}
+
+void TracksFigure::Wait(std::string* tracks, std::string* note) {
+  if (plot_.joinable()) plot_.join();
+  *tracks = drawn_ ? (fs::path(dir_) / "fig_tracks.png").string() : std::string();
+  *note = tracks_note_;
+}
+
+ReportFigures WriteRunFigures(const std::string& dir_text, const RunResult& r, TracksFigure* tracks) {
+  ReportFigures out;
+  const fs::path dir(dir_text);
+  // gnuplot draws the tracks (a process of its own) while this thread draws the frame strip;
+  // the two write different files.
+  std::unique_ptr<TracksFigure> own;
+  if (tracks == nullptr) {
+    own = std::make_unique<TracksFigure>(dir_text, r);
+    tracks = own.get();
   }
-  plot.join();
-  out.note = tracks_note;
-  if (tracks_drawn) out.tracks = (dir / "fig_tracks.png").string();
+  out.frames = WriteFrameStrip(dir, r);
+  tracks->Wait(&out.tracks, &out.note);
   return out;
 }
 

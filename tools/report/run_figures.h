@@ -7,6 +7,7 @@
 /// (green) and the truth (red) outlined (OpenCV).
 
 #include <string>
+#include <thread>
 
 #include "tools/runner/runner.h"
 
@@ -17,8 +18,29 @@ struct ReportFigures {
   std::string tracks, frames, note;
 };
 
-/// Writes DIR/fig_tracks.png (with DIR/figures/: data, fig_tracks.gp) and DIR/fig_frames.png.
-/// A missing gnuplot is not an error: the tracks figure is skipped and `note` says why.
-ReportFigures WriteRunFigures(const std::string& dir, const RunResult& result);
+/// The tracks figure being drawn: made, it writes DIR/figures/ (the data and fig_tracks.gp)
+/// and starts gnuplot on them in the background (about 0.1 s, a process of its own), so that
+/// the caller can write the run's other files meanwhile; Wait (or the destructor) waits for it.
+/// A missing gnuplot is not an error: the figure is skipped and the note says why.
+class TracksFigure {
+ public:
+  /// @throws InputError when DIR/figures cannot be created.
+  TracksFigure(const std::string& dir, const RunResult& result);
+  ~TracksFigure();
+  TracksFigure(const TracksFigure&) = delete;
+  TracksFigure& operator=(const TracksFigure&) = delete;
+  /// Waits for gnuplot: DIR/fig_tracks.png when it was drawn (else empty), and the note.
+  void Wait(std::string* tracks, std::string* note);
+
+ private:
+  std::string dir_, tracks_note_;
+  bool drawn_ = false;
+  std::thread plot_;
+};
+
+/// Writes DIR/fig_tracks.png (with DIR/figures/: data, fig_tracks.gp) and DIR/fig_frames.png;
+/// the tracks figure from `tracks` when it was started earlier (else started here), drawn
+/// while this thread draws the frame strip.
+ReportFigures WriteRunFigures(const std::string& dir, const RunResult& result, TracksFigure* tracks = nullptr);
 
 }  // namespace bifurc

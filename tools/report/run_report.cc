@@ -268,7 +268,7 @@ std::string RunSummary(const RunResult& r, const std::string& scenario_file) {
 }
 
 ReportFigures WriteRunReport(const std::string& dir, const RunResult& r, const std::string& scenario_file,
-                             const ReportOptions& options) {
+                             const ReportOptions& options, TracksFigure* tracks) {
   PrepareOutputDir(dir);
   const fs::path d(dir);
   WriteFileAtomic((d / "scenario.resolved.yaml").string(), ScenarioToYaml(r.scenario));
@@ -277,7 +277,7 @@ ReportFigures WriteRunReport(const std::string& dir, const RunResult& r, const s
   WriteFileAtomic((d / "segmentation.csv").string(), SegmentationCsv(r));
   if (options.save_sweep) WriteRunSweep((d / "sweep").string(), r, options.files);
   ReportFigures figures;
-  if (options.figures) figures = WriteRunFigures(dir, r);
+  if (options.figures) figures = WriteRunFigures(dir, r, tracks);
   json result = RunResultJson(r, scenario_file);
   result["figures"] = {{"tracks", figures.tracks.empty() ? json(nullptr) : json(figures.tracks)},
                        {"frames", figures.frames.empty() ? json(nullptr) : json(figures.frames)}};

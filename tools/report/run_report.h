@@ -49,8 +49,10 @@ struct ReportOptions {
 };
 
 /// Writes every output of a run into `dir` (created; a stale result.json is removed first),
-/// result.json last. Returns the figures written.
+/// result.json last. Returns the figures written; the tracks figure from `tracks` when the
+/// caller started it earlier (run_figures.h), else started here.
 ReportFigures WriteRunReport(const std::string& dir, const RunResult& result,
-                             const std::string& scenario_file, const ReportOptions& options);
+                             const std::string& scenario_file, const ReportOptions& options,
+                             TracksFigure* tracks = nullptr);
 
 }  // namespace bifurc
