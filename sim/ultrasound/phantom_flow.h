@@ -8,6 +8,7 @@
 /// interpolated along the segment; for arteries divided by the pulsation's diameter factor when
 /// the pulsation is on, so the profile fits the pulsating lumen).
 
+#include <cstdint>
 #include <vector>
 
 #include "phantoms/scene.h"
@@ -31,6 +32,7 @@ class TreeFlowField : public FlowField {
   struct Segment {
     Eigen::Vector3d p0, t, w, h;
     double length, aw0, aw1, ah0, ah1;
+    double inv_amax_sq;  ///< 1 / (largest semi-axis)^2: x^2 + y^2 >= (distance to the line)^2 of it
   };
   struct VesselFlow {
     VesselKind kind = VesselKind::kArtery;
@@ -41,6 +43,9 @@ class TreeFlowField : public FlowField {
   FlowConfig flow_;
   PulsationConfig pulsation_;
   bool pulsating_lumen_;
+  /// Distinct for every field ever made in the process: VelocityAt's per-thread waveform cache
+  /// is keyed by it, not by the address, which a later field may reuse with other settings.
+  uint64_t serial_;
 };
 
 }  // namespace bifurc

@@ -147,5 +147,26 @@ TEST(TreeFlowFieldTest, RankingBySquaresGivesTheVelocityOfHypotForEverySegment) 
   EXPECT_GT(compared, 1000);
 }
 
+// VelocityAt keeps the waveforms of its last time per thread: a field made after another one
+// (here at the same stack address) with other waveforms, asked at the same time, gives its own.
+TEST(TreeFlowFieldTest, AFieldMadeAfterAnotherUsesItsOwnWaveforms) {
+  const PhantomScene scene = MakeFemoralScene(PresetPhantomConfig(PhantomPreset::kHuman), 1).scene;
+  PulsationConfig pulse;
+  const Vessel& vessel = scene.trees.front().vessels.front();
+  const Eigen::Vector3d p = vessel.nodes[1].p_L;
+  for (const double psv : {100.0, 60.0, 140.0}) {
+    FlowConfig flow;
+    flow.arterial_psv_cm_s = psv;
+    flow.venous_mean_cm_s = psv / 10;
+    const TreeFlowField field(scene, flow, pulse, false);
+    const Eigen::Vector3d want = ReferenceVelocity(scene, flow, pulse, false, p, vessel.id, 0.1);
+    const Eigen::Vector3d got = field.VelocityAt(p, vessel.id, 0.1);
+    EXPECT_EQ(got.x(), want.x()) << psv;
+    EXPECT_EQ(got.y(), want.y()) << psv;
+    EXPECT_EQ(got.z(), want.z()) << psv;
+    EXPECT_GT(got.norm(), 0) << psv;
+  }
+}
+
 }  // namespace
 }  // namespace bifurc
