@@ -301,6 +301,25 @@ std::vector<size_t> TrackCuts(const Track& t, const TypingEvidence& evidence, co
   return cuts;
 }
 
+// The cuts of `cuts` (ascending) that leave every piece at least two measured points, the least
+// a piece's line (FitLine) needs: a cut is kept when the piece it closes and the rest of the
+// track after it both have two; otherwise the piece goes on past it. (The oracle cuts wherever
+// the truth type changes, so a lone detection of the other type between two cuts would be a
+// piece of one point.)
+std::vector<size_t> FittableCuts(const Track& t, const std::vector<size_t>& cuts) {
+  std::vector<size_t> measured_before(t.points.size() + 1, 0);  // measured points in [0, i)
+  for (size_t i = 0; i < t.points.size(); ++i) measured_before[i + 1] = measured_before[i] + !t.points[i].interpolated;
+  const size_t total = measured_before.back();
+  std::vector<size_t> kept;
+  size_t begin = 0;
+  for (const size_t c : cuts)
+    if (measured_before[c] - measured_before[begin] >= 2 && total - measured_before[c] >= 2) {
+      kept.push_back(c);
+      begin = c;
+    }
+  return kept;
+}
+
 }  // namespace
 
 std::vector<Track> SplitMixedTracks(const std::vector<Track>& tracks, const TypingEvidence& evidence,
@@ -313,7 +332,7 @@ std::vector<Track> SplitMixedTracks(const std::vector<Track>& tracks, const Typi
   std::vector<Track> out;
   std::vector<int> from;
   for (const Track& t : tracks) {
-    const std::vector<size_t> cuts = TrackCuts(t, evidence, config);
+    const std::vector<size_t> cuts = FittableCuts(t, TrackCuts(t, evidence, config));
     if (cuts.empty()) {
       out.push_back(t);
       from.push_back(-1);

@@ -343,5 +343,40 @@ TEST(VesselTypingTest, OracleSplitsWhereTheTruthChanges) {
   EXPECT_NEAR(typed[0].confidence, 1.0, 1e-12);
 }
 
+// A lone detection of the other type (the oracle cuts wherever the truth changes) would make a
+// piece of one measured point, which no line fits: every piece keeps at least two measured
+// points, and the points are the track's, in order.
+TEST(VesselTypingTest, OracleSplitLeavesNoPieceTooShortForItsLine) {
+  PipelineConfig c;
+  c.vessel_typing = VesselTypingMode::kOracle;
+  const VesselType A = VesselType::kArtery, V = VesselType::kVein;
+  // Per frame truth: artery 0-1, one vein at 2, artery 3-5, vein 6-8, one artery at 9 (the end).
+  const std::vector<VesselType> truth = {A, A, V, A, A, A, V, V, V, A};
+  TypingEvidence e;
+  for (const VesselType t : truth) e.truth.push_back({t});
+  Track t = MakeTrack(1, 0, static_cast<int>(truth.size()));
+  std::vector<int> from;
+  const std::vector<Track> split = SplitMixedTracks({t}, e, c, &from);
+  // Cuts at 2 (A A | V ...), 3 skipped (the vein alone), 6 (... A A A | V V V), 9 skipped.
+  ASSERT_EQ(split.size(), 3u);
+  EXPECT_EQ(split[0].points.size(), 2u);
+  EXPECT_EQ(split[1].points.front().frame_index, 2);
+  EXPECT_EQ(split[1].points.size(), 4u);
+  EXPECT_EQ(split[2].points.front().frame_index, 6);
+  EXPECT_EQ(split[2].points.size(), 4u);
+  EXPECT_EQ(from, (std::vector<int>{-1, 1, 1}));
+  for (const Track& piece : split) {
+    int measured = 0;
+    for (const TrackPoint& p : piece.points) measured += !p.interpolated;
+    EXPECT_GE(measured, 2) << "piece " << piece.id;
+  }
+  // A track of two points with different truths (frames 1 and 2: artery, vein) is not cut.
+  Track pair = MakeTrack(4, 0, 2);
+  pair.points[0].frame_index = 1, pair.points[1].frame_index = 2;
+  const std::vector<Track> two = SplitMixedTracks({pair}, e, c, &from);
+  ASSERT_EQ(two.size(), 1u);
+  EXPECT_EQ(two[0].points.size(), 2u);
+}
+
 }  // namespace
 }  // namespace bifurc
