@@ -53,7 +53,10 @@ inline int32_t FastFloor(double x) {
   return static_cast<int32_t>(x + kShift) - (1 << 30);
 }
 
-constexpr uint32_t kColumnStride = 0x9e3779b1U;  // odd: iy * stride permutes the table
+// A column's nodes are consecutive table entries: node iy of the column with hash H is entry
+// (H + iy) mod 2^15. The table holds kTablePad entries more, the first ones again, so that
+// the four nodes around a sample are read from four consecutive entries without wrapping.
+constexpr uint32_t kTablePad = 4;
 
 // log2 for x > 0 via the exponent and the atanh series of the mantissa (|error| < 2e-5).
 inline float FastLog2(float x) {
@@ -198,31 +201,25 @@ inline uint32_t ColumnHashOf(int32_t ix, int32_t iz, uint32_t seed32) {
   return Mix32(static_cast<uint32_t>(ix) * 0x8da6b343U ^ static_cast<uint32_t>(iz) * 0xd8163841U ^ seed32);
 }
 
-// *re += w s, *im likewise, for the scatterer sum s of the four column nodes from table index k0
-// (kColumnStride apart, wrapped) weighted by w0..w3 and summed in that order.
-__attribute__((always_inline)) inline void AddColumn(const float* __restrict table, uint32_t k0, float w0,
-                                                     float w1, float w2, float w3, float w, float* re,
-                                                     float* im) {
-  constexpr uint32_t kMask = (1u << 15) - 1;
-  const uint32_t k1 = (k0 + kColumnStride) & kMask, k2 = (k0 + 2 * kColumnStride) & kMask,
-                 k3 = (k0 + 3 * kColumnStride) & kMask;
-  const float sr = w0 * table[2 * k0] + w1 * table[2 * k1] + w2 * table[2 * k2] + w3 * table[2 * k3];
-  const float si = w0 * table[2 * k0 + 1] + w1 * table[2 * k1 + 1] + w2 * table[2 * k2 + 1] + w3 * table[2 * k3 + 1];
-  *re += w * sr;
-  *im += w * si;
+// The scatterer sum of the four column nodes from table index k0 (the next four entries),
+// weighted by w0..w3: (w0 t0 + w2 t2) + (w1 t1 + w3 t3), real and imaginary parts alike.
+// From the eight floats of the four entries times (w0, w0, w1, w1, w2, w2, w3, w3).
+__attribute__((always_inline)) inline void ColumnSum(const float* __restrict entries, const float* __restrict w8,
+                                                     float* sr, float* si) {
+  Float8 t, wv;
+  Load8(&t, entries);
+  Load8(&wv, w8);
+  const Float8 p = t * wv;
+  *sr = (p[0] + p[4]) + (p[2] + p[6]);
+  *si = (p[1] + p[5]) + (p[3] + p[7]);
 }
 
-// sums[2k], sums[2k + 1]: AddColumn's (sr, si) of table index k0 = k for weights w0..w3, the
-// same operations in the same order (so the same bits).
+// sums[i] for i < 2 n: ColumnSum's (sr, si) of table index k0 = i / 2, interleaved, for weights
+// w0..w3: the same operations in the same order (so the same bits).
 BIFURC_SIMD_CLONES void ColumnSums(const float* __restrict table, float w0, float w1, float w2, float w3,
                                    float* __restrict sums, uint32_t n) {
-  const uint32_t mask = n - 1;
-  for (uint32_t k = 0; k < n; ++k) {
-    const uint32_t k1 = (k + kColumnStride) & mask, k2 = (k + 2 * kColumnStride) & mask,
-                   k3 = (k + 3 * kColumnStride) & mask;
-    sums[2 * k] = w0 * table[2 * k] + w1 * table[2 * k1] + w2 * table[2 * k2] + w3 * table[2 * k3];
-    sums[2 * k + 1] = w0 * table[2 * k + 1] + w1 * table[2 * k1 + 1] + w2 * table[2 * k2 + 1] + w3 * table[2 * k3 + 1];
-  }
+  for (uint32_t i = 0; i < 2 * n; ++i)
+    sums[i] = (w0 * table[i] + w2 * table[i + 4]) + (w1 * table[i + 2] + w3 * table[i + 6]);
 }
 
 // SpeckleSum's branch for a scanline at constant y_L, from the column sums of its weights:
@@ -231,7 +228,7 @@ BIFURC_SIMD_CLONES void SpeckleSumFromColumns(const SpeckleRay& g, const float* 
                                               const float* __restrict w, float* __restrict re,
                                               float* __restrict im, int n) {
   constexpr uint32_t kMask = (1u << 15) - 1;
-  const uint32_t dk = static_cast<uint32_t>(FastFloor(g.gy0) - 1) * kColumnStride;
+  const uint32_t dk = static_cast<uint32_t>(FastFloor(g.gy0) - 1);
   for (int j = 0; j < n; ++j) {
     const uint32_t h = ColumnHashOf(FastFloor(g.gx0 + j * g.gdx), FastFloor(g.gz0 + j * g.gdz), g.seed32);
     const uint32_t k0 = (h + dk) & kMask;
@@ -245,23 +242,35 @@ BIFURC_SIMD_CLONES void SpeckleSumFromColumns(const SpeckleRay& g, const float* 
 // gy past iy0 in kWeightBins bins) and summed in that order, else the node at floor(gy).
 // `table` holds the scatterer table interleaved (re, im). A zero w[j] adds an exact +-0.
 BIFURC_SIMD_CLONES void SpeckleSum(const SpeckleRay& g, bool columns, const float* __restrict table,
-                                   const float* __restrict wtable, const float* __restrict w,
+                                   const float* __restrict wtable8, const float* __restrict w,
                                    float* __restrict re, float* __restrict im, int n) {
   constexpr uint32_t kMask = (1u << 15) - 1;
   if (columns) {
-    for (int j = 0; j < n; ++j) {
-      const uint32_t h = ColumnHashOf(FastFloor(g.gx0 + j * g.gdx), FastFloor(g.gz0 + j * g.gdz), g.seed32);
-      const double gy = g.gy0 + j * g.gdy;
-      const int32_t iy0 = FastFloor(gy);
-      const int q = 4 * std::min(kWeightBins - 1, static_cast<int>((gy - iy0) * kWeightBins));
-      const float w0 = wtable[q], w1 = wtable[q + 1], w2 = wtable[q + 2], w3 = wtable[q + 3];
-      const uint32_t k0 = (h + static_cast<uint32_t>(iy0 - 1) * kColumnStride) & kMask;
-      AddColumn(table, k0, w0, w1, w2, w3, w[j], &re[j], &im[j]);
+    // The table index and weight bin of each sample (vectorised), then the sums.
+    constexpr int kChunk = 64;
+    uint32_t k0[kChunk];
+    int q[kChunk];
+    for (int j0 = 0; j0 < n; j0 += kChunk) {
+      const int m = std::min(kChunk, n - j0);
+      for (int c = 0; c < m; ++c) {
+        const int j = j0 + c;
+        const uint32_t h = ColumnHashOf(FastFloor(g.gx0 + j * g.gdx), FastFloor(g.gz0 + j * g.gdz), g.seed32);
+        const double gy = g.gy0 + j * g.gdy;
+        const int32_t iy0 = FastFloor(gy);
+        q[c] = 8 * std::min(kWeightBins - 1, static_cast<int>((gy - iy0) * kWeightBins));
+        k0[c] = (h + static_cast<uint32_t>(iy0 - 1)) & kMask;
+      }
+      for (int c = 0; c < m; ++c) {
+        float sr, si;
+        ColumnSum(table + 2 * k0[c], wtable8 + q[c], &sr, &si);
+        re[j0 + c] += w[j0 + c] * sr;
+        im[j0 + c] += w[j0 + c] * si;
+      }
     }
   } else {
     for (int j = 0; j < n; ++j) {
       const uint32_t h = ColumnHashOf(FastFloor(g.gx0 + j * g.gdx), FastFloor(g.gz0 + j * g.gdz), g.seed32);
-      const uint32_t k = (h + static_cast<uint32_t>(FastFloor(g.gy0 + j * g.gdy)) * kColumnStride) & kMask;
+      const uint32_t k = (h + static_cast<uint32_t>(FastFloor(g.gy0 + j * g.gdy))) & kMask;
       re[j] += w[j] * table[2 * k];
       im[j] += w[j] * table[2 * k + 1];
     }
@@ -303,6 +312,30 @@ BIFURC_SIMD_CLONES void PowerToDb(const float* __restrict p, float* __restrict d
     float x;
     std::memcpy(&x, &bits, 4);
     db[j] = kTenLog10Of2 * FastLog2(x);
+  }
+}
+
+// att[k] = a p[k + 1] tt for k < n: the two-way loss along a run of one tissue from its step
+// loss's powers p.
+BIFURC_SIMD_CLONES void AttenuationRun(double a, const double* __restrict p, double tt, float* __restrict att, int n) {
+  for (int k = 0; k < n; ++k) att[k] = static_cast<float>(a * p[k + 1] * tt);
+}
+
+// out[v] = (sum over a < ky, b < kx, in that order, of in[b * stride + v * ky + a]) / (kx ky):
+// the area average of a block of kx lines by ky samples (lines `stride` apart), summed as
+// cv::resize's INTER_AREA sums a whole-factor block, so the same floats.
+BIFURC_SIMD_CLONES void AreaLine(const float* __restrict in, size_t stride, int kx, int ky, float* __restrict out,
+                                 int n) {
+  const float inv = 1.0f / static_cast<float>(kx * ky);
+  if (kx == 1 && ky == 2) {
+    for (int v = 0; v < n; ++v) out[v] = (in[2 * v] + in[2 * v + 1]) * inv;
+    return;
+  }
+  for (int v = 0; v < n; ++v) {
+    float sum = 0;
+    for (int a = 0; a < ky; ++a)
+      for (int b = 0; b < kx; ++b) sum += in[b * stride + static_cast<size_t>(v) * ky + a];
+    out[v] = sum * inv;
   }
 }
 
@@ -377,6 +410,13 @@ BModeSimulator::BModeSimulator(const ProbeConfig& probe, const UltrasoundConfig&
     impedance_[t] = p.impedance_mrayl;
     shadows_[t] = p.shadows;
   }
+  // Powers 0..ns of each tissue's two-way loss per sample.
+  atten_powers_.resize(static_cast<size_t>(kNumTissues) * (geo_.num_samples + 1));
+  for (int t = 0; t < kNumTissues; ++t) {
+    double* p = atten_powers_.data() + static_cast<size_t>(t) * (geo_.num_samples + 1);
+    p[0] = 1;
+    for (int k = 1; k <= geo_.num_samples; ++k) p[k] = p[k - 1] * step_atten_[t];
+  }
   // Realism (docs/ultrasound.md "Realism"): bright walls, lumen haze, texture,
   // reverberation and edge shadows.
   const RealismConfig& rc = config_.realism;
@@ -407,9 +447,10 @@ BModeSimulator::BModeSimulator(const ProbeConfig& probe, const UltrasoundConfig&
   }
 
   // Scatterer table: kTableSize circular complex values with E|a|^2 = 1, from the seed.
-  table_.resize(2 * kTableSize);
+  table_.resize(2 * (kTableSize + kTablePad));
   const uint64_t tsalt = Mix64(seed_ * 2 + 1);
   for (uint32_t k = 0; k < kTableSize; ++k) ComplexFromHash(Mix64(k ^ tsalt), &table_[2 * k], &table_[2 * k + 1]);
+  std::copy(table_.begin(), table_.begin() + 2 * kTablePad, table_.begin() + 2 * kTableSize);
   seed32_ = static_cast<uint32_t>(Mix64(seed_ * 2 + 3));
 
   noise_rms_ = ph.noise ? std::pow(10.0, config_.noise_db / 20) : 0;
@@ -451,7 +492,7 @@ uint32_t BModeSimulator::ColumnHash(int32_t ix, int32_t iz) const {
 }
 
 std::complex<float> BModeSimulator::ScattererAt(int32_t ix, int32_t iy, int32_t iz) const {
-  const uint32_t k = (ColumnHash(ix, iz) + static_cast<uint32_t>(iy) * kColumnStride) & (kTableSize - 1);
+  const uint32_t k = (ColumnHash(ix, iz) + static_cast<uint32_t>(iy)) & (kTableSize - 1);
   return {table_[2 * k], table_[2 * k + 1]};
 }
 
@@ -607,11 +648,10 @@ void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d
       while (j1 > j + 1 && reached(j1 - 1)) --j1;
       while (j1 < ns && !reached(j1)) ++j1;
     }
-    const double s = step_atten_[m], tt = t_trans;
-    for (int k = j; k < j1; ++k) {
-      a *= s;
-      att[k] = static_cast<float>(a * tt);
-    }
+    // a s^(k - j + 1) at sample k, from the powers of this tissue's step loss (independent
+    // products instead of a chain of dependent ones).
+    AttenuationRun(a, atten_powers_.data() + static_cast<size_t>(m) * (ns + 1), t_trans, att + j, j1 - j);
+    a *= atten_powers_[static_cast<size_t>(m) * (ns + 1) + (j1 - j)];
     std::memset(tissue + j, m, j1 - j);
     j = j1 - 1;
   }
@@ -619,7 +659,7 @@ void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d
 
 void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d& d, int line,
                                  const std::vector<std::array<float, 4>>& wtable,
-                                 BModeWorkspace* ws) const {
+                                 const std::vector<float>& wtable8, BModeWorkspace* ws) const {
   const int ns = geo_.num_samples;
   const double dz = geo_.sample_spacing_m;
   const float* att = ws->att.data() + static_cast<size_t>(line) * ns;
@@ -684,26 +724,28 @@ void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d
     SpeckleSumFromColumns(ray, ws->column_sums.data(), w, re, im, ns);
     return;
   }
-  SpeckleSum(ray, columns, table_.data(), wtable.front().data(), w, re, im, ns);
+  SpeckleSum(ray, columns, table_.data(), wtable8.data(), w, re, im, ns);
 }
 
-// The synthesizer's kernel: every stage of one frame in order (ray cast, speckle, attenuation,
-// PSFs, envelope, compression, resampling) over the workspace's per-line buffers, kept as one
-// function so that those buffers stay local to one pass (the per-stage times in BModeTimings
-// are taken here).
+// The synthesizer's kernel: every stage of one frame (ray cast, march, speckle, point
+// targets, axial PSF; then, as soon as its neighbours are through the axial PSF, a line's
+// lateral PSF, envelope and log compression; last the output image), line by line, so that a
+// line's buffers are still in the cache when its next stage reads them. Each stage does the
+// same arithmetic in the same order as one pass over the whole frame would (the per-stage times
+// in BModeTimings are taken here).
 void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d& X_LI,
                             uint64_t frame_index, const RenderOptions& options,
                             BModeWorkspace* ws, BModeFrame* out) const {
   const int nl = geo_.num_lines, ns = geo_.num_samples;
   const size_t n = static_cast<size_t>(nl) * ns;
   auto& sec = ws->timings.seconds;
-  ws->re.assign(n, 0.f);
-  ws->im.assign(n, 0.f);
+  ws->re.resize(n);
+  ws->im.resize(n);
   ws->tmp_re.resize(n);
   ws->tmp_im.resize(n);
   ws->att.resize(n);
   ws->tissue.resize(n);
-  ws->power.resize(n);
+  ws->power.resize(options.envelope ? n : static_cast<size_t>(ns));
   ws->speckle_weight.resize(ns);
   if (num_texture_slots_ > 0 && (ws->texture.size() != n * num_texture_slots_ ||
                                  ws->texture_owner.size() != static_cast<size_t>(nl))) {
@@ -733,29 +775,23 @@ void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d&
     }
     for (int k = 0; k < 4; ++k) wtable[q][k] = static_cast<float>(w[k] / std::sqrt(e2));
   }
+  // The same, each weight twice (real and imaginary parts of a node): ColumnSum's layout.
+  std::vector<float> wtable8(8 * kWeightBins);
+  for (int q = 0; q < kWeightBins; ++q)
+    for (int k = 0; k < 8; ++k) wtable8[8 * q + k] = wtable[q][k / 2];
 
-  // Per scanline: ray cast, march (attenuation, transmission, interface echoes), speckle.
   {
     const auto ts = Clock::now();
     scene.PrepareSlice(X_LI);  // counted with the ray casts it serves
     sec[BModeTimings::kRayCast] += Since(ts);
   }
-  for (int i = 0; i < nl; ++i) {
-    const Eigen::Vector3d o = X_LI * Eigen::Vector3d(geo_.LineX(i), top, 0);
-    auto t0 = Clock::now();
-    scene.CastRay(o, d, max_dist, &ws->hits);
-    auto t1 = Clock::now();
-    sec[BModeTimings::kRayCast] += std::chrono::duration<double>(t1 - t0).count();
-    MarchLine(scene, o, d, i, ws);
-    auto t2 = Clock::now();
-    sec[BModeTimings::kAttenuation] += std::chrono::duration<double>(t2 - t1).count();
-    if (config_.physics.speckle) SpeckleLine(o, d, i, wtable, ws);
-    sec[BModeTimings::kSpeckle] += Since(t2);
-  }
-
-  // Point targets: deposited at the nearest native sample, weighted by the slice profile and
-  // the two-way loss on their scanline.
-  auto t0 = Clock::now();
+  // Point targets, in the scene's order, by scanline: nearest native sample, slice-profile
+  // weight (deposited on their line after its speckle, weighted by its two-way loss there).
+  struct PointDeposit {
+    int line, sample;
+    double amplitude, phase;
+  };
+  std::vector<PointDeposit> points;
   const Eigen::Isometry3d X_IL = X_LI.inverse();
   for (const PointTarget& pt : scene.PointTargets()) {
     const Eigen::Vector3d p_I = X_IL * pt.p_L;
@@ -766,69 +802,109 @@ void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d&
     if (i < 0 || i >= nl || j < 0 || j >= ns) continue;
     const double e = p_I.z();
     const double w = std::exp(-e * e / (2 * sigma_e * sigma_e));
-    const double amp = pt.amplitude * point_amp_ * w * ws->att[static_cast<size_t>(i) * ns + j];
-    const double phase = two_k_ * ((j + 0.5) * geo_.sample_spacing_m - dist);
-    ws->re[static_cast<size_t>(i) * ns + j] += static_cast<float>(amp * std::cos(phase));
-    ws->im[static_cast<size_t>(i) * ns + j] += static_cast<float>(amp * std::sin(phase));
+    points.push_back({i, j, pt.amplitude * point_amp_ * w, two_k_ * ((j + 0.5) * geo_.sample_spacing_m - dist)});
   }
-  sec[BModeTimings::kAttenuation] += Since(t0);
 
-  // Axial PSF: complex convolution along each scanline (re, im -> tmp).
-  t0 = Clock::now();
-  for (int i = 0; i < nl; ++i) {
-    const size_t base = static_cast<size_t>(i) * ns;
-    AxialLine(axial_re_.data(), axial_im_.data(), ha_, ws->re.data() + base, ws->im.data() + base,
-              ws->tmp_re.data() + base, ws->tmp_im.data() + base, ns);
-  }
-  sec[BModeTimings::kPsfAxial] += Since(t0);
-
-  // Lateral PSF: real Gaussian across scanlines (tmp -> re, im), taps -hl..hl in that order,
-  // those whose source line lies outside the image left out.
-  t0 = Clock::now();
+  // The lateral taps of each output line: -hl..hl in that order, those whose source line lies
+  // outside the image left out.
   std::vector<float> taps(2 * hl_ + 1);
   std::vector<const float*> src_re(2 * hl_ + 1), src_im(2 * hl_ + 1);
-  for (int i = 0; i < nl; ++i) {
+  std::vector<float> lat_re(ns), lat_im(ns);
+  const uint64_t noise_salt = Mix64(Mix64(seed_ * 2 + 2) ^ frame_index);
+  const float nrms = static_cast<float>(noise_rms_);
+  ws->db_lines.create(nl, ns, CV_32FC1);
+  // Lateral PSF (tmp -> lat), receiver noise (keyed by seed, frame, sample), TGC, envelope
+  // power, log compression: 10 log10(power), of line l.
+  auto finish_line = [&](int l) {
+    auto t0 = Clock::now();
     int m = 0;
     for (int k = -hl_; k <= hl_; ++k) {
-      const int src = i - k;
+      const int src = l - k;
       if (src < 0 || src >= nl) continue;
       taps[m] = lateral_[k + hl_];
       src_re[m] = ws->tmp_re.data() + static_cast<size_t>(src) * ns;
       src_im[m] = ws->tmp_im.data() + static_cast<size_t>(src) * ns;
       ++m;
     }
-    const size_t base = static_cast<size_t>(i) * ns;
-    LateralLine(taps.data(), src_re.data(), src_im.data(), m, ws->re.data() + base, ws->im.data() + base, ns);
-  }
-  sec[BModeTimings::kPsfLateral] += Since(t0);
+    LateralLine(taps.data(), src_re.data(), src_im.data(), m, lat_re.data(), lat_im.data(), ns);
+    auto t1 = Clock::now();
+    sec[BModeTimings::kPsfLateral] += std::chrono::duration<double>(t1 - t0).count();
+    const size_t base = static_cast<size_t>(l) * ns;
+    float* power = ws->power.data() + (options.envelope ? base : 0);
+    EnvelopeLine(lat_re.data(), lat_im.data(), tgc_.data(), nrms, base, noise_salt, power, ns);
+    auto t2 = Clock::now();
+    sec[BModeTimings::kEnvelope] += std::chrono::duration<double>(t2 - t1).count();
+    PowerToDb(power, ws->db_lines.ptr<float>(l), ns);
+    sec[BModeTimings::kCompression] += Since(t2);
+  };
 
-  // Receiver noise (keyed by seed, frame, sample), TGC, envelope power.
-  t0 = Clock::now();
-  const uint64_t noise_salt = Mix64(Mix64(seed_ * 2 + 2) ^ frame_index);
-  const float nrms = static_cast<float>(noise_rms_);
+  // Per scanline: ray cast, march (attenuation, transmission, interface echoes), speckle,
+  // point targets, axial PSF (re, im -> tmp); then the lines whose lateral neighbours are done.
+  size_t next_point = 0;
+  std::stable_sort(points.begin(), points.end(),
+                   [](const PointDeposit& a, const PointDeposit& b) { return a.line < b.line; });
   for (int i = 0; i < nl; ++i) {
     const size_t base = static_cast<size_t>(i) * ns;
-    EnvelopeLine(ws->re.data() + base, ws->im.data() + base, tgc_.data(), nrms, base, noise_salt,
-                 ws->power.data() + base, ns);
+    const Eigen::Vector3d o = X_LI * Eigen::Vector3d(geo_.LineX(i), top, 0);
+    auto t0 = Clock::now();
+    scene.CastRay(o, d, max_dist, &ws->hits);
+    auto t1 = Clock::now();
+    sec[BModeTimings::kRayCast] += std::chrono::duration<double>(t1 - t0).count();
+    std::fill(ws->re.begin() + base, ws->re.begin() + base + ns, 0.f);
+    std::fill(ws->im.begin() + base, ws->im.begin() + base + ns, 0.f);
+    MarchLine(scene, o, d, i, ws);
+    auto t2 = Clock::now();
+    sec[BModeTimings::kAttenuation] += std::chrono::duration<double>(t2 - t1).count();
+    if (config_.physics.speckle) SpeckleLine(o, d, i, wtable, wtable8, ws);
+    auto t3 = Clock::now();
+    sec[BModeTimings::kSpeckle] += std::chrono::duration<double>(t3 - t2).count();
+    for (; next_point < points.size() && points[next_point].line == i; ++next_point) {
+      const PointDeposit& pd = points[next_point];
+      const double amp = pd.amplitude * ws->att[base + pd.sample];
+      ws->re[base + pd.sample] += static_cast<float>(amp * std::cos(pd.phase));
+      ws->im[base + pd.sample] += static_cast<float>(amp * std::sin(pd.phase));
+    }
+    auto t4 = Clock::now();
+    sec[BModeTimings::kAttenuation] += std::chrono::duration<double>(t4 - t3).count();
+    AxialLine(axial_re_.data(), axial_im_.data(), ha_, ws->re.data() + base, ws->im.data() + base,
+              ws->tmp_re.data() + base, ws->tmp_im.data() + base, ns);
+    sec[BModeTimings::kPsfAxial] += Since(t4);
+    if (i >= hl_) finish_line(i - hl_);
   }
-  sec[BModeTimings::kEnvelope] += Since(t0);
+  for (int l = std::max(0, nl - hl_); l < nl; ++l) finish_line(l);
 
-  // Log compression: 10 log10(power) mapped from [max - range, max] to [0, 255].
-  t0 = Clock::now();
-  ws->db_lines.create(nl, ns, CV_32FC1);
+  // The 8-bit native image (samples x lines), if asked for.
+  auto t0 = Clock::now();
   const float lo = static_cast<float>(config_.display_max_db - config_.dynamic_range_db);
   const float scale = static_cast<float>(255.0 / config_.dynamic_range_db);
-  for (int i = 0; i < nl; ++i)
-    PowerToDb(ws->power.data() + static_cast<size_t>(i) * ns, ws->db_lines.ptr<float>(i), ns);
-  cv::transpose(ws->db_lines, ws->db);
-  ws->db.convertTo(out->bmode_native, CV_8UC1, scale, -lo * scale);
+  const int kx = nl / geo_.out_width, ky = ns / geo_.out_height;
+  const bool whole_factors = kx >= 1 && ky >= 1 && kx * geo_.out_width == nl && ky * geo_.out_height == ns;
+  if (options.native || !whole_factors) cv::transpose(ws->db_lines, ws->db);
+  if (options.native) {
+    ws->db.convertTo(out->bmode_native, CV_8UC1, scale, -lo * scale);
+  } else {
+    out->bmode_native.release();
+  }
   sec[BModeTimings::kCompression] += Since(t0);
 
-  // Resample to the output grid (area average in dB; both grids edge to edge).
+  // Resample to the output grid (area average in dB; both grids edge to edge). When the native
+  // grid is a whole multiple of the output grid, the average of each block of kx lines by ky
+  // samples, summed line by line and sample by sample as cv::resize's INTER_AREA sums them,
+  // from the line-major image; otherwise cv::resize.
   t0 = Clock::now();
-  cv::Mat db_out;
-  cv::resize(ws->db, db_out, cv::Size(geo_.out_width, geo_.out_height), 0, 0, cv::INTER_AREA);
-  db_out.convertTo(out->bmode, CV_8UC1, scale, -lo * scale);
+  cv::Mat& db_out = ws->db_out;
+  if (whole_factors) {
+    // Line-major (output column u, row v), converted to 8 bits, then transposed.
+    db_out.create(geo_.out_width, geo_.out_height, CV_32FC1);
+    for (int u = 0; u < geo_.out_width; ++u)
+      AreaLine(ws->db_lines.ptr<float>(u * kx), static_cast<size_t>(ns), kx, ky, db_out.ptr<float>(u),
+               geo_.out_height);
+    db_out.convertTo(ws->bmode_lines, CV_8UC1, scale, -lo * scale);
+    cv::transpose(ws->bmode_lines, out->bmode);
+  } else {
+    cv::resize(ws->db, db_out, cv::Size(geo_.out_width, geo_.out_height), 0, 0, cv::INTER_AREA);
+    db_out.convertTo(out->bmode, CV_8UC1, scale, -lo * scale);
+  }
   sec[BModeTimings::kResample] += Since(t0);
 
   if (options.envelope) {

@@ -28,7 +28,7 @@ namespace bifurc {
 /// One simulated frame.
 struct BModeFrame {
   cv::Mat bmode;         ///< CV_8UC1, out_height x out_width (the segmentation grid)
-  cv::Mat bmode_native;  ///< CV_8UC1, samples_per_line x num_scanlines
+  cv::Mat bmode_native;  ///< CV_8UC1, samples_per_line x num_scanlines (only if requested)
   cv::Mat envelope;      ///< CV_32FC1 native, linear envelope after TGC (only if requested)
   cv::Mat mask;          ///< CV_16UC1 on the output grid, the scene's labels (only if requested)
 };
@@ -37,6 +37,7 @@ struct BModeFrame {
 struct RenderOptions {
   bool envelope = false;  ///< fill BModeFrame::envelope
   bool mask = true;       ///< fill BModeFrame::mask
+  bool native = true;     ///< fill BModeFrame::bmode_native (released otherwise)
 };
 
 /// Wall-clock seconds spent in each stage, accumulated over Render calls.
@@ -61,12 +62,14 @@ struct BModeTimings {
 /// Scratch buffers of one rendering thread.
 struct BModeWorkspace {
   std::vector<float> re, im, tmp_re, tmp_im;  ///< lines x samples, line-major
-  std::vector<float> power;                   ///< |s|^2 after TGC, lines x samples
+  std::vector<float> power;                   ///< |s|^2 after TGC, lines x samples (one line without envelope)
   std::vector<float> att;                     ///< two-way amplitude loss, lines x samples
   std::vector<uint8_t> tissue;                ///< tissue of each sample, lines x samples
   std::vector<float> speckle_weight;          ///< speckle weight of each sample of one line
   cv::Mat db_lines;                           ///< native log image (dB), lines x samples
   cv::Mat db;                                 ///< native log image (dB), samples x lines
+  cv::Mat db_out;                             ///< output log image (dB)
+  cv::Mat bmode_lines;                        ///< output image, lines x rows (before transposing)
   std::vector<Interface> hits;
   /// Realism texture cache (BModeSimulator::SpeckleLine): per scanline, the simulator and the
   /// exact origin and step in x_L, z_L of its samples; per textured tissue and sample (that
@@ -104,7 +107,7 @@ class BModeSimulator {
   /// The complex speckle scatterer amplitude of lattice node (ix, iy, iz): a deterministic
   /// function of the seed and the node, E|a|^2 = 1. Node (ix, iy, iz) sits at (ix c, iy dy,
   /// iz c) in L (c = inplane_node_spacing_m, dy = elevation_node_spacing_m); its value is entry
-  /// (H(ix, iz) + iy * stride) mod 2^15 of a seeded table of circular complex values.
+  /// (H(ix, iz) + iy) mod 2^15 of a seeded table of circular complex values.
   std::complex<float> ScattererAt(int32_t ix, int32_t iy, int32_t iz) const;
 
   /// Spacing (m) of the scatterer lattice along y_L (elevation columns) and in x_L, z_L.
@@ -115,7 +118,8 @@ class BModeSimulator {
   void MarchLine(const AcousticScene& scene, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
                  int line, BModeWorkspace* ws) const;
   void SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d& d, int line,
-                   const std::vector<std::array<float, 4>>& wtable, BModeWorkspace* ws) const;
+                   const std::vector<std::array<float, 4>>& wtable, const std::vector<float>& wtable8,
+                   BModeWorkspace* ws) const;
 
   uint32_t ColumnHash(int32_t ix, int32_t iz) const;
   // Backscatter modulation (amplitude factor) of textured tissue t at (x_L, z_L) (realism
@@ -134,10 +138,11 @@ class BModeSimulator {
   int ha_ = 0, hl_ = 0;
   std::array<float, kNumTissues> scatter_amp_{};  ///< speckle amplitude per tissue
   std::array<float, kNumTissues> step_atten_{};   ///< two-way amplitude factor per sample
+  std::vector<double> atten_powers_;  ///< per tissue, step_atten_^k for k = 0..num_samples
   std::array<double, kNumTissues> impedance_{};
   std::array<bool, kNumTissues> shadows_{};
   double interface_amp_ = 1, point_amp_ = 1, noise_rms_ = 0;
-  std::vector<float> table_;  ///< scatterer table: kTableSize complex entries, (re, im) interleaved
+  std::vector<float> table_;  ///< scatterer table: kTableSize complex entries, (re, im) interleaved, then the first 4 again
   uint32_t seed32_ = 0;
   std::vector<float> tgc_;  ///< per-sample amplitude gain (TGC and overall gain)
   // Realism (ultrasound.realism): which tissues are textured, and the artefact parameters in

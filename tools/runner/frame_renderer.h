@@ -29,6 +29,7 @@ class FrameRenderer {
       : s_(s), anatomy_(anatomy), poses_(poses), sim_(s.probe, s.ultrasound, s.seed), realism_(s.ultrasound.realism) {
     options_.envelope = o.keep_envelope;
     options_.mask = true;
+    options_.native = o.keep_native;
     if (realism_.enabled)
       lookalikes_ = PlaceLookalikes(*anatomy.phantom, realism_.lookalikes, s.ultrasound.vessel_wall_mm * 1e-3, s.seed);
     // Colour Doppler (ultrasound.doppler): the flow of the anatomy's trees; the B-mode is not touched.

@@ -32,7 +32,9 @@ std::vector<StageDeclaration> MakeDeclarations() {
   std::vector<StageDeclaration> d;
   // Anatomy: the drawn trees (seed, phantom), meshed where the scan can image them, and the
   // acoustic scene over them (the wall thickness).
-  d.push_back({Stage::kAnatomy, "anatomy", "v3", {},
+  // v4 (issue 45): the meshes enclose the lumens (coarser away from junctions and thin
+  // lumens) and every crossing lies on the implicit surface (docs/phantoms.md).
+  d.push_back({Stage::kAnatomy, "anatomy", "v4", {},
                {{"seed", nullptr}, {"phantom", nullptr}, {"ultrasound.vessel_wall_mm", nullptr}},
                {{"mesh_extent",
                  {"scan", "probe"},
@@ -58,7 +60,9 @@ std::vector<StageDeclaration> MakeDeclarations() {
                    return std::string(std::istreambuf_iterator<char>(in), {});
                  }}}});
   // Frames: the synthesizer over the anatomy at the poses; which extra images a run keeps.
-  d.push_back({Stage::kFrames, "frames", "v3", {Stage::kAnatomy, Stage::kPoses},
+  // v4 (issue 45): the scatterer table's layout, the attenuation's products, the colour
+  // Doppler's per-pixel draws (docs/benchmarks.md, "Third round").
+  d.push_back({Stage::kFrames, "frames", "v4", {Stage::kAnatomy, Stage::kPoses},
                {{"seed", nullptr}, {"probe", nullptr}, {"ultrasound", nullptr}},
                {{"kept_images",
                  {},
