@@ -10,6 +10,7 @@
 #include "pipeline/core/random.h"
 #include "pipeline/core/small_helpers.h"
 #include "pipeline/segmentation/backends.h"
+#include "pipeline/core/command.h"
 #include "sim/calibration/wire_calibration_sim.h"
 #include "sim/robot/scan_simulator.h"
 #include "tools/runner/frame_renderer.h"
@@ -159,9 +160,19 @@ std::shared_ptr<const NeedleStage> MakeNeedle(const Scenario& s, const AnatomySt
     si.pixel_x_m = g.pixel_x_m;
     si.pixel_y_m = g.pixel_y_m;
     si.seed = s.seed ^ kNeedleStream;
+    // A backend from outside segments the site image as it segmented the sweep: the same
+    // function, or its command run on a folder of this one image (frame number `index`).
+    si.external = o.segmenter;
+    si.name = (o.name.empty() ? "sweep-seed" + std::to_string(s.seed) : o.name) + "-needle-site";
+    si.frame_numbers = {static_cast<int>(index - 1)};
+    si.cancel = o.cancel;
     n->site_bmode = frame.bmode.clone();
     n->site_labels = frame.mask.clone();
-    n->site_mask = SegmentMore(s.segmentation, si, segmentation.output).at(0);
+    try {
+      n->site_mask = SegmentMore(s.segmentation, si, segmentation.output).at(0);
+    } catch (const CommandCancelled&) {
+      throw RunCancelled();
+    }
     return n->site_mask;
   };
   n->plan = PlanNeedle(in, s.needle);

@@ -4,6 +4,8 @@
 // recorded sweep.
 #include <gtest/gtest.h>
 
+#include "pipeline/scoring/metrics.h"
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -21,10 +23,17 @@ json LoadJson(const std::string& path) {
   return json::parse(in);
 }
 
-// Metrics without those of the segmentation (bifurc score has none).
+// Metrics without those of the segmentation, the needle and the diagnosis (bifurc score has
+// predictions only: no masks, no anatomy to send a needle through, no stages to attribute).
 json WithoutSegmentation(json m) {
   m.erase("mean_iou");
   m.erase("mean_dice");
+  for (const RunMetric& x : RunMetricList()) {
+    const std::string& n = x.name;
+    if (x.applies || n.rfind("fp_", 0) == 0 || n.rfind("error_", 0) == 0 || n == "failure_cause" ||
+        n == "target_lost_at")
+      m.erase(n);
+  }
   return m;
 }
 
@@ -98,7 +107,7 @@ TEST_F(OutsideCli, ScoreGivesARunsMetricsFromItsPredictionsAndSweep) {
   EXPECT_NE(s.out.find("coverage: the sweep's true image planes (true_poses.csv)"), std::string::npos) << s.out;
   const json run = LoadJson(P("run") + "/result.json");
   const json score = LoadJson(P("score") + "/result.json");
-  ExpectSameJson(score["metrics"], WithoutSegmentation(run["metrics"]), 1e-9, "metrics");
+  ExpectSameJson(WithoutSegmentation(score["metrics"]), WithoutSegmentation(run["metrics"]), 1e-9, "metrics");
   EXPECT_EQ(score["score"]["truth"], run["score"]["truth"]);
   // Without the sweep: every truth counts as covered; the target's outcome is the same here.
   const CliRun n = Cli("score " + P("run") + "/predictions.json --truth " + P("run") + "/ground_truth.json --out " +

@@ -69,7 +69,10 @@ def test_a_segmenter_of_shifted_labels_gives_the_iou_computed_here(bifurc, base)
         calls.append((frames.shape, frames.dtype, info["pixel_spacing_mm"]))
         return np.stack([shifted(m, k) for m in exact]).astype(np.uint8) * 255
 
-    r = bifurc.run(DEFAULT, set=SWEEP, jobs=2, segmenter=segmenter)
+    # This segmenter answers with the sweep's own labels whatever it is given, so the needle (which
+    # segments its two site images with the same function) is left out here.
+    no_needle = {**SWEEP, "needle.enabled": False}
+    r = bifurc.run(DEFAULT, set=no_needle, jobs=2, segmenter=segmenter)
     assert len(calls) == 1 and calls[0][0] == base.frames().shape and calls[0][1] == np.uint8
     assert calls[0][2] == pytest.approx(tuple(base.sweep()["pixel_spacing_mm"]))
     expected = []
@@ -83,9 +86,26 @@ def test_a_segmenter_of_shifted_labels_gives_the_iou_computed_here(bifurc, base)
     assert r.result["segmentation"]["function"].endswith("segmenter")
     # The same masks as bool, as uint16 labels and as a list give the same run.
     for convert in (lambda m: m, lambda m: m.astype(np.uint16) * 7, list):
-        r2 = bifurc.run(DEFAULT, set=SWEEP, jobs=2,
+        r2 = bifurc.run(DEFAULT, set=no_needle, jobs=2,
                         segmenter=lambda f, i: convert(np.stack([shifted(m, k) for m in exact])))
         assert np.array_equal(r2.iou(), r.iou())
+
+
+def test_the_needle_segments_its_site_images_with_the_same_function(bifurc, base):
+    shapes = []
+
+    def segmenter(frames, info):  # the exact vessel mask of each frame it is given, found by its bytes
+        shapes.append(frames.shape)
+        by_bytes = {f.tobytes(): m for f, m in zip(base.frames(), base.labels() > 0)}
+        return np.stack([by_bytes.get(f.tobytes(), np.zeros(f.shape, bool)) for f in frames]).astype(np.uint8)
+
+    r = bifurc.run(DEFAULT, set=SWEEP, jobs=2, segmenter=segmenter)
+    h, w = base.frames().shape[1:]
+    assert shapes[0] == base.frames().shape and shapes[1:] == [(1, h, w)]  # site image 1 only: no artery there
+    # Site images are new images (no sweep frame has their bytes): all-background masks, so the
+    # robot finds no artery there and sends no needle, and says so.
+    assert r.metrics["needle_sent"] is False
+    assert "no vessel" in r.result["needle"]["plan"]["not_sent"]
 
 
 def test_a_method_returning_the_carina_moved_by_an_offset_scores_that_offset(bifurc, base):
@@ -226,12 +246,19 @@ def test_the_example_method_scores_the_same_through_the_command_python_and_bifur
         "--quiet")
     predictions = split_baseline.method(split_baseline.read_sweep(str(out / "sweep")))
     direct = bifurc.score(predictions, str(out / "ground_truth.json"), sweep=str(out / "sweep"))
-    harness = {k: v for k, v in py.metrics.items() if k not in ("mean_iou", "mean_dice")}
-    assert_same_metrics(direct["metrics"], harness, tol=1e-9)
+    # bifurc score has predictions only: no masks, no anatomy for the needle, no stages to diagnose.
+    needle = {"needle_sent", "cannulation_success", "low_stick", "high_stick", "vein_crossed", "back_wall_crossed",
+              "needle_miss", "puncture_to_carina_mm", "puncture_over_femoral_head"}
+
+    def scored(metrics):
+        return {k: v for k, v in metrics.items() if k not in ("mean_iou", "mean_dice") and k not in needle
+                and not k.startswith(("fp_", "error_")) and k not in ("failure_cause", "target_lost_at")}
+    harness = scored(py.metrics)
+    assert_same_metrics(scored(direct["metrics"]), harness, tol=1e-9)
     # And the run's own predictions.json (BIFURC's) through bifurc score equal the run's metrics.
     run_metrics = load_json(out / "result.json")["metrics"]
     again = bifurc.score(str(out / "predictions.json"), str(out / "ground_truth.json"), sweep=str(out / "sweep"))
-    assert_same_metrics(again["metrics"], {k: v for k, v in run_metrics.items() if k not in ("mean_iou", "mean_dice")}, tol=1e-9)
+    assert_same_metrics(scored(again["metrics"]), scored(run_metrics), tol=1e-9)
 
 
 def test_a_suite_of_two_methods_compares_them_on_the_same_anatomies(bifurc, tmp_path):

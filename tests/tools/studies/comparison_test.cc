@@ -124,7 +124,7 @@ TEST(Comparison, ASuiteOfTwoMethodsIsTabledByArmAndPairedByAnatomy) {
   std::vector<std::string> names;
   for (const json& m : c["metrics"]) names.push_back(m["name"]);
   EXPECT_EQ(names, (std::vector<std::string>{"target_bifurcation_error_mm", "false_positives", "success",
-                                             "insertion_hit", "mean_iou"}));
+                                             "insertion_hit", "mean_iou", "cannulation_success"}));
   EXPECT_NE(ComparisonText(c).find("arm 2: method.backend=command (4 runs)"), std::string::npos) << ComparisonText(c);
 }
 
