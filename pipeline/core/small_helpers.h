@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,13 @@ inline double SecondsSince(std::chrono::steady_clock::time_point t0) {
 inline int FindRoot(std::vector<int>& parent, int i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
   return i;
+}
+
+/// `v` with `digits` decimals ("%.*f"), for sentences and tables.
+inline std::string Fixed(double v, int digits = 1) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
+  return buf;
 }
 
 /// A finite number as JSON; NaN and infinities as null.

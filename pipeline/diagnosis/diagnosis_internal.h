@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "pipeline/core/small_helpers.h"
 #include "pipeline/diagnosis/diagnosis.h"
 
 namespace bifurc::diagnosis_internal {
@@ -75,7 +76,7 @@ class Context {
 /// Numbers as a scenario would hold them: %.10g.
 std::string Number(double v);
 /// A number with `digits` decimals, for sentences.
-std::string Fixed(double v, int digits = 1);
+using internal::Fixed;
 
 /// The target's trail (diagnosis_trail.cc).
 TargetTrail TrailOf(const Context& c);

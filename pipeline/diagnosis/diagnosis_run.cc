@@ -63,11 +63,6 @@ std::string Number(double v) {
   return buf;
 }
 
-std::string Fixed(double v, int digits) {
-  char buf[48];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
 
 // --- The shared context ----------------------------------------------------------------------
 

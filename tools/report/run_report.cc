@@ -37,11 +37,7 @@ std::string FrameName(int k, const char* ext) {
 
 using internal::PointMmJson;
 
-std::string Fixed(double v, int digits = 1) {
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(digits) << v;
-  return os.str();
-}
+using internal::Fixed;
 
 // The needle in result.json (docs/needle.md): the plan as the robot believed it, the needle as
 // executed, and its outcome.

@@ -106,13 +106,6 @@ std::vector<NeedleCrossing> CrossingsOf(const AnatomyStage& anatomy, const Eigen
   return out;
 }
 
-Eigen::Isometry3d ToPose(const CalibrationConfig& c) { return c.ToPose(); }
-
-std::string Mm(double m, int digits) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, m * 1e3);
-  return buf;
-}
 
 }  // namespace
 
@@ -124,7 +117,7 @@ std::shared_ptr<const NeedleStage> MakeNeedle(const Scenario& s, const AnatomySt
   n->key = key;
   const bool robot = s.scan.poses == ScanPoses::kRobot;
   // The calibration the robot believes (sweep.yaml's) and the true one.
-  const Eigen::Isometry3d X_PI_believed = ToPose(poses.sweep.header.X_PI);
+  const Eigen::Isometry3d X_PI_believed = poses.sweep.header.X_PI.ToPose();
   const Eigen::Isometry3d X_PI_true =
       robot ? TrueImageInProbe(s.robot, s.scan, ImageGridOf(s.probe)) : X_PI_believed;
   // The leg at the insertion: where it was at the end of the sweep, then shifted.
@@ -196,8 +189,10 @@ std::shared_ptr<const NeedleStage> MakeNeedle(const Scenario& s, const AnatomySt
     const PhantomScene& scene = anatomy.phantom->scene();
     if (entry_L.y() < scene.scan_y_min_m || entry_L.y() > scene.scan_y_max_m)
       throw InputError("needle.guide_angle_deg: the needle's skin entry lies outside the leg at y_L = " +
-                       Mm(entry_L.y(), 1) + " mm, beyond the modelled " + Mm(scene.scan_y_min_m, 0) + " to " +
-                       Mm(scene.scan_y_max_m, 0) + " mm (a steeper guide angle enters closer to the site) (got " +
+                       internal::Fixed(entry_L.y() * 1e3, 1) + " mm, beyond the modelled " +
+                       internal::Fixed(scene.scan_y_min_m * 1e3, 0) + " to " +
+                       internal::Fixed(scene.scan_y_max_m * 1e3, 0) +
+                       " mm (a steeper guide angle enters closer to the site) (got " +
                        ValidationError::ToText(s.needle.guide_angle_deg) + ")");
     const double radius = 0.5 * NeedleOuterDiameterM(s.needle.gauge);
     n->crossings = CrossingsOf(anatomy, X_WL, n->entry_W, d, std::max(0.0, n->advance_m) + 0.04, radius);

@@ -95,10 +95,7 @@ std::vector<std::string> ArmNames(const std::vector<json>& settings) {
 }
 
 std::string Fixed(const json& v, int digits) {
-  if (v.is_null()) return "-";
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(digits) << v.get<double>();
-  return os.str();
+  return v.is_null() ? "-" : internal::Fixed(v.get<double>(), digits);
 }
 
 }  // namespace
