@@ -43,8 +43,21 @@ BIFURC_ENUM_NAMES(NeedleTarget, {NeedleTarget::kCentre, "centre"}, {NeedleTarget
 enum class NeedleChoice {
   kMostPairs,  ///< the one most track pairs support (ties: the earliest)
   kFirst,      ///< the earliest in the sweep
+  kLateral,    ///< the most lateral insertion point: the artery lies lateral of the vein (NAVeL)
 };
-BIFURC_ENUM_NAMES(NeedleChoice, {NeedleChoice::kMostPairs, "most_pairs"}, {NeedleChoice::kFirst, "first"});
+BIFURC_ENUM_NAMES(NeedleChoice, {NeedleChoice::kMostPairs, "most_pairs"}, {NeedleChoice::kFirst, "first"},
+                  {NeedleChoice::kLateral, "lateral"});
+
+/// Which vessel of the site image the robot takes for the artery.
+enum class NeedleSiteVessel {
+  kNearest,  ///< the region holding the insertion point (or the nearest to it)
+  /// That region, unless a vessel of at least a third of its area lies beside it on the lateral
+  /// side (within lateral_search_mm, depth within half that): then the nearest such one. In the
+  /// femoral triangle the artery lies lateral of the vein, so an insertion point BIFURC put on
+  /// the vein (a saphenofemoral junction taken for the bifurcation) moves to the artery.
+  kLateral,
+};
+BIFURC_ENUM_NAMES(NeedleSiteVessel, {NeedleSiteVessel::kNearest, "nearest"}, {NeedleSiteVessel::kLateral, "lateral"});
 
 /// Outer diameter of a needle of `gauge` (ISO 9626 nominal, regular wall), metres; 0 when the
 /// gauge has no entry (14 to 27 G have).
@@ -65,6 +78,8 @@ struct NeedleConfig {
   double artery_tenting_mm = 1.0;
   double vein_tenting_mm = 3.0;
   NeedleChoice choose = NeedleChoice::kMostPairs;
+  NeedleSiteVessel site_vessel = NeedleSiteVessel::kNearest;
+  double lateral_search_mm = 20;  ///< site_vessel lateral: how far beside the region to look
   /// Where the leg is at the insertion against where it was at the end of the sweep (subject
   /// motion between scan and insertion), mm in the leg's frame L.
   std::array<double, 3> leg_shift_mm{0, 0, 0};
@@ -91,7 +106,14 @@ struct NeedleConfig {
              Range::Closed(0, 20).Because("a few mm at most: the artery rolls away beyond that"));
     a->Visit("vein_tenting_mm", &vein_tenting_mm, "anterior venous wall indentation before puncture (mm)",
              Range::Closed(0, 30).Because("a vein at 5-15 mmHg can be pressed flat (its whole height)"));
-    a->Visit("choose", &choose, "most_pairs | first: which detected bifurcation the robot acts on");
+    a->Visit("choose", &choose,
+             "most_pairs | first | lateral (the most lateral insertion point): which detected bifurcation the "
+             "robot acts on");
+    a->Visit("site_vessel", &site_vessel,
+             "nearest (the region at the insertion point) | lateral (a vessel beside it on the lateral side, when "
+             "there is one: the artery lies lateral of the vein): the artery in the site image");
+    a->Visit("lateral_search_mm", &lateral_search_mm, "site_vessel lateral: how far beside the region to look (mm)",
+             Range::Closed(2, 40).Because("the CFV lies 6-16 mm medial of the CFA (centres)"));
     a->Visit("leg_shift_mm", &leg_shift_mm, "leg displacement between the end of the sweep and the insertion (mm, frame L)",
              Range::Closed(-100, 100).Because("a patient shifting on the table moves cm, not dm"));
     a->Visit("frames", &frames, "images at the insertion pose while the needle advances (--save needle)",

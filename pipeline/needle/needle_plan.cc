@@ -20,15 +20,38 @@ void NeedleConfig::Validate() const {
   if (NeedleOuterDiameterM(gauge) <= 0) throw ValidationError("gauge", "no such needle gauge (14 to 27 G)", gauge);
 }
 
-int ChooseBifurcation(const std::vector<Bifurcation>& bifurcations, NeedleChoice choice) {
+int ChooseBifurcation(const std::vector<Bifurcation>& bifurcations, NeedleChoice choice,
+                      const Eigen::Vector3d& lateral_W) {
   int best = -1;
+  auto lateral = [&](size_t i) { return bifurcations[i].insertion->point.p_W.dot(lateral_W); };
   for (size_t i = 0; i < bifurcations.size(); ++i) {
     if (!bifurcations[i].insertion) continue;
     if (best < 0) best = static_cast<int>(i);
     if (choice == NeedleChoice::kFirst) break;
-    if (bifurcations[i].pair_count > bifurcations[best].pair_count) best = static_cast<int>(i);
+    const bool better = choice == NeedleChoice::kLateral
+                            ? lateral(i) > lateral(best)
+                            : bifurcations[i].pair_count > bifurcations[best].pair_count;
+    if (better) best = static_cast<int>(i);
   }
   return best;
+}
+
+bool FindLateralVessel(const cv::Mat& mask, const Eigen::Vector2d& region_px, double area_px, int lateral_sign,
+                       double search_px, double axial_over_lateral, Eigen::Vector2d* centroid_px) {
+  BIFURC_CHECK(mask.type() == CV_8UC1);
+  cv::Mat binary = mask > 0, labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(binary, labels, stats, centroids, 8, CV_32S);
+  double best = std::numeric_limits<double>::infinity();
+  for (int r = 1; r < n; ++r) {
+    const Eigen::Vector2d c(centroids.at<double>(r, 0), centroids.at<double>(r, 1));
+    const double beside = lateral_sign * (c.x() - region_px.x());
+    const double depth = std::abs(c.y() - region_px.y()) * axial_over_lateral;
+    if (stats.at<int>(r, cv::CC_STAT_AREA) * 3 < area_px || beside <= 0.5 || beside > search_px ||
+        depth > 0.5 * search_px)
+      continue;
+    if (beside < best) best = beside, *centroid_px = c;
+  }
+  return std::isfinite(best);
 }
 
 bool FindArteryRegion(const cv::Mat& mask, const Eigen::Vector2d& near_px, double max_distance_px, double column_px,
@@ -97,7 +120,7 @@ Eigen::Isometry3d Shifted(const Eigen::Isometry3d& X, double dx, double dz) {
 
 NeedlePlan PlanNeedle(const NeedlePlanInput& in, const NeedleConfig& config) {
   NeedlePlan plan;
-  plan.bifurcation = ChooseBifurcation(in.bifurcations, config.choose);
+  plan.bifurcation = ChooseBifurcation(in.bifurcations, config.choose, in.lateral_W);
   if (plan.bifurcation < 0) {
     plan.not_sent = in.bifurcations.empty() ? "no bifurcation was found" : "no bifurcation has an insertion point";
     return plan;
@@ -129,6 +152,15 @@ NeedlePlan PlanNeedle(const NeedlePlanInput& in, const NeedleConfig& config) {
   if (!FindArteryRegion(first, {p1.x() / g.pixel_x_m, p1.y() / g.pixel_y_m}, max_px, u_centre, &c1, &area, &wall)) {
     plan.not_sent = "no vessel within 6 mm of the insertion point in the site image";
     return plan;
+  }
+  if (config.site_vessel == NeedleSiteVessel::kLateral) {
+    const int side = (plan.X_WI_first.linear().transpose() * in.lateral_W).x() >= 0 ? 1 : -1;
+    Eigen::Vector2d beside;
+    if (FindLateralVessel(first, c1, area, side, config.lateral_search_mm * 1e-3 / g.pixel_x_m,
+                          g.pixel_y_m / g.pixel_x_m, &beside)) {
+      plan.moved_lateral_mm = std::abs(beside.x() - c1.x()) * g.pixel_x_m * 1e3;
+      c1 = beside;
+    }
   }
   // Site image 2: the artery centred laterally; its centroid and anterior wall measured there.
   plan.X_WI_site = Shifted(plan.X_WI_first, (c1.x() - u_centre) * g.pixel_x_m, 0);

@@ -133,8 +133,18 @@ NeedleOutcome ClassifyNeedle(const Eigen::Vector3d& entry_W, const Eigen::Vector
     }
   }
   const bool in_parent = o.artery_punctured && o.punctured_artery == truth.parent.vessel;
+  // A branch's lumen is below the bifurcation wherever it is entered: a puncture between the
+  // centreline junction and the carina (positive along the branch's axis) is at the carina.
+  const bool in_branch = o.artery_punctured && std::any_of(truth.branches.begin(), truth.branches.end(),
+                                                           [&](const NeedleCentreline& b) {
+                                                             return b.vessel == o.punctured_artery;
+                                                           });
+  if (in_branch) {
+    o.puncture_to_carina_m = std::min(o.puncture_to_carina_m, 0.0);
+    o.puncture_to_cranial_limit_m = o.puncture_to_carina_m - truth.cranial_limit_m;
+  }
   const double d = o.puncture_to_carina_m;
-  o.low_stick = o.artery_punctured && std::isfinite(d) && d < 0;
+  o.low_stick = in_branch || (o.artery_punctured && std::isfinite(d) && d < 0);
   o.high_stick = o.artery_punctured && std::isfinite(d) && d > truth.cranial_limit_m;
   o.needle_miss = !o.artery_punctured;
   o.cannulation_success = in_parent && !o.low_stick && !o.high_stick && o.tip_in_lumen && !o.vein_crossed &&

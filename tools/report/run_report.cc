@@ -52,6 +52,7 @@ json NeedleJson(const NeedleStage& n, const NeedleOutcome& o) {
     plan["target_depth_mm"] = n.plan.target_depth_m * 1e3;
     plan["advance_mm"] = n.plan.advance_m * 1e3;
     plan["artery_area_px"] = n.plan.artery_area_px;
+    plan["moved_lateral_mm"] = n.plan.moved_lateral_mm;
   }
   json j = {{"plan", plan}, {"sent", o.sent}};
   if (!o.sent) return j;
@@ -90,13 +91,13 @@ json NeedleJson(const NeedleStage& n, const NeedleOutcome& o) {
 std::string NeedleSummary(const NeedleOutcome& o) {
   if (!o.sent) return "not sent (" + o.not_sent + ")";
   std::ostringstream os;
-  os << (o.cannulation_success ? "CFA cannulated" : o.low_stick ? "LOW STICK" : o.high_stick ? "HIGH STICK"
+  os << (o.cannulation_success ? o.punctured_artery + " cannulated" : o.low_stick ? "LOW STICK" : o.high_stick ? "HIGH STICK"
                                                    : o.needle_miss ? "MISSED the artery" : "NOT a clean cannulation");
   if (o.artery_punctured) {
     os << ": " << o.punctured_artery << " punctured ";
     if (std::isfinite(o.puncture_to_carina_m))
-      os << Fixed(o.puncture_to_carina_m * 1e3) << " mm " << (o.puncture_to_carina_m >= 0 ? "cranial" : "below")
-         << " of the carina";
+      os << Fixed(std::abs(o.puncture_to_carina_m) * 1e3) << " mm "
+         << (o.puncture_to_carina_m >= 0 ? "cranial of" : "below") << " the carina";
     if (o.over_femoral_head) os << (*o.over_femoral_head ? ", over the femoral head" : ", NOT over the femoral head");
   }
   if (!o.lumens_entered.empty()) {

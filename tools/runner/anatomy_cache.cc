@@ -253,17 +253,21 @@ bool WriteEntry(const std::string& path, const std::string& bytes, std::string* 
   return true;
 }
 
-GroundTruth TruthOf(const Scenario& s, const DrawnScene& drawn) {
+}  // namespace
+
+GroundTruth AnatomyTruthOf(const Scenario& s, const DrawnScene& drawn) {
   return ComputeGroundTruth(drawn.scene, {s.phantom.insertion_range_mm[0] * 1e-3, s.phantom.insertion_range_mm[1] * 1e-3},
                             s.phantom.insertion_step_mm * 1e-3);
 }
+
+namespace {
 
 // Meshes the trees while the (analytic) ground truth is computed in a thread.
 void Build(const Scenario& s, MeshedAnatomy* a, const std::atomic<bool>* cancel) {
   std::exception_ptr truth_error;
   std::thread truth_thread([&]() {
     try {
-      a->truth_L = TruthOf(s, a->drawn);
+      a->truth_L = AnatomyTruthOf(s, a->drawn);
     } catch (...) {
       truth_error = std::current_exception();
     }

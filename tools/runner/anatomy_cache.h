@@ -63,6 +63,10 @@ struct MeshedAnatomy {
 MeshedAnatomy LoadOrBuildAnatomy(const Scenario& s, const AnatomyCacheSettings& cache,
                                  const std::atomic<bool>* cancel = nullptr);
 
+/// The ground truth in L of scenario s's drawn anatomy (phantom.insertion_range_mm and
+/// insertion_step_mm), analytic: it needs no mesh.
+GroundTruth AnatomyTruthOf(const Scenario& s, const DrawnScene& drawn);
+
 /// The entry file name (16 hex digits + ".anatomy") of scenario s's anatomy.
 std::string AnatomyEntryName(const Scenario& s);
 

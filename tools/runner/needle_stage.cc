@@ -141,6 +141,7 @@ std::shared_ptr<const NeedleStage> MakeNeedle(const Scenario& s, const AnatomySt
   for (const SweepFrame& f : poses.sweep.frames) in.X_WI_sweep.push_back(f.X_WP * X_PI_believed);
   in.grid = {g.out_width, g.out_height, g.pixel_x_m, g.pixel_y_m};
   in.caudal_W = poses.X_WL.linear() * Eigen::Vector3d::UnitY();
+  in.lateral_W = poses.X_WL.linear() * Eigen::Vector3d::UnitX();  // a right leg (docs/frames.md)
   in.site_image = [&](const Eigen::Isometry3d& X_WI_believed) {
     const Eigen::Isometry3d X_WF = X_WI_believed * X_PI_believed.inverse();
     n->X_WI_site_true = X_WF * X_PI_true;

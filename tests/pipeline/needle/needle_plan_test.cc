@@ -248,6 +248,56 @@ TEST(NeedlePlan, SitesMovedBeyondTheSafeSegmentAreHighAndLowSticks) {
   EXPECT_FALSE(o.high_stick || o.cannulation_success);
 }
 
+TEST(NeedlePlan, ABranchEnteredAboveTheCarinaIsALowStick) {
+  // The SFA's lumen entered 2 mm down its axis from the centreline junction: cranial of the
+  // carina along that axis (the carina lies r / sin(a) = 5.2 mm below the junction), yet below
+  // the bifurcation, since the lumen is the branch's.
+  const YGeometry g = YGroundTruth(Y());
+  const double a = Y().half_angle_deg * M_PI / 180;
+  const Eigen::Vector3d p = g.junction_W + 2 * kMm * Eigen::Vector3d(-std::sin(a), std::cos(a), 0);
+  const Eigen::Vector3d d = Eigen::Vector3d(0, -1, -1).normalized();
+  const Eigen::Vector3d e = p - 20 * kMm * d;
+  NeedleCrossing in, out;
+  in.s_m = 20 * kMm, in.p_W = p, in.entering = true, in.vessel = "SFA", in.artery = true;
+  out = in;
+  out.s_m = 26 * kMm, out.p_W = e + out.s_m * d, out.entering = false;
+  const NeedleOutcome o = ClassifyNeedle(e, d, 23 * kMm, {in, out}, Truth(), {0, 0});
+  EXPECT_EQ(o.punctured_artery, "SFA");
+  EXPECT_TRUE(o.low_stick);
+  EXPECT_LE(o.puncture_to_carina_m, 0);
+  EXPECT_FALSE(o.cannulation_success);
+}
+
+TEST(NeedlePlan, TheLateralRuleMovesASiteOnTheVeinToTheArteryBesideIt) {
+  // The CFV 10 mm medial (-x) of the CFA, as deep; BIFURC's insertion point on the vein.
+  const TubeScene scene = Scene(true, -10, 20);
+  NeedleConfig c;
+  const double carina_y = YGroundTruth(Y()).carina_W.y() / kMm;
+  NeedlePlanInput in = Input(scene, carina_y - 30, -10);
+  NeedlePlan plan = PlanNeedle(in, c);
+  ASSERT_TRUE(plan.sent);
+  EXPECT_EQ(plan.moved_lateral_mm, 0);
+  NeedleOutcome o = Execute(scene, plan, Truth(), c);
+  EXPECT_TRUE(o.vein_crossed);
+  EXPECT_FALSE(o.cannulation_success);
+  c.site_vessel = NeedleSiteVessel::kLateral;
+  plan = PlanNeedle(in, c);
+  ASSERT_TRUE(plan.sent);
+  EXPECT_NEAR(plan.moved_lateral_mm, 10, 0.5);
+  EXPECT_NEAR(plan.target_W.x(), 0, 0.3 * kMm);
+  o = Execute(scene, plan, Truth(), c);
+  EXPECT_TRUE(o.cannulation_success);
+  // On the artery already, nothing lateral of it: it stays.
+  plan = PlanNeedle(Input(scene, carina_y - 30, 0), c);
+  EXPECT_EQ(plan.moved_lateral_mm, 0);
+  EXPECT_NEAR(plan.target_W.x(), 0, 0.3 * kMm);
+  // The rule follows the leg's lateral side: a left leg (lateral -x) takes the vein.
+  in = Input(scene, carina_y - 30, 0);
+  in.lateral_W = -Eigen::Vector3d::UnitX();
+  plan = PlanNeedle(in, c);
+  EXPECT_NEAR(plan.target_W.x(), -10 * kMm, 0.3 * kMm);
+}
+
 TEST(NeedlePlan, TentingDelaysThePunctureAndAFlatLumenIsTransfixed) {
   const TubeScene scene = Scene(false);
   NeedleConfig c;
@@ -295,6 +345,13 @@ TEST(NeedlePlan, TheRobotActsOnTheBifurcationMostPairsSupport) {
   EXPECT_EQ(ChooseBifurcation(b, NeedleChoice::kFirst), 0);
   b[0].insertion.reset();
   EXPECT_EQ(ChooseBifurcation(b, NeedleChoice::kFirst), 1);
+  // The most lateral insertion point (along lateral_W).
+  b[0].insertion = InsertionPoint{};
+  b[0].insertion->point.p_W = Eigen::Vector3d(0.004, 0, 0);
+  b[1].insertion->point.p_W = Eigen::Vector3d(-0.010, 0, 0);
+  b[2].insertion->point.p_W = Eigen::Vector3d(0.002, 0, 0);
+  EXPECT_EQ(ChooseBifurcation(b, NeedleChoice::kLateral, Eigen::Vector3d::UnitX()), 0);
+  EXPECT_EQ(ChooseBifurcation(b, NeedleChoice::kLateral, -Eigen::Vector3d::UnitX()), 1);
 }
 
 TEST(NeedlePlan, InPlaneAndAntegradeNeedlesComeFromTheirSides) {

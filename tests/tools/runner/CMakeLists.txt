@@ -6,3 +6,5 @@ bifurc_add_test(runner_test runner_test.cc bifurc::runner)
 # the on-disk anatomy cache (tools/runner/anatomy_cache.h), as a library and through bifurc
 bifurc_add_test(anatomy_cache_test anatomy_cache_test.cc bifurc::runner)
 bifurc_add_test(stage_keys_test stage_keys_test.cc bifurc::runner)
+# every shipped scenario images its insertion range and the needle's path on 50 anatomies
+bifurc_add_test(scenario_coverage_test scenario_coverage_test.cc bifurc::runner)
