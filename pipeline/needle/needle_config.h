@@ -77,8 +77,10 @@ struct NeedleConfig {
   /// Anterior wall indentation before the tip punctures it (docs/needle.md, "Tenting").
   double artery_tenting_mm = 1.0;
   double vein_tenting_mm = 3.0;
-  NeedleChoice choose = NeedleChoice::kMostPairs;
-  NeedleSiteVessel site_vessel = NeedleSiteVessel::kNearest;
+  // Both lateral: chosen on anatomies 2001-2030 and confirmed on 4001-4030 (docs/results.md,
+  // "The needle"), against most_pairs + nearest.
+  NeedleChoice choose = NeedleChoice::kLateral;
+  NeedleSiteVessel site_vessel = NeedleSiteVessel::kLateral;
   double lateral_search_mm = 20;  ///< site_vessel lateral: how far beside the region to look
   /// Where the leg is at the insertion against where it was at the end of the sweep (subject
   /// motion between scan and insertion), mm in the leg's frame L.

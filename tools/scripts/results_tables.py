@@ -3,7 +3,7 @@
 
     tools/scripts/results_tables.py [--bootstrap] SWEEP_DIR [SWEEP_DIR ...]
     tools/scripts/results_tables.py --brief SWEEP_DIR@KEY=V[,KEY=V...] [...]
-    tools/scripts/results_tables.py --paired KEY=A,B SWEEP_DIR [...]
+    tools/scripts/results_tables.py --paired KEY=A,B[;KEY=A,B...] [--metric=COLUMN] SWEEP_DIR [...]
     tools/scripts/results_tables.py --needle SWEEP_DIR [...]
     tools/scripts/results_tables.py --causes SWEEP_DIR [...]
 
@@ -16,7 +16,9 @@ The numbers are copied from aggregate.csv, never recomputed.
 successes under each, anatomies that succeed under one only, the exact two-sided sign test over
 those, false positives per scan under each (a paired comparison, for a default's choice), and
 the causes (failure_cause, docs/diagnosis.md) of the runs each value loses: the anatomies that
-succeed under the other value only, with the cause of their failure under this one.
+succeed under the other value only, with the cause of their failure under this one. Several
+KEY=A,B joined by `;` compare the configuration of all the A values against that of all the B
+values; --metric=COLUMN counts another 0/1 column of results.csv (e.g. cannulation_success).
 
 --causes: why runs failed, from results.csv's failure_cause (docs/diagnosis.md): one row per
 folder and configuration: runs, failed runs, then each cause that occurs in any row as a count
@@ -108,34 +110,45 @@ def table(folder, metrics=METRICS):
     return "\n".join(out)
 
 
-def paired_table(spec, folders):
+def paired_table(spec, folders, metric="success"):
     """KEY=A,B: per folder and per value of the other swept keys, the same anatomies under A and
     under B: how many succeed under each, how many change (A only / B only), the exact two-sided
-    sign test over the changed ones, and the false positives per scan under each."""
-    key, _, vals = spec.partition("=")
-    a, _, b = vals.partition(",")
-    if not key or not a or not b:
-        sys.exit(f"results_tables: --paired {spec}: expected KEY=A,B")
-    head = ["folder", "other keys", "anatomies", f"success {a}", f"success {b}", f"{a} only",
+    sign test over the changed ones, and the false positives per scan under each.
+    KEY1=A1,B1;KEY2=A2,B2 compares the configuration of every A against that of every B;
+    `metric` (a 0/1 column of results.csv) is what counts as a success."""
+    pairs = []
+    for part in spec.split(";"):
+        k, _, vals = part.partition("=")
+        va, _, vb = vals.partition(",")
+        if not k or not va or not vb:
+            sys.exit(f"results_tables: --paired {spec}: expected KEY=A,B[;KEY=A,B...]")
+        pairs.append((k, va, vb))
+    keys = [k for k, _, _ in pairs]
+    a = "+".join(va for _, va, _ in pairs)
+    b = "+".join(vb for _, _, vb in pairs)
+    head = ["folder", "other keys", "anatomies", f"{metric} {a}", f"{metric} {b}", f"{a} only",
             f"{b} only", "sign test p", f"FP/scan {a}", f"FP/scan {b}", f"{a} loses (cause under {a})",
             f"{b} loses (cause under {b})"]
     out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for folder in folders:
         with open(os.path.join(folder, "results.csv"), newline="") as f:
             rows = list(csv.DictReader(f))
-        if not rows or key not in rows[0]:
-            sys.exit(f"results_tables: {folder}/results.csv: no column {key}")
-        others = [k for k in rows[0] if "." in k and k != key]
+        for k in keys + [metric]:
+            if not rows or k not in rows[0]:
+                sys.exit(f"results_tables: {folder}/results.csv: no column {k}")
+        others = [k for k in rows[0] if "." in k and k not in keys]
         groups = {}
         for r in rows:
             g = tuple(r[k] for k in others)
-            groups.setdefault(g, {}).setdefault(r[key], {})[r["seed"]] = r
+            side = a if all(r[k] == va for k, va, _ in pairs) else b if all(r[k] == vb for k, _, vb in pairs) else None
+            if side is not None:
+                groups.setdefault(g, {}).setdefault(side, {})[r["seed"]] = r
         for g, by in groups.items():
             if a not in by or b not in by:
                 continue
             seeds = sorted(set(by[a]) & set(by[b]))
-            sa = [by[a][x]["success"] == "1" for x in seeds]
-            sb = [by[b][x]["success"] == "1" for x in seeds]
+            sa = [by[a][x][metric] == "1" for x in seeds]
+            sb = [by[b][x][metric] == "1" for x in seeds]
             only_a = sum(x and not y for x, y in zip(sa, sb))
             only_b = sum(y and not x for x, y in zip(sa, sb))
             n = only_a + only_b
@@ -312,9 +325,13 @@ def main(argv):
         print(causes_table(args[1:]))
         return
     if args[0] == "--paired":
+        metric = "success"
+        if len(args) >= 3 and args[2].startswith("--metric="):
+            metric = args[2].split("=", 1)[1]
+            del args[2]
         if len(args) < 3:
             sys.exit(__doc__.strip())
-        print(paired_table(args[1], args[2:]))
+        print(paired_table(args[1], args[2:], metric))
         return
     if brief:
         print(brief_table(args))

@@ -3,7 +3,7 @@
 # picks up its finished rows (rows.journal), a suite or table is skipped when its result.json
 # exists. Rerun the script after an interruption; remove a step's folder to redo it.
 #
-#   tools/scripts/study.sh [STEP...]      steps: fit labels table1 eval populations bdt iou pairs lag needle
+#   tools/scripts/study.sh [STEP...]      steps: fit labels table1 eval populations bdt iou pairs lag needle needle_faults
 #                                 vanishing tables (default: all, in this order)
 #
 # Seeds (docs/results.md, "Seeds"): fits 1001-1250 (pigs) and 1001-1016 (phantom); the learned
@@ -17,7 +17,7 @@ O=out/study
 C="--cache out/cache"
 mkdir -p "$O"
 steps=("$@")
-[ ${#steps[@]} -eq 0 ] && steps=(fit labels table1 eval populations bdt iou pairs lag needle vanishing tables)
+[ ${#steps[@]} -eq 0 ] && steps=(fit labels table1 eval populations bdt iou pairs lag needle needle_faults vanishing tables)
 
 # The paper's Table I as targets of the fits (7 subjects: sd/sqrt(7) for means, the binomial and
 # Poisson standard errors for the rates, sd/sqrt(2(n-1)) for the sd).
@@ -196,6 +196,32 @@ needle() {
   "$b" sweep scenarios/default.yaml --param seed=2001..2030 $B $PIG_PROFILE $C --no-figures --quiet --out "$O/needle-human"
   "$b" sweep scenarios/pig_paper.yaml --param seed=2001..2030 --param needle.guide_angle_deg=30,45,60 \
     --param needle.target=centre,anterior_wall $C --no-figures --quiet --out "$O/needle-guide"
+  # The site rule (needle.site_vessel, needle.choose): chosen on 2001-2030, confirmed on 4001-4030.
+  local R="--param needle.site_vessel=nearest,lateral --param needle.choose=most_pairs,lateral $B"
+  for seeds in 2001..2030 4001..4030; do
+    local tag=${seeds%%.*}
+    "$b" sweep scenarios/default.yaml --param seed=$seeds $R $PIG_PROFILE $C --no-figures --quiet --out "$O/needle-rule$tag-human"
+    "$b" sweep scenarios/pig_paper.yaml --param seed=$seeds $R $PIG_PROFILE $C --no-figures --quiet --out "$O/needle-rule$tag-pig_paper"
+    "$b" sweep scenarios/pig.yaml --param seed=$seeds $R $PIG_PROFILE $C --no-figures --quiet --out "$O/needle-rule$tag-pig"
+    "$b" sweep scenarios/phantom.yaml --param seed=$seeds $R $PHANTOM_PROFILE $C --no-figures --quiet --out "$O/needle-rule$tag-phantom"
+  done
+}
+
+needle_faults() {
+  # What reaches the needle on the robot (issue 41): the paper-like pigs scanned by the MuJoCo
+  # UR3e (scan.poses robot), exact masks so that only the fault varies, held-out anatomies
+  # 2001-2030: the calibration's rotation about the image normal z_I (in plane: moves the target
+  # laterally by depth x angle) and about the lateral axis x_I (tilts the plane along the leg),
+  # 0-5 deg; the pose delay 0-100 ms; the leg's shift between the sweep and the insertion,
+  # laterally (x_L) 0-8 mm and along the leg (y_L) 0-20 mm.
+  local F="scenarios/pig_paper.yaml --set scan.poses=robot --param seed=2001..2030 $C --no-figures --quiet"
+  for a in 0 1 2 3 4 5; do
+    "$b" sweep $F --set "scan.faults.calibration_rotation_deg=[0,0,$a]" --out "$O/nf-rotz-$a"
+    [ "$a" = 0 ] || "$b" sweep $F --set "scan.faults.calibration_rotation_deg=[$a,0,0]" --out "$O/nf-rotx-$a"
+  done
+  "$b" sweep $F --param scan.faults.pose_delay_ms=0,25,50,75,100 --out "$O/nf-delay"
+  for d in 1 2 3 4 6 8; do "$b" sweep $F --set "needle.leg_shift_mm=[$d,0,0]" --out "$O/nf-shiftx-$d"; done
+  for d in 5 10 20; do "$b" sweep $F --set "needle.leg_shift_mm=[0,$d,0]" --out "$O/nf-shifty-$d"; done
 }
 
 tables() {
@@ -246,8 +272,9 @@ for s in "${steps[@]}"; do
     lag) lag ;;
     labels) labels ;;
     needle) needle ;;
+    needle_faults) needle_faults ;;
     vanishing) vanishing ;;
     tables) tables ;;
-    *) echo "study: unknown step $s (fit labels table1 eval populations bdt iou pairs lag needle vanishing tables)"; exit 2 ;;
+    *) echo "study: unknown step $s (fit labels table1 eval populations bdt iou pairs lag needle needle_faults vanishing tables)"; exit 2 ;;
   esac
 done

@@ -272,6 +272,7 @@ TEST(NeedlePlan, TheLateralRuleMovesASiteOnTheVeinToTheArteryBesideIt) {
   // The CFV 10 mm medial (-x) of the CFA, as deep; BIFURC's insertion point on the vein.
   const TubeScene scene = Scene(true, -10, 20);
   NeedleConfig c;
+  c.site_vessel = NeedleSiteVessel::kNearest;
   const double carina_y = YGroundTruth(Y()).carina_W.y() / kMm;
   NeedlePlanInput in = Input(scene, carina_y - 30, -10);
   NeedlePlan plan = PlanNeedle(in, c);
