@@ -4,7 +4,7 @@
     tools/scripts/results_tables.py [--bootstrap] SWEEP_DIR [SWEEP_DIR ...]
     tools/scripts/results_tables.py --brief SWEEP_DIR@KEY=V[,KEY=V...] [...]
     tools/scripts/results_tables.py --paired KEY=A,B[;KEY=A,B...] [--metric=COLUMN] SWEEP_DIR [...]
-    tools/scripts/results_tables.py --needle SWEEP_DIR [...]
+    tools/scripts/results_tables.py --needle [--one] SWEEP_DIR [...]
     tools/scripts/results_tables.py --causes SWEEP_DIR [...]
 
 For each folder, one table: a row per configuration of aggregate.csv (the swept values, then
@@ -32,6 +32,8 @@ each folder below it.
 --needle: the needle's columns instead (docs/needle.md): runs, insertion hits, needles sent,
 cannulation success with its 95 % Wilson interval, low and high sticks, vein and back-wall
 crossings and misses over the needles sent (copied from aggregate.csv).
+
+--one: every folder's configurations in one table (a row per folder and configuration).
 
 --bootstrap: a second table per folder with 95 % percentile-bootstrap intervals of the success
 rate, false positives per scan, insertion-hit rate (over runs with a covered target and a
@@ -107,6 +109,24 @@ def table(folder, metrics=METRICS):
             chosen = ", ".join(f"{k} ({n} folds)" for k, n in sorted(picks.items(), key=lambda kv: -kv[1]))
             out += ["", f"Leave-one-out over {len(folds)} anatomies: mean in-sample success "
                     f"{ins:.2f}, held-out success {held:.2f}; chosen: {chosen}."]
+    return "\n".join(out)
+
+
+def one_table(folders, metrics=METRICS):
+    """Every folder's configurations in one table: the folder, its swept values, the metrics."""
+    head = ["folder", "configuration"] + [m[1] for m in metrics]
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for folder in folders:
+        path = os.path.join(folder, "aggregate.csv")
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+        if not rows:
+            sys.exit(f"results_tables: {path}: no configurations")
+        swept = _swept(rows)
+        for r in rows:
+            config = ", ".join(f"{k.split('.')[-1]}={r[k]}" for k in swept) or "-"
+            cells = [f"`{os.path.basename(folder)}`", config] + [fmt(spec, r.get(key, "")) for key, _, spec in metrics]
+            out.append("| " + " | ".join(cells) + " |")
     return "\n".join(out)
 
 
@@ -316,7 +336,8 @@ def main(argv):
     boot = "--bootstrap" in args
     brief = "--brief" in args
     needle = "--needle" in args
-    args = [a for a in args if a not in ("--bootstrap", "--brief", "--needle")]
+    one = "--one" in args
+    args = [a for a in args if a not in ("--bootstrap", "--brief", "--needle", "--one")]
     if not args:
         sys.exit(__doc__.strip())
     if args[0] == "--causes":
@@ -335,6 +356,9 @@ def main(argv):
         return
     if brief:
         print(brief_table(args))
+        return
+    if one:
+        print(one_table(args, NEEDLE_METRICS if needle else METRICS))
         return
     parts = []
     for d in args:

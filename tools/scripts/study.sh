@@ -183,19 +183,21 @@ lag() {
 }
 
 needle() {
-  # The needle (issue 41, docs/needle.md): 30 paper-like pigs of the evaluation settings
-  # (paper_pigs_eval.yaml's keys), every preset with exact and degraded masks, and the guide's
+  # The needle (issue 41, docs/needle.md): the 50 paper-like pigs of the evaluation settings
+  # (paper_pigs_eval.yaml's keys, 2001-2050), every preset with every backend, and the guide's
   # angle and target depth, on held-out anatomies 2001-2030.
   local EVAL="--set segmentation.backend=degraded $PIG_PROFILE --set scoring.label_along_sweep_sd_mm=8 \
     --set scoring.label_in_plane_sd_mm=0 $RULE"
-  "$b" sweep scenarios/pig_paper.yaml --param seed=2001..2030 $EVAL $C --no-figures --quiet --out "$O/needle-eval"
-  local B="--param segmentation.backend=oracle,degraded"
+  "$b" sweep scenarios/pig_paper.yaml --param seed=2001..2050 $EVAL $C --no-figures --quiet --out "$O/needle-eval"
+  local B="--param segmentation.backend=oracle,classical,learned,degraded"
   "$b" sweep scenarios/pig_paper.yaml --param seed=2001..2030 $B $PIG_PROFILE $C --no-figures --quiet --out "$O/needle-pig_paper"
   "$b" sweep scenarios/pig.yaml --param seed=2001..2030 $B $PIG_PROFILE $C --no-figures --quiet --out "$O/needle-pig"
   "$b" sweep scenarios/phantom.yaml --param seed=2001..2030 $B $PHANTOM_PROFILE $C --no-figures --quiet --out "$O/needle-phantom"
   "$b" sweep scenarios/default.yaml --param seed=2001..2030 $B $PIG_PROFILE $C --no-figures --quiet --out "$O/needle-human"
   "$b" sweep scenarios/pig_paper.yaml --param seed=2001..2030 --param needle.guide_angle_deg=30,45,60 \
     --param needle.target=centre,anterior_wall $C --no-figures --quiet --out "$O/needle-guide"
+  "$b" sweep scenarios/default.yaml --param seed=2001..2030 --param needle.guide_angle_deg=30,45,60 \
+    --param needle.target=centre,anterior_wall $C --no-figures --quiet --out "$O/needle-guide-human"
   # The site rule (needle.site_vessel, needle.choose): chosen on 2001-2030, confirmed on 4001-4030.
   local R="--param needle.site_vessel=nearest,lateral --param needle.choose=most_pairs,lateral $B"
   for seeds in 2001..2030 4001..4030; do
@@ -224,6 +226,22 @@ needle_faults() {
   for d in 5 10 20; do "$b" sweep $F --set "needle.leg_shift_mm=[0,$d,0]" --out "$O/nf-shifty-$d"; done
 }
 
+needle_tables() {
+  # The needle's tables (steps needle and needle_faults) into $O/needle*.md.
+  tools/scripts/results_tables.py --needle --one "$O"/needle-eval "$O"/needle-pig_paper "$O"/needle-pig \
+    "$O"/needle-phantom "$O"/needle-human > "$O/needle.md"
+  tools/scripts/results_tables.py --needle --one "$O"/needle-guide "$O"/needle-guide-human > "$O/needle_guide.md"
+  for tag in 2001 4001; do
+    tools/scripts/results_tables.py --paired "needle.site_vessel=nearest,lateral;needle.choose=most_pairs,lateral" \
+      --metric=cannulation_success "$O"/needle-rule$tag-{human,pig_paper,pig,phantom} > "$O/needle_rule$tag.md"
+  done
+  local nf=()
+  for d in "$O"/nf-rotz-{0,1,2,3,4,5} "$O"/nf-rotx-{1,2,3,4,5} "$O"/nf-delay "$O"/nf-shiftx-{1,2,3,4,6,8} "$O"/nf-shifty-{5,10,20}; do
+    [ -f "$d/aggregate.csv" ] && nf+=("$d")
+  done
+  [ ${#nf[@]} -gt 0 ] && tools/scripts/results_tables.py --needle --one "${nf[@]}" > "$O/needle_faults.md"
+}
+
 tables() {
   tools/scripts/results_tables.py --bootstrap "$O"/pop-pig_paper "$O"/pop-pig "$O"/pop-phantom "$O"/pop-human > "$O/populations.md"
   tools/scripts/results_tables.py "$O"/bdt-pig_paper "$O"/bdt-pig "$O"/bdt-phantom "$O"/bdt-human > "$O/bdt.md"
@@ -239,8 +257,7 @@ tables() {
   tools/scripts/study_ruleout.py "$O"/fit1-pig "$O"/fit2-pig > "$O/ruleout.md"
   tools/scripts/results_tables.py --bootstrap "$O"/lag-pig_paper > "$O/lag.md"
   tools/scripts/results_tables.py "$O"/fit5-labels > "$O/labels.md"
-  tools/scripts/results_tables.py --needle "$O"/needle-eval "$O"/needle-pig_paper "$O"/needle-pig "$O"/needle-phantom \
-    "$O"/needle-human "$O"/needle-guide > "$O/needle.md"
+  needle_tables
   for p in pig_paper pig phantom human; do
     [ -f "$O/bdt-$p/sweep_heatmap.png" ] && cp "$O/bdt-$p/sweep_heatmap.png" "docs/figures/results_bdt_$p.png"
   done
@@ -273,8 +290,9 @@ for s in "${steps[@]}"; do
     labels) labels ;;
     needle) needle ;;
     needle_faults) needle_faults ;;
+    needle_tables) needle_tables ;;
     vanishing) vanishing ;;
     tables) tables ;;
-    *) echo "study: unknown step $s (fit labels table1 eval populations bdt iou pairs lag needle needle_faults vanishing tables)"; exit 2 ;;
+    *) echo "study: unknown step $s (fit labels table1 eval populations bdt iou pairs lag needle needle_faults needle_tables vanishing tables)"; exit 2 ;;
   esac
 done
