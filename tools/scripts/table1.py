@@ -12,7 +12,8 @@ found, error mean +- sd, median / p90 / range, insertion hits and empty ranges, 
 The suite's runs are grouped by the part of their label after the first '-' (e.g. `pig-learned`
 and `phantom-learned` form the table of `learned`); within a group the pig runs come first, in
 seed order, then the phantom run(s). Per subject: mean IoU, target error (mm; '-' when not
-found), false positives, insertion hit, time: BIFURC after segmentation (result.json
+found), false positives, insertion hit, the needle's outcome (docs/needle.md: cannulated, low
+or high stick, miss, not sent, with the puncture's distance from the carina), time: BIFURC after segmentation (result.json
 timing_s: detection + pipeline) and segmentation itself. Then mean and sd over the subjects,
 and the paper's rows beside them. Only the standard library.
 """
@@ -26,6 +27,27 @@ PAPER = [  # subject, IoU, error (mm), false positives, time (s); paper Table I
     ("phantom", 0.731, 5.92, 0, 1.73), ("pig 1", 0.753, 1.73, 0, 0.82), ("pig 2", 0.610, 7.40, 1, 1.20),
     ("pig 3", 0.681, 7.40, 0, 1.09), ("pig 4", 0.610, 5.01, 0, 7.26), ("pig 5", 0.693, 17.72, 0, 1.99),
     ("pig 6", 0.606, 6.68, 0, 3.30)]
+
+
+def needle_class(m):
+    """The needle's outcome of one run (docs/needle.md) from its metrics."""
+    if not m.get("needle_sent"):
+        return "not sent"
+    for key, name in (("cannulation_success", "cannulated"), ("low_stick", "low stick"),
+                      ("high_stick", "high stick"), ("needle_miss", "miss")):
+        if m.get(key):
+            d = m.get("puncture_to_carina_mm")
+            return name + (f" ({d:+.1f} mm)" if d is not None else "")
+    return "not clean" + (" (vein)" if m.get("vein_crossed") else "") + (" (back wall)" if m.get("back_wall_crossed") else "")
+
+
+def wilson(k, n, z=1.959964):
+    if n == 0:
+        return float("nan"), float("nan")
+    p = k / n
+    c = (p + z * z / (2 * n)) / (1 + z * z / n)
+    h = z / (1 + z * z / n) * ((p * (1 - p) / n + z * z / (4 * n * n)) ** 0.5)
+    return c - h, c + h
 
 
 def stats(values, digits):
@@ -67,6 +89,13 @@ def versus_paper(root):
     print(f"| insertion hits | {hits / len(scored) if scored else float('nan'):.2f} ({hits}/{len(scored)}; "
           f"{empty} empty ranges) | every point inside the experts' range | |")
     print(f"| mean IoU | {iou:.3f} | 0.659 | |")
+    sent = [r for r in rows if r.get("needle_sent") == "1"]
+    if sent:
+        k = sum(r["cannulation_success"] == "1" for r in sent)
+        lo, hi = wilson(k, len(sent))
+        low = sum(r["low_stick"] == "1" for r in sent)
+        print(f"| needle: CFA cannulated (docs/needle.md) | {k / len(sent):.2f} ({k}/{len(sent)} sent; 95 % "
+              f"{lo:.2f}-{hi:.2f}; {low} low sticks; {n - len(sent)} runs sent none) | not reported | |")
 
 
 def main(argv):
@@ -86,10 +115,12 @@ def main(argv):
     for backend, members in groups.items():
         members.sort(key=lambda m: (m[0], m[1]))
         out += [f"**{backend}** (`{root}`)", "",
-                "| subject | IoU | error (mm) | false positives | insertion hit | BIFURC time (s) | segmentation time (s) |",
-                "|---|---|---|---|---|---|---|"]
+                "| subject | IoU | error (mm) | false positives | insertion hit | needle (to the carina) | BIFURC time (s) | "
+                "segmentation time (s) |",
+                "|---|---|---|---|---|---|---|---|"]
         cols = {k: [] for k in ("iou", "err", "fp", "hit", "t", "seg")}
         pig = 0
+        needles = []
         for _, seed, kind, r in members:
             j = json.load(open(os.path.join(root, "runs", r["label"], f"seed{seed}", "result.json")))
             m, t = j["metrics"], j["timing_s"]
@@ -106,13 +137,17 @@ def main(argv):
                 name = f"pig {pig} (seed {seed})"
             else:
                 name = f"phantom (seed {seed})"
+            needles.append(needle_class(m))
             out.append(f"| {name} | {iou:.3f} | {'-' if err is None else f'{err:.2f}'} | {fp} | "
-                       f"{'empty range' if hit is None else ('yes' if hit else 'no')} | {bt:.3f} | {seg:.2f} |")
+                       f"{'empty range' if hit is None else ('yes' if hit else 'no')} | {needles[-1]} | {bt:.3f} | "
+                       f"{seg:.2f} |")
         found = sum(1 for e in cols["err"] if e is not None)
         success = sum(1 for (e, fp) in zip(cols["err"], cols["fp"]) if e is not None and fp == 0)
         means = [stats(cols[k], d) for k, d in zip(cols, (3, 2, 2, 2, 3, 2))]
-        out.append("| mean | " + " | ".join(m for m, _ in means) + " |")
-        out.append("| sd | " + " | ".join(s for _, s in means) + " |")
+        out.append("| mean | " + " | ".join(m for m, _ in means[:4]) + " | " +
+                   f"{sum(x.startswith('cannulated') for x in needles)}/{sum(x != 'not sent' for x in needles)} "
+                   "cannulated | " + " | ".join(m for m, _ in means[4:]) + " |")
+        out.append("| sd | " + " | ".join(s for _, s in means[:4]) + " | | " + " | ".join(s for _, s in means[4:]) + " |")
         hits = [h for h in cols["hit"] if h is not None]
         out += ["", f"{len(members)} subjects: target found in {found}, success (found, no false positive) "
                 f"{success}/{len(members)} = {100 * success / len(members):.1f} %, insertion hits "
