@@ -383,7 +383,7 @@ const std::vector<AggregateMetric>& AggregateMetricList() {
                         },
                         tolerance, true, false, doc};
       x.omit_when_null = true;
-      add(x)->Shown(label, column, 3);
+      return add(x)->Shown(label, column, 3);
     };
     auto needle_count = [&](const char* name, bool sent, const char* label, const char* doc) {
       AggregateMetric x{name, "count", Better::kNeither,
@@ -404,7 +404,8 @@ const std::vector<AggregateMetric>& AggregateMetricList() {
     needle_count("needle_runs_not_sent", false, "runs that sent no needle",
                  "runs without a needle (no bifurcation, no insertion point, no artery found): counted apart");
     needle_rate("cannulation_success_rate", "cannulation_success", Better::kHigher, 0.0, "cannulation success rate",
-                "cannulation", "first-pass CFA cannulations / needles sent (docs/needle.md)");
+                "cannulation", "first-pass CFA cannulations / needles sent (docs/needle.md)")
+        ->objective = true;  // bifurc sweep --objective cannulation_success_rate
     AggregateMetric low{"cannulation_success_ci95_low", "", Better::kNeither,
                         [](const Runs& runs) { return WilsonBound(runs, "cannulation_success", -1); }, std::nullopt,
                         true, false, "its 95 % Wilson interval, lower end"};

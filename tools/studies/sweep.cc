@@ -673,7 +673,10 @@ void Finish(const fs::path& dir, const SweepMeta& m, const std::map<size_t, std:
     summary << "  success " << Short(agg[c]["success_rate"]) << ", error mean " << Short(agg[c]["target_error_mean_mm"])
             << " / median " << Short(agg[c]["target_error_median_mm"]) << " / p90 " << Short(agg[c]["target_error_p90_mm"])
             << " mm, FP/scan " << Short(agg[c]["false_positives_per_scan"]) << ", insertion hits "
-            << Short(agg[c]["insertion_hit_rate"]) << "\n";
+            << Short(agg[c]["insertion_hit_rate"]);
+    if (agg[c].contains("cannulation_success_rate"))
+      summary << ", cannulation " << Short(agg[c]["cannulation_success_rate"]);
+    summary << "\n";
     if (!o.match.empty()) {
       summary << "     match_chi2 " << Short(agg[c]["match_chi2"]) << ":";
       for (const MatchTarget& t : o.match)
