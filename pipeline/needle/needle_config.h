@@ -69,6 +69,12 @@ struct NeedleConfig {
   /// motion between scan and insertion), mm in the leg's frame L.
   std::array<double, 3> leg_shift_mm{0, 0, 0};
   int frames = 12;  ///< images at the insertion pose while the needle advances (--save needle)
+  /// The guide on the flange (robot sweeps: the arm's contacts at the insertion pose,
+  /// sim/robot/insertion_reach.h): a capsule on the needle's line from `guide_standoff_mm` above
+  /// the planned skin entry (along the line) for `guide_length_mm` towards the flange.
+  double guide_standoff_mm = 20;
+  double guide_length_mm = 60;
+  double guide_radius_mm = 4;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -96,6 +102,13 @@ struct NeedleConfig {
              Range::Closed(-100, 100).Because("a patient shifting on the table moves cm, not dm"));
     a->Visit("frames", &frames, "images at the insertion pose while the needle advances (--save needle)",
              Range::Closed(2, 200).Because("a few per mm of advance; the frames stay in memory"));
+    a->Visit("guide_standoff_mm", &guide_standoff_mm,
+             "robot: the needle guide's near end, along the needle from the planned skin entry (mm)",
+             Range::Closed(0, 100).Because("a flange guide holds the needle a few cm above the skin"));
+    a->Visit("guide_length_mm", &guide_length_mm, "robot: the needle guide's length along the needle (mm)",
+             Range::Closed(5, 200).Because("a guide sleeve is cm long; it must fit between the skin and the flange"));
+    a->Visit("guide_radius_mm", &guide_radius_mm, "robot: the needle guide's radius about the needle (mm)",
+             Range::Closed(1, 30).Because("a sleeve or clamp around the needle, mm to a few cm wide"));
   }
   /// Checks the gauge has an entry (NeedleOuterDiameterM); the in-plane / antegrade contradiction
   /// is refused with the other cross-key checks (tools/runner/runner.h, CheckNeedleKeys).

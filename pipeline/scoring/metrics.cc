@@ -221,6 +221,34 @@ const std::vector<RunMetric>& RunMetricList() {
                            "puncture"});
     head->applies = [](const Score& s) { return s.needle.has_value(); };
     head->Shown("puncture over the femoral head");
+    // The UR3e at the needle's insertion pose (robot sweeps whose needle was planned; docs/needle.md,
+    // "The robot at the insertion"): absent for straight sweeps.
+    auto robot_value = [&](const char* name, MetricType type, const char* unit, Better better, bool lost,
+                           std::function<json(const InsertionReachResult&)> value, const char* label, int digits,
+                           const char* doc) {
+      RunMetric* x = add({name, type, unit, better, false,
+                          [value](const Score& s, const SegmentationQuality*) { return value(s.needle->robot); },
+                          lost, "", 0, doc});
+      x->applies = [](const Score& s) { return s.needle.has_value() && s.needle->robot.checked; };
+      x->Shown(label, "", digits);
+    };
+    robot_value("insertion_reachable", MetricType::kBool, "", Better::kHigher, true,
+                [](const InsertionReachResult& r) { return json(r.reachable); }, "insertion pose reachable (robot)", -1,
+                "robot sweeps: the UR3e reaches the needle's insertion pose (IK within 0.1 mm and 0.1 deg, joints within "
+                "their limits; else the needle is not sent); absent for straight sweeps");
+    robot_value("insertion_pose_error_mm", MetricType::kNumber, "mm", Better::kLower, false,
+                [](const InsertionReachResult& r) { return NumberOrNull(r.position_error_mm); },
+                "insertion pose: flange position error reached (mm)", 4,
+                "robot sweeps: distance of the flange pose reached from the commanded insertion pose (mm)");
+    robot_value("insertion_pose_error_deg", MetricType::kNumber, "deg", Better::kLower, false,
+                [](const InsertionReachResult& r) { return NumberOrNull(r.orientation_error_deg); },
+                "insertion pose: flange orientation error reached (deg)", 4,
+                "robot sweeps: rotation of the flange pose reached from the commanded one (deg)");
+    robot_value("insertion_robot_contacts", MetricType::kInt, "count", Better::kLower, false,
+                [](const InsertionReachResult& r) { return json(r.contacts.size()); },
+                "insertion pose: arm or guide geoms touching the leg or table", -1,
+                "robot sweeps: robot geoms (links, probe body, needle guide) touching the leg or the table at the "
+                "insertion pose (the probe's lens on the skin is expected and not counted)");
     // Why the run failed (pipeline/diagnosis, docs/diagnosis.md): null without exact labels.
     add({"failure_cause", MetricType::kCategory, "", Better::kNeither, false,
          [](const Score& s, const SegmentationQuality*) {
@@ -425,6 +453,64 @@ const std::vector<AggregateMetric>& AggregateMetricList() {
                 "needles through the artery's back wall / needles sent");
     needle_rate("needle_miss_rate", "needle_miss", Better::kLower, std::nullopt, "needle-miss rate", "",
                 "needles that punctured no artery / needles sent");
+    // The UR3e at the insertion pose: over the robot runs that checked it.
+    auto reach_aggregate = [&](const char* name, const char* unit, Better better,
+                               std::function<json(const std::vector<json>& checked)> f, const char* label, int digits,
+                               const char* doc) {
+      AggregateMetric x{name, unit, better,
+                        [f](const Runs& runs) {
+                          std::vector<json> checked;
+                          for (const json& m : runs)
+                            if (m.contains("insertion_reachable")) checked.push_back(m);
+                          return checked.empty() ? json(nullptr) : f(checked);
+                        },
+                        std::nullopt, true, false, doc};
+      x.omit_when_null = true;
+      add(x)->Shown(label, "", digits);
+    };
+    // The pose errors of the reachable ones.
+    auto reached = [](const std::vector<json>& checked, const char* metric) {
+      std::vector<double> v;
+      for (const json& m : checked)
+        if (m["insertion_reachable"].get<bool>() && m[metric].is_number()) v.push_back(m[metric].get<double>());
+      return v;
+    };
+    reach_aggregate("insertion_reachable_rate", "", Better::kHigher,
+                    [](const std::vector<json>& c) {
+                      int k = 0;
+                      for (const json& m : c) k += m["insertion_reachable"].get<bool>();
+                      return json(double(k) / c.size());
+                    },
+                    "insertion poses reachable (robot)", 3,
+                    "robot runs whose UR3e reaches the needle's insertion pose / robot runs that planned a needle");
+    reach_aggregate("insertion_pose_error_median_mm", "mm", Better::kLower,
+                    [reached](const std::vector<json>& c) {
+                      const std::vector<double> v = reached(c, "insertion_pose_error_mm");
+                      return v.empty() ? json(nullptr) : json(Percentile(v, 0.5));
+                    },
+                    "median insertion pose error reached (mm)", 4, "median flange position error over the reachable insertion poses");
+    reach_aggregate("insertion_pose_error_max_mm", "mm", Better::kLower,
+                    [reached](const std::vector<json>& c) {
+                      const std::vector<double> v = reached(c, "insertion_pose_error_mm");
+                      return v.empty() ? json(nullptr) : json(*std::max_element(v.begin(), v.end()));
+                    },
+                    "largest insertion pose error reached (mm)", 4, "its maximum");
+    reach_aggregate("insertion_pose_error_max_deg", "deg", Better::kLower,
+                    [reached](const std::vector<json>& c) {
+                      const std::vector<double> v = reached(c, "insertion_pose_error_deg");
+                      return v.empty() ? json(nullptr) : json(*std::max_element(v.begin(), v.end()));
+                    },
+                    "largest insertion orientation error reached (deg)", 4,
+                    "the largest flange orientation error over the reachable insertion poses");
+    reach_aggregate("runs_insertion_contact", "count", Better::kLower,
+                    [](const std::vector<json>& c) {
+                      int n = 0;
+                      for (const json& m : c) n += m["insertion_robot_contacts"].get<int>() > 0;
+                      return json(n);
+                    },
+                    "robot runs with an arm or guide contact at the insertion", -1,
+                    "robot runs where a link, the probe body or the needle guide touches the leg or the table at the "
+                    "insertion pose");
     add({"unknown_cause_share", "", Better::kLower,
          [](const Runs& r) {
            // 0 without a failed run: a suite that stops failing has not lost the metric.

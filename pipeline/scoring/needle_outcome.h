@@ -9,6 +9,7 @@
 /// whoever traced it (the phantom's meshes in a run, analytic tubes in the tests).
 
 #include <Eigen/Geometry>
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,6 +60,20 @@ struct NeedleTenting {
   double vein_m = 3e-3;
 };
 
+/// The robot at the insertion pose (robot sweeps; tools/runner's needle stage fills it from
+/// sim/robot/insertion_reach.h): whether the UR3e reaches the commanded flange pose within its
+/// joint limits, the error of the pose it reaches and what of the arm or the needle guide touches
+/// the leg or the table there (the probe's lens on the skin is expected and is not listed).
+struct InsertionReachResult {
+  bool checked = false;      ///< false for straight sweeps (no robot) and needles not planned
+  bool reachable = false;    ///< the IK converged (0.1 mm, 0.1 deg) within the joint limits
+  double position_error_mm = 0, orientation_error_deg = 0;  ///< of the flange pose reached
+  std::vector<std::string> contacts;         ///< "robot_geom/leg_geom" pairs in contact
+  std::vector<std::string> joints_at_limit;  ///< joints the solution holds at a limit
+  bool probe_on_skin = false;                ///< the probe's lens touches the skin there
+  std::array<double, 6> q_rad{};             ///< the joint angles reached
+};
+
 /// The outcome of one needle.
 struct NeedleOutcome {
   bool sent = false;
@@ -93,6 +108,7 @@ struct NeedleOutcome {
   bool low_stick = false;
   bool high_stick = false;
   bool needle_miss = false;
+  InsertionReachResult robot;  ///< robot sweeps: the arm at the insertion pose (also when not sent)
 };
 
 /// The outcome of a needle entering at `entry_W` along `direction_W` (unit) and advanced by

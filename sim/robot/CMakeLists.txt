@@ -6,6 +6,7 @@ target_sources(bifurc_sim PRIVATE
   ur3e_kinematics.cc
   scan_scene.cc
   scan_simulator.cc
+  insertion_reach.cc
   internal/mujoco_support.cc
   internal/arm_control.cc
   internal/robot_sweep.cc

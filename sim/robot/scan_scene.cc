@@ -118,6 +118,11 @@ SceneDimensions DimensionsOf(const RobotConfig& robot) {
   return g;
 }
 
+// Collision bits: the probe's lens against the leg (the sweeps' only contact), and every robot
+// geom against the leg and the table (SceneOptions::robot_collides_with_leg).
+constexpr int kLensContype = 1;
+constexpr int kRobotContype = 2;
+
 // The model's options, visual settings and assets (the leg's visual meshes), and the floor.
 void WriteHeader(std::ostringstream& x, const RobotConfig& robot, const SceneOptions& options,
                  const SceneDimensions& g) {
@@ -148,12 +153,13 @@ void WriteHeader(std::ostringstream& x, const RobotConfig& robot, const SceneOpt
   }
   x << "  </asset>\n"
     << "  <default>\n"
-    << "    <geom contype=\"0\" conaffinity=\"0\" group=\"1\" rgba=\"0.7 0.72 0.75 1\"/>\n"
+    << "    <geom contype=\"" << (options.robot_collides_with_leg ? kRobotContype : 0)
+    << "\" conaffinity=\"0\" group=\"1\" rgba=\"0.7 0.72 0.75 1\"/>\n"
     << "  </default>\n"
     << "  <worldbody>\n"
     << "    <light directional=\"true\" pos=\"0 0 3\" dir=\"0 0 -1\" diffuse=\"0.6 0.6 0.6\"/>\n"
     << "    <light pos=\"1 1 2\" dir=\"-0.4 -0.4 -1\" diffuse=\"0.3 0.3 0.3\"/>\n"
-    << "    <geom name=\"floor\" type=\"plane\" group=\"0\" material=\"floor\" size=\"3 3 0.1\" "
+    << "    <geom name=\"floor\" type=\"plane\" group=\"0\" contype=\"0\" material=\"floor\" size=\"3 3 0.1\" "
        "pos=\"0 0 "
     << Num(p_W_table_top.z() - table_t - 0.75) << "\"/>\n";
 }
@@ -168,12 +174,13 @@ void WriteTableAndLeg(std::ostringstream& x, const RobotConfig& robot, const Sce
   const int condim = g.condim;
   // Table under the leg (visual only), and a pedestal from the table top to the robot base.
   x << "    <body name=\"table\" pos=\"" << Vec(p_WL) << "\" quat=\"" << Quat(q_WL) << "\">\n"
-    << "      <geom name=\"table_top\" type=\"box\" group=\"0\" rgba=\"0.55 0.45 0.35 1\" pos=\""
+    << "      <geom name=\"" << scene_names::kTableGeom << "\" type=\"box\" group=\"0\" contype=\"0\" conaffinity=\""
+    << (options.robot_collides_with_leg ? kRobotContype : 0) << "\" rgba=\"0.55 0.45 0.35 1\" pos=\""
     << Vec({cx, cy, -leg_h - table_t / 2}) << "\" size=\""
     << Vec({leg_w / 2 + 0.25, leg_l / 2 + 0.1, table_t / 2}) << "\"/>\n"
     << "    </body>\n";
   if (p_W_table_top.z() < -0.01)
-    x << "    <geom name=\"pedestal\" type=\"cylinder\" group=\"0\" rgba=\"0.4 0.4 0.42 1\" "
+    x << "    <geom name=\"pedestal\" type=\"cylinder\" group=\"0\" contype=\"0\" rgba=\"0.4 0.4 0.42 1\" "
          "fromto=\"0 0 "
       << Num(p_W_table_top.z()) << " 0 0 0\" size=\"0.07\"/>\n";
 
@@ -181,7 +188,8 @@ void WriteTableAndLeg(std::ostringstream& x, const RobotConfig& robot, const Sce
   x << "    <body name=\"" << scene_names::kLegBody << "\" mocap=\"true\" pos=\"" << Vec(p_WL)
     << "\" quat=\"" << Quat(q_WL) << "\">\n"
     << "      <geom name=\"" << scene_names::kLegGeom << "\" type=\"box\" group=\"2\" "
-    << "contype=\"0\" conaffinity=\"1\" condim=\"" << condim << "\" rgba=\"0.87 0.68 0.58 "
+    << "contype=\"0\" conaffinity=\"" << (options.robot_collides_with_leg ? kLensContype | kRobotContype : kLensContype)
+    << "\" condim=\"" << condim << "\" rgba=\"0.87 0.68 0.58 "
     << Num(options.leg_alpha) << "\" pos=\"" << Vec({cx, cy, -leg_h / 2}) << "\" size=\""
     << Vec({leg_w / 2, leg_l / 2, leg_h / 2}) << "\" friction=\"" << Num(leg.friction)
     << " 0.005 0.0001\" solref=\"" << Vec({leg.solref[0], leg.solref[1]}) << "\" solimp=\""
@@ -189,7 +197,7 @@ void WriteTableAndLeg(std::ostringstream& x, const RobotConfig& robot, const Sce
     << "\"/>\n";
   for (const LegVisualMesh& m : options.leg_meshes)
     x << "      <geom name=\"" << m.name << "_geom\" type=\"mesh\" mesh=\"" << m.name
-      << "\" group=\"3\" rgba=\""
+      << "\" group=\"3\" contype=\"0\" rgba=\""
       << Vec({m.rgba[0], m.rgba[1], m.rgba[2], m.rgba[3]}) << "\"/>\n";
   x << "    </body>\n";
 }
@@ -214,15 +222,15 @@ void WriteArm(std::ostringstream& x, const SceneDimensions& g) {
   x << "    <body name=\"base\">\n"
     << "      <inertial pos=\"0 0 0.04\" mass=\"" << Num(kUr3eBaseMassKg) << "\" diaginertia=\""
     << CylinderInertia(kUr3eBaseMassKg, 0.064, 0.09, 2) << "\"/>\n"
-    << "      <geom type=\"cylinder\" fromto=\"0 0 0 0 0 0.09\" size=\"0.064\" "
+    << "      <geom name=\"base_link\" type=\"cylinder\" fromto=\"0 0 0 0 0 0.09\" size=\"0.064\" "
        "rgba=\"0.25 0.3 0.4 1\"/>\n"
     // Shoulder: joint 1 about z at height d1.
     << "      <body name=\"shoulder_link\" pos=\"" << Vec({0, 0, d1}) << "\">\n"
     << "        <inertial pos=\"0 0 -0.02\" mass=\"" << Num(joints[0].link_mass_kg)
     << "\" diaginertia=\"" << CylinderInertia(joints[0].link_mass_kg, 0.045, 0.12, 2) << "\"/>\n"
     << "        " << joint(0, "0 0 1") << "\n"
-    << "        <geom type=\"cylinder\" fromto=\"0 0 -0.065 0 0 0.03\" size=\"0.045\"/>\n"
-    << "        <geom type=\"cylinder\" fromto=\"0 0.03 0 0 " << Num(-shoulder_offset + 0.03)
+    << "        <geom name=\"shoulder_link\" type=\"cylinder\" fromto=\"0 0 -0.065 0 0 0.03\" size=\"0.045\"/>\n"
+    << "        <geom name=\"shoulder_joint\" type=\"cylinder\" fromto=\"0 0.03 0 0 " << Num(-shoulder_offset + 0.03)
     << " 0\" size=\"0.045\" rgba=\"0.25 0.3 0.4 1\"/>\n"
     // Upper arm: joint 2 about -y (DH z1 = -y_W at zero), link along x to a2.
     << "        <body name=\"upper_arm_link\" pos=\"" << Vec({0, -shoulder_offset, 0}) << "\">\n"
@@ -230,8 +238,8 @@ void WriteArm(std::ostringstream& x, const SceneDimensions& g) {
     << Num(joints[1].link_mass_kg) << "\" diaginertia=\""
     << CylinderInertia(joints[1].link_mass_kg, 0.045, -a2, 0) << "\"/>\n"
     << "          " << joint(1, "0 -1 0") << "\n"
-    << "          <geom type=\"capsule\" fromto=\"0 0 0 " << Num(a2) << " 0 0\" size=\"0.04\"/>\n"
-    << "          <geom type=\"cylinder\" fromto=\"" << Vec({a2, 0.035, 0}) << " "
+    << "          <geom name=\"upper_arm_link\" type=\"capsule\" fromto=\"0 0 0 " << Num(a2) << " 0 0\" size=\"0.04\"/>\n"
+    << "          <geom name=\"elbow_joint\" type=\"cylinder\" fromto=\"" << Vec({a2, 0.035, 0}) << " "
     << Vec({a2, -0.035, 0}) << "\" size=\"0.04\" rgba=\"0.25 0.3 0.4 1\"/>\n"
     // Forearm: joint 3 about -y at x = a2.
     << "          <body name=\"forearm_link\" pos=\"" << Vec({a2, elbow_offset, 0}) << "\">\n"
@@ -239,14 +247,14 @@ void WriteArm(std::ostringstream& x, const SceneDimensions& g) {
     << Num(joints[2].link_mass_kg) << "\" diaginertia=\""
     << CylinderInertia(joints[2].link_mass_kg, 0.035, -a3, 0) << "\"/>\n"
     << "            " << joint(2, "0 -1 0") << "\n"
-    << "            <geom type=\"capsule\" fromto=\"0 0 0 " << Num(a3)
+    << "            <geom name=\"forearm_link\" type=\"capsule\" fromto=\"0 0 0 " << Num(a3)
     << " 0 0\" size=\"0.032\"/>\n"
     // Wrist 1: joint 4 about -y at x = a2 + a3, y = -d4.
     << "            <body name=\"wrist_1_link\" pos=\"" << Vec({a3, -wrist1_offset, 0}) << "\">\n"
     << "              <inertial pos=\"0 0 0\" mass=\"" << Num(joints[3].link_mass_kg)
     << "\" diaginertia=\"" << CylinderInertia(joints[3].link_mass_kg, 0.032, 0.08, 1) << "\"/>\n"
     << "              " << joint(3, "0 -1 0") << "\n"
-    << "              <geom type=\"cylinder\" fromto=\"0 " << Num(wrist1_offset - 0.01)
+    << "              <geom name=\"wrist_1_link\" type=\"cylinder\" fromto=\"0 " << Num(wrist1_offset - 0.01)
     << " 0 0 -0.035 0\" size=\"0.032\" rgba=\"0.25 0.3 0.4 1\"/>\n"
     // Wrist 2: joint 5 about -z (DH z4 = -z_W at zero), d5 below wrist 1.
     << "              <body name=\"wrist_2_link\" pos=\"" << Vec({0, 0, -d5}) << "\">\n"
@@ -254,7 +262,7 @@ void WriteArm(std::ostringstream& x, const SceneDimensions& g) {
     << "\" diaginertia=\"" << CylinderInertia(joints[4].link_mass_kg, 0.032, 0.08, 2)
     << "\"/>\n"
     << "                " << joint(4, "0 0 -1") << "\n"
-    << "                <geom type=\"cylinder\" fromto=\"0 0 " << Num(d5 - 0.032)
+    << "                <geom name=\"wrist_2_link\" type=\"cylinder\" fromto=\"0 0 " << Num(d5 - 0.032)
     << " 0 0 -0.035\" size=\"0.032\"/>\n"
     // Wrist 3: joint 6 about -y, the flange d6 further along -y.
     << "                <body name=\"wrist_3_link\" pos=\"" << Vec({0, -d6, 0}) << "\">\n"
@@ -262,7 +270,7 @@ void WriteArm(std::ostringstream& x, const SceneDimensions& g) {
     << "\" diaginertia=\"" << CylinderInertia(joints[5].link_mass_kg, 0.032, 0.03, 1)
     << "\"/>\n"
     << "                  " << joint(5, "0 -1 0") << "\n"
-    << "                  <geom type=\"cylinder\" fromto=\"0 " << Num(d6 - 0.035)
+    << "                  <geom name=\"wrist_3_link\" type=\"cylinder\" fromto=\"0 " << Num(d6 - 0.035)
     << " 0 0 0 0\" size=\"0.032\" rgba=\"0.25 0.3 0.4 1\"/>\n"
     // The flange frame F = DH frame 6: x_F = x, y_F = z, z_F = -y at zero (Rx(+90 deg)).
     << "                  <site name=\"" << scene_names::kFlangeSite << "\" quat=\""
@@ -270,7 +278,8 @@ void WriteArm(std::ostringstream& x, const SceneDimensions& g) {
 }
 
 // The probe in the flange frame, then the arm's bodies closed.
-void WriteProbe(std::ostringstream& x, const RobotConfig& robot, const SceneDimensions& g) {
+void WriteProbe(std::ostringstream& x, const RobotConfig& robot, const SceneOptions& options,
+                const SceneDimensions& g) {
   const ProbeBodyConfig& p = robot.probe;
   const LegConfig& leg = robot.leg;
   const double L = g.L, A = g.A, T = g.T, r_lens = g.r_lens;
@@ -286,20 +295,25 @@ void WriteProbe(std::ostringstream& x, const RobotConfig& robot, const SceneDime
     << Vec({p.mass_kg * (T * T + L * L) / 12, p.mass_kg * (A * A + L * L) / 12,
             p.mass_kg * (A * A + T * T) / 12})
     << "\"/>\n"
-    << "                    <geom type=\"cylinder\" fromto=\"0 0 0 0 0 " << Num(holder)
+    << "                    <geom name=\"probe_holder\" type=\"cylinder\" fromto=\"0 0 0 0 0 " << Num(holder)
     << "\" size=\"0.03\" rgba=\"0.2 0.2 0.2 1\"/>\n"
-    << "                    <geom type=\"box\" pos=\"" << Vec({0, 0, holder + housing_len / 2})
+    << "                    <geom name=\"probe_housing\" type=\"box\" pos=\"" << Vec({0, 0, holder + housing_len / 2})
     << "\" size=\"" << Vec({A / 2 * 0.9, T / 2, housing_len / 2})
     << "\" rgba=\"0.92 0.92 0.9 1\"/>\n"
     << "                    <geom name=\"" << scene_names::kLensGeom
-    << "\" type=\"capsule\" contype=\"1\" conaffinity=\"0\" condim=\"" << condim
+    << "\" type=\"capsule\" contype=\"" << (options.robot_collides_with_leg ? kLensContype | kRobotContype : kLensContype)
+    << "\" conaffinity=\"0\" condim=\"" << condim
     << "\" friction=\""
     << Num(leg.friction) << " 0.005 0.0001\" fromto=\""
     << Vec({-(A / 2 - r_lens), 0, L - r_lens}) << " " << Vec({A / 2 - r_lens, 0, L - r_lens})
     << "\" size=\"" << Num(r_lens) << "\" rgba=\"0.3 0.5 0.8 1\"/>\n"
     << "                    <site name=\"" << scene_names::kFaceSite << "\" pos=\""
-    << Vec({0, 0, L}) << "\" quat=\"" << Quat(FaceRotationInFlange()) << "\" size=\"0.003\"/>\n"
-    << "                  </body>\n"
+    << Vec({0, 0, L}) << "\" quat=\"" << Quat(FaceRotationInFlange()) << "\" size=\"0.003\"/>\n";
+  // Capsules on the flange (the probe body's frame is F): massless, the robot's collision bits.
+  for (const FlangeCapsule& c : options.flange_capsules)
+    x << "                    <geom name=\"" << c.name << "\" type=\"capsule\" fromto=\"" << Vec(c.from_F) << " "
+      << Vec(c.to_F) << "\" size=\"" << Num(c.radius_m) << "\" rgba=\"0.75 0.6 0.2 1\"/>\n";
+  x << "                  </body>\n"
     << "                </body>\n              </body>\n            </body>\n"
     << "          </body>\n        </body>\n      </body>\n    </body>\n"
     << "  </worldbody>\n";
@@ -334,7 +348,7 @@ std::string BuildScanSceneMjcf(const RobotConfig& robot, const SceneOptions& opt
   WriteHeader(x, robot, options, g);
   WriteTableAndLeg(x, robot, options, g);
   WriteArm(x, g);
-  WriteProbe(x, robot, g);
+  WriteProbe(x, robot, options, g);
   WriteActuators(x);
   return x.str();
 }

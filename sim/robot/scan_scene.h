@@ -30,12 +30,26 @@ struct LegVisualMesh {
   std::array<double, 4> rgba{0.8, 0.1, 0.1, 1};
 };
 
+/// A capsule rigidly attached to the flange, in frame F (metres): the needle guide beside the
+/// probe (sim/robot/insertion_reach.h).
+struct FlangeCapsule {
+  std::string name;  ///< unique, [A-Za-z0-9_]
+  Eigen::Vector3d from_F = Eigen::Vector3d::Zero(), to_F = Eigen::Vector3d::Zero();
+  double radius_m = 0.004;
+};
+
 /// What besides the config shapes the scene.
 struct SceneOptions {
   std::vector<LegVisualMesh> leg_meshes;  ///< drawn inside the leg (never collide)
   double leg_alpha = 1.0;                 ///< opacity of the leg box
   int offscreen_width_px = 640;           ///< upper bound of offscreen renders
   int offscreen_height_px = 480;
+  std::vector<FlangeCapsule> flange_capsules;  ///< massless, on the flange (collide as the arm does)
+  /// Every robot geom (links, probe, flange capsules) collides with the leg and the table
+  /// (contype 2 against conaffinity 2), not only the probe's lens with the leg. The sweeps leave
+  /// it off (their dynamics and scene.xml unchanged); the insertion check turns it on to find
+  /// the arm's contacts.
+  bool robot_collides_with_leg = false;
 };
 
 /// Names of the model's elements the simulator and renderer look up.
@@ -45,6 +59,7 @@ inline constexpr const char* kFaceSite = "probe_face";
 inline constexpr const char* kLensGeom = "probe_lens";
 inline constexpr const char* kLegBody = "leg";
 inline constexpr const char* kLegGeom = "leg_skin";
+inline constexpr const char* kTableGeom = "table_top";
 inline constexpr std::array<const char*, 6> kJoints = {"shoulder_pan", "shoulder_lift", "elbow",
                                                        "wrist_1", "wrist_2", "wrist_3"};
 }  // namespace scene_names

@@ -39,6 +39,41 @@ using internal::PointMmJson;
 
 using internal::Fixed;
 
+// Robot sweeps: the UR3e at the insertion pose (result.json `needle.robot`; docs/needle.md).
+json RobotReachJson(const InsertionReachResult& r) {
+  json q = json::array();
+  for (double v : r.q_rad) q.push_back(v * 180 / M_PI);
+  return {{"checked", r.checked},
+          {"reachable", r.reachable},
+          {"position_error_mm", r.position_error_mm},
+          {"orientation_error_deg", r.orientation_error_deg},
+          {"contacts", r.contacts},
+          {"joints_at_limit", r.joints_at_limit},
+          {"probe_on_skin", r.probe_on_skin},
+          {"joints_deg", q}};
+}
+
+// Its summary line.
+std::string RobotReachSummary(const InsertionReachResult& r) {
+  std::ostringstream os;
+  os << (r.reachable ? "insertion pose reached within " : "insertion pose NOT REACHABLE: the flange stays ")
+     << Fixed(r.position_error_mm, 3) << " mm / " << Fixed(r.orientation_error_deg, 3) << " deg";
+  if (r.joints_at_limit.empty()) {
+    os << ", joints within limits";
+  } else {
+    os << ", at a joint limit:";
+    for (const std::string& j : r.joints_at_limit) os << " " << j;
+  }
+  if (r.contacts.empty()) {
+    os << ", no contact with the leg";
+  } else {
+    os << ", CONTACT:";
+    for (const std::string& c : r.contacts) os << " " << c;
+  }
+  if (!r.probe_on_skin) os << ", the probe OFF the skin";
+  return os.str();
+}
+
 // The needle in result.json (docs/needle.md): the plan as the robot believed it, the needle as
 // executed, and its outcome.
 json NeedleJson(const NeedleStage& n, const NeedleOutcome& o) {
@@ -54,6 +89,7 @@ json NeedleJson(const NeedleStage& n, const NeedleOutcome& o) {
     plan["artery_area_px"] = n.plan.artery_area_px;
   }
   json j = {{"plan", plan}, {"sent", o.sent}};
+  if (n.robot.checked) j["robot"] = RobotReachJson(n.robot);
   if (!o.sent) return j;
   auto mm_or_null = [](double m) { return std::isfinite(m) ? json(m * 1e3) : json(nullptr); };
   j["executed"] = {{"entry_mm", internal::PointMmJson(o.entry_W)},
@@ -80,9 +116,6 @@ json NeedleJson(const NeedleStage& n, const NeedleOutcome& o) {
   j["other_vessel_crossed"] = o.other_vessel_crossed;
   j["outcome"] = {{"cannulation_success", o.cannulation_success}, {"low_stick", o.low_stick},
                   {"high_stick", o.high_stick}, {"needle_miss", o.needle_miss}};
-  if (n.robot.checked)
-    j["robot"] = {{"reachable", n.robot.reachable}, {"position_error_mm", n.robot.position_error_mm},
-                  {"orientation_error_deg", n.robot.orientation_error_deg}, {"contacts", n.robot.contacts}};
   return j;
 }
 
@@ -370,6 +403,7 @@ std::string RunSummary(const RunResult& r, const std::string& scenario_file) {
   os << "\n";
   os << "  success (target found, no false positive): " << (sc.success ? "yes" : "NO") << "\n";
   if (sc.needle) os << "  needle: " << NeedleSummary(*sc.needle) << "\n";
+  if (sc.needle && sc.needle->robot.checked) os << "  robot: " << RobotReachSummary(sc.needle->robot) << "\n";
   if (r.diagnosis) os << "  " << DiagnosisLine(*r.diagnosis) << "\n";
   os << "  time:";
   for (const StageTime& t : r.timing)

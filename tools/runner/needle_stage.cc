@@ -12,6 +12,7 @@
 #include "pipeline/segmentation/backends.h"
 #include "pipeline/core/command.h"
 #include "sim/calibration/wire_calibration_sim.h"
+#include "sim/robot/insertion_reach.h"
 #include "sim/robot/scan_simulator.h"
 #include "tools/runner/frame_renderer.h"
 #include "tools/runner/stage_make.h"
@@ -106,6 +107,41 @@ std::vector<NeedleCrossing> CrossingsOf(const AnatomyStage& anatomy, const Eigen
   return out;
 }
 
+// Robot sweeps: the UR3e at the insertion pose (sim/robot/insertion_reach.h; docs/needle.md, "The
+// robot at the insertion"): the flange pose the plan commands (site image 2 through the calibration
+// the robot believes), the guide on the planned line, IK from the sweep's last reported pose, the leg
+// where it is at the insertion. Fills n->robot and the flange's pose error; an unreachable pose is a
+// needle not sent (NeedlePlan::not_sent says why).
+void ReachInsertion(const Scenario& s, const PoseStage& poses, const Eigen::Isometry3d& X_PI_believed,
+                    const Eigen::Isometry3d& X_WL, NeedleStage* n) {
+  InsertionReachInput in;
+  in.X_WF_commanded = n->plan.X_WI_site * X_PI_believed.inverse();
+  in.X_WL = X_WL;
+  in.entry_W = n->plan.entry_W;
+  in.direction_W = n->plan.direction_W;
+  in.guide = {s.needle.guide_standoff_mm * 1e-3, s.needle.guide_length_mm * 1e-3, s.needle.guide_radius_mm * 1e-3};
+  if (!poses.sweep.frames.empty()) in.X_WF_start = poses.sweep.frames.back().X_WP;
+  const InsertionReach r = ReachInsertionPose(s.robot, in);
+  InsertionReachResult& out = n->robot;
+  out.checked = true;
+  out.reachable = r.reachable;
+  out.position_error_mm = r.position_error_m * 1e3;
+  out.orientation_error_deg = r.orientation_error_rad * 180 / M_PI;
+  for (const InsertionContact& c : r.contacts) out.contacts.push_back(c.robot_geom + "/" + c.other_geom);
+  out.joints_at_limit = r.joints_at_limit;
+  out.probe_on_skin = r.probe_on_skin;
+  out.q_rad = r.q_rad;
+  if (!r.reachable) {
+    std::string limits;
+    for (const std::string& j : r.joints_at_limit) limits += (limits.empty() ? "; at its limit: " : ", ") + j;
+    n->plan.sent = false;
+    n->plan.not_sent = "the UR3e cannot reach the insertion pose (the flange stays " +
+                       internal::Fixed(out.position_error_mm, 2) + " mm, " + internal::Fixed(out.orientation_error_deg, 2) +
+                       " deg off" + limits + ")";
+    return;
+  }
+  n->X_reach_error = r.X_WF_reached * in.X_WF_commanded.inverse();
+}
 
 }  // namespace
 
@@ -170,18 +206,20 @@ std::shared_ptr<const NeedleStage> MakeNeedle(const Scenario& s, const AnatomySt
   };
   n->plan = PlanNeedle(in, s.needle);
   NeedleTruthOf(anatomy, X_WL, n.get());
+  if (robot && n->plan.sent) ReachInsertion(s, poses, X_PI_believed, X_WL, n.get());
   if (n->plan.sent) {
-    // Executed: the planned advance with the depth-control error; the line as the guide holds it
-    // (the robot reaches its commanded pose: the needle is where it believes it is in W).
+    // Executed: the planned advance with the depth-control error; the line as the guide holds it,
+    // carried by the flange's pose error at the insertion (robot sweeps; else none).
     const double u1 = UniformNonzero01(SplitMix64(SplitMix64(s.seed ^ kNeedleStream) ^ 1));
     const double u2 = UniformNonzero01(SplitMix64(SplitMix64(s.seed ^ kNeedleStream) ^ 2));
     n->depth_error_m = s.needle.depth_error_sd_mm * 1e-3 * BoxMuller(u1, u2);
-    const Eigen::Vector3d d = n->plan.direction_W;
-    const Eigen::Vector3d tip = n->plan.entry_W + (n->plan.advance_m + n->depth_error_m) * d;
+    const Eigen::Vector3d d = n->X_reach_error.linear() * n->plan.direction_W;
+    const Eigen::Vector3d guide_entry_W = n->X_reach_error * n->plan.entry_W;
+    const Eigen::Vector3d tip = guide_entry_W + (n->plan.advance_m + n->depth_error_m) * d;
     // The true skin entry: where the line meets the skin plane z_L = 0 at the insertion.
     const Eigen::Vector3d up = X_WL.linear() * Eigen::Vector3d::UnitZ();
-    const double s_skin = (X_WL.translation() - n->plan.entry_W).dot(up) / d.dot(up);
-    n->entry_W = n->plan.entry_W + s_skin * d;
+    const double s_skin = (X_WL.translation() - guide_entry_W).dot(up) / d.dot(up);
+    n->entry_W = guide_entry_W + s_skin * d;
     n->direction_W = d;
     n->advance_m = (tip - n->entry_W).dot(d);
     // The entry must lie on the modelled leg.
@@ -205,6 +243,7 @@ NeedleOutcome ScoreNeedle(const NeedleStage& n, const InsertionRange& range, con
   if (!n.plan.sent) {
     NeedleOutcome o;
     o.not_sent = n.plan.not_sent;
+    o.robot = n.robot;
     return o;
   }
   NeedleTruth truth = n.truth;
@@ -223,7 +262,9 @@ NeedleOutcome ScoreNeedle(const NeedleStage& n, const InsertionRange& range, con
       break;
   }
   const NeedleTenting tenting{s.needle.artery_tenting_mm * 1e-3, s.needle.vein_tenting_mm * 1e-3};
-  return ClassifyNeedle(n.entry_W, n.direction_W, n.advance_m, n.crossings, truth, tenting);
+  NeedleOutcome o = ClassifyNeedle(n.entry_W, n.direction_W, n.advance_m, n.crossings, truth, tenting);
+  o.robot = n.robot;
+  return o;
 }
 
 }  // namespace bifurc

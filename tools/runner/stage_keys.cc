@@ -134,7 +134,8 @@ std::vector<StageDeclaration> MakeDeclarations() {
   // The needle: the plan from BIFURC's result (every pipeline key; the stages it runs on), the
   // site images (rendered and segmented as the sweep's frames are: through the frames and
   // segmentation stages' keys), the scan and robot that execute it, the needle's own keys.
-  d.push_back({Stage::kNeedle, "needle", "v1",
+  // v2 (issue 41): robot sweeps check the UR3e at the insertion pose and carry its pose error.
+  d.push_back({Stage::kNeedle, "needle", "v2",
                {Stage::kAnatomy, Stage::kPoses, Stage::kFrames, Stage::kSegmentation, Stage::kDetection, Stage::kMethod},
                {{"needle", nullptr},
                 {"pipeline", nullptr},

@@ -100,15 +100,6 @@ struct DetectionStage {
   double seconds = 0;
 };
 
-/// The robot at the insertion pose (robot sweeps: sim/robot/insertion_reach.h).
-struct InsertionReachResult {
-  bool checked = false;      ///< false for straight sweeps (no robot)
-  bool reachable = false;    ///< an IK solution within the joint limits reaches the pose
-  double position_error_mm = 0, orientation_error_deg = 0;  ///< of the flange pose reached
-  std::vector<std::string> contacts;  ///< robot or guide geoms that touch the leg there
-  std::array<double, 6> q_rad{};      ///< the joint angles reached
-};
-
 /// Stage 7: the needle (docs/needle.md): the plan the robot makes from BIFURC's site in the
 /// frame it believes, the needle as executed in the true frame, its crossings with the anatomy
 /// (true, W at the insertion), the truth the outcome is judged against, and the site images.
@@ -128,7 +119,10 @@ struct NeedleStage {
   Eigen::Isometry3d X_WL = Eigen::Isometry3d::Identity();   ///< true leg pose at the insertion
   Eigen::Isometry3d X_WI_site_true = Eigen::Isometry3d::Identity();  ///< where the site image truly was
   cv::Mat site_bmode, site_labels, site_mask;  ///< site image 2 (the insertion pose) and its segmentation
-  InsertionReachResult robot;
+  InsertionReachResult robot;  ///< the UR3e at the insertion pose (robot sweeps; needle_outcome.h)
+  /// The flange's pose error at the insertion, X_WF_reached * X_WF_commanded^-1 (identity
+  /// without a robot): it carries the guide's believed line to the executed one.
+  Eigen::Isometry3d X_reach_error = Eigen::Isometry3d::Identity();
   /// Images at the insertion pose while the needle advances (RunOptions::keep_needle_frames):
   /// B-mode, exact labels (the needle's label kNeedleLabel) and the true tip per frame.
   std::vector<cv::Mat> frames_bmode, frames_labels;

@@ -30,7 +30,7 @@ Vector6d Dls(const Matrix6d& J, const Vector6d& e, double lambda) {
 }
 
 std::pair<double, double> SolveIk(const mjModel* m, mjData* d, int site, const Eigen::Vector3d& p,
-                                  const Eigen::Matrix3d& R, JointVector* q) {
+                                  const Eigen::Matrix3d& R, JointVector* q, const JointLimits* limits) {
   double ep = 0, er = 0;
   for (int it = 0; it < 300; ++it) {
     for (int i = 0; i < 6; ++i) d->qpos[i] = (*q)[i];
@@ -44,7 +44,8 @@ std::pair<double, double> SolveIk(const mjModel* m, mjData* d, int site, const E
     if (ep < 1e-7 && er < 1e-7) break;
     const Vector6d dq = Dls(SiteJacobian(m, d, site), e, 1e-3);
     for (int i = 0; i < 6; ++i)
-      (*q)[i] = std::clamp((*q)[i] + dq[i], m->jnt_range[2 * i], m->jnt_range[2 * i + 1]);
+      (*q)[i] = limits ? std::clamp((*q)[i] + dq[i], (*limits)[i].first, (*limits)[i].second)
+                       : std::clamp((*q)[i] + dq[i], m->jnt_range[2 * i], m->jnt_range[2 * i + 1]);
   }
   return {ep, er};
 }

@@ -8,6 +8,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Dense>
+#include <array>
 #include <utility>
 
 #include "sim/robot/ur3e_kinematics.h"
@@ -29,10 +30,13 @@ Matrix6d SiteJacobian(const mjModel* m, const mjData* d, int site);
 /// Damped least squares: dq = J^T (J J^T + lambda^2 I)^-1 e.
 Vector6d Dls(const Matrix6d& J, const Vector6d& e, double lambda);
 
-/// Kinematic IK for a face pose from q (in place, within the joint ranges); returns the
-/// residual (m, rad).
+/// Joint position limits (rad), lower and upper per joint.
+using JointLimits = std::array<std::pair<double, double>, 6>;
+
+/// Kinematic IK for a site pose from q (in place, every step clamped to `limits`, or to the
+/// model's joint ranges when null); returns the residual (m, rad).
 std::pair<double, double> SolveIk(const mjModel* m, mjData* d, int site, const Eigen::Vector3d& p,
-                                  const Eigen::Matrix3d& R, JointVector* q);
+                                  const Eigen::Matrix3d& R, JointVector* q, const JointLimits* limits = nullptr);
 
 /// Where the face should be at the end of the next step.
 struct ServoTarget {
