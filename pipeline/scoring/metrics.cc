@@ -183,8 +183,9 @@ const std::vector<RunMetric>& RunMetricList() {
     RunMetric* sent = add({"needle_sent", MetricType::kBool, "", Better::kNeither, false,
                            [](const Score& s, const SegmentationQuality*) { return json(s.needle->sent); }, false, "",
                            0,
-                           "the robot sent a needle (false: no bifurcation, no insertion point, or no artery in the "
-                           "site image; counted apart in aggregates)"});
+                           "the robot sent a needle (false: no bifurcation, no insertion point, no artery in the "
+                           "site image, or a robot sweep's insertion pose out of the UR3e's reach; counted apart in "
+                           "aggregates)"});
     sent->applies = [](const Score& s) { return s.needle.has_value(); };
     sent->Shown("needle sent");
     needle_flag("cannulation_success", Better::kHigher, true, "cannulation success (first pass)", "needle",
@@ -430,7 +431,8 @@ const std::vector<AggregateMetric>& AggregateMetricList() {
     };
     needle_count("needle_runs_sent", true, "runs that sent a needle", "runs whose robot sent the needle");
     needle_count("needle_runs_not_sent", false, "runs that sent no needle",
-                 "runs without a needle (no bifurcation, no insertion point, no artery found): counted apart");
+                 "runs without a needle (no bifurcation, no insertion point, no artery found, insertion pose out of "
+                 "reach): counted apart");
     needle_rate("cannulation_success_rate", "cannulation_success", Better::kHigher, 0.0, "cannulation success rate",
                 "cannulation", "first-pass CFA cannulations / needles sent (docs/needle.md)");
     AggregateMetric low{"cannulation_success_ci95_low", "", Better::kNeither,

@@ -88,12 +88,16 @@ InsertionReach ReachInsertionPose(const RobotConfig& robot, const InsertionReach
   JointVector q_home;
   for (int i = 0; i < 6; ++i) q_home[i] = std::clamp(robot.home_joints_deg[i] * kDeg, limits[i].first, limits[i].second);
 
-  // The start: the sweep's last state (its reported flange pose, by IK from home), else home.
+  // The start: the end of the path from home (the sweep's last state), else home.
   InsertionReach r;
   r.q_start_rad = q_home;
-  if (in.X_WF_start) {
-    const Attempt start = SolveFrom(m, d, flange, *in.X_WF_start, q_home, limits);
-    if (start.converged()) r.q_start_rad = start.q;
+  for (const Eigen::Isometry3d& X_WF : in.X_WF_path) {
+    const Attempt step = SolveFrom(m, d, flange, X_WF, r.q_start_rad, limits);
+    if (!step.converged()) {
+      r.q_start_rad = q_home;
+      break;
+    }
+    r.q_start_rad = step.q;
   }
   Attempt best = SolveFrom(m, d, flange, in.X_WF_commanded, r.q_start_rad, limits);
   if (!best.converged() && r.q_start_rad != q_home) {

@@ -44,9 +44,11 @@ struct InsertionReachInput {
   Eigen::Vector3d entry_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d direction_W = -Eigen::Vector3d::UnitZ();
   NeedleGuideGeometry guide;
-  /// The flange pose the arm comes from (the sweep's last reported pose): IK from the home joints
-  /// to it gives the start of the insertion IK (the sweep's branch). None: start from home.
-  std::optional<Eigen::Isometry3d> X_WF_start;
+  /// How the arm came from home: IK from the home joints through these flange poses in order
+  /// gives the start of the insertion IK. The sweep's first and last reported poses follow the
+  /// sweep's own branch (its controller moves continuously from the IK of its first pose, the
+  /// face's orientation constant), so the start is the sweep's last state. Empty: from home.
+  std::vector<Eigen::Isometry3d> X_WF_path;
   /// Planning limits (rad, symmetric per joint); none: the UR3e's (ur3e_kinematics.h).
   std::optional<std::array<double, 6>> joint_limit_rad;
 };
@@ -77,8 +79,8 @@ struct InsertionReach {
 /// entry.
 FlangeCapsule NeedleGuideCapsule(const InsertionReachInput& in);
 
-/// The check (see the file comment). Seeds: the sweep's state (X_WF_start) and, when that does not
-/// reach, home; the better is kept. Throws std::runtime_error on a MuJoCo error only.
+/// The check (see the file comment). Seeds: the end of X_WF_path and, when that does not reach,
+/// home; the better is kept. Throws std::runtime_error on a MuJoCo error only.
 InsertionReach ReachInsertionPose(const RobotConfig& robot, const InsertionReachInput& in);
 
 }  // namespace bifurc

@@ -120,7 +120,7 @@ void ReachInsertion(const Scenario& s, const PoseStage& poses, const Eigen::Isom
   in.entry_W = n->plan.entry_W;
   in.direction_W = n->plan.direction_W;
   in.guide = {s.needle.guide_standoff_mm * 1e-3, s.needle.guide_length_mm * 1e-3, s.needle.guide_radius_mm * 1e-3};
-  if (!poses.sweep.frames.empty()) in.X_WF_start = poses.sweep.frames.back().X_WP;
+  if (!poses.sweep.frames.empty()) in.X_WF_path = {poses.sweep.frames.front().X_WP, poses.sweep.frames.back().X_WP};
   const InsertionReach r = ReachInsertionPose(s.robot, in);
   InsertionReachResult& out = n->robot;
   out.checked = true;

@@ -45,7 +45,7 @@ TEST(Metrics, NamesAreUniqueAndEveryRunMetricIsInTheJson) {
   // typing_accuracy only when typing is on; the needle's metrics only when a needle was planned.
   size_t needle_metrics = 0;
   for (const RunMetric& m : RunMetricList()) needle_metrics += m.applies != nullptr;
-  EXPECT_EQ(needle_metrics, 9u);
+  EXPECT_EQ(needle_metrics, 13u);
   EXPECT_EQ(with.size(), RunMetricList().size() - 1 - needle_metrics);
   EXPECT_FALSE(with.contains("needle_sent"));
   EXPECT_FALSE(with.contains("typing_accuracy"));
@@ -60,7 +60,18 @@ TEST(Metrics, NamesAreUniqueAndEveryRunMetricIsInTheJson) {
   Score n = s;
   n.needle = NeedleOutcome{};
   const json unsent = RunMetricsJson(n, &q);
-  EXPECT_EQ(unsent.size(), RunMetricList().size());  // typing_accuracy set above
+  EXPECT_EQ(unsent.size(), RunMetricList().size() - 4);  // typing_accuracy set above; no robot
+  EXPECT_FALSE(unsent.contains("insertion_reachable"));
+  // A robot run whose insertion pose was out of reach (not sent): the four robot metrics.
+  n.needle->robot.checked = true;
+  n.needle->robot.position_error_mm = 12.5;
+  n.needle->robot.contacts = {"wrist_2_link/leg_skin"};
+  const json unreachable = RunMetricsJson(n, &q);
+  EXPECT_EQ(unreachable.size(), RunMetricList().size());
+  EXPECT_FALSE(unreachable["insertion_reachable"].get<bool>());
+  EXPECT_DOUBLE_EQ(unreachable["insertion_pose_error_mm"].get<double>(), 12.5);
+  EXPECT_EQ(unreachable["insertion_robot_contacts"].get<int>(), 1);
+  n.needle->robot = InsertionReachResult{};
   EXPECT_FALSE(unsent["needle_sent"].get<bool>());
   EXPECT_TRUE(unsent["cannulation_success"].is_null());
   EXPECT_TRUE(unsent["puncture_to_carina_mm"].is_null());
@@ -98,7 +109,7 @@ TEST(Metrics, AggregatesEqualTheirHandComputedValues) {
   EXPECT_EQ(a["runs_insertion_range_empty"].get<int>(), 1);
   EXPECT_DOUBLE_EQ(a["mean_iou"].get<double>(), (0.9 + 0.8 + 0.7 + 0.6 + 0.5) / 5);
   // No run typed vessels or planned a needle: those aggregates are left out.
-  const size_t needle_aggregates = 10;
+  const size_t needle_aggregates = 15;  // with the robot's 5 at the insertion pose
   EXPECT_EQ(a.size(), AggregateMetricList().size() - 1 - needle_aggregates);
   EXPECT_FALSE(a.contains("needle_runs_sent"));
   EXPECT_FALSE(a.contains("typing_accuracy_mean"));
@@ -137,6 +148,27 @@ TEST(Metrics, AggregatesEqualTheirHandComputedValues) {
   EXPECT_NEAR(na["cannulation_success_ci95_low"].get<double>(), centre - half, 1e-9);  // 0.150
   EXPECT_NEAR(na["cannulation_success_ci95_high"].get<double>(), centre + half, 1e-9);  // 0.850
   EXPECT_NEAR(centre - half, 0.1500, 5e-4);
+  EXPECT_FALSE(na.contains("insertion_reachable_rate"));
+  // Robot runs at the insertion pose: runs 1-4 checked it (run 3 out of reach, 40 mm off; run 4
+  // touched the leg), run 5 is a straight sweep. Rate 3 / 4; errors of the reachable 0.01, 0.03,
+  // 0.02 mm (median 0.02, max 0.03) and 0.002, 0.001, 0.004 deg.
+  std::vector<json> robot = needled;
+  auto reach = [](json* m, bool reachable, double mm, double deg, int contacts) {
+    (*m)["insertion_reachable"] = reachable;
+    (*m)["insertion_pose_error_mm"] = mm;
+    (*m)["insertion_pose_error_deg"] = deg;
+    (*m)["insertion_robot_contacts"] = contacts;
+  };
+  reach(&robot[0], true, 0.01, 0.002, 0);
+  reach(&robot[1], true, 0.03, 0.001, 0);
+  reach(&robot[2], false, 40.0, 30.0, 0);
+  reach(&robot[3], true, 0.02, 0.004, 2);
+  const json ra = AggregateRunMetrics(robot);
+  EXPECT_DOUBLE_EQ(ra["insertion_reachable_rate"].get<double>(), 0.75);
+  EXPECT_DOUBLE_EQ(ra["insertion_pose_error_median_mm"].get<double>(), 0.02);
+  EXPECT_DOUBLE_EQ(ra["insertion_pose_error_max_mm"].get<double>(), 0.03);
+  EXPECT_DOUBLE_EQ(ra["insertion_pose_error_max_deg"].get<double>(), 0.004);
+  EXPECT_EQ(ra["runs_insertion_contact"].get<int>(), 1);
   const json none = AggregateRunMetrics({});
   EXPECT_TRUE(none["success_rate"].is_null());
   EXPECT_TRUE(none["target_error_mean_mm"].is_null());

@@ -109,6 +109,39 @@ TEST(Runner, DownstreamKeysReuseUpstreamStages) {
             KeysOf(Load("scenarios/default.yaml", {"scan.length_mm=70", "seed=2"}))[Stage::kAnatomy]);
 }
 
+// Robot sweeps check the UR3e at the needle's insertion pose (issue 41): the default robot
+// scenario reaches it without an arm or guide contact, the executed needle lies on the planned
+// line (the pose reached is the pose commanded), and result.json carries `needle.robot`; a
+// straight sweep checks nothing.
+TEST(Runner, RobotRunChecksTheInsertionPose) {
+  const RunResult r = RunScenario(Load("scenarios/robot.yaml"));
+  ASSERT_TRUE(r.needle);
+  ASSERT_TRUE(r.needle->plan.sent) << r.needle->plan.not_sent;
+  const InsertionReachResult& reach = r.needle->robot;
+  EXPECT_TRUE(reach.checked);
+  EXPECT_TRUE(reach.reachable);
+  EXPECT_LT(reach.position_error_mm, 0.1);
+  EXPECT_LT(reach.orientation_error_deg, 0.1);
+  EXPECT_TRUE(reach.contacts.empty()) << reach.contacts.front();
+  EXPECT_TRUE(reach.joints_at_limit.empty());
+  EXPECT_TRUE(reach.probe_on_skin);
+  // The executed line is the planned one moved by at most the pose error.
+  EXPECT_LT(std::acos(std::min(1.0, r.needle->direction_W.dot(r.needle->plan.direction_W))) * 180 / M_PI, 0.1);
+  const Eigen::Vector3d off = r.needle->entry_W - r.needle->plan.entry_W;
+  EXPECT_LT((off - off.dot(r.needle->plan.direction_W) * r.needle->plan.direction_W).norm(), 0.1e-3);
+  const nlohmann::json j = RunResultJson(r, "scenarios/robot.yaml");
+  EXPECT_TRUE(j["needle"]["robot"]["checked"].get<bool>());
+  EXPECT_TRUE(j["needle"]["robot"]["reachable"].get<bool>());
+  EXPECT_TRUE(j["metrics"]["insertion_reachable"].get<bool>());
+  EXPECT_EQ(j["metrics"]["insertion_robot_contacts"].get<int>(), 0);
+  const RunResult straight = RunScenario(Load("scenarios/default.yaml", {"scan.length_mm=30"}));
+  ASSERT_TRUE(straight.needle);
+  EXPECT_FALSE(straight.needle->robot.checked);
+  const nlohmann::json js = RunResultJson(straight, "scenarios/default.yaml");
+  EXPECT_FALSE(js["metrics"].contains("insertion_reachable"));
+  EXPECT_FALSE(js.contains("needle") && js["needle"].contains("robot"));
+}
+
 TEST(Runner, ErosionKeyCoversTheErosionRulesButNotTheThresholds) {
   const std::vector<std::string> base = {"scan.length_mm=30"};
   const StageKeys k = KeysOf(Load("scenarios/default.yaml", base));
