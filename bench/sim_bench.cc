@@ -1,10 +1,12 @@
 /// @file
 /// Benchmarks of the simulated robotic scan (docs/robot.md): a 4 s sweep (200 mm at 50 mm/s,
-/// with approach, descent and lift-off) against real time, and OSMesa rendering at 640x480.
+/// with approach, descent and lift-off) against real time, OSMesa rendering at 640x480, and the
+/// needle's insertion-pose check (sim/robot/insertion_reach.h) after the default sweep.
 /// Run: build/bin/bifurc_bench_sim
 
 #include <benchmark/benchmark.h>
 
+#include "sim/robot/insertion_reach.h"
 #include "sim/robot/scan_renderer.h"
 #include "sim/robot/scan_simulator.h"
 
@@ -49,6 +51,30 @@ void BM_RenderFrame640x480(benchmark::State& state) {
       benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderFrame640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The insertion check as the needle stage calls it after the default sweep: the scene with the
+// guide compiled, IK from home through the sweep's first and last reported poses to a
+// retrograde 45 deg insertion 60 mm along the sweep, the contacts there.
+void BM_InsertionReach(benchmark::State& state) {
+  RobotConfig robot;
+  const ScanResult sweep = SimulateScan(robot, ScanConfig{}, 1);
+  const Eigen::Isometry3d X_WL = LegPoseInBase(robot.leg);
+  Eigen::Isometry3d X_LS = Eigen::Isometry3d::Identity();
+  X_LS.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;  // x_S = x_L, y_S = -z_L, z_S = y_L
+  X_LS.translation() = Eigen::Vector3d(0, 0.060, -0.003);
+  InsertionReachInput in;
+  in.X_WL = X_WL;
+  in.X_WF_commanded = X_WL * X_LS * FaceSiteInFlange(robot.probe).inverse();
+  in.direction_W = (X_WL * X_LS).linear() * Eigen::Vector3d(0, 1, -1).normalized();
+  in.entry_W = X_WL * X_LS * Eigen::Vector3d(0, 0, 0.020);
+  in.X_WF_path = {sweep.frames.front().X_WP_reported, sweep.frames.back().X_WP_reported};
+  for (auto _ : state) {
+    const InsertionReach r = ReachInsertionPose(robot, in);
+    if (!r.reachable) state.SkipWithError("the insertion pose is unreachable");
+    benchmark::DoNotOptimize(r.q_rad.data());
+  }
+}
+BENCHMARK(BM_InsertionReach)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace bifurc

@@ -463,7 +463,8 @@ const std::vector<AggregateMetric>& AggregateMetricList() {
                         [f](const Runs& runs) {
                           std::vector<json> checked;
                           for (const json& m : runs)
-                            if (m.contains("insertion_reachable")) checked.push_back(m);
+                            if (m.contains("insertion_reachable") && m["insertion_reachable"].is_boolean())
+                              checked.push_back(m);
                           return checked.empty() ? json(nullptr) : f(checked);
                         },
                         std::nullopt, true, false, doc};
@@ -474,7 +475,8 @@ const std::vector<AggregateMetric>& AggregateMetricList() {
     auto reached = [](const std::vector<json>& checked, const char* metric) {
       std::vector<double> v;
       for (const json& m : checked)
-        if (m["insertion_reachable"].get<bool>() && m[metric].is_number()) v.push_back(m[metric].get<double>());
+        if (m["insertion_reachable"].get<bool>() && m.contains(metric) && m[metric].is_number())
+          v.push_back(m[metric].get<double>());
       return v;
     };
     reach_aggregate("insertion_reachable_rate", "", Better::kHigher,
@@ -507,7 +509,9 @@ const std::vector<AggregateMetric>& AggregateMetricList() {
     reach_aggregate("runs_insertion_contact", "count", Better::kLower,
                     [](const std::vector<json>& c) {
                       int n = 0;
-                      for (const json& m : c) n += m["insertion_robot_contacts"].get<int>() > 0;
+                      for (const json& m : c)
+                        n += m.contains("insertion_robot_contacts") && m["insertion_robot_contacts"].is_number() &&
+                             m["insertion_robot_contacts"].get<int>() > 0;
                       return json(n);
                     },
                     "robot runs with an arm or guide contact at the insertion", -1,

@@ -723,6 +723,12 @@ cases:
     run: run {src}/scenarios/default.yaml --set needle.gauge=28 --out {dir}/out
     names: ["--set needle.gauge=28", needle.gauge, "28"]
     expect: "bifurc: --set needle.gauge=28: needle.gauge: must be in [14, 27] (got 28)"
+  - id: needle-guide-radius-out-of-range
+    area: needle
+    case: a needle guide wider than a flange guide is (robot sweeps' insertion check)
+    run: run {src}/scenarios/robot.yaml --set needle.guide_radius_mm=40 --out {dir}/out
+    names: ["--set needle.guide_radius_mm=40", needle.guide_radius_mm, "40"]
+    expect: "bifurc: --set needle.guide_radius_mm=40: needle.guide_radius_mm: must be in [1, 30] (got 40)"
   - id: needle-entry-outside-leg
     area: needle
     case: a shallow antegrade guide whose skin entry lies beyond the modelled leg (a short cranial extent)
