@@ -79,7 +79,15 @@ TEST_F(CliVesselTyping, ModulatedForceIsRecordedAndCompressionTypingReadsItBack)
   const json r = TypingJson(P("run/result.json"));
   const json& vt = r["pipeline"]["vessel_typing"];
   ASSERT_GE(vt["tracks"].size(), 1u);
-  for (const json& t : vt["tracks"]) EXPECT_NEAR(t["force_swing_n"].get<double>(), 10, 0.5) << t.dump();
+  // A track that spans a modulation period sees the whole 10 N swing; a shorter one (a vein piece
+  // near the top of the 160 mm sweep) sees part of it, never more.
+  int full = 0;
+  for (const json& t : vt["tracks"]) {
+    const double swing = t["force_swing_n"].get<double>();
+    EXPECT_LE(swing, 10.5) << t.dump();
+    full += std::abs(swing - 10) <= 0.5;
+  }
+  EXPECT_GE(full, 1);
 
   const CliRun det = Cli("detect " + P("run/sweep") + " --set pipeline.vessel_typing=compression --quiet --out " +
                          P("detect"));
