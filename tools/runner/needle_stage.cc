@@ -223,16 +223,20 @@ std::shared_ptr<const NeedleStage> MakeNeedle(const Scenario& s, const AnatomySt
     n->entry_W = guide_entry_W + s_skin * d;
     n->direction_W = d;
     n->advance_m = (tip - n->entry_W).dot(d);
-    // The entry must lie on the modelled leg.
+    // The entry must lie on the modelled leg: where BIFURC's site puts it beyond the phantom's
+    // ends, the needle is not sent (and the run says why), as a robot refuses a path it cannot see.
     const Eigen::Vector3d entry_L = X_WL.inverse() * n->entry_W;
     const PhantomScene& scene = anatomy.phantom->scene();
-    if (entry_L.y() < scene.scan_y_min_m || entry_L.y() > scene.scan_y_max_m)
-      throw InputError("needle.guide_angle_deg: the needle's skin entry lies outside the leg at y_L = " +
-                       internal::Fixed(entry_L.y() * 1e3, 1) + " mm, beyond the modelled " +
-                       internal::Fixed(scene.scan_y_min_m * 1e3, 0) + " to " +
-                       internal::Fixed(scene.scan_y_max_m * 1e3, 0) +
-                       " mm (a steeper guide angle enters closer to the site) (got " +
-                       ValidationError::ToText(s.needle.guide_angle_deg) + ")");
+    if (entry_L.y() < scene.scan_y_min_m || entry_L.y() > scene.scan_y_max_m) {
+      n->plan.sent = false;
+      n->plan.not_sent = "the needle's skin entry would lie at y_L = " + internal::Fixed(entry_L.y() * 1e3, 1) +
+                         " mm, beyond the modelled leg (" + internal::Fixed(scene.scan_y_min_m * 1e3, 0) + " to " +
+                         internal::Fixed(scene.scan_y_max_m * 1e3, 0) +
+                         " mm): a steeper needle.guide_angle_deg enters closer to the site; "
+                         "phantom.geometry.cranial_extent_mm / distal_extent_mm lengthen the leg";
+      n->seconds = internal::SecondsSince(t0);
+      return n;
+    }
     const double radius = 0.5 * NeedleOuterDiameterM(s.needle.gauge);
     n->crossings = CrossingsOf(anatomy, X_WL, n->entry_W, d, std::max(0.0, n->advance_m) + 0.04, radius);
   }

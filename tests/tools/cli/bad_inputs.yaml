@@ -729,12 +729,6 @@ cases:
     run: run {src}/scenarios/robot.yaml --set needle.guide_radius_mm=40 --out {dir}/out
     names: ["--set needle.guide_radius_mm=40", needle.guide_radius_mm, "40"]
     expect: "bifurc: --set needle.guide_radius_mm=40: needle.guide_radius_mm: must be in [1, 30] (got 40)"
-  - id: needle-entry-outside-leg
-    area: needle
-    case: a shallow antegrade guide whose skin entry lies beyond the modelled leg (a short cranial extent)
-    run: run {src}/scenarios/default.yaml --set needle.guide_angle_deg=20 --set needle.direction=antegrade --set phantom.geometry.cranial_extent_mm=30 --no-figures --out {dir}/out
-    names: [needle.guide_angle_deg, "20", "outside the leg"]
-    expect: "bifurc: needle.guide_angle_deg: the needle's skin entry lies outside the leg at y_L = -48.8 mm, beyond the modelled -30 to 110 mm (a steeper guide angle enters closer to the site) (got 20)"
   - id: needle-in-plane-antegrade
     area: needle
     case: an antegrade needle in plane (antegrade is a way of pointing an out-of-plane needle)

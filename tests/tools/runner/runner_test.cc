@@ -113,6 +113,22 @@ TEST(Runner, DownstreamKeysReuseUpstreamStages) {
 // scenario reaches it without an arm or guide contact, the executed needle lies on the planned
 // line (the pose reached is the pose commanded), and result.json carries `needle.robot`; a
 // straight sweep checks nothing.
+TEST(Runner, ANeedleWhoseEntryLiesBeyondTheModelledLegIsNotSent) {
+  // A shallow antegrade needle from the site of the default scenario's bifurcation enters the skin
+  // about 50 mm cranial of it: beyond a leg that starts 30 mm above the ligament. The run is
+  // scored; the needle is not sent and says why (the site is BIFURC's, so this is an outcome of
+  // the run, not a bad key).
+  const RunResult r = RunScenario(Load("scenarios/default.yaml", {"needle.guide_angle_deg=20", "needle.direction=antegrade",
+                                                                  "phantom.geometry.cranial_extent_mm=30"}));
+  ASSERT_TRUE(r.needle);
+  EXPECT_FALSE(r.needle->plan.sent);
+  EXPECT_NE(r.needle->plan.not_sent.find("beyond the modelled leg (-30 to 110 mm)"), std::string::npos)
+      << r.needle->plan.not_sent;
+  const nlohmann::json j = RunResultJson(r, "scenarios/default.yaml");
+  EXPECT_FALSE(j["metrics"]["needle_sent"].get<bool>());
+  EXPECT_TRUE(j["metrics"]["target_found"].get<bool>());
+}
+
 TEST(Runner, RobotRunChecksTheInsertionPose) {
   const RunResult r = RunScenario(Load("scenarios/robot.yaml"));
   ASSERT_TRUE(r.needle);
