@@ -69,6 +69,7 @@ struct NeedleConfig {
   /// motion between scan and insertion), mm in the leg's frame L.
   std::array<double, 3> leg_shift_mm{0, 0, 0};
   int frames = 12;  ///< images at the insertion pose while the needle advances (--save needle)
+  double insertion_speed_mm_s = 5;  ///< how fast the needle advances (the frames' times)
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -96,6 +97,9 @@ struct NeedleConfig {
              Range::Closed(-100, 100).Because("a patient shifting on the table moves cm, not dm"));
     a->Visit("frames", &frames, "images at the insertion pose while the needle advances (--save needle)",
              Range::Closed(2, 200).Because("a few per mm of advance; the frames stay in memory"));
+    a->Visit("insertion_speed_mm_s", &insertion_speed_mm_s,
+             "speed of the needle's advance (mm/s): the needle frames' times, so pulsation moves between them",
+             Range::LeftOpen(0, 100).Because("manual and robotic insertions advance a few mm/s; 100 mm/s is a stab"));
   }
   /// Checks the gauge has an entry (NeedleOuterDiameterM); the in-plane / antegrade contradiction
   /// is refused with the other cross-key checks (tools/runner/runner.h, CheckNeedleKeys).

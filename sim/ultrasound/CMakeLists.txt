@@ -5,6 +5,7 @@ target_sources(bifurc_sim PRIVATE
   bmode_simulator.cc
   doppler.cc
   flow_model.cc
+  needle_scene.cc
   probe_pose.cc
   realism.cc
   ultrasound_config.cc

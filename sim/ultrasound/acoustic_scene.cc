@@ -9,7 +9,7 @@ constexpr const char* kTissueNames[kNumTissues] = {
     "gel",    "water",        "air",         "skin",          "fat",
     "muscle", "vessel_wall",  "blood",       "bone",          "plaque",
     "phantom_skin", "phantom_gel", "phantom_fluid", "phantom_inclusion",
-    "lymph_node", "node_hilum", "nerve", "fascia"};
+    "lymph_node", "node_hilum", "nerve", "fascia", "steel"};
 }  // namespace
 
 const char* TissueName(Tissue t) {

@@ -33,8 +33,9 @@ enum class Tissue : uint8_t {
   kNodeHilum,         ///< fatty hilum of a lymph node
   kNerve,             ///< femoral nerve
   kFascia,            ///< fascia sheet
+  kSteel,             ///< a needle's stainless steel shaft (sim/ultrasound/needle_scene.h)
 };
-constexpr int kNumTissues = 18;
+constexpr int kNumTissues = 19;
 
 /// The YAML/material name of a tissue ("vessel_wall", ...).
 const char* TissueName(Tissue t);

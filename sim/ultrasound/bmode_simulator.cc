@@ -446,6 +446,9 @@ BModeSimulator::BModeSimulator(const ProbeConfig& probe, const UltrasoundConfig&
     reverb_depth_m_ = ac.reverberation_depth_mm * 1e-3;
   }
 
+  // The needle's comet tail (CometTail): a round trip in steel shown at the scanner's speed.
+  steel_depth_scale_ = probe_.speed_of_sound_m_s / Properties(Tissue::kSteel).speed_of_sound_m_s;
+
   // Scatterer table: kTableSize circular complex values with E|a|^2 = 1, from the seed.
   table_.resize(2 * (kTableSize + kTablePad));
   const uint64_t tsalt = Mix64(seed_ * 2 + 1);
@@ -483,6 +486,7 @@ const TissueProperties& BModeSimulator::Properties(Tissue t) const {
     case Tissue::kNodeHilum: return m.node_hilum;
     case Tissue::kNerve: return m.nerve;
     case Tissue::kFascia: return m.fascia;
+    case Tissue::kSteel: return m.steel;
   }
   BIFURC_CHECK_MSG(false, "unknown tissue " << static_cast<int>(t));
 }
@@ -576,6 +580,32 @@ inline float BModeSimulator::TextureAt(int t, double x, double z) const {
   return texture_amp_[q];
 }
 
+// The comet tail of a needle (docs/ultrasound.md, "The needle in the images"): the pulse that
+// entered the shaft reverberates between its walls, and each round trip sends part of it back
+// through the near wall. Echo k (k = 1, 2, ...) follows the far-wall echo `amp_back` by k round
+// trips in steel, shown at the scanner's speed: k * chord * c_probe / c_steel deeper, with
+// amplitude amp_back (r^2 s)^k, r the far wall's reflection coefficient (r2 = r^2; the near wall
+// is taken as the same tissue) and s the steel's two-way loss over the chord; until it falls
+// 60 dB below the far-wall echo or leaves the line.
+void BModeSimulator::CometTail(double back_m, double chord_m, double amp_back, double r2, float* re, float* im) const {
+  const int ns = geo_.num_samples;
+  const double dz = geo_.sample_spacing_m;
+  const double spacing = chord_m * steel_depth_scale_;
+  if (!(spacing > 0)) return;
+  const double factor = r2 * std::pow(step_atten_[kSteelIndex], chord_m / dz);
+  double g = 1;
+  for (int k = 1; k <= kMaxTailEchoes; ++k) {
+    g *= factor;
+    if (g < 1e-3) break;
+    const double dist = back_m + k * spacing;
+    const int jb = static_cast<int>(std::lround(dist / dz - 0.5));
+    if (jb < 0 || jb >= ns) break;
+    const double pb = two_k_ * ((jb + 0.5) * dz - dist);
+    re[jb] += static_cast<float>(g * amp_back * std::cos(pb));
+    im[jb] += static_cast<float>(g * amp_back * std::sin(pb));
+  }
+}
+
 void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d& o,
                                const Eigen::Vector3d& d, int line, BModeWorkspace* ws) const {
   const auto& ph = config_.physics;
@@ -592,6 +622,7 @@ void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d
   int m = static_cast<int>(scene.TissueAt(o));
   double a = 1, t_trans = 1;
   size_t h = 0;
+  double steel_entry = -1;  // where the ray entered a needle's steel (the comet tail's chord)
   for (int j = 0; j < ns; ++j) {
     const double t = (j + 0.5) * dz;
     // Interfaces crossed before this sample: echo, then transmission loss.
@@ -623,6 +654,8 @@ void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d
             im[jb] += static_cast<float>(g * amp * std::sin(pb));
           }
         }
+        // Comet tail: leaving a needle's steel, the pulse reverberates between the shaft's walls.
+        if (before == kSteelIndex && steel_entry >= 0) CometTail(hit.distance_m, hit.distance_m - steel_entry, amp, r * r, re, im);
       }
       if (ph.transmission_loss) {
         t_trans *= 1 - r * r;
@@ -634,6 +667,7 @@ void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d
           if (c < edge_shadow_sin_) t_trans *= 1 - edge_shadow_ * (1 - c / edge_shadow_sin_);
         }
       }
+      if (after == kSteelIndex && before != kSteelIndex) steel_entry = hit.distance_m;
       m = after;
     }
     // The samples up to the next interface: one tissue, one transmission factor.

@@ -117,6 +117,9 @@ class BModeSimulator {
  private:
   void MarchLine(const AcousticScene& scene, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
                  int line, BModeWorkspace* ws) const;
+  // The needle's comet tail after the far wall of its steel at back_m (chord_m of steel crossed,
+  // far-wall echo amp_back, far wall's r^2 r2), deposited on the line's re, im.
+  void CometTail(double back_m, double chord_m, double amp_back, double r2, float* re, float* im) const;
   void SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d& d, int line,
                    const std::vector<std::array<float, 4>>& wtable, const std::vector<float>& wtable8,
                    BModeWorkspace* ws) const;
@@ -159,6 +162,9 @@ class BModeSimulator {
   std::vector<float> texture_amp_;  ///< dB -> amplitude table of the texture
   std::array<int, kNumTissues> texture_slot_{};  ///< textured tissue -> 0.., others -1
   int num_texture_slots_ = 0;
+  static constexpr int kSteelIndex = static_cast<int>(Tissue::kSteel);
+  static constexpr int kMaxTailEchoes = 400;
+  double steel_depth_scale_ = 0;    ///< c_probe / c_steel: depth shown per metre of steel crossed
   uint64_t instance_ = 0;  ///< unique per constructed simulator (keys workspace caches)
 };
 

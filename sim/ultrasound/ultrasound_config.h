@@ -112,6 +112,8 @@ struct MaterialsConfig {
   TissueProperties node_hilum{1460, 0.7, 1.40, 6, false};
   TissueProperties nerve{1580, 1.0, 1.66, 10, false};
   TissueProperties fascia{1600, 1.5, 1.75, 10, false};
+  // A needle (sim/ultrasound/needle_scene.h; docs/ultrasound.md "The needle in the images").
+  TissueProperties steel{5900, 0.05, 45.7, -80, false};
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -133,6 +135,7 @@ struct MaterialsConfig {
     a->Visit("node_hilum", &node_hilum, "fatty hilum of a lymph node (echogenic)");
     a->Visit("nerve", &nerve, "femoral nerve (fascicles in bright epineurium)");
     a->Visit("fascia", &fascia, "fascia sheet (dense connective tissue)");
+    a->Visit("steel", &steel, "stainless steel of a needle's shaft (only in the needle's images)");
   }
 };
 

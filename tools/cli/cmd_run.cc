@@ -1,5 +1,5 @@
 /// @file
-/// `bifurc run SCENARIO.yaml [--set KEY=VALUE]... --out DIR [--save images,masks,segmentation]`:
+/// `bifurc run SCENARIO.yaml [--set KEY=VALUE]... --out DIR [--save images,masks,segmentation,needle]`:
 /// the whole chain on one scenario, scored against its ground truth (tools/runner/runner.h); the
 /// outputs are those of tools/report/run_report.h, then report.html (tools/report/report.h) with its
 /// viewer data (report_data/, tools/report/viewer_data.h).
@@ -44,11 +44,20 @@ void Execute(const RunCommandOptions& o) {
   ro.name = std::filesystem::path(o.scenario).stem().string() + "-seed" + std::to_string(s.seed);
   ReportOptions report;
   report.figures = !o.no_figures;
-  if (!o.save.empty()) {
+  // --save needle: the needle frames (docs/needle.md), apart from the recorded sweep.
+  std::vector<std::string> save;
+  for (const std::string& what : o.save)
+    if (what == "needle") report.save_needle = true;
+    else save.push_back(what);
+  if (report.save_needle && !s.needle.enabled)
+    throw InputError("--save needle: writes the needle's frames, which needle.enabled: false does not send; set "
+                     "needle.enabled: true");
+  ro.keep_needle_frames = report.save_needle;
+  if (!save.empty()) {
     report.save_sweep = true;
     report.files = SweepFiles{false, false, false, false, false};
     report.files.doppler = false;
-    for (const std::string& what : o.save) {
+    for (const std::string& what : save) {
       if (what == "images") report.files.images = true;
       else if (what == "masks") report.files.masks = true;
       else if (what == "segmentation") report.files.segmentation = true;
@@ -56,7 +65,7 @@ void Execute(const RunCommandOptions& o) {
       else if (what == "slicer") report.files.slicer = true;
       else if (what == "doppler") report.files.doppler = true;
       else
-        throw InputError("--save " + what + ": must be a list of images | masks | segmentation | plus | slicer | doppler");
+        throw InputError("--save " + what + ": must be a list of images | masks | segmentation | plus | slicer | doppler | needle");
     }
     if (!report.files.masks && !report.files.segmentation) report.files.masks = true;  // detect needs masks
   }
@@ -96,7 +105,7 @@ void Execute(const RunCommandOptions& o) {
   std::ifstream summary(o.out + "/summary.txt");
   std::cout << summary.rdbuf();
   std::cout << "  report: " << o.out << "/result.json (summary.txt, detections.csv, tracks.csv, "
-            << "segmentation.csv" << (report.save_sweep ? ", sweep/" : "") << ")\n"
+            << "segmentation.csv" << (report.save_sweep ? ", sweep/" : "") << (report.save_needle ? ", needle/" : "") << ")\n"
             << "  page: " << page << " (open it in a browser)\n";
 }
 }  // namespace
@@ -119,7 +128,8 @@ void AddRunCommand(CLI::App* app) {
                   "also write the frames as a recorded sweep in OUT/sweep: images,masks,segmentation; with\n"
                   "plus and/or slicer also as PLUS (sweep/plus/*.mha) and 3D Slicer files (sweep/slicer/:\n"
                   "*.seq.nrrd, ground truth and detections as .mrk.json, meshes; docs/file-formats.md); doppler:\n"
-                  "colour Doppler velocity TIFFs and overlays (needs ultrasound.doppler.enabled)")
+                  "colour Doppler velocity TIFFs and overlays (needs ultrasound.doppler.enabled); needle: the needle\n"
+                  "advancing at the insertion pose, OUT/needle/ (images, 16-bit labels, tips.csv; docs/needle.md)")
       ->delimiter(',')
       ->allow_extra_args(false);
   AddJobsOption(cmd, &o->jobs, "frame-rendering threads (default: all cores; results do not depend on it)");

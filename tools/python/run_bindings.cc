@@ -5,6 +5,8 @@
 #include "pipeline/core/check.h"
 #include "tools/python/binding.h"
 #include "tools/report/run_report.h"
+#include "sim/ultrasound/needle_scene.h"
+#include "tools/runner/needle_frames.h"
 #include "tools/runner/runner.h"
 
 namespace bifurc::python {
@@ -123,6 +125,37 @@ py::dict SweepArrays(const RecordedSweep& sweep) {
   return d;
 }
 
+// The needle frames of a run that kept them (run(..., needle_frames=True); docs/needle.md):
+// B-mode and label stacks, the true tip per frame in W and in the image; None without them.
+py::object NeedleFrames(const PyRunResult& p, py::handle owner) {
+  if (!p.r->needle || p.r->needle->frames_bmode.empty()) return py::none();
+  const NeedleStage& n = *p.r->needle;
+  const ProbeGeometry g = MakeProbeGeometry(p.r->scenario.probe);
+  std::vector<double> advance, tip, px, elevation;
+  std::vector<uint8_t> in_plane;
+  for (size_t k = 0; k < n.frames_bmode.size(); ++k) {
+    const TipInImage t = TipInImageOf(n.frames_tip_W[k], n.X_WI_site_true, g);
+    advance.push_back(n.frames_advance_m[k] * 1e3);
+    for (int i = 0; i < 3; ++i) tip.push_back(n.frames_tip_W[k][i] * 1e3);
+    px.push_back(t.u_px);
+    px.push_back(t.v_px);
+    elevation.push_back(t.elevation_m * 1e3);
+    in_plane.push_back(t.in_plane);
+  }
+  const py::ssize_t count = static_cast<py::ssize_t>(advance.size());
+  py::dict d;
+  d["bmode"] = StackFrames(n.frames_bmode, CV_8UC1, 1, owner);
+  d["labels"] = StackFrames(n.frames_labels, CV_16UC1, 1, owner);
+  d["advance_mm"] = ArrayOf(advance);
+  d["tip_W_mm"] = ArrayOf(tip).attr("reshape")(count, 3);
+  d["tip_px"] = ArrayOf(px).attr("reshape")(count, 2);
+  d["elevation_mm"] = ArrayOf(elevation);
+  d["in_plane"] = BoolArrayOf(in_plane);
+  d["needle_label"] = kNeedleLabel;
+  d["image_pose_W"] = Matrix4(n.X_WI_site_true);
+  return std::move(d);
+}
+
 void BindRun(py::module_& m) {
   py::class_<PyRunResult>(m, "RunResult", "A finished run (use bifurc.run)")
       .def("result_json", [](const PyRunResult& p) { return JsonToPython(RunResultJson(*p.r, p.scenario_file)); })
@@ -140,6 +173,7 @@ void BindRun(py::module_& m) {
              if (p.r->frames->doppler.empty()) return py::none();
              return StackFrames(p.r->frames->doppler, CV_32FC1, 1, self);
            })
+      .def("needle_frames", [](py::object self) { return NeedleFrames(Self(self), self); })
       .def("iou", [](const PyRunResult& p) { return ArrayOf(SegmentationOf(p).quality.iou); })
       .def("dice", [](const PyRunResult& p) { return ArrayOf(SegmentationOf(p).quality.dice); })
       .def("poses_reported", [](py::object self) { return ReportedPoses(Self(self).r->poses->sweep, self); })
@@ -165,7 +199,7 @@ void BindRun(py::module_& m) {
   m.def(
       "run",
       [](const PyScenario& s, StageCache* cache, int jobs, bool envelope, bool native, py::object progress,
-         py::object segmenter, py::object method, const std::string& name) {
+         py::object segmenter, py::object method, const std::string& name, bool needle_frames) {
         // The functions of segmenter=fn and method=fn (the backends python), made with the GIL.
         const PyOutside outside = OutsideFunctions(segmenter, method);
         auto r = RunJob(progress, [&](Job& job) {
@@ -173,6 +207,7 @@ void BindRun(py::module_& m) {
           o.jobs = jobs;
           o.keep_envelope = envelope;
           o.keep_native = native;
+          o.keep_needle_frames = needle_frames;
           o.cache = cache;
           o.cancel = &job.cancel;
           o.name = name;
@@ -189,7 +224,7 @@ void BindRun(py::module_& m) {
       },
       py::arg("scenario"), py::arg("cache") = nullptr, py::arg("jobs") = 0, py::arg("envelope") = false,
       py::arg("native") = false, py::arg("progress") = py::none(), py::arg("segmenter") = py::none(),
-      py::arg("method") = py::none(), py::arg("name") = "");
+      py::arg("method") = py::none(), py::arg("name") = "", py::arg("needle_frames") = false);
 }
 
 }  // namespace bifurc::python

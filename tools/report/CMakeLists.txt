@@ -64,6 +64,7 @@ add_library(bifurc_report
   sweep_page.cc
   csv_table.cc
   viewer_data.cc
+  needle_files.cc
   jpeg_writer.cc
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cc)
 add_library(bifurc::report ALIAS bifurc_report)

@@ -53,6 +53,7 @@ json RunPageData(const fs::path& dir, const json& result) {
   if (frames.is_object()) frames.erase("note");
   d["frames"] = frames;
   d["centrelines"] = ReadJsonIfPresent(dir / "report_data" / "centrelines.json");
+  d["needle"] = ReadJsonIfPresent(dir / "report_data" / "needle.json");  // the site image, the needle frames
   d["files"] = FileList(dir);
   d["metric_registry"] = MetricRegistryJson();  // labels, headings, order, decimals
   return d;

@@ -17,10 +17,12 @@
 #include "pipeline/method/result_io.h"
 #include "pipeline/core/command.h"
 #include "pipeline/method/outside_method.h"
+#include "tools/report/needle_files.h"
 #include "tools/runner/anatomy_truth.h"
 #include "tools/runner/image_files.h"
 #include "tools/runner/stage_make.h"
 #include "tools/report/run_figures.h"
+#include "tools/report/needle_files.h"
 #include "tools/report/run_formats.h"
 
 namespace bifurc {
@@ -394,6 +396,7 @@ ReportFigures WriteRunReport(const std::string& dir, const RunResult& r, const s
   ReportFigures figures;
   if (options.figures) figures = WriteRunFigures(dir, r, tracks);
   json result = RunResultJson(r, scenario_file);
+  if (options.save_needle && result.contains("needle")) result["needle"]["frames"] = report::WriteNeedleFrames(dir, r);
   result["figures"] = {{"tracks", figures.tracks.empty() ? json(nullptr) : json(figures.tracks)},
                        {"frames", figures.frames.empty() ? json(nullptr) : json(figures.frames)}};
   if (!figures.note.empty()) result["figures"]["note"] = figures.note;

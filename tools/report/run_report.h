@@ -53,6 +53,7 @@ struct ReportOptions {
   bool figures = true;     ///< fig_tracks.png (gnuplot) and fig_frames.png
   bool save_sweep = false; ///< a recorded sweep in DIR/sweep with `files`
   SweepFiles files;
+  bool save_needle = false; ///< the needle frames in DIR/needle (needle_files.h; the run must keep them)
 };
 
 /// Writes every output of a run into `dir` (created; a stale result.json is removed first),

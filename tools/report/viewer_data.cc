@@ -11,6 +11,7 @@
 #include "pipeline/core/file_io.h"
 #include "sim/ultrasound/ultrasound_config.h"
 #include "tools/report/jpeg_writer.h"
+#include "tools/report/needle_files.h"
 
 namespace bifurc::report {
 
@@ -144,6 +145,7 @@ void WriteRunViewerData(const std::string& dir, const RunResult& r, const Viewer
   WriteFileAtomic((data / "frames.json").string(), j.dump() + "\n");
   if (r.anatomy) WriteFileAtomic((data / "centrelines.json").string(), CentrelinesJson(r).dump() + "\n");
   else fs::remove(data / "centrelines.json", ec);
+  WriteNeedleViewerData(data, r, options.jpeg_quality);
 }
 
 }  // namespace bifurc::report

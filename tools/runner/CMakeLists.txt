@@ -23,6 +23,7 @@ add_library(bifurc_runner
   stage_keys.cc
   stage_make.cc
   needle_stage.cc
+  needle_frames.cc
   image_files.cc
   scan_summary.cc
   scan_file.cc

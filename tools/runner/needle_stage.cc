@@ -14,6 +14,7 @@
 #include "sim/calibration/wire_calibration_sim.h"
 #include "sim/robot/scan_simulator.h"
 #include "tools/runner/frame_renderer.h"
+#include "tools/runner/needle_frames.h"
 #include "tools/runner/stage_make.h"
 
 namespace bifurc {
@@ -196,6 +197,8 @@ std::shared_ptr<const NeedleStage> MakeNeedle(const Scenario& s, const AnatomySt
                        ValidationError::ToText(s.needle.guide_angle_deg) + ")");
     const double radius = 0.5 * NeedleOuterDiameterM(s.needle.gauge);
     n->crossings = CrossingsOf(anatomy, X_WL, n->entry_W, d, std::max(0.0, n->advance_m) + 0.04, radius);
+    // The needle in the images (needle_frames.h), when the run keeps them.
+    if (o.keep_needle_frames) RenderNeedleFrames(s, renderer, time_s, force_n, n.get());
   }
   n->seconds = internal::SecondsSince(t0);
   return n;

@@ -231,3 +231,85 @@ def test_doppler_is_none_without_it_and_equals_the_saved_tiffs_with_it(bifurc, p
     assert np.array_equal(doppler, saved, equal_nan=True)
     coloured = ~np.isnan(doppler)
     assert coloured.any() and np.all(np.abs(doppler[coloured]) < 2.0)  # m/s along the beam
+
+
+# --- The needle in the images (docs/needle.md) ----------------------------------------------------
+
+@pytest.fixture(scope="module")
+def needle_cli(tmp_path_factory):
+    out = tmp_path_factory.mktemp("needle_cli")
+    cli("run", DEFAULT, *sum((["--set", s] for s in SHORT_SET), []), "--out", str(out), "--save", "needle",
+        "--no-figures", "--quiet", "--jobs", "2")
+    return out
+
+
+@pytest.fixture(scope="module")
+def needle_run(bifurc):
+    return bifurc.run(DEFAULT, set=SHORT, jobs=2, needle_frames=True)
+
+
+def test_the_needle_outcome_is_in_the_result_as_the_cli_writes_it(needle_cli, needle_run, py_run):
+    doc = load_json(needle_cli / "result.json")
+    assert needle_run.needle is not None and needle_run.needle["sent"], "the short default run sends a needle"
+    assert stripped(needle_run.needle) == stripped({k: v for k, v in doc["needle"].items() if k != "frames"})
+    for k in ("cannulation_success", "low_stick", "high_stick", "needle_miss"):
+        assert needle_run.needle["outcome"][k] == doc["needle"]["outcome"][k]
+    # Without needle_frames: the same outcome, no frames; the sweep's frames do not depend on it.
+    assert py_run.needle_frames() is None
+    assert py_run.needle["outcome"] == needle_run.needle["outcome"]
+    assert np.array_equal(py_run.frames(), needle_run.frames())
+    assert doc["needle"]["frames"]["tips"] == "needle/tips.csv"
+
+
+def test_the_needle_frames_are_the_saved_files(needle_cli, needle_run):
+    f = needle_run.needle_frames()
+    n = f["bmode"].shape[0]
+    assert n == load_json(needle_cli / "result.json")["needle"]["frames"]["count"] == 12
+    assert f["bmode"].dtype == np.uint8 and f["labels"].dtype == np.uint16 and f["bmode"].shape == f["labels"].shape
+    images = np.stack([np.asarray(Image.open(needle_cli / "needle/images" / f"{k:05d}.png")) for k in range(n)])
+    labels = np.stack([np.asarray(Image.open(needle_cli / "needle/labels" / f"{k:05d}.png")).astype(np.uint16)
+                       for k in range(n)])
+    assert np.array_equal(images, f["bmode"])
+    assert np.array_equal(labels, f["labels"])
+    with open(needle_cli / "needle/tips.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(rows) == n
+    for k, row in enumerate(rows):
+        assert float(row["advance_mm"]) == pytest.approx(f["advance_mm"][k], abs=1e-3)
+        assert [float(row[c]) for c in ("tip_x_mm", "tip_y_mm", "tip_z_mm")] == pytest.approx(f["tip_W_mm"][k], abs=1e-3)
+        assert [float(row["u_px"]), float(row["v_px"])] == pytest.approx(f["tip_px"][k], abs=1e-3)
+        assert bool(int(row["in_plane"])) == f["in_plane"][k]
+        assert int(row["needle_px"]) == int(np.count_nonzero(f["labels"][k] == f["needle_label"]))
+
+
+def test_the_tip_advances_on_the_executed_line_and_is_where_the_labels_put_the_needle(needle_run):
+    f = needle_run.needle_frames()
+    ex = needle_run.needle["executed"]
+    entry, direction = np.array(ex["entry_mm"]), np.array(ex["direction"])
+    n = len(f["advance_mm"])
+    # From the skin to the executed advance in equal steps; the tip on entry + advance * direction.
+    assert f["advance_mm"] == pytest.approx(np.linspace(0, ex["advance_mm"], n), abs=1e-9)
+    assert f["tip_W_mm"] == pytest.approx(entry + f["advance_mm"][:, None] * direction, abs=1e-6)
+    # The tip in the image, from the image pose and the pixel spacing (mm) of the sweep.
+    X = f["image_pose_W"]
+    p_I = (np.linalg.inv(X) @ np.c_[f["tip_W_mm"] * 1e-3, np.ones(n)].T).T[:, :3]
+    sx, sy = needle_run.sweep()["pixel_spacing_mm"]
+    assert f["tip_px"] == pytest.approx(np.c_[p_I[:, 0] * 1e3 / sx, p_I[:, 1] * 1e3 / sy], abs=1e-6)
+    assert f["elevation_mm"] == pytest.approx(p_I[:, 2] * 1e3, abs=1e-6)
+    # The needle is labelled only once the shaft reaches the plane: none while the tip is more than
+    # the shaft's radius short of it (on the entry's side), some once it is that far beyond.
+    radius = 0.5 * 1.27
+    entry_side = np.sign(((np.linalg.inv(X) @ np.r_[entry * 1e-3, 1])[2]))
+    count = [int(np.count_nonzero(lab == f["needle_label"])) for lab in f["labels"]]
+    for k in range(n):
+        z = f["elevation_mm"][k] * entry_side
+        if z > radius:
+            assert count[k] == 0, f"frame {k}: tip {z:.2f} mm short of the plane, {count[k]} needle pixels"
+        elif z < -radius:
+            assert count[k] > 0, f"frame {k}: tip {-z:.2f} mm past the plane, no needle pixels"
+    assert count[0] == 0  # at the skin
+    # The needle's echo: brighter than the speckle around the labelled pixels when they exist.
+    k = n - 1
+    if count[k]:
+        mask = f["labels"][k] == f["needle_label"]
+        assert f["bmode"][k][mask].mean() > f["bmode"][k].mean() + 20

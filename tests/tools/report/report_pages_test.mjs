@@ -158,6 +158,7 @@ async function runShots(page, dir) {
     document.querySelector('input[name=tracks-view][value=after]').click(); })()`);
   await saveShot(page, 'report_run.png', { height: 1500 });
   await saveShot(page, 'report_run_3d.png', { selector: '#tracks', height: 820 });
+  if (existsSync(join(dir, 'needle'))) await saveShot(page, 'report_run_needle.png', { selector: '#needle', height: 900 });
 }
 
 // --- Run ------------------------------------------------------------------------------------------
@@ -194,6 +195,40 @@ async function checkDiagnosis(page, result, frames) {
     assert.ok(wide.length === 1 && wide[0].startsWith(name), `${kindOf} track ${id}: highlighted traces ${JSON.stringify(wide)}`);
   }
   await page.evaluate(`document.querySelector('input[name=tracks-view][value=after]').click()`);
+}
+
+// The needle section against result.json's `needle` and the needle frames' files (needle/tips.csv,
+// --save needle): the class, the lumens entered in order, the site image, and the frames' slider
+// reaching the last frame with its image, its tip as tips.csv has it and its marks drawn.
+async function checkNeedle(page, stats, dir, result) {
+  const N = result.needle;
+  assert.ok(N && N.sent, 'the run sends a needle');
+  const O = N.outcome;
+  const cls = await page.evaluate(`document.getElementById('needle-class').textContent`);
+  const want = O.cannulation_success ? 'CFA cannulated' : O.low_stick ? 'LOW STICK' : O.high_stick ? 'HIGH STICK' : O.needle_miss ? 'MISSED' : 'NOT a clean';
+  assert.ok(cls.includes(want), `needle class "${cls}", result.json ${JSON.stringify(O)}`);
+  const text = await page.evaluate(`document.getElementById('needle').textContent`);
+  if (N.lumens_entered.length) assert.ok(text.includes(N.lumens_entered.join(' \u2192 ')), `lumens entered ${N.lumens_entered} not shown`);
+  await drawn(page, stats, '#needle-site-box', { minSaturated: 30, minColours: 20 });
+  const tips = readCsv(join(dir, 'needle', 'tips.csv'));
+  assert.equal(tips.length, N.frames.count, 'tips.csv has a row per needle frame');
+  const n = tips.length;
+  const info = await page.evaluate(`document.getElementById('needle-frame-info').textContent`);
+  assert.ok(info.startsWith(`frame ${n} of ${n}: advance ${Number(tips[n - 1].advance_mm).toFixed(1)} mm`), `needle frame info "${info}"`);
+  assert.ok(info.includes(`(${Number(tips[n - 1].u_px).toFixed(1)}, ${Number(tips[n - 1].v_px).toFixed(1)}) px`), `tip not as tips.csv: "${info}"`);
+  const img = await page.evaluate(`new Promise((resolve) => { const im = document.getElementById('needle-frame-image');
+    const done = () => resolve({src: im.getAttribute('src'), w: im.naturalWidth}); if (im.complete) done(); else im.addEventListener('load', done, {once: true}); })`);
+  assert.ok(img.src.endsWith(`needle/${String(n - 1).padStart(5, '0')}.jpg`) && img.w > 0, `last needle frame shows ${JSON.stringify(img)}`);
+  const marks = await page.evaluate(`['needle-outline', 'needle-tip'].map((l) => document.querySelectorAll('#' + l + ' > *').length)`);
+  const [W, H] = readJson(join(dir, 'needle', 'needle.json')).image_px;
+  const u = Number(tips[n - 1].u_px), v = Number(tips[n - 1].v_px);
+  const tipInImage = u >= -0.5 && u <= W - 0.5 && v >= -0.5 && v <= H - 0.5;
+  assert.deepEqual(marks, [Number(tips[n - 1].needle_px) > 0 ? 1 : 0, tipInImage ? 1 : 0], `needle marks ${marks}`);
+  await drawn(page, stats, '#needle-frame-box', { minSaturated: 10, minColours: 20 });
+  // The first frame: the needle at the skin, not yet in the image.
+  await page.evaluate(`(() => { const s = document.getElementById('needle-slider'); s.value = 0; s.dispatchEvent(new Event('input')); })()`);
+  assert.ok((await page.evaluate(`document.getElementById('needle-frame-info').textContent`)).startsWith(`frame 1 of ${n}: advance 0.0 mm`));
+  await page.evaluate(`(() => { const s = document.getElementById('needle-slider'); s.value = s.max; s.dispatchEvent(new Event('input')); })()`);
 }
 
 async function checkRunPage(browser, stats, dir, { full = true, shared = false } = {}) {
@@ -286,6 +321,7 @@ async function checkRunPage(browser, stats, dir, { full = true, shared = false }
   await page.evaluate(`document.querySelector('input[name=tracks-view][value=before]').click()`);
   assert.equal(await visibleTracks(), new Set(tracks.map((t) => t.source_track)).size, 'before merging: one trace per tracking track');
   await checkDiagnosis(page, result, frames);
+  await checkNeedle(page, stats, dir, result);
   // Links: every file of the folder, each pointing at a file.
   const hrefs = await checkLinks(page, dir, 'run page');
   const files = walk(dir).filter((f) => f !== 'report.html');
@@ -297,7 +333,7 @@ async function checkRunPage(browser, stats, dir, { full = true, shared = false }
 async function runCase(browser, stats) {
   const dir = join(work, 'run');
   // 120 frames (30 mm/s over 119 mm at 30 fps), as bench/report_load.sh measures.
-  sh(['run', 'scenarios/default.yaml', '--set', 'scan.speed_mm_s=30', '--set', 'scan.length_mm=119', '--save', 'images,masks,segmentation', '--quiet', '--out', dir]);
+  sh(['run', 'scenarios/default.yaml', '--set', 'scan.speed_mm_s=30', '--set', 'scan.length_mm=119', '--save', 'images,masks,segmentation,needle', '--quiet', '--out', dir]);
   const { load, page } = await checkRunPage(browser, stats, dir);
   console.log(`run page: ${statSync(join(dir, 'report.html')).size} bytes, ready after ${load.readyMs.toFixed(0)} ms (load event ${load.loadMs.toFixed(0)} ms)`);
   await runShots(page, dir);

@@ -98,6 +98,8 @@ class RunResult:
       result        the whole result.json document (timing_s holds this run's times)
       metrics       result["metrics"]; score: result["score"]; detections: result["detections"]
       diagnosis     result["diagnosis"]: why the run failed (docs/diagnosis.md); None when not diagnosed
+      needle        result["needle"]: the needle's plan, execution and outcome (docs/needle.md;
+                    needle["outcome"]["cannulation_success"], ...); None when needle.enabled is false
       ground_truth  ground_truth.json of the run (frame W, millimetres)
       times         per-stage wall-clock seconds {"anatomy": ..., "total": ...}
       stage_keys    the stage keys (hex)
@@ -110,6 +112,7 @@ class RunResult:
         self.score = self.result["score"]
         self.detections = self.result["detections"]
         self.diagnosis = self.result.get("diagnosis")
+        self.needle = self.result.get("needle")
         self.times = self.result["timing_s"]
         self.stage_keys = self.result["stage_keys"]
         self._truth = None
@@ -157,6 +160,16 @@ class RunResult:
         """Colour Doppler velocity along the beam, float32 N x H x W (m/s, + toward the probe,
         NaN where no colour), or None unless ultrasound.doppler.enabled."""
         return self._r.doppler()
+
+    def needle_frames(self):
+        """The needle advancing at the insertion pose (run(..., needle_frames=True); docs/needle.md),
+        or None (not kept, or no needle sent): a dict of bmode (uint8 N x H x W), labels (uint16
+        N x H x W, the needle's pixels needle_label = 401), advance_mm (N), tip_W_mm (N x 3, the
+        true tip in W), tip_px (N x 2, its pixel u, v in the image), elevation_mm (N, its distance
+        from the image plane), in_plane (N bool: in the image and within half the slice
+        thickness), image_pose_W (X_WI of the insertion image, 4 x 4, metres): the bytes of
+        `bifurc run --save needle` (needle/)."""
+        return self._r.needle_frames()
 
     def iou(self):
         """Per-frame IoU of the segmentation against the exact mask (float64 N)."""
@@ -222,7 +235,7 @@ def _run_name(s):
 
 
 def run(scenario_or_path, set=None, *, cache=None, jobs=0, envelope=False, native=False, progress=None,
-        segmenter=None, method=None):
+        segmenter=None, method=None, needle_frames=False):
     """Runs a scenario end to end as `bifurc run` does (no files): anatomy -> poses -> frames
     -> segmentation -> BIFURC (or another method) -> score.
 
@@ -238,7 +251,8 @@ def run(scenario_or_path, set=None, *, cache=None, jobs=0, envelope=False, nativ
     scenario_or_path: a Scenario, a file, or a dict (see scenario()); set: more overrides.
     cache: a StageCache shared between runs (only stages downstream of a changed key are
     recomputed). jobs: frame-rendering threads (0: all cores; results do not depend on it).
-    envelope, native: keep those arrays. progress: called with a dict per finished stage
+    envelope, native: keep those arrays; needle_frames: render the needle advancing at the
+    insertion pose (RunResult.needle_frames(), as `--save needle`). progress: called with a dict per finished stage
     {"stage", "seconds", "cached", "index", "total"}; an exception it raises cancels the run.
     The GIL is released while C++ simulates; Ctrl-C cancels the run (before its next frame,
     or at the end of the stage running) and KeyboardInterrupt is then raised.
@@ -249,7 +263,8 @@ def run(scenario_or_path, set=None, *, cache=None, jobs=0, envelope=False, nativ
         ([] if method is None else ["method.backend=python"])
     if backends:
         s = _bifurc.with_overrides(s, backends)
-    return RunResult(_bifurc.run(s, cache, jobs, envelope, native, progress, segmenter, method, _run_name(s)))
+    return RunResult(_bifurc.run(s, cache, jobs, envelope, native, progress, segmenter, method, _run_name(s),
+                                 needle_frames))
 
 
 # --- detection -----------------------------------------------------------------------------

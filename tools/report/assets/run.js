@@ -466,6 +466,99 @@ function diagnosisSection() {
   return section('diagnosis', 'Why it ' + (M.success ? 'succeeded' : 'failed'), ...parts);
 }
 
+// --- The needle (docs/needle.md) ----------------------------------------------------------
+
+// The needle's class in words (result.json needle.outcome).
+function needleClass(N) {
+  const O = N.outcome || {};
+  if (O.cannulation_success) return ['ok', 'CFA cannulated'];
+  if (O.low_stick) return ['bad', 'LOW STICK'];
+  if (O.high_stick) return ['bad', 'HIGH STICK'];
+  if (O.needle_miss) return ['bad', 'MISSED the artery'];
+  return ['bad', 'NOT a clean cannulation'];
+}
+
+// An image with SVG layers on its pixel grid (W x H): [box, layers].
+function needleImage(id, src, W, H, layers) {
+  const svg = s('svg', {viewBox: '0 0 ' + W + ' ' + H, preserveAspectRatio: 'none', 'aria-hidden': 'true'}, ...layers);
+  const img = h('img', {id: id + '-image', alt: id.replace('-', ' '), src: 'report_data/' + src, width: W, height: H});
+  const box = h('div', {class: 'frame-box needle-box', id: id + '-box'}, img, svg);
+  box.style.height = Math.round(360 * H / W) + 'px';
+  box.style.width = '360px';
+  return [box, img];
+}
+
+function needleSection() {
+  const N = R.needle;
+  if (!N) return null;
+  const V = D.needle || {};
+  if (!N.sent)
+    return section('needle', 'The needle', h('p', {class: 'missing', id: 'needle-not-sent'},
+      'Not sent: ' + ((N.plan && N.plan.not_sent) || 'no bifurcation with an insertion point') + '.'));
+  const [cls, text] = needleClass(N);
+  const parts = [h('div', {class: 'verdict ' + cls, id: 'needle-verdict'}, h('span', {class: 'badge', id: 'needle-class'}, text))];
+  const mm = (v) => (v === null || v === undefined ? DASH : fmt(v, 1) + ' mm');
+  const E = N.executed || {};
+  const limit = N.cranial_limit || {};
+  parts.push(kv([
+    ['artery punctured', N.artery_punctured ? N.punctured_artery : 'none'],
+    ['puncture to the carina', N.artery_punctured ? mm(N.puncture_to_carina_mm) + (N.puncture_to_carina_mm >= 0 ? ' cranial' : ' below') : DASH],
+    ['puncture to the cranial limit (' + (limit.kind || '?') + ', ' + mm(limit.cranial_of_carina_mm) + ' above the carina)',
+     N.artery_punctured ? mm(N.puncture_to_cranial_limit_mm) : DASH],
+    ['lumens entered, in order', (N.lumens_entered || []).length ? N.lumens_entered.join(' \u2192 ') : 'none'],
+    ['grazed', (N.grazed || []).length ? N.grazed.join(', ') : 'none'],
+    ['vein crossed', N.vein_crossed ? 'YES' : 'no'],
+    ['back wall', N.back_wall_crossed ? 'CROSSED by ' + mm(N.back_wall_overshoot_mm) : 'intact'],
+    ['tip in the lumen', N.tip_in_lumen ? 'yes' : 'no'],
+    ['over the femoral head', N.over_femoral_head === null ? DASH : N.over_femoral_head ? 'yes' : 'no'],
+    ['advance (depth error)', mm(E.advance_mm) + ' (' + fmt(E.depth_error_mm, 2) + ' mm)'],
+    ['guide', (N.plan && N.plan.bifurcation !== undefined ? 'bifurcation ' + N.plan.bifurcation + ', ' : '') + 'target depth ' + mm(N.plan && N.plan.target_depth_mm)],
+  ]));
+  const [W, H] = V.image_px || [0, 0];
+  const row = [];
+  if (V.site) {
+    const labels = (D.frames && D.frames.labels) || {};
+    const layers = (V.site.truth || []).map((t) => {
+      const vein = (labels[String(t.id)] || {}).kind === 'vein';
+      return s('path', {d: t.path, fill: 'none', stroke: vein ? '#56B4E9' : '#FF4B4B', 'stroke-width': 1.6, 'stroke-dasharray': vein ? '5 3' : null, 'vector-effect': 'non-scaling-stroke'});
+    });
+    if (V.site.segmentation)
+      layers.push(s('path', {d: V.site.segmentation, fill: 'rgba(0,158,115,0.25)', stroke: '#00D69B', 'stroke-width': 1.4, 'stroke-dasharray': '2 2', 'fill-rule': 'evenodd', 'vector-effect': 'non-scaling-stroke'}));
+    const [box] = needleImage('needle-site', V.site.image, W, H, layers);
+    row.push(h('figure', {}, box, h('figcaption', {class: 'note'}, 'The site image at the insertion pose: true lumens (artery solid, vein dashed) and the segmentation (shaded) the plan was measured on.')));
+  }
+  const F = V.frames || [];
+  if (F.length) {
+    const needleLayer = s('g', {id: 'needle-outline'});
+    const tipLayer = s('g', {id: 'needle-tip'});
+    const [box, img] = needleImage('needle-frame', F[0].image, W, H, [needleLayer, tipLayer]);
+    const slider = h('input', {type: 'range', id: 'needle-slider', min: 0, max: F.length - 1, value: F.length - 1, step: 1, 'aria-label': 'needle frame'});
+    const info = h('p', {id: 'needle-frame-info'});
+    const show = (k) => {
+      const f = F[k];
+      img.src = 'report_data/' + f.image;
+      needleLayer.textContent = '';
+      if (f.needle) needleLayer.appendChild(s('path', {d: f.needle, fill: 'none', stroke: '#E69F00', 'stroke-width': 1.2, 'stroke-dasharray': '2 2', 'vector-effect': 'non-scaling-stroke'}));
+      tipLayer.textContent = '';
+      const [u, v] = f.tip_px;
+      if (u >= -0.5 && u <= W - 0.5 && v >= -0.5 && v <= H - 0.5) {
+        const x = u + 0.5, y = v + 0.5, a = 6;
+        tipLayer.appendChild(s('path', {d: `M${x - a} ${y - a} L${x + a} ${y + a} M${x - a} ${y + a} L${x + a} ${y - a}`, stroke: f.in_plane ? '#F0E442' : '#CC79A7', 'stroke-width': 2, 'vector-effect': 'non-scaling-stroke'}));
+      }
+      info.textContent = 'frame ' + (k + 1) + ' of ' + F.length + ': advance ' + fmt(f.advance_mm, 1) + ' mm; tip at (' + fmt(u, 1) + ', ' + fmt(v, 1) + ') px, ' +
+        fmt(f.elevation_mm, 2) + ' mm out of the plane (' + (f.in_plane ? 'in the slice' : 'outside the slice') + ')' + (f.needle ? '' : '; the needle does not cross this image');
+    };
+    slider.addEventListener('input', () => show(Number(slider.value)));
+    show(F.length - 1);
+    row.push(h('figure', {id: 'needle-frames'}, box, slider, info,
+      h('figcaption', {class: 'note'}, 'The needle advancing at the insertion pose (', h('code', {}, '--save needle'), '): its exact label outlined (dotted orange), the true tip \u00d7 (yellow: within the slice; pink: outside it).')));
+  } else {
+    row.push(h('p', {class: 'note', id: 'needle-no-frames'}, 'No needle frames: run with ', h('code', {}, '--save needle'), ' to see the needle advance in the images.'));
+  }
+  parts.push(h('div', {class: 'grid2'}, row));
+  return section('needle', 'The needle', ...parts);
+}
+
 // --- Detections, stage times, files ---------------------------------------------------------
 
 function detectionsSection() {
@@ -522,10 +615,10 @@ function figuresSection() {
 }
 
 function page() {
-  const toc = h('nav', {class: 'toc', 'aria-label': 'sections'}, [['diagnosis', 'Why'], ['metrics', 'Metrics'], ['frames', 'Frames'], ['tracks', '3D'], ['detections', 'Detections'],
+  const toc = h('nav', {class: 'toc', 'aria-label': 'sections'}, [['diagnosis', 'Why'], ['metrics', 'Metrics'], ['needle', 'Needle'], ['frames', 'Frames'], ['tracks', '3D'], ['detections', 'Detections'],
     ['times', 'Stage times'], ['figures', 'Figures'], ['files', 'Files'], ['scenario', 'Scenario']].map(([id, t]) => h('a', {href: '#' + id}, t)));
   APP.append(...header('Run: ' + (R.scenario_file || D.folder), 'Folder ' + D.folder + ' \u00b7 ' + R.frames + ' frames \u00b7 bifurc ' + (R.bifurc_version || '')),
-    toc, verdict(), diagnosisSection(), metricsSection(), frameViewer(), view3d(), detectionsSection(), timesSection(), figuresSection(),
+    toc, verdict(), diagnosisSection(), metricsSection(), needleSection(), frameViewer(), view3d(), detectionsSection(), timesSection(), figuresSection(),
     section('files', 'Files', fileList(D.files)),
     section('scenario', 'Resolved scenario', h('details', {}, h('summary', {}, 'scenario.resolved.yaml (bifurc run it to reproduce this run)'), h('pre', {}, D.resolved_scenario))),
     footer());
