@@ -584,9 +584,11 @@ inline float BModeSimulator::TextureAt(int t, double x, double z) const {
 // entered the shaft reverberates between its walls, and each round trip sends part of it back
 // through the near wall. Echo k (k = 1, 2, ...) follows the far-wall echo `amp_back` by k round
 // trips in steel, shown at the scanner's speed: k * chord * c_probe / c_steel deeper, with
-// amplitude amp_back (r^2 s)^k, r the far wall's reflection coefficient (r2 = r^2; the near wall
-// is taken as the same tissue) and s the steel's two-way loss over the chord; until it falls
-// 60 dB below the far-wall echo or leaves the line.
+// amplitude amp_back (r^2 g^2 s)^k, r the far wall's reflection coefficient, g the specular lobe's
+// angle factor of the far wall (a round trip adds two reflections at that angle: a shaft steep to
+// the beam sends its reverberation away from the probe; r2 = r^2 g^2; the near wall is taken as
+// the same tissue and angle) and s the steel's two-way loss over the chord; until it falls 60 dB
+// below the far-wall echo or leaves the line.
 void BModeSimulator::CometTail(double back_m, double chord_m, double amp_back, double r2, float* re, float* im) const {
   const int ns = geo_.num_samples;
   const double dz = geo_.sample_spacing_m;
@@ -655,7 +657,7 @@ void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d
           }
         }
         // Comet tail: leaving a needle's steel, the pulse reverberates between the shaft's walls.
-        if (before == kSteelIndex && steel_entry >= 0) CometTail(hit.distance_m, hit.distance_m - steel_entry, amp, r * r, re, im);
+        if (before == kSteelIndex && steel_entry >= 0) CometTail(hit.distance_m, hit.distance_m - steel_entry, amp, r * r * angle * angle, re, im);
       }
       if (ph.transmission_loss) {
         t_trans *= 1 - r * r;

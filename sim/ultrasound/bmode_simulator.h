@@ -118,7 +118,8 @@ class BModeSimulator {
   void MarchLine(const AcousticScene& scene, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
                  int line, BModeWorkspace* ws) const;
   // The needle's comet tail after the far wall of its steel at back_m (chord_m of steel crossed,
-  // far-wall echo amp_back, far wall's r^2 r2), deposited on the line's re, im.
+  // far-wall echo amp_back, r2 = the far wall's r^2 times its angle factor squared), deposited on
+  // the line's re, im.
   void CometTail(double back_m, double chord_m, double amp_back, double r2, float* re, float* im) const;
   void SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d& d, int line,
                    const std::vector<std::array<float, 4>>& wtable, const std::vector<float>& wtable8,

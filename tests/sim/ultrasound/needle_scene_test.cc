@@ -37,8 +37,7 @@ struct Rendered {
   BModeFrame frame;
 };
 
-Rendered Render(const UltrasoundConfig& c, const AcousticScene& scene) {
-  const ProbeConfig probe;
+Rendered Render(const UltrasoundConfig& c, const AcousticScene& scene, const ProbeConfig& probe = {}) {
   const BModeSimulator sim(probe, c, 7);
   BModeWorkspace ws;
   Rendered r{sim.geometry(), {}};
@@ -180,6 +179,28 @@ TEST(NeedleSceneTest, TheCometTailsEchoesAreOneRoundTripInSteelApart) {
   const double h0 = lossy.frame.envelope.at<float>(peaks[0], line), hm = lossy.frame.envelope.at<float>(peaks[m], line);
   std::printf("with 2 dB/cm/MHz steel: decay %.4f (closed form %.4f)\n", std::pow(hm / h0, 1.0 / m), lossy_decay);
   EXPECT_NEAR(std::pow(hm / h0, 1.0 / m), lossy_decay, 0.01);
+  // A shaft 20 deg off square to the beam (in plane): each round trip's two reflections at 20 deg
+  // keep the specular lobe's factor g^2 of it, so the tail falls faster: r^2 g^2 per echo.
+  c.materials.steel.attenuation_db_cm_mhz = 0;
+  const double tilt = 20 * M_PI / 180;
+  const NeedleScene tilted(base, ShaftThrough(Eigen::Vector3d(0, 0, -10 * kMm), Eigen::Vector3d(std::cos(tilt), 0, -std::sin(tilt)),
+                                              30 * kMm, 0.5 * d));
+  // Scanlines 1.2 mm apart (32 over the aperture): the lateral PSF (sigma 0.2 mm) no longer mixes
+  // the tails of neighbouring lines, which a tilted shaft puts at other depths and phases.
+  ProbeConfig sparse;
+  sparse.num_scanlines = sparse.image_width_px = 32;
+  const Rendered t = Render(c, tilted, sparse);
+  const int tline = LineAt(t.g, 0);
+  std::vector<double> tail;
+  for (int j = SampleAt(t.g, (10 + 0.5 * d / kMm / std::cos(tilt)) * kMm) + 2; j < SampleAt(t.g, 20 * kMm); ++j) {
+    const float e = t.frame.envelope.at<float>(j, tline);
+    if (e > t.frame.envelope.at<float>(j - 1, tline) && e >= t.frame.envelope.at<float>(j + 1, tline) && e > 1e-3f) tail.push_back(e);
+  }
+  ASSERT_GE(tail.size(), 5u);
+  const double g = AngleFactor(c, tilt);
+  const double tilted_decay = std::pow(tail[4] / tail[0], 1.0 / 4);
+  std::printf("20 deg off square: decay %.4f (closed form r^2 g^2 = %.4f)\n", tilted_decay, r2 * g * g);
+  EXPECT_NEAR(tilted_decay, r2 * g * g, 0.01);
 }
 
 // The labels against the cylinder's section by the image plane z_I = 0, in closed form: the
