@@ -674,7 +674,7 @@ cases:
     case: an unknown --save item
     run: run scenarios/default.yaml --save images,videos --out {dir}/out
     names: ["--save videos"]
-    expect: "bifurc: --save videos: must be a list of images | masks | segmentation | plus | slicer | doppler"
+    expect: "bifurc: --save videos: must be a list of images | masks | segmentation | plus | slicer | doppler | needle"
   - id: run-faults-without-robot
     area: bifurc run
     case: robot faults on a straight sweep
@@ -1223,6 +1223,12 @@ cases:
     run: run {src}/scenarios/default.yaml --save doppler --out {dir}/out
     names: ["--save doppler", ultrasound.doppler.enabled]
     expect: "bifurc: --save doppler: writes the colour Doppler frames, which ultrasound.doppler.enabled: false does not simulate; set ultrasound.doppler.enabled: true"
+  - id: save-needle-without-needle
+    area: bifurc run --save
+    case: "--save needle with the needle off"
+    run: run {src}/scenarios/default.yaml --set needle.enabled=false --save needle --out {dir}/out
+    names: ["--save needle", needle.enabled]
+    expect: "bifurc: --save needle: writes the needle's frames, which needle.enabled: false does not send; set needle.enabled: true"
   - id: detect-doppler-typing-without-doppler-frames
     area: recorded sweep (cross-key)
     case: Doppler vessel typing on a recorded sweep without a doppler column

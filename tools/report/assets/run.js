@@ -502,9 +502,9 @@ function needleSection() {
   const limit = N.cranial_limit || {};
   parts.push(kv([
     ['artery punctured', N.artery_punctured ? N.punctured_artery : 'none'],
-    ['puncture to the carina', N.artery_punctured ? mm(N.puncture_to_carina_mm) + (N.puncture_to_carina_mm >= 0 ? ' cranial' : ' below') : DASH],
+    ['puncture to the carina', N.artery_punctured && N.puncture_to_carina_mm !== null ? mm(Math.abs(N.puncture_to_carina_mm)) + (N.puncture_to_carina_mm >= 0 ? ' cranial' : ' below (low)') : DASH],
     ['puncture to the cranial limit (' + (limit.kind || '?') + ', ' + mm(limit.cranial_of_carina_mm) + ' above the carina)',
-     N.artery_punctured ? mm(N.puncture_to_cranial_limit_mm) : DASH],
+     N.artery_punctured && N.puncture_to_cranial_limit_mm !== null ? mm(Math.abs(N.puncture_to_cranial_limit_mm)) + (N.puncture_to_cranial_limit_mm > 0 ? ' above it (high)' : ' below it') : DASH],
     ['lumens entered, in order', (N.lumens_entered || []).length ? N.lumens_entered.join(' \u2192 ') : 'none'],
     ['grazed', (N.grazed || []).length ? N.grazed.join(', ') : 'none'],
     ['vein crossed', N.vein_crossed ? 'YES' : 'no'],
@@ -532,7 +532,7 @@ function needleSection() {
     const needleLayer = s('g', {id: 'needle-outline'});
     const tipLayer = s('g', {id: 'needle-tip'});
     const [box, img] = needleImage('needle-frame', F[0].image, W, H, [needleLayer, tipLayer]);
-    const slider = h('input', {type: 'range', id: 'needle-slider', min: 0, max: F.length - 1, value: F.length - 1, step: 1, 'aria-label': 'needle frame'});
+    const slider = h('input', {type: 'range', id: 'needle-slider', min: 0, max: F.length - 1, value: F.length - 1, step: 1, 'aria-label': 'needle frame', style: 'width:360px'});
     const info = h('p', {id: 'needle-frame-info'});
     const show = (k) => {
       const f = F[k];
