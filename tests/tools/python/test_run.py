@@ -235,30 +235,36 @@ def test_doppler_is_none_without_it_and_equals_the_saved_tiffs_with_it(bifurc, p
 
 # --- The needle in the images (docs/needle.md) ----------------------------------------------------
 
+# The whole default sweep (73 frames): BIFURC finds the target and sends the needle (the short
+# sweep's does not).
 @pytest.fixture(scope="module")
 def needle_cli(tmp_path_factory):
     out = tmp_path_factory.mktemp("needle_cli")
-    cli("run", DEFAULT, *sum((["--set", s] for s in SHORT_SET), []), "--out", str(out), "--save", "needle",
-        "--no-figures", "--quiet", "--jobs", "2")
+    cli("run", DEFAULT, "--out", str(out), "--save", "needle", "--no-figures", "--quiet", "--jobs", "2")
     return out
 
 
 @pytest.fixture(scope="module")
 def needle_run(bifurc):
-    return bifurc.run(DEFAULT, set=SHORT, jobs=2, needle_frames=True)
+    return bifurc.run(DEFAULT, jobs=2, needle_frames=True)
 
 
-def test_the_needle_outcome_is_in_the_result_as_the_cli_writes_it(needle_cli, needle_run, py_run):
+def test_the_needle_outcome_is_in_the_result_as_the_cli_writes_it(bifurc, needle_cli, needle_run, py_run):
     doc = load_json(needle_cli / "result.json")
-    assert needle_run.needle is not None and needle_run.needle["sent"], "the short default run sends a needle"
+    assert needle_run.needle is not None and needle_run.needle["sent"], "the default run sends a needle"
     assert stripped(needle_run.needle) == stripped({k: v for k, v in doc["needle"].items() if k != "frames"})
     for k in ("cannulation_success", "low_stick", "high_stick", "needle_miss"):
         assert needle_run.needle["outcome"][k] == doc["needle"]["outcome"][k]
-    # Without needle_frames: the same outcome, no frames; the sweep's frames do not depend on it.
-    assert py_run.needle_frames() is None
-    assert py_run.needle["outcome"] == needle_run.needle["outcome"]
-    assert np.array_equal(py_run.frames(), needle_run.frames())
+        assert needle_run.metrics[k] == doc["metrics"][k]
     assert doc["needle"]["frames"]["tips"] == "needle/tips.csv"
+    # Without needle_frames: the same outcome, no frames; the sweep's frames do not depend on it.
+    plain = bifurc.run(DEFAULT, jobs=2)
+    assert plain.needle_frames() is None
+    assert plain.needle == needle_run.needle
+    assert np.array_equal(plain.frames(), needle_run.frames())
+    # A run that sends no needle says why (the short sweep misses the target).
+    assert py_run.needle_frames() is None
+    assert py_run.needle["sent"] is False and py_run.needle["plan"]["not_sent"]
 
 
 def test_the_needle_frames_are_the_saved_files(needle_cli, needle_run):
@@ -308,8 +314,25 @@ def test_the_tip_advances_on_the_executed_line_and_is_where_the_labels_put_the_n
         elif z < -radius:
             assert count[k] > 0, f"frame {k}: tip {-z:.2f} mm past the plane, no needle pixels"
     assert count[0] == 0  # at the skin
-    # The needle's echo: brighter than the speckle around the labelled pixels when they exist.
+    # The needle's echo (its near wall, at the labelled region's upper edge): in the last frame the
+    # shaft lies in the CFA's lumen (the outcome says the tip is in it), and within 2 pixels of
+    # the labelled pixels the image is far brighter than anywhere else in that lumen.
     k = n - 1
-    if count[k]:
-        mask = f["labels"][k] == f["needle_label"]
-        assert f["bmode"][k][mask].mean() > f["bmode"][k].mean() + 20
+    assert needle_run.needle["tip_in_lumen"] and count[k] > 0
+    def grown(mask, px):
+        out = mask.copy()
+        for dy in range(-px, px + 1):
+            for dx in range(-px, px + 1):
+                out |= np.roll(np.roll(mask, dy, axis=0), dx, axis=1)
+        return out
+
+    near = grown(f["labels"][k] == f["needle_label"], 2)
+    # The CFA's lumen (docs/phantoms.md, "Ids") 4 pixels inside its wall (whose echo the PSF
+    # spreads), away from the needle and from the columns of its tail and shadow.
+    cfa = f["labels"][k] == 1
+    inner = ~grown(~cfa, 4)
+    columns = np.zeros_like(cfa)
+    columns[:, np.nonzero(near.any(axis=0))[0]] = True
+    lumen = inner & ~grown(columns, 2)
+    assert lumen.sum() > 30
+    assert int(f["bmode"][k][near].max()) >= 250 > np.percentile(f["bmode"][k][lumen], 99)
