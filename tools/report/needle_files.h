@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// The needle's files (docs/file-formats.md, "needle/"; docs/needle.md): the needle frames a run
-/// kept (`bifurc run --save needle`) as images, exact labels and the true tip per frame, and
-/// what the run page's needle section shows (report_data/needle.json).
+/// The needle's files (docs/outputs.md, "needle/"; docs/needle.md): the needle frames a run
+/// kept (`bifurc run --save needle`) as images, exact labels and the true tip per frame. What
+/// the run page's needle section shows (report_data/needle.json) is declared with the other
+/// viewer data (viewer_data.h, WriteNeedleViewerData) and written in needle_files.cc.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -20,9 +21,5 @@ namespace bifurc::report {
 /// @throws InputError naming the file when one cannot be written.
 nlohmann::json WriteNeedleFrames(const std::string& dir, const RunResult& result);
 
-/// Writes report_data/needle.json and report_data/needle/*.jpg under `data`: the site image
-/// with the true lumens' and the segmentation's outlines, and the needle frames (when kept)
-/// with the needle's outline and the true tip. Without a needle stage, removes them.
-void WriteNeedleViewerData(const std::filesystem::path& data, const RunResult& result, int jpeg_quality);
 
 }  // namespace bifurc::report

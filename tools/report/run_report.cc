@@ -22,7 +22,6 @@
 #include "tools/runner/image_files.h"
 #include "tools/runner/stage_make.h"
 #include "tools/report/run_figures.h"
-#include "tools/report/needle_files.h"
 #include "tools/report/run_formats.h"
 
 namespace bifurc {

@@ -11,7 +11,6 @@
 #include "pipeline/core/file_io.h"
 #include "sim/ultrasound/ultrasound_config.h"
 #include "tools/report/jpeg_writer.h"
-#include "tools/report/needle_files.h"
 
 namespace bifurc::report {
 

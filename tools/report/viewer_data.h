@@ -6,6 +6,7 @@
 /// by `bifurc run` (and for every run of a suite or a saved sweep run) from the in-memory
 /// result; `bifurc report DIR` reads it back.
 
+#include <filesystem>
 #include <string>
 
 #include "tools/runner/runner.h"
@@ -25,6 +26,12 @@ struct ViewerDataOptions {
 /// and `result.segmentation`.
 /// @throws InputError naming the file when one cannot be written.
 void WriteRunViewerData(const std::string& dir, const RunResult& result, const ViewerDataOptions& options = {});
+
+/// Writes report_data/needle.json and report_data/needle/*.jpg under `data`: the site image
+/// with the true lumens' and the segmentation's outlines, and the needle frames (when kept)
+/// with the needle's outline and the true tip (the run page's needle section; implemented with
+/// the needle's other files in needle_files.cc). Without a needle stage, removes them.
+void WriteNeedleViewerData(const std::filesystem::path& data, const RunResult& result, int jpeg_quality);
 
 /// The SVG path ("M x y L ... Z", one subpath per region, vertices on pixel centres: pixel
 /// (u, v) covers [u, u+1] x [v, v+1]) outlining the non-zero pixels of `mask` (CV_8UC1),

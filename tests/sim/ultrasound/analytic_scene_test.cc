@@ -80,7 +80,7 @@ TEST(TissueNames, RoundTripAndUnknownNameError) {
     EXPECT_EQ(std::string(e.what()),
               "phantom structure 7: unknown material, must be one of gel | water | air | skin | fat | "
               "muscle | vessel_wall | blood | bone | plaque | phantom_skin | phantom_gel | phantom_fluid | "
-              "phantom_inclusion | lymph_node | node_hilum | nerve | fascia (got cartilage)");
+              "phantom_inclusion | lymph_node | node_hilum | nerve | fascia | steel (got cartilage)");
   }
 }
 

@@ -315,7 +315,7 @@ TEST(CliRun, BadSegmentationKeysAreOneLineExitTwoNoResult) {
        "bifurc: --set segmentation.target_iou=0: segmentation.target_iou: must be in (0, 1] (got 0)\n"},
       {"--set segmentation.target_iou=1.5",
        "bifurc: --set segmentation.target_iou=1.5: segmentation.target_iou: must be in (0, 1] (got 1.5)\n"},
-      {"--save pictures", "bifurc: --save pictures: must be a list of images | masks | segmentation | plus | slicer | doppler\n"},
+      {"--save pictures", "bifurc: --save pictures: must be a list of images | masks | segmentation | plus | slicer | doppler | needle\n"},
   };
   for (const auto& [args, expected] : cases) {
     std::ofstream(out / "result.json") << "{}";  // a stale result must not survive

@@ -205,7 +205,7 @@ async function checkNeedle(page, stats, dir, result) {
   assert.ok(N && N.sent, 'the run sends a needle');
   const O = N.outcome;
   const cls = await page.evaluate(`document.getElementById('needle-class').textContent`);
-  const want = O.cannulation_success ? 'CFA cannulated' : O.low_stick ? 'LOW STICK' : O.high_stick ? 'HIGH STICK' : O.needle_miss ? 'MISSED' : 'NOT a clean';
+  const want = O.cannulation_success ? N.punctured_artery + ' cannulated' : O.low_stick ? 'LOW STICK' : O.high_stick ? 'HIGH STICK' : O.needle_miss ? 'MISSED' : 'NOT a clean';
   assert.ok(cls.includes(want), `needle class "${cls}", result.json ${JSON.stringify(O)}`);
   const text = await page.evaluate(`document.getElementById('needle').textContent`);
   if (N.lumens_entered.length) assert.ok(text.includes(N.lumens_entered.join(' \u2192 ')), `lumens entered ${N.lumens_entered} not shown`);

@@ -471,7 +471,7 @@ function diagnosisSection() {
 // The needle's class in words (result.json needle.outcome).
 function needleClass(N) {
   const O = N.outcome || {};
-  if (O.cannulation_success) return ['ok', 'CFA cannulated'];
+  if (O.cannulation_success) return ['ok', (N.punctured_artery || 'CFA') + ' cannulated'];
   if (O.low_stick) return ['bad', 'LOW STICK'];
   if (O.high_stick) return ['bad', 'HIGH STICK'];
   if (O.needle_miss) return ['bad', 'MISSED the artery'];
