@@ -3,7 +3,7 @@
 # picks up its finished rows (rows.journal), a suite or table is skipped when its result.json
 # exists. Rerun the script after an interruption; remove a step's folder to redo it.
 #
-#   tools/scripts/study.sh [STEP...]      steps: fit labels table1 eval populations bdt iou pairs lag needle
+#   tools/scripts/study.sh [STEP...]      steps: fit labels table1 eval populations bdt iou pairs lag needle needle_faults
 #                                 vanishing tables (default: all, in this order)
 #
 # Seeds (docs/results.md, "Seeds"): fits 1001-1250 (pigs) and 1001-1016 (phantom); the learned
@@ -17,7 +17,7 @@ O=out/study
 C="--cache out/cache"
 mkdir -p "$O"
 steps=("$@")
-[ ${#steps[@]} -eq 0 ] && steps=(fit labels table1 eval populations bdt iou pairs lag needle vanishing tables)
+[ ${#steps[@]} -eq 0 ] && steps=(fit labels table1 eval populations bdt iou pairs lag needle needle_faults vanishing tables)
 
 # The paper's Table I as targets of the fits (7 subjects: sd/sqrt(7) for means, the binomial and
 # Poisson standard errors for the rates, sd/sqrt(2(n-1)) for the sd).
@@ -183,19 +183,63 @@ lag() {
 }
 
 needle() {
-  # The needle (issue 41, docs/needle.md): 30 paper-like pigs of the evaluation settings
-  # (paper_pigs_eval.yaml's keys), every preset with exact and degraded masks, and the guide's
+  # The needle (issue 41, docs/needle.md): the 50 paper-like pigs of the evaluation settings
+  # (paper_pigs_eval.yaml's keys, 2001-2050), every preset with every backend, and the guide's
   # angle and target depth, on held-out anatomies 2001-2030.
   local EVAL="--set segmentation.backend=degraded $PIG_PROFILE --set scoring.label_along_sweep_sd_mm=8 \
     --set scoring.label_in_plane_sd_mm=0 $RULE"
-  "$b" sweep scenarios/pig_paper.yaml --param seed=2001..2030 $EVAL $C --no-figures --quiet --out "$O/needle-eval"
-  local B="--param segmentation.backend=oracle,degraded"
+  "$b" sweep scenarios/pig_paper.yaml --param seed=2001..2050 $EVAL $C --no-figures --quiet --out "$O/needle-eval"
+  local B="--param segmentation.backend=oracle,classical,learned,degraded"
   "$b" sweep scenarios/pig_paper.yaml --param seed=2001..2030 $B $PIG_PROFILE $C --no-figures --quiet --out "$O/needle-pig_paper"
   "$b" sweep scenarios/pig.yaml --param seed=2001..2030 $B $PIG_PROFILE $C --no-figures --quiet --out "$O/needle-pig"
   "$b" sweep scenarios/phantom.yaml --param seed=2001..2030 $B $PHANTOM_PROFILE $C --no-figures --quiet --out "$O/needle-phantom"
   "$b" sweep scenarios/default.yaml --param seed=2001..2030 $B $PIG_PROFILE $C --no-figures --quiet --out "$O/needle-human"
   "$b" sweep scenarios/pig_paper.yaml --param seed=2001..2030 --param needle.guide_angle_deg=30,45,60 \
     --param needle.target=centre,anterior_wall $C --no-figures --quiet --out "$O/needle-guide"
+  "$b" sweep scenarios/default.yaml --param seed=2001..2030 --param needle.guide_angle_deg=30,45,60 \
+    --param needle.target=centre,anterior_wall $C --no-figures --quiet --out "$O/needle-guide-human"
+  # The site rule (needle.site_vessel, needle.choose): chosen on 2001-2030, confirmed on 4001-4030.
+  local R="--param needle.site_vessel=nearest,lateral --param needle.choose=most_pairs,lateral $B"
+  for seeds in 2001..2030 4001..4030; do
+    local tag=${seeds%%.*}
+    "$b" sweep scenarios/default.yaml --param seed=$seeds $R $PIG_PROFILE $C --no-figures --quiet --out "$O/needle-rule$tag-human"
+    "$b" sweep scenarios/pig_paper.yaml --param seed=$seeds $R $PIG_PROFILE $C --no-figures --quiet --out "$O/needle-rule$tag-pig_paper"
+    "$b" sweep scenarios/pig.yaml --param seed=$seeds $R $PIG_PROFILE $C --no-figures --quiet --out "$O/needle-rule$tag-pig"
+    "$b" sweep scenarios/phantom.yaml --param seed=$seeds $R $PHANTOM_PROFILE $C --no-figures --quiet --out "$O/needle-rule$tag-phantom"
+  done
+}
+
+needle_faults() {
+  # What reaches the needle on the robot (issue 41): the paper-like pigs scanned by the MuJoCo
+  # UR3e (scan.poses robot), exact masks so that only the fault varies, held-out anatomies
+  # 2001-2030: the calibration's rotation about the image normal z_I (in plane: moves the target
+  # laterally by depth x angle) and about the lateral axis x_I (tilts the plane along the leg),
+  # 0-5 deg; the pose delay 0-100 ms; the leg's shift between the sweep and the insertion,
+  # laterally (x_L) 0-8 mm and along the leg (y_L) 0-20 mm.
+  local F="scenarios/pig_paper.yaml --set scan.poses=robot --param seed=2001..2030 $C --no-figures --quiet"
+  for a in 0 1 2 3 4 5; do
+    "$b" sweep $F --set "scan.faults.calibration_rotation_deg=[0,0,$a]" --out "$O/nf-rotz-$a"
+    [ "$a" = 0 ] || "$b" sweep $F --set "scan.faults.calibration_rotation_deg=[$a,0,0]" --out "$O/nf-rotx-$a"
+  done
+  "$b" sweep $F --param scan.faults.pose_delay_ms=0,25,50,75,100 --out "$O/nf-delay"
+  for d in 1 2 3 4 6 8; do "$b" sweep $F --set "needle.leg_shift_mm=[$d,0,0]" --out "$O/nf-shiftx-$d"; done
+  for d in 5 10 20; do "$b" sweep $F --set "needle.leg_shift_mm=[0,$d,0]" --out "$O/nf-shifty-$d"; done
+}
+
+needle_tables() {
+  # The needle's tables (steps needle and needle_faults) into $O/needle*.md.
+  tools/scripts/results_tables.py --needle --one "$O"/needle-eval "$O"/needle-pig_paper "$O"/needle-pig \
+    "$O"/needle-phantom "$O"/needle-human > "$O/needle.md"
+  tools/scripts/results_tables.py --needle --one "$O"/needle-guide "$O"/needle-guide-human > "$O/needle_guide.md"
+  for tag in 2001 4001; do
+    tools/scripts/results_tables.py --paired "needle.site_vessel=nearest,lateral;needle.choose=most_pairs,lateral" \
+      --metric=cannulation_success "$O"/needle-rule$tag-{human,pig_paper,pig,phantom} > "$O/needle_rule$tag.md"
+  done
+  local nf=()
+  for d in "$O"/nf-rotz-{0,1,2,3,4,5} "$O"/nf-rotx-{1,2,3,4,5} "$O"/nf-delay "$O"/nf-shiftx-{1,2,3,4,6,8} "$O"/nf-shifty-{5,10,20}; do
+    [ -f "$d/aggregate.csv" ] && nf+=("$d")
+  done
+  [ ${#nf[@]} -gt 0 ] && tools/scripts/results_tables.py --needle --one "${nf[@]}" > "$O/needle_faults.md"
 }
 
 tables() {
@@ -213,8 +257,7 @@ tables() {
   tools/scripts/study_ruleout.py "$O"/fit1-pig "$O"/fit2-pig > "$O/ruleout.md"
   tools/scripts/results_tables.py --bootstrap "$O"/lag-pig_paper > "$O/lag.md"
   tools/scripts/results_tables.py "$O"/fit5-labels > "$O/labels.md"
-  tools/scripts/results_tables.py --needle "$O"/needle-eval "$O"/needle-pig_paper "$O"/needle-pig "$O"/needle-phantom \
-    "$O"/needle-human "$O"/needle-guide > "$O/needle.md"
+  needle_tables
   for p in pig_paper pig phantom human; do
     [ -f "$O/bdt-$p/sweep_heatmap.png" ] && cp "$O/bdt-$p/sweep_heatmap.png" "docs/figures/results_bdt_$p.png"
   done
@@ -246,8 +289,10 @@ for s in "${steps[@]}"; do
     lag) lag ;;
     labels) labels ;;
     needle) needle ;;
+    needle_faults) needle_faults ;;
+    needle_tables) needle_tables ;;
     vanishing) vanishing ;;
     tables) tables ;;
-    *) echo "study: unknown step $s (fit labels table1 eval populations bdt iou pairs lag needle vanishing tables)"; exit 2 ;;
+    *) echo "study: unknown step $s (fit labels table1 eval populations bdt iou pairs lag needle needle_faults needle_tables vanishing tables)"; exit 2 ;;
   esac
 done
