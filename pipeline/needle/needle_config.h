@@ -92,6 +92,7 @@ struct NeedleConfig {
   double guide_standoff_mm = 20;
   double guide_length_mm = 60;
   double guide_radius_mm = 4;
+  double insertion_speed_mm_s = 5;  ///< how fast the needle advances (the frames' times)
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -133,6 +134,9 @@ struct NeedleConfig {
              Range::Closed(5, 200).Because("a guide sleeve is cm long; it must fit between the skin and the flange"));
     a->Visit("guide_radius_mm", &guide_radius_mm, "robot: the needle guide's radius about the needle (mm)",
              Range::Closed(1, 30).Because("a sleeve or clamp around the needle, mm to a few cm wide"));
+    a->Visit("insertion_speed_mm_s", &insertion_speed_mm_s,
+             "speed of the needle's advance (mm/s): the needle frames' times, so pulsation moves between them",
+             Range::LeftOpen(0, 100).Because("manual and robotic insertions advance a few mm/s; 100 mm/s is a stab"));
   }
   /// Checks the gauge has an entry (NeedleOuterDiameterM); the in-plane / antegrade contradiction
   /// is refused with the other cross-key checks (tools/runner/runner.h, CheckNeedleKeys).

@@ -144,6 +144,7 @@ void WriteRunViewerData(const std::string& dir, const RunResult& r, const Viewer
   WriteFileAtomic((data / "frames.json").string(), j.dump() + "\n");
   if (r.anatomy) WriteFileAtomic((data / "centrelines.json").string(), CentrelinesJson(r).dump() + "\n");
   else fs::remove(data / "centrelines.json", ec);
+  WriteNeedleViewerData(data, r, options.jpeg_quality);
 }
 
 }  // namespace bifurc::report
