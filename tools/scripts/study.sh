@@ -215,15 +215,18 @@ needle_faults() {
   # 2001-2030: the calibration's rotation about the image normal z_I (in plane: moves the target
   # laterally by depth x angle) and about the lateral axis x_I (tilts the plane along the leg),
   # 0-5 deg; the pose delay 0-100 ms; the leg's shift between the sweep and the insertion,
-  # laterally (x_L) 0-8 mm and along the leg (y_L) 0-20 mm.
+  # laterally (x_L, + lateral) -8 to 8 mm and along the leg (y_L, + caudal) -20 to 20 mm.
   local F="scenarios/pig_paper.yaml --set scan.poses=robot --param seed=2001..2030 $C --no-figures --quiet"
   for a in 0 1 2 3 4 5; do
     "$b" sweep $F --set "scan.faults.calibration_rotation_deg=[0,0,$a]" --out "$O/nf-rotz-$a"
     [ "$a" = 0 ] || "$b" sweep $F --set "scan.faults.calibration_rotation_deg=[$a,0,0]" --out "$O/nf-rotx-$a"
   done
   "$b" sweep $F --param scan.faults.pose_delay_ms=0,25,50,75,100 --out "$O/nf-delay"
-  for d in 1 2 3 4 6 8; do "$b" sweep $F --set "needle.leg_shift_mm=[$d,0,0]" --out "$O/nf-shiftx-$d"; done
-  for d in 5 10 20; do "$b" sweep $F --set "needle.leg_shift_mm=[0,$d,0]" --out "$O/nf-shifty-$d"; done
+  for d in -8 -4 1 2 3 4 6 8; do "$b" sweep $F --set "needle.leg_shift_mm=[$d,0,0]" --out "$O/nf-shiftx-$d"; done
+  for d in -20 -10 5 10 20; do "$b" sweep $F --set "needle.leg_shift_mm=[0,$d,0]" --out "$O/nf-shifty-$d"; done
+  # What the 3 deg in-plane rotation's misses depend on: the tenting assumption and a deeper aim.
+  "$b" sweep $F --set "scan.faults.calibration_rotation_deg=[0,0,3]" --param needle.overshoot_mm=0,1,2 \
+    --param needle.artery_tenting_mm=0,1 --out "$O/nf-rotz-3-depth"
 }
 
 needle_tables() {
@@ -236,7 +239,7 @@ needle_tables() {
       --metric=cannulation_success "$O"/needle-rule$tag-{human,pig_paper,pig,phantom} > "$O/needle_rule$tag.md"
   done
   local nf=()
-  for d in "$O"/nf-rotz-{0,1,2,3,4,5} "$O"/nf-rotx-{1,2,3,4,5} "$O"/nf-delay "$O"/nf-shiftx-{1,2,3,4,6,8} "$O"/nf-shifty-{5,10,20}; do
+  for d in "$O"/nf-rotz-{0,1,2,3,4,5} "$O"/nf-rotx-{1,2,3,4,5} "$O"/nf-delay "$O"/nf-shiftx-{-8,-4,1,2,3,4,6,8} "$O"/nf-shifty-{-20,-10,5,10,20} "$O"/nf-rotz-3-depth; do
     [ -f "$d/aggregate.csv" ] && nf+=("$d")
   done
   [ ${#nf[@]} -gt 0 ] && tools/scripts/results_tables.py --needle --one "${nf[@]}" > "$O/needle_faults.md"
