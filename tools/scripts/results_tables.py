@@ -31,7 +31,8 @@ each folder below it.
 
 --needle: the needle's columns instead (docs/needle.md): runs, insertion hits, needles sent,
 cannulation success with its 95 % Wilson interval, low and high sticks, vein and back-wall
-crossings and misses over the needles sent (copied from aggregate.csv).
+crossings and misses over the needles sent (copied from aggregate.csv), each with its Wilson 95 %
+interval (from the rate and the needles sent).
 
 --one: every folder's configurations in one table (a row per folder and configuration).
 
@@ -76,6 +77,33 @@ NEEDLE_METRICS = [
 ]
 
 
+NEEDLE_RATES = ("low_stick_rate", "high_stick_rate", "vein_crossing_rate", "back_wall_rate", "needle_miss_rate")
+
+
+def wilson(k, n, z=1.959964):
+    """Wilson's 95 % interval of k successes in n trials (as the harness's aggregates)."""
+    p = k / n
+    c = (p + z * z / (2 * n)) / (1 + z * z / n)
+    h = z / (1 + z * z / n) * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return max(0.0, c - h), min(1.0, c + h)
+
+
+def cell(row, key, spec):
+    """A metric's cell; the needle's rates of outcomes with their Wilson interval over the
+    needles sent (the count is the rate times needle_runs_sent, both from aggregate.csv)."""
+    text = fmt(spec, row.get(key, ""))
+    if key in NEEDLE_RATES:
+        try:
+            n = int(float(row["needle_runs_sent"]))
+            k = round(float(row[key]) * n)
+        except (KeyError, ValueError):
+            return text
+        if n > 0:
+            lo, hi = wilson(k, n)
+            text += f" ({lo:.2f}-{hi:.2f})"
+    return text
+
+
 def fmt(spec, value):
     try:
         return spec.format(float(value))
@@ -93,7 +121,7 @@ def table(folder, metrics=METRICS):
     head = swept + [m[1] for m in metrics]
     out = [f"`{folder}`", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
-        cells = [r[k] for k in swept] + [fmt(spec, r.get(key, "")) for key, _, spec in metrics]
+        cells = [r[k] for k in swept] + [cell(r, key, spec) for key, _, spec in metrics]
         out.append("| " + " | ".join(cells) + " |")
     cv = os.path.join(folder, "cv.csv")
     if os.path.exists(cv):
@@ -125,7 +153,7 @@ def one_table(folders, metrics=METRICS):
         swept = _swept(rows)
         for r in rows:
             config = ", ".join(f"{k.split('.')[-1]}={r[k]}" for k in swept) or "-"
-            cells = [f"`{os.path.basename(folder)}`", config] + [fmt(spec, r.get(key, "")) for key, _, spec in metrics]
+            cells = [f"`{os.path.basename(folder)}`", config] + [cell(r, key, spec) for key, _, spec in metrics]
             out.append("| " + " | ".join(cells) + " |")
     return "\n".join(out)
 

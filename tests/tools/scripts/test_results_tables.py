@@ -63,6 +63,14 @@ def test_one_table_has_a_row_per_folder_and_configuration(tmp_path):
     assert "| 0.80 |" in lines[3]
 
 
+def test_needle_rates_carry_their_wilson_interval_over_the_needles_sent():
+    rt = load("results_tables")
+    row = {"low_stick_rate": "0.5", "needle_runs_sent": "10", "cannulation_success_rate": "0.5"}
+    assert rt.cell(row, "low_stick_rate", "{:.2f}") == "0.50 (0.24-0.76)"  # Wilson(5, 10), closed form
+    assert rt.cell(row, "cannulation_success_rate", "{:.2f}") == "0.50"  # its interval has its own columns
+    assert rt.cell({"low_stick_rate": "", "needle_runs_sent": "0"}, "low_stick_rate", "{:.2f}") == "-"
+
+
 def test_table1_names_each_runs_needle_and_pools_cannulation_with_wilson(tmp_path):
     t1 = load("table1")
     assert t1.needle_class({"needle_sent": False}) == "not sent"
