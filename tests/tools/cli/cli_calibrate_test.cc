@@ -16,6 +16,7 @@
 #include "pipeline/core/yaml_archive.h"
 #include "sim/analytic_tubes.h"
 #include "tests/tools/cli/cli_run.h"
+#include "tests/test_size.h"
 
 namespace bifurc {
 namespace {
@@ -133,11 +134,15 @@ TEST_F(CliCalibrate, PlusRecordingsCalibrateWithoutAPriorAsPlusDoes) {
     std::string tag, calibration, validation, device_set, result;
     int frames;
   };
-  for (const Set& set :
-       {Set{"fcal12", "fCal_Test_Calibration_3NWires", "fCal_Test_Validation_3NWires", "PlusDeviceSet_fCal_Sim_SpatialCalibration_1.2",
-            "FreehandCalibration3NWires", 188},
-        Set{"fcal20", "fCal_Test_Calibration_3NWires_fCal2.0", "fCal_Test_Validation_3NWires_fCal2.0",
-            "PlusDeviceSet_fCal_Sim_SpatialCalibration_2.0", "FreehandCalibration3NWires_fCal2.0", 190}}) {
+  std::vector<Set> sets = {
+      Set{"fcal12", "fCal_Test_Calibration_3NWires", "fCal_Test_Validation_3NWires",
+          "PlusDeviceSet_fCal_Sim_SpatialCalibration_1.2", "FreehandCalibration3NWires", 188},
+      Set{"fcal20", "fCal_Test_Calibration_3NWires_fCal2.0", "fCal_Test_Validation_3NWires_fCal2.0",
+          "PlusDeviceSet_fCal_Sim_SpatialCalibration_2.0", "FreehandCalibration3NWires_fCal2.0", 190}};
+  // Under the sanitizers (tests/test_size.h) the fCal 2.0 recording only: the same code on one
+  // of PLUS's two recordings (85 s of the ASan ctest for both).
+  if (testing_size::Reduced()) sets.erase(sets.begin());
+  for (const Set& set : sets) {
     const std::string out = P(set.tag);
     const CliRun r = Cli("calibrate --sweep " + d + set.calibration + ".igs.mha --wires " + d + set.device_set +
                          ".xml --validation " + d + set.validation + ".igs.mha --compare " + d + set.result +
