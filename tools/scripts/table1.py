@@ -23,6 +23,9 @@ import os
 import statistics
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from results_tables import wilson  # noqa: E402  (Wilson 95 %, as the harness's aggregates)
+
 PAPER = [  # subject, IoU, error (mm), false positives, time (s); paper Table I
     ("phantom", 0.731, 5.92, 0, 1.73), ("pig 1", 0.753, 1.73, 0, 0.82), ("pig 2", 0.610, 7.40, 1, 1.20),
     ("pig 3", 0.681, 7.40, 0, 1.09), ("pig 4", 0.610, 5.01, 0, 7.26), ("pig 5", 0.693, 17.72, 0, 1.99),
@@ -39,15 +42,6 @@ def needle_class(m):
             d = m.get("puncture_to_carina_mm")
             return name + (f" ({d:+.1f} mm)" if d is not None else "")
     return "not clean" + (" (vein)" if m.get("vein_crossed") else "") + (" (back wall)" if m.get("back_wall_crossed") else "")
-
-
-def wilson(k, n, z=1.959964):
-    if n == 0:
-        return float("nan"), float("nan")
-    p = k / n
-    c = (p + z * z / (2 * n)) / (1 + z * z / n)
-    h = z / (1 + z * z / n) * ((p * (1 - p) / n + z * z / (4 * n * n)) ** 0.5)
-    return c - h, c + h
 
 
 def stats(values, digits):
