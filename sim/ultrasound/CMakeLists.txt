@@ -23,3 +23,7 @@ bifurc_fuzz_coverage(TARGET bifurc_sim ultrasound_config.cc)
 add_library(bifurc_ultrasound_phantom phantom_flow.cc phantom_scene.cc realistic_scene.cc)
 add_library(bifurc::ultrasound_phantom ALIAS bifurc_ultrasound_phantom)
 target_link_libraries(bifurc_ultrasound_phantom PUBLIC bifurc::sim bifurc::phantoms)
+# phantom_flow.cc's segment loop is compiled the same way (target_clones, bit-identical flow).
+set_source_files_properties(phantom_flow.cc TARGET_DIRECTORY bifurc_ultrasound_phantom PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off")
+# And doppler.cc's per-row draws (integers only; -ffp-contract=off keeps its doubles as at -O2).
+set_source_files_properties(doppler.cc TARGET_DIRECTORY bifurc_sim PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off")

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "pipeline/core/check.h"
@@ -21,6 +23,43 @@ double UpperGammaQ(int n, double x) {
     sum += term;
   }
   return std::min(1.0, std::exp(-x) * sum);
+}
+
+// The number of k in [0, 2^53) with UniformNonzero01(k << 11) < p, K: since UniformNonzero01
+// is non-decreasing in k, a draw u = UniformNonzero01(bits) has u < p exactly when
+// bits >> 11 < K, so a pixel compares its bits without converting them (the same outcome, bit
+// for bit). K is found next to p 2^53 (monotone steps of at most a few).
+uint64_t DrawsBelow(double p) {
+  constexpr uint64_t kTop = uint64_t{1} << 53;
+  auto below = [p](uint64_t k) { return UniformNonzero01(k << 11) < p; };
+  if (!below(0)) return 0;  // also NaN
+  if (below(kTop - 1)) return kTop;
+  // Here 0 < p <= 1: a start in [0, 2^53), then the boundary between below and not.
+  uint64_t k = static_cast<uint64_t>(std::min(p * 9007199254740992.0, 9007199254740991.0));
+  while (k > 0 && !below(k - 1)) --k;
+  while (k < kTop && below(k)) ++k;
+  return k;
+}
+
+// The generator state of pixel `index` (v * width + u) of the frame's `frame_state`.
+constexpr uint64_t PixelState(uint64_t frame_state, uint64_t index) {
+  return frame_state ^ index * 0xD1B54A32D192ED03ull;
+}
+
+// Compiled for x86-64-v4 (AVX-512), AVX2 and the baseline, picked at run time (integer
+// arithmetic only: every version gives the same bits).
+#define BIFURC_DOPPLER_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
+
+// The first draw of pixels first_index .. first_index + n - 1 (a vectorised loop over a row),
+// as the top 53 bits that UniformNonzero01 turns into the uniform, and whether the pixel needs
+// more than that without a flash: it is lumen (label `lab` > 0) or its draw is below k_noise.
+BIFURC_DOPPLER_CLONES void FirstDraws(uint64_t frame_state, uint64_t first_index, int n, const uint16_t* __restrict lab,
+                                      uint64_t k_noise, uint64_t* __restrict out, uint8_t* __restrict busy) {
+  for (int i = 0; i < n; ++i) {
+    const uint64_t draw = SplitMix64(PixelState(frame_state, first_index + i)) >> 11;
+    out[i] = draw;
+    busy[i] = (lab[i] > 0) | (draw < k_noise);
+  }
 }
 
 constexpr float kNoColour = std::numeric_limits<float>::quiet_NaN();
@@ -73,6 +112,7 @@ DopplerFrame SimulateDoppler(const DopplerConfig& config, const ProbeGeometry& g
   const Eigen::Vector3d beam_L = X_LI.linear().col(1);  // y_I: into the tissue
   const double f0_mhz = g.f0_hz * 1e-6;
   const double p_noise = ColourProbability(config, 0);
+  const uint64_t k_noise = DrawsBelow(p_noise);
   // A flash: the whole box's tissue moves at one axial velocity this frame.
   const bool flash = config.flash_probability > 0 && rng.Uniform() < config.flash_probability;
   const double flash_v = (rng.Uniform() < 0.5 ? -1 : 1) * config.flash_velocity_cm_s * 1e-2;
@@ -89,36 +129,56 @@ DopplerFrame SimulateDoppler(const DopplerConfig& config, const ProbeGeometry& g
   const int v0 = clamp_px(std::ceil(top_m / g.pixel_y_m), h);
   const int v1 = clamp_px(bottom_m / g.pixel_y_m + 1, h);
 
+  // A row's first draws and which pixels need more (FirstDraws; whole blocks of 8 that need
+  // nothing are passed over), and the coloured lumen pixels (v * w + u, row by row), where the
+  // blooming starts.
+  const int bw = std::max(0, u1 - u0);
+  std::vector<uint64_t> first(bw);
+  std::vector<uint8_t> busy(bw);
+  std::vector<int> coloured_lumen;
   for (int v = v0; v < v1; ++v) {
     const double depth_m = v * g.pixel_y_m;
     // Flow signal SNR at this depth (two-way path loss); the gain acts in the threshold.
     const double snr_db = config.blood_snr_db - 2 * config.attenuation_db_cm_mhz * f0_mhz * depth_m * 100;
     const double snr = std::pow(10.0, snr_db / 10);
-    const double p_blood = ColourProbability(config, snr);
+    const uint64_t k_blood = DrawsBelow(ColourProbability(config, snr));
     const double sigma = VelocityNoiseSigma(config, v_n, snr);
     const uint16_t* lab = labels.ptr<uint16_t>(v);
     float* vel = out.velocity.ptr<float>(v);
-    for (int u = u0; u < u1; ++u) {
-      SplitMix64Stream pixel{frame_state ^ (static_cast<uint64_t>(v) * static_cast<uint64_t>(w) + u) * 0xD1B54A32D192ED03ull};
-      const double draw = pixel.Uniform();
-      double v_axial = 0;
-      bool moving = false;
-      if (lab[u] > 0) {
-        const Eigen::Vector3d p_L = X_LI * Eigen::Vector3d(u * g.pixel_x_m, depth_m, 0);
-        v_axial = -flow.VelocityAt(p_L, lab[u], t_s).dot(beam_L);
-        moving = true;
-      } else if (out.flash) {
-        v_axial = flash_v;
-        moving = true;
+    FirstDraws(frame_state, static_cast<uint64_t>(v) * static_cast<uint64_t>(w) + u0, bw, lab + u0, k_noise,
+               first.data(), busy.data());
+    for (int b = 0; b < bw; b += 8) {
+      if (!out.flash && b + 8 <= bw) {
+        uint64_t any;
+        std::memcpy(&any, busy.data() + b, sizeof(any));
+        if (any == 0) continue;
       }
-      // The wall filter removes what the slow-time high-pass sees as slow (after aliasing).
-      const double v_seen = WrapVelocity(v_axial, v_n);
-      if (moving && std::abs(v_seen) >= v_wall) {
-        if (draw < p_blood) vel[u] = static_cast<float>(WrapVelocity(v_seen + sigma * pixel.Normal(), v_n));
-      } else if (draw < p_noise) {
-        // Noise colour: the phase of noise is uniform.
-        const double v_noise = (2 * pixel.Uniform() - 1) * v_n;
-        if (std::abs(v_noise) >= v_wall) vel[u] = static_cast<float>(v_noise);
+      for (int u = u0 + b; u < u0 + std::min(b + 8, bw); ++u) {
+        const uint64_t draw = first[u - u0];
+        if (!out.flash && !busy[u - u0]) continue;  // still tissue without noise colour
+        // The pixel's generator after its first draw.
+        SplitMix64Stream pixel{PixelState(frame_state, static_cast<uint64_t>(v) * static_cast<uint64_t>(w) + u) +
+                               kGoldenGamma};
+        double v_axial = 0;
+        bool moving = false;
+        if (lab[u] > 0) {
+          const Eigen::Vector3d p_L = X_LI * Eigen::Vector3d(u * g.pixel_x_m, depth_m, 0);
+          v_axial = -flow.VelocityAt(p_L, lab[u], t_s).dot(beam_L);
+          moving = true;
+        } else if (out.flash) {
+          v_axial = flash_v;
+          moving = true;
+        }
+        // The wall filter removes what the slow-time high-pass sees as slow (after aliasing).
+        const double v_seen = moving ? WrapVelocity(v_axial, v_n) : 0;
+        if (moving && std::abs(v_seen) >= v_wall) {
+          if (draw < k_blood) vel[u] = static_cast<float>(WrapVelocity(v_seen + sigma * pixel.Normal(), v_n));
+        } else if (draw < k_noise) {
+          // Noise colour: the phase of noise is uniform.
+          const double v_noise = (2 * pixel.Uniform() - 1) * v_n;
+          if (std::abs(v_noise) >= v_wall) vel[u] = static_cast<float>(v_noise);
+        }
+        if (lab[u] > 0 && !std::isnan(vel[u])) coloured_lumen.push_back(v * w + u);
       }
     }
   }
@@ -126,25 +186,20 @@ DopplerFrame SimulateDoppler(const DopplerConfig& config, const ProbeGeometry& g
   // Blooming: lumen colour bleeds outward, one pixel ring at a time, each new pixel the mean of
   // its coloured lumen neighbours. A ring grows only next to the pixels the last one added (the
   // first: next to the coloured lumen), so only those are visited; within a ring a pixel reads
-  // only pixels coloured before it, so the order of the visits changes nothing.
+  // only pixels coloured before it, so the order of the visits changes nothing. Only pixels of
+  // the box are ever coloured, so the search stays in it. A grown pixel is written into the
+  // frame at once; one of the lumen (a lumen pixel without colour of its own) still passes its
+  // value on to the next ring but is shown without colour: it gets its own value back at the end.
   const int rings = static_cast<int>(std::lround(config.blooming_mm * 1e-3 / std::min(g.pixel_x_m, g.pixel_y_m)));
-  if (rings > 0) {
-    cv::Mat source = out.velocity.clone();
-    cv::Mat from_lumen(h, w, CV_8UC1, cv::Scalar(0));
-    std::vector<int> added;  // pixel indices v * w + u coloured by the last step
-    for (int v = 0; v < h; ++v) {
-      const uint16_t* lab = labels.ptr<uint16_t>(v);
-      const float* src = source.ptr<float>(v);
-      uint8_t* fl = from_lumen.ptr<uint8_t>(v);
-      for (int u = 0; u < w; ++u)
-        if (lab[u] > 0 && !std::isnan(src[u])) {
-          fl[u] = 1;
-          added.push_back(v * w + u);
-        }
-    }
+  if (rings > 0 && u1 > u0 && v1 > v0) {
+    enum : uint8_t { kFromLumen = 1, kQueued = 2 };
+    std::vector<uint8_t> state(static_cast<size_t>(bw) * (v1 - v0), 0);  // box pixel (v - v0) * bw + u - u0
+    auto at = [&](int v, int u) -> uint8_t& { return state[static_cast<size_t>(v - v0) * bw + (u - u0)]; };
+    std::vector<int> added = std::move(coloured_lumen);  // pixel indices v * w + u coloured by the last step
+    for (const int p : added) at(p / w, p % w) = kFromLumen;
     const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
-    std::vector<uint8_t> queued(static_cast<size_t>(w) * h, 0);
     std::vector<int> candidates, grown;
+    std::vector<std::pair<int, float>> lumen_grown;  // grown lumen pixels and their own value
     for (int r = 0; r < rings && !added.empty(); ++r) {
       // The pixels of the box next to the last ring, not coloured yet, each once.
       candidates.clear();
@@ -153,34 +208,34 @@ DopplerFrame SimulateDoppler(const DopplerConfig& config, const ProbeGeometry& g
         for (int k = 0; k < 4; ++k) {
           const int uu = u + du[k], vv = v + dv[k];
           if (uu < u0 || vv < v0 || uu >= u1 || vv >= v1) continue;
-          const int q = vv * w + uu;
-          if (from_lumen.data[q] || queued[q]) continue;
-          queued[q] = 1;
-          candidates.push_back(q);
+          uint8_t& s = at(vv, uu);
+          if (s) continue;
+          s = kQueued;
+          candidates.push_back(vv * w + uu);
         }
       }
       grown.clear();
       for (const int q : candidates) {
-        queued[q] = 0;
         const int v = q / w, u = q % w;
+        at(v, u) = 0;
         double sum = 0;
         int count = 0;
         for (int k = 0; k < 4; ++k) {
           const int uu = u + du[k], vv = v + dv[k];
-          if (uu < 0 || vv < 0 || uu >= w || vv >= h || !from_lumen.at<uint8_t>(vv, uu)) continue;
-          sum += source.at<float>(vv, uu);
+          if (uu < u0 || vv < v0 || uu >= u1 || vv >= v1 || !(at(vv, uu) & kFromLumen)) continue;
+          sum += out.velocity.at<float>(vv, uu);
           ++count;
         }
         if (count == 0) continue;
-        source.at<float>(v, u) = static_cast<float>(sum / count);
+        float& px = out.velocity.at<float>(v, u);
+        if (labels.at<uint16_t>(v, u) > 0) lumen_grown.emplace_back(q, px);
+        px = static_cast<float>(sum / count);
         grown.push_back(q);
       }
-      for (const int q : grown) from_lumen.data[q] = 1;
+      for (const int q : grown) at(q / w, q % w) = kFromLumen;
       added.swap(grown);
     }
-    for (int v = v0; v < v1; ++v)
-      for (int u = u0; u < u1; ++u)
-        if (from_lumen.at<uint8_t>(v, u) && labels.at<uint16_t>(v, u) == 0) out.velocity.at<float>(v, u) = source.at<float>(v, u);
+    for (const auto& [q, own] : lumen_grown) out.velocity.at<float>(q / w, q % w) = own;
   }
   return out;
 }

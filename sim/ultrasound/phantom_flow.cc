@@ -1,6 +1,7 @@
 #include "sim/ultrasound/phantom_flow.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -8,6 +9,60 @@
 #include "sim/ultrasound/realism.h"
 
 namespace bifurc {
+
+namespace {
+
+// The columns of TreeFlowField::VesselFlow: segment start p0, unit tangent t, lumen axes w and
+// h (vessel_tree.h), length, and the semi-axes at the start with their change along the
+// segment (aw1 - aw0, ah1 - ah0).
+enum Column { kP0x, kP0y, kP0z, kTx, kTy, kTz, kWx, kWy, kWz, kHx, kHy, kHz, kLength, kAw0, kDaw, kAh0, kDah, kColumns };
+
+// Compiled for x86-64-v4 (AVX-512), AVX2 and the baseline, picked at run time; the loop
+// vectorises over segments, every operation is the scalar one in the same order (Eigen's
+// 3-vector dot is (a0 b0 + a1 b1) + a2 b2) and this file is compiled with -ffp-contract=off
+// (CMakeLists.txt), so every version gives the bits of the scalar code.
+#define BIFURC_FLOW_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
+
+// For every segment i of a vessel's columns `c` (n segments): the point p's lumen coordinates
+// x_i = off.w / aw, y_i = off.h / ah, where off is p minus its nearest point on the segment and
+// aw, ah the semi-axes interpolated there, and q_i = x_i^2 + y_i^2. Returns the least q_i
+// (infinity if none is a number).
+BIFURC_FLOW_CLONES double LumenCoordinates(const double* __restrict c, size_t n, double px, double py, double pz,
+                                         double* __restrict x, double* __restrict y, double* __restrict q) {
+  const double *p0x = c + kP0x * n, *p0y = c + kP0y * n, *p0z = c + kP0z * n;
+  const double *tx = c + kTx * n, *ty = c + kTy * n, *tz = c + kTz * n;
+  const double *wx = c + kWx * n, *wy = c + kWy * n, *wz = c + kWz * n;
+  const double *hx = c + kHx * n, *hy = c + kHy * n, *hz = c + kHz * n;
+  const double *length = c + kLength * n, *aw0 = c + kAw0 * n, *daw = c + kDaw * n, *ah0 = c + kAh0 * n,
+               *dah = c + kDah * n;
+  for (size_t i = 0; i < n; ++i) {
+    const double dx = px - p0x[i], dy = py - p0y[i], dz = pz - p0z[i];
+    const double dt = (dx * tx[i] + dy * ty[i]) + dz * tz[i];
+    const double along = dt < 0 ? 0.0 : (length[i] < dt ? length[i] : dt);  // std::clamp(dt, 0, length)
+    const double f = along / length[i];
+    const double ox = dx - along * tx[i], oy = dy - along * ty[i], oz = dz - along * tz[i];
+    const double aw = aw0[i] + f * daw[i], ah = ah0[i] + f * dah[i];
+    const double xi = ((ox * wx[i] + oy * wy[i]) + oz * wz[i]) / aw;
+    const double yi = ((ox * hx[i] + oy * hy[i]) + oz * hz[i]) / ah;
+    x[i] = xi;
+    y[i] = yi;
+    q[i] = xi * xi + yi * yi;
+  }
+  // The least, kLanes at a time: no q is -0 (a sum of squares) and a NaN never wins a
+  // comparison, so the least of the numbers does not depend on the order they are taken in.
+  constexpr size_t kLanes = 8;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double lane[kLanes] = {kInf, kInf, kInf, kInf, kInf, kInf, kInf, kInf};
+  size_t i = 0;
+  for (; i + kLanes <= n; i += kLanes)
+    for (size_t k = 0; k < kLanes; ++k) lane[k] = q[i + k] < lane[k] ? q[i + k] : lane[k];
+  for (; i < n; ++i) lane[0] = q[i] < lane[0] ? q[i] : lane[0];
+  double least = kInf;
+  for (size_t k = 0; k < kLanes; ++k) least = lane[k] < least ? lane[k] : least;
+  return least;
+}
+
+}  // namespace
 
 TreeFlowField::TreeFlowField(const PhantomScene& scene, const FlowConfig& flow, const PulsationConfig& pulsation,
                              bool pulsating_lumen)
@@ -22,24 +77,27 @@ TreeFlowField::TreeFlowField(const PhantomScene& scene, const FlowConfig& flow, 
       index_of_label_[vessel.id] = static_cast<int>(vessels_.size());
       VesselFlow vf;
       vf.kind = vessel.kind;
+      std::vector<std::array<double, kColumns>> rows;
       for (size_t i = 0; i + 1 < vessel.nodes.size(); ++i) {
         const CentrelineNode &a = vessel.nodes[i], &b = vessel.nodes[i + 1];
-        Segment s;
-        s.p0 = a.p_L;
         const Eigen::Vector3d d = b.p_L - a.p_L;
-        s.length = d.norm();
-        if (!(s.length > 0)) continue;
-        s.t = d / s.length;
+        const double length = d.norm();
+        if (!(length > 0)) continue;
+        const Eigen::Vector3d t = d / length;
         // Lumen axes as in vessel_tree.h: w horizontal across the vessel, h = w x t.
-        const Eigen::Vector3d wx = s.t.cross(Eigen::Vector3d::UnitZ());
-        s.w = wx.norm() > 1e-9 ? wx.normalized() : Eigen::Vector3d::UnitX();
-        s.h = s.w.cross(s.t);
-        s.aw0 = a.semi_width_m, s.aw1 = b.semi_width_m, s.ah0 = a.semi_height_m, s.ah1 = b.semi_height_m;
-        const double amax = std::max({s.aw0, s.aw1, s.ah0, s.ah1});
-        s.inv_amax_sq = 1 / (amax * amax);
-        vf.segments.push_back(s);
+        const Eigen::Vector3d wx = t.cross(Eigen::Vector3d::UnitZ());
+        const Eigen::Vector3d w = wx.norm() > 1e-9 ? wx.normalized() : Eigen::Vector3d::UnitX();
+        const Eigen::Vector3d h = w.cross(t);
+        rows.push_back({a.p_L.x(), a.p_L.y(), a.p_L.z(), t.x(), t.y(), t.z(), w.x(), w.y(), w.z(), h.x(), h.y(), h.z(),
+                        length, a.semi_width_m, b.semi_width_m - a.semi_width_m, a.semi_height_m,
+                        b.semi_height_m - a.semi_height_m});
+        vf.tangents.push_back(t);
       }
-      vessels_.push_back(vf);
+      vf.count = rows.size();
+      vf.columns.resize(kColumns * vf.count);
+      for (size_t i = 0; i < vf.count; ++i)
+        for (int k = 0; k < kColumns; ++k) vf.columns[k * vf.count + i] = rows[i][k];
+      vessels_.push_back(std::move(vf));
     }
 }
 
@@ -54,48 +112,23 @@ Eigen::Vector3d TreeFlowField::VelocityAt(const Eigen::Vector3d& p_L, int label,
     return Eigen::Vector3d::Zero();
   const VesselFlow& vf = vessels_[index_of_label_[label]];
   // The segment whose lumen ellipse puts the point nearest its centre (smallest rho, the first
-  // of equals). rho = hypot(x, y) is slow, so the segments are ranked by x^2 + y^2 first: one
-  // more than a relative 1e-9 above the least cannot have the least hypot (both are within an
-  // ulp or two of the exact value), and hypot decides among the rest in segment order, so the
-  // segment and rho are the ones the hypot of every segment gives.
-  //
-  // A segment is evaluated only when a lower bound of its x^2 + y^2 (its line's distance^2 from
-  // the point over its largest semi-axis^2, with a margin far above the bound's rounding) does
-  // not already exceed the least so far by the tie margin, starting with the segment that was
-  // the least for this vessel on the last call of this thread (neighbouring pixels share it):
-  // a skipped segment is one the loop below would skip too, so the result is the same.
-  thread_local std::vector<std::array<double, 3>> xyq;
-  thread_local std::vector<size_t> last_best;
-  const size_t n = vf.segments.size();
-  xyq.assign(n, {0, 0, std::numeric_limits<double>::infinity()});
-  const size_t vi = static_cast<size_t>(index_of_label_[label]);
-  if (last_best.size() < vessels_.size()) last_best.resize(vessels_.size(), 0);
-  double least = std::numeric_limits<double>::infinity();
-  size_t best = 0;
-  auto evaluate = [&](size_t i) {
-    const Segment& s = vf.segments[i];
-    const Eigen::Vector3d d = p_L - s.p0;
-    const double dt = d.dot(s.t);
-    if ((d.squaredNorm() - dt * dt) * s.inv_amax_sq > least * (1 + 1e-6)) return;
-    const double along = std::clamp(dt, 0.0, s.length);
-    const double f = along / s.length;
-    const Eigen::Vector3d off = d - along * s.t;
-    const double aw = s.aw0 + f * (s.aw1 - s.aw0), ah = s.ah0 + f * (s.ah1 - s.ah0);
-    const double x = off.dot(s.w) / aw, y = off.dot(s.h) / ah;
-    xyq[i] = {x, y, x * x + y * y};
-    if (xyq[i][2] < least) least = xyq[i][2], best = i;
-  };
-  const size_t first = last_best[vi] < n ? last_best[vi] : 0;
-  evaluate(first);
-  for (size_t i = 0; i < n; ++i)
-    if (i != first) evaluate(i);
-  last_best[vi] = best;
+  // of equals). rho = hypot(x, y) is slow, so the segments are ranked by q = x^2 + y^2 first
+  // (all of them, a vectorised loop): one more than a relative 1e-9 above the least cannot have
+  // the least hypot (both are within an ulp or two of the exact value), and hypot decides among
+  // the rest in segment order, so the segment and rho are the ones the hypot of every segment
+  // gives.
+  thread_local std::vector<double> xyq;
+  const size_t n = vf.count;
+  if (xyq.size() < 3 * n) xyq.resize(3 * n);
+  double *x = xyq.data(), *y = x + n, *q = y + n;
+  const double least = LumenCoordinates(vf.columns.data(), n, p_L.x(), p_L.y(), p_L.z(), x, y, q);
+  const double tie = least * (1 + 1e-9);
   double best_rho = std::numeric_limits<double>::infinity();
   Eigen::Vector3d best_t = Eigen::Vector3d::Zero();
   for (size_t i = 0; i < n; ++i) {
-    if (!(xyq[i][2] <= least * (1 + 1e-9))) continue;  // also skips NaN, as rho < best_rho did
-    const double rho = std::hypot(xyq[i][0], xyq[i][1]);
-    if (rho < best_rho) best_rho = rho, best_t = vf.segments[i].t;
+    if (!(q[i] <= tie)) continue;  // also skips NaN, as rho < best_rho would
+    const double rho = std::hypot(x[i], y[i]);
+    if (rho < best_rho) best_rho = rho, best_t = vf.tangents[i];
   }
   // The waveforms at t_s, kept for the next call of this field at the same time (a frame's
   // pixels).

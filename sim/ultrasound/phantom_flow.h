@@ -29,14 +29,13 @@ class TreeFlowField : public FlowField {
   bool KindOf(int label, VesselKind* kind) const;
 
  private:
-  struct Segment {
-    Eigen::Vector3d p0, t, w, h;
-    double length, aw0, aw1, ah0, ah1;
-    double inv_amax_sq;  ///< 1 / (largest semi-axis)^2: x^2 + y^2 >= (distance to the line)^2 of it
-  };
+  /// A vessel's centreline segments as columns (structure of arrays, kColumns columns of
+  /// `count` doubles each, in segment order), so that VelocityAt evaluates them 2-8 at a time.
   struct VesselFlow {
     VesselKind kind = VesselKind::kArtery;
-    std::vector<Segment> segments;
+    size_t count = 0;
+    std::vector<double> columns;
+    std::vector<Eigen::Vector3d> tangents;  ///< the unit tangent t of each segment
   };
   std::vector<int> index_of_label_;  // label -> index into vessels_, -1 if none
   std::vector<VesselFlow> vessels_;
