@@ -12,8 +12,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <vector>
 
+#include "pipeline/core/random.h"
 #include "pipeline/core/yaml_archive.h"
 #include "sim/ultrasound/probe_pose.h"
 #include "sim/ultrasound/realism.h"
@@ -265,6 +267,131 @@ TEST(DopplerTest, SameSeedSameBytesOtherFrameOtherNoise) {
   ASSERT_EQ(a.velocity.total(), b.velocity.total());
   EXPECT_EQ(0, std::memcmp(a.velocity.data, b.velocity.data, a.velocity.total() * sizeof(float)));
   EXPECT_NE(0, std::memcmp(a.velocity.data, other.velocity.data, a.velocity.total() * sizeof(float)));
+}
+
+// The colour frame as the straightforward per-pixel code computes it (SimulateDoppler before
+// its row-wise draws, integer thresholds, skipped still pixels and in-place blooming; kept here
+// as the independent brute force): every pixel of the box draws its uniform and compares it as
+// a double, the blooming grows on a copy of the frame over the whole image.
+cv::Mat ReferenceDoppler(const DopplerConfig& config, const ProbeGeometry& g, const cv::Mat& labels,
+                         const Eigen::Isometry3d& X_LI, const FlowField& flow, double t_s, uint64_t seed,
+                         uint64_t frame_index) {
+  const int w = g.out_width, h = g.out_height;
+  cv::Mat out(h, w, CV_32FC1, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
+  SplitMix64Stream rng{seed ^ 0xD0991E4C0102F10Bull};  // doppler.cc's stream tag
+  rng.state ^= rng.Next() + frame_index * kGoldenGamma;
+  rng.Next();
+  const uint64_t frame_state = rng.Next();
+  const double v_n = NyquistVelocity(config, g), v_wall = WallFilterVelocity(config, g);
+  const Eigen::Vector3d beam_L = X_LI.linear().col(1);
+  const double p_noise = ColourProbability(config, 0);
+  const bool flash = config.flash_probability > 0 && rng.Uniform() < config.flash_probability;
+  const double flash_v = (rng.Uniform() < 0.5 ? -1 : 1) * config.flash_velocity_cm_s * 1e-2;
+  const bool flashing = flash && std::abs(flash_v) >= v_wall;
+  const double cx = 0.5 * (w - 1);
+  auto clamp_px = [](double v, int n) { return std::clamp(static_cast<int>(std::floor(v)), 0, n); };
+  const int u0 = clamp_px(std::ceil(cx + (config.box_centre_mm - 0.5 * config.box_width_mm) * 1e-3 / g.pixel_x_m), w);
+  const int u1 = clamp_px(cx + (config.box_centre_mm + 0.5 * config.box_width_mm) * 1e-3 / g.pixel_x_m + 1, w);
+  const int v0 = clamp_px(std::ceil(config.box_top_mm * 1e-3 / g.pixel_y_m), h);
+  const int v1 = clamp_px((config.box_top_mm + config.box_height_mm) * 1e-3 / g.pixel_y_m + 1, h);
+  for (int v = v0; v < v1; ++v) {
+    const double depth_m = v * g.pixel_y_m;
+    const double snr_db = config.blood_snr_db - 2 * config.attenuation_db_cm_mhz * g.f0_hz * 1e-6 * depth_m * 100;
+    const double snr = std::pow(10.0, snr_db / 10);
+    const double p_blood = ColourProbability(config, snr), sigma = VelocityNoiseSigma(config, v_n, snr);
+    for (int u = u0; u < u1; ++u) {
+      SplitMix64Stream pixel{frame_state ^ (static_cast<uint64_t>(v) * w + u) * 0xD1B54A32D192ED03ull};
+      const double draw = pixel.Uniform();
+      const uint16_t label = labels.at<uint16_t>(v, u);
+      double v_axial = 0;
+      bool moving = false;
+      if (label > 0) {
+        v_axial = -flow.VelocityAt(X_LI * Eigen::Vector3d(u * g.pixel_x_m, depth_m, 0), label, t_s).dot(beam_L);
+        moving = true;
+      } else if (flashing) {
+        v_axial = flash_v;
+        moving = true;
+      }
+      const double v_seen = WrapVelocity(v_axial, v_n);
+      float& px = out.at<float>(v, u);
+      if (moving && std::abs(v_seen) >= v_wall) {
+        if (draw < p_blood) px = static_cast<float>(WrapVelocity(v_seen + sigma * pixel.Normal(), v_n));
+      } else if (draw < p_noise) {
+        const double v_noise = (2 * pixel.Uniform() - 1) * v_n;
+        if (std::abs(v_noise) >= v_wall) px = static_cast<float>(v_noise);
+      }
+    }
+  }
+  const int rings = static_cast<int>(std::lround(config.blooming_mm * 1e-3 / std::min(g.pixel_x_m, g.pixel_y_m)));
+  cv::Mat source = out.clone();
+  cv::Mat from_lumen(h, w, CV_8UC1, cv::Scalar(0));
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u)
+      from_lumen.at<uint8_t>(v, u) = labels.at<uint16_t>(v, u) > 0 && !std::isnan(source.at<float>(v, u));
+  // Ring by ring over the whole box: a pixel not coloured yet next to a pixel coloured before
+  // this ring gets the mean of those neighbours (in the order right, left, below, above).
+  const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+  for (int r = 0; r < rings; ++r) {
+    cv::Mat grown(h, w, CV_8UC1, cv::Scalar(0));
+    for (int v = v0; v < v1; ++v)
+      for (int u = u0; u < u1; ++u) {
+        if (from_lumen.at<uint8_t>(v, u)) continue;
+        double sum = 0;
+        int count = 0;
+        for (int k = 0; k < 4; ++k) {
+          const int uu = u + du[k], vv = v + dv[k];
+          if (uu < 0 || vv < 0 || uu >= w || vv >= h || !from_lumen.at<uint8_t>(vv, uu)) continue;
+          sum += source.at<float>(vv, uu);
+          ++count;
+        }
+        if (count == 0) continue;
+        source.at<float>(v, u) = static_cast<float>(sum / count);
+        grown.at<uint8_t>(v, u) = 1;
+      }
+    from_lumen |= grown;
+  }
+  for (int v = v0; v < v1; ++v)
+    for (int u = u0; u < u1; ++u)
+      if (from_lumen.at<uint8_t>(v, u) && labels.at<uint16_t>(v, u) == 0) out.at<float>(v, u) = source.at<float>(v, u);
+  return out;
+}
+
+// SimulateDoppler gives the reference's bytes (NaN payloads included) in every regime: the
+// defaults, flashes, a high gain (noise colour everywhere, lumen pixels below the wall filter
+// too), wide blooming, a box cut by the image's edges, a square plane (lumen without colour,
+// which the blooming reaches), two tubes of two labels, aliasing.
+TEST(DopplerTest, FrameIsBitForBitTheStraightforwardPerPixelCode) {
+  const ProbeGeometry g = Geometry();
+  const Tube tube;
+  Tube second;
+  second.depth_m = 22e-3;
+  second.radius_m = 2e-3;
+  int compared = 0;
+  for (const double tilt : {0.0, 12.0, 20.0}) {
+    const Eigen::Isometry3d X_LI = Plane(g, tilt);
+    cv::Mat mask = TubeMask(g, X_LI, tube);
+    const cv::Mat mask2 = TubeMask(g, X_LI * Eigen::Translation3d(8e-3, 0, 0), second);
+    mask.setTo(2, mask2 != 0);
+    const StraightTubeFlow flow(tube.point(), Eigen::Vector3d(0.1, 1, 0).normalized(), tube.radius_m, 0.9, 2);
+    for (int regime = 0; regime < 6; ++regime) {
+      DopplerConfig c;
+      c.enabled = true;
+      if (regime == 1) c.flash_probability = 0.7, c.flash_velocity_cm_s = 5;
+      if (regime == 2) c.gain_db = 12;
+      if (regime == 3) c.blooming_mm = 1.2, c.gain_db = 6;
+      if (regime == 4) c.box_centre_mm = 15, c.box_width_mm = 25, c.box_top_mm = 5, c.box_height_mm = 20;
+      if (regime == 5) c.prf_hz = 1500, c.ensemble_length = 4, c.blooming_mm = 0.5;
+      for (const uint64_t frame : {0, 1, 2, 7}) {
+        const DopplerFrame got = SimulateDoppler(c, g, mask, X_LI, flow, 0.05 * frame, 3, frame);
+        const cv::Mat want = ReferenceDoppler(c, g, mask, X_LI, flow, 0.05 * frame, 3, frame);
+        ASSERT_EQ(got.velocity.size(), want.size());
+        ASSERT_EQ(0, std::memcmp(got.velocity.data, want.data, want.total() * sizeof(float)))
+            << "tilt " << tilt << " regime " << regime << " frame " << frame;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 72);
 }
 
 TEST(DopplerTest, BloomingBleedsColourPastTheWall) {

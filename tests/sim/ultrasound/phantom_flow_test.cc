@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "phantoms/femoral_scene.h"
 #include "sim/ultrasound/flow_model.h"
@@ -145,6 +147,83 @@ TEST(TreeFlowFieldTest, RankingBySquaresGivesTheVelocityOfHypotForEverySegment) 
     }
   }
   EXPECT_GT(compared, 1000);
+}
+
+// The vectorised segment loop (phantom_flow.cc) against the reference at the points a colour
+// frame asks for: the pixels of tilted image planes across the sweep of femoral phantoms (each
+// pixel with the label of every vessel, so lumen, wall and far points of every vessel), points
+// in the lumen anywhere along every vessel, and points around every branch point (a child's
+// first node) with the labels of both the parent and the child; random times, both presets,
+// pulsating lumen or not. Exact equality of the vectors.
+TEST(TreeFlowFieldTest, VelocityIsBitForBitTheReferenceAtFramePixelsLumenAndBranchPoints) {
+  FlowConfig flow;
+  PulsationConfig pulse;
+  pulse.diameter_change_percent = 6;
+  std::mt19937 rng(45);
+  std::uniform_real_distribution<double> unit(0, 1), t_s(0, 3);
+  int compared = 0;
+  auto expect_same = [&](const TreeFlowField& field, const PhantomScene& scene, bool pulsating,
+                         const Eigen::Vector3d& p, int label, double t) {
+    const Eigen::Vector3d got = field.VelocityAt(p, label, t);
+    const Eigen::Vector3d want = ReferenceVelocity(scene, flow, pulse, pulsating, p, label, t);
+    ++compared;
+    return got.x() == want.x() && got.y() == want.y() && got.z() == want.z();
+  };
+  for (const PhantomPreset preset : {PhantomPreset::kHuman, PhantomPreset::kPig}) {
+    for (const uint64_t seed : {4, 5}) {
+      const DrawnScene drawn = MakeFemoralScene(PresetPhantomConfig(preset), seed);
+      const PhantomScene& scene = drawn.scene;
+      for (const bool pulsating : {false, true}) {
+        const TreeFlowField field(scene, flow, pulse, pulsating);
+        std::vector<int> labels;
+        for (const VesselTree& tree : scene.trees)
+          for (const Vessel& vessel : tree.vessels) labels.push_back(vessel.id);
+        // Image planes: x across, depth down, tilted heel-toe about x by up to 20 deg, at five
+        // places of the scan; a 0.25 mm grid over 40 mm x 40 mm.
+        for (int k = 0; k < 5; ++k) {
+          const double y = drawn.scene.scan_y_min_m + (k + 0.5) / 5 * (drawn.scene.scan_y_max_m - drawn.scene.scan_y_min_m);
+          const double tilt = (unit(rng) - 0.5) * 40 * M_PI / 180;
+          const double t = t_s(rng);
+          for (int v = 0; v < 160; v += 3)
+            for (int u = 0; u < 160; u += 3) {
+              const double depth = v * 0.25e-3;
+              const Eigen::Vector3d p(-20e-3 + u * 0.25e-3, y + depth * std::sin(tilt), -depth * std::cos(tilt));
+              const int label = labels[(u + v) % labels.size()];
+              ASSERT_TRUE(expect_same(field, scene, pulsating, p, label, t)) << "plane " << k << " px " << u << "," << v;
+            }
+        }
+        for (const VesselTree& tree : scene.trees)
+          for (const Vessel& vessel : tree.vessels) {
+            // Lumen points anywhere along the vessel (within its interpolated ellipse).
+            for (size_t i = 0; i + 1 < vessel.nodes.size(); ++i) {
+              const CentrelineNode &a = vessel.nodes[i], &b = vessel.nodes[i + 1];
+              const Eigen::Vector3d d = b.p_L - a.p_L;
+              if (!(d.norm() > 0)) continue;
+              const Eigen::Vector3d t = d.normalized();
+              const Eigen::Vector3d w = t.cross(Eigen::Vector3d::UnitZ()).normalized(), h = w.cross(t);
+              for (int j = 0; j < 3; ++j) {
+                const double f = unit(rng), r = std::sqrt(unit(rng)), phi = 2 * M_PI * unit(rng);
+                const double aw = a.semi_width_m + f * (b.semi_width_m - a.semi_width_m);
+                const double ah = a.semi_height_m + f * (b.semi_height_m - a.semi_height_m);
+                const Eigen::Vector3d p = a.p_L + f * d + r * (aw * std::cos(phi) * w + ah * std::sin(phi) * h);
+                ASSERT_TRUE(expect_same(field, scene, pulsating, p, vessel.id, t_s(rng))) << vessel.name << " " << i;
+              }
+            }
+            // Around the branch point of a child: its first node, with its own and every other
+            // label of the tree (the parent's among them).
+            const Eigen::Vector3d start = vessel.nodes.front().p_L;
+            const double a = std::max(vessel.nodes.front().semi_width_m, vessel.nodes.front().semi_height_m);
+            for (int j = 0; j < 20; ++j) {
+              const Eigen::Vector3d p =
+                  start + 2 * a * Eigen::Vector3d(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
+              for (const Vessel& other : tree.vessels)
+                ASSERT_TRUE(expect_same(field, scene, pulsating, p, other.id, t_s(rng))) << vessel.name << "/" << other.name;
+            }
+          }
+      }
+    }
+  }
+  EXPECT_GT(compared, 20000);
 }
 
 // VelocityAt keeps the waveforms of its last time per thread: a field made after another one
