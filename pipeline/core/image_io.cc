@@ -278,10 +278,11 @@ bool DecodeGrayPngDirect(const uint8_t* data, size_t size, cv::Mat* out) {
 }
 
 // Writes `image` (checked by the caller) to f->file; false (message set) on a libpng error.
-bool EncodePng(PngFile* f, const cv::Mat& image, int level, std::vector<png_bytep>* rows) {
+bool EncodePng(PngFile* f, const cv::Mat& image, const PngWriteOptions& options, std::vector<png_bytep>* rows) {
   if (setjmp(png_jmpbuf(f->png))) return false;
   png_init_io(f->png, f->file);
-  png_set_compression_level(f->png, level);
+  png_set_compression_level(f->png, options.compression_level);
+  if (options.up_filter_only) png_set_filter(f->png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
   const int channels = image.channels();
   const int color_type = channels == 1   ? PNG_COLOR_TYPE_GRAY
                          : channels == 3 ? PNG_COLOR_TYPE_RGB
@@ -457,7 +458,7 @@ void WritePng(const std::string& path, const cv::Mat& image, const PngWriteOptio
   f.info = png_create_info_struct(f.png);
   BIFURC_CHECK(f.info != nullptr);
   std::vector<png_bytep> rows;
-  const bool encoded = EncodePng(&f, image, options.compression_level, &rows);
+  const bool encoded = EncodePng(&f, image, options, &rows);
   // libpng's "Write Error" is a failed fwrite: say why (a full disk: ENOSPC).
   const int encode_errno = errno;
   const bool io_error = std::ferror(f.file) != 0;

@@ -222,16 +222,22 @@ BIFURC_SIMD_CLONES void ColumnSums(const float* __restrict table, float w0, floa
     sums[i] = (w0 * table[i] + w2 * table[i + 4]) + (w1 * table[i + 2] + w3 * table[i + 6]);
 }
 
-// SpeckleSum's branch for a scanline at constant y_L, from the column sums of its weights:
-// re[j] += w[j] sr, im likewise, with (sr, si) = sums[2 k0 ..] (the same bits).
-BIFURC_SIMD_CLONES void SpeckleSumFromColumns(const SpeckleRay& g, const float* __restrict sums,
-                                              const float* __restrict w, float* __restrict re,
-                                              float* __restrict im, int n) {
+// hash[j] = the column hash of sample j of the ray (its nearest (x, z) lattice node).
+BIFURC_SIMD_CLONES void ColumnHashes(const SpeckleRay& g, uint32_t* __restrict hash, int n) {
+  for (int j = 0; j < n; ++j)
+    hash[j] = ColumnHashOf(FastFloor(g.gx0 + j * g.gdx), FastFloor(g.gz0 + j * g.gdz), g.seed32);
+}
+
+// SpeckleSum's branch for a scanline at constant y_L, from the column sums of its weights and
+// the column hashes of its samples: re[j] += w[j] sr, im likewise, with (sr, si) = sums[2 k0 ..]
+// (the same bits).
+BIFURC_SIMD_CLONES void SpeckleSumFromColumns(const SpeckleRay& g, const uint32_t* __restrict hash,
+                                              const float* __restrict sums, const float* __restrict w,
+                                              float* __restrict re, float* __restrict im, int n) {
   constexpr uint32_t kMask = (1u << 15) - 1;
   const uint32_t dk = static_cast<uint32_t>(FastFloor(g.gy0) - 1);
   for (int j = 0; j < n; ++j) {
-    const uint32_t h = ColumnHashOf(FastFloor(g.gx0 + j * g.gdx), FastFloor(g.gz0 + j * g.gdz), g.seed32);
-    const uint32_t k0 = (h + dk) & kMask;
+    const uint32_t k0 = (hash[j] + dk) & kMask;
     re[j] += w[j] * sums[2 * k0];
     im[j] += w[j] * sums[2 * k0 + 1];
   }
@@ -757,7 +763,19 @@ void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d
       ws->column_sums_owner = instance_;
       ws->column_sums_key = wq;
     }
-    SpeckleSumFromColumns(ray, ws->column_sums.data(), w, re, im, ns);
+    // The column hashes of this line's samples, kept from an earlier frame when this simulator
+    // sampled the same x_L, z_L there.
+    const size_t nl = ws->column_hash_owner.size();
+    const std::array<double, 4> key{gx0, gdx, gz0, gdz};
+    uint32_t* hash = ws->column_hash.data() + static_cast<size_t>(line) * ns;
+    BIFURC_CHECK(static_cast<size_t>(line) < nl && ws->column_hash.size() == nl * ns);
+    if (ws->column_hash_owner[line] != instance_ ||
+        std::memcmp(ws->column_hash_key[line].data(), key.data(), sizeof(key)) != 0) {
+      ColumnHashes(ray, hash, ns);
+      ws->column_hash_owner[line] = instance_;
+      ws->column_hash_key[line] = key;
+    }
+    SpeckleSumFromColumns(ray, hash, ws->column_sums.data(), w, re, im, ns);
     return;
   }
   SpeckleSum(ray, columns, table_.data(), wtable8.data(), w, re, im, ns);
@@ -788,6 +806,11 @@ void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d&
     ws->texture.assign(n * num_texture_slots_, 0.f);
     ws->texture_owner.assign(nl, 0);
     ws->texture_key.assign(nl, {});
+  }
+  if (ws->column_hash.size() != n || ws->column_hash_owner.size() != static_cast<size_t>(nl)) {
+    ws->column_hash.assign(n, 0);
+    ws->column_hash_owner.assign(nl, 0);
+    ws->column_hash_key.assign(nl, {});
   }
 
   const Eigen::Matrix3d R = X_LI.linear();

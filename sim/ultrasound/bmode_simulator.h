@@ -85,6 +85,13 @@ struct BModeWorkspace {
   std::vector<float> column_sums;
   uint64_t column_sums_owner = 0;
   std::array<float, 4> column_sums_key{};
+  /// Column hashes of those scanlines (BModeSimulator::SpeckleLine): per scanline, the
+  /// simulator and the exact lattice origin and step in x_L, z_L of its samples, and per sample
+  /// the hash of its (x, z) column. They depend on x_L, z_L only, so the lines of a straight
+  /// sweep's frames reuse them, as the texture cache above.
+  std::vector<uint64_t> column_hash_owner;
+  std::vector<std::array<double, 4>> column_hash_key;
+  std::vector<uint32_t> column_hash;
   BModeTimings timings;
 };
 

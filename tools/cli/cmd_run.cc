@@ -89,14 +89,16 @@ void Execute(const RunCommandOptions& o) {
       // stdout, not stderr: stderr holds nothing but the one-line error of a failed run.
       std::cout << line.str() << std::endl;
     };
-  const RunResult r = RunScenario(s, ro);
-  // gnuplot draws the tracks figure while the run's other files are written. The page's data
-  // first, result.json last of the run's files, then the page drawn from them.
+  // gnuplot draws the tracks figure while the needle, scoring, diagnosis and the run's other
+  // files are made: it starts as soon as the bifurcations are known. The page's data first,
+  // result.json last of the run's files, then the page drawn from them.
   std::unique_ptr<TracksFigure> tracks;
-  if (report.figures) {
-    PrepareOutputDir(o.out);
-    tracks = std::make_unique<TracksFigure>(o.out, r);
-  }
+  if (report.figures)
+    ro.on_bifurcations = [&](const RunResult& partial) {
+      PrepareOutputDir(o.out);
+      tracks = std::make_unique<TracksFigure>(o.out, partial);
+    };
+  const RunResult r = RunScenario(s, ro);
   bifurc::report::WriteRunViewerData(o.out, r);
   WriteRunReport(o.out, r, o.scenario, report, tracks.get());
   std::string page;

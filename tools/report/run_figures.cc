@@ -13,7 +13,7 @@
 
 #include "pipeline/core/check.h"
 #include "pipeline/core/file_io.h"
-#include "tools/runner/image_files.h"
+#include "pipeline/core/image_io.h"
 #include "tools/runner/text_helpers.h"
 
 namespace bifurc {
@@ -169,7 +169,9 @@ std::string WriteFrameStrip(const fs::path& dir, const RunResult& r) {
               cv::Point(8, 19), cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   cv::vconcat(strip, legend, strip);
   const std::string path = (dir / "fig_frames.png").string();
-  WritePng8(path, strip);
+  PngWriteOptions png;
+  png.up_filter_only = true;  // a 3 000 x 560 colour image: half the encoding time
+  WritePng(path, strip, png);
   return path;
 }
 

@@ -6,6 +6,8 @@
 #include <map>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 #include "pipeline/core/check.h"
 #include "pipeline/core/file_io.h"
@@ -97,13 +99,17 @@ void WriteRunViewerData(const std::string& dir, const RunResult& r, const Viewer
 
   const RecordedSweep& sweep = r.poses->sweep;
   const ProbeGeometry g = MakeProbeGeometry(r.scenario.probe);
-  json frames = json::array();
+  const size_t n = sweep.frames.size();
   int width = 0, height = 0, shrink = 1;
-  for (size_t k = 0; k < sweep.frames.size(); ++k) {
-    const cv::Mat& bmode = r.frames->bmode[k];
-    width = bmode.cols;
-    height = bmode.rows;
+  if (n > 0) {
+    width = r.frames->bmode[0].cols;
+    height = r.frames->bmode[0].rows;
     shrink = static_cast<int>(std::ceil(std::max(width, height) / static_cast<double>(options.max_side_px)));
+  }
+  // One frame: its JPEG written, its entry of frames.json made.
+  auto frame_entry = [&](size_t k) -> json {
+    const cv::Mat& bmode = r.frames->bmode[k];
+    BIFURC_CHECK(bmode.cols == width && bmode.rows == height);
     cv::Mat small = bmode;
     if (shrink > 1) cv::resize(bmode, small, cv::Size(width / shrink, height / shrink), 0, 0, cv::INTER_AREA);
     const std::string image = FrameImageName(sweep.frames[k].frame);
@@ -125,16 +131,38 @@ void WriteRunViewerData(const std::string& dir, const RunResult& r, const Viewer
     const double v0 = -0.5 * g.pixel_y_m, v1 = (height - 0.5) * g.pixel_y_m;
     for (const auto& [u, v] : {std::pair<double, double>{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}})
       plane.push_back(PointMm(r.poses->X_WI[k] * Eigen::Vector3d(u, v, 0)));
-    frames.push_back({{"index", k},
-                      {"frame", sweep.frames[k].frame},
-                      {"time_s", sweep.frames[k].time_s},
-                      {"p_WI_mm", PointMm(r.poses->X_WI[k].translation())},
-                      {"p_WP_mm", PointMm(sweep.frames[k].X_WP.translation())},
-                      {"plane_mm", plane},
-                      {"image", image},
-                      {"truth", truth},
-                      {"segmentation", OutlinePath(seg)}});
-  }
+    return {{"index", k},
+            {"frame", sweep.frames[k].frame},
+            {"time_s", sweep.frames[k].time_s},
+            {"p_WI_mm", PointMm(r.poses->X_WI[k].translation())},
+            {"p_WP_mm", PointMm(sweep.frames[k].X_WP.translation())},
+            {"plane_mm", plane},
+            {"image", image},
+            {"truth", truth},
+            {"segmentation", OutlinePath(seg)}};
+  };
+  // The frames on up to 4 threads (frame k on thread k mod t): the same files and entries as
+  // one after the other; of several failures, the first in frame order is thrown.
+  std::vector<json> entries(n);
+  std::vector<std::exception_ptr> errors(n);
+  auto work = [&](size_t first, size_t step) {
+    for (size_t k = first; k < n; k += step) {
+      try {
+        entries[k] = frame_entry(k);
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    }
+  };
+  const size_t threads = n < 8 ? 1 : std::min<size_t>(4, std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
+  work(0, threads);
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  json frames = json::array();
+  for (json& e : entries) frames.push_back(std::move(e));
   json j{{"format", "bifurc report_data/frames.json 1"},
          {"image_px", {width, height}},
          {"stored_px", {width / shrink, height / shrink}},

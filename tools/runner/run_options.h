@@ -13,6 +13,7 @@
 namespace bifurc {
 
 class StageCache;            // runner.h
+struct RunResult;            // runner.h
 struct ExternalSegmenter;    // pipeline/segmentation/segmentation.h
 struct ExternalMethod;       // pipeline/method/outside_method.h
 
@@ -43,6 +44,11 @@ struct RunOptions {
   std::string disk_cache_dir;
   /// Called when a stage ends (progress lines); may be empty.
   std::function<void(const StageTime&)> on_stage;
+  /// Called once the run's bifurcations are known (after the pipeline stage or an outside
+  /// method), before the needle, scoring and diagnosis, with the result so far (poses, frames,
+  /// truth, segmentation, pipeline set): `bifurc run` starts drawing its tracks figure there,
+  /// beside the rest of the run. May be empty.
+  std::function<void(const RunResult&)> on_bifurcations;
   /// Called from any thread as a long stage advances: ("frames" | "segmentation", done, total)
   /// (tools/runner/progress.h); may be empty. Must be thread-safe.
   std::function<void(const std::string&, size_t, size_t)> on_progress;

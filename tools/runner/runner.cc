@@ -349,6 +349,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o, const StageKeys& k
     record("method", hit ? 0.0 : r.method->seconds, hit);
     r.pipeline = PipelineResultOf(r.poses->sweep, r.method->predictions);
   }
+  if (o.on_bifurcations) o.on_bifurcations(r);
   // The needle from the chosen site: needs the anatomy, which a scan from the disk cache lacks.
   bool hit_needle = false;
   if (s.needle.enabled) {

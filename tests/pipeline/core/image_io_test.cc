@@ -190,6 +190,35 @@ TEST_F(ImageIo, ColourPngRoundTripsAndMatchesOpenCv) {
   }
 }
 
+TEST_F(ImageIo, TheUpFilterOnlyKeepsThePixelsAndUsesOnlyThatFilter) {
+  for (const int type : {CV_8UC1, CV_8UC3, CV_16UC1}) {
+    const cv::Mat image = TestImage(23, 37, type, type);
+    const std::string path = Path("up" + std::to_string(type) + ".png");
+    PngWriteOptions options;
+    options.up_filter_only = true;
+    WritePng(path, image, options);
+    EXPECT_TRUE(SameImage(ReadPng(path), image)) << path;
+    EXPECT_TRUE(SameImage(cv::imread(path, cv::IMREAD_UNCHANGED), image)) << path;
+    // Every row's filter byte (the first byte of each row of the inflated IDAT stream) is 2
+    // (up), read back through zlib independently of libpng.
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string idat;
+    for (size_t at = 8; at + 8 <= bytes.size();) {
+      const uint32_t length = (static_cast<uint8_t>(bytes[at]) << 24) | (static_cast<uint8_t>(bytes[at + 1]) << 16) |
+                              (static_cast<uint8_t>(bytes[at + 2]) << 8) | static_cast<uint8_t>(bytes[at + 3]);
+      if (bytes.compare(at + 4, 4, "IDAT") == 0) idat += bytes.substr(at + 8, length);
+      at += 12 + length;
+    }
+    const size_t row_bytes = 1 + static_cast<size_t>(image.cols) * image.elemSize();
+    std::vector<unsigned char> raw(row_bytes * image.rows);
+    uLongf raw_size = raw.size();
+    ASSERT_EQ(uncompress(raw.data(), &raw_size, reinterpret_cast<const Bytef*>(idat.data()), idat.size()), Z_OK);
+    ASSERT_EQ(raw_size, raw.size());
+    for (int r = 0; r < image.rows; ++r) EXPECT_EQ(raw[r * row_bytes], 2) << path << " row " << r;
+  }
+}
+
 TEST_F(ImageIo, PaletteAndGrayAlphaPngDecodeLikeOpenCv) {
   WriteIndexedOrGrayAlpha(Path("palette.png"), true, false);
   WriteIndexedOrGrayAlpha(Path("palette_trns.png"), true, true);

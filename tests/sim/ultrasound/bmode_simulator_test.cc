@@ -437,9 +437,10 @@ TEST(BModeSimulator, SameSeedAndPoseGiveTheSameBytes) {
   EXPECT_EQ(cv::norm(a.mask, c.mask, cv::NORM_L1), 0);    // but the same anatomy
 }
 
-// A workspace keeps the realism texture of its last lines for the next frame (a straight sweep
-// images the same x_L, z_L again): reused after other poses and another simulator, it must give
-// the bytes of a fresh workspace, and the texture must be on (or this checks nothing new).
+// A workspace keeps the realism texture and the speckle's column hashes of its last lines for
+// the next frame (a straight sweep images the same x_L, z_L again): reused after other poses and
+// another simulator, it must give the bytes of a fresh workspace, and the texture must be on
+// (or this checks nothing new).
 TEST(BModeSimulator, AReusedWorkspaceGivesTheBytesOfAFreshOne) {
   ProbeConfig probe;
   UltrasoundConfig cfg;
