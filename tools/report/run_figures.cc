@@ -133,12 +133,19 @@ std::string WriteFrameStrip(const fs::path& dir, const RunResult& r) {
     const int k = std::clamp(c + off, 0, n - 1);
     if (picks.empty() || picks.back() != k) picks.push_back(k);
   }
-  std::vector<cv::Mat> tiles;
+  // Each tile (a 26-row caption over the frame at twice its size) drawn in place in the strip,
+  // the legend in the 28 rows below: no tile or row is copied.
+  const int tile_w = 2 * r.frames->bmode[0].cols, tile_h = 26 + 2 * r.frames->bmode[0].rows;
+  cv::Mat strip(tile_h + 28, tile_w * static_cast<int>(picks.size()), CV_8UC3, cv::Scalar(0, 0, 0));
   const Eigen::Isometry3d X_LW = r.poses->X_WL.inverse();
-  for (int k : picks) {
-    cv::Mat tile;
-    cv::cvtColor(r.frames->bmode[k], tile, cv::COLOR_GRAY2BGR);
-    cv::resize(tile, tile, cv::Size(), 2, 2, cv::INTER_NEAREST);
+  for (size_t i = 0; i < picks.size(); ++i) {
+    const int k = picks[i];
+    BIFURC_CHECK(2 * r.frames->bmode[k].cols == tile_w && 26 + 2 * r.frames->bmode[k].rows == tile_h);
+    cv::Mat whole = strip(cv::Rect(static_cast<int>(i) * tile_w, 0, tile_w, tile_h));
+    cv::Mat header = whole.rowRange(0, 26), tile = whole.rowRange(26, tile_h);
+    cv::Mat grey;
+    cv::resize(r.frames->bmode[k], grey, cv::Size(), 2, 2, cv::INTER_NEAREST);
+    cv::cvtColor(grey, tile, cv::COLOR_GRAY2BGR);
     auto outline = [&](const cv::Mat& mask, const cv::Scalar& colour) {
       cv::Mat big;
       cv::resize(mask != 0, big, cv::Size(), 2, 2, cv::INTER_NEAREST);
@@ -156,18 +163,12 @@ std::string WriteFrameStrip(const fs::path& dir, const RunResult& r) {
     char text[96];
     std::snprintf(text, sizeof(text), "frame %d  t %.2f s  y_L %.1f mm", r.poses->sweep.frames[k].frame,
                   r.poses->sweep.frames[k].time_s, o.y());
-    cv::Mat header(26, tile.cols, CV_8UC3, cv::Scalar(0, 0, 0));
     cv::putText(header, text, cv::Point(6, 18), cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
-    cv::vconcat(header, tile, tile);
-    cv::rectangle(tile, cv::Rect(0, 0, tile.cols, tile.rows), cv::Scalar(64, 64, 64), 1);
-    tiles.push_back(tile);
+    cv::rectangle(whole, cv::Rect(0, 0, whole.cols, whole.rows), cv::Scalar(64, 64, 64), 1);
   }
-  cv::Mat strip;
-  cv::hconcat(tiles, strip);
-  cv::Mat legend(28, strip.cols, CV_8UC3, cv::Scalar(0, 0, 0));
+  cv::Mat legend = strip.rowRange(tile_h, tile_h + 28);
   cv::putText(legend, "red: true vessel outline   green: segmentation   yellow +: BIFURC detections (MEC centres)",
               cv::Point(8, 19), cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
-  cv::vconcat(strip, legend, strip);
   const std::string path = (dir / "fig_frames.png").string();
   PngWriteOptions png;
   png.up_filter_only = true;  // a 3 000 x 560 colour image: half the encoding time
