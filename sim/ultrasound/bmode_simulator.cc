@@ -628,6 +628,7 @@ void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d
   const double kd = config_.diffuse_fraction;
 
   int m = static_cast<int>(scene.TissueAt(o));
+  ws->tissue_runs.clear();
   double a = 1, t_trans = 1;
   size_t h = 0;
   double steel_entry = -1;  // where the ray entered a needle's steel (the comet tail's chord)
@@ -695,6 +696,7 @@ void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d
     AttenuationRun(a, atten_powers_.data() + static_cast<size_t>(m) * (ns + 1), t_trans, att + j, j1 - j);
     a *= atten_powers_[static_cast<size_t>(m) * (ns + 1) + (j1 - j)];
     std::memset(tissue + j, m, j1 - j);
+    ws->tissue_runs.push_back({j, j1, m});
     j = j1 - 1;
   }
 }
@@ -731,12 +733,11 @@ void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d
     }
   }
   // Per sample: the two-way loss times the tissue's scatter amplitude and texture factor,
-  // over the runs of one tissue.
+  // over the runs of one tissue (MarchLine's; two neighbouring runs of one tissue give the same
+  // weights as one).
   float* w = ws->speckle_weight.data();
-  for (int j0 = 0; j0 < ns;) {
-    const int m = tissue[j0];
-    int j1 = j0 + 1;
-    while (j1 < ns && tissue[j1] == m) ++j1;
+  for (const auto& [j0, j1, m] : ws->tissue_runs) {
+    BIFURC_CHECK(j0 >= 0 && j1 <= ns && tissue[j0] == m);
     const float amp = scatter_amp_[m];
     if (!textured_[m]) {
       ScaleSpan(att + j0, amp, w + j0, j1 - j0);
@@ -747,7 +748,6 @@ void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d
           if (att[j] * amp != 0.f && std::isnan(factor[j])) factor[j] = TextureAt(m, px0 + j * pdx, pz0 + j * pdz);
       TexturedSpan(att + j0, amp, factor + j0, w + j0, j1 - j0);
     }
-    j0 = j1;
   }
   const SpeckleRay ray{gx0, gdx, gy0, gdy, gz0, gdz, seed32_};
   if (columns && gdy == 0) {

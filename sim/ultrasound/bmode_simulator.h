@@ -71,6 +71,9 @@ struct BModeWorkspace {
   cv::Mat db_out;                             ///< output log image (dB)
   cv::Mat bmode_lines;                        ///< output image, lines x rows (before transposing)
   std::vector<Interface> hits;
+  /// The runs of one tissue along the scanline being rendered, (first sample, end, tissue), as
+  /// BModeSimulator::MarchLine filled them (SpeckleLine reads them).
+  std::vector<std::array<int, 3>> tissue_runs;
   /// Realism texture cache (BModeSimulator::SpeckleLine): per scanline, the simulator and the
   /// exact origin and step in x_L, z_L of its samples; per textured tissue and sample (that
   /// order within a scanline), the texture factor (NaN until computed). The texture depends on x_L, z_L only, and a straight
