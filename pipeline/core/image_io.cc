@@ -19,6 +19,7 @@
 #include "pipeline/core/lazy_library.h"
 #include <libdeflate.h>
 #include <png.h>
+#include <zlib.h>
 #include <sys/mman.h>
 #include <tiffio.h>
 
@@ -282,7 +283,10 @@ bool EncodePng(PngFile* f, const cv::Mat& image, const PngWriteOptions& options,
   if (setjmp(png_jmpbuf(f->png))) return false;
   png_init_io(f->png, f->file);
   png_set_compression_level(f->png, options.compression_level);
-  if (options.up_filter_only) png_set_filter(f->png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+  if (options.fast_figure) {
+    png_set_filter(f->png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+    png_set_compression_strategy(f->png, Z_RLE);
+  }
   const int channels = image.channels();
   const int color_type = channels == 1   ? PNG_COLOR_TYPE_GRAY
                          : channels == 3 ? PNG_COLOR_TYPE_RGB

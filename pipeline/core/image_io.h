@@ -72,10 +72,11 @@ void ReadPngInto(const std::string& path, cv::Mat* image);
 struct PngWriteOptions {
   /// zlib level 0 (none) .. 9 (smallest); 1 is OpenCV's default.
   int compression_level = 1;
-  /// Only the "up" row filter instead of libpng's adaptive choice among all five per row: the
-  /// same pixels, about half the encoding time of a large colour figure (fig_frames.png: 20
-  /// against 40 ms) for a file about 3 % larger.
-  bool up_filter_only = false;
+  /// For large figures: only the "up" row filter (instead of libpng's adaptive choice among all
+  /// five per row) and zlib's run-length strategy. The same pixels in less than half the
+  /// encoding time (fig_frames.png, 3072 x 566 colour: 16.5 against 41 ms) and a file about 10 %
+  /// smaller.
+  bool fast_figure = false;
 };
 
 /// Writes `image` as PNG: CV_8U or CV_16U with 1 (grayscale), 3 (BGR) or 4 (BGRA) channels.

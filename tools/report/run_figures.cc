@@ -171,7 +171,7 @@ std::string WriteFrameStrip(const fs::path& dir, const RunResult& r) {
               cv::Point(8, 19), cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   const std::string path = (dir / "fig_frames.png").string();
   PngWriteOptions png;
-  png.up_filter_only = true;  // a 3 000 x 560 colour image: half the encoding time
+  png.fast_figure = true;  // a 3 000 x 560 colour image: less than half the encoding time
   WritePng(path, strip, png);
   return path;
 }

@@ -190,12 +190,12 @@ TEST_F(ImageIo, ColourPngRoundTripsAndMatchesOpenCv) {
   }
 }
 
-TEST_F(ImageIo, TheUpFilterOnlyKeepsThePixelsAndUsesOnlyThatFilter) {
+TEST_F(ImageIo, AFastFigureKeepsThePixelsAndUsesOnlyTheUpFilter) {
   for (const int type : {CV_8UC1, CV_8UC3, CV_16UC1}) {
     const cv::Mat image = TestImage(23, 37, type, type);
     const std::string path = Path("up" + std::to_string(type) + ".png");
     PngWriteOptions options;
-    options.up_filter_only = true;
+    options.fast_figure = true;
     WritePng(path, image, options);
     EXPECT_TRUE(SameImage(ReadPng(path), image)) << path;
     EXPECT_TRUE(SameImage(cv::imread(path, cv::IMREAD_UNCHANGED), image)) << path;
