@@ -94,10 +94,7 @@ void Execute(const RunCommandOptions& o) {
   // result.json last of the run's files, then the page drawn from them.
   std::unique_ptr<TracksFigure> tracks;
   if (report.figures)
-    ro.on_bifurcations = [&](const RunResult& partial) {
-      PrepareOutputDir(o.out);
-      tracks = std::make_unique<TracksFigure>(o.out, partial);
-    };
+    ro.on_bifurcations = [&](const RunResult& partial) { tracks = std::make_unique<TracksFigure>(o.out, partial); };
   const RunResult r = RunScenario(s, ro);
   bifurc::report::WriteRunViewerData(o.out, r);
   WriteRunReport(o.out, r, o.scenario, report, tracks.get());

@@ -327,6 +327,34 @@ TEST(CliRun, BadSegmentationKeysAreOneLineExitTwoNoResult) {
   fs::remove_all(out);
 }
 
+// bifurc run draws its figures (the tracks figure by gnuplot, started once the bifurcations are
+// known, beside the rest of the run): both PNGs are there, decode, and result.json names them;
+// without gnuplot the tracks figure is skipped and the note says so.
+TEST(CliRun, FiguresAreDrawnAndNamedInTheResult) {
+  const fs::path out = fs::temp_directory_path() / ("bifurc_runfig_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const CliRun r = Cli("run scenarios/default.yaml --set scan.length_mm=30 --quiet --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json result = nlohmann::json::parse(std::ifstream(out / "result.json"));
+  const cv::Mat strip = ReadPng((out / "fig_frames.png").string());
+  EXPECT_EQ(strip.type(), CV_8UC3);
+  EXPECT_GT(strip.cols, strip.rows);  // a row of tiles over a legend
+  EXPECT_EQ(result["figures"]["frames"], (out / "fig_frames.png").string());
+  const bool gnuplot = std::system("command -v gnuplot > /dev/null 2>&1") == 0;
+  if (gnuplot) {
+    const cv::Mat tracks = ReadPng((out / "fig_tracks.png").string());
+    EXPECT_EQ(tracks.cols, 1400);
+    EXPECT_EQ(tracks.rows, 1000);
+    EXPECT_EQ(result["figures"]["tracks"], (out / "fig_tracks.png").string());
+    EXPECT_TRUE(fs::exists(out / "figures" / "fig_tracks.gp"));
+    EXPECT_FALSE(result["figures"].contains("note"));
+  } else {
+    EXPECT_TRUE(result["figures"]["tracks"].is_null());
+    EXPECT_NE(result["figures"]["note"].get<std::string>().find("gnuplot not found"), std::string::npos);
+  }
+  fs::remove_all(out);
+}
+
 // bifurc run --save writes a recorded sweep that bifurc detect reproduces.
 TEST(CliRun, SavedSweepReproducesTheRunWithDetect) {
   const fs::path out = fs::temp_directory_path() / ("bifurc_runsave_" + std::to_string(::getpid()));
