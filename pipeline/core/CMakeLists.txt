@@ -2,7 +2,8 @@
 # (check.h), file reading and atomic writes (file_io.h), strict YAML (yaml_archive.h) and JSON
 # (strict_json.h), poses (pose.h), image files (image_io.h), recorded sweeps (recorded_sweep.h),
 # the counter-based random source (random.h), the lazy loader of optional libraries (lazy_library.h),
-# commands from outside run without a shell in a process group with a timeout (command.h)
+# commands from outside run without a shell in a process group with a timeout (command.h),
+# work over indices on a few threads with the first failure in order thrown (parallel.h)
 # and small shared helpers (small_helpers.h). Uses no other target of the project.
 # Image files (image_io.cc): libpng, libdeflate (the direct grayscale PNG path), and libtiff,
 # which is dlopen'ed by its soname on first use (its headers only at build time), so that it

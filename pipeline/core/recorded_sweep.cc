@@ -1,16 +1,16 @@
 #include "pipeline/core/recorded_sweep.h"
 
+#include "pipeline/core/parallel.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <limits>
 #include <sstream>
-#include <thread>
 
 #include "pipeline/core/check.h"
 #include "pipeline/core/file_io.h"
@@ -267,28 +267,14 @@ std::vector<cv::Mat> LoadSweepMasks(const RecordedSweep& sweep) {
   // One block for all frames (ImageSlab, in huge pages): one allocation instead of one per frame.
   const size_t n = sweep.frames.size();
   std::vector<cv::Mat> masks = ImageSlab(n, sweep.header.image_height_px, sweep.header.image_width_px, CV_16UC1);
-  // Decoded on up to 4 threads (frame i on thread i mod k): the same pixels whatever k is. Of
-  // several unreadable masks, the error of the first in frame order is the one reported, as
-  // when they were read one after the other.
-  std::vector<std::exception_ptr> errors(n);
-  auto load = [&](size_t first, size_t step) {
-    for (size_t i = first; i < n; i += step) {
-      try {
-        cv::Mat m = masks[i];
-        LoadSweepMaskInto(sweep, i, &m);
-        if (m.data != masks[i].data) m.copyTo(masks[i]);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  const size_t threads = n < 16 ? 1 : std::min<size_t>(4, std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (size_t t = 1; t < threads; ++t) pool.emplace_back(load, t, threads);
-  load(0, threads);
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  // Decoded on up to 4 threads: the same pixels whatever their number. Of several unreadable
+  // masks, the error of the first in frame order is the one reported, as when they were read
+  // one after the other.
+  ForEachIndex(n, 16, [&](size_t i) {
+    cv::Mat m = masks[i];
+    LoadSweepMaskInto(sweep, i, &m);
+    if (m.data != masks[i].data) m.copyTo(masks[i]);
+  });
   return masks;
 }
 

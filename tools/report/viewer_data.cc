@@ -6,11 +6,11 @@
 #include <map>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
-#include <thread>
 #include <vector>
 
 #include "pipeline/core/check.h"
 #include "pipeline/core/file_io.h"
+#include "pipeline/core/parallel.h"
 #include "sim/ultrasound/ultrasound_config.h"
 #include "tools/report/jpeg_writer.h"
 
@@ -141,26 +141,10 @@ void WriteRunViewerData(const std::string& dir, const RunResult& r, const Viewer
             {"truth", truth},
             {"segmentation", OutlinePath(seg)}};
   };
-  // The frames on up to 4 threads (frame k on thread k mod t): the same files and entries as
-  // one after the other; of several failures, the first in frame order is thrown.
+  // The frames on up to 4 threads: the same files and entries as one after the other; of
+  // several failures, the first in frame order is thrown.
   std::vector<json> entries(n);
-  std::vector<std::exception_ptr> errors(n);
-  auto work = [&](size_t first, size_t step) {
-    for (size_t k = first; k < n; k += step) {
-      try {
-        entries[k] = frame_entry(k);
-      } catch (...) {
-        errors[k] = std::current_exception();
-      }
-    }
-  };
-  const size_t threads = n < 8 ? 1 : std::min<size_t>(4, std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
-  work(0, threads);
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  ForEachIndex(n, 8, [&](size_t k) { entries[k] = frame_entry(k); });
   json frames = json::array();
   for (json& e : entries) frames.push_back(std::move(e));
   json j{{"format", "bifurc report_data/frames.json 1"},

@@ -1,4 +1,5 @@
-# tests for pipeline/core/ (checks, strict YAML/JSON, file checks, poses, image files, recorded sweeps)
+# tests for pipeline/core/ (checks, strict YAML/JSON, file checks, poses, image files, recorded sweeps,
+# the strided threads of parallel.h)
 bifurc_add_test(yaml_archive_test yaml_archive_test.cc bifurc::pipeline)
 bifurc_add_test(file_io_test file_io_test.cc bifurc::pipeline)
 bifurc_add_test(image_io_test image_io_test.cc bifurc::pipeline opencv_imgcodecs PNG::PNG)
@@ -6,3 +7,4 @@ bifurc_add_test(recorded_sweep_test recorded_sweep_test.cc bifurc::pipeline bifu
 bifurc_add_test(random_test random_test.cc bifurc::pipeline)
 bifurc_add_test(lazy_library_test lazy_library_test.cc bifurc::pipeline)
 bifurc_add_test(command_test command_test.cc bifurc::pipeline)
+bifurc_add_test(parallel_test parallel_test.cc bifurc::pipeline)
