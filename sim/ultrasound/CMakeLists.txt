@@ -13,8 +13,9 @@ target_sources(bifurc_sim PRIVATE
 # The inner loops (hashing, convolutions) are written to auto-vectorise; -O2 does not try. They
 # are compiled for several instruction sets (bmode_simulator.cc, BIFURC_SIMD_CLONES), and the
 # images must not depend on which one runs: no contraction of a*b+c into FMA (GCC contracts in
-# C++ by default wherever the target has FMA).
-set_source_files_properties(bmode_simulator.cc TARGET_DIRECTORY bifurc_sim PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off")
+# C++ by default wherever the target has FMA). -fno-math-errno lets the texture loops' sqrt be
+# the (correctly rounded, the same) instruction in vector form; nothing here reads errno.
+set_source_files_properties(bmode_simulator.cc TARGET_DIRECTORY bifurc_sim PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off;-fno-math-errno")
 target_link_libraries(bifurc_sim PUBLIC opencv_core Eigen3::Eigen PRIVATE opencv_imgproc)
 bifurc_fuzz_coverage(TARGET bifurc_sim ultrasound_config.cc)
 

@@ -534,24 +534,24 @@ inline float CellEdge(double u, double v, uint32_t salt) {
       const float pz = static_cast<float>(k + b) + static_cast<float>(h >> 16) * (1.0f / 65536.0f);
       const float dx = px - static_cast<float>(u), dz = pz - static_cast<float>(v);
       const float d = dx * dx + dz * dz;  // squared until the end
-      if (d < f1) {
-        f2 = f1;
-        f1 = d;
-      } else if (d < f2) {
-        f2 = d;
-      }
+      // Nearer than the nearest: it becomes the nearest, the nearest the second; else nearer
+      // than the second: the second (selects, so that loops over samples vectorise).
+      const bool nearest = d < f1, second = d < f2;
+      f2 = nearest ? f1 : second ? d : f2;
+      f1 = nearest ? d : f1;
     }
   return std::sqrt(f2) - std::sqrt(f1);
 }
 
 // static_cast<int>(std::lround(x)) clamped to [0, hi], without the libm call: for x >= 0 the
 // integer part plus one when the (exactly computed) fraction is >= 0.5, i.e. half away from
-// zero as lround; lround of a negative x (or NaN) is <= 0 and clamps to 0, as here.
+// zero as lround; lround of a negative x (or NaN) is <= 0 and clamps to 0, as here (x >= 0 is
+// false for NaN). Selects only, so that loops over samples vectorise; hi < 2^24 (exact as a float).
 inline int RoundClamped(float x, int hi) {
-  if (!(x >= 0)) return 0;
-  if (!(x < static_cast<float>(hi))) return hi;
-  const int r = static_cast<int>(x);
-  return std::min(hi, r + (x - static_cast<float>(r) >= 0.5f ? 1 : 0));
+  float xc = x >= 0 ? x : 0.f;
+  xc = xc < static_cast<float>(hi) ? xc : static_cast<float>(hi);
+  const int r = static_cast<int>(xc);
+  return std::min(hi, r + static_cast<int>(xc - static_cast<float>(r) >= 0.5f));
 }
 
 // A Gaussian-like bump, 1 at 0, about exp(-e^2) (1 / (1 + e^2 + e^4 / 2): no libm call).
@@ -560,9 +560,35 @@ inline float Bump(float e) {
   return 1.0f / (1.0f + e2 * (1.0f + 0.5f * e2));
 }
 
+// The texture factors of samples j0 .. j1 - 1 of a line, sample j at (x0 + j dx, z0 + j dz):
+// TextureAt's arithmetic for one tissue, in loops over samples the compiler vectorises (the
+// same bits as TextureAt). db -> amplitude through `amp` (entries 0..hi; `range` dB either side in
+// `steps` per dB), as TextureAt.
+BIFURC_SIMD_CLONES void MuscleFactors(double x0, double dx, double z0, double dz, uint32_t salt, float gain,
+                                      float range, float steps, const float* __restrict amp, int hi, float* __restrict factor, int j0, int j1) {
+  for (int j = j0; j < j1; ++j) {
+    const double x = x0 + j * dx, z = z0 + j * dz;
+    const float db = gain * ValueNoise(x * (1 / 1.5e-3), z * (1 / 0.35e-3), salt);
+    factor[j] = amp[RoundClamped((db + range) * steps, hi)];
+  }
+}
+
+// db = scale (Bump(CellEdge(x / cell, z / cell) / width) - offset) + shift: fat (scale = septa
+// dB, offset 0.3, shift 0) and nerve (scale 16, offset 0, shift -8), as TextureAt.
+BIFURC_SIMD_CLONES void CellFactors(double x0, double dx, double z0, double dz, double cell, uint32_t salt,
+                                    float width, float scale, float offset, float shift, float range, float steps,
+                                    const float* __restrict amp, int hi, float* __restrict factor, int j0, int j1) {
+  for (int j = j0; j < j1; ++j) {
+    const double x = x0 + j * dx, z = z0 + j * dz;
+    const float e = CellEdge(x / cell, z / cell, salt) / width;
+    const float db = scale * (Bump(e) - offset) + shift;
+    factor[j] = amp[RoundClamped((db + range) * steps, hi)];
+  }
+}
+
 }  // namespace
 
-inline float BModeSimulator::TextureAt(int t, double x, double z) const {
+float BModeSimulator::TextureAt(int t, double x, double z) const {
   const ArtefactsConfig& ac = config_.realism.artefacts;
   float db = 0;
   if (t == static_cast<int>(Tissue::kMuscle)) {
@@ -584,6 +610,25 @@ inline float BModeSimulator::TextureAt(int t, double x, double z) const {
   const int q = RoundClamped((db + kTextureDbRange) * kTextureStepsPerDb,
                              static_cast<int>(texture_amp_.size()) - 1);
   return texture_amp_[q];
+}
+
+void BModeSimulator::TextureFactors(int t, double x0, double dx, double z0, double dz, float* factor, int j0,
+                                    int j1) const {
+  const ArtefactsConfig& ac = config_.realism.artefacts;
+  const int hi = static_cast<int>(texture_amp_.size()) - 1;
+  const float* amp = texture_amp_.data();
+  if (t == static_cast<int>(Tissue::kMuscle)) {
+    MuscleFactors(x0, dx, z0, dz, seed32_ ^ 0x51u, static_cast<float>(ac.muscle_fibre_db * 2.4), kTextureDbRange,
+                  kTextureStepsPerDb, amp, hi, factor, j0, j1);
+  } else if (t == static_cast<int>(Tissue::kFat)) {
+    CellFactors(x0, dx, z0, dz, ac.fat_lobule_mm * 1e-3, seed32_ ^ 0x53u, 0.15f, static_cast<float>(ac.fat_septa_db),
+                0.3f, 0.f, kTextureDbRange, kTextureStepsPerDb, amp, hi, factor, j0, j1);
+  } else if (t == static_cast<int>(Tissue::kNerve)) {
+    CellFactors(x0, dx, z0, dz, ac.nerve_fascicle_mm * 1e-3, seed32_ ^ 0x54u, 0.25f, 16.f, 0.f, -8.f, kTextureDbRange,
+                kTextureStepsPerDb, amp, hi, factor, j0, j1);
+  } else {
+    for (int j = j0; j < j1; ++j) factor[j] = TextureAt(t, x0 + j * dx, z0 + j * dz);
+  }
 }
 
 // The comet tail of a needle (docs/ultrasound.md, "The needle in the images"): the pulse that
@@ -743,9 +788,9 @@ void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d
       ScaleSpan(att + j0, amp, w + j0, j1 - j0);
     } else {
       float* factor = texture + static_cast<size_t>(texture_slot_[m]) * ns;
-      if (AnyFactorMissing(att + j0, amp, factor + j0, j1 - j0))
-        for (int j = j0; j < j1; ++j)
-          if (att[j] * amp != 0.f && std::isnan(factor[j])) factor[j] = TextureAt(m, px0 + j * pdx, pz0 + j * pdz);
+      // A factor depends on the sample's x_L, z_L alone: a run missing some gets all of them
+      // (those it had again, the same values), in one vectorised loop.
+      if (AnyFactorMissing(att + j0, amp, factor + j0, j1 - j0)) TextureFactors(m, px0, pdx, pz0, pdz, factor, j0, j1);
       TexturedSpan(att + j0, amp, factor + j0, w + j0, j1 - j0);
     }
   }

@@ -124,6 +124,13 @@ class BModeSimulator {
   double elevation_node_spacing_m() const { return node_dy_; }
   double inplane_node_spacing_m() const { return node_c_; }
 
+  /// Backscatter modulation (amplitude factor) of textured tissue t (a Tissue as int) at
+  /// (x_L, z_L) (realism texture; structures run along y_L, so the texture is extruded along it).
+  float TextureAt(int t, double x_L, double z_L) const;
+  /// TextureAt of samples j0 .. j1 - 1 of a line at (x0 + j dx, z0 + j dz) into factor[j]: the
+  /// same bits, from loops over samples that vectorise (the synthesizer's fresh lines use it).
+  void TextureFactors(int t, double x0, double dx, double z0, double dz, float* factor, int j0, int j1) const;
+
  private:
   void MarchLine(const AcousticScene& scene, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
                  int line, BModeWorkspace* ws) const;
@@ -136,9 +143,6 @@ class BModeSimulator {
                    BModeWorkspace* ws) const;
 
   uint32_t ColumnHash(int32_t ix, int32_t iz) const;
-  // Backscatter modulation (amplitude factor) of textured tissue t at (x_L, z_L) (realism
-  // texture; structures run along y_L, so the texture is extruded along it).
-  float TextureAt(int t, double x_L, double z_L) const;
 
   static constexpr uint32_t kTableSize = 1u << 15;
   ProbeConfig probe_;

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <cmath>
 #include <cstring>
 #include <iostream>
@@ -466,6 +468,38 @@ TEST(BModeSimulator, AReusedWorkspaceGivesTheBytesOfAFreshOne) {
   EXPECT_EQ(0, cv::norm(render(sim, 0.003, 0.001, &reused), c, cv::NORM_INF));
   EXPECT_EQ(0, cv::norm(render(sim, 0, 0.001, &reused), a, cv::NORM_INF));
   EXPECT_GT(cv::norm(a, b, cv::NORM_L1), 0);  // another elevation, another speckle
+}
+
+// The realism texture of a run of samples (TextureFactors, vectorised) is TextureAt's, sample by
+// sample, to the bit: every textured tissue and one that is not, lines in every direction,
+// negative and far coordinates, and a start inside the line.
+TEST(BModeSimulator, TextureFactorsAreTextureAtBitForBit) {
+  ProbeConfig probe;
+  UltrasoundConfig cfg;
+  ASSERT_TRUE(cfg.realism.enabled);
+  const BModeSimulator sim(probe, cfg, 11);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> pos(-0.2, 0.2), step(-2e-4, 2e-4);
+  int compared = 0;
+  for (const Tissue t : {Tissue::kMuscle, Tissue::kFat, Tissue::kNerve, Tissue::kBlood}) {
+    for (int line = 0; line < 40; ++line) {
+      const double x0 = pos(rng), z0 = pos(rng), dx = line % 4 == 0 ? 0.0 : step(rng), dz = step(rng);
+      const int j0 = line % 3 == 0 ? 0 : 37, j1 = 600;
+      std::vector<float> batch(j1, -1.f);
+      sim.TextureFactors(static_cast<int>(t), x0, dx, z0, dz, batch.data(), j0, j1);
+      for (int j = 0; j < j1; ++j) {
+        if (j < j0) {
+          EXPECT_EQ(batch[j], -1.f);  // outside the run: untouched
+          continue;
+        }
+        const float one = sim.TextureAt(static_cast<int>(t), x0 + j * dx, z0 + j * dz);
+        ASSERT_EQ(0, std::memcmp(&batch[j], &one, sizeof(float)))
+            << "tissue " << static_cast<int>(t) << " line " << line << " sample " << j << ": " << batch[j] << " vs " << one;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 4 * 40 * 500);
 }
 
 }  // namespace
