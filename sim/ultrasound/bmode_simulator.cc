@@ -10,6 +10,7 @@
 
 #include "pipeline/core/check.h"
 #include "pipeline/core/random.h"
+#include "sim/ultrasound/simd_clones.h"
 
 namespace bifurc {
 
@@ -74,10 +75,7 @@ inline float FastLog2(float x) {
 
 constexpr int kWeightBins = 64;  // quantisation of the node fraction along y_L
 
-// The hot loops are compiled three times, for x86-64-v4 (AVX-512), AVX2 and the baseline, and
-// picked at run time. They vectorise over samples and never reorder a sum, and this file is
-// compiled with -ffp-contract=off (CMakeLists.txt), so all versions give bit-identical results.
-#define BIFURC_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
+// The hot loops are BIFURC_SIMD_CLONES (simd_clones.h): the same bits on every instruction set.
 
 // The convolutions keep the sums of a block of kConvBlock samples in registers while the taps
 // run over it: two 8-float vectors (GCC vector extension; split on targets without AVX),
@@ -589,45 +587,32 @@ BIFURC_SIMD_CLONES void CellFactors(double x0, double dx, double z0, double dz, 
 }  // namespace
 
 float BModeSimulator::TextureAt(int t, double x, double z) const {
-  const ArtefactsConfig& ac = config_.realism.artefacts;
-  float db = 0;
-  if (t == static_cast<int>(Tissue::kMuscle)) {
-    // Streaky fibre texture (transverse view: bundles wider than deep), two octaves, rms ~ 1.
-    const float n = ValueNoise(x * (1 / 1.5e-3), z * (1 / 0.35e-3), seed32_ ^ 0x51u);
-    db = static_cast<float>(ac.muscle_fibre_db * 2.4) * n;
-  } else if (t == static_cast<int>(Tissue::kFat)) {
-    // Hypoechoic lobules separated by bright septa.
-    const double cell = ac.fat_lobule_mm * 1e-3;
-    const float e = CellEdge(x / cell, z / cell, seed32_ ^ 0x53u) / 0.15f;
-    db = static_cast<float>(ac.fat_septa_db) * (Bump(e) - 0.3f);
-  } else if (t == static_cast<int>(Tissue::kNerve)) {
-    // Honeycomb: dark fascicles in bright epineurium.
-    const double cell = ac.nerve_fascicle_mm * 1e-3;
-    const float e = CellEdge(x / cell, z / cell, seed32_ ^ 0x54u) / 0.25f;
-    db = 16 * Bump(e) - 8;
-  }
-  // dB -> amplitude through the table (kTextureDbRange dB either side, 0.03 dB steps).
-  const int q = RoundClamped((db + kTextureDbRange) * kTextureStepsPerDb,
-                             static_cast<int>(texture_amp_.size()) - 1);
-  return texture_amp_[q];
+  float factor;
+  TextureFactors(t, x, 0.0, z, 0.0, &factor, 0, 1);
+  return factor;
 }
 
 void BModeSimulator::TextureFactors(int t, double x0, double dx, double z0, double dz, float* factor, int j0,
                                     int j1) const {
   const ArtefactsConfig& ac = config_.realism.artefacts;
+  // dB -> amplitude through the table (kTextureDbRange dB either side, 0.03 dB steps).
   const int hi = static_cast<int>(texture_amp_.size()) - 1;
   const float* amp = texture_amp_.data();
   if (t == static_cast<int>(Tissue::kMuscle)) {
+    // Streaky fibre texture (transverse view: bundles wider than deep), two octaves, rms ~ 1.
     MuscleFactors(x0, dx, z0, dz, seed32_ ^ 0x51u, static_cast<float>(ac.muscle_fibre_db * 2.4), kTextureDbRange,
                   kTextureStepsPerDb, amp, hi, factor, j0, j1);
   } else if (t == static_cast<int>(Tissue::kFat)) {
+    // Hypoechoic lobules separated by bright septa.
     CellFactors(x0, dx, z0, dz, ac.fat_lobule_mm * 1e-3, seed32_ ^ 0x53u, 0.15f, static_cast<float>(ac.fat_septa_db),
                 0.3f, 0.f, kTextureDbRange, kTextureStepsPerDb, amp, hi, factor, j0, j1);
   } else if (t == static_cast<int>(Tissue::kNerve)) {
+    // Honeycomb: dark fascicles in bright epineurium.
     CellFactors(x0, dx, z0, dz, ac.nerve_fascicle_mm * 1e-3, seed32_ ^ 0x54u, 0.25f, 16.f, 0.f, -8.f, kTextureDbRange,
                 kTextureStepsPerDb, amp, hi, factor, j0, j1);
   } else {
-    for (int j = j0; j < j1; ++j) factor[j] = TextureAt(t, x0 + j * dx, z0 + j * dz);
+    const float none = amp[RoundClamped(kTextureDbRange * kTextureStepsPerDb, hi)];  // 0 dB
+    for (int j = j0; j < j1; ++j) factor[j] = none;
   }
 }
 
@@ -665,7 +650,6 @@ void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d
   const int ns = geo_.num_samples;
   const double dz = geo_.sample_spacing_m;
   float* att = ws->att.data() + static_cast<size_t>(line) * ns;
-  uint8_t* tissue = ws->tissue.data() + static_cast<size_t>(line) * ns;
   float* re = ws->re.data() + static_cast<size_t>(line) * ns;
   float* im = ws->im.data() + static_cast<size_t>(line) * ns;
   const std::vector<Interface>& hits = ws->hits;
@@ -740,7 +724,6 @@ void BModeSimulator::MarchLine(const AcousticScene& scene, const Eigen::Vector3d
     // products instead of a chain of dependent ones).
     AttenuationRun(a, atten_powers_.data() + static_cast<size_t>(m) * (ns + 1), t_trans, att + j, j1 - j);
     a *= atten_powers_[static_cast<size_t>(m) * (ns + 1) + (j1 - j)];
-    std::memset(tissue + j, m, j1 - j);
     ws->tissue_runs.push_back({j, j1, m});
     j = j1 - 1;
   }
@@ -752,7 +735,6 @@ void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d
   const int ns = geo_.num_samples;
   const double dz = geo_.sample_spacing_m;
   const float* att = ws->att.data() + static_cast<size_t>(line) * ns;
-  const uint8_t* tissue = ws->tissue.data() + static_cast<size_t>(line) * ns;
   float* re = ws->re.data() + static_cast<size_t>(line) * ns;
   float* im = ws->im.data() + static_cast<size_t>(line) * ns;
   const bool columns = config_.physics.elevation;
@@ -766,23 +748,20 @@ void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d
   // The texture factors of this line's samples, kept from an earlier frame when this simulator
   // sampled the same x_L, z_L there (BModeWorkspace::texture).
   const int slots = num_texture_slots_;
-  float* texture = nullptr;
-  if (slots > 0) {
-    const std::array<double, 4> key{px0, pdx, pz0, pdz};
-    texture = ws->texture.data() + static_cast<size_t>(line) * ns * slots;
-    if (ws->texture_owner[line] != instance_ ||
-        std::memcmp(ws->texture_key[line].data(), key.data(), sizeof(key)) != 0) {
+  float* texture = slots > 0 ? ws->texture.data() + static_cast<size_t>(line) * ns * slots : nullptr;
+  const std::array<double, 4> key{px0, pdx, pz0, pdz};
+  if (ws->line_owner[line] != instance_ || std::memcmp(ws->line_key[line].data(), key.data(), sizeof(key)) != 0) {
+    if (texture != nullptr)
       std::fill(texture, texture + static_cast<size_t>(ns) * slots, std::numeric_limits<float>::quiet_NaN());
-      ws->texture_owner[line] = instance_;
-      ws->texture_key[line] = key;
-    }
+    ws->column_hash_valid[line] = 0;
+    ws->line_owner[line] = instance_;
+    ws->line_key[line] = key;
   }
   // Per sample: the two-way loss times the tissue's scatter amplitude and texture factor,
   // over the runs of one tissue (MarchLine's; two neighbouring runs of one tissue give the same
   // weights as one).
   float* w = ws->speckle_weight.data();
   for (const auto& [j0, j1, m] : ws->tissue_runs) {
-    BIFURC_CHECK(j0 >= 0 && j1 <= ns && tissue[j0] == m);
     const float amp = scatter_amp_[m];
     if (!textured_[m]) {
       ScaleSpan(att + j0, amp, w + j0, j1 - j0);
@@ -809,16 +788,11 @@ void BModeSimulator::SpeckleLine(const Eigen::Vector3d& o, const Eigen::Vector3d
       ws->column_sums_key = wq;
     }
     // The column hashes of this line's samples, kept from an earlier frame when this simulator
-    // sampled the same x_L, z_L there.
-    const size_t nl = ws->column_hash_owner.size();
-    const std::array<double, 4> key{gx0, gdx, gz0, gdz};
+    // sampled the same x_L, z_L there (the line's key, above).
     uint32_t* hash = ws->column_hash.data() + static_cast<size_t>(line) * ns;
-    BIFURC_CHECK(static_cast<size_t>(line) < nl && ws->column_hash.size() == nl * ns);
-    if (ws->column_hash_owner[line] != instance_ ||
-        std::memcmp(ws->column_hash_key[line].data(), key.data(), sizeof(key)) != 0) {
+    if (!ws->column_hash_valid[line]) {
       ColumnHashes(ray, hash, ns);
-      ws->column_hash_owner[line] = instance_;
-      ws->column_hash_key[line] = key;
+      ws->column_hash_valid[line] = 1;
     }
     SpeckleSumFromColumns(ray, hash, ws->column_sums.data(), w, re, im, ns);
     return;
@@ -843,19 +817,17 @@ void BModeSimulator::Render(const AcousticScene& scene, const Eigen::Isometry3d&
   ws->tmp_re.resize(n);
   ws->tmp_im.resize(n);
   ws->att.resize(n);
-  ws->tissue.resize(n);
   ws->power.resize(options.envelope ? n : static_cast<size_t>(ns));
   ws->speckle_weight.resize(ns);
-  if (num_texture_slots_ > 0 && (ws->texture.size() != n * num_texture_slots_ ||
-                                 ws->texture_owner.size() != static_cast<size_t>(nl))) {
-    ws->texture.assign(n * num_texture_slots_, 0.f);
-    ws->texture_owner.assign(nl, 0);
-    ws->texture_key.assign(nl, {});
-  }
-  if (ws->column_hash.size() != n || ws->column_hash_owner.size() != static_cast<size_t>(nl)) {
+  // The per-line caches (SpeckleLine), sized for this grid and texture; any change of size
+  // forgets every line.
+  if (ws->line_owner.size() != static_cast<size_t>(nl) || ws->column_hash.size() != n ||
+      ws->texture.size() != n * num_texture_slots_) {
+    ws->line_owner.assign(nl, 0);
+    ws->line_key.assign(nl, {});
     ws->column_hash.assign(n, 0);
-    ws->column_hash_owner.assign(nl, 0);
-    ws->column_hash_key.assign(nl, {});
+    ws->column_hash_valid.assign(nl, 0);
+    ws->texture.assign(n * num_texture_slots_, 0.f);
   }
 
   const Eigen::Matrix3d R = X_LI.linear();

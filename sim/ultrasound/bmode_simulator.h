@@ -64,7 +64,6 @@ struct BModeWorkspace {
   std::vector<float> re, im, tmp_re, tmp_im;  ///< lines x samples, line-major
   std::vector<float> power;                   ///< |s|^2 after TGC, lines x samples (one line without envelope)
   std::vector<float> att;                     ///< two-way amplitude loss, lines x samples
-  std::vector<uint8_t> tissue;                ///< tissue of each sample, lines x samples
   std::vector<float> speckle_weight;          ///< speckle weight of each sample of one line
   cv::Mat db_lines;                           ///< native log image (dB), lines x samples
   cv::Mat db;                                 ///< native log image (dB), samples x lines
@@ -74,13 +73,19 @@ struct BModeWorkspace {
   /// The runs of one tissue along the scanline being rendered, (first sample, end, tissue), as
   /// BModeSimulator::MarchLine filled them (SpeckleLine reads them).
   std::vector<std::array<int, 3>> tissue_runs;
-  /// Realism texture cache (BModeSimulator::SpeckleLine): per scanline, the simulator and the
-  /// exact origin and step in x_L, z_L of its samples; per textured tissue and sample (that
-  /// order within a scanline), the texture factor (NaN until computed). The texture depends on x_L, z_L only, and a straight
-  /// sweep images the same x_L, z_L on every line of every frame: its frames reuse the values.
-  std::vector<uint64_t> texture_owner;
-  std::vector<std::array<double, 4>> texture_key;
+  /// What a scanline's samples image in x_L, z_L (BModeSimulator::SpeckleLine): per scanline,
+  /// the simulator and the exact origin and step in x_L, z_L of its samples. The caches below
+  /// depend on x_L, z_L only, and a straight sweep images the same x_L, z_L on every line of
+  /// every frame: its frames reuse them while the line's key stays.
+  std::vector<uint64_t> line_owner;
+  std::vector<std::array<double, 4>> line_key;
+  /// Realism texture cache: per scanline, per textured tissue and sample (that order within a
+  /// scanline), the texture factor (NaN until computed).
   std::vector<float> texture;
+  /// Column hashes of the untilted lines (those read from column_sums below): per scanline and
+  /// sample the hash of its (x, z) lattice column, valid where column_hash_valid says so.
+  std::vector<uint32_t> column_hash;
+  std::vector<uint8_t> column_hash_valid;
   /// Speckle of scanlines whose four column weights are all the same (BModeSimulator::
   /// SpeckleLine: an untilted frame's lines lie at one y_L): the weighted sum of the four
   /// column nodes for every table index, (re, im) interleaved, for the simulator and weights
@@ -88,13 +93,6 @@ struct BModeWorkspace {
   std::vector<float> column_sums;
   uint64_t column_sums_owner = 0;
   std::array<float, 4> column_sums_key{};
-  /// Column hashes of those scanlines (BModeSimulator::SpeckleLine): per scanline, the
-  /// simulator and the exact lattice origin and step in x_L, z_L of its samples, and per sample
-  /// the hash of its (x, z) column. They depend on x_L, z_L only, so the lines of a straight
-  /// sweep's frames reuse them, as the texture cache above.
-  std::vector<uint64_t> column_hash_owner;
-  std::vector<std::array<double, 4>> column_hash_key;
-  std::vector<uint32_t> column_hash;
   BModeTimings timings;
 };
 

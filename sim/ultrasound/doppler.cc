@@ -9,6 +9,7 @@
 
 #include "pipeline/core/check.h"
 #include "pipeline/core/random.h"
+#include "sim/ultrasound/simd_clones.h"
 
 namespace bifurc {
 
@@ -46,14 +47,12 @@ constexpr uint64_t PixelState(uint64_t frame_state, uint64_t index) {
   return frame_state ^ index * 0xD1B54A32D192ED03ull;
 }
 
-// Compiled for x86-64-v4 (AVX-512), AVX2 and the baseline, picked at run time (integer
-// arithmetic only: every version gives the same bits).
-#define BIFURC_DOPPLER_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
+// The per-row draws are BIFURC_SIMD_CLONES (simd_clones.h; integer arithmetic only).
 
 // The first draw of pixels first_index .. first_index + n - 1 (a vectorised loop over a row),
 // as the top 53 bits that UniformNonzero01 turns into the uniform, and whether the pixel needs
 // more than that without a flash: it is lumen (label `lab` > 0) or its draw is below k_noise.
-BIFURC_DOPPLER_CLONES void FirstDraws(uint64_t frame_state, uint64_t first_index, int n, const uint16_t* __restrict lab,
+BIFURC_SIMD_CLONES void FirstDraws(uint64_t frame_state, uint64_t first_index, int n, const uint16_t* __restrict lab,
                                       uint64_t k_noise, uint64_t* __restrict out, uint8_t* __restrict busy) {
   for (int i = 0; i < n; ++i) {
     const uint64_t draw = SplitMix64(PixelState(frame_state, first_index + i)) >> 11;

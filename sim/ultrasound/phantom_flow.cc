@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "sim/ultrasound/realism.h"
+#include "sim/ultrasound/simd_clones.h"
 
 namespace bifurc {
 
@@ -17,17 +18,15 @@ namespace {
 // segment (aw1 - aw0, ah1 - ah0).
 enum Column { kP0x, kP0y, kP0z, kTx, kTy, kTz, kWx, kWy, kWz, kHx, kHy, kHz, kLength, kAw0, kDaw, kAh0, kDah, kColumns };
 
-// Compiled for x86-64-v4 (AVX-512), AVX2 and the baseline, picked at run time; the loop
-// vectorises over segments, every operation is the scalar one in the same order (Eigen's
-// 3-vector dot is (a0 b0 + a1 b1) + a2 b2) and this file is compiled with -ffp-contract=off
-// (CMakeLists.txt), so every version gives the bits of the scalar code.
-#define BIFURC_FLOW_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
+// BIFURC_SIMD_CLONES (simd_clones.h): the loop vectorises over segments, every operation is the
+// scalar one in the same order (Eigen's 3-vector dot is (a0 b0 + a1 b1) + a2 b2), so every
+// version gives the bits of the scalar code.
 
 // For every segment i of a vessel's columns `c` (n segments): the point p's lumen coordinates
 // x_i = off.w / aw, y_i = off.h / ah, where off is p minus its nearest point on the segment and
 // aw, ah the semi-axes interpolated there, and q_i = x_i^2 + y_i^2. Returns the least q_i
 // (infinity if none is a number).
-BIFURC_FLOW_CLONES double LumenCoordinates(const double* __restrict c, size_t n, double px, double py, double pz,
+BIFURC_SIMD_CLONES double LumenCoordinates(const double* __restrict c, size_t n, double px, double py, double pz,
                                          double* __restrict x, double* __restrict y, double* __restrict q) {
   const double *p0x = c + kP0x * n, *p0y = c + kP0y * n, *p0z = c + kP0z * n;
   const double *tx = c + kTx * n, *ty = c + kTy * n, *tz = c + kTz * n;
